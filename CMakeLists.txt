@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(skillscope VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SKILLSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SKILLSCOPE_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
+option(SKILLSCOPE_USE_ISAL "Inflate gzip logs with ISA-L when it is found" ON)
+
+find_package(Threads REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+if(SKILLSCOPE_USE_ISAL)
+  pkg_check_modules(ISAL IMPORTED_TARGET libisal)
+endif()
+
+# Warnings for the project's own targets only; generated protobuf code keeps its own.
+function(skillscope_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+add_subdirectory(proto)
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(SKILLSCOPE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+// Subcommands of the `skillscope` CLI; each file registers one.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace skillscope::app {
+
+// Exit codes (docs/cli.md): 0 ok (warnings allowed), 1 failed or damaged input, 2 usage.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;
+inline constexpr int kExitUsage = 2;
+
+// Each adds its subcommand to `app`; its callback stores the exit code in `exit_code`.
+void add_info_command(CLI::App& app, int& exit_code);
+void add_index_command(CLI::App& app, int& exit_code);
+void add_cut_command(CLI::App& app, int& exit_code);
+
+}  // namespace skillscope::app

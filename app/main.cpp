@@ -1,0 +1,22 @@
+// skillscope: SSL log analysis from the command line.
+#include <CLI/CLI.hpp>
+
+#include "app/commands/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace skillscope::app;
+  CLI::App app{"skillscope: RoboCup SSL log analysis and skill replay"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
+  int exit_code = kExitOk;
+  add_info_command(app, exit_code);
+  add_index_command(app, exit_code);
+  add_cut_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitOk : kExitUsage;
+  }
+  return exit_code;
+}

@@ -1,0 +1,1 @@
+target_sources(skillscope_core PRIVATE result.cpp)

@@ -1,0 +1,75 @@
+// Streaming reader of SSL_LOG_FILE version 1 logs, plain or gzip, with bounded memory.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/common/time.h"
+#include "core/log/byte_source.h"
+#include "core/log/log_format.h"
+
+namespace skillscope::log {
+
+// One record as it lies in the log. `payload` points into the reader's buffer and stays
+// valid until the next call to next() or seek().
+struct RecordView {
+  Timestamp timestamp;
+  std::int32_t type = 0;
+  std::span<const std::uint8_t> payload;
+  std::uint64_t offset = 0;  // byte offset of the record header in the (decompressed) stream
+};
+
+struct LogHeader {
+  std::int32_t version = 0;
+  Compression compression = Compression::kNone;
+};
+
+class LogReader {
+ public:
+  // Opens a log and checks its file header. Fails on a missing file, a directory, an
+  // empty file, a wrong magic, a truncated header or an unsupported version.
+  static Result<LogReader> open(const std::string& path);
+
+  LogReader(LogReader&&) noexcept;
+  LogReader& operator=(LogReader&&) noexcept;
+  ~LogReader();
+
+  // The next record, or nullopt at the end of the log or at a fault; then problem() says
+  // why it ended early (a warning for a truncated last record, an error for corruption).
+  std::optional<RecordView> next();
+
+  // Set once next() has stopped before a clean end of file.
+  const std::optional<Error>& problem() const { return problem_; }
+
+  // Repositions at a record header offset (plain files only). Clears problem().
+  Status seek(std::uint64_t offset);
+
+  const LogHeader& header() const { return header_; }
+  const std::string& path() const { return path_; }
+  // Decompressed bytes consumed so far (header included).
+  std::uint64_t position() const { return pos_; }
+
+ private:
+  LogReader() = default;
+  // Makes at least n bytes available at buf_[head_]; false at end of stream.
+  bool fill(std::size_t n);
+  Error stream_error(std::uint64_t offset, std::string message,
+                     Severity severity = Severity::kError) const;
+
+  std::string path_;
+  std::unique_ptr<ByteSource> src_;
+  LogHeader header_;
+  std::vector<std::uint8_t> buf_;
+  std::size_t head_ = 0;  // first unread byte in buf_
+  std::size_t tail_ = 0;  // one past the last valid byte in buf_
+  std::uint64_t pos_ = 0;  // stream offset of buf_[head_]
+  std::optional<Error> problem_;
+  bool ended_ = false;
+};
+
+}  // namespace skillscope::log

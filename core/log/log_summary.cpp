@@ -1,0 +1,148 @@
+#include "core/log/log_summary.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+
+#include "core/common/overloaded.h"
+#include "core/log/log_format.h"
+#include "core/log/log_reader.h"
+#include "core/log/message_decoder.h"
+#include "ssl_gc_referee_message.pb.h"
+#include "ssl_vision_legacy_wrapper.pb.h"
+#include "ssl_vision_wrapper.pb.h"
+#include "ssl_vision_wrapper_tracked.pb.h"
+
+namespace skillscope::log {
+
+double CameraSummary::frame_rate() const {
+  const double span = last_capture_s - first_capture_s;
+  return frames >= 2 && span > 0 ? static_cast<double>(frames - 1) / span : 0.0;
+}
+
+bool LogSummary::clean() const {
+  return std::none_of(problems.begin(), problems.end(),
+                      [](const Error& e) { return e.severity == Severity::kError; });
+}
+
+namespace {
+
+class Summarizer {
+ public:
+  explicit Summarizer(LogSummary& s) : s_(s) {}
+
+  void detection(const SSL_DetectionFrame& d) {
+    auto [it, fresh] = s_.cameras.try_emplace(d.camera_id());
+    CameraSummary& c = it->second;
+    if (fresh) {
+      c.id = d.camera_id();
+      c.first_capture_s = d.t_capture();
+    }
+    c.first_capture_s = std::min(c.first_capture_s, d.t_capture());
+    c.last_capture_s = std::max(c.last_capture_s, d.t_capture());
+    ++c.frames;
+  }
+
+  void vision(const SSL_WrapperPacket& w) {
+    if (w.has_detection()) detection(w.detection());
+    if (w.has_geometry()) {
+      const auto& f = w.geometry().field();
+      s_.field = FieldSummary{f.field_length() / 1000.0, f.field_width() / 1000.0,
+                              f.goal_width() / 1000.0, f.goal_depth() / 1000.0,
+                              f.boundary_width() / 1000.0, false};
+    }
+  }
+
+  void legacy(const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket& w) {
+    if (w.has_detection()) detection(w.detection());
+    if (w.has_geometry()) {
+      const auto& f = w.geometry().field();
+      s_.field = FieldSummary{f.field_length() / 1000.0, f.field_width() / 1000.0,
+                              f.goal_width() / 1000.0, f.goal_depth() / 1000.0,
+                              f.boundary_width() / 1000.0, true};
+    }
+  }
+
+  void referee(const Referee& r) {
+    s_.yellow_name = r.yellow().name();
+    s_.blue_name = r.blue().name();
+    s_.yellow_score = r.yellow().score();
+    s_.blue_score = r.blue().score();
+    const std::string& stage = Referee::Stage_Name(r.stage());
+    if (std::find(s_.stages.begin(), s_.stages.end(), stage) == s_.stages.end()) {
+      s_.stages.push_back(stage);
+    }
+    if (last_counter_ != static_cast<std::int64_t>(r.command_counter())) {
+      ++s_.commands[Referee::Command_Name(r.command())];
+      last_counter_ = r.command_counter();
+    }
+  }
+
+  void tracker(const TrackerWrapperPacket& t) {
+    auto it = std::find_if(s_.trackers.begin(), s_.trackers.end(), [&](const TrackerSource& x) {
+      return x.uuid == t.uuid() && x.source_name == t.source_name();
+    });
+    if (it == s_.trackers.end()) {
+      s_.trackers.push_back({t.uuid(), t.source_name(), 0});
+      it = s_.trackers.end() - 1;
+    }
+    if (t.has_tracked_frame()) ++it->frames;
+  }
+
+ private:
+  LogSummary& s_;
+  std::int64_t last_counter_ = -1;  // command_counter of the last command counted
+};
+
+}  // namespace
+
+Result<LogSummary> summarize_log(const std::string& path,
+                                 const std::function<void(const Error&)>& on_problem) {
+  auto reader = LogReader::open(path);
+  if (!reader) return reader.error();
+  LogSummary s;
+  s.path = path;
+  s.version = reader->header().version;
+  s.compression = reader->header().compression;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) s.file_size = static_cast<std::uint64_t>(st.st_size);
+
+  auto report = [&](Error e) {
+    if (on_problem) on_problem(e);
+    s.problems.push_back(std::move(e));
+  };
+  constexpr std::size_t kMaxReportedDecodeErrors = 20;
+  MessageDecoder decoder;
+  Summarizer sum(s);
+  while (auto rec = reader->next()) {
+    ++s.records;
+    ++s.records_by_type[rec->type];
+    if (rec->type == static_cast<std::int32_t>(MessageType::kIndex2021)) {
+      s.has_index = true;
+      continue;
+    }
+    if (!s.first || rec->timestamp < *s.first) s.first = rec->timestamp;
+    if (!s.last || rec->timestamp > *s.last) s.last = rec->timestamp;
+    auto msg = decoder.decode(*rec, path);
+    if (!msg) {
+      if (++s.decode_errors <= kMaxReportedDecodeErrors) report(msg.error());
+      continue;
+    }
+    std::visit(Overloaded{[](std::monostate) {},
+                          [&](const SSL_WrapperPacket* m) { sum.vision(*m); },
+                          [&](const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket* m) { sum.legacy(*m); },
+                          [&](const Referee* m) { sum.referee(*m); },
+                          [&](const TrackerWrapperPacket* m) { sum.tracker(*m); }},
+               msg.value());
+  }
+  if (s.decode_errors > kMaxReportedDecodeErrors) {
+    report(Error{path, std::nullopt,
+                 std::to_string(s.decode_errors - kMaxReportedDecodeErrors) +
+                     " more payloads failed to decode"});
+  }
+  if (reader->problem()) report(*reader->problem());
+  s.bytes_read = reader->position();
+  return s;
+}
+
+}  // namespace skillscope::log

@@ -1,0 +1,68 @@
+// What is in a log: counts, time span, cameras, field, teams, score, referee, trackers.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/common/time.h"
+#include "core/log/byte_source.h"
+
+namespace skillscope::log {
+
+struct CameraSummary {
+  std::uint32_t id = 0;
+  std::uint64_t frames = 0;
+  double first_capture_s = 0;  // t_capture of its first and last frame
+  double last_capture_s = 0;
+  // Frames per second over its t_capture span; 0 with fewer than two frames.
+  double frame_rate() const;
+};
+
+struct FieldSummary {
+  double length_m = 0, width_m = 0, goal_width_m = 0, goal_depth_m = 0, boundary_width_m = 0;
+  bool legacy = false;  // from a 2010-era geometry packet
+};
+
+struct TrackerSource {
+  std::string uuid;
+  std::string source_name;
+  std::uint64_t frames = 0;
+};
+
+struct LogSummary {
+  std::string path;
+  std::int32_t version = 0;
+  Compression compression = Compression::kNone;
+  std::uint64_t file_size = 0;
+  std::uint64_t bytes_read = 0;  // decompressed bytes, header included
+  std::map<std::int32_t, std::uint64_t> records_by_type;
+  std::uint64_t records = 0;
+  std::optional<Timestamp> first, last;  // over data records (the index trailer is excluded)
+  std::map<std::uint32_t, CameraSummary> cameras;
+  std::optional<FieldSummary> field;  // from the last geometry packet
+  std::optional<std::string> yellow_name, blue_name;
+  std::optional<std::uint32_t> yellow_score, blue_score;  // from the last referee message
+  std::vector<std::string> stages;                // in order of first appearance
+  std::map<std::string, std::uint64_t> commands;  // command name -> times it was issued
+  std::vector<TrackerSource> trackers;            // in order of first appearance
+  bool has_index = false;
+  std::uint64_t decode_errors = 0;
+  std::vector<Error> problems;  // everything reported while reading, in order
+
+  Duration duration() const { return first && last ? *last - *first : Duration(); }
+  // True when nothing worse than a warning was met.
+  bool clean() const;
+};
+
+// Reads the whole log once. Returns an error only if the log cannot be opened at all;
+// faults met while reading end in `problems`, and what was read before them is kept.
+// Each problem is also passed to `on_problem` as it is found, if given.
+Result<LogSummary> summarize_log(const std::string& path,
+                                 const std::function<void(const Error&)>& on_problem = {});
+
+}  // namespace skillscope::log

@@ -1,0 +1,55 @@
+// The fused state of the world at one instant: what every analysis consumes. SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/time.h"
+#include "core/world/field_geometry.h"
+#include "core/world/referee_state.h"
+
+namespace skillscope::world {
+
+enum class TeamColor : std::uint8_t { kYellow = 0, kBlue = 1 };
+inline TeamColor opponent(TeamColor c) {
+  return c == TeamColor::kYellow ? TeamColor::kBlue : TeamColor::kYellow;
+}
+inline const char* team_name(TeamColor c) { return c == TeamColor::kYellow ? "yellow" : "blue"; }
+
+struct RobotState {
+  TeamColor team = TeamColor::kYellow;
+  std::uint32_t id = 0;
+  Eigen::Vector2d pos = Eigen::Vector2d::Zero();  // m
+  double heading = 0;                             // rad, in (-pi, pi]
+  Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // m/s
+  double omega = 0;                               // rad/s
+  bool seen = true;    // detected in the latest camera frames that cover it
+  Duration age;        // time since it was last detected
+};
+
+struct BallState {
+  Eigen::Vector2d pos = Eigen::Vector2d::Zero();  // m, on the ground plane
+  double z = 0;                                   // m, height when known (chips), else 0
+  Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // m/s
+  bool seen = true;
+  Duration age;
+};
+
+struct WorldFrame {
+  std::uint64_t index = 0;  // 0, 1, 2, ... in the order frames are produced
+  Timestamp time;           // receiver clock of the log record that completed the frame
+  double t_capture = 0;     // vision capture time of the fused estimate, s
+  std::optional<BallState> ball;   // nullopt while no ball track exists
+  std::vector<RobotState> robots;  // both teams, sorted by (team, id)
+  RefereeState referee;
+  FieldGeometry field;
+
+  // Robots of one team, in id order.
+  std::vector<const RobotState*> team(TeamColor c) const;
+  std::optional<const RobotState*> robot(TeamColor c, std::uint32_t id) const;
+};
+
+}  // namespace skillscope::world

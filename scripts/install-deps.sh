@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages skillscope builds with (run as root, or with sudo).
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends \
+  build-essential cmake ninja-build pkg-config git ca-certificates \
+  libprotobuf-dev protobuf-compiler \
+  zlib1g-dev libisal-dev isal gzip \
+  libeigen3-dev libcli11-dev nlohmann-json3-dev \
+  libsqlite3-dev libbox2d-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,0 +1,5 @@
+add_executable(proto_tests golden_decode_test.cpp)
+target_link_libraries(proto_tests PRIVATE skillscope::proto GTest::gtest_main)
+skillscope_warnings(proto_tests)
+include(GoogleTest)
+gtest_discover_tests(proto_tests DISCOVERY_TIMEOUT 60)
