@@ -1,0 +1,1 @@
+target_sources(skillscope_core PRIVATE ball_model.cpp trajectory.cpp)
