@@ -1,0 +1,142 @@
+#include "tests/support/synthetic_match.h"
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/log/log_format.h"
+#include "ssl_gc_referee_message.pb.h"
+#include "ssl_vision_wrapper.pb.h"
+#include "tests/support/messages.h"
+
+namespace skillscope::testing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLength = 12.0, kWidth = 9.0, kOverlap = 0.3;
+
+class Noise {
+ public:
+  explicit Noise(std::uint64_t seed) : rng_(seed) {}
+  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+  double gauss() {  // Box-Muller on our own uniform draws (portable across libraries)
+    const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+struct Pose {
+  double x, y, theta;
+};
+
+// Smooth Lissajous paths inside the field, one per object.
+Pose object_pose(int k, double t) {
+  const double fx = 0.031 + 0.007 * k, fy = 0.023 + 0.005 * k, ph = 0.7 * k;
+  return {0.45 * kLength * std::sin(2 * kPi * fx * t + ph),
+          0.45 * kWidth * std::sin(2 * kPi * fy * t + 2 * ph), std::fmod(0.5 * t + ph, 2 * kPi) - kPi};
+}
+
+bool camera_sees(int cam, int cameras, double x, double y) {
+  if (cameras == 1) return true;
+  const bool right = cam % 2 == 1, top = (cam / 2) % 2 == 1;
+  const bool in_x = right ? x >= -kOverlap : x <= kOverlap;
+  const bool in_y = cameras == 2 ? true : (top ? y >= -kOverlap : y <= kOverlap);
+  return in_x && in_y;
+}
+
+}  // namespace
+
+Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const SyntheticMatchOptions& o) {
+  Noise noise(o.seed);
+  SyntheticMatchStats stats;
+  const double period = 1.0 / o.camera_rate_hz;
+  const double ref_period = 1.0 / o.referee_rate_hz;
+  double next_ref = 0;
+  std::uint32_t counter = 0;
+  Referee::Command command = Referee::HALT;
+  std::string buf;
+  SSL_WrapperPacket packet;
+  const auto geometry = make_geometry(12000, 9000, 1800).SerializeAsString();
+  const auto frames = static_cast<std::uint64_t>(o.duration_s * o.camera_rate_hz);
+  for (std::uint64_t f = 0; f < frames; ++f) {
+    for (int cam = 0; cam < o.cameras; ++cam) {
+      // Cameras run at the same rate with their own phase.
+      const double t = static_cast<double>(f) * period + cam * period / o.cameras;
+      const auto ts = Timestamp::from_ns(o.start_ns) + Duration::seconds(t + 0.004);
+      while (next_ref <= t) {
+        const int minute = static_cast<int>(next_ref / 60);
+        const Referee::Command want = minute % 5 == 4 ? Referee::STOP : Referee::FORCE_START;
+        if (want != command) {
+          command = want;
+          ++counter;
+        }
+        const auto r = make_referee(static_cast<std::uint64_t>(o.start_ns / 1000) +
+                                        static_cast<std::uint64_t>(next_ref * 1e6),
+                                    next_ref < o.duration_s / 2 ? Referee::NORMAL_FIRST_HALF : Referee::NORMAL_SECOND_HALF,
+                                    command, counter, "Synthetic Yellow", "Synthetic Blue",
+                                    static_cast<std::uint32_t>(next_ref / 600), static_cast<std::uint32_t>(next_ref / 900));
+        r.SerializeToString(&buf);
+        if (auto s = w.write(Timestamp::from_ns(o.start_ns) + Duration::seconds(next_ref + 0.001),
+                             static_cast<std::int32_t>(log::MessageType::kRefbox2013),
+                             {reinterpret_cast<const std::uint8_t*>(buf.data()), buf.size()});
+            !s) {
+          return s.error();
+        }
+        ++stats.referee_records;
+        next_ref += ref_period;
+      }
+      packet.Clear();
+      auto* d = packet.mutable_detection();
+      d->set_frame_number(static_cast<std::uint32_t>(f));
+      d->set_t_capture(t);
+      d->set_t_sent(t + 0.003);
+      d->set_camera_id(static_cast<std::uint32_t>(cam));
+      const Pose ball = object_pose(99, t * 3);
+      if (camera_sees(cam, o.cameras, ball.x, ball.y)) {
+        auto* b = d->add_balls();
+        b->set_confidence(0.93f);
+        b->set_area(80);
+        b->set_x(static_cast<float>((ball.x + o.noise_m * noise.gauss()) * 1000));
+        b->set_y(static_cast<float>((ball.y + o.noise_m * noise.gauss()) * 1000));
+        b->set_z(0);
+        b->set_pixel_x(static_cast<float>(320 + ball.x * 50));
+        b->set_pixel_y(static_cast<float>(240 + ball.y * 50));
+      }
+      for (int team = 0; team < 2; ++team) {
+        for (int id = 0; id < o.robots_per_team; ++id) {
+          const Pose p = object_pose(team * 16 + id, t);
+          if (!camera_sees(cam, o.cameras, p.x, p.y)) continue;
+          auto* r = team == 0 ? d->add_robots_yellow() : d->add_robots_blue();
+          r->set_confidence(0.9f);
+          r->set_robot_id(static_cast<std::uint32_t>(id));
+          r->set_x(static_cast<float>((p.x + o.noise_m * noise.gauss()) * 1000));
+          r->set_y(static_cast<float>((p.y + o.noise_m * noise.gauss()) * 1000));
+          r->set_orientation(static_cast<float>(p.theta + 0.02 * noise.gauss()));
+          r->set_pixel_x(static_cast<float>(320 + p.x * 50));
+          r->set_pixel_y(static_cast<float>(240 + p.y * 50));
+          r->set_height(150);
+        }
+      }
+      packet.SerializeToString(&buf);
+      const auto type = static_cast<std::int32_t>(log::MessageType::kVision2014);
+      if (auto s = w.write(ts, type, {reinterpret_cast<const std::uint8_t*>(buf.data()), buf.size()}); !s) {
+        return s.error();
+      }
+      ++stats.vision_records;
+      // SSL-Vision sends geometry every few seconds from each camera.
+      if (f % static_cast<std::uint64_t>(3 * o.camera_rate_hz) == 0) {
+        if (auto s = w.write(ts, type, {reinterpret_cast<const std::uint8_t*>(geometry.data()), geometry.size()}); !s) {
+          return s.error();
+        }
+        ++stats.vision_records;
+      }
+    }
+  }
+  return stats;
+}
+
+}  // namespace skillscope::testing

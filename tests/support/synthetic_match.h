@@ -1,0 +1,31 @@
+// A long synthetic match log (vision from several cameras, referee at 10 Hz), streamed to
+// a LogWriter so that an hour-long log never sits in memory. For benchmarks and demos;
+// the motion is smooth but not soccer.
+#pragma once
+
+#include <cstdint>
+
+#include "core/common/result.h"
+#include "core/log/log_writer.h"
+
+namespace skillscope::testing {
+
+struct SyntheticMatchOptions {
+  double duration_s = 3600;
+  int cameras = 4;              // quadrants of a 12 x 9 m field, overlapping by 0.3 m
+  double camera_rate_hz = 75;
+  int robots_per_team = 6;
+  double referee_rate_hz = 10;
+  double noise_m = 0.003;
+  std::uint64_t seed = 1;
+  std::int64_t start_ns = 1'700'000'000'000'000'000;
+};
+
+struct SyntheticMatchStats {
+  std::uint64_t vision_records = 0, referee_records = 0;
+};
+
+Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& writer,
+                                                  const SyntheticMatchOptions& options);
+
+}  // namespace skillscope::testing
