@@ -11,6 +11,8 @@ endif()
 
 option(SKILLSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SKILLSCOPE_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
+set(SKILLSCOPE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Third-party recordings with ground truth used by some tests (skipped when absent)")
 option(SKILLSCOPE_USE_ISAL "Inflate gzip logs with ISA-L when it is found" ON)
 
 find_package(Threads REQUIRED)

@@ -1,6 +1,7 @@
 // The CLI's log commands, run as a user runs them.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/log_builder.h"
@@ -122,6 +123,30 @@ TEST(CliCut, BackwardsWindowIsAUsageError) {
   const auto in = small_match().write(dir.file("m.log"));
   auto r = run_command(bin() + " cut " + shell_quote(in) + " --from 5 --to 1 -o " + shell_quote(dir.file("c.log")));
   EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace skillscope
+
+namespace skillscope {
+namespace {
+
+// The grSim recording in shared/data: a log no one on the team wrote.
+TEST(CliInfo, ThirdPartyGrSimRecordingIsSummarised) {
+  const std::string path = std::string(SKILLSCOPE_SHARED_DATA) + "/grsim_divB_s1_seed11.log.gz";
+  if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
+  auto r = testing::run_command(testing::shell_quote(SKILLSCOPE_BIN) + " info --json " + testing::shell_quote(path));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["compression"], "gzip");
+  EXPECT_EQ(j["records_by_type"]["vision_2014"], 18264);
+  EXPECT_EQ(j["records_by_type"]["refbox_2013"], 714);
+  ASSERT_EQ(j["cameras"].size(), 4u);
+  for (const auto& c : j["cameras"]) EXPECT_NEAR(c["frame_rate_hz"].get<double>(), 60.0, 0.5);
+  EXPECT_EQ(j["field"]["length_m"], 9.0);
+  EXPECT_EQ(j["field"]["width_m"], 6.0);
+  EXPECT_NEAR(j["duration_s"].get<double>(), 77.6, 0.1);
+  EXPECT_EQ(j["complete"], true);
 }
 
 }  // namespace
