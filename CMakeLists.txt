@@ -33,6 +33,7 @@ endfunction()
 
 add_subdirectory(proto)
 add_subdirectory(core)
+add_subdirectory(analyzers)
 add_subdirectory(app)
 
 if(SKILLSCOPE_BUILD_TESTS)

@@ -1,6 +1,7 @@
 add_subdirectory(support)
 add_subdirectory(proto)
 add_subdirectory(core)
+add_subdirectory(analyzers)
 add_subdirectory(app)
 if(SKILLSCOPE_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,124 @@
+#include "analyzers/episode_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skillscope::analyzers {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+double wrap(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+// Kicks are detected from the frames after the contact, so the episode may already be
+// closed (the ball left the robot) when its kick is reported.
+constexpr double kKickMatchSlack = 0.3;  // s
+constexpr double kAwaitKick = 0.5;       // s a closed episode waits for its kick
+constexpr double kAwaitPass = 10.0;      // s a kicked episode waits for its pass outcome
+}  // namespace
+
+ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const ObservedSkillConfig& c) {
+  const double duration = (e.end - e.start).to_seconds();
+  const bool kicked = e.end_reason == EpisodeEnd::kKicked;
+  if (duration <= c.kick_at_once) return kicked ? ObservedSkill::kKick : ObservedSkill::kNone;
+  if (e.contact_fraction >= c.contact_fraction) {
+    if (e.ball_displacement >= c.move_distance) return ObservedSkill::kDribblingMove;
+    return ObservedSkill::kDribblingRotate;
+  }
+  return ObservedSkill::kAlignNonDribbling;
+}
+
+void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotRef>& holder, bool set_piece) {
+  now_ = f.time;
+  if (open_ && (!holder || !(*holder == open_->ep.robot))) close(f.time);
+  if (holder && !open_ && f.ball) {
+    Open o;
+    o.ep.robot = *holder;
+    o.ep.start = f.time;
+    o.ep.set_piece = set_piece;
+    o.ball_start = o.ball_last = f.ball->pos;
+    if (auto r = f.robot(holder->team, holder->id)) o.heading_start = (*r)->heading;
+    if (evaluate_) evaluate_(f, o.ep);
+    open_ = o;
+  }
+  if (open_ && f.ball) {
+    Open& o = *open_;
+    auto r = f.robot(o.ep.robot.team, o.ep.robot.id);
+    if (r) {
+      const world::RobotState& rs = **r;
+      const Eigen::Vector2d rel = f.ball->pos - rs.pos;
+      const double bearing = wrap(std::atan2(rel.y(), rel.x()) - rs.heading);
+      ++o.frames;
+      if (rel.norm() <= cfg_.contact_distance && std::abs(bearing) <= cfg_.contact_angle) ++o.contact_frames;
+      o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap(rs.heading - o.heading_start)));
+      const double orbit = std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
+      if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap(orbit - o.last_orbit));
+      o.last_orbit = orbit;
+      o.orbit_started = true;
+    }
+    o.ball_last = f.ball->pos;
+    o.ep.end = f.time;
+  }
+  // Closed episodes that saw no kick in time ended by losing the ball.
+  // A kick shorter than a pass (a touch) never gets an outcome: stop waiting at some point.
+  for (auto& c : closed_) {
+    const double waited = (f.time - c.closed_at).to_seconds();
+    if (waited > (c.ep.end_reason == EpisodeEnd::kKicked ? kAwaitPass : kAwaitKick)) c.awaiting_pass = false;
+  }
+}
+
+void EpisodeTracker::close(Timestamp now) {
+  Open& o = *open_;
+  o.ep.contact_fraction = o.frames > 0 ? static_cast<double>(o.contact_frames) / o.frames : 0;
+  o.ep.ball_displacement = (o.ball_last - o.ball_start).norm();
+  o.ep.end_reason = EpisodeEnd::kLost;
+  o.ep.observed = classify(o.ep, cfg_);
+  closed_.push_back({o.ep, now, true});
+  open_.reset();
+}
+
+void EpisodeTracker::on_kick(const KickEvent& k) {
+  auto matches = [&](const PossessionEpisode& e) {
+    return e.robot == k.kicker && k.time >= e.start - Duration::seconds(kKickMatchSlack) &&
+           k.time <= e.end + Duration::seconds(kKickMatchSlack);
+  };
+  if (open_ && matches(open_->ep)) close(now_);
+  for (auto it = closed_.rbegin(); it != closed_.rend(); ++it) {
+    if (it->ep.end_reason == EpisodeEnd::kLost && matches(it->ep)) {
+      it->ep.end_reason = EpisodeEnd::kKicked;
+      it->ep.end = std::min(it->ep.end, k.time);
+      it->ep.observed = classify(it->ep, cfg_);
+      it->awaiting_pass = true;
+      return;
+    }
+  }
+}
+
+void EpisodeTracker::on_pass(const PassEvent& p) {
+  for (auto& c : closed_) {
+    if (c.ep.end_reason == EpisodeEnd::kKicked && !c.ep.pass && c.ep.robot == p.kick.kicker &&
+        p.kick.time <= c.ep.end + Duration::seconds(kKickMatchSlack) && p.kick.time >= c.ep.start - Duration::seconds(kKickMatchSlack)) {
+      c.ep.pass = p;
+      c.awaiting_pass = false;
+      return;
+    }
+  }
+}
+
+void EpisodeTracker::flush() {
+  if (open_) close(now_);
+  for (auto& c : closed_) c.awaiting_pass = false;
+}
+
+std::vector<PossessionEpisode> EpisodeTracker::take_done() {
+  std::vector<PossessionEpisode> out;
+  // Keep start order: release only the leading episodes that are complete.
+  std::size_t n = 0;
+  while (n < closed_.size() && !closed_[n].awaiting_pass) ++n;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(std::move(closed_[i].ep));
+  closed_.erase(closed_.begin(), closed_.begin() + static_cast<std::ptrdiff_t>(n));
+  return out;
+}
+
+}  // namespace skillscope::analyzers

@@ -1,0 +1,56 @@
+// Possession episodes of single robots and the skill each was seen to use.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "analyzers/analyzer_config.h"
+#include "analyzers/events.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::analyzers {
+
+// Called when an episode opens, with the frame it opens on: fills the threat and SDA
+// fields of the episode (the skills replay), or leaves them empty.
+using EpisodeEvaluator = std::function<void(const world::WorldFrame&, PossessionEpisode&)>;
+
+class EpisodeTracker {
+ public:
+  EpisodeTracker(const ObservedSkillConfig& config, EpisodeEvaluator evaluator = {})
+      : cfg_(config), evaluate_(std::move(evaluator)) {}
+
+  // `holder`: the robot that holds the ball this frame (near it, its team in possession).
+  void update(const world::WorldFrame& frame, const std::optional<RobotRef>& holder, bool set_piece);
+  void on_kick(const KickEvent& kick);
+  void on_pass(const PassEvent& pass);
+  // Closes everything (end of the log or of play).
+  void flush();
+  // Episodes whose outcome is known, in start order.
+  std::vector<PossessionEpisode> take_done();
+
+  static ObservedSkill classify(const PossessionEpisode& e, const ObservedSkillConfig& c);
+
+ private:
+  struct Open {
+    PossessionEpisode ep;
+    int frames = 0, contact_frames = 0;
+    Eigen::Vector2d ball_start, ball_last;
+    double heading_start = 0, last_orbit = 0;
+    bool orbit_started = false;
+  };
+  struct Closed {
+    PossessionEpisode ep;
+    Timestamp closed_at;
+    bool awaiting_pass = false;
+  };
+  void close(Timestamp now);
+
+  ObservedSkillConfig cfg_;
+  EpisodeEvaluator evaluate_;
+  std::optional<Open> open_;
+  std::vector<Closed> closed_;
+  Timestamp now_;
+};
+
+}  // namespace skillscope::analyzers

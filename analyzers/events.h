@@ -1,0 +1,87 @@
+// Event value types the analyzers produce: kicks, passes, possession, steals, episodes.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/common/time.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::analyzers {
+
+struct RobotRef {
+  world::TeamColor team = world::TeamColor::kYellow;
+  std::uint32_t id = 0;
+  bool operator==(const RobotRef&) const = default;
+};
+
+struct KickEvent {
+  RobotRef kicker;
+  Timestamp time;             // contact frame (back-tracked)
+  double t_capture = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // ball at the kick
+  double speed = 0;           // m/s, fastest window sample
+  double direction = 0;       // rad, of the ball's travel
+  bool chip = false;          // ball seen above ground in the window
+  bool set_piece = false;     // play was not running (kick-off, free kick...)
+};
+
+enum class PassOutcome { kCompleted, kIntercepted, kOutTouchLine, kOutGoalLine, kGoal, kShotMissed, kOther };
+const char* to_string(PassOutcome o);
+
+struct PassEvent {
+  KickEvent kick;
+  bool shot = false;                  // aimed at the opponent goal mouth
+  PassOutcome outcome = PassOutcome::kOther;
+  std::optional<RobotRef> receiver;   // who got the ball (teammate or opponent)
+  Timestamp end_time;
+  Eigen::Vector2d end_position = Eigen::Vector2d::Zero();
+  double length = 0;                  // m, kick point to where it ended
+  bool goal_confirmed = false;        // a referee goal event agreed
+};
+
+struct PossessionChange {
+  Timestamp time;
+  std::optional<world::TeamColor> from, to;  // nullopt: nobody
+  std::optional<RobotRef> robot;             // the new holder
+};
+
+struct StealEvent {
+  Timestamp time;  // when the opponent first had the ball close
+  RobotRef by;
+  world::TeamColor from = world::TeamColor::kYellow;
+};
+
+enum class ObservedSkill { kKick, kAlignNonDribbling, kDribblingRotate, kDribblingMove, kNone };
+const char* to_string(ObservedSkill s);  // "K", "AnotD", "DR", "DM", "none"
+
+enum class EpisodeEnd { kKicked, kLost, kStopped };
+const char* to_string(EpisodeEnd e);
+
+// One robot's time with the ball, from gaining it to its kick or its loss.
+struct PossessionEpisode {
+  RobotRef robot;
+  Timestamp start, end;
+  EpisodeEnd end_reason = EpisodeEnd::kStopped;
+  ObservedSkill observed = ObservedSkill::kNone;
+  double contact_fraction = 0;   // share of frames with the ball on the dribbler
+  double ball_displacement = 0;  // m
+  double heading_change = 0;     // rad, total absolute
+  double orbit_angle = 0;        // rad the robot travelled around the ball
+  std::optional<PassEvent> pass; // the kick that ended it, once resolved
+  bool set_piece = false;
+  // Filled by the skills replay when available: threat at the start, SDA choices.
+  std::optional<bool> threat_at_start;
+  std::optional<std::string> sda_skill;
+  std::optional<double> e_at_start, d_rho_at_start, d_t_at_start;
+};
+
+struct ThreatEpisode {
+  RobotRef carrier;
+  Timestamp start, end;
+  double min_d_t = 0;  // closest opponent distance to the ball during the threat, m
+};
+
+}  // namespace skillscope::analyzers

@@ -1,0 +1,89 @@
+#include "analyzers/kick_detector.h"
+
+#include <cmath>
+#include <utility>
+
+namespace skillscope::analyzers {
+
+void KickDetector::update(const world::WorldFrame& f) {
+  Sample s;
+  s.time = f.time;
+  s.t_capture = f.t_capture;
+  s.running = f.referee.running;
+  if (f.ball) {
+    s.has_ball = true;
+    s.ball = f.ball->pos;
+    s.ball_z = f.ball->z;
+    s.ball_speed = f.ball->vel.norm();
+    double best = 1e9;
+    for (const auto& r : f.robots) {
+      const double d = (r.pos - s.ball).norm();
+      if (d < best) {
+        best = d;
+        s.robot = RobotRef{r.team, r.id};
+        s.robot_pos = r.pos;
+        s.robot_heading = r.heading;
+      }
+    }
+    s.robot_distance = best;
+  }
+  buf_.push_back(s);
+  while (buf_.size() > 1 && buf_.back().time - buf_.front().time > Duration::seconds(cfg_.speed_window)) {
+    evaluate_front();
+    buf_.pop_front();
+  }
+}
+
+void KickDetector::flush() {
+  while (!buf_.empty()) {
+    evaluate_front();
+    buf_.pop_front();
+  }
+}
+
+void KickDetector::evaluate_front() {
+  const Sample& k = buf_.front();
+  if (!k.has_ball || !k.robot || k.robot_distance > cfg_.start_radius) return;
+  if (last_kick_ && k.time - *last_kick_ < Duration::seconds(cfg_.min_separation)) return;
+  const Eigen::Vector2d heading(std::cos(k.robot_heading), std::sin(k.robot_heading));
+  const Eigen::Vector2d normal(-heading.y(), heading.x());
+  double prev = k.robot_distance;
+  const Sample* end = nullptr;
+  const Sample* contact = &k;  // the last sample before the ball leaves the robot
+  bool chip = false;
+  for (std::size_t i = 1; i < buf_.size(); ++i) {
+    const Sample& s = buf_[i];
+    if (s.time - k.time > Duration::seconds(cfg_.window)) break;
+    if (!s.has_ball) continue;
+    const double d = (s.ball - k.robot_pos).norm();
+    if (d < prev - cfg_.recede_tolerance) return;  // the ball must recede every frame
+    if (d <= k.robot_distance + cfg_.recede_tolerance && contact == &buf_[i - 1]) contact = &s;
+    prev = std::max(prev, d);
+    chip = chip || s.ball_z > cfg_.chip_height;
+    end = &s;
+  }
+  if (!end) return;
+  const Eigen::Vector2d rel = end->ball - k.robot_pos;
+  const double ahead = rel.dot(heading), side = std::abs(rel.dot(normal));
+  if (rel.norm() < cfg_.end_radius || ahead < cfg_.min_ahead) return;
+  if (side > cfg_.lateral + cfg_.lateral_per_m * ahead) return;
+  const double dt = (end->time - k.time).to_seconds();
+  if (dt <= 0 || (end->ball - k.ball).norm() / dt < cfg_.min_speed) return;
+
+  KickEvent e;
+  e.kicker = *k.robot;
+  e.time = contact->time;
+  e.t_capture = contact->t_capture;
+  e.position = contact->ball;
+  const Eigen::Vector2d travel = end->ball - k.ball;
+  e.direction = std::atan2(travel.y(), travel.x());
+  e.chip = chip;
+  e.set_piece = !k.running;
+  double vmax = (end->ball - k.ball).norm() / dt;
+  for (const auto& s : buf_) vmax = std::max(vmax, s.ball_speed);
+  e.speed = vmax;
+  kicks_.push_back(e);
+  last_kick_ = contact->time;
+}
+
+}  // namespace skillscope::analyzers

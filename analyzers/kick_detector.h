@@ -1,0 +1,48 @@
+// Kick detection over fused frames: the ball starts at a robot, then recedes fast along
+// its heading (the TIGERs windowed method of the field notes, with windows in seconds).
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "analyzers/analyzer_config.h"
+#include "analyzers/events.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::analyzers {
+
+class KickDetector {
+ public:
+  explicit KickDetector(const KickConfig& config) : cfg_(config) {}
+
+  // Feeds one frame; kicks come out `speed_window` seconds after their contact frame.
+  void update(const world::WorldFrame& frame);
+  // Evaluates the frames still buffered (end of the log).
+  void flush();
+  std::vector<KickEvent> take_kicks() { return std::exchange(kicks_, {}); }
+
+ private:
+  struct Sample {
+    Timestamp time;
+    double t_capture = 0;
+    bool has_ball = false;
+    Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+    double ball_z = 0;
+    double ball_speed = 0;  // fused
+    std::optional<RobotRef> robot;  // closest to the ball
+    Eigen::Vector2d robot_pos = Eigen::Vector2d::Zero();
+    double robot_heading = 0;
+    double robot_distance = 0;
+    bool running = false;
+  };
+  void evaluate_front();
+
+  KickConfig cfg_;
+  std::deque<Sample> buf_;
+  std::optional<Timestamp> last_kick_;
+  std::vector<KickEvent> kicks_;
+};
+
+}  // namespace skillscope::analyzers

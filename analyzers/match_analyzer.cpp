@@ -1,0 +1,97 @@
+#include "analyzers/match_analyzer.h"
+
+namespace skillscope::analyzers {
+namespace {
+using world::Command;
+bool is_restart(Command c) {
+  switch (c) {
+    case Command::kPrepareKickoffYellow: case Command::kPrepareKickoffBlue:
+    case Command::kPreparePenaltyYellow: case Command::kPreparePenaltyBlue:
+    case Command::kDirectFreeYellow: case Command::kDirectFreeBlue:
+    case Command::kIndirectFreeYellow: case Command::kIndirectFreeBlue:
+      return true;
+    default:
+      return false;
+  }
+}
+}  // namespace
+
+MatchAnalyzer::MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator evaluator)
+    : cfg_(config),
+      possession_(config.possession),
+      kicks_(config.kick),
+      passes_(config.pass),
+      episodes_(config.observed, std::move(evaluator)) {}
+
+void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
+  ++result_.frames;
+  sides_.update(f);
+  if (f.referee.known && is_restart(f.referee.command)) restart_pending_ = true;
+  const bool running = !cfg_.only_running_play || !f.referee.known || f.referee.running;
+  const double dt = last_time_ ? (f.time - *last_time_).to_seconds() : 0.0;
+  last_time_ = f.time;
+  if (!running) {
+    if (was_running_) stop_play();
+    was_running_ = false;
+    return;
+  }
+  was_running_ = true;
+  ++result_.running_frames;
+  if (dt > 0 && dt < 1.0) {
+    result_.running_s += dt;
+    if (auto t = possession_.team()) (*t == world::TeamColor::kYellow ? result_.yellow_possession_s : result_.blue_possession_s) += dt;
+  }
+
+  recent_.push_back(f);
+  while (recent_.size() > 1 && f.time - recent_.front().time > Duration::seconds(cfg_.kick.speed_window + 0.1)) {
+    recent_.pop_front();
+  }
+  kicks_.update(f);
+  bool fed = false;
+  for (auto& k : kicks_.take_kicks()) {
+    k.set_piece = k.set_piece || restart_pending_;
+    restart_pending_ = false;
+    result_.kicks.push_back(k);
+    episodes_.on_kick(k);
+    passes_.start(k, f, sides_);
+    for (const auto& old : recent_) passes_.update(old);  // from the kick to now
+    fed = true;
+  }
+  if (!fed) passes_.update(f);
+  possession_.update(f, passes_.in_flight());
+  std::optional<RobotRef> holder;
+  if (auto team = possession_.team(); team && possession_.closest(*team).robot) {
+    const auto& cl = possession_.closest(*team);
+    const double hold = cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;
+    if (cl.distance <= hold) holder = cl.robot;
+  }
+  episodes_.update(f, holder, restart_pending_);
+  collect();
+}
+
+void MatchAnalyzer::collect() {
+  for (auto& c : possession_.take_changes()) result_.possession_changes.push_back(c);
+  for (auto& s : possession_.take_steals()) result_.steals.push_back(s);
+  for (auto& p : passes_.take_passes()) {
+    episodes_.on_pass(p);
+    result_.passes.push_back(std::move(p));
+  }
+  for (auto& e : episodes_.take_done()) result_.episodes.push_back(std::move(e));
+}
+
+void MatchAnalyzer::stop_play() {
+  kicks_.flush();
+  for (auto& k : kicks_.take_kicks()) {
+    result_.kicks.push_back(k);
+    episodes_.on_kick(k);
+  }
+  passes_.flush();
+  collect();
+  episodes_.flush();
+  collect();
+  recent_.clear();
+}
+
+void MatchAnalyzer::finish() { stop_play(); }
+
+}  // namespace skillscope::analyzers

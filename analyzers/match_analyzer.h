@@ -1,0 +1,56 @@
+// Runs every analyzer over a stream of WorldFrames and gathers their events.
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "analyzers/analyzer_config.h"
+#include "analyzers/episode_tracker.h"
+#include "analyzers/events.h"
+#include "analyzers/field_sides.h"
+#include "analyzers/kick_detector.h"
+#include "analyzers/pass_tracker.h"
+#include "analyzers/possession.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::analyzers {
+
+struct AnalysisResult {
+  std::vector<KickEvent> kicks;
+  std::vector<PassEvent> passes;
+  std::vector<PossessionChange> possession_changes;
+  std::vector<StealEvent> steals;
+  std::vector<PossessionEpisode> episodes;
+  // Seconds of running play each team held the ball, and in all.
+  double yellow_possession_s = 0, blue_possession_s = 0, running_s = 0;
+  std::uint64_t frames = 0, running_frames = 0;
+};
+
+class MatchAnalyzer {
+ public:
+  explicit MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator evaluator = {});
+
+  void on_frame(const world::WorldFrame& frame);
+  // Ends open passes and episodes; call once after the last frame.
+  void finish();
+  const AnalysisResult& result() const { return result_; }
+
+ private:
+  void collect();
+  void stop_play();
+
+  AnalyzerConfig cfg_;
+  PossessionTracker possession_;
+  KickDetector kicks_;
+  PassTracker passes_;
+  EpisodeTracker episodes_;
+  FieldSides sides_;
+  std::deque<world::WorldFrame> recent_;  // for replaying a kick's first frames
+  AnalysisResult result_;
+  std::optional<Timestamp> last_time_;
+  bool was_running_ = false;
+  bool restart_pending_ = false;  // a kick-off, penalty or free kick is to be taken
+};
+
+}  // namespace skillscope::analyzers

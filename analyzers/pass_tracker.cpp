@@ -1,0 +1,149 @@
+#include "analyzers/pass_tracker.h"
+
+#include <cmath>
+#include <utility>
+
+namespace skillscope::analyzers {
+namespace {
+
+constexpr int kGoalEventType = 8;  // GameEvent.Type GOAL
+
+std::uint32_t score_of(const world::RefereeState& r, world::TeamColor t) {
+  return t == world::TeamColor::kYellow ? r.yellow.score : r.blue.score;
+}
+
+// Does the kick line from p along `dir` cross the goal line at x = side * L/2 inside the
+// mouth (widened by margin)?
+bool aims_at_goal(const Eigen::Vector2d& p, double dir, int side, const world::FieldGeometry& f, double margin) {
+  const Eigen::Vector2d d(std::cos(dir), std::sin(dir));
+  const double gx = side * f.length / 2;
+  if (d.x() * side <= 1e-6) return false;  // not heading toward that goal line
+  const double s = (gx - p.x()) / d.x();
+  if (s < 0) return false;
+  const double y = p.y() + s * d.y();
+  return std::abs(y) <= f.goal_width / 2 + margin;
+}
+
+}  // namespace
+
+// A teammate ahead of the kick and close to its line is the likely receiver.
+static bool teammate_on_lane(const KickEvent& k, const world::WorldFrame& f, double lane) {
+  const Eigen::Vector2d d(std::cos(k.direction), std::sin(k.direction));
+  for (const auto& r : f.robots) {
+    if (r.team != k.kicker.team || r.id == k.kicker.id) continue;
+    const Eigen::Vector2d rel = r.pos - k.position;
+    const double along = rel.dot(d);
+    if (along > 0.3 && std::abs(rel.x() * d.y() - rel.y() * d.x()) < lane) return true;
+  }
+  return false;
+}
+
+void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, const FieldSides& sides) {
+  const world::FieldGeometry& field = frame.field;
+  if (active_) finish(PassOutcome::kOther, std::nullopt, active_->last_time, active_->last_ball);
+  Active a;
+  a.pass.kick = kick;
+  a.attacked_side = sides.attacked_side(kick.kicker.team);
+  if (a.attacked_side) {
+    a.pass.shot = aims_at_goal(kick.position, kick.direction, *a.attacked_side, field, cfg_.shot_margin);
+  } else {  // sides unknown: a kick at either goal mouth counts as a shot
+    a.pass.shot = aims_at_goal(kick.position, kick.direction, 1, field, cfg_.shot_margin) ||
+                  aims_at_goal(kick.position, kick.direction, -1, field, cfg_.shot_margin);
+  }
+  if (a.pass.shot && teammate_on_lane(kick, frame, cfg_.lane_width)) a.pass.shot = false;
+  a.last_time = kick.time;
+  a.last_ball = kick.position;
+  active_ = a;
+}
+
+void PassTracker::finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t,
+                         const Eigen::Vector2d& where) {
+  PassEvent p = active_->pass;
+  active_.reset();
+  p.outcome = outcome;
+  p.receiver = receiver;
+  p.end_time = t;
+  p.end_position = where;
+  p.length = (where - p.kick.position).norm();
+  if (outcome == PassOutcome::kGoal) {
+    pending_goal_ = p;
+    return;
+  }
+  emit(std::move(p));
+}
+
+void PassTracker::emit(PassEvent p) {
+  const bool left_field = p.outcome == PassOutcome::kOutGoalLine || p.outcome == PassOutcome::kOutTouchLine ||
+                          p.outcome == PassOutcome::kGoal || p.outcome == PassOutcome::kShotMissed;
+  if (p.length < cfg_.min_length && !left_field) return;  // a touch, not a pass
+  done_.push_back(std::move(p));
+}
+
+void PassTracker::update(const world::WorldFrame& f) {
+  if (pending_goal_) {
+    const auto team = pending_goal_->kick.kicker.team;
+    const int wire_team = team == world::TeamColor::kYellow ? 1 : 2;
+    bool confirmed = score_before_ && score_of(f.referee, team) > *score_before_;
+    for (const auto& e : f.referee.new_events) confirmed = confirmed || (e.type == kGoalEventType && e.by_team == wire_team);
+    const bool expired = f.time - pending_goal_->end_time > Duration::seconds(cfg_.goal_event_window);
+    if (confirmed || expired) {
+      pending_goal_->goal_confirmed = confirmed;
+      emit(*std::exchange(pending_goal_, std::nullopt));
+      score_before_.reset();
+    }
+  }
+  if (!active_ || !f.ball || f.time < active_->pass.kick.time) return;
+  Active& a = *active_;
+  const Eigen::Vector2d ball = f.ball->pos;
+  const RobotRef kicker = a.pass.kick.kicker;
+  const double since = (f.time - a.pass.kick.time).to_seconds();
+  a.last_time = f.time;
+  a.last_ball = ball;
+
+  // The nearest robot within reach gets the ball.
+  const world::RobotState* best = nullptr;
+  double best_d = cfg_.receive_radius;
+  for (const auto& r : f.robots) {
+    const double d = (r.pos - ball).norm();
+    if (d > best_d) continue;
+    if (RobotRef{r.team, r.id} == kicker && since < cfg_.kicker_grace) continue;
+    best = &r;
+    best_d = d;
+  }
+  if (best) {
+    const RobotRef who{best->team, best->id};
+    PassOutcome o = PassOutcome::kOther;  // the kicker touched it again
+    if (!(who == kicker)) o = who.team == kicker.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted;
+    return finish(o, who, f.time, ball);
+  }
+  const double r = f.field.ball_radius;
+  if (std::abs(ball.x()) > f.field.length / 2 + r) {
+    const int side = ball.x() > 0 ? 1 : -1;
+    const bool in_mouth = std::abs(ball.y()) <= f.field.goal_width / 2;
+    if (in_mouth && (!a.attacked_side || *a.attacked_side == side)) {
+      score_before_ = score_of(f.referee, kicker.team);
+      return finish(PassOutcome::kGoal, std::nullopt, f.time, ball);
+    }
+    if (in_mouth) return finish(PassOutcome::kOther, std::nullopt, f.time, ball);  // own goal
+    return finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutGoalLine, std::nullopt, f.time, ball);
+  }
+  if (std::abs(ball.y()) > f.field.width / 2 + r) {
+    return finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutTouchLine, std::nullopt, f.time, ball);
+  }
+  if (f.ball->vel.norm() < cfg_.stop_speed) {
+    if (!a.slow_since) a.slow_since = f.time;
+    if (f.time - *a.slow_since >= Duration::seconds(cfg_.stop_time)) {
+      return finish(PassOutcome::kOther, std::nullopt, f.time, ball);
+    }
+  } else {
+    a.slow_since.reset();
+  }
+  if (since > cfg_.max_duration) finish(PassOutcome::kOther, std::nullopt, f.time, ball);
+}
+
+void PassTracker::flush() {
+  if (active_) finish(PassOutcome::kOther, std::nullopt, active_->last_time, active_->last_ball);
+  if (pending_goal_) emit(*std::exchange(pending_goal_, std::nullopt));
+}
+
+}  // namespace skillscope::analyzers

@@ -1,0 +1,51 @@
+// Follows a kicked ball to its outcome: received, intercepted, out, goal, or other.
+#pragma once
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "analyzers/analyzer_config.h"
+#include "analyzers/events.h"
+#include "analyzers/field_sides.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::analyzers {
+
+class PassTracker {
+ public:
+  explicit PassTracker(const PassConfig& config) : cfg_(config) {}
+
+  // Starts following a kick; a pass still in flight ends as "other". A kick is a shot
+  // when its line crosses the mouth of the goal the kicker attacks (per `sides`) and no
+  // teammate stands on that line to receive it.
+  void start(const KickEvent& kick, const world::WorldFrame& frame, const FieldSides& sides);
+  // Feeds a frame at or after the kick.
+  void update(const world::WorldFrame& frame);
+  // Ends whatever is open (end of the log).
+  void flush();
+
+  bool in_flight() const { return active_.has_value(); }
+  // Passes and shots that ended, at least min_length long (shorter ones are touches).
+  std::vector<PassEvent> take_passes() { return std::exchange(done_, {}); }
+
+ private:
+  struct Active {
+    PassEvent pass;
+    std::optional<int> attacked_side;
+    std::optional<Timestamp> slow_since;
+    Timestamp last_time;
+    Eigen::Vector2d last_ball;
+  };
+  void finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t, const Eigen::Vector2d& where);
+  void emit(PassEvent p);
+
+  PassConfig cfg_;
+  std::optional<Active> active_;
+  // A goal waits here for the referee to confirm it.
+  std::optional<PassEvent> pending_goal_;
+  std::optional<std::uint32_t> score_before_;
+  std::vector<PassEvent> done_;
+};
+
+}  // namespace skillscope::analyzers

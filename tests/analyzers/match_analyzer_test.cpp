@@ -1,0 +1,223 @@
+#include "analyzers/match_analyzer.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/scripted_scene.h"
+
+namespace skillscope::analyzers {
+namespace {
+
+using world::TeamColor;
+using testing::ScriptedScene;
+
+AnalysisResult analyze(const std::vector<world::WorldFrame>& frames, EpisodeEvaluator ev = {}) {
+  MatchAnalyzer m{AnalyzerConfig{}, std::move(ev)};
+  for (const auto& f : frames) m.on_frame(f);
+  m.finish();
+  return m.result();
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(MatchAnalyzer, PassToATeammateIsCompletedAndNamesTheReceiver) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.add(TeamColor::kYellow, 3, {1, 2}, 0);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.1, frames);  // the kick comes almost at once: observed K
+  s.kick(3.0);
+  s.run(2.0, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.kicks.size(), 1u);
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kCompleted);
+  ASSERT_TRUE(r.passes[0].receiver);
+  EXPECT_EQ(r.passes[0].receiver->id, 2u);
+  EXPECT_NEAR(r.passes[0].length, 1.8, 0.1);
+  EXPECT_FALSE(r.passes[0].shot);
+}
+
+TEST(MatchAnalyzer, OpponentOnTheLaneInterceptsThePass) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {3, 0}, kPi);
+  s.add(TeamColor::kYellow, 5, {1.5, 0}, kPi);
+  s.set_catcher(TeamColor::kYellow, 5, true);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(3.0);
+  s.run(2.0, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kIntercepted);
+  EXPECT_EQ(r.passes[0].receiver->team, TeamColor::kYellow);
+  ASSERT_FALSE(r.possession_changes.empty());
+  EXPECT_EQ(*r.possession_changes.back().to, TeamColor::kYellow);
+}
+
+TEST(MatchAnalyzer, BallOverTheTouchLineIsOut) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 2}, kPi / 2);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kOutTouchLine);
+}
+
+TEST(MatchAnalyzer, ShotIntoTheGoalIsAGoalConfirmedByTheScore) {
+  ScriptedScene s;
+  // Blue defends negative x (blue_on_positive_half = false), so it attacks +x.
+  s.add(TeamColor::kBlue, 3, {3.5, 0.1}, 0);
+  s.attach(TeamColor::kBlue, 3);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(4.0);
+  s.run(0.6, frames, [](ScriptedScene&, double) {});
+  s.frame().referee.blue.score = 1;
+  s.run(1.0, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_TRUE(r.passes[0].shot);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kGoal);
+  EXPECT_TRUE(r.passes[0].goal_confirmed);
+}
+
+TEST(MatchAnalyzer, KickTowardOwnGoalIsNotAShot) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 3, {-2.0, 0.0}, kPi);
+  s.attach(TeamColor::kBlue, 3);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(2.0);
+  s.run(0.5, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.kicks.size(), 1u);
+  s.run(2.0, frames);
+  r = analyze(frames);
+  ASSERT_FALSE(r.passes.empty());
+  EXPECT_FALSE(r.passes[0].shot);
+}
+
+TEST(MatchAnalyzer, FramesOutsideRunningPlayAreNotAnalysed) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.attach(TeamColor::kBlue, 1);
+  s.frame().referee.running = false;
+  s.frame().referee.command = world::Command::kStop;
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(3.0);
+  s.run(1.0, frames);
+  auto r = analyze(frames);
+  EXPECT_TRUE(r.kicks.empty());
+  EXPECT_EQ(r.running_frames, 0u);
+}
+
+TEST(MatchAnalyzer, QuickKickAfterReceivingIsObservedK) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.1, frames);
+  s.kick(3.0);
+  s.run(1.0, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_EQ(r.episodes[0].robot.id, 1u);
+  EXPECT_EQ(r.episodes[0].end_reason, EpisodeEnd::kKicked);
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kKick);
+  ASSERT_TRUE(r.episodes[0].pass);
+  EXPECT_EQ(r.episodes[0].pass->outcome, PassOutcome::kCompleted);
+}
+
+TEST(MatchAnalyzer, DribblingAMetreThenPassingIsObservedDM) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {-1, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  s.robot(TeamColor::kBlue, 1).vel = {0.8, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(1.25, frames);
+  s.robot(TeamColor::kBlue, 1).vel = {0, 0};
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kDribblingMove);
+  EXPECT_NEAR(r.episodes[0].ball_displacement, 1.0, 0.05);
+}
+
+TEST(MatchAnalyzer, RotatingWithTheBallInPlaceThenPassingIsObservedDR) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, kPi / 2);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  s.robot(TeamColor::kBlue, 1).omega = -kPi / 2;  // a quarter turn in a second, toward robot 2
+  std::vector<world::WorldFrame> frames;
+  s.run(1.0, frames);
+  s.robot(TeamColor::kBlue, 1).omega = 0;
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kDribblingRotate);
+  EXPECT_GT(r.episodes[0].heading_change, 1.0);
+}
+
+TEST(MatchAnalyzer, CirclingTheBallWithoutContactThenKickingIsObservedAnotD) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0.15}, -kPi / 2);  // beside the ball, not touching
+  s.add(TeamColor::kBlue, 2, {2.5, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.ball().pos = {0, 0};
+  std::vector<world::WorldFrame> frames;
+  // Orbit a quarter circle at 0.15 m around the ball, facing it, to end behind it.
+  s.run(1.0, frames, [](ScriptedScene& sc, double t) {
+    const double a = kPi / 2 + (kPi / 2) * std::min(1.0, t / 0.9);
+    auto& r = sc.robot(TeamColor::kBlue, 1);
+    r.pos = 0.15 * Eigen::Vector2d(std::cos(a), std::sin(a));
+    r.heading = a - kPi;
+  });
+  s.robot(TeamColor::kBlue, 1).pos = {-0.09, 0};  // steps in to touch it, and kicks
+  s.attach(TeamColor::kBlue, 1);
+  s.run(0.05, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kAlignNonDribbling);
+  EXPECT_EQ(r.episodes[0].end_reason, EpisodeEnd::kKicked);
+  EXPECT_GT(r.episodes[0].orbit_angle, 1.0);
+}
+
+TEST(MatchAnalyzer, EvaluatorSeesTheEpisodeStartFrame) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  int calls = 0;
+  auto r = analyze(frames, [&](const world::WorldFrame& f, PossessionEpisode& e) {
+    ++calls;
+    EXPECT_EQ(e.start, f.time);
+    e.threat_at_start = true;
+  });
+  EXPECT_EQ(calls, 1);
+  ASSERT_EQ(r.episodes.size(), 1u);
+  EXPECT_TRUE(*r.episodes[0].threat_at_start);
+}
+
+}  // namespace
+}  // namespace skillscope::analyzers
