@@ -6,8 +6,16 @@ add_library(skillscope_analyzers STATIC
   kick_detector.cpp
   match_analyzer.cpp
   pass_tracker.cpp
-  possession.cpp)
+  possession.cpp
+  report/stats_format.cpp
+  store/content_hash.cpp
+  store/database.cpp
+  store/run_writer.cpp
+  store/stats_query.cpp)
 add_library(skillscope::analyzers ALIAS skillscope_analyzers)
 target_include_directories(skillscope_analyzers PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skillscope_analyzers PUBLIC skillscope::core)
+find_package(SQLite3 REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+target_link_libraries(skillscope_analyzers PUBLIC skillscope::core SQLite::SQLite3
+                                           PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 skillscope_warnings(skillscope_analyzers)

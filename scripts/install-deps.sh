@@ -10,5 +10,5 @@ $SUDO apt-get install -y -q --no-install-recommends \
   libprotobuf-dev protobuf-compiler \
   zlib1g-dev libisal-dev isal gzip \
   libeigen3-dev libcli11-dev nlohmann-json3-dev \
-  libsqlite3-dev libbox2d-dev \
+  libsqlite3-dev libxxhash-dev libbox2d-dev \
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,0 +1,143 @@
+#include "analyzers/store/run_writer.h"
+
+#include <ctime>
+#include <map>
+
+namespace skillscope::analyzers::store {
+
+const char* team_text(world::TeamColor t) { return world::team_name(t); }
+
+namespace {
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::optional<std::string> team_opt(const std::optional<world::TeamColor>& t) {
+  return t ? std::optional<std::string>(team_text(*t)) : std::nullopt;
+}
+
+// Inserts everything of a run; the caller owns the transaction.
+Result<std::int64_t> insert_run(Database& db, const LogRecord& log, const RunRecord& run,
+                                const AnalysisResult& r, const std::vector<ThreatEpisode>& threats,
+                                const std::vector<FrameDecisionRow>& frames) {
+#define TRY(expr) \
+  if (auto _s = (expr); !_s) return _s.error();
+#define PREPARE(var, sql)        \
+  auto var##_r = db.prepare(sql); \
+  if (!var##_r) return var##_r.error(); \
+  Statement& var = var##_r.value();
+
+  PREPARE(upsert_log, "INSERT INTO logs(path, content_hash, yellow_team, blue_team, duration_s) VALUES (?1, ?2, ?3, ?4, ?5) "
+                      "ON CONFLICT(content_hash) DO UPDATE SET path = ?1, yellow_team = ?3, blue_team = ?4, duration_s = ?5");
+  TRY(upsert_log.bind(1, log.path).bind(2, log.content_hash).bind(3, log.yellow_team).bind(4, log.blue_team)
+          .bind(5, log.duration_s).run());
+  PREPARE(find_log, "SELECT id FROM logs WHERE content_hash = ?1");
+  find_log.bind(1, log.content_hash);
+  auto found = find_log.step();
+  if (!found) return found.error();
+  const std::int64_t log_id = find_log.int64(0);
+  find_log.reset();
+
+  PREPARE(drop_run, "DELETE FROM runs WHERE log_id = ?1 AND config_hash = ?2");
+  TRY(drop_run.bind(1, log_id).bind(2, run.config_hash).run());
+  PREPARE(add_run, "INSERT INTO runs(log_id, config_hash, tool_version, analysed_at, frames, running_s, "
+                   "yellow_possession_s, blue_possession_s) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+  TRY(add_run.bind(1, log_id).bind(2, run.config_hash).bind(3, run.tool_version).bind(4, now_utc())
+          .bind(5, static_cast<std::int64_t>(r.frames)).bind(6, r.running_s).bind(7, r.yellow_possession_s)
+          .bind(8, r.blue_possession_s).run());
+  const std::int64_t run_id = db.last_insert_id();
+
+  std::map<std::pair<std::int64_t, std::uint32_t>, std::int64_t> kick_ids;  // (t_ns, robot key) -> id
+  auto kick_key = [](const KickEvent& k) {
+    return std::pair(k.time.ns(), k.kicker.id * 2 + static_cast<std::uint32_t>(k.kicker.team));
+  };
+  PREPARE(add_kick, "INSERT INTO kicks(run_id, t_ns, team, robot, x, y, speed, direction, chip, set_piece) "
+                    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+  for (const auto& k : r.kicks) {
+    TRY(add_kick.bind(1, run_id).bind(2, k.time.ns()).bind(3, team_text(k.kicker.team)).bind(4, k.kicker.id)
+            .bind(5, k.position.x()).bind(6, k.position.y()).bind(7, k.speed).bind(8, k.direction)
+            .bind(9, k.chip).bind(10, k.set_piece).run());
+    kick_ids[kick_key(k)] = db.last_insert_id();
+  }
+  std::map<std::pair<std::int64_t, std::uint32_t>, std::int64_t> pass_ids;
+  PREPARE(add_pass, "INSERT INTO passes(run_id, kick_id, team, robot, t_ns, shot, outcome, receiver_team, receiver_robot, "
+                    "end_t_ns, end_x, end_y, length, goal_confirmed) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+  for (const auto& p : r.passes) {
+    auto kid = kick_ids.find(kick_key(p.kick));
+    add_pass.bind(1, run_id);
+    if (kid != kick_ids.end()) add_pass.bind(2, kid->second);
+    TRY(add_pass.bind(3, team_text(p.kick.kicker.team)).bind(4, p.kick.kicker.id).bind(5, p.kick.time.ns())
+            .bind(6, p.shot).bind(7, to_string(p.outcome))
+            .bind(8, team_opt(p.receiver ? std::optional(p.receiver->team) : std::nullopt))
+            .bind(9, p.receiver ? std::optional<std::uint32_t>(p.receiver->id) : std::nullopt)
+            .bind(10, p.end_time.ns()).bind(11, p.end_position.x()).bind(12, p.end_position.y())
+            .bind(13, p.length).bind(14, p.goal_confirmed).run());
+    pass_ids[kick_key(p.kick)] = db.last_insert_id();
+  }
+  PREPARE(add_change, "INSERT INTO possession_changes(run_id, t_ns, from_team, to_team, robot) VALUES (?1, ?2, ?3, ?4, ?5)");
+  for (const auto& c : r.possession_changes) {
+    TRY(add_change.bind(1, run_id).bind(2, c.time.ns()).bind(3, team_opt(c.from)).bind(4, team_opt(c.to))
+            .bind(5, c.robot ? std::optional<std::uint32_t>(c.robot->id) : std::nullopt).run());
+  }
+  PREPARE(add_steal, "INSERT INTO steals(run_id, t_ns, team, robot, from_team) VALUES (?1, ?2, ?3, ?4, ?5)");
+  for (const auto& s : r.steals) {
+    TRY(add_steal.bind(1, run_id).bind(2, s.time.ns()).bind(3, team_text(s.by.team)).bind(4, s.by.id)
+            .bind(5, team_text(s.from)).run());
+  }
+  PREPARE(add_threat, "INSERT INTO threats(run_id, team, robot, start_t_ns, end_t_ns, min_d_t) VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
+  for (const auto& t : threats) {
+    TRY(add_threat.bind(1, run_id).bind(2, team_text(t.carrier.team)).bind(3, t.carrier.id).bind(4, t.start.ns())
+            .bind(5, t.end.ns()).bind(6, t.min_d_t).run());
+  }
+  PREPARE(add_episode, "INSERT INTO episodes(run_id, team, robot, start_t_ns, end_t_ns, end_reason, observed_skill, "
+                       "contact_fraction, ball_displacement, heading_change, orbit_angle, set_piece, threat_at_start, "
+                       "sda_skill, e_at_start, d_rho, d_t, pass_id) "
+                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
+  for (const auto& e : r.episodes) {
+    add_episode.bind(1, run_id).bind(2, team_text(e.robot.team)).bind(3, e.robot.id).bind(4, e.start.ns())
+        .bind(5, e.end.ns()).bind(6, to_string(e.end_reason)).bind(7, to_string(e.observed))
+        .bind(8, e.contact_fraction).bind(9, e.ball_displacement).bind(10, e.heading_change)
+        .bind(11, e.orbit_angle).bind(12, e.set_piece).bind(13, e.threat_at_start).bind(14, e.sda_skill)
+        .bind(15, e.e_at_start).bind(16, e.d_rho_at_start).bind(17, e.d_t_at_start);
+    if (e.pass) {
+      if (auto pid = pass_ids.find(kick_key(e.pass->kick)); pid != pass_ids.end()) add_episode.bind(18, pid->second);
+    }
+    TRY(add_episode.run());
+  }
+  PREPARE(add_frame, "INSERT INTO frame_decisions(run_id, t_ns, team, robot, skill, e, a, p, d_rho, d_t, target_x, target_y) "
+                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)");
+  for (const auto& f : frames) {
+    TRY(add_frame.bind(1, run_id).bind(2, f.time.ns()).bind(3, team_text(f.robot.team)).bind(4, f.robot.id)
+            .bind(5, f.skill).bind(6, f.e).bind(7, f.aligned).bind(8, f.threat).bind(9, f.d_rho).bind(10, f.d_t)
+            .bind(11, f.target.x()).bind(12, f.target.y()).run());
+  }
+#undef TRY
+#undef PREPARE
+  return run_id;
+}
+
+}  // namespace
+
+Result<std::int64_t> write_run(Database& db, const LogRecord& log, const RunRecord& run,
+                               const AnalysisResult& result, const std::vector<ThreatEpisode>& threats,
+                               const std::vector<FrameDecisionRow>& frames) {
+  if (auto s = db.exec("BEGIN IMMEDIATE"); !s) return s.error();
+  auto id = insert_run(db, log, run, result, threats, frames);
+  if (!id) {
+    (void)db.exec("ROLLBACK");
+    return id.error();
+  }
+  if (auto s = db.exec("COMMIT"); !s) {
+    (void)db.exec("ROLLBACK");
+    return s.error();
+  }
+  return id;
+}
+
+}  // namespace skillscope::analyzers::store

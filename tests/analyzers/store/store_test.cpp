@@ -1,0 +1,198 @@
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "analyzers/report/stats_format.h"
+#include "analyzers/store/database.h"
+#include "analyzers/store/run_writer.h"
+#include "analyzers/store/stats_query.h"
+#include "tests/support/temp_dir.h"
+
+namespace skillscope::analyzers::store {
+namespace {
+
+using world::TeamColor;
+
+PossessionEpisode episode(TeamColor team, std::uint32_t id, ObservedSkill skill, bool kicked, std::optional<bool> threat,
+                          double t0) {
+  PossessionEpisode e;
+  e.robot = {team, id};
+  e.start = Timestamp::from_seconds(t0);
+  e.end = Timestamp::from_seconds(t0 + 1);
+  e.observed = skill;
+  e.end_reason = kicked ? EpisodeEnd::kKicked : EpisodeEnd::kLost;
+  e.threat_at_start = threat;
+  return e;
+}
+
+PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome, std::optional<RobotRef> receiver) {
+  PassEvent p;
+  p.kick.kicker = e.robot;
+  p.kick.time = e.end;
+  p.outcome = outcome;
+  p.receiver = receiver;
+  p.end_time = e.end + Duration::seconds(1);
+  p.length = 2;
+  return p;
+}
+
+// Blue: DM under threat twice (one pass completed), DR once lost; yellow: one AnotD pass intercepted.
+AnalysisResult sample_result() {
+  AnalysisResult r;
+  r.frames = 1000;
+  r.running_s = 100;
+  r.blue_possession_s = 60;
+  r.yellow_possession_s = 30;
+  auto e1 = episode(TeamColor::kBlue, 1, ObservedSkill::kDribblingMove, true, true, 1);
+  auto e2 = episode(TeamColor::kBlue, 2, ObservedSkill::kDribblingMove, true, true, 5);
+  auto e3 = episode(TeamColor::kBlue, 3, ObservedSkill::kDribblingRotate, false, false, 9);
+  auto e4 = episode(TeamColor::kYellow, 4, ObservedSkill::kAlignNonDribbling, true, true, 12);
+  e1.pass = pass_of(e1, PassOutcome::kCompleted, RobotRef{TeamColor::kBlue, 2});
+  e2.pass = pass_of(e2, PassOutcome::kIntercepted, RobotRef{TeamColor::kYellow, 4});
+  e4.pass = pass_of(e4, PassOutcome::kIntercepted, RobotRef{TeamColor::kBlue, 1});
+  e1.sda_skill = "DM";
+  e2.sda_skill = "DR";
+  for (auto* e : {&e1, &e2, &e4}) {
+    r.kicks.push_back(e->pass->kick);
+    r.passes.push_back(*e->pass);
+  }
+  r.episodes = {e1, e2, e3, e4};
+  r.steals.push_back({Timestamp::from_seconds(9.5), {TeamColor::kYellow, 5}, TeamColor::kBlue});
+  return r;
+}
+
+LogRecord log_record(const std::string& hash = "abc123") { return {"/logs/final.log.gz", hash, "MRL", "CMDragons", 600}; }
+
+TEST(Store, Table1CountsUsesAndThreatenedPassesPerObservedSkill) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok()) << db.error().to_string();
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+  auto stats = query_stats(*db, {});
+  ASSERT_TRUE(stats.ok()) << stats.error().to_string();
+  ASSERT_EQ(stats->size(), 1u);
+  const auto& blue = (*stats)[0].teams[1];
+  EXPECT_EQ(blue.name, "CMDragons");
+  const auto& dm = blue.skills[3];
+  EXPECT_EQ(dm.skill, "DM");
+  EXPECT_EQ(dm.uses_success, 2);
+  EXPECT_EQ(dm.uses_total, 2);
+  EXPECT_EQ(dm.threat_pass_success, 1);
+  EXPECT_EQ(dm.threat_pass_total, 2);
+  const auto& dr = blue.skills[2];
+  EXPECT_EQ(dr.uses_success, 0);
+  EXPECT_EQ(dr.uses_total, 1);
+  ASSERT_TRUE(blue.agreement);
+  EXPECT_EQ(blue.agreement->agree_total, 1);
+  EXPECT_EQ(blue.agreement->differ_total, 1);
+  EXPECT_EQ(blue.figures.passes, 2);
+  EXPECT_EQ(blue.figures.passes_completed, 1);
+  EXPECT_EQ(blue.figures.interceptions, 1);  // yellow's pass that blue 1 got
+  const auto& yellow = (*stats)[0].teams[0];
+  EXPECT_EQ(yellow.figures.steals, 1);
+  EXPECT_EQ(yellow.skills[1].threat_pass_total, 1);
+  EXPECT_DOUBLE_EQ(blue.figures.possession_s, 60);
+}
+
+TEST(Store, AnalysingTheSameLogWithTheSameConfigReplacesItsRows) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok());
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg2", "0.1.0"}, sample_result()).ok());
+  auto n = db->prepare("SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM episodes), (SELECT COUNT(*) FROM logs)");
+  ASSERT_TRUE(n.ok());
+  ASSERT_TRUE(n->step().value());
+  EXPECT_EQ(n->int64(0), 2);   // cfg1 once, cfg2 once
+  EXPECT_EQ(n->int64(1), 8);   // 4 episodes per run
+  EXPECT_EQ(n->int64(2), 1);
+}
+
+TEST(Store, FilterByTeamNameAndLogPattern) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok());
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+  StatsFilter f;
+  f.team = "MRL";
+  auto s = query_stats(*db, f);
+  ASSERT_TRUE(s.ok());
+  ASSERT_EQ((*s)[0].teams.size(), 1u);
+  EXPECT_EQ((*s)[0].teams[0].color, "yellow");
+  f.log_pattern = "*semi*";
+  EXPECT_TRUE(query_stats(*db, f)->empty());
+}
+
+TEST(Store, ProcessKilledMidTransactionLeavesTheDatabaseConsistent) {
+  testing::TempDir dir;
+  const std::string path = dir.file("k.db");
+  {
+    auto db = Database::open(path);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE(write_run(*db, log_record("first"), {"cfg1", "0.1.0"}, sample_result()).ok());
+  }
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    auto db = Database::open(path);
+    if (!db) _exit(3);
+    (void)db->exec("BEGIN IMMEDIATE");
+    (void)db->exec("DELETE FROM runs");
+    (void)db->exec("INSERT INTO logs(path, content_hash) VALUES ('x', 'second')");
+    kill(getpid(), SIGKILL);  // dies inside the transaction
+    _exit(4);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  auto db = Database::open(path);
+  ASSERT_TRUE(db.ok()) << db.error().to_string();
+  auto check = db->prepare("PRAGMA integrity_check");
+  ASSERT_TRUE(check->step().value());
+  EXPECT_EQ(check->text(0), "ok");
+  auto n = db->prepare("SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM logs), (SELECT COUNT(*) FROM episodes)");
+  ASSERT_TRUE(n->step().value());
+  EXPECT_EQ(n->int64(0), 1);
+  EXPECT_EQ(n->int64(1), 1);
+  EXPECT_EQ(n->int64(2), 4);
+}
+
+TEST(Store, NewerSchemaVersionIsRefused) {
+  testing::TempDir dir;
+  {
+    auto db = Database::open(dir.file("v.db"));
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE(db->exec("PRAGMA user_version = 99").ok());
+  }
+  auto db = Database::open(dir.file("v.db"));
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().message.find("newer"), std::string::npos);
+}
+
+TEST(Store, UnwritableLocationIsAnErrorNamingIt) {
+  auto db = Database::open("/nonexistent/dir/x.db");
+  ASSERT_FALSE(db.ok());
+  EXPECT_NE(db.error().to_string().find("/nonexistent/dir/x.db"), std::string::npos);
+}
+
+TEST(StatsFormat, MarkdownShowsTheTable1LayoutAndLatexEscapes) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+  auto s = query_stats(*db, {});
+  const std::string md = report::format_stats(*s, report::Format::kMarkdown);
+  EXPECT_NE(md.find("| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| DM | 2/2 | 1/2 |"), std::string::npos) << md;
+  const std::string tex = report::format_stats(*s, report::Format::kLatex);
+  EXPECT_NE(tex.find("$D_M$ & 2/2 & 1/2"), std::string::npos) << tex;
+  const std::string csv = report::format_stats(*s, report::Format::kCsv);
+  EXPECT_NE(csv.find("/logs/final.log.gz,blue,CMDragons,DM,2,2,1,2,1"), std::string::npos) << csv;
+  const std::string json = report::format_stats(*s, report::Format::kJson);
+  EXPECT_NE(json.find("\"uses_total\": 2"), std::string::npos);
+  EXPECT_FALSE(report::parse_format("xml"));
+}
+
+}  // namespace
+}  // namespace skillscope::analyzers::store
