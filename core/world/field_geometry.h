@@ -7,6 +7,9 @@ namespace skillscope::world {
 
 struct FieldGeometry {
   enum class DefenseShape { kRectangle, kQuarterCircles };
+  // Where the numbers came from: a defaults factory, a current (type 4) or a legacy
+  // (type 2) geometry packet.
+  enum class Origin { kDefault, kPacket, kLegacyPacket };
 
   double length = 9.0;          // goal line to goal line, m
   double width = 6.0;           // touch line to touch line, m
@@ -14,14 +17,16 @@ struct FieldGeometry {
   double goal_depth = 0.18;
   double boundary_width = 0.3;  // outside the lines
   DefenseShape defense_shape = DefenseShape::kRectangle;
-  double penalty_area_depth = 1.0;   // kRectangle
-  double penalty_area_width = 2.0;   // kRectangle
+  double penalty_area_depth = 1.0;   // kRectangle (for kQuarterCircles: radius)
+  double penalty_area_width = 2.0;   // kRectangle (for kQuarterCircles: 2 r + stretch)
   double defense_radius = 1.0;       // kQuarterCircles
   double defense_stretch = 0.5;      // kQuarterCircles
   double center_circle_radius = 0.5;
+  double line_thickness = 0.01;
   double ball_radius = 0.0215;
   double max_robot_radius = 0.09;
   bool from_packet = false;  // false while the defaults below are in use
+  Origin origin = Origin::kDefault;
 
   // Division B since 2018: 9 x 6 m, goal 1 m, 1 x 2 m penalty area.
   static FieldGeometry division_b();
@@ -36,6 +41,8 @@ struct FieldGeometry {
   }
   // Centre of the goal on the positive (+1) or negative (-1) x side.
   Eigen::Vector2d goal_center(int side) const { return {side * length / 2, 0.0}; }
+  // True when p lies in the defence (penalty) area on the given side (+1 or -1).
+  bool in_defense_area(const Eigen::Vector2d& p, int side, double margin = 0) const;
 };
 
 }  // namespace skillscope::world

@@ -2,9 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/common/time.h"
 
@@ -27,6 +30,8 @@ struct TeamInfo {
   std::uint32_t score = 0;
   std::uint32_t goalkeeper = 0;
   std::uint32_t red_cards = 0, yellow_cards = 0;
+  std::uint32_t timeouts = 0;          // timeouts left
+  std::optional<std::uint32_t> max_allowed_bots;
 };
 
 // A game event the analyzers use (ball left the field, goals); others keep type only.
@@ -37,7 +42,23 @@ struct GameEventInfo {
   bool has_location = false;
   double x = 0, y = 0;   // m
   Timestamp received;    // when the referee message carrying it first arrived
+  std::string id;        // GameEvent.id when the controller sets one
+  std::optional<Timestamp> created;       // GameEvent.created_timestamp
+  std::optional<std::uint32_t> kicking_bot;  // goal events
+  std::optional<Eigen::Vector2d> kick_location;  // goal events, m
 };
+
+// Wire values of GameEvent.Type that the analyzers act on.
+namespace game_event {
+inline constexpr int kBallLeftFieldTouchLine = 6;
+inline constexpr int kBallLeftFieldGoalLine = 7;
+inline constexpr int kGoal = 8;
+inline constexpr int kPossibleGoal = 39;
+inline constexpr int kInvalidGoal = 42;
+}  // namespace game_event
+
+const char* stage_name(Stage s);      // wire name, e.g. "NORMAL_FIRST_HALF"
+const char* command_name(Command c);  // wire name, e.g. "FORCE_START"
 
 struct RefereeState {
   bool known = false;  // false until the first referee message
@@ -45,9 +66,14 @@ struct RefereeState {
   Command command = Command::kHalt;
   std::uint32_t command_counter = 0;
   Timestamp command_time;  // receiver time of the message that changed the command
-  // True while the ball is in play: after NORMAL_START, FORCE_START or a free kick,
-  // until STOP, HALT, a timeout, a goal or another stoppage.
+  // True while the ball is in play (docs/world.md): set by NORMAL_START, FORCE_START,
+  // DIRECT_FREE_* and INDIRECT_FREE_*; cleared by HALT, STOP, PREPARE_*, TIMEOUT_*,
+  // GOAL_*, BALL_PLACEMENT_* and by any stage that is not a half or the shoot-out.
   bool running = false;
+  Timestamp packet_time;   // receiver time of the latest referee message
+  std::optional<std::int64_t> stage_time_left_us;
+  std::optional<Command> next_command;
+  std::optional<Eigen::Vector2d> designated_position;  // ball placement target, m
   TeamInfo yellow, blue;
   std::optional<bool> blue_on_positive_half;
   std::vector<GameEventInfo> new_events;  // events first seen in this frame's referee update

@@ -1,0 +1,156 @@
+#include "core/world/ball_tracker.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+
+namespace skillscope::world {
+namespace {
+Eigen::Vector2d rotate(const Eigen::Vector2d& v, double a) { return Eigen::Rotation2Dd(a) * v; }
+}  // namespace
+
+void BallTracker::clear() {
+  tracks_.clear();
+  chosen_.reset();
+}
+
+void BallTracker::predict(Track& track, double t) const {
+  const double dt = t - track.kf.time();
+  if (!(dt > 0)) return;
+  // Rolling friction as a known input, never reversing the motion.
+  const Eigen::Vector2d v = track.kf.vel();
+  const double speed = v.norm();
+  Eigen::Vector2d accel = Eigen::Vector2d::Zero();
+  if (speed > 1e-9) accel = -std::min(cfg_.ball_roll_deceleration, speed / dt) * v / speed;
+  track.kf.predict(t, cfg_.ball_accel_sigma, accel);
+}
+
+void BallTracker::update(const CameraFrame& frame) {
+  const double t = frame.t_capture;
+  for (auto& tr : tracks_) predict(tr, t);
+  pairs_.clear();
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const Track& tr = tracks_[i];
+    const double reach = cfg_.ball_gate_margin_m + cfg_.ball_max_speed * (t - tr.last_update);
+    for (std::size_t j = 0; j < frame.balls.size(); ++j) {
+      const double d = (frame.balls[j].pos - tr.kf.pos()).norm();
+      if (d <= reach) pairs_.push_back({d, i, j});
+    }
+  }
+  // Confirmed tracks first, then nearest; indices break ties (determinism).
+  std::sort(pairs_.begin(), pairs_.end(), [&](const Pair& a, const Pair& b) {
+    const bool ca = tracks_[a.track].confirmed(cfg_), cb = tracks_[b.track].confirmed(cfg_);
+    if (ca != cb) return ca;
+    if (a.dist != b.dist) return a.dist < b.dist;
+    return std::pair{a.track, a.det} < std::pair{b.track, b.det};
+  });
+  det_used_.assign(frame.balls.size(), 0);
+  track_used_.assign(tracks_.size(), 0);
+  for (const Pair& p : pairs_) {
+    if (det_used_[p.det] || track_used_[p.track]) continue;
+    det_used_[p.det] = track_used_[p.track] = 1;
+    Track& tr = tracks_[p.track];
+    const BallDetection& d = frame.balls[p.det];
+    if (tr.kf.nis(d.pos, cfg_.ball_meas_sigma_m) > cfg_.ball_maneuver_nis) {
+      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma);  // kicked, bounced or released
+    }
+    tr.kf.update(d.pos, cfg_.ball_meas_sigma_m);
+    tr.last_update = t;
+    ++tr.updates;
+    tr.z = d.z.value_or(0.0);
+    tr.hidden.reset();
+  }
+  for (std::size_t j = 0; j < frame.balls.size(); ++j) {
+    if (det_used_[j]) continue;
+    const BallDetection& d = frame.balls[j];
+    const bool near_track = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& tr) {
+      return (tr.kf.pos() - d.pos).norm() < cfg_.ball_new_track_min_distance_m;
+    });
+    if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
+    Track tr;
+    tr.id = next_id_++;
+    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma);
+    tr.last_update = t;
+    tr.updates = 1;
+    tr.z = d.z.value_or(0.0);
+    tracks_.push_back(tr);
+  }
+}
+
+const BallTracker::Track* BallTracker::choose(double t, double cycle_start) {
+  const Track* current = nullptr;
+  for (const auto& tr : tracks_) {
+    if (chosen_ && tr.id == *chosen_) current = &tr;
+  }
+  const Track* best = nullptr;
+  for (const auto& tr : tracks_) {
+    if (!tr.confirmed(cfg_)) continue;
+    if (best == nullptr || tr.last_update > best->last_update ||
+        (tr.last_update == best->last_update && tr.updates > best->updates)) {
+      best = &tr;
+    }
+  }
+  // Keep the chosen ball while it lives; give it up only when it has been unseen (and not
+  // hidden under a robot) for ball_switch_after_s and another track is seen now.
+  if (current != nullptr) {
+    const bool stale = !current->hidden && t - current->last_update > cfg_.ball_switch_after_s;
+    if (!stale || best == nullptr || best->last_update < cycle_start) return current;
+  }
+  if (best != nullptr) chosen_ = best->id;
+  return best;
+}
+
+std::optional<BallState> BallTracker::step(double t, double cycle_start,
+                                           const std::vector<RobotState>& robots) {
+  const double cover = cfg_.robot_radius_m + cfg_.ball_radius_m + cfg_.ball_occlusion_margin_m;
+  for (auto& tr : tracks_) {
+    if (!tr.confirmed(cfg_) || tr.last_update >= cycle_start) continue;
+    predict(tr, t);
+    if (tr.hidden) {
+      const auto it = std::find_if(robots.begin(), robots.end(), [&](const RobotState& r) {
+        return r.team == tr.hidden->team && r.id == tr.hidden->id;
+      });
+      if (it == robots.end()) {
+        tr.hidden.reset();  // the robot is gone too: let the ball coast
+      } else {
+        tr.kf.set_position(it->pos + rotate(tr.hidden->offset, it->heading));
+        tr.kf.set_velocity(it->vel);
+      }
+      continue;
+    }
+    // Not seen this step: is a robot standing on it? Take the nearest that covers it.
+    const RobotState* under = nullptr;
+    double best = cover;
+    for (const auto& r : robots) {
+      const double d = (r.pos - tr.kf.pos()).norm();
+      if (d <= best) {
+        best = d;
+        under = &r;
+      }
+    }
+    if (under != nullptr) {
+      tr.hidden = Occlusion{under->team, under->id, rotate(tr.kf.pos() - under->pos, -under->heading)};
+      tr.kf.set_velocity(under->vel);
+    }
+  }
+  std::erase_if(tracks_, [&](const Track& tr) {
+    const double unseen = t - tr.last_update;
+    if (!tr.confirmed(cfg_)) return unseen > cfg_.ball_candidate_timeout_s;
+    return unseen > (tr.hidden ? cfg_.ball_occluded_timeout_s : cfg_.ball_lost_timeout_s);
+  });
+  const Track* ball = choose(t, cycle_start);
+  if (ball == nullptr) {
+    chosen_.reset();
+    return std::nullopt;
+  }
+  Track copy = *ball;
+  predict(copy, t);
+  BallState s;
+  s.pos = copy.kf.pos();
+  s.vel = copy.kf.vel();
+  s.z = ball->z;
+  s.seen = ball->last_update >= cycle_start;
+  s.age = Duration::seconds(std::max(0.0, t - ball->last_update));
+  return s;
+}
+
+}  // namespace skillscope::world

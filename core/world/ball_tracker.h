@@ -1,0 +1,58 @@
+// Ball tracks from all candidate detections; picks the consistent one as the ball.
+#pragma once
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/world/fusion_config.h"
+#include "core/world/kalman_filters.h"
+#include "core/world/vision_types.h"
+
+namespace skillscope::world {
+
+class BallTracker {
+ public:
+  explicit BallTracker(const FusionConfig& config) : cfg_(config) {}
+
+  // Associates the frame's ball detections with tracks (nearest first, inside a reach
+  // that grows with the prediction time), updates them and opens candidates for the rest.
+  void update(const CameraFrame& frame);
+  // Closes a fused step at t: hides unseen balls under a robot that covers them, drops
+  // dead tracks and chooses the ball (docs/world.md). `robots` are the fused robots at t.
+  std::optional<BallState> step(double t, double cycle_start, const std::vector<RobotState>& robots);
+  void clear();
+  std::size_t size() const { return tracks_.size(); }
+
+ private:
+  struct Occlusion {
+    TeamColor team = TeamColor::kYellow;
+    std::uint32_t id = 0;
+    Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // in the robot's frame
+  };
+  struct Track {
+    int id = 0;
+    PlanarVelocityFilter kf;
+    double last_update = 0;
+    int updates = 0;
+    double z = 0;
+    std::optional<Occlusion> hidden;
+    bool confirmed(const FusionConfig& c) const { return updates >= c.ball_confirm_updates; }
+  };
+
+  void predict(Track& track, double t) const;
+  const Track* choose(double t, double cycle_start);
+
+  const FusionConfig& cfg_;
+  std::vector<Track> tracks_;  // in creation order
+  int next_id_ = 0;
+  std::optional<int> chosen_;
+  struct Pair {
+    double dist;
+    std::size_t track, det;
+  };
+  std::vector<Pair> pairs_;
+  std::vector<char> det_used_, track_used_;
+};
+
+}  // namespace skillscope::world

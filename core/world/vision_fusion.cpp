@@ -1,0 +1,95 @@
+#include "core/world/vision_fusion.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+namespace skillscope::world {
+
+VisionFusion::VisionFusion(FusionConfig config,
+                           std::function<void(const CameraFrame&, std::string)> warn)
+    : cfg_(config), warn_(std::move(warn)), robots_(cfg_), balls_(cfg_) {}
+
+std::optional<FusedStep> VisionFusion::add(const CameraFrame& frame) {
+  ++counters_.camera_frames;
+  const double t = frame.t_capture;
+  char buf[160];
+  const double newest = last_fused_t_.value_or(-1e300);
+  if (last_fused_t_ && t < newest - cfg_.time_reset_backwards_s) {
+    std::snprintf(buf, sizeof buf, "camera %u: t_capture went back by %.3f s; tracks reset",
+                  frame.camera_id, newest - t);
+    warn_(frame, buf);
+    ++counters_.resets;
+    robots_.clear();
+    balls_.clear();
+    cycle_size_ = 0;
+    last_by_camera_.clear();
+    last_fused_t_.reset();
+  }
+  auto cam = last_by_camera_.find(frame.camera_id);
+  if (cam != last_by_camera_.end() && cam->second.frame_number == frame.frame_number &&
+      cam->second.t_capture == t) {
+    ++counters_.duplicates;
+    std::snprintf(buf, sizeof buf, "camera %u: duplicate frame %u dropped", frame.camera_id,
+                  frame.frame_number);
+    warn_(frame, buf);
+    return std::nullopt;
+  }
+  if ((last_fused_t_ && t < newest) || (cam != last_by_camera_.end() && t < cam->second.t_capture)) {
+    ++counters_.late;
+    std::snprintf(buf, sizeof buf, "camera %u: frame %u arrived after newer frames; dropped",
+                  frame.camera_id, frame.frame_number);
+    warn_(frame, buf);
+    return std::nullopt;
+  }
+  last_by_camera_[frame.camera_id] = {frame.frame_number, t};
+
+  std::optional<FusedStep> closed;
+  if (cycle_size_ > 0) {
+    double first = cycle_[0].t_capture;
+    bool repeat = false;
+    for (std::size_t i = 0; i < cycle_size_; ++i) {
+      first = std::min(first, cycle_[i].t_capture);
+      repeat = repeat || cycle_[i].camera_id == frame.camera_id;
+    }
+    if (repeat || t - first > cfg_.cycle_max_span_s) closed = fuse();
+  }
+  if (cycle_.size() <= cycle_size_) cycle_.emplace_back();
+  cycle_[cycle_size_++] = frame;
+  return closed;
+}
+
+std::optional<FusedStep> VisionFusion::flush() {
+  if (cycle_size_ == 0) return std::nullopt;
+  return fuse();
+}
+
+FusedStep VisionFusion::fuse() {
+  order_.resize(cycle_size_);
+  std::iota(order_.begin(), order_.end(), std::size_t{0});
+  // Apply in capture order; camera id, then arrival, break ties so results never depend on
+  // network reordering inside a cycle.
+  std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    if (cycle_[a].t_capture != cycle_[b].t_capture) return cycle_[a].t_capture < cycle_[b].t_capture;
+    return cycle_[a].camera_id < cycle_[b].camera_id;
+  });
+  FusedStep step;
+  step.t_capture = cycle_[order_.front()].t_capture;
+  const double cycle_start = step.t_capture;
+  step.time = cycle_[0].received;
+  for (std::size_t i : order_) {
+    const CameraFrame& f = cycle_[i];
+    robots_.update(f);
+    balls_.update(f);
+    step.t_capture = std::max(step.t_capture, f.t_capture);
+    step.time = std::max(step.time, f.received);
+  }
+  robots_.prune(step.t_capture);
+  robots_.states(step.t_capture, cycle_start, step.robots);
+  step.ball = balls_.step(step.t_capture, cycle_start, step.robots);
+  last_fused_t_ = step.t_capture;
+  cycle_size_ = 0;
+  return step;
+}
+
+}  // namespace skillscope::world

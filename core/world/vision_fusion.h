@@ -1,0 +1,65 @@
+// Groups camera frames into cycles and runs the ball and robot trackers over each cycle.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/world/ball_tracker.h"
+#include "core/world/fusion_config.h"
+#include "core/world/robot_tracker.h"
+#include "core/world/vision_types.h"
+
+namespace skillscope::world {
+
+// The fused estimate of one camera cycle, predicted to its latest t_capture.
+struct FusedStep {
+  double t_capture = 0;
+  Timestamp time;  // latest receive time among the cycle's packets
+  std::optional<BallState> ball;
+  std::vector<RobotState> robots;  // sorted by (team, id)
+};
+
+struct FusionCounters {
+  std::uint64_t camera_frames = 0;
+  std::uint64_t duplicates = 0;  // same camera, frame number and t_capture again
+  std::uint64_t late = 0;        // older than the last fused step: dropped
+  std::uint64_t resets = 0;      // the vision clock jumped back: tracks cleared
+};
+
+class VisionFusion {
+ public:
+  // `warn` receives duplicates, late frames and resets (never fatal).
+  VisionFusion(FusionConfig config, std::function<void(const CameraFrame&, std::string)> warn);
+
+  // Adds one camera frame. When it belongs to a new cycle, the previous cycle is fused
+  // first and returned.
+  std::optional<FusedStep> add(const CameraFrame& frame);
+  // Fuses the open cycle, if any (end of the log).
+  std::optional<FusedStep> flush();
+  const FusionCounters& counters() const { return counters_; }
+  bool has_open_cycle() const { return cycle_size_ > 0; }
+
+ private:
+  FusedStep fuse();
+
+  FusionConfig cfg_;
+  std::function<void(const CameraFrame&, std::string)> warn_;
+  RobotTracker robots_;
+  BallTracker balls_;
+  std::vector<CameraFrame> cycle_;  // pooled: the first cycle_size_ entries are live
+  std::size_t cycle_size_ = 0;
+  std::vector<std::size_t> order_;
+  struct CameraLast {
+    std::uint32_t frame_number = 0;
+    double t_capture = 0;
+  };
+  std::map<std::uint32_t, CameraLast> last_by_camera_;
+  std::optional<double> last_fused_t_;
+  FusionCounters counters_;
+};
+
+}  // namespace skillscope::world

@@ -1,0 +1,173 @@
+#include "core/world/world_builder.h"
+
+#include <variant>
+
+#include "core/common/overloaded.h"
+#include "ssl_gc_referee_message.pb.h"
+#include "ssl_vision_legacy_wrapper.pb.h"
+#include "ssl_vision_wrapper.pb.h"
+#include "ssl_vision_wrapper_tracked.pb.h"
+
+namespace skillscope::world {
+namespace {
+constexpr std::size_t kMaxPendingReferee = 64;
+constexpr std::uint64_t kMaxVisionWarnings = 50;
+}  // namespace
+
+WorldBuilder::WorldBuilder(WorldOptions options, std::string source)
+    : options_(std::move(options)),
+      source_(std::move(source)),
+      decoder_(std::make_unique<log::MessageDecoder>()),
+      sink_(std::make_shared<Sink>(Sink{options_.on_problem, source_, 0})) {
+  // The callback holds the sink, not `this`, so that the builder stays movable.
+  fusion_ = std::make_unique<VisionFusion>(
+      options_.fusion, [sink = sink_](const CameraFrame& f, std::string message) {
+        const std::uint64_t n = ++sink->vision_warnings;
+        if (!sink->callback || n > kMaxVisionWarnings) return;
+        if (n == kMaxVisionWarnings) message += " (further vision warnings are only counted)";
+        sink->callback(Error{sink->source, f.offset, std::move(message), Severity::kWarning});
+      });
+  if (options_.default_field) {
+    field_ = *options_.default_field;
+    field_chosen_ = true;
+  } else {
+    field_ = FieldGeometry::division_a();
+  }
+}
+
+WorldBuilder::~WorldBuilder() = default;
+WorldBuilder::WorldBuilder(WorldBuilder&&) noexcept = default;
+WorldBuilder& WorldBuilder::operator=(WorldBuilder&&) noexcept = default;
+
+void WorldBuilder::problem(std::optional<std::uint64_t> offset, std::string message, Severity severity) {
+  if (options_.on_problem) options_.on_problem(Error{source_, offset, std::move(message), severity});
+}
+
+void WorldBuilder::add(const log::RecordView& record) {
+  ++stats_.records;
+  current_offset_ = record.offset;
+  auto decoded = decoder_->decode(record, source_);
+  if (!decoded) {
+    ++stats_.decode_errors;
+    if (options_.on_problem) options_.on_problem(decoded.error());
+    return;
+  }
+  std::visit(Overloaded{
+                 [](std::monostate) {},
+                 [&](const SSL_WrapperPacket* w) {
+                   if (w->has_geometry()) {
+                     field_ = translate_geometry(w->geometry().field());
+                     field_chosen_ = true;
+                   }
+                   if (w->has_detection()) on_vision(w->detection(), record, false);
+                 },
+                 [&](const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket* w) {
+                   if (w->has_geometry()) {
+                     field_ = translate_legacy_geometry(w->geometry().field());
+                     field_chosen_ = true;
+                   }
+                   if (w->has_detection()) on_vision(w->detection(), record, true);
+                 },
+                 [&](const Referee* r) { on_referee(*r, record); },
+                 [&](const TrackerWrapperPacket* t) { on_tracker(*t, record); },
+             },
+             decoded.value());
+}
+
+void WorldBuilder::on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record,
+                             bool legacy) {
+  if (!field_chosen_) {
+    field_ = legacy ? FieldGeometry::division_a_2015() : FieldGeometry::division_a();
+    field_chosen_ = true;
+  }
+  if (options_.source != WorldSource::kFused) return;
+  translate_detection(detection, options_.fusion.min_confidence, camera_frame_);
+  camera_frame_.received = record.timestamp;
+  camera_frame_.offset = record.offset;
+  if (auto step = fusion_->add(camera_frame_)) emit(*step);
+  // Referee messages that came before this packet belong to the cycle it opened or joined.
+  apply_pending_referee();
+}
+
+void WorldBuilder::apply_pending_referee() {
+  for (const auto& [message, received] : pending_referee_) referee_.apply(message, received);
+  pending_referee_.clear();
+}
+
+void WorldBuilder::on_referee(const Referee& referee, const log::RecordView& record) {
+  RefereeMessage m = translate_referee(referee);
+  if (options_.source == WorldSource::kFused && fusion_->has_open_cycle()) {
+    // The open cycle's frame must not see a message that arrived after its last packet.
+    pending_referee_.emplace_back(std::move(m), record.timestamp);
+    if (pending_referee_.size() > kMaxPendingReferee) {
+      referee_.apply(pending_referee_.front().first, pending_referee_.front().second);
+      pending_referee_.pop_front();
+    }
+  } else {
+    referee_.apply(m, record.timestamp);
+  }
+}
+
+void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record) {
+  if (options_.source != WorldSource::kTracked || !packet.has_tracked_frame()) return;
+  const std::string& want = options_.tracker_source;
+  const bool matches = want.empty() ? (!tracker_uuid_ || *tracker_uuid_ == packet.uuid())
+                                    : (packet.source_name() == want || packet.uuid() == want);
+  if (!matches) {
+    ++stats_.tracker_frames_skipped;
+    if (std::find(ignored_trackers_.begin(), ignored_trackers_.end(), packet.uuid()) ==
+            ignored_trackers_.end() && ignored_trackers_.size() < 16) {
+      ignored_trackers_.push_back(packet.uuid());
+      problem(record.offset,
+              "tracker \"" + packet.source_name() + "\" (uuid " + packet.uuid() +
+                  ") ignored: following " + (want.empty() ? "the first tracker" : "\"" + want + "\""),
+              Severity::kWarning);
+    }
+    return;
+  }
+  if (!tracker_uuid_) tracker_uuid_ = packet.uuid();
+  ++stats_.tracker_frames_used;
+  TrackedSnapshot s = translate_tracked(packet);
+  FusedStep step;
+  step.t_capture = s.timestamp;
+  step.time = record.timestamp;
+  step.ball = s.ball;
+  step.robots = std::move(s.robots);
+  emit(step);
+}
+
+void WorldBuilder::emit(const FusedStep& step) {
+  WorldFrame f;
+  f.index = next_index_++;
+  f.time = step.time;
+  f.t_capture = step.t_capture;
+  f.ball = step.ball;
+  f.robots = step.robots;
+  f.referee = referee_.take_frame_state();
+  f.field = field_;
+  ready_.push_back(std::move(f));
+  ++stats_.frames;
+}
+
+void WorldBuilder::finish() {
+  if (auto step = fusion_->flush()) emit(*step);
+  apply_pending_referee();
+  stats_.fusion = fusion_->counters();
+  if (options_.source == WorldSource::kTracked && stats_.tracker_frames_used == 0) {
+    problem(std::nullopt,
+            options_.tracker_source.empty()
+                ? std::string("no tracker (type 5) frames in the log")
+                : "no tracker frames with source_name or uuid \"" + options_.tracker_source + "\"",
+            Severity::kError);
+  }
+}
+
+std::optional<WorldFrame> WorldBuilder::pop() {
+  stats_.fusion = fusion_->counters();
+  if (ready_.empty()) return std::nullopt;
+  WorldFrame f = std::move(ready_.front());
+  ready_.pop_front();
+  return f;
+}
+
+}  // namespace skillscope::world

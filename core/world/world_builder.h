@@ -1,0 +1,78 @@
+// Turns log records, one at a time, into WorldFrames (fused vision or tracker frames).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/log/log_reader.h"
+#include "core/log/message_decoder.h"
+#include "core/world/proto_translation.h"
+#include "core/world/referee_tracker.h"
+#include "core/world/vision_fusion.h"
+#include "core/world/world_frame.h"
+#include "core/world/world_options.h"
+
+namespace skillscope::world {
+
+struct WorldStats {
+  std::uint64_t records = 0;
+  std::uint64_t frames = 0;
+  std::uint64_t decode_errors = 0;
+  std::uint64_t tracker_frames_used = 0;
+  std::uint64_t tracker_frames_skipped = 0;  // other sources
+  FusionCounters fusion;
+};
+
+class WorldBuilder {
+ public:
+  // `source` names the log in problem reports.
+  explicit WorldBuilder(WorldOptions options, std::string source = {});
+  ~WorldBuilder();
+  WorldBuilder(WorldBuilder&&) noexcept;
+  WorldBuilder& operator=(WorldBuilder&&) noexcept;
+
+  // Feeds one record; frames it completes become available through pop().
+  void add(const log::RecordView& record);
+  // End of input: fuses the open camera cycle; reports a tracked mode without frames.
+  void finish();
+  // The oldest frame not yet taken, if any.
+  std::optional<WorldFrame> pop();
+  const WorldStats& stats() const { return stats_; }
+  const FieldGeometry& field() const { return field_; }
+
+ private:
+  void on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record, bool legacy);
+  void on_referee(const Referee& referee, const log::RecordView& record);
+  void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
+  void emit(const FusedStep& step);
+  void apply_pending_referee();
+  void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
+
+  struct Sink {
+    std::function<void(const Error&)> callback;
+    std::string source;
+    std::uint64_t vision_warnings = 0;
+  };
+
+  WorldOptions options_;
+  std::string source_;
+  std::unique_ptr<log::MessageDecoder> decoder_;
+  std::shared_ptr<Sink> sink_;
+  std::unique_ptr<VisionFusion> fusion_;
+  RefereeTracker referee_;
+  std::deque<std::pair<RefereeMessage, Timestamp>> pending_referee_;  // arrived mid-cycle
+  FieldGeometry field_;
+  bool field_chosen_ = false;
+  CameraFrame camera_frame_;
+  std::optional<std::string> tracker_uuid_;  // the tracker followed in kTracked mode
+  std::vector<std::string> ignored_trackers_;
+  std::deque<WorldFrame> ready_;
+  std::uint64_t next_index_ = 0;
+  std::uint64_t current_offset_ = 0;
+  WorldStats stats_;
+};
+
+}  // namespace skillscope::world

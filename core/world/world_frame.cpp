@@ -1,0 +1,25 @@
+#include "core/world/world_frame.h"
+
+#include <algorithm>
+
+namespace skillscope::world {
+
+std::vector<const RobotState*> WorldFrame::team(TeamColor c) const {
+  std::vector<const RobotState*> out;
+  for (const auto& r : robots) {
+    if (r.team == c) out.push_back(&r);
+  }
+  return out;
+}
+
+std::optional<const RobotState*> WorldFrame::robot(TeamColor c, std::uint32_t id) const {
+  // robots is sorted by (team, id): binary search.
+  const auto key = [](const RobotState& r) { return std::pair{static_cast<int>(r.team), r.id}; };
+  const std::pair<int, std::uint32_t> want{static_cast<int>(c), id};
+  auto it = std::lower_bound(robots.begin(), robots.end(), want,
+                             [&](const RobotState& r, const auto& w) { return key(r) < w; });
+  if (it == robots.end() || key(*it) != want) return std::nullopt;
+  return &*it;
+}
+
+}  // namespace skillscope::world
