@@ -4,6 +4,7 @@ add_library(skillscope_analyzers STATIC
   events.cpp
   field_sides.cpp
   kick_detector.cpp
+  log_analysis.cpp
   match_analyzer.cpp
   pass_tracker.cpp
   possession.cpp

@@ -1,10 +1,13 @@
 # One test executable for skillscope::analyzers.
 add_executable(analyzers_tests
+  grsim_accuracy_test.cpp
   kick_detector_test.cpp
   match_analyzer_test.cpp
   possession_test.cpp
   store/store_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)
+target_link_libraries(analyzers_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(analyzers_tests PRIVATE SKILLSCOPE_SHARED_DATA="${SKILLSCOPE_SHARED_DATA_DIR}")
 skillscope_warnings(analyzers_tests)
 include(GoogleTest)
 gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60)
