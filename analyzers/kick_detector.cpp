@@ -16,7 +16,9 @@ void KickDetector::update(const world::WorldFrame& f) {
     s.ball_z = f.ball->z;
     s.ball_speed = f.ball->vel.norm();
     double best = 1e9;
+    s.robots.reserve(f.robots.size());
     for (const auto& r : f.robots) {
+      s.robots.emplace_back(RobotRef{r.team, r.id}, r.pos);
       const double d = (r.pos - s.ball).norm();
       if (d < best) {
         best = d;
@@ -55,7 +57,11 @@ void KickDetector::evaluate_front() {
     const Sample& s = buf_[i];
     if (s.time - k.time > Duration::seconds(cfg_.window)) break;
     if (!s.has_ball) continue;
-    const double d = (s.ball - k.robot_pos).norm();
+    // Distance to where the kicker is now: a ball dribbled along does not recede.
+    Eigen::Vector2d kicker_now = k.robot_pos;
+    for (const auto& [ref, pos] : s.robots)
+      if (ref == *k.robot) kicker_now = pos;
+    const double d = (s.ball - kicker_now).norm();
     if (d < prev - cfg_.recede_tolerance) return;  // the ball must recede every frame
     if (d <= k.robot_distance + cfg_.recede_tolerance && contact == &buf_[i - 1]) contact = &s;
     prev = std::max(prev, d);
@@ -63,9 +69,10 @@ void KickDetector::evaluate_front() {
     end = &s;
   }
   if (!end) return;
+  if (prev < cfg_.end_radius) return;
   const Eigen::Vector2d rel = end->ball - k.robot_pos;
   const double ahead = rel.dot(heading), side = std::abs(rel.dot(normal));
-  if (rel.norm() < cfg_.end_radius || ahead < cfg_.min_ahead) return;
+  if (ahead < cfg_.min_ahead) return;
   if (side > cfg_.lateral + cfg_.lateral_per_m * ahead) return;
   const double dt = (end->time - k.time).to_seconds();
   if (dt <= 0 || (end->ball - k.ball).norm() / dt < cfg_.min_speed) return;

@@ -36,6 +36,7 @@ class KickDetector {
     double robot_heading = 0;
     double robot_distance = 0;
     bool running = false;
+    std::vector<std::pair<RobotRef, Eigen::Vector2d>> robots;  // every robot's position
   };
   void evaluate_front();
 
