@@ -12,3 +12,4 @@ skillscope_warnings(skillscope_core)
 
 add_subdirectory(common)
 add_subdirectory(log)
+add_subdirectory(skills)

@@ -1,0 +1,57 @@
+// D_R (section 3.3, eq. 3-5).
+#include <cmath>
+#include <numbers>
+
+#include "core/skills/skills.h"
+
+namespace skillscope::skills {
+namespace {
+constexpr double kArcStep = std::numbers::pi / 12;  // one waypoint per 15 deg of arc
+}
+
+SkillCommand dribble_rotate(const world::WorldFrame& frame, const world::RobotState& rho,
+                            const Vec2& target, const SkillsConfig& cfg) {
+  SkillCommand c;
+  c.dribbler = true;
+  if (!frame.ball) {
+    c.target_location = rho.pos;
+    c.target_angle = rho.heading;
+    return c;
+  }
+  const Vec2 ball = frame.ball->pos;
+  const Vec2 to_ball = unit_or(ball - rho.pos, unit_vector(rho.heading));
+  if (ball_contact(rho, ball, cfg).lost()) {
+    // Approach the closest location facing the ball.
+    c.target_location = ball - to_ball * cfg.robot_radius;
+    c.target_angle = angle_of(to_ball);
+    c.path = {c.target_location};
+    return c;
+  }
+  const double R = cfg.dribble_radius();
+  const double final_heading = angle_of(unit_or(target - ball, to_ball));
+  const double bearing = angle_of(to_ball);
+  const double error = wrap_angle(final_heading - bearing);
+  c.target_location = ball - unit_vector(final_heading) * R;
+  if (std::abs(error) <= cfg.rotate_done) {
+    c.target_angle = final_heading;
+    c.path = {c.target_location};
+    return c;
+  }
+  const double dir = error > 0 ? 1.0 : -1.0;
+  const double omega = cfg.rotate_omega;
+  const double phi = dribble_heading_offset(omega, R, cfg.mu, cfg.g);  // eq. (5)
+  c.target_angle = wrap_angle(bearing + dir * phi);
+  // The centre circles the ball at radius R: tangential speed s = omega R.
+  const Vec2 radial = -to_ball;  // ball to robot
+  const Vec2 tangent(-radial.y() * dir, radial.x() * dir);
+  c.velocity = tangent * (omega * R);
+  c.angular_velocity = dir * omega;
+  const int steps = static_cast<int>(std::ceil(std::abs(error) / kArcStep));
+  const double from = angle_of(radial);
+  for (int i = 1; i <= steps; ++i) {
+    c.path.push_back(ball + unit_vector(from + error * i / steps) * R);
+  }
+  return c;
+}
+
+}  // namespace skillscope::skills

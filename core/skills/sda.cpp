@@ -1,0 +1,58 @@
+#include "core/skills/sda.h"
+
+namespace skillscope::skills {
+
+const char* sda_branch_reason(SdaBranch b) {
+  switch (b) {
+    case SdaBranch::kLowSuccess: return "E<=delta";
+    case SdaBranch::kAligned: return "aligned";
+    case SdaBranch::kThreat: return "threat";
+    case SdaBranch::kNoThreat: return "no_threat";
+  }
+  return "?";
+}
+
+// Algorithm 1.
+Skill sda(double e, bool aligned, bool threat, double delta, SdaBranch* branch) {
+  SdaBranch b;
+  Skill s;
+  if (e <= delta) {
+    b = SdaBranch::kLowSuccess;  // low success probability: move the ball to target location
+    s = Skill::kDribbleMove;
+  } else if (aligned) {
+    b = SdaBranch::kAligned;  // kick if aligned
+    s = Skill::kKick;
+  } else if (threat) {
+    b = SdaBranch::kThreat;  // dribble the ball before an opponent steals it
+    s = Skill::kDribbleRotate;
+  } else {
+    b = SdaBranch::kNoThreat;  // we have time to align nicely
+    s = Skill::kAlignNonDribbling;
+  }
+  if (branch) *branch = b;
+  return s;
+}
+
+PassEvaluation evaluate_target(const world::WorldFrame& frame, const world::RobotState& rho,
+                               const Target& target, const SkillsConfig& cfg) {
+  const Vec2 ball = frame.ball ? frame.ball->pos : rho.pos;
+  if (target.kind == TargetKind::kShot) return evaluate_shot(frame, rho.team, ball, cfg);
+  return evaluate_pass(frame, rho.team, ball, target.point, cfg);
+}
+
+std::optional<Decision> decide(const world::WorldFrame& frame, const world::RobotState& rho,
+                               const Target& target, const SkillsConfig& cfg) {
+  if (!frame.ball) return std::nullopt;
+  const Vec2 ball = frame.ball->pos;
+  Decision d;
+  d.target = target;
+  d.evaluation = evaluate_target(frame, rho, target, cfg);
+  // A shot's pt is where E aims it.
+  if (target.kind == TargetKind::kShot) d.target.point = d.evaluation.aim_point;
+  d.alignment = alignment(rho, ball, d.target.point, cfg);
+  d.threat = possession_threat(frame, rho, ball, cfg);
+  d.skill = sda(d.evaluation.e, d.alignment.aligned, d.threat.threat, cfg.delta, &d.branch);
+  return d;
+}
+
+}  // namespace skillscope::skills

@@ -1,0 +1,58 @@
+#include "core/skills/target.h"
+
+#include <algorithm>
+
+#include "core/skills/pass_evaluation.h"
+
+namespace skillscope::skills {
+
+const char* target_kind_name(TargetKind k) {
+  switch (k) {
+    case TargetKind::kPass: return "pass";
+    case TargetKind::kShot: return "shot";
+    case TargetKind::kPoint: return "point";
+  }
+  return "point";
+}
+
+std::optional<Target> PlannerTargets::target(const world::WorldFrame& frame,
+                                             const world::RobotState& rho,
+                                             const SkillsConfig& cfg) const {
+  if (!frame.ball) return std::nullopt;
+  const Vec2 ball = frame.ball->pos;
+  const PassEvaluation shot = evaluate_shot(frame, rho.team, ball, cfg);
+  Target best{shot.aim_point, TargetKind::kShot, std::nullopt};
+  double best_e = shot.e;
+  for (const auto& r : frame.robots) {
+    if (r.team != rho.team || r.id == rho.id) continue;
+    const double e = evaluate_pass(frame, rho.team, ball, r.pos, cfg).e;
+    if (e > best_e) {
+      best_e = e;
+      best = {r.pos, TargetKind::kPass, r.id};
+    }
+  }
+  return best;
+}
+
+HindsightTargets::HindsightTargets(std::vector<KickTarget> kicks, Duration horizon)
+    : kicks_(std::move(kicks)), horizon_(horizon) {
+  std::stable_sort(kicks_.begin(), kicks_.end(),
+                   [](const KickTarget& a, const KickTarget& b) { return a.time < b.time; });
+}
+
+std::optional<Target> HindsightTargets::target(const world::WorldFrame& frame,
+                                               const world::RobotState& rho,
+                                               const SkillsConfig& /*cfg*/) const {
+  auto it = std::lower_bound(kicks_.begin(), kicks_.end(), frame.time,
+                             [](const KickTarget& k, Timestamp t) { return k.time < t; });
+  if (it == kicks_.end() || it->time - frame.time > horizon_) return std::nullopt;
+  // The next kick was someone else's: rho lost the ball first, so it had no target.
+  if (it->team != rho.team || it->robot != rho.id) return std::nullopt;
+  const int side = attacked_goal_side(frame, rho.team);
+  if (in_goal_mouth(frame.field, side, it->target)) {
+    return Target{it->target, TargetKind::kShot, std::nullopt};
+  }
+  return Target{it->target, it->receiver ? TargetKind::kPass : TargetKind::kPoint, it->receiver};
+}
+
+}  // namespace skillscope::skills

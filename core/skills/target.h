@@ -1,0 +1,65 @@
+// The target pt of the ball carrier: from the planner (best E over teammates and the
+// goal) or in hindsight (the actual target of the robot's next kick in the log).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/common/time.h"
+#include "core/skills/geometry.h"
+#include "core/skills/skills_config.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::skills {
+
+enum class TargetKind : std::uint8_t { kPass, kShot, kPoint };
+const char* target_kind_name(TargetKind k);
+
+struct Target {
+  Vec2 point = Vec2::Zero();
+  TargetKind kind = TargetKind::kPoint;
+  std::optional<std::uint32_t> receiver;  // the teammate of a pass
+};
+
+// Where the ball carrier rho should move the ball in this frame; nullopt when unknown.
+class TargetProvider {
+ public:
+  virtual ~TargetProvider() = default;
+  virtual std::optional<Target> target(const world::WorldFrame& frame,
+                                       const world::RobotState& rho,
+                                       const SkillsConfig& cfg) const = 0;
+};
+
+// The best E(pt) over every teammate of rho (a pass to its position) and a shot on goal.
+// Ties go to the shot, then to the lower robot id.
+class PlannerTargets final : public TargetProvider {
+ public:
+  std::optional<Target> target(const world::WorldFrame& frame, const world::RobotState& rho,
+                               const SkillsConfig& cfg) const override;
+};
+
+// One kick seen in a log: when, by whom, and where the ball went.
+struct KickTarget {
+  Timestamp time;
+  world::TeamColor team = world::TeamColor::kYellow;
+  std::uint32_t robot = 0;
+  Vec2 target = Vec2::Zero();
+  std::optional<std::uint32_t> receiver;
+};
+
+// The target of the next kick at or after the frame's time, if rho makes it within
+// `horizon` (a kick by anyone else first means rho had no target). A target in the mouth
+// of the goal rho attacks is a shot; one with a receiver a pass.
+class HindsightTargets final : public TargetProvider {
+ public:
+  HindsightTargets(std::vector<KickTarget> kicks, Duration horizon);
+  std::optional<Target> target(const world::WorldFrame& frame, const world::RobotState& rho,
+                               const SkillsConfig& cfg) const override;
+
+ private:
+  std::vector<KickTarget> kicks_;  // sorted by time
+  Duration horizon_;
+};
+
+}  // namespace skillscope::skills
