@@ -6,6 +6,21 @@
 namespace skillscope::skills {
 namespace {
 
+// 1D: cover distance d from speed v (toward the point) without stopping at the end.
+double pass_through_time(double d, double v, const motion::Limits& lim) {
+  const double a = lim.a_max, vm = lim.v_max;
+  double t = 0;
+  if (v < 0) {  // moving away: stop first, which adds the distance drifted away
+    t = -v / a;
+    d += v * v / (2 * a);
+    v = 0;
+  }
+  v = std::min(v, vm);
+  const double d_acc = (vm * vm - v * v) / (2 * a);
+  if (d <= d_acc) return t + (-v + std::sqrt(v * v + 2 * a * d)) / a;
+  return t + (vm - v) / a + (d - d_acc) / vm;
+}
+
 std::vector<Vec2> opponents_of(const world::WorldFrame& frame, world::TeamColor team) {
   std::vector<Vec2> out;
   const world::TeamColor them = world::opponent(team);
@@ -29,7 +44,7 @@ void score_interception(const world::WorldFrame& frame, world::TeamColor team, c
     const double gap = off.norm();
     const double t_opp =
         gap <= reach ? 0.0
-                     : motion::time_to_reach(r.pos, r.vel, q + off * (reach / gap), cfg.opponent_limits);
+                     : interception_time(r.pos, r.vel, q + off * (reach / gap), cfg.opponent_limits);
     const double s = (q - ball).norm();
     const auto t_travel = cfg.ball_model.time_to_distance(ev.kick_speed, s);
     const double t_ball =
@@ -47,6 +62,15 @@ void score_interception(const world::WorldFrame& frame, world::TeamColor team, c
 }
 
 }  // namespace
+
+double interception_time(const Vec2& p0, const Vec2& v0, const Vec2& point,
+                         const motion::Limits& limits) {
+  const Vec2 d = point - p0;
+  const double dist = d.norm();
+  if (dist < 1e-12) return 0.0;
+  const double through = pass_through_time(dist, v0.dot(d) / dist, limits);
+  return std::min(through, motion::time_to_reach(p0, v0, point, limits));
+}
 
 OpenAngle widest_open_angle(const Vec2& from, double center, double half_window,
                             double max_distance, const std::vector<Vec2>& blockers,

@@ -37,6 +37,13 @@ struct PassEvaluation {
   Vec2 aim_point = Vec2::Zero();
 };
 
+// Time for an opponent at (p0, v0) to get to `point`: the smaller of the bang-bang time
+// to rest there (motion::time_to_reach) and the time to pass through it along the straight
+// line, accelerating from the velocity component toward it (an interceptor need not stop;
+// the sideways component is ignored, which favours the opponent).
+double interception_time(const Vec2& p0, const Vec2& v0, const Vec2& point,
+                         const motion::Limits& limits);
+
 // A pass from `ball` to `target` by a robot of `team`.
 PassEvaluation evaluate_pass(const world::WorldFrame& frame, world::TeamColor team,
                              const Vec2& ball, const Vec2& target, const SkillsConfig& cfg);

@@ -1,0 +1,146 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/skills/rrt.h"
+#include "core/skills/skills.h"
+#include "tests/core/skills/skills_test_frames.h"
+
+namespace skillscope::skills {
+namespace {
+
+using testing::carrier_pos;
+using testing::FrameBuilder;
+using world::TeamColor;
+
+struct Carrier {
+  world::WorldFrame frame;
+  world::RobotState rho;
+};
+
+Carrier carrier_facing(double heading, FrameBuilder fb = FrameBuilder({0, 0})) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  const Vec2 ball = fb.build().ball->pos;
+  auto f = fb.yellow(0, carrier_pos(ball, heading, cfg), heading).build();
+  return {f, testing::robot_of(f, TeamColor::kYellow, 0)};
+}
+
+TEST(DribbleMove, TurnBeyondAlphaRotatesInPlaceTowardP1) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0);
+  SkillState st;
+  Rng rng(1);
+  const auto c = dribble_move(f, rho, {0, 2.5}, cfg, st, rng);  // 90 deg to the left
+  EXPECT_NEAR((c.target_location - rho.pos).norm(), 0, 1e-12);
+  ASSERT_TRUE(c.angular_velocity);
+  EXPECT_GT(*c.angular_velocity, 0);  // the short way: CCW
+  EXPECT_NEAR(*c.angular_velocity, cfg.turn_in_place_omega, 1e-12);
+  EXPECT_NEAR(c.target_angle, std::atan2(2.5 - rho.pos.y(), 0 - rho.pos.x()), 1e-9);
+  EXPECT_TRUE(c.dribbler);
+}
+
+TEST(DribbleMove, TurningThreatOnTheShortSideMakesItTurnTheOtherWay) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.0, 0.3}));
+  ASSERT_TRUE(turning_threat(f, rho, +1, cfg));
+  ASSERT_FALSE(turning_threat(f, rho, -1, cfg));
+  SkillState st;
+  Rng rng(1);
+  const auto c = dribble_move(f, rho, {0, 3}, cfg, st, rng);
+  ASSERT_TRUE(c.angular_velocity);
+  EXPECT_LT(*c.angular_velocity, 0);  // CW, away from the opponent on the left
+  EXPECT_NEAR((c.target_location - rho.pos).norm(), 0, 1e-12);
+}
+
+TEST(DribbleMove, ThreatsOnBothSidesKeepTheShortWay) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.0, 0.3}).blue(6, {0.0, -0.3}));
+  SkillState st;
+  Rng rng(1);
+  const auto c = dribble_move(f, rho, {0, 3}, cfg, st, rng);
+  ASSERT_TRUE(c.angular_velocity);
+  EXPECT_GT(*c.angular_velocity, 0);
+}
+
+TEST(DribbleMove, DistantOpponentIsNoTurningThreat) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.0, 0.8}));
+  EXPECT_FALSE(turning_threat(f, rho, +1, cfg));
+}
+
+TEST(DribbleMove, SmallTurnStepsToP1TurningByGamma) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0);
+  SkillState st;
+  Rng rng(1);
+  const Vec2 target(3, 0.5);
+  const auto c = dribble_move(f, rho, target, cfg, st, rng);
+  ASSERT_FALSE(c.path.empty());
+  EXPECT_NEAR((c.target_location - c.path.front()).norm(), 0, 1e-12);
+  const double p1_angle = std::atan2(c.path.front().y() - rho.pos.y(), c.path.front().x() - rho.pos.x());
+  EXPECT_LT(std::abs(p1_angle), cfg.alpha);
+  EXPECT_NEAR(c.target_angle, p1_angle * cfg.gamma, 1e-9);  // turns toward P1, by gamma
+  EXPECT_GT(c.target_angle, 0);
+  EXPECT_FALSE(c.angular_velocity);
+}
+
+TEST(DribbleMove, WithinDMinOfP1RotatesInPlace) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0);
+  SkillState st;
+  Rng rng(1);
+  const Vec2 target = rho.pos + Vec2(0.0, 0.5 * cfg.d_min);
+  const auto c = dribble_move(f, rho, target, cfg, st, rng);
+  EXPECT_NEAR((c.target_location - rho.pos).norm(), 0, 1e-12);
+}
+
+TEST(DribbleMove, LostBallMeansAPathToTheBall) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  // Ball 1 m behind the robot with an opponent between them.
+  auto f = FrameBuilder({-1, 0}).yellow(0, {0, 0}, 0).blue(3, {-0.5, 0.0}).build();
+  const auto& rho = testing::robot_of(f, TeamColor::kYellow, 0);
+  SkillState st;
+  Rng rng(3);
+  const auto c = dribble_move(f, rho, {3, 0}, cfg, st, rng);
+  ASSERT_FALSE(c.path.empty());
+  EXPECT_LT((c.path.back() - Vec2(-1, 0)).norm(), cfg.dribble_radius() + cfg.rrt_goal_tolerance + 1e-9);
+  const RrtProblem pr = make_rrt_problem(f, rho, c.path.back(), cfg);
+  Vec2 from = rho.pos;
+  for (const Vec2& p : c.path) {
+    EXPECT_TRUE(pr.segment_free(from, p));
+    from = p;
+  }
+  EXPECT_NEAR(c.target_angle, M_PI, 1e-9);  // faces the ball
+  EXPECT_TRUE(c.dribbler);
+}
+
+TEST(DribbleMove, PathAvoidsOpponentsBetweenBallAndTarget) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(1, {1.0, 0.0}).blue(2, {1.0, 0.4}).blue(3, {1.0, -0.4}));
+  SkillState st;
+  Rng rng(11);
+  const auto c = dribble_move(f, rho, {2.5, 0}, cfg, st, rng);
+  ASSERT_GE(c.path.size(), 2u);
+  const RrtProblem pr = make_rrt_problem(f, rho, {2.5, 0}, cfg);
+  Vec2 from = rho.pos;
+  for (const Vec2& p : c.path) {
+    EXPECT_TRUE(pr.segment_free(from, p));
+    from = p;
+  }
+  EXPECT_NEAR((c.path.back() - Vec2(2.5, 0)).norm(), 0, 1e-9);
+  EXPECT_FALSE(st.waypoint_cache.empty());  // ERRT remembers the detour
+}
+
+TEST(DribbleMove, NoBallHoldsPosition) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto f = FrameBuilder().yellow(0, {1, 1}, 0.3).no_ball().build();
+  SkillState st;
+  Rng rng(1);
+  const auto c = dribble_move(f, f.robots[0], {3, 0}, cfg, st, rng);
+  EXPECT_NEAR((c.target_location - Vec2(1, 1)).norm(), 0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.target_angle, 0.3);
+  EXPECT_TRUE(c.path.empty());
+}
+
+}  // namespace
+}  // namespace skillscope::skills
