@@ -1,5 +1,6 @@
 add_executable(skillscope
   main.cpp
+  commands/config_command.cpp
   commands/cut_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp)

@@ -1,6 +1,7 @@
 target_sources(core_tests PRIVATE
   alignment_test.cpp
   config_test.cpp
+  decision_run_test.cpp
   determinism_test.cpp
   dribble_move_test.cpp
   pass_evaluation_test.cpp

@@ -99,10 +99,10 @@ TEST(ConfigHash, AnyChangedValueChangesTheHash) {
   EXPECT_NE(config_hash(*a), config_hash(*c));
 }
 
-TEST(ConfigHash, IsStableAcrossRuns) {
-  // Pinned: a changed value means the canonical serialization or a default changed,
-  // which must be a deliberate decision (results carry this hash).
-  EXPECT_EQ(config_hash_hex(config::Config()), config_hash_hex(config::Config()));
+TEST(ConfigHash, DefaultHashIsPinned) {
+  // Results carry this hash: a new value means a default or the canonical serialization
+  // changed, which must be deliberate (update docs/skills.md with it).
+  EXPECT_EQ(config_hash_hex(config::Config()), "fe34626b9f0a09fd");
   EXPECT_EQ(config_hash(config::Config()), config_hash(with_defaults(config::Config())));
 }
 

@@ -1,0 +1,59 @@
+// Replays the SDA and the chosen skill on every frame of a stream that has a ball
+// carrier: the engine behind `skillscope decisions`.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "core/common/time.h"
+#include "core/skills/sda.h"
+#include "core/skills/skill.h"
+#include "core/skills/skills_config.h"
+#include "core/skills/target.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::skills {
+
+// Frames in production order; writes the next into `out` and returns false at the end.
+using FrameSource = std::function<bool(world::WorldFrame& out)>;
+
+// The robot closest to the ball when its centre is within carrier_max_distance.
+std::optional<const world::RobotState*> find_ball_carrier(const world::WorldFrame& frame,
+                                                          const SkillsConfig& cfg);
+
+struct DecisionRow {
+  std::uint64_t frame_index = 0;
+  Timestamp time;
+  double t_rel = 0;  // s since the origin (DecisionRunOptions::origin)
+  world::TeamColor team = world::TeamColor::kYellow;
+  std::uint32_t robot = 0;
+  Decision decision;
+  SkillCommand command;
+};
+
+struct DecisionRunOptions {
+  std::optional<world::TeamColor> team;  // nullopt: both
+  std::optional<double> from_s, to_s;    // window on t_rel, inclusive
+  unsigned jobs = 1;
+  // The origin of t_rel, asked once the first frame is read (a log's first record time);
+  // unset: the first frame's time.
+  std::function<Timestamp(const world::WorldFrame& first)> origin;
+};
+
+struct DecisionRunStats {
+  std::uint64_t frames = 0;          // frames read
+  std::uint64_t carrier_frames = 0;  // with a carrier of a selected team, in the window
+  std::uint64_t rows = 0;            // with a target as well
+};
+
+// Calls `sink` for every decision in frame order. Frames are cut into chunks of
+// chunk_frames by frame index; each chunk starts with fresh SkillStates (the D_M waypoint
+// cache), and every random draw is seeded from (seed, frame index, robot), so the output
+// is the same for any `jobs` and for any window. `targets` is called from several
+// threads when jobs > 1 and must be safe for concurrent const calls.
+DecisionRunStats run_decisions(const FrameSource& source, const TargetProvider& targets,
+                               const SkillsConfig& cfg, const DecisionRunOptions& options,
+                               const std::function<void(const DecisionRow&)>& sink);
+
+}  // namespace skillscope::skills
