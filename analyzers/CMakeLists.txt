@@ -1,5 +1,6 @@
 # Streaming analyses over WorldFrames. No Qt, no protobuf types in the public headers.
 add_library(skillscope_analyzers STATIC
+  config_from_proto.cpp
   episode_tracker.cpp
   events.cpp
   field_sides.cpp

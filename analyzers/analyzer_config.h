@@ -51,10 +51,9 @@ struct PassConfig {
 struct ObservedSkillConfig {
   double kick_at_once = 0.3;       // s from gaining the ball to the kick: K
   double contact_distance = 0.115; // m centre to ball with the ball ahead: on the dribbler
-  double contact_angle = 0.79;     // rad (45 deg) either side of the heading
+  double contact_angle = 0.7853981633974483;  // rad (45 deg) either side of the heading
   double contact_fraction = 0.6;   // share of the episode in contact to count as dribbling
   double move_distance = 0.3;      // m of ball displacement that makes dribbling D_M
-  double min_rotation = 0.35;      // rad (20 deg) of heading change for D_R
 };
 
 struct AnalyzerConfig {

@@ -1,5 +1,6 @@
 # One test executable for skillscope::analyzers.
 add_executable(analyzers_tests
+  config_from_proto_test.cpp
   grsim_accuracy_test.cpp
   kick_detector_test.cpp
   match_analyzer_test.cpp

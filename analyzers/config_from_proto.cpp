@@ -1,0 +1,94 @@
+#include "analyzers/config_from_proto.h"
+
+#include <cmath>
+#include <vector>
+
+namespace skillscope::analyzers {
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct Check {
+  const char* field;
+  double value, lo, hi;
+};
+}  // namespace
+
+Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::string& source) {
+  const auto& p = c.possession();
+  const auto& k = c.kick();
+  const auto& s = c.pass();
+  const auto& o = c.observed();
+  const std::vector<Check> checks = {
+      {"analyzers.possession.near_margin", p.near_margin(), 0, 1},
+      {"analyzers.possession.far_margin", p.far_margin(), p.near_margin(), 2},
+      {"analyzers.possession.hold_time", p.hold_time(), 0, 10},
+      {"analyzers.possession.release_time", p.release_time(), 0, 60},
+      {"analyzers.possession.max_ball_height", p.max_ball_height(), 0, 5},
+      {"analyzers.possession.robot_radius", p.robot_radius(), 0.01, 0.5},
+      {"analyzers.possession.ball_radius", p.ball_radius(), 0.001, 0.2},
+      {"analyzers.possession.steal_time", p.steal_time(), 0, 60},
+      {"analyzers.possession.steal_tolerance", p.steal_tolerance(), 0, 0.5},
+      {"analyzers.kick.window", k.window(), 0.01, 1},
+      {"analyzers.kick.speed_window", k.speed_window(), k.window(), 2},
+      {"analyzers.kick.start_radius", k.start_radius(), 0.05, 1},
+      {"analyzers.kick.end_radius", k.end_radius(), k.start_radius(), 2},
+      {"analyzers.kick.min_speed", k.min_speed(), 0, 20},
+      {"analyzers.kick.recede_tolerance", k.recede_tolerance(), 0, 0.1},
+      {"analyzers.kick.chip_height", k.chip_height(), 0, 1},
+      {"analyzers.kick.min_ahead", k.min_ahead(), 0, 1},
+      {"analyzers.kick.lateral", k.lateral(), 0, 1},
+      {"analyzers.kick.lateral_per_m", k.lateral_per_m(), 0, 5},
+      {"analyzers.kick.min_separation", k.min_separation(), 0, 5},
+      {"analyzers.pass.receive_radius", s.receive_radius(), 0.05, 1},
+      {"analyzers.pass.kicker_grace", s.kicker_grace(), 0, 5},
+      {"analyzers.pass.stop_speed", s.stop_speed(), 0, 5},
+      {"analyzers.pass.stop_time", s.stop_time(), 0, 10},
+      {"analyzers.pass.min_length", s.min_length(), 0, 5},
+      {"analyzers.pass.max_duration", s.max_duration(), 0.1, 60},
+      {"analyzers.pass.goal_event_window", s.goal_event_window(), 0, 60},
+      {"analyzers.pass.shot_margin", s.shot_margin(), 0, 2},
+      {"analyzers.pass.lane_width", s.lane_width(), 0, 3},
+      {"analyzers.observed.kick_at_once", o.kick_at_once(), 0, 10},
+      {"analyzers.observed.contact_distance", o.contact_distance(), 0.05, 0.5},
+      {"analyzers.observed.contact_angle_deg", o.contact_angle_deg(), 0, 180},
+      {"analyzers.observed.contact_fraction", o.contact_fraction(), 0, 1},
+      {"analyzers.observed.move_distance", o.move_distance(), 0, 10},
+  };
+  for (const auto& ch : checks) {
+    if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
+      return Error{source, std::nullopt,
+                   std::string(ch.field) + " = " + std::to_string(ch.value) + " is outside [" +
+                       std::to_string(ch.lo) + ", " + std::to_string(ch.hi) + "]"};
+    }
+  }
+  return Status::Ok();
+}
+
+AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
+  AnalyzerConfig a;
+  const auto& p = c.possession();
+  a.possession = {p.near_margin(), p.far_margin(), p.hold_time(), p.release_time(), p.max_ball_height(),
+                  p.robot_radius(), p.ball_radius(), p.steal_time(), p.steal_tolerance()};
+  const auto& k = c.kick();
+  a.kick.window = k.window();
+  a.kick.speed_window = k.speed_window();
+  a.kick.start_radius = k.start_radius();
+  a.kick.end_radius = k.end_radius();
+  a.kick.min_speed = k.min_speed();
+  a.kick.recede_tolerance = k.recede_tolerance();
+  a.kick.chip_height = k.chip_height();
+  a.kick.min_ahead = k.min_ahead();
+  a.kick.lateral = k.lateral();
+  a.kick.lateral_per_m = k.lateral_per_m();
+  a.kick.min_separation = k.min_separation();
+  const auto& s = c.pass();
+  a.pass = {s.receive_radius(), s.kicker_grace(), s.stop_speed(), s.stop_time(), s.min_length(),
+            s.max_duration(), s.goal_event_window(), s.shot_margin(), s.lane_width()};
+  const auto& o = c.observed();
+  a.observed = {o.kick_at_once(), o.contact_distance(), o.contact_angle_deg() * kDeg, o.contact_fraction(),
+                o.move_distance()};
+  a.only_running_play = c.only_running_play();
+  return a;
+}
+
+}  // namespace skillscope::analyzers
