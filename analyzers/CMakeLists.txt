@@ -9,6 +9,7 @@ add_library(skillscope_analyzers STATIC
   match_analyzer.cpp
   pass_tracker.cpp
   possession.cpp
+  skill_replay.cpp
   report/stats_format.cpp
   store/content_hash.cpp
   store/database.cpp

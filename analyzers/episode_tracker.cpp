@@ -39,8 +39,8 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
     o.ep.set_piece = set_piece;
     o.ball_start = o.ball_last = f.ball->pos;
     if (auto r = f.robot(holder->team, holder->id)) o.heading_start = (*r)->heading;
-    if (evaluate_) evaluate_(f, o.ep);
-    open_ = o;
+    o.start_frame = f;
+    open_ = std::move(o);
   }
   if (open_ && f.ball) {
     Open& o = *open_;
@@ -74,7 +74,7 @@ void EpisodeTracker::close(Timestamp now) {
   o.ep.ball_displacement = (o.ball_last - o.ball_start).norm();
   o.ep.end_reason = EpisodeEnd::kLost;
   o.ep.observed = classify(o.ep, cfg_);
-  closed_.push_back({o.ep, now, true});
+  closed_.push_back({o.ep, std::move(o.start_frame), now, true});
   open_.reset();
 }
 
@@ -116,7 +116,10 @@ std::vector<PossessionEpisode> EpisodeTracker::take_done() {
   // Keep start order: release only the leading episodes that are complete.
   std::size_t n = 0;
   while (n < closed_.size() && !closed_[n].awaiting_pass) ++n;
-  for (std::size_t i = 0; i < n; ++i) out.push_back(std::move(closed_[i].ep));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evaluate_) evaluate_(closed_[i].start_frame, closed_[i].ep);
+    out.push_back(std::move(closed_[i].ep));
+  }
   closed_.erase(closed_.begin(), closed_.begin() + static_cast<std::ptrdiff_t>(n));
   return out;
 }

@@ -11,8 +11,9 @@
 
 namespace skillscope::analyzers {
 
-// Called when an episode opens, with the frame it opens on: fills the threat and SDA
-// fields of the episode (the skills replay), or leaves them empty.
+// Called once an episode's outcome is known, with the frame the episode opened on: fills
+// its threat and SDA fields (the skills replay, which may use the episode's kick as the
+// hindsight target), or leaves them empty.
 using EpisodeEvaluator = std::function<void(const world::WorldFrame&, PossessionEpisode&)>;
 
 class EpisodeTracker {
@@ -34,6 +35,7 @@ class EpisodeTracker {
  private:
   struct Open {
     PossessionEpisode ep;
+    world::WorldFrame start_frame;
     int frames = 0, contact_frames = 0;
     Eigen::Vector2d ball_start, ball_last;
     double heading_start = 0, last_orbit = 0;
@@ -41,6 +43,7 @@ class EpisodeTracker {
   };
   struct Closed {
     PossessionEpisode ep;
+    world::WorldFrame start_frame;
     Timestamp closed_at;
     bool awaiting_pass = false;
   };

@@ -18,9 +18,9 @@ const char* to_string(PassOutcome o) {
 const char* to_string(ObservedSkill s) {
   switch (s) {
     case ObservedSkill::kKick: return "K";
-    case ObservedSkill::kAlignNonDribbling: return "AnotD";
-    case ObservedSkill::kDribblingRotate: return "DR";
-    case ObservedSkill::kDribblingMove: return "DM";
+    case ObservedSkill::kAlignNonDribbling: return "A_ND";
+    case ObservedSkill::kDribblingRotate: return "D_R";
+    case ObservedSkill::kDribblingMove: return "D_M";
     case ObservedSkill::kNone: return "none";
   }
   return "none";

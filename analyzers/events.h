@@ -55,7 +55,7 @@ struct StealEvent {
 };
 
 enum class ObservedSkill { kKick, kAlignNonDribbling, kDribblingRotate, kDribblingMove, kNone };
-const char* to_string(ObservedSkill s);  // "K", "AnotD", "DR", "DM", "none"
+const char* to_string(ObservedSkill s);  // "K", "A_ND", "D_R", "D_M", "none"
 
 enum class EpisodeEnd { kKicked, kLost, kStopped };
 const char* to_string(EpisodeEnd e);
@@ -72,10 +72,14 @@ struct PossessionEpisode {
   double orbit_angle = 0;        // rad the robot travelled around the ball
   std::optional<PassEvent> pass; // the kick that ended it, once resolved
   bool set_piece = false;
-  // Filled by the skills replay when available: threat at the start, SDA choices.
+  // Filled by the skills replay when available, on the episode's first frame: the threat
+  // P (eq. 2) and the SDA's choice for the hindsight target (the episode's own kick) and
+  // for the planner's target. sda_skill is the hindsight choice where the episode ended
+  // in a kick, else the planner's.
   std::optional<bool> threat_at_start;
-  std::optional<std::string> sda_skill;
-  std::optional<double> e_at_start, d_rho_at_start, d_t_at_start;
+  std::optional<double> d_rho_at_start, d_t_at_start;
+  std::optional<std::string> sda_skill, sda_skill_planner, sda_skill_hindsight;
+  std::optional<double> e_at_start, e_planner, e_hindsight;
 };
 
 struct ThreatEpisode {

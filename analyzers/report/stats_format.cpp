@@ -38,9 +38,9 @@ std::string latex_escape(const std::string& s) {
 }
 
 const char* latex_skill(const std::string& s) {
-  if (s == "AnotD") return "$A\\neg D$";
-  if (s == "DR") return "$D_R$";
-  if (s == "DM") return "$D_M$";
+  if (s == "A_ND") return "$A\\neg D$";
+  if (s == "D_R") return "$D_R$";
+  if (s == "D_M") return "$D_M$";
   return "$K$";
 }
 

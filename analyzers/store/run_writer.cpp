@@ -97,14 +97,15 @@ Result<std::int64_t> insert_run(Database& db, const LogRecord& log, const RunRec
   }
   PREPARE(add_episode, "INSERT INTO episodes(run_id, team, robot, start_t_ns, end_t_ns, end_reason, observed_skill, "
                        "contact_fraction, ball_displacement, heading_change, orbit_angle, set_piece, threat_at_start, "
-                       "sda_skill, e_at_start, d_rho, d_t, pass_id) "
-                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
+                       "sda_skill, e_at_start, d_rho, d_t, pass_id, sda_skill_planner, e_planner, sda_skill_hindsight, e_hindsight) "
+                       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22)");
   for (const auto& e : r.episodes) {
     add_episode.bind(1, run_id).bind(2, team_text(e.robot.team)).bind(3, e.robot.id).bind(4, e.start.ns())
         .bind(5, e.end.ns()).bind(6, to_string(e.end_reason)).bind(7, to_string(e.observed))
         .bind(8, e.contact_fraction).bind(9, e.ball_displacement).bind(10, e.heading_change)
         .bind(11, e.orbit_angle).bind(12, e.set_piece).bind(13, e.threat_at_start).bind(14, e.sda_skill)
-        .bind(15, e.e_at_start).bind(16, e.d_rho_at_start).bind(17, e.d_t_at_start);
+        .bind(15, e.e_at_start).bind(16, e.d_rho_at_start).bind(17, e.d_t_at_start)
+        .bind(19, e.sda_skill_planner).bind(20, e.e_planner).bind(21, e.sda_skill_hindsight).bind(22, e.e_hindsight);
     if (e.pass) {
       if (auto pid = pass_ids.find(kick_key(e.pass->kick)); pid != pass_ids.end()) add_episode.bind(18, pid->second);
     }

@@ -91,6 +91,8 @@ CREATE TABLE episodes (
   threat_at_start INTEGER,
   sda_skill TEXT,
   e_at_start REAL, d_rho REAL, d_t REAL,
+  sda_skill_planner TEXT, e_planner REAL,
+  sda_skill_hindsight TEXT, e_hindsight REAL,
   pass_id INTEGER REFERENCES passes(id) ON DELETE SET NULL
 );
 CREATE TABLE frame_decisions (

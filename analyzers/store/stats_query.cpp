@@ -4,7 +4,7 @@
 
 namespace skillscope::analyzers::store {
 namespace {
-constexpr std::array<const char*, 4> kSkills = {"K", "AnotD", "DR", "DM"};
+constexpr std::array<const char*, 4> kSkills = {"K", "A_ND", "D_R", "D_M"};
 }
 
 Result<std::vector<MatchStats>> query_stats(Database& db, const StatsFilter& filter) {

@@ -10,7 +10,7 @@
 namespace skillscope::analyzers::store {
 
 struct SkillStats {
-  std::string skill;  // K, AnotD, DR, DM
+  std::string skill;  // K, A_ND, D_R, D_M
   int uses_success = 0, uses_total = 0;
   int threat_pass_success = 0, threat_pass_total = 0;
   int threat_unknown = 0;  // episodes whose threat at start was not evaluated
@@ -28,7 +28,7 @@ struct MatchFigures {
 struct TeamStats {
   std::string color;  // yellow | blue
   std::string name;
-  std::vector<SkillStats> skills;  // in the order K, AnotD, DR, DM
+  std::vector<SkillStats> skills;  // in the order K, A_ND, D_R, D_M
   std::optional<Agreement> agreement;
   MatchFigures figures;
 };

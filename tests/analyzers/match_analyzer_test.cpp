@@ -221,3 +221,44 @@ TEST(MatchAnalyzer, EvaluatorSeesTheEpisodeStartFrame) {
 
 }  // namespace
 }  // namespace skillscope::analyzers
+
+#include "analyzers/skill_replay.h"
+#include "skillscope_config.pb.h"
+
+namespace skillscope::analyzers {
+namespace {
+
+TEST(SkillReplay, OpponentPressingAtTheStartIsAThreatAndTheSdaChoiceIsRecorded) {
+  testing::ScriptedScene s;
+  s.add(world::TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(world::TeamColor::kBlue, 2, {2, 1.5}, kPi);
+  s.add(world::TeamColor::kYellow, 7, {0.3, 0.05}, kPi);  // right at the ball
+  s.set_catcher(world::TeamColor::kBlue, 2, true);
+  s.attach(world::TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  auto r = analyze(frames, make_skill_evaluator(skills::SkillsConfig::from_proto(config::SkillsConfig{})));
+  ASSERT_FALSE(r.episodes.empty());
+  const auto& e = r.episodes[0];
+  ASSERT_TRUE(e.threat_at_start);
+  EXPECT_TRUE(*e.threat_at_start);
+  ASSERT_TRUE(e.d_t_at_start);
+  EXPECT_NEAR(*e.d_t_at_start, 0.21, 0.02);
+  ASSERT_TRUE(e.sda_skill_planner);
+  EXPECT_EQ(e.sda_skill, e.sda_skill_planner);  // no kick: no hindsight target
+}
+
+TEST(SkillReplay, FreeCarrierIsNoThreat) {
+  testing::ScriptedScene s;
+  s.add(world::TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(world::TeamColor::kYellow, 7, {-3, 2}, 0);
+  s.attach(world::TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  auto r = analyze(frames, make_skill_evaluator(skills::SkillsConfig::from_proto(config::SkillsConfig{})));
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_FALSE(*r.episodes[0].threat_at_start);
+}
+
+}  // namespace
+}  // namespace skillscope::analyzers

@@ -51,8 +51,8 @@ AnalysisResult sample_result() {
   e1.pass = pass_of(e1, PassOutcome::kCompleted, RobotRef{TeamColor::kBlue, 2});
   e2.pass = pass_of(e2, PassOutcome::kIntercepted, RobotRef{TeamColor::kYellow, 4});
   e4.pass = pass_of(e4, PassOutcome::kIntercepted, RobotRef{TeamColor::kBlue, 1});
-  e1.sda_skill = "DM";
-  e2.sda_skill = "DR";
+  e1.sda_skill = "D_M";
+  e2.sda_skill = "D_R";
   for (auto* e : {&e1, &e2, &e4}) {
     r.kicks.push_back(e->pass->kick);
     r.passes.push_back(*e->pass);
@@ -75,7 +75,7 @@ TEST(Store, Table1CountsUsesAndThreatenedPassesPerObservedSkill) {
   const auto& blue = (*stats)[0].teams[1];
   EXPECT_EQ(blue.name, "CMDragons");
   const auto& dm = blue.skills[3];
-  EXPECT_EQ(dm.skill, "DM");
+  EXPECT_EQ(dm.skill, "D_M");
   EXPECT_EQ(dm.uses_success, 2);
   EXPECT_EQ(dm.uses_total, 2);
   EXPECT_EQ(dm.threat_pass_success, 1);
@@ -184,11 +184,11 @@ TEST(StatsFormat, MarkdownShowsTheTable1LayoutAndLatexEscapes) {
   auto s = query_stats(*db, {});
   const std::string md = report::format_stats(*s, report::Format::kMarkdown);
   EXPECT_NE(md.find("| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| DM | 2/2 | 1/2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| D_M | 2/2 | 1/2 |"), std::string::npos) << md;
   const std::string tex = report::format_stats(*s, report::Format::kLatex);
   EXPECT_NE(tex.find("$D_M$ & 2/2 & 1/2"), std::string::npos) << tex;
   const std::string csv = report::format_stats(*s, report::Format::kCsv);
-  EXPECT_NE(csv.find("/logs/final.log.gz,blue,CMDragons,DM,2,2,1,2,1"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("/logs/final.log.gz,blue,CMDragons,D_M,2,2,1,2,1"), std::string::npos) << csv;
   const std::string json = report::format_stats(*s, report::Format::kJson);
   EXPECT_NE(json.find("\"uses_total\": 2"), std::string::npos);
   EXPECT_FALSE(report::parse_format("xml"));
