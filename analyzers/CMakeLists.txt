@@ -10,6 +10,7 @@ add_library(skillscope_analyzers STATIC
   pass_tracker.cpp
   possession.cpp
   skill_replay.cpp
+  threat_tracker.cpp
   report/stats_format.cpp
   store/content_hash.cpp
   store/database.cpp

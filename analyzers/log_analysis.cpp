@@ -1,6 +1,8 @@
 #include "analyzers/log_analysis.h"
 
+#include "analyzers/skill_replay.h"
 #include "analyzers/store/content_hash.h"
+#include "analyzers/threat_tracker.h"
 #include "core/world/world_stream.h"
 
 namespace skillscope::analyzers {
@@ -18,10 +20,13 @@ Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions opti
   };
   auto stream = world::WorldStream::open(path, options.world);
   if (!stream) return stream.error();
-  MatchAnalyzer analyzer(options.config, options.evaluator);
+  MatchAnalyzer analyzer(options.config, options.skills ? make_skill_evaluator(*options.skills) : EpisodeEvaluator{});
+  std::optional<ThreatTracker> threats;
+  if (options.skills) threats.emplace(*options.skills, options.frame_decisions);
   std::optional<Timestamp> first, last;
   while (auto f = stream->next()) {
     analyzer.on_frame(*f);
+    if (threats && (!options.config.only_running_play || !f->referee.known || f->referee.running)) threats->update(*f);
     if (options.on_frame) options.on_frame(*f);
     if (!first) first = f->time;
     last = f->time;
@@ -32,6 +37,11 @@ Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions opti
   }
   analyzer.finish();
   out.result = analyzer.result();
+  if (threats) {
+    threats->finish();
+    out.threats = std::move(threats->episodes());
+    out.decisions = std::move(threats->decisions());
+  }
   out.complete = stream->complete();
   out.log.duration_s = first ? (*last - *first).to_seconds() : 0.0;
   return out;

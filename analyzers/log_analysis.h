@@ -2,12 +2,14 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analyzers/analyzer_config.h"
 #include "analyzers/match_analyzer.h"
 #include "analyzers/store/run_writer.h"
+#include "core/skills/skills_config.h"
 #include "core/common/result.h"
 #include "core/world/world_options.h"
 
@@ -16,7 +18,10 @@ namespace skillscope::analyzers {
 struct LogAnalysisOptions {
   AnalyzerConfig config;
   world::WorldOptions world;
-  EpisodeEvaluator evaluator;  // threat and SDA at each episode's start; may be empty
+  // With the skills engine's config: the threat and SDA replay on every episode, and
+  // threat episodes of every carrier; without it those columns stay empty.
+  std::optional<skills::SkillsConfig> skills;
+  bool frame_decisions = false;  // also the SDA decision on every carrier frame
   // Called on every frame after the analyzers saw it (per-frame decisions, progress).
   std::function<void(const world::WorldFrame&)> on_frame;
 };
@@ -24,6 +29,8 @@ struct LogAnalysisOptions {
 struct LogAnalysis {
   store::LogRecord log;
   AnalysisResult result;
+  std::vector<ThreatEpisode> threats;
+  std::vector<store::FrameDecisionRow> decisions;
   bool complete = true;         // false when the log ended in a fault
   std::vector<Error> problems;  // everything reported while reading
 };

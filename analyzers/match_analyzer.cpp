@@ -31,7 +31,10 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   const double dt = last_time_ ? (f.time - *last_time_).to_seconds() : 0.0;
   last_time_ = f.time;
   if (!running) {
-    if (was_running_) stop_play();
+    if (was_running_) {
+      passes_.update(f);  // the stopping message may carry the goal event that confirms a goal
+      stop_play();
+    }
     was_running_ = false;
     return;
   }

@@ -31,8 +31,9 @@ void PossessionTracker::update_steal(world::TeamColor c, Timestamp now) {
   }
   if (!s.steal_since) {
     s.steal_since = now;
-    // Only a stretch that began while the other team held the ball can be a steal.
-    if (team_ && *team_ != c) s.steal_victim = team_;
+    // Only a stretch that began while the other team held the ball at its robot can be
+    // a steal; catching the other team's pass in flight is an interception.
+    if (team_ && *team_ != c && side(*team_).near) s.steal_victim = team_;
   }
   if (!s.steal_reported && s.steal_victim && now - *s.steal_since >= Duration::seconds(cfg_.steal_time)) {
     steals_.push_back({*s.steal_since, *s.closest.robot, *s.steal_victim});

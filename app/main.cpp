@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   add_index_command(app, exit_code);
   add_cut_command(app, exit_code);
   add_config_command(app, exit_code);
+  add_analyze_command(app, exit_code);
+  add_stats_command(app, exit_code);
+  add_events_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -44,6 +44,10 @@ class Statement {
   double real(int col) const { return sqlite3_column_double(s_.get(), col); }
   bool is_null(int col) const { return sqlite3_column_type(s_.get(), col) == SQLITE_NULL; }
   std::string text(int col) const;
+  int columns() const { return sqlite3_column_count(s_.get()); }
+  std::string column_name(int col) const { return sqlite3_column_name(s_.get(), col); }
+  bool is_integer(int col) const { return sqlite3_column_type(s_.get(), col) == SQLITE_INTEGER; }
+  bool is_real(int col) const { return sqlite3_column_type(s_.get(), col) == SQLITE_FLOAT; }
 
  private:
   std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> s_{nullptr, &sqlite3_finalize};

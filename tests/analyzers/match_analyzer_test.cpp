@@ -57,6 +57,7 @@ TEST(MatchAnalyzer, OpponentOnTheLaneInterceptsThePass) {
   EXPECT_EQ(r.passes[0].receiver->team, TeamColor::kYellow);
   ASSERT_FALSE(r.possession_changes.empty());
   EXPECT_EQ(*r.possession_changes.back().to, TeamColor::kYellow);
+  EXPECT_TRUE(r.steals.empty());  // an interception is no steal
 }
 
 TEST(MatchAnalyzer, BallOverTheTouchLineIsOut) {

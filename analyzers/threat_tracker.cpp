@@ -1,0 +1,55 @@
+#include "analyzers/threat_tracker.h"
+
+#include "core/skills/alignment.h"
+#include "core/skills/sda.h"
+#include "core/skills/target.h"
+
+namespace skillscope::analyzers {
+
+void ThreatTracker::update(const world::WorldFrame& f) {
+  for (auto team : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
+    auto& open = open_[static_cast<int>(team)];
+    // The team's carrier: its robot closest to the ball, within the carrier distance.
+    const world::RobotState* carrier = nullptr;
+    if (f.ball) {
+      double best = cfg_.carrier_max_distance;
+      for (const auto* r : f.team(team)) {
+        const double d = (r->pos - f.ball->pos).norm();
+        if (d <= best) {
+          best = d;
+          carrier = r;
+        }
+      }
+    }
+    std::optional<skills::PossessionThreat> p;
+    if (carrier) p = skills::possession_threat(f, *carrier, f.ball->pos, cfg_);
+    const bool threat = p && p->threat;
+    const RobotRef who = carrier ? RobotRef{team, carrier->id} : RobotRef{};
+    if (open && (!threat || !(open->ep.carrier == who))) {
+      done_.push_back(open->ep);
+      open.reset();
+    }
+    if (threat) {
+      if (!open) open = Open{ThreatEpisode{who, f.time, f.time, p->d_t.value_or(0)}};
+      open->ep.end = f.time;
+      open->ep.min_d_t = std::min(open->ep.min_d_t, p->d_t.value_or(open->ep.min_d_t));
+    }
+    if (record_ && carrier) {
+      if (auto t = skills::PlannerTargets().target(f, *carrier, cfg_)) {
+        if (auto d = skills::decide(f, *carrier, *t, cfg_)) {
+          rows_.push_back({f.time, who, skills::skill_name(d->skill), d->evaluation.e, d->alignment.aligned,
+                           d->threat.threat, d->threat.d_rho, d->threat.d_t.value_or(-1), t->point});
+        }
+      }
+    }
+  }
+}
+
+void ThreatTracker::finish() {
+  for (auto& open : open_) {
+    if (open) done_.push_back(open->ep);
+    open.reset();
+  }
+}
+
+}  // namespace skillscope::analyzers

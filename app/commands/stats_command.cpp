@@ -1,0 +1,39 @@
+// `skillscope stats --db DB [--format md|csv|latex|json] [--log PATTERN] [--team NAME]`.
+#include <iostream>
+
+#include "analyzers/report/stats_format.h"
+#include "analyzers/store/stats_query.h"
+#include "app/commands/commands.h"
+
+namespace skillscope::app {
+
+void add_stats_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("stats", "Print the paper's Table 1 and the match figures from an analysis database");
+  struct Args {
+    std::string db, format = "md";
+    std::optional<std::string> log, team;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--db", a->db, "Analysis database")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--format", a->format, "md, csv, latex or json")->check(CLI::IsMember({"md", "csv", "latex", "json"}));
+  cmd->add_option("--log", a->log, "Only logs whose path matches this glob, e.g. '*final*'");
+  cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
+  cmd->callback([a, &exit_code] {
+    auto db = analyzers::store::Database::open(a->db);
+    if (!db) {
+      std::cerr << "skillscope stats: " << db.error().to_string() << "\n";
+      exit_code = kExitFailed;
+      return;
+    }
+    auto stats = analyzers::store::query_stats(*db, {a->log, a->team});
+    if (!stats) {
+      std::cerr << "skillscope stats: " << stats.error().to_string() << "\n";
+      exit_code = kExitFailed;
+      return;
+    }
+    std::cout << analyzers::report::format_stats(*stats, *analyzers::report::parse_format(a->format));
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace skillscope::app
