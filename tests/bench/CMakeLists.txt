@@ -7,3 +7,7 @@ target_link_libraries(log_read_bench PRIVATE skillscope::test_support CLI11::CLI
 foreach(t make_synthetic_log log_read_bench)
   skillscope_warnings(${t})
 endforeach()
+
+add_executable(analyze_bench analyze_bench.cpp)
+target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope::test_support CLI11::CLI11)
+skillscope_warnings(analyze_bench)
