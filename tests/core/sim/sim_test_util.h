@@ -1,0 +1,23 @@
+// Small helpers shared by the simulator tests.
+#pragma once
+
+#include <cmath>
+
+#include "core/sim/sim_world.h"
+
+namespace skillscope::sim::testing {
+
+inline constexpr RobotRef kBlue0{world::TeamColor::kBlue, 0};
+inline constexpr RobotRef kYellow0{world::TeamColor::kYellow, 0};
+inline constexpr double kPi = 3.14159265358979323846;
+
+// Runs the world for `seconds` of simulated time.
+inline void run_for(SimWorld& w, double seconds) {
+  const auto n = static_cast<long>(std::lround(seconds / w.params().physics_dt));
+  for (long i = 0; i < n; ++i) w.step();
+}
+
+// Centre-to-ball distance when the ball touches the face.
+inline double contact(const SimParams& p) { return p.robot.face_distance + p.ball.radius; }
+
+}  // namespace skillscope::sim::testing
