@@ -1,9 +1,15 @@
 target_sources(skillscope_core PRIVATE
+  ball_approach.cpp
   ball_dynamics.cpp
   box2d_bodies.cpp
+  episode_runner.cpp
+  experiment.cpp
+  kick_policy.cpp
   motion_controller.cpp
   random.cpp
-  sim_world.cpp)
+  sim_world.cpp
+  taker_actor.cpp
+  teammate_actor.cpp)
 # Box2D 2.4 (Debian libbox2d-dev); its headers stay inside core/sim's .cpp files.
 find_package(box2d 2.4 REQUIRED)
 target_link_libraries(skillscope_core PRIVATE box2d::box2d)

@@ -1,0 +1,48 @@
+// Geometry shared by the simulated behaviours: lanes, and getting behind the ball to push
+// or kick it in a chosen direction without driving through it.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+
+#include "core/sim/sim_config.h"
+
+namespace skillscope::sim {
+
+// Angular clearance (rad) of the straight lane from `from` to `to`: the smallest angle
+// between the lane and an obstacle disc of radius `half_width`, over the obstacles nearer
+// than `to`; negative when an obstacle blocks the lane; pi when none is in the way.
+double lane_clearance(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                      std::span<const Eigen::Vector2d> obstacles, double half_width);
+
+// Target to head for on the way from `from` to `to`: `to` itself when the segment keeps
+// `clearance` (centre to centre) from every obstacle, else a point beside the first
+// obstacle in the way, on the side nearer the segment.
+Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                       std::span<const Eigen::Vector2d> obstacles, double clearance);
+
+struct ApproachParams {
+  double standoff = 0.12;     // m, gap between the face and the ball while lining up
+  double circle_radius = 0.28;// m, centre distance from the ball while going around it
+  double aligned = 0.26;      // rad (15 deg): close enough to the line to drive in
+  double max_step = 1.0;      // rad, how far around the ball one waypoint may reach
+  double kick_heading = 0.05; // rad (3 deg): heading error below which a kick may fire
+  double kick_lateral = 0.01; // m: and the robot centre this close to the kick line
+  double kick_drift = 0.05;   // m/s: and moving sideways slower than this (the ball keeps it)
+};
+
+struct Pose {
+  Eigen::Vector2d pos = Eigen::Vector2d::Zero();
+  double heading = 0;
+  bool aligned = false;  // on the line behind the ball, facing `dir`: push or kick now
+  bool kick_ready = false;  // aligned, facing `dir` and on its line: kick now
+};
+
+// Where a robot at `robot` should go to push or kick the ball at `ball` along the unit
+// vector `dir`: around the ball on a circle when it is on the wrong side, then to the
+// standoff point behind it, then into the ball.
+Pose approach_ball(const Eigen::Vector2d& robot, double heading, const Eigen::Vector2d& robot_vel,
+                   const Eigen::Vector2d& ball, const Eigen::Vector2d& dir, const SimParams& sim,
+                   const ApproachParams& p);
+
+}  // namespace skillscope::sim

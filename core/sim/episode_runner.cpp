@@ -1,0 +1,104 @@
+#include "core/sim/episode_runner.h"
+
+#include <cmath>
+
+#include "core/sim/random.h"
+#include "core/sim/taker_actor.h"
+#include "core/sim/teammate_actor.h"
+
+namespace skillscope::sim {
+namespace {
+
+world::RefereeState running_referee() {
+  world::RefereeState r;
+  r.known = true;
+  r.stage = world::Stage::kNormalFirstHalf;
+  r.command = world::Command::kForceStart;
+  r.command_counter = 1;
+  r.running = true;
+  r.blue.name = "passer";
+  r.yellow.name = "taker";
+  return r;
+}
+
+struct Participant {
+  RobotRef ref;
+  Actor* actor;
+  Random rng;
+};
+
+}  // namespace
+
+EpisodeResult run_episode(const EpisodeSpec& spec, Actor& rho_policy, const ExperimentParams& p,
+                          EpisodeObserver* observer) {
+  const StartLayout start = start_layout(spec, p);
+  SimWorld world(p.sim, p.field);
+  world.add_robot(kRho, start.rho, start.rho_heading);
+  world.add_robot(kRho2, start.rho2, start.rho2_heading);
+  world.add_robot(kTaker, start.taker, start.taker_heading);
+  world.place_ball(start.ball);
+  world.set_referee(running_referee());
+
+  TakerActor taker(spec.opponent, p.sim, p.taker);
+  TeammateActor teammate(p.sim, p.teammate);
+  std::vector<Participant> cast = {
+      {kRho, &rho_policy, Random::stream(spec.seed, spec.episode, 1)},
+      {kRho2, &teammate, Random::stream(spec.seed, spec.episode, 2)},
+      {kTaker, &taker, Random::stream(spec.seed, spec.episode, 3)}};
+
+  EpisodeResult result;
+  result.spec = spec;
+  EpisodeJudge judge(p);
+  if (observer) observer->on_start(world, spec);
+  const auto steps_per_control = std::max<long>(
+      1, std::lround(p.control_dt / p.sim.physics_dt));
+  std::optional<Outcome> outcome;
+  std::vector<std::pair<RobotRef, RobotCommand>> commands;
+  while (!outcome) {
+    const world::WorldFrame frame = world.frame();
+    const auto rho2 = world.robot(kRho2);
+    commands.clear();
+    for (Participant& c : cast) {
+      const auto self = world.robot(c.ref);
+      const ActorContext ctx{frame, *self, rho2->pos, world.time(), c.rng};
+      commands.emplace_back(c.ref, c.actor->act(ctx));
+      world.set_command(c.ref, commands.back().second);
+    }
+    if (observer) observer->on_control(world, commands);
+    for (long i = 0; i < steps_per_control && !outcome; ++i) {
+      world.step();
+      std::vector<BallEvent> events = world.take_events();
+      outcome = judge.update(world, events);
+      if (observer) observer->on_step(world, events);
+      result.events.insert(result.events.end(), events.begin(), events.end());
+    }
+  }
+  result.outcome = *outcome;
+  result.duration = world.time();
+  result.pass_time = judge.pass_time();
+  result.physics_steps = world.steps();
+  if (observer) observer->on_end(world, result);
+  return result;
+}
+
+CellResult run_cell(Experiment experiment, TakerMode opponent, double d_T, int episodes,
+                    std::uint64_t seed, const PolicyFactory& policy, const ExperimentParams& p,
+                    EpisodeObserver* observer) {
+  CellResult cell;
+  for (int i = 0; i < episodes; ++i) {
+    EpisodeSpec spec{experiment, opponent, d_T, seed, static_cast<std::uint64_t>(i)};
+    std::unique_ptr<Actor> rho = policy(p);
+    EpisodeResult r = run_episode(spec, *rho, p, observer);
+    ++cell.episodes;
+    switch (r.outcome) {
+      case Outcome::kSuccess: ++cell.successes; break;
+      case Outcome::kSteal: ++cell.steals; break;
+      case Outcome::kOutOfBounds: ++cell.out_of_bounds; break;
+      case Outcome::kTimeout: ++cell.timeouts; break;
+    }
+    cell.results.push_back(std::move(r));
+  }
+  return cell;
+}
+
+}  // namespace skillscope::sim

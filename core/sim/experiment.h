@@ -1,0 +1,83 @@
+// The passing-with-marking experiments of the paper's section 4.2 (EXP1, EXP2): roles,
+// start layouts, success and failure, and the tunables of the domain.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/sim/sim_config.h"
+#include "core/sim/sim_world.h"
+#include "core/sim/taker_actor.h"
+#include "core/sim/teammate_actor.h"
+#include "core/world/field_geometry.h"
+
+namespace skillscope::sim {
+
+// EXP1: rho faces the ball and T, and T blocks the first pass (Fig. 8).
+// EXP2: rho faces away from T with the ball at its dribbler (Fig. 9).
+enum class Experiment { kExp1, kExp2 };
+const char* experiment_name(Experiment e);
+
+enum class Outcome { kSuccess, kSteal, kOutOfBounds, kTimeout };
+const char* outcome_name(Outcome o);
+
+// The robots of the domain: rho and rho2 play blue, the taker T yellow.
+inline constexpr RobotRef kRho{world::TeamColor::kBlue, 0};
+inline constexpr RobotRef kRho2{world::TeamColor::kBlue, 1};
+inline constexpr RobotRef kTaker{world::TeamColor::kYellow, 0};
+
+struct ExperimentParams {
+  SimParams sim;
+  world::FieldGeometry field;  // 9 x 6 m; the ball is out once it crosses the field lines
+  Eigen::Vector2d ball_start{-1.0, 0.0};    // m
+  double rho_distance_exp1 = 0.15;          // m, rho's centre to the ball, facing it (EXP1)
+  double rho_gap_exp2 = 0.005;              // m, ball to rho's face (EXP2)
+  // Random start perturbations, uniform in [-x, x] per coordinate.
+  double position_jitter = 0.01;            // m, rho, T and the ball
+  double heading_jitter = 0.035;            // rad (2 deg), rho and T
+  double teammate_jitter = 0.1;             // m, rho2 inside its area
+  double control_dt = 0.01;                 // s: actors run at 100 Hz
+  double timeout = 15.0;                    // s without a result: a failure
+  double steal_time = 1.0;                  // s, paper: T holds the ball this long
+  double steal_tolerance = 0.005;           // m beyond robot radius + ball radius
+  double min_pass_distance = 0.3;           // m: a kick from nearer to rho2 is a touch, not a pass
+  double receive_bearing = 1.05;            // rad (60 deg): a touch this far off rho2's heading counts
+  TakerParams taker;
+  TeammateParams teammate;                  // rho2 starts at the centre of its area's near edge
+};
+
+struct EpisodeSpec {
+  Experiment experiment = Experiment::kExp1;
+  TakerMode opponent = TakerMode::kDriveToBall;
+  double d_T = 0.26;        // m, T's centre to the ball at the start
+  std::uint64_t seed = 1;
+  std::uint64_t episode = 0;
+};
+
+struct StartLayout {
+  Eigen::Vector2d ball, rho, taker, rho2;
+  double rho_heading = 0, taker_heading = 0, rho2_heading = 0;
+};
+
+// The perturbed start of one episode, drawn from (seed, episode).
+StartLayout start_layout(const EpisodeSpec& spec, const ExperimentParams& p);
+
+// Judges an episode step by step: success, steal, out of bounds, timeout.
+class EpisodeJudge {
+ public:
+  explicit EpisodeJudge(const ExperimentParams& p) : p_(p) {}
+  // Call after every physics step with the events of that step.
+  std::optional<Outcome> update(const SimWorld& world, const std::vector<BallEvent>& events);
+  std::optional<double> pass_time() const { return pass_time_; }      // rho's last kick
+  std::optional<double> steal_start() const { return steal_start_; }  // T's contact began
+
+ private:
+  const ExperimentParams& p_;
+  std::optional<double> pass_time_, steal_start_;
+  bool pass_in_flight_ = false;
+};
+
+}  // namespace skillscope::sim

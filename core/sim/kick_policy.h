@@ -1,0 +1,30 @@
+// The baseline passer policy "kick": line up behind the ball toward the pass target and
+// kick at once, whatever the opponents do. A legitimate (if naive) approach to compare
+// the skills engine's approaches against.
+#pragma once
+
+#include "core/motion/ball_model.h"
+#include "core/sim/actor.h"
+#include "core/sim/ball_approach.h"
+#include "core/sim/sim_config.h"
+
+namespace skillscope::sim {
+
+struct KickPolicyParams {
+  double arrival_speed = 1.5;  // m/s the ball should still have at the target
+  ApproachParams approach;
+};
+
+class KickPolicy : public Actor {
+ public:
+  KickPolicy(const SimParams& sim, const KickPolicyParams& p = {});
+  RobotCommand act(const ActorContext& ctx) override;
+  std::string_view name() const override { return "kick"; }
+
+ private:
+  SimParams sim_;
+  KickPolicyParams p_;
+  motion::BallModel ball_model_;
+};
+
+}  // namespace skillscope::sim
