@@ -4,12 +4,15 @@ target_sources(skillscope_core PRIVATE
   box2d_bodies.cpp
   episode_runner.cpp
   experiment.cpp
+  ground_truth.cpp
   kick_policy.cpp
   motion_controller.cpp
   random.cpp
+  sim_recorder.cpp
   sim_world.cpp
   taker_actor.cpp
-  teammate_actor.cpp)
+  teammate_actor.cpp
+  vision_cameras.cpp)
 # Box2D 2.4 (Debian libbox2d-dev); its headers stay inside core/sim's .cpp files.
 find_package(box2d 2.4 REQUIRED)
-target_link_libraries(skillscope_core PRIVATE box2d::box2d)
+target_link_libraries(skillscope_core PRIVATE box2d::box2d nlohmann_json::nlohmann_json)

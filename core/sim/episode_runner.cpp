@@ -76,6 +76,7 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Actor& rho_policy, const Expe
   result.outcome = *outcome;
   result.duration = world.time();
   result.pass_time = judge.pass_time();
+  result.steal_start = judge.steal_start();
   result.physics_steps = world.steps();
   if (observer) observer->on_end(world, result);
   return result;

@@ -64,7 +64,9 @@ std::optional<Outcome> EpisodeJudge::update(const SimWorld& world,
     if (e.kind == BallEventKind::kTouch && e.robot == kRho2 && pass_in_flight_ && rho2) {
       const Eigen::Vector2d rel = ball.pos - rho2->pos;
       const double bearing = std::atan2(rel.y(), rel.x()) - rho2->heading;
-      if (std::abs(std::remainder(bearing, 2 * kPi)) <= p_.receive_bearing) return Outcome::kSuccess;
+      if (std::abs(std::remainder(bearing, 2 * kPi)) <= p_.receive_bearing) {
+        return Outcome::kSuccess;
+      }
     }
     // Anyone else touching the ball ends the pass in flight (rho's own face right after
     // its kick does not).

@@ -44,7 +44,7 @@ struct ExperimentParams {
   double steal_time = 1.0;                  // s, paper: T holds the ball this long
   double steal_tolerance = 0.005;           // m beyond robot radius + ball radius
   double min_pass_distance = 0.3;           // m: a kick from nearer to rho2 is a touch, not a pass
-  double receive_bearing = 1.05;            // rad (60 deg): a touch this far off rho2's heading counts
+  double receive_bearing = 1.05;            // rad (60 deg): largest touch bearing off rho2's heading
   TakerParams taker;
   TeammateParams teammate;                  // rho2 starts at the centre of its area's near edge
 };

@@ -1,0 +1,66 @@
+// Virtual SSL-Vision cameras: each sees one quadrant of the field (with overlap), at its
+// own rate and phase, with Gaussian noise and missed detections. Internal to core/sim:
+// the recorder is the translation layer from the simulator's true state to the wire.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/sim/random.h"
+#include "core/world/world_frame.h"
+#include "ssl_vision_wrapper.pb.h"
+
+namespace skillscope::sim {
+
+struct CameraParams {
+  // Four cameras, one per quadrant, each reaching `overlap` past the centre lines.
+  double overlap = 0.25;                                // m
+  std::array<double, 4> rates = {60.0, 65.0, 70.0, 75.0};  // Hz, one per camera
+  std::array<double, 4> phases = {0.0, 0.0041, 0.0083, 0.0127};  // s, first capture
+  double latency = 0.004;         // s, capture to t_sent (processing)
+  double network_delay = 0.0008;  // s, t_sent to the receiver's timestamp
+  double sigma_position = 0.003;  // m, per coordinate
+  double sigma_orientation = 0.0175;  // rad (1 deg)
+  double miss_probability = 0.03; // per object and frame
+  double height = 4.0;            // m, camera above the field (calibration, pixels)
+  double focal_length = 600.0;    // px
+};
+
+// One camera's frame: its capture time (s since the run started) and the packet.
+struct CameraFrame {
+  double t_capture = 0;
+  SSL_DetectionFrame frame;
+};
+
+class CameraRig {
+ public:
+  CameraRig(const world::FieldGeometry& field, const CameraParams& p, std::uint64_t seed,
+            std::uint64_t episode);
+
+  // Frames captured in (previous call, truth.t_capture], in capture order; positions are
+  // extrapolated back from the truth to each capture time. `epoch` is added to every
+  // time on the wire (seconds since the Unix epoch of run time 0).
+  std::vector<CameraFrame> capture(const world::WorldFrame& truth, double epoch);
+  // Field size and camera calibrations (and the ball model) for a geometry packet.
+  SSL_GeometryData geometry(double acc_slide, double acc_roll, double k_switch) const;
+  const CameraParams& params() const { return p_; }
+
+ private:
+  struct Camera {
+    std::uint32_t id = 0;
+    Eigen::Vector2d min, max, centre;
+    double period = 0, next = 0;
+    std::uint32_t frame_number = 0;
+    Random rng{0};
+  };
+  SSL_DetectionFrame build(Camera& c, const world::WorldFrame& truth, double t, double epoch);
+
+  world::FieldGeometry field_;
+  CameraParams p_;
+  std::vector<Camera> cameras_;
+};
+
+}  // namespace skillscope::sim
