@@ -1,4 +1,5 @@
 target_sources(skillscope_core PRIVATE
+  approaches.cpp
   ball_approach.cpp
   ball_dynamics.cpp
   box2d_bodies.cpp

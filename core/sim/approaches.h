@@ -1,0 +1,24 @@
+// The passer approaches of the paper's Tables 2 and 3 by name, and the policy factory of
+// each: the place where the skills engine's approaches plug into the episode runner.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "core/common/result.h"
+#include "core/sim/episode_runner.h"
+
+namespace skillscope::sim {
+
+// A-not-D only, D_R only, D_M only, the full SDA, and the baseline "kick at once".
+enum class Approach { kAlignNonDribbling, kDribblingRotate, kDribblingMove, kSda, kKick };
+
+// "and", "dr", "dm", "sda", "kick".
+std::string_view approach_name(Approach a);
+std::optional<Approach> approach_from_name(std::string_view name);
+
+// The policy for an approach; an error for the skill approaches until a skill-driven
+// actor (one Actor per approach, calling the skills engine each control step) is wired.
+Result<PolicyFactory> policy_for(Approach a);
+
+}  // namespace skillscope::sim
