@@ -45,35 +45,36 @@ bool on_kicker(const RobotKinematics& k, const Eigen::Vector2d& ball, const SimP
 
 DribblerForce dribbler_force(const RobotKinematics& k, const Eigen::Vector2d& ball_pos,
                              const Eigen::Vector2d& ball_vel, const SimParams& p) {
+  const DribblerParams& d = p.dribbler;
   const double xc = contact_distance(p.robot, p.ball);
-  const Eigen::Vector2d r = rotate(Eigen::Vector2d(xc, 0.0), k.heading);  // centre -> contact
+  const Eigen::Vector2d h(std::cos(k.heading), std::sin(k.heading));  // face normal
+  const Eigen::Vector2d b = perp(h);                                    // along the bar
+  const Eigen::Vector2d r = xc * h;  // centre -> contact point
   const Eigen::Vector2d pc = k.pos + r;
   const Eigen::Vector2d vc = k.vel + k.omega * perp(r);
   const Eigen::Vector2d ac = k.accel + k.alpha * perp(r) - k.omega * k.omega * r;
-  const double wn = p.dribbler.spring_omega;
-  const Eigen::Vector2d need =
-      ac + wn * wn * (pc - ball_pos) + 2 * p.dribbler.spring_zeta * wn * (vc - ball_vel);
 
   // Carpet friction against the contact patch's slip; backspin moves the patch forward.
-  const DribblerParams& d = p.dribbler;
-  const Eigen::Vector2d h(std::cos(k.heading), std::sin(k.heading));
   const Eigen::Vector2d slip = ball_vel + d.backspin_speed * h;
   const Eigen::Vector2d drag = -d.mu * d.g * slip / std::max(slip.norm(), d.slip_epsilon);
   const Eigen::Vector2d pull = -d.bar_accel * h;
 
-  // Robot frame (x along the face normal, y along the bar): what face and bar must give.
-  const Eigen::Vector2d q = rotate(need - drag - pull, -k.heading);
-  bool saturated = false;
-  const double normal = std::max(0.0, q.x());  // the face can push, never pull
-  if (q.x() < 0) saturated = true;
-  double grip = q.y();
+  // The face's normal force is Box2D's contact; what it must carry for the ball to move
+  // with the contact point bounds the bar's sideways grip. No push is needed, or the
+  // ball is off the face: no grip.
+  const bool touching = to_robot_frame(k, ball_pos).x() <= xc + d.touch_tolerance;
+  const double normal_needed = (ac - drag - pull).dot(h);
+  const double normal = touching ? std::max(0.0, normal_needed) : 0.0;
+
+  // Sideways, a spring-damper keeps the ball on the contact point within the grip.
+  const double wn = d.spring_omega;
+  const Eigen::Vector2d need =
+      ac + wn * wn * (pc - ball_pos) + 2 * d.spring_zeta * wn * (vc - ball_vel);
+  const double grip_needed = (need - drag).dot(b);
   const double grip_max = d.lateral_grip * normal;
-  if (std::abs(grip) > grip_max) {
-    grip = std::copysign(grip_max, grip);
-    saturated = true;
-  }
-  const Eigen::Vector2d applied = drag + pull + rotate(Eigen::Vector2d(normal, grip), k.heading);
-  return {applied, need, saturated};
+  const double grip = std::clamp(grip_needed, -grip_max, grip_max);
+  const bool saturated = normal_needed < 0 || std::abs(grip_needed) > grip_max;
+  return {drag + pull + grip * b, need, saturated};
 }
 
 Eigen::Vector2d kick_velocity(const RobotKinematics& k, double speed, const KickerParams& p) {

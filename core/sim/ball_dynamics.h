@@ -52,14 +52,17 @@ struct DribblerForce {
   bool saturated = false;  // the needed force left the friction/backspin region
 };
 
-// Acceleration of a ball in the dribbler's zone (docs/sim.md, "Dribbler"). Forces per unit
-// mass: the carpet's kinetic friction mu g against the slip of the ball's contact patch
-// (ball velocity plus the backspin's forward patch speed), the bar's pull bar_accel toward
-// the robot, the face's normal push N >= 0 and the bar's sideways grip |G| <= lateral_grip N.
-// N and G are whatever keeps the ball on the contact point (a spring-damper plus the
-// contact point's own acceleration: the robot's, alpha x r and -omega^2 r), within those
-// bounds. With no backspin, driving a circle keeps G = 0 exactly when the heading is
-// turned inward by phi = atan(omega^2 R / (mu g)), the paper's eq. 5.
+// Acceleration of a ball in the dribbler's zone (docs/sim.md, "Dribbler"), besides the
+// face's normal force, which is Box2D's contact. Per unit mass: the carpet's kinetic
+// friction mu g against the slip of the ball's contact patch (ball velocity plus the
+// backspin's forward patch speed), the bar's pull bar_accel toward the robot, and the
+// bar's sideways grip |G| <= lateral_grip N, where N is the normal force the face must
+// give for the ball to follow the contact point (whose acceleration is the robot's plus
+// alpha x r minus omega^2 r). G is what a spring-damper asks to keep the ball on the
+// contact point. The ball leaves the face when the pull cannot supply the centripetal
+// need, and slides along the bar when the grip cannot; with no backspin, driving a circle
+// needs G = 0 exactly when the heading is turned inward by phi = atan(omega^2 R / (mu g)),
+// the paper's eq. 5.
 DribblerForce dribbler_force(const RobotKinematics& k, const Eigen::Vector2d& ball_pos,
                              const Eigen::Vector2d& ball_vel, const SimParams& p);
 

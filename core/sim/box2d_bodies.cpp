@@ -23,6 +23,9 @@ std::uintptr_t tag_of(b2Fixture* f) { return f->GetUserData().pointer; }
 bool is_robot(std::uintptr_t t) { return t >= static_cast<std::uintptr_t>(BodyKind::kRobotBase); }
 bool is_ball(std::uintptr_t t) { return t == static_cast<std::uintptr_t>(BodyKind::kBall); }
 bool is_wall(std::uintptr_t t) { return t == static_cast<std::uintptr_t>(BodyKind::kWall); }
+// The front polygon (with the face) is the robot's first fixture; Box2D lists fixtures
+// newest first, so it is the one with no next fixture.
+bool is_front(b2Fixture* f) { return f->GetNext() == nullptr; }
 
 b2Vec2 polar(double r, double a) {
   return b2Vec2(static_cast<float>(r * std::cos(a) * kUnitsPerMetre),
@@ -110,7 +113,12 @@ void ContactRules::PreSolve(b2Contact* contact, const b2Manifold*) {
     contact->SetRestitution(static_cast<float>(p_.ball.restitution_wall));
     contact->SetFriction(0.0f);
   } else if (ball) {
-    contact->SetRestitution(static_cast<float>(p_.ball.restitution_robot));
+    const std::uintptr_t robot = robot_a ? a : b;
+    const std::size_t index = robot - static_cast<std::uintptr_t>(BodyKind::kRobotBase);
+    const bool front = is_front(robot_a ? contact->GetFixtureA() : contact->GetFixtureB());
+    const bool damped = front && index < dribbler_on_.size() && dribbler_on_[index];
+    contact->SetRestitution(static_cast<float>(damped ? p_.dribbler.restitution
+                                                      : p_.ball.restitution_robot));
     contact->SetFriction(0.0f);  // sideways grip on the ball is the dribbler model's
   } else if (robot_a && robot_b) {
     contact->SetRestitution(0.0f);

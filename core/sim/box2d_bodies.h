@@ -44,9 +44,15 @@ class ContactRules : public b2ContactListener {
   void BeginContact(b2Contact* contact) override;
   // Robot indices whose body began touching the ball since the last call.
   std::vector<std::size_t> take_touches();
+  // Whether each robot's dribbler runs (its bar damps the ball's bounce off the front).
+  void set_dribbler(std::size_t robot, bool on) {
+    if (robot >= dribbler_on_.size()) dribbler_on_.resize(robot + 1, false);
+    dribbler_on_[robot] = on;
+  }
 
  private:
   const SimParams& p_;
+  std::vector<bool> dribbler_on_;
   std::vector<std::size_t> touches_;
 };
 

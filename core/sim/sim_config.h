@@ -28,7 +28,8 @@ struct RobotParams {
   double a_max = 3.0;           // m/s^2
   double omega_max = 10.0;      // rad/s
   double alpha_max = 40.0;      // rad/s^2
-  // Firmware limits while the dribbler runs (field notes: ~1 m/s while dribbling).
+  // Firmware limits while carrying the ball on the running dribbler (field notes: robots
+  // drive slower while dribbling, ~1 m/s); commands may lower them further.
   double dribbling_v_max = 1.5;      // m/s
   double dribbling_omega_max = 4.0;  // rad/s
   double dribbling_alpha_max = 15.0; // rad/s^2
@@ -49,11 +50,14 @@ struct DribblerParams {
   // Backspin: the bar drives the ball's contact patch forward at this speed relative to
   // the ball centre, so the carpet pulls the ball toward the robot. 0 gives the paper's
   // eq. 5 setting, where the carpet only opposes the ball's motion.
-  double backspin_speed = 1.0;   // m/s
+  double backspin_speed = 2.0;   // m/s
   double bar_accel = 1.0;     // m/s^2, extra pull of the spinning bar on the ball
   double lateral_grip = 0.5;  // friction coefficient of the bar along its length
   double slip_epsilon = 0.05; // m/s, slip below which carpet friction fades (static)
-  // Spring-damper that keeps the ball on the contact point (natural frequency, damping).
+  double restitution = 0.05;  // ball off the front of a robot whose dribbler runs (damped)
+  double touch_tolerance = 0.002;  // m: the ball counts as on the face this close to it
+  // Spring-damper that keeps the ball on the contact point sideways (natural frequency,
+  // damping ratio), within the grip.
   double spring_omega = 60.0; // rad/s
   double spring_zeta = 1.0;
 };

@@ -68,7 +68,7 @@ struct SimWorld::Impl {
   MotionLimits limits_for(const SimRobot& r) const {
     const RobotParams& rp = params.robot;
     MotionLimits l{rp.v_max, rp.a_max, rp.omega_max, rp.alpha_max};
-    if (r.cmd.dribbler) {
+    if (r.dribbling) {  // carrying the ball (it was in the running dribbler's zone)
       l.v_max = std::min(l.v_max, rp.dribbling_v_max);
       l.omega_max = std::min(l.omega_max, rp.dribbling_omega_max);
       l.alpha_max = std::min(l.alpha_max, rp.dribbling_alpha_max);
@@ -87,7 +87,9 @@ struct SimWorld::Impl {
     // Robots: motion control, then the ball forces of their dribblers and kickers.
     bool held = false, kicked = false;
     Eigen::Vector2d dribble_accel = Eigen::Vector2d::Zero();
-    for (SimRobot& r : robots) {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      SimRobot& r = robots[i];
+      rules.set_dribbler(i, r.cmd.dribbler);
       RobotKinematics k = kinematics(r);
       const VelocityCommand v = next_velocity(k.pos, k.vel, k.heading, k.omega, r.cmd.target_pos,
                                               r.cmd.target_heading, limits_for(r), dt);
