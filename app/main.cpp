@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_analyze_command(app, exit_code);
   add_stats_command(app, exit_code);
   add_events_command(app, exit_code);
+  add_sim_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,3 +11,7 @@ endforeach()
 add_executable(analyze_bench analyze_bench.cpp)
 target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope::test_support CLI11::CLI11)
 skillscope_warnings(analyze_bench)
+
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE skillscope::core)
+skillscope_warnings(sim_bench)
