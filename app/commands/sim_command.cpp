@@ -100,26 +100,31 @@ int run_sim(const SimArgs& a) {
 }  // namespace
 
 void add_sim_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand(
-      "sim", "Run the paper's passing-with-marking experiments (section 4.2) in simulation");
-  auto a = std::make_shared<SimArgs>();
-  cmd->add_option("EXPERIMENT", a->experiment, "exp1 or exp2")
-      ->required()
-      ->check(CLI::IsMember({"exp1", "exp2"}));
-  cmd->add_option("--opponent", a->opponent, "Taker behaviour: drive (to ball) or clear (ball)")
-      ->check(CLI::IsMember({"drive", "clear"}));
-  cmd->add_option("--dT", a->d_t_mm, "Taker's start distance to the ball, mm (paper: "
-                                     "260, 360, 460, 860 in exp1; 590, 690 in exp2)")
-      ->required()
-      ->check(CLI::Range(120.0, 4000.0));
-  cmd->add_option("--approach", a->approach, "Passer approach: and, dr, dm, sda or kick")
-      ->check(CLI::IsMember({"and", "dr", "dm", "sda", "kick"}));
-  cmd->add_option("--episodes", a->episodes, "Episodes in the cell")->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", a->seed, "Seed of the start perturbations and all noise");
-  cmd->add_option("--record", a->record_dir,
-                  "Write every episode as an SSL log plus ground-truth JSON into this folder");
-  cmd->add_flag("--json", a->json, "Print the cell's results as JSON");
-  cmd->callback([a, &exit_code] { exit_code = run_sim(*a); });
+  auto* sim = app.add_subcommand(
+      "sim", "Simulation: the paper's passing-with-marking experiments (section 4.2), matches");
+  sim->require_subcommand(1);
+  for (const char* name : {"exp1", "exp2"}) {
+    auto* cmd = sim->add_subcommand(name, std::string(name) == "exp1"
+                                              ? "EXP1: rho faces the ball and T, which blocks the first pass"
+                                              : "EXP2: rho faces away from T with the ball near its dribbler");
+    auto a = std::make_shared<SimArgs>();
+    a->experiment = name;
+    cmd->add_option("--opponent", a->opponent, "Taker behaviour: drive (to ball) or clear (ball)")
+        ->check(CLI::IsMember({"drive", "clear"}));
+    cmd->add_option("--dT", a->d_t_mm, "Taker's start distance to the ball, mm (paper: "
+                                       "260, 360, 460, 860 in exp1; 590, 690 in exp2)")
+        ->required()
+        ->check(CLI::Range(120.0, 4000.0));
+    cmd->add_option("--approach", a->approach, "Passer approach: and, dr, dm, sda or kick")
+        ->check(CLI::IsMember({"and", "dr", "dm", "sda", "kick"}));
+    cmd->add_option("--episodes", a->episodes, "Episodes in the cell")->check(CLI::Range(1, 100000));
+    cmd->add_option("--seed", a->seed, "Seed of the start perturbations and all noise");
+    cmd->add_option("--record", a->record_dir,
+                    "Write every episode as an SSL log plus ground-truth JSON into this folder");
+    cmd->add_flag("--json", a->json, "Print the cell's results as JSON");
+    cmd->callback([a, &exit_code] { exit_code = run_sim(*a); });
+  }
+  add_sim_match_command(*sim, exit_code);
 }
 
 }  // namespace skillscope::app

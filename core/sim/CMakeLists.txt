@@ -7,10 +7,15 @@ target_sources(skillscope_core PRIVATE
   experiment.cpp
   ground_truth.cpp
   kick_policy.cpp
+  match/match_referee.cpp
+  match/match_runner.cpp
+  match/match_truth.cpp
+  match/team_controller.cpp
   motion_controller.cpp
   random.cpp
   sim_recorder.cpp
   sim_world.cpp
+  skill_actor.cpp
   taker_actor.cpp
   teammate_actor.cpp
   vision_cameras.cpp)

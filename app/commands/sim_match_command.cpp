@@ -1,0 +1,56 @@
+// `skillscope sim match --duration SEC --seed S -o OUT.log[.gz] --truth OUT.truth.json`:
+// a simulated match with both teams on the SDA, recorded with its ground truth.
+#include <iostream>
+
+#include "app/commands/commands.h"
+#include "core/sim/match/match_runner.h"
+#include "core/skills/config_io.h"
+
+namespace skillscope::app {
+
+void add_sim_match_command(CLI::App& sim, int& exit_code) {
+  auto* cmd = sim.add_subcommand("match", "Simulate a match (both teams on the SDA) and record it with ground truth");
+  struct Args {
+    double duration = 60;
+    std::uint64_t seed = 1;
+    int robots = 6;
+    std::string out, truth, config;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--duration", a->duration, "Simulated seconds")->check(CLI::Range(1.0, 7200.0));
+  cmd->add_option("--seed", a->seed, "Seed of every random draw");
+  cmd->add_option("--robots", a->robots, "Robots per team, robot 0 keeps goal")->check(CLI::Range(1, 6));
+  cmd->add_option("-o,--output", a->out, "Log to write (gzip when it ends in .gz)")->required();
+  cmd->add_option("--truth", a->truth, "Ground-truth JSON to write")->required();
+  cmd->add_option("--config", a->config, "Configuration in protobuf text format (the skills part drives the robots)");
+  cmd->callback([a, &exit_code] {
+    config::Config cfg;
+    if (!a->config.empty()) {
+      auto loaded = skills::load_config_file(a->config);
+      if (!loaded) {
+        std::cerr << "skillscope sim match: " << loaded.error().to_string() << "\n";
+        exit_code = kExitFailed;
+        return;
+      }
+      cfg = loaded.value();
+    }
+    sim::MatchParams p;
+    p.duration = a->duration;
+    p.seed = a->seed;
+    p.robots_per_team = a->robots;
+    auto sk = skills::SkillsConfig::from_proto(skills::with_defaults(cfg).skills());
+    sk.seed ^= a->seed;
+    auto r = sim::run_match(p, sk, a->out, a->truth);
+    if (!r) {
+      std::cerr << "skillscope sim match: " << r.error().to_string() << "\n";
+      exit_code = kExitFailed;
+      return;
+    }
+    std::cout << a->out << ": " << a->duration << " s, score yellow " << r->yellow_goals << " - " << r->blue_goals
+              << " blue; " << r->kicks << " kicks (" << r->completed << " completed, " << r->intercepted
+              << " intercepted, " << r->outs << " out), " << r->steals << " steals\n";
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace skillscope::app

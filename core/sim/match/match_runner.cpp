@@ -1,0 +1,94 @@
+#include "core/sim/match/match_runner.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "core/sim/match/match_truth.h"
+#include "core/sim/match/team_controller.h"
+
+namespace skillscope::sim {
+namespace {
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& skills, const std::string& log_path,
+                               const std::string& truth_path) {
+  if (p.robots_per_team < 1 || p.robots_per_team > 6) {
+    return Error{"--robots", std::nullopt, "a team has 1 to 6 robots"};
+  }
+  if (!(p.duration > 0)) return Error{"--duration", std::nullopt, "the match needs a positive duration"};
+  SimWorld world(p.sim, p.field);
+  MatchReferee referee(p.field, p.rules);
+  std::vector<TeamController> teams;
+  for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
+    teams.emplace_back(c, p.robots_per_team, p.sim, skills, p.field, p.seed);
+  }
+  for (const auto& t : teams) {
+    for (const auto& [ref, pos] : t.start_positions()) {
+      world.add_robot(ref, pos, ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846);
+    }
+  }
+  world.place_ball(Eigen::Vector2d::Zero());
+  world.set_referee(referee.state());
+
+  RecorderParams rp = p.recorder;
+  rp.gzip = ends_with(log_path, ".gz");
+  SimRecorder recorder(log_path, rp);
+  if (auto s = recorder.begin(world, p.seed, 0); !s) return s.error();
+  MatchTruth truth;
+
+  const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
+  double t = 0;
+  while (t < p.duration) {
+    const auto frame = world.frame();
+    if (auto place = referee.update(t, *frame.ball, truth.last_touch())) world.place_ball(*place);
+    truth.on_calls(referee.take_calls());
+    world.set_referee(referee.state());
+    const auto now = world.frame();
+    std::vector<std::pair<RobotRef, RobotCommand>> commands;
+    for (auto& team : teams) {
+      for (auto& c : team.control(now, referee, t)) commands.push_back(std::move(c));
+    }
+    for (const auto& [ref, cmd] : commands) world.set_command(ref, cmd);
+    recorder.commands(world, commands);
+    for (int i = 0; i < substeps; ++i) {
+      world.step();
+      const auto events = world.take_events();
+      truth.on_events(events);
+      if (auto s = recorder.step(world, events); !s) return s.error();
+    }
+    t = world.time();
+  }
+  truth.finish(t);
+  if (auto s = recorder.finish(world, nullptr); !s) return s.error();
+
+  nlohmann::ordered_json j = {{"format", "skillscope-sim-match-truth/1"},
+                              {"log", log_path},
+                              {"seed", p.seed},
+                              {"duration_s", p.duration},
+                              {"robots_per_team", p.robots_per_team},
+                              {"field", {{"length_m", p.field.length}, {"width_m", p.field.width}}},
+                              {"teams", {{"yellow", referee.state().yellow.name}, {"blue", referee.state().blue.name}}},
+                              {"blue_defends", "negative_x"},
+                              {"score", {{"yellow", referee.state().yellow.score}, {"blue", referee.state().blue.score}}}};
+  const auto body = truth.to_json(rp.start);
+  for (const auto& [k, v] : body.items()) j[k] = v;
+  std::ofstream out(truth_path);
+  out << j.dump(1) << "\n";
+  if (!out) return Error{truth_path, std::nullopt, "cannot write the ground truth"};
+
+  MatchSummary s;
+  s.yellow_goals = static_cast<int>(referee.state().yellow.score);
+  s.blue_goals = static_cast<int>(referee.state().blue.score);
+  s.kicks = static_cast<int>(truth.kicks().size());
+  s.completed = truth.count("completed");
+  s.intercepted = truth.count("intercepted");
+  s.outs = truth.count("out_touch_line") + truth.count("out_goal_line");
+  s.steals = truth.steals();
+  s.physics_steps = world.steps();
+  return s;
+}
+
+}  // namespace skillscope::sim

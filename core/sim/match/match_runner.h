@@ -1,0 +1,38 @@
+// A simulated match (both teams on the SDA, a referee with restarts), recorded as an SSL
+// log with a ground-truth JSON of kicks, pass outcomes, goals, outs and steals.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/common/result.h"
+#include "core/sim/match/match_referee.h"
+#include "core/sim/sim_config.h"
+#include "core/sim/sim_recorder.h"
+#include "core/skills/skills_config.h"
+
+namespace skillscope::sim {
+
+struct MatchParams {
+  double duration = 60;        // s of simulated time
+  int robots_per_team = 6;     // 1..6; robot 0 keeps goal
+  std::uint64_t seed = 1;
+  double control_dt = 1.0 / 60.0;  // s between two commands to the robots
+  MatchRules rules;
+  SimParams sim;
+  world::FieldGeometry field = world::FieldGeometry::division_b();
+  RecorderParams recorder;     // gzip is chosen from the log name (".gz")
+};
+
+struct MatchSummary {
+  int yellow_goals = 0, blue_goals = 0;
+  int kicks = 0, completed = 0, intercepted = 0, outs = 0, steals = 0;
+  std::uint64_t physics_steps = 0;
+};
+
+// Writes `log_path` (and the recorder's per-step record beside it, log_path + ".json")
+// and the match ground truth to `truth_path`.
+Result<MatchSummary> run_match(const MatchParams& params, const skills::SkillsConfig& skills,
+                               const std::string& log_path, const std::string& truth_path);
+
+}  // namespace skillscope::sim

@@ -1,0 +1,88 @@
+#include "core/sim/match/match_truth.h"
+
+namespace skillscope::sim {
+namespace {
+constexpr double kKickerGrace = 0.4;   // s during which the kicker's own touches do not count
+constexpr double kStealWindow = 0.5;   // s: taking a ball this soon after the other team dribbled it
+}
+
+void MatchTruth::resolve(const std::string& outcome, std::optional<RobotRef> who, double t) {
+  if (!open_) return;
+  TruthKick& k = kicks_[*open_];
+  k.outcome = outcome;
+  k.receiver = who;
+  k.end_time = t;
+  open_.reset();
+}
+
+void MatchTruth::on_events(const std::vector<BallEvent>& events) {
+  for (const auto& e : events) {
+    last_touch_ = e.robot.team;
+    if (e.kind == BallEventKind::kKick) {
+      resolve("other", std::nullopt, e.time);  // kicked again before anyone got it
+      TruthKick k;
+      k.time = e.time;
+      k.kicker = e.robot;
+      k.speed = e.speed;
+      kicks_.push_back(k);
+      open_ = kicks_.size() - 1;
+      dribbling_.reset();
+      continue;
+    }
+    if (open_) {
+      const TruthKick& k = kicks_[*open_];
+      const bool kicker = e.robot == k.kicker;
+      if (!kicker || e.time - k.time > kKickerGrace) {
+        resolve(kicker ? "other" : (e.robot.team == k.kicker.team ? "completed" : "intercepted"), e.robot, e.time);
+      }
+    }
+    if (e.kind == BallEventKind::kDribbleStart) {
+      if (dribbling_ && dribbling_->team != e.robot.team && e.time - dribble_end_ < kStealWindow) {
+        steals_.push_back({e.time, e.robot, dribbling_->team});
+      }
+      dribbling_ = e.robot;
+      dribble_end_ = 1e18;
+    } else if (e.kind == BallEventKind::kDribbleEnd && dribbling_ && e.robot == *dribbling_) {
+      dribble_end_ = e.time;
+    }
+  }
+}
+
+void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
+  for (const auto& c : calls) {
+    calls_.push_back(c);
+    if (c.kind != RefereeCall::Kind::kStall) resolve(call_name(c.kind), std::nullopt, c.time);
+    else resolve("other", std::nullopt, c.time);
+    dribbling_.reset();
+  }
+}
+
+void MatchTruth::finish(double t) { resolve("other", std::nullopt, t); }
+
+int MatchTruth::count(const std::string& outcome) const {
+  int n = 0;
+  for (const auto& k : kicks_) n += k.outcome == outcome;
+  return n;
+}
+
+nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
+  using J = nlohmann::ordered_json;
+  auto ns = [&](double t) { return (start + Duration::seconds(t)).ns(); };
+  auto robot = [](const RobotRef& r) { return J{{"team", world::team_name(r.team)}, {"id", r.id}}; };
+  J kicks = J::array();
+  for (const auto& k : kicks_) {
+    kicks.push_back({{"t_ns", ns(k.time)}, {"kicker", robot(k.kicker)}, {"speed_mps", k.speed},
+                     {"outcome", k.outcome}, {"receiver", k.receiver ? robot(*k.receiver) : J()},
+                     {"end_t_ns", ns(k.end_time)}});
+  }
+  J calls = J::array();
+  for (const auto& c : calls_) {
+    calls.push_back({{"t_ns", ns(c.time)}, {"call", call_name(c.kind)},
+                     {"team", c.team ? J(world::team_name(*c.team)) : J()}, {"x_m", c.where.x()}, {"y_m", c.where.y()}});
+  }
+  J steals = J::array();
+  for (const auto& s : steals_) steals.push_back({{"t_ns", ns(s.time)}, {"by", robot(s.by)}, {"from", world::team_name(s.from)}});
+  return J{{"kicks", kicks}, {"referee_calls", calls}, {"steals", steals}};
+}
+
+}  // namespace skillscope::sim

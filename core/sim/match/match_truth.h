@@ -1,0 +1,52 @@
+// Ground truth of a simulated match, built from the simulator's ball events and the
+// referee's calls: each kick with its outcome, goals, outs and steals.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "core/sim/match/match_referee.h"
+#include "core/sim/sim_world.h"
+
+namespace skillscope::sim {
+
+struct TruthKick {
+  double time = 0;
+  RobotRef kicker;
+  double speed = 0;
+  std::string outcome = "pending";  // completed | intercepted | out_touch_line | out_goal_line | goal | other
+  std::optional<RobotRef> receiver;
+  double end_time = 0;
+};
+
+class MatchTruth {
+ public:
+  void on_events(const std::vector<BallEvent>& events);
+  void on_calls(const std::vector<RefereeCall>& calls);
+  void finish(double t);
+  std::optional<world::TeamColor> last_touch() const { return last_touch_; }
+
+  const std::vector<TruthKick>& kicks() const { return kicks_; }
+  int steals() const { return static_cast<int>(steals_.size()); }
+  int count(const std::string& outcome) const;
+  nlohmann::ordered_json to_json(Timestamp start) const;
+
+ private:
+  void resolve(const std::string& outcome, std::optional<RobotRef> who, double t);
+
+  std::vector<TruthKick> kicks_;
+  std::optional<std::size_t> open_;  // the kick still in flight
+  std::vector<RefereeCall> calls_;
+  struct Steal {
+    double time;
+    RobotRef by;
+    world::TeamColor from;
+  };
+  std::vector<Steal> steals_;
+  std::optional<RobotRef> dribbling_;  // who had the ball on the dribbler last
+  double dribble_end_ = -1e9;
+  std::optional<world::TeamColor> last_touch_;
+};
+
+}  // namespace skillscope::sim

@@ -1,0 +1,137 @@
+#include "core/sim/match/team_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skillscope::sim {
+namespace {
+
+constexpr std::uint32_t kKeeper = 0;
+
+// Zones (in the frame of a team attacking +x) where supporters get open, by slot.
+struct Zone {
+  double x0, y0, x1, y1;
+};
+constexpr Zone kZones[] = {
+    {0.5, 0.4, 3.2, 2.6},    // forward, left
+    {0.5, -2.6, 3.2, -0.4},  // forward, right
+    {-1.5, -1.2, 1.0, 1.2},  // middle
+    {-3.0, 0.5, -0.8, 2.6},  // back, left
+    {-3.0, -2.6, -0.8, -0.5} // back, right
+};
+// Kick-off formation (attacking +x): own half, outside the centre circle.
+constexpr double kHome[][2] = {{-4.2, 0.0}, {-0.9, 0.0}, {-1.2, 1.6}, {-1.2, -1.6}, {-2.6, 0.9}, {-2.6, -0.9}};
+
+double heading_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  const Eigen::Vector2d d = to - from;
+  return std::atan2(d.y(), d.x());
+}
+
+}  // namespace
+
+TeamController::TeamController(world::TeamColor team, int robots, const SimParams& sim,
+                               const skills::SkillsConfig& skills, const world::FieldGeometry& field,
+                               std::uint64_t seed)
+    : team_(team), robots_(robots), side_(team == world::TeamColor::kBlue ? 1 : -1), sim_(sim), skills_(skills),
+      field_(field) {
+  const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
+  for (int i = 0; i < robots; ++i) {
+    const auto id = static_cast<std::uint32_t>(i);
+    carriers_[id] = std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
+    if (id != kKeeper) {
+      const Zone& z = kZones[(id - 1) % 5];
+      TeammateParams tp;
+      const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
+      tp.area_min = {std::min(xa, xb), z.y0 * sy};
+      tp.area_max = {std::max(xa, xb), z.y1 * sy};
+      supporters_[id] = std::make_unique<TeammateActor>(sim, tp);
+    }
+    rngs_.emplace(id, Random::stream(seed, static_cast<std::uint64_t>(team), id));
+  }
+}
+
+Eigen::Vector2d TeamController::home(std::uint32_t id) const {
+  const auto& h = kHome[id % 6];
+  return {side_ * h[0] * field_.length / 9.0, h[1] * field_.width / 6.0};
+}
+
+std::vector<std::pair<RobotRef, Eigen::Vector2d>> TeamController::start_positions() const {
+  std::vector<std::pair<RobotRef, Eigen::Vector2d>> out;
+  for (int i = 0; i < robots_; ++i) {
+    const auto id = static_cast<std::uint32_t>(i);
+    out.push_back({RobotRef{team_, id}, home(id)});
+  }
+  return out;
+}
+
+RobotCommand TeamController::keep_clear(const world::RobotState& r, const Eigen::Vector2d& spot,
+                                        const Eigen::Vector2d& ball, double clearance) const {
+  RobotCommand c;
+  Eigen::Vector2d target = spot;
+  const Eigen::Vector2d away = target - ball;
+  if (away.norm() < clearance) target = ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * clearance;
+  c.target_pos = target;
+  c.target_heading = heading_to(r.pos, ball);
+  c.label = "position";
+  return c;
+}
+
+RobotCommand TeamController::keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const {
+  RobotCommand c;
+  const double gx = -side_ * (field_.length / 2 - 0.15);
+  c.target_pos = {gx, std::clamp(ball.y() * 0.5, -field_.goal_width * 0.4, field_.goal_width * 0.4)};
+  c.target_heading = heading_to(r.pos, ball);
+  c.label = "keeper";
+  (void)r;
+  return c;
+}
+
+std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const world::WorldFrame& f,
+                                                                        const MatchReferee& referee, double t) {
+  std::vector<std::pair<RobotRef, RobotCommand>> out;
+  if (!f.ball) return out;
+  const Eigen::Vector2d ball = f.ball->pos;
+  const auto mine = f.team(team_);
+  const MatchPhase phase = referee.phase();
+  const bool ours = referee.restart_team() && *referee.restart_team() == team_;
+
+  // The carrier: the field player closest to the ball; the keeper when the ball is in
+  // front of its own goal and it is closer.
+  const world::RobotState* carrier = nullptr;
+  double best = 1e9;
+  for (const auto* r : mine) {
+    const double d = (r->pos - ball).norm();
+    const bool keeper_zone = std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
+    if (r->id == kKeeper && !keeper_zone) continue;
+    if (d < best) {
+      best = d;
+      carrier = r;
+    }
+  }
+  for (const auto* r : mine) {
+    const RobotRef ref{team_, r->id};
+    RobotCommand c;
+    if (phase == MatchPhase::kStop) {
+      c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id) + 0.3 * ball, ball, 0.6);
+    } else if (phase == MatchPhase::kPrepareKickoff) {
+      if (ours && carrier && r->id == carrier->id) {
+        c = keep_clear(*r, ball - side_ * Eigen::Vector2d(0.25, 0), ball, 0.2);
+      } else {
+        c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id), ball, 0.75);
+      }
+    } else if (carrier && r->id == carrier->id) {
+      ActorContext ctx{f, *r, field_.goal_center(side_), t, rngs_.at(r->id)};
+      c = carriers_.at(r->id)->act(ctx);
+    } else if (r->id == kKeeper) {
+      c = keeper(*r, ball);
+    } else {
+      ActorContext ctx{f, *r, ball, t, rngs_.at(r->id)};
+      c = supporters_.at(r->id)->act(ctx);
+      if (c.label.empty()) c.label = "support";
+    }
+    out.emplace_back(ref, c);
+  }
+  return out;
+}
+
+}  // namespace skillscope::sim

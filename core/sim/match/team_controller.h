@@ -1,0 +1,48 @@
+// One team of a simulated match: its robot closest to the ball runs the SDA toward the
+// planner's target; the keeper guards the goal; the others get open in zones of the field
+// and receive passes; at stops and kick-offs everyone takes a legal position.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/sim/match/match_referee.h"
+#include "core/sim/random.h"
+#include "core/sim/sim_config.h"
+#include "core/sim/sim_world.h"
+#include "core/sim/skill_actor.h"
+#include "core/sim/teammate_actor.h"
+
+namespace skillscope::sim {
+
+class TeamController {
+ public:
+  TeamController(world::TeamColor team, int robots, const SimParams& sim, const skills::SkillsConfig& skills,
+                 const world::FieldGeometry& field, std::uint64_t seed);
+
+  // Where each robot starts (kick-off formation in its own half).
+  std::vector<std::pair<RobotRef, Eigen::Vector2d>> start_positions() const;
+  // Commands for every robot of the team this control step.
+  std::vector<std::pair<RobotRef, RobotCommand>> control(const world::WorldFrame& frame,
+                                                         const MatchReferee& referee, double t);
+
+ private:
+  Eigen::Vector2d home(std::uint32_t id) const;  // formation spot in the own half
+  RobotCommand keep_clear(const world::RobotState& r, const Eigen::Vector2d& spot,
+                          const Eigen::Vector2d& ball, double clearance) const;
+  RobotCommand keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const;
+
+  world::TeamColor team_;
+  int robots_;
+  int side_;  // +1: attacks the +x goal
+  SimParams sim_;
+  skills::SkillsConfig skills_;
+  world::FieldGeometry field_;
+  std::map<std::uint32_t, std::unique_ptr<SkillActor>> carriers_;
+  std::map<std::uint32_t, std::unique_ptr<TeammateActor>> supporters_;
+  std::map<std::uint32_t, Random> rngs_;
+};
+
+}  // namespace skillscope::sim

@@ -1,0 +1,47 @@
+#include "core/sim/skill_actor.h"
+
+#include "core/skills/rng.h"
+#include "core/skills/sda.h"
+#include "core/skills/skills.h"
+#include "core/skills/target.h"
+
+namespace skillscope::sim {
+
+SkillActor::SkillActor(std::optional<skills::Skill> fixed, const skills::SkillsConfig& cfg, TargetSource targets)
+    : fixed_(fixed), cfg_(cfg), targets_(targets), name_(fixed ? skills::skill_name(*fixed) : "SDA") {}
+
+RobotCommand SkillActor::act(const ActorContext& ctx) {
+  const auto& f = ctx.frame;
+  const auto& self = ctx.self;
+  RobotCommand out;
+  out.target_pos = self.pos;
+  out.target_heading = self.heading;
+  if (!f.ball) return out;
+  std::optional<skills::Target> target;
+  if (targets_ == TargetSource::kPlanner) {
+    target = skills::PlannerTargets().target(f, self, cfg_);
+  } else {
+    target = skills::Target{ctx.pass_target, skills::TargetKind::kPass, std::nullopt};
+  }
+  if (!target) return out;
+  skills::Skill skill;
+  if (fixed_) {
+    skill = *fixed_;
+  } else {
+    auto d = skills::decide(f, self, *target, cfg_);
+    if (!d) return out;
+    skill = d->skill;
+  }
+  // Every draw is seeded from (config seed, step, robot): the run is reproducible.
+  auto rng = skills::Rng::for_robot(cfg_.seed, steps_++, self.team, self.id);
+  const skills::SkillCommand c = skills::run_skill(skill, f, self, target->point, cfg_, state_, rng);
+  out.target_pos = c.target_location;
+  out.target_heading = c.target_angle;
+  out.dribbler = c.dribbler;
+  out.kick_speed = c.kick_speed;
+  out.label = skills::skill_name(skill);
+  last_ = skill;
+  return out;
+}
+
+}  // namespace skillscope::sim

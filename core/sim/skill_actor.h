@@ -1,0 +1,38 @@
+// An Actor driven by the skills engine: one fixed skill (A-not-D, D_R or D_M only) or the
+// full SDA (Algorithm 1) choosing among the four, toward the context's pass target or the
+// planner's best target.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/sim/actor.h"
+#include "core/skills/skill.h"
+#include "core/skills/skills_config.h"
+
+namespace skillscope::sim {
+
+class SkillActor final : public Actor {
+ public:
+  enum class TargetSource { kContext, kPlanner };
+
+  // `fixed`: that skill on every step; nullopt: the SDA decides each step.
+  SkillActor(std::optional<skills::Skill> fixed, const skills::SkillsConfig& cfg,
+             TargetSource targets = TargetSource::kContext);
+
+  RobotCommand act(const ActorContext& ctx) override;
+  std::string_view name() const override { return name_; }
+  // The skill run on the last step.
+  std::optional<skills::Skill> last_skill() const { return last_; }
+
+ private:
+  std::optional<skills::Skill> fixed_;
+  skills::SkillsConfig cfg_;
+  TargetSource targets_;
+  skills::SkillState state_;
+  std::uint64_t steps_ = 0;
+  std::optional<skills::Skill> last_;
+  std::string name_;
+};
+
+}  // namespace skillscope::sim
