@@ -26,7 +26,13 @@ MatchAnalyzer::MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator eval
 void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   ++result_.frames;
   sides_.update(f);
-  if (f.referee.known && is_restart(f.referee.command)) restart_pending_ = true;
+  // A restart is pending from the command that calls it until its kick; the command
+  // itself stays in force while play goes on, so only its change counts.
+  if (f.referee.known && f.referee.command_counter != last_counter_) {
+    last_counter_ = f.referee.command_counter;
+    // NORMAL_START starts the prepared kick-off or penalty; anything else ends it.
+    if (f.referee.command != world::Command::kNormalStart) restart_pending_ = is_restart(f.referee.command);
+  }
   const bool running = !cfg_.only_running_play || !f.referee.known || f.referee.running;
   const double dt = last_time_ ? (f.time - *last_time_).to_seconds() : 0.0;
   last_time_ = f.time;

@@ -51,6 +51,7 @@ class MatchAnalyzer {
   std::optional<Timestamp> last_time_;
   bool was_running_ = false;
   bool restart_pending_ = false;  // a kick-off, penalty or free kick is to be taken
+  std::optional<std::uint32_t> last_counter_;
 };
 
 }  // namespace skillscope::analyzers

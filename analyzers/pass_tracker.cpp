@@ -1,5 +1,6 @@
 #include "analyzers/pass_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -100,13 +101,25 @@ void PassTracker::update(const world::WorldFrame& f) {
   a.last_time = f.time;
   a.last_ball = ball;
 
+  if (!a.seen_frame) {
+    a.seen_frame = true;
+    for (const auto& r : f.robots)
+      if (!(RobotRef{r.team, r.id} == kicker) && (r.pos - ball).norm() <= cfg_.receive_radius)
+        a.at_ball.push_back({r.team, r.id});
+  }
   // The nearest robot within reach gets the ball.
   const world::RobotState* best = nullptr;
   double best_d = cfg_.receive_radius;
   for (const auto& r : f.robots) {
     const double d = (r.pos - ball).norm();
+    const RobotRef ref{r.team, r.id};
+    auto at = std::find(a.at_ball.begin(), a.at_ball.end(), ref);
+    if (at != a.at_ball.end()) {
+      if (d > cfg_.receive_radius) a.at_ball.erase(at);
+      continue;
+    }
     if (d > best_d) continue;
-    if (RobotRef{r.team, r.id} == kicker && since < cfg_.kicker_grace) continue;
+    if (ref == kicker && since < cfg_.kicker_grace) continue;
     best = &r;
     best_d = d;
   }

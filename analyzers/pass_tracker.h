@@ -36,6 +36,10 @@ class PassTracker {
     std::optional<Timestamp> slow_since;
     Timestamp last_time;
     Eigen::Vector2d last_ball;
+    bool seen_frame = false;
+    // Robots already at the ball when it was kicked (a contesting opponent): they can
+    // receive it only after they have once been beyond the receive radius.
+    std::vector<RobotRef> at_ball;
   };
   void finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t, const Eigen::Vector2d& where);
   void emit(PassEvent p);

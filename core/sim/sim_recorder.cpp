@@ -164,6 +164,7 @@ Status SimRecorder::finish(const SimWorld& world, const EpisodeResult* result) {
   s.pending.clear();
   if (Status st = s.writer->close(); !st.ok()) return st;
   s.writer.reset();
+  if (!p_.write_ground_truth) return Status::Ok();
 
   const auto truth = ground_truth_json(s.events, s.actions, result, p_.start, world.time(),
                                        s.seed, s.episode);

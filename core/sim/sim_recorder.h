@@ -21,6 +21,8 @@ struct RecorderParams {
   // Receiver clock of run time 0 (2026-01-01T00:00:00Z); every episode starts here.
   Timestamp start = Timestamp::from_seconds(1767225600.0);
   bool gzip = false;
+  // Off for runs that write their own ground truth (matches).
+  bool write_ground_truth = true;
 };
 
 // Records one run. As an EpisodeObserver it records a whole episode; for any other

@@ -35,6 +35,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
 
   RecorderParams rp = p.recorder;
   rp.gzip = ends_with(log_path, ".gz");
+  rp.write_ground_truth = false;  // the match writes its own
   SimRecorder recorder(log_path, rp);
   if (auto s = recorder.begin(world, p.seed, 0); !s) return s.error();
   MatchTruth truth;
@@ -52,7 +53,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
       for (auto& c : team.control(now, referee, t)) commands.push_back(std::move(c));
     }
     for (const auto& [ref, cmd] : commands) world.set_command(ref, cmd);
-    recorder.commands(world, commands);
+    truth.on_commands(t, commands);
     for (int i = 0; i < substeps; ++i) {
       world.step();
       const auto events = world.take_events();

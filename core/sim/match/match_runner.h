@@ -30,8 +30,7 @@ struct MatchSummary {
   std::uint64_t physics_steps = 0;
 };
 
-// Writes `log_path` (and the recorder's per-step record beside it, log_path + ".json")
-// and the match ground truth to `truth_path`.
+// Writes the log to `log_path` and the match ground truth to `truth_path`.
 Result<MatchSummary> run_match(const MatchParams& params, const skills::SkillsConfig& skills,
                                const std::string& log_path, const std::string& truth_path);
 

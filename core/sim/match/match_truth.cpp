@@ -1,5 +1,7 @@
 #include "core/sim/match/match_truth.h"
 
+#include <algorithm>
+
 namespace skillscope::sim {
 namespace {
 constexpr double kKickerGrace = 0.4;   // s during which the kicker's own touches do not count
@@ -57,7 +59,31 @@ void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   }
 }
 
-void MatchTruth::finish(double t) { resolve("other", std::nullopt, t); }
+void MatchTruth::on_commands(double t, const std::vector<std::pair<RobotRef, RobotCommand>>& commands) {
+  for (const auto& [ref, cmd] : commands) {
+    auto it = open_segments_.find(ref);
+    if (it != open_segments_.end() && it->second.label == cmd.label) {
+      it->second.end = t;
+      continue;
+    }
+    if (it != open_segments_.end()) {
+      it->second.end = t;
+      segments_.push_back(it->second);
+    }
+    open_segments_[ref] = Segment{ref, cmd.label, t, t};
+  }
+}
+
+void MatchTruth::finish(double t) {
+  resolve("other", std::nullopt, t);
+  for (auto& [ref, seg] : open_segments_) {
+    seg.end = t;
+    segments_.push_back(seg);
+  }
+  open_segments_.clear();
+  std::stable_sort(segments_.begin(), segments_.end(),
+                   [](const Segment& a, const Segment& b) { return a.start < b.start; });
+}
 
 int MatchTruth::count(const std::string& outcome) const {
   int n = 0;
@@ -82,7 +108,12 @@ nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
   }
   J steals = J::array();
   for (const auto& s : steals_) steals.push_back({{"t_ns", ns(s.time)}, {"by", robot(s.by)}, {"from", world::team_name(s.from)}});
-  return J{{"kicks", kicks}, {"referee_calls", calls}, {"steals", steals}};
+  // The skill (or role) each robot executed, as segments of constant label.
+  J skills = J::array();
+  for (const auto& seg : segments_) {
+    skills.push_back({{"robot", robot(seg.robot)}, {"label", seg.label}, {"start_ns", ns(seg.start)}, {"end_ns", ns(seg.end)}});
+  }
+  return J{{"kicks", kicks}, {"referee_calls", calls}, {"steals", steals}, {"executed", skills}};
 }
 
 }  // namespace skillscope::sim

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/sim/match/match_referee.h"
@@ -24,6 +26,8 @@ class MatchTruth {
  public:
   void on_events(const std::vector<BallEvent>& events);
   void on_calls(const std::vector<RefereeCall>& calls);
+  // What each robot's actor did this control step (its label: a skill name, "keeper"...).
+  void on_commands(double t, const std::vector<std::pair<RobotRef, RobotCommand>>& commands);
   void finish(double t);
   std::optional<world::TeamColor> last_touch() const { return last_touch_; }
 
@@ -47,6 +51,13 @@ class MatchTruth {
   std::optional<RobotRef> dribbling_;  // who had the ball on the dribbler last
   double dribble_end_ = -1e9;
   std::optional<world::TeamColor> last_touch_;
+  struct Segment {
+    RobotRef robot;
+    std::string label;
+    double start = 0, end = 0;
+  };
+  std::vector<Segment> segments_;                // finished, in start order
+  std::map<RobotRef, Segment> open_segments_;    // per robot
 };
 
 }  // namespace skillscope::sim
