@@ -16,12 +16,14 @@ void BallTracker::clear() {
 void BallTracker::predict(Track& track, double t) const {
   const double dt = t - track.kf.time();
   if (!(dt > 0)) return;
-  // Rolling friction as a known input, never reversing the motion.
-  const Eigen::Vector2d v = track.kf.vel();
-  const double speed = v.norm();
-  Eigen::Vector2d accel = Eigen::Vector2d::Zero();
-  if (speed > 1e-9) accel = -std::min(cfg_.ball_roll_deceleration, speed / dt) * v / speed;
-  track.kf.predict(t, cfg_.ball_accel_sigma, accel);
+  const Eigen::Vector2d v0 = track.kf.vel();
+  track.kf.predict(t, cfg_.ball_jerk_sigma, cfg_.ball_accel_tau_s);
+  // Friction stops a ball; it never drives it backwards.
+  const Eigen::Vector2d v1 = track.kf.vel();
+  if (v0.dot(v1) < 0 || (v0.isZero() && !v1.isZero())) {
+    track.kf.set_velocity(Eigen::Vector2d::Zero());
+    track.kf.set_acceleration(Eigen::Vector2d::Zero());
+  }
 }
 
 void BallTracker::update(const CameraFrame& frame) {
@@ -51,7 +53,8 @@ void BallTracker::update(const CameraFrame& frame) {
     Track& tr = tracks_[p.track];
     const BallDetection& d = frame.balls[p.det];
     if (tr.kf.nis(d.pos, cfg_.ball_meas_sigma_m) > cfg_.ball_maneuver_nis) {
-      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma);  // kicked, bounced or released
+      // Kicked, bounced or released since the previous detection.
+      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma, t - tr.last_update, cfg_.ball_accel_sigma);
     }
     tr.kf.update(d.pos, cfg_.ball_meas_sigma_m);
     tr.last_update = t;
@@ -68,7 +71,7 @@ void BallTracker::update(const CameraFrame& frame) {
     if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
     Track tr;
     tr.id = next_id_++;
-    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma);
+    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma, cfg_.ball_accel_sigma);
     tr.last_update = t;
     tr.updates = 1;
     tr.z = d.z.value_or(0.0);
@@ -114,6 +117,7 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
       } else {
         tr.kf.set_position(it->pos + rotate(tr.hidden->offset, it->heading));
         tr.kf.set_velocity(it->vel);
+        tr.kf.set_acceleration(Eigen::Vector2d::Zero());
       }
       continue;
     }

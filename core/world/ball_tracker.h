@@ -32,7 +32,7 @@ class BallTracker {
   };
   struct Track {
     int id = 0;
-    PlanarVelocityFilter kf;
+    PlanarAccelFilter kf;
     double last_update = 0;
     int updates = 0;
     double z = 0;

@@ -15,10 +15,13 @@ struct FusionConfig {
   // Detections below this confidence are ignored (SSL-Vision reports [0, 1]).
   double min_confidence = 0.1;
 
-  // --- Ball: constant-velocity Kalman filter plus rolling friction as a known input ---
+  // --- Ball: position, velocity and a decaying acceleration per axis (Singer model) ---
+  // The deceleration is estimated, not assumed: real balls slide at ~3 m/s^2 then roll at
+  // ~0.3, grSim's decelerates at ~0.7; a fixed friction input is biased on one of them.
   double ball_meas_sigma_m = 0.003;       // detection noise (grSim and SSL-Vision: ~2-3 mm)
-  double ball_accel_sigma = 2.0;          // white acceleration noise, m/s^2 (rolling, spin)
-  double ball_roll_deceleration = 0.3;    // friction input, m/s^2 (field notes: 0.26-0.5)
+  double ball_jerk_sigma = 1.0;           // white jerk, m/s^3: how fast deceleration changes
+  double ball_accel_tau_s = 1.0;          // acceleration decay time constant
+  double ball_accel_sigma = 1.5;          // initial and post-kick acceleration uncertainty
   double ball_max_speed = 8.0;            // gate reach per second of prediction, m/s
   double ball_gate_margin_m = 0.05;       // gate reach at zero prediction time
   double ball_maneuver_nis = 16.0;        // innovation (chi^2, 2 dof) that marks a kick
@@ -35,8 +38,8 @@ struct FusionConfig {
   // --- Robots: constant-velocity filter on x, y and a separate one on heading ---
   double robot_meas_sigma_m = 0.003;
   double robot_heading_sigma = 0.035;     // rad (grSim noise: 2 deg)
-  double robot_accel_sigma = 6.0;         // m/s^2, covers 3-4 m/s^2 driving, 6 braking
-  double robot_angular_accel_sigma = 40.0;  // rad/s^2
+  double robot_accel_sigma = 4.0;         // m/s^2, robots drive at 3-4 m/s^2
+  double robot_angular_accel_sigma = 20.0;  // rad/s^2
   double robot_max_speed = 5.0;           // gate reach per second, m/s
   double robot_gate_margin_m = 0.15;
   double robot_reinit_after_s = 0.15;     // outliers this long replace the track

@@ -57,13 +57,93 @@ void PlanarVelocityFilter::update(const Eigen::Vector2d& z, double sigma) {
   p_ = 0.5 * (np + np.transpose());
 }
 
-void PlanarVelocityFilter::inflate_velocity(double sigma) {
-  p_(2, 2) += sigma * sigma;
-  p_(3, 3) += sigma * sigma;
+void PlanarVelocityFilter::inflate_velocity(double sigma, double since) {
+  // P += G diag(s^2) G^T with G = [since I; I]: the velocity error has moved the position.
+  const double q = sigma * sigma;
+  for (int a = 0; a < 2; ++a) {
+    p_(a, a) += since * since * q;
+    p_(a, a + 2) += since * q;
+    p_(a + 2, a) += since * q;
+    p_(a + 2, a + 2) += q;
+  }
 }
 
 void PlanarVelocityFilter::set_velocity(const Eigen::Vector2d& v) { x_.tail<2>() = v; }
 void PlanarVelocityFilter::set_position(const Eigen::Vector2d& p) { x_.head<2>() = p; }
+
+void PlanarAccelFilter::reset(double t, const Eigen::Vector2d& pos, double pos_sigma,
+                              double vel_sigma, double acc_sigma) {
+  t_ = t;
+  for (int a = 0; a < 2; ++a) {
+    x_[a] << pos(a), 0, 0;
+    p_[a].setZero();
+    p_[a].diagonal() << pos_sigma * pos_sigma, vel_sigma * vel_sigma, acc_sigma * acc_sigma;
+  }
+}
+
+void PlanarAccelFilter::predict(double t, double jerk_sigma, double accel_tau) {
+  const double dt = t - t_;
+  if (!(dt > 0)) return;
+  const double decay = std::exp(-dt / accel_tau);
+  Eigen::Matrix3d f;
+  f << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, decay;
+  const double q = jerk_sigma * jerk_sigma;
+  const double d2 = dt * dt, d3 = d2 * dt, d4 = d3 * dt, d5 = d4 * dt;
+  Eigen::Matrix3d qm;
+  qm << d5 / 20, d4 / 8, d3 / 6, d4 / 8, d3 / 3, d2 / 2, d3 / 6, d2 / 2, dt;
+  for (int a = 0; a < 2; ++a) {
+    x_[a] = f * x_[a];
+    p_[a] = f * p_[a] * f.transpose() + q * qm;
+  }
+  t_ = t;
+}
+
+double PlanarAccelFilter::nis(const Eigen::Vector2d& z, double sigma) const {
+  double sum = 0;
+  for (int a = 0; a < 2; ++a) {
+    const double y = z(a) - x_[a](0);
+    sum += y * y / (p_[a](0, 0) + sigma * sigma);
+  }
+  return sum;
+}
+
+void PlanarAccelFilter::update(const Eigen::Vector2d& z, double sigma) {
+  for (int a = 0; a < 2; ++a) {
+    const double y = z(a) - x_[a](0);
+    const double s = p_[a](0, 0) + sigma * sigma;
+    const Eigen::Vector3d k = p_[a].col(0) / s;
+    x_[a] += k * y;
+    const Eigen::Matrix3d np = p_[a] - k * p_[a].row(0);
+    p_[a] = 0.5 * (np + np.transpose());
+  }
+}
+
+void PlanarAccelFilter::inflate_velocity(double sigma, double since, double acc_sigma) {
+  const double q = sigma * sigma;
+  for (int a = 0; a < 2; ++a) {
+    p_[a](0, 0) += since * since * q;
+    p_[a](0, 1) += since * q;
+    p_[a](1, 0) += since * q;
+    p_[a](1, 1) += q;
+    x_[a](2) = 0;
+    p_[a].row(2).setZero();
+    p_[a].col(2).setZero();
+    p_[a](2, 2) = acc_sigma * acc_sigma;
+  }
+}
+
+void PlanarAccelFilter::set_velocity(const Eigen::Vector2d& v) {
+  x_[0](1) = v.x();
+  x_[1](1) = v.y();
+}
+void PlanarAccelFilter::set_acceleration(const Eigen::Vector2d& acc) {
+  x_[0](2) = acc.x();
+  x_[1](2) = acc.y();
+}
+void PlanarAccelFilter::set_position(const Eigen::Vector2d& p) {
+  x_[0](0) = p.x();
+  x_[1](0) = p.y();
+}
 
 void AngleFilter::reset(double t, double theta, double theta_sigma, double omega_sigma) {
   t_ = t;

@@ -16,8 +16,9 @@ class PlanarVelocityFilter {
   // Normalised innovation squared of a position measurement with noise sigma.
   double nis(const Eigen::Vector2d& z, double sigma) const;
   void update(const Eigen::Vector2d& z, double sigma);
-  // Adds variance to the velocity (a kick or collision the model cannot foresee).
-  void inflate_velocity(double sigma);
+  // Adds velocity variance as if injected `since` seconds ago (at the previous update):
+  // a kick or collision in between that the model could not foresee.
+  void inflate_velocity(double sigma, double since = 0);
   // Sets the velocity, keeping positions; used when a track stops extrapolating.
   void set_velocity(const Eigen::Vector2d& v);
   void set_position(const Eigen::Vector2d& p);
@@ -30,6 +31,32 @@ class PlanarVelocityFilter {
  private:
   Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
   Eigen::Matrix4d p_ = Eigen::Matrix4d::Identity();
+  double t_ = 0;
+};
+
+// Per axis [p, v, a] with a Singer acceleration (decays with time constant tau, driven by
+// white jerk): follows a ball's unknown, piecewise constant deceleration without bias.
+// The axes are independent because the measurement noise is isotropic.
+class PlanarAccelFilter {
+ public:
+  void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma, double acc_sigma);
+  void predict(double t, double jerk_sigma, double accel_tau);
+  double nis(const Eigen::Vector2d& z, double sigma) const;
+  void update(const Eigen::Vector2d& z, double sigma);
+  // As PlanarVelocityFilter::inflate_velocity; also forgets the acceleration.
+  void inflate_velocity(double sigma, double since, double acc_sigma);
+  void set_velocity(const Eigen::Vector2d& v);
+  void set_acceleration(const Eigen::Vector2d& a);
+  void set_position(const Eigen::Vector2d& p);
+
+  Eigen::Vector2d pos() const { return {x_[0](0), x_[1](0)}; }
+  Eigen::Vector2d vel() const { return {x_[0](1), x_[1](1)}; }
+  Eigen::Vector2d accel() const { return {x_[0](2), x_[1](2)}; }
+  double time() const { return t_; }
+
+ private:
+  Eigen::Vector3d x_[2];
+  Eigen::Matrix3d p_[2];
   double t_ = 0;
 };
 

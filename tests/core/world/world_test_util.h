@@ -1,0 +1,26 @@
+// Helpers for the world-model tests: write synthetic logs, run WorldStream, compare.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/world/world_stream.h"
+#include "tests/support/log_builder.h"
+#include "tests/support/synthetic_vision.h"
+
+namespace skillscope::world::test {
+
+// Appends the generated vision packets of `scene` to `b` as type 4 records.
+void add_vision(testing::LogBuilder& b, const testing::SyntheticScene& scene,
+                const testing::VisionSimOptions& options);
+
+struct RunResult {
+  std::vector<WorldFrame> frames;
+  std::vector<Error> problems;
+  WorldStats stats;
+};
+// Streams the log at `path` through WorldStream and keeps every frame.
+RunResult run_world(const std::string& path, WorldOptions options = {});
+
+}  // namespace skillscope::world::test
