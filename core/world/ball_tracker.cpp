@@ -72,6 +72,7 @@ void BallTracker::update(const CameraFrame& frame) {
     Track tr;
     tr.id = next_id_++;
     tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma, cfg_.ball_accel_sigma);
+    tr.born = t;
     tr.last_update = t;
     tr.updates = 1;
     tr.z = d.z.value_or(0.0);
@@ -92,11 +93,17 @@ const BallTracker::Track* BallTracker::choose(double t, double cycle_start) {
       best = &tr;
     }
   }
-  // Keep the chosen ball while it lives; give it up only when it has been unseen (and not
-  // hidden under a robot) for ball_switch_after_s and another track is seen now.
-  if (current != nullptr) {
+  // Keep the chosen ball while it lives. Give it up for a track seen now when it has been
+  // unseen (and not hidden under a robot) for ball_switch_after_s, or at once when that
+  // track was born after the chosen one vanished: the ball was moved beyond the gate
+  // (placement, teleport, a kick while hidden), while older candidates are likely false.
+  if (current != nullptr && best != nullptr && best != current && best->last_update >= cycle_start) {
+    const bool missing = current->last_update < cycle_start;
     const bool stale = !current->hidden && t - current->last_update > cfg_.ball_switch_after_s;
-    if (!stale || best == nullptr || best->last_update < cycle_start) return current;
+    const bool reborn = missing && best->born > current->last_update;
+    if (!stale && !reborn) return current;
+  } else if (current != nullptr) {
+    return current;
   }
   if (best != nullptr) chosen_ = best->id;
   return best;

@@ -33,6 +33,7 @@ class BallTracker {
   struct Track {
     int id = 0;
     PlanarAccelFilter kf;
+    double born = 0;
     double last_update = 0;
     int updates = 0;
     double z = 0;
