@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <tuple>
 
 namespace skillscope::world {
 namespace {
@@ -59,6 +60,7 @@ void BallTracker::update(const CameraFrame& frame) {
     tr.kf.update(d.pos, cfg_.ball_meas_sigma_m);
     tr.last_update = t;
     ++tr.updates;
+    if (!tr.moved && (tr.kf.pos() - tr.birth_pos).norm() > cfg_.ball_moved_distance_m) tr.moved = true;
     tr.z = d.z.value_or(0.0);
     tr.hidden.reset();
   }
@@ -73,6 +75,7 @@ void BallTracker::update(const CameraFrame& frame) {
     tr.id = next_id_++;
     tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma, cfg_.ball_accel_sigma);
     tr.born = t;
+    tr.birth_pos = d.pos;
     tr.last_update = t;
     tr.updates = 1;
     tr.z = d.z.value_or(0.0);
@@ -85,28 +88,33 @@ const BallTracker::Track* BallTracker::choose(double t, double cycle_start) {
   for (const auto& tr : tracks_) {
     if (chosen_ && tr.id == *chosen_) current = &tr;
   }
-  const Track* best = nullptr;
-  for (const auto& tr : tracks_) {
-    if (!tr.confirmed(cfg_)) continue;
-    if (best == nullptr || tr.last_update > best->last_update ||
-        (tr.last_update == best->last_update && tr.updates > best->updates)) {
-      best = &tr;
-    }
-  }
-  // Keep the chosen ball while it lives. Give it up for a track seen now when it has been
-  // unseen (and not hidden under a robot) for ball_switch_after_s, or at once when that
-  // track was born after the chosen one vanished: the ball was moved beyond the gate
-  // (placement, teleport, a kick while hidden), while older candidates are likely false.
-  if (current != nullptr && best != nullptr && best != current && best->last_update >= cycle_start) {
+  // Among candidates: moved beats still, then the most recent detection, then the most
+  // detections; creation order breaks ties.
+  const auto rank = [](const Track& tr) { return std::tuple{tr.moved, tr.last_update, tr.updates}; };
+  const Track* pick = nullptr;
+  if (current != nullptr) {
+    // Keep the chosen ball while it lives. A confirmed track seen now replaces it when the
+    // chosen one has been unseen (and not hidden under a robot) for ball_switch_after_s;
+    // at once when the track was born after the chosen one vanished (the ball was moved
+    // beyond the gate: placement, teleport, a kick while hidden), while older candidates
+    // are likely false; and when the chosen one is still but the other rolls away (a
+    // reflection against the ball).
     const bool missing = current->last_update < cycle_start;
     const bool stale = !current->hidden && t - current->last_update > cfg_.ball_switch_after_s;
-    const bool reborn = missing && best->born > current->last_update;
-    if (!stale && !reborn) return current;
-  } else if (current != nullptr) {
-    return current;
+    for (const auto& tr : tracks_) {
+      if (&tr == current || !tr.confirmed(cfg_) || tr.last_update < cycle_start) continue;
+      const bool reborn = missing && tr.born > current->last_update;
+      const bool outmoved = !current->moved && tr.moved;
+      if ((stale || reborn || outmoved) && (pick == nullptr || rank(tr) > rank(*pick))) pick = &tr;
+    }
+    if (pick == nullptr) return current;
+  } else {
+    for (const auto& tr : tracks_) {
+      if (tr.confirmed(cfg_) && (pick == nullptr || rank(tr) > rank(*pick))) pick = &tr;
+    }
   }
-  if (best != nullptr) chosen_ = best->id;
-  return best;
+  if (pick != nullptr) chosen_ = pick->id;
+  return pick;
 }
 
 std::optional<BallState> BallTracker::step(double t, double cycle_start,

@@ -34,6 +34,8 @@ class BallTracker {
     int id = 0;
     PlanarAccelFilter kf;
     double born = 0;
+    Eigen::Vector2d birth_pos = Eigen::Vector2d::Zero();
+    bool moved = false;  // has left its birth place: a reflection never does
     double last_update = 0;
     int updates = 0;
     double z = 0;

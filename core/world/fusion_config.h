@@ -34,6 +34,8 @@ struct FusionConfig {
   double ball_switch_after_s = 0.2;       // the chosen ball unseen this long may be replaced
   double ball_new_track_min_distance_m = 0.15;  // no new candidate this close to a track
   int ball_max_tracks = 12;
+  // A track that has moved this far from where it was born is preferred over still ones.
+  double ball_moved_distance_m = 0.1;
 
   // --- Robots: constant-velocity filter on x, y and a separate one on heading ---
   double robot_meas_sigma_m = 0.003;

@@ -115,7 +115,7 @@ void generate_vision(const SyntheticScene& scene, const VisionSimOptions& o,
         if (ball && ball->visible && !dropped && covers(k, ball->pos, half)) add_ball(ball->pos);
       }
       for (const auto& p : scene.static_false_balls) {
-        if (covers(k, p, half)) add_ball(p);
+        if (t >= scene.static_false_from && covers(k, p, half)) add_ball(p);
       }
       if (rng.uniform() < o.false_ball_probability) {
         const Eigen::Vector2d p((rng.uniform() - 0.5) * o.field_length, (rng.uniform() - 0.5) * o.field_width);

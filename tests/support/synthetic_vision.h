@@ -38,7 +38,8 @@ struct RobotTruth {
 struct SyntheticScene {
   std::function<std::optional<BallTruth>(double t)> ball;  // empty or nullopt: no ball
   std::vector<std::function<RobotTruth(double t)>> robots;
-  std::vector<Eigen::Vector2d> static_false_balls;  // always detected (reflections)
+  std::vector<Eigen::Vector2d> static_false_balls;  // always detected (reflections)...
+  double static_false_from = 0;                     // ... from this capture time on
 };
 
 // A ball kicked at t0 from p0 with velocity v0 that slides at acc_slide until its speed is

@@ -1,5 +1,6 @@
 target_sources(core_tests PRIVATE
   fusion_accuracy_test.cpp
+  fusion_robustness_test.cpp
   proto_translation_test.cpp
   referee_tracker_test.cpp
   world_test_util.cpp)
