@@ -3,6 +3,7 @@ target_sources(core_tests PRIVATE
   fusion_robustness_test.cpp
   proto_translation_test.cpp
   referee_tracker_test.cpp
+  world_stream_test.cpp
   world_test_util.cpp)
 target_sources(core_tests PRIVATE grsim_recording_test.cpp)
 target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
