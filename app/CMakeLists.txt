@@ -1,6 +1,7 @@
 add_executable(skillscope
   main.cpp
   commands/cut_command.cpp
+  commands/frames_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp)
 target_include_directories(skillscope PRIVATE ${PROJECT_SOURCE_DIR})

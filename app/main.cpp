@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   add_info_command(app, exit_code);
   add_index_command(app, exit_code);
   add_cut_command(app, exit_code);
+  add_frames_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

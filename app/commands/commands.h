@@ -14,5 +14,6 @@ inline constexpr int kExitUsage = 2;
 void add_info_command(CLI::App& app, int& exit_code);
 void add_index_command(CLI::App& app, int& exit_code);
 void add_cut_command(CLI::App& app, int& exit_code);
+void add_frames_command(CLI::App& app, int& exit_code);
 
 }  // namespace skillscope::app
