@@ -29,13 +29,14 @@ void BallTracker::predict(Track& track, double t) const {
 
 void BallTracker::update(const CameraFrame& frame) {
   const double t = frame.t_capture;
-  for (auto& tr : tracks_) predict(tr, t);
   pairs_.clear();
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Track& tr = tracks_[i];
+    // Only the mean is needed to gate; the covariance is predicted for tracks that update.
+    const Eigen::Vector2d predicted = tr.kf.predicted_pos(t);
     const double reach = cfg_.ball_gate_margin_m + cfg_.ball_max_speed * (t - tr.last_update);
     for (std::size_t j = 0; j < frame.balls.size(); ++j) {
-      const double d = (frame.balls[j].pos - tr.kf.pos()).norm();
+      const double d = (frame.balls[j].pos - predicted).norm();
       if (d <= reach) pairs_.push_back({d, i, j});
     }
   }
@@ -53,6 +54,7 @@ void BallTracker::update(const CameraFrame& frame) {
     det_used_[p.det] = track_used_[p.track] = 1;
     Track& tr = tracks_[p.track];
     const BallDetection& d = frame.balls[p.det];
+    predict(tr, t);
     if (tr.kf.nis(d.pos, cfg_.ball_meas_sigma_m) > cfg_.ball_maneuver_nis) {
       // Kicked, bounced or released since the previous detection.
       tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma, t - tr.last_update, cfg_.ball_accel_sigma);
@@ -68,7 +70,7 @@ void BallTracker::update(const CameraFrame& frame) {
     if (det_used_[j]) continue;
     const BallDetection& d = frame.balls[j];
     const bool near_track = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& tr) {
-      return (tr.kf.pos() - d.pos).norm() < cfg_.ball_new_track_min_distance_m;
+      return (tr.kf.predicted_pos(t) - d.pos).norm() < cfg_.ball_new_track_min_distance_m;
     });
     if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
     Track tr;

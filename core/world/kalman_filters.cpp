@@ -6,70 +6,83 @@
 namespace skillscope::world {
 
 double wrap_angle(double a) {
-  a = std::remainder(a, 2 * M_PI);  // [-pi, pi]
-  return a <= -M_PI ? a + 2 * M_PI : a;
+  constexpr double kTwoPi = 2 * M_PI;
+  // Angles here are at most a few turns off; std::remainder is slow and needs no loop.
+  if (a > M_PI || a <= -M_PI) {
+    if (std::abs(a) > 8 * kTwoPi) a = std::remainder(a, kTwoPi);
+    while (a > M_PI) a -= kTwoPi;
+    while (a <= -M_PI) a += kTwoPi;
+  }
+  return a;
 }
 
 void PlanarVelocityFilter::reset(double t, const Eigen::Vector2d& pos, double pos_sigma,
                                  double vel_sigma, const Eigen::Vector2d& vel) {
   t_ = t;
-  x_ << pos, vel;
-  p_.setZero();
-  p_.diagonal() << pos_sigma * pos_sigma, pos_sigma * pos_sigma, vel_sigma * vel_sigma,
-      vel_sigma * vel_sigma;
+  for (int a = 0; a < 2; ++a) x_[a] = Axis{pos(a), vel(a), pos_sigma * pos_sigma, 0, vel_sigma * vel_sigma};
 }
 
-void PlanarVelocityFilter::predict(double t, double accel_sigma, const Eigen::Vector2d& accel) {
+void PlanarVelocityFilter::predict(double t, double accel_sigma) {
   const double dt = t - t_;
   if (!(dt > 0)) return;
-  // x' = F x + G a, with F = [I dt I; 0 I], G = [dt^2/2 I; dt I].
-  x_.head<2>() += dt * x_.tail<2>() + 0.5 * dt * dt * accel;
-  x_.tail<2>() += dt * accel;
-  // P' = F P F^T + Q, written out per 2x2 block; the axes are independent in F.
-  const Eigen::Matrix2d pp = p_.topLeftCorner<2, 2>();
-  const Eigen::Matrix2d pv = p_.topRightCorner<2, 2>();
-  const Eigen::Matrix2d vv = p_.bottomRightCorner<2, 2>();
   const double q = accel_sigma * accel_sigma;
   const double dt2 = dt * dt;
-  const Eigen::Matrix2d i2 = Eigen::Matrix2d::Identity();
-  const Eigen::Matrix2d npv = pv + dt * vv + q * dt2 * dt / 2 * i2;
-  p_.topLeftCorner<2, 2>() = pp + dt * (pv + pv.transpose()) + dt2 * vv + q * dt2 * dt2 / 4 * i2;
-  p_.topRightCorner<2, 2>() = npv;
-  p_.bottomLeftCorner<2, 2>() = npv.transpose();
-  p_.bottomRightCorner<2, 2>() = vv + q * dt2 * i2;
+  for (Axis& x : x_) {
+    // F = [1 dt; 0 1], Q = q [dt^4/4 dt^3/2; dt^3/2 dt^2].
+    x.p += dt * x.v;
+    const double pp = x.pp + 2 * dt * x.pv + dt2 * x.vv + q * dt2 * dt2 / 4;
+    const double pv = x.pv + dt * x.vv + q * dt2 * dt / 2;
+    x.vv += q * dt2;
+    x.pp = pp;
+    x.pv = pv;
+  }
   t_ = t;
 }
 
 double PlanarVelocityFilter::nis(const Eigen::Vector2d& z, double sigma) const {
-  const Eigen::Vector2d y = z - x_.head<2>();
-  const Eigen::Matrix2d s = p_.topLeftCorner<2, 2>() + sigma * sigma * Eigen::Matrix2d::Identity();
-  return y.dot(s.inverse() * y);
+  double sum = 0;
+  for (int a = 0; a < 2; ++a) {
+    const double y = z(a) - x_[a].p;
+    sum += y * y / (x_[a].pp + sigma * sigma);
+  }
+  return sum;
 }
 
 void PlanarVelocityFilter::update(const Eigen::Vector2d& z, double sigma) {
-  // H = [I 0]: S = P_pp + R, K = P H^T S^-1 = P.leftCols<2>() S^-1.
-  const Eigen::Vector2d y = z - x_.head<2>();
-  const Eigen::Matrix2d s = p_.topLeftCorner<2, 2>() + sigma * sigma * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix<double, 4, 2> k = p_.leftCols<2>() * s.inverse();
-  x_ += k * y;
-  // Joseph-free form is fine at this size; symmetrise against round-off drift.
-  const Eigen::Matrix4d np = p_ - k * p_.topRows<2>();
-  p_ = 0.5 * (np + np.transpose());
-}
-
-void PlanarVelocityFilter::inflate_velocity(double sigma, double since) {
-  // P += G diag(s^2) G^T with G = [since I; I]: the velocity error has moved the position.
-  const double q = sigma * sigma;
+  const double r = sigma * sigma;
   for (int a = 0; a < 2; ++a) {
-    p_(a, a) += since * since * q;
-    p_(a, a + 2) += since * q;
-    p_(a + 2, a) += since * q;
-    p_(a + 2, a + 2) += q;
+    Axis& x = x_[a];
+    const double y = z(a) - x.p;
+    const double s = x.pp + r;
+    const double kp = x.pp / s, kv = x.pv / s;
+    x.p += kp * y;
+    x.v += kv * y;
+    // P - K H P with H = [1 0].
+    const double pp = x.pp - kp * x.pp, pv = x.pv - kp * x.pv, vv = x.vv - kv * x.pv;
+    x.pp = pp;
+    x.pv = pv;
+    x.vv = vv;
   }
 }
 
-void PlanarVelocityFilter::set_velocity(const Eigen::Vector2d& v) { x_.tail<2>() = v; }
-void PlanarVelocityFilter::set_position(const Eigen::Vector2d& p) { x_.head<2>() = p; }
+void PlanarVelocityFilter::inflate_velocity(double sigma, double since) {
+  // P += G s^2 G^T with G = [since; 1]: the velocity error has moved the position.
+  const double q = sigma * sigma;
+  for (Axis& x : x_) {
+    x.pp += since * since * q;
+    x.pv += since * q;
+    x.vv += q;
+  }
+}
+
+void PlanarVelocityFilter::set_velocity(const Eigen::Vector2d& v) {
+  x_[0].v = v.x();
+  x_[1].v = v.y();
+}
+void PlanarVelocityFilter::set_position(const Eigen::Vector2d& p) {
+  x_[0].p = p.x();
+  x_[1].p = p.y();
+}
 
 void PlanarAccelFilter::reset(double t, const Eigen::Vector2d& pos, double pos_sigma,
                               double vel_sigma, double acc_sigma) {
@@ -85,17 +98,35 @@ void PlanarAccelFilter::predict(double t, double jerk_sigma, double accel_tau) {
   const double dt = t - t_;
   if (!(dt > 0)) return;
   const double decay = std::exp(-dt / accel_tau);
-  Eigen::Matrix3d f;
-  f << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, decay;
   const double q = jerk_sigma * jerk_sigma;
+  const double h = dt * dt / 2;
   const double d2 = dt * dt, d3 = d2 * dt, d4 = d3 * dt, d5 = d4 * dt;
-  Eigen::Matrix3d qm;
-  qm << d5 / 20, d4 / 8, d3 / 6, d4 / 8, d3 / 3, d2 / 2, d3 / 6, d2 / 2, dt;
   for (int a = 0; a < 2; ++a) {
-    x_[a] = f * x_[a];
-    p_[a] = f * p_[a] * f.transpose() + q * qm;
+    // x' = F x and P' = F P F^T + Q with F = [1 dt dt^2/2; 0 1 dt; 0 0 decay], written out
+    // on the six distinct entries of the symmetric P (this runs for every detection).
+    Eigen::Vector3d& x = x_[a];
+    x(0) += dt * x(1) + h * x(2);
+    x(1) += dt * x(2);
+    x(2) *= decay;
+    Eigen::Matrix3d& p = p_[a];
+    const double p00 = p(0, 0), p01 = p(0, 1), p02 = p(0, 2), p11 = p(1, 1), p12 = p(1, 2), p22 = p(2, 2);
+    // Rows of F P: r0 = P0 + dt P1 + h P2, r1 = P1 + dt P2 (r2 = decay P2 is folded in).
+    const double r00 = p00 + dt * p01 + h * p02, r01 = p01 + dt * p11 + h * p12, r02 = p02 + dt * p12 + h * p22;
+    const double r11 = p11 + dt * p12, r12 = p12 + dt * p22;
+    const double n00 = r00 + dt * r01 + h * r02 + q * d5 / 20;
+    const double n01 = r01 + dt * r02 + q * d4 / 8;
+    const double n02 = decay * r02 + q * d3 / 6;
+    const double n11 = r11 + dt * r12 + q * d3 / 3;
+    const double n12 = decay * r12 + q * d2 / 2;
+    const double n22 = decay * decay * p22 + q * dt;
+    p << n00, n01, n02, n01, n11, n12, n02, n12, n22;
   }
   t_ = t;
+}
+
+Eigen::Vector2d PlanarAccelFilter::predicted_pos(double t) const {
+  const double dt = std::max(0.0, t - t_);
+  return pos() + dt * vel() + 0.5 * dt * dt * accel();
 }
 
 double PlanarAccelFilter::nis(const Eigen::Vector2d& z, double sigma) const {
@@ -158,11 +189,12 @@ void AngleFilter::predict(double t, double alpha_sigma) {
   x_(0) = wrap_angle(x_(0) + dt * x_(1));
   const double q = alpha_sigma * alpha_sigma;
   const double dt2 = dt * dt;
-  Eigen::Matrix2d f;
-  f << 1, dt, 0, 1;
-  Eigen::Matrix2d qm;
-  qm << dt2 * dt2 / 4, dt2 * dt / 2, dt2 * dt / 2, dt2;
-  p_ = f * p_ * f.transpose() + q * qm;
+  // P' = F P F^T + Q with F = [1 dt; 0 1], written out.
+  const double p00 = p_(0, 0), p01 = p_(0, 1), p11 = p_(1, 1);
+  const double n00 = p00 + 2 * dt * p01 + dt2 * p11 + q * dt2 * dt2 / 4;
+  const double n01 = p01 + dt * p11 + q * dt2 * dt / 2;
+  const double n11 = p11 + q * dt2;
+  p_ << n00, n01, n01, n11;
   t_ = t;
 }
 

@@ -5,14 +5,15 @@
 
 namespace skillscope::world {
 
-// State [x, y, vx, vy]; discrete white-noise acceleration model; time in seconds.
+// State [x, y, vx, vy]; discrete white-noise acceleration model; time in seconds. With
+// isotropic noise the axes never correlate, so each is a 2-state filter of its own.
 class PlanarVelocityFilter {
  public:
   void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma,
              const Eigen::Vector2d& vel = Eigen::Vector2d::Zero());
-  // Advances to time t (nothing when t is not later) with a constant known acceleration
-  // `accel` over the step and random acceleration of standard deviation accel_sigma.
-  void predict(double t, double accel_sigma, const Eigen::Vector2d& accel = Eigen::Vector2d::Zero());
+  // Advances to time t (nothing when t is not later) with random acceleration of standard
+  // deviation accel_sigma.
+  void predict(double t, double accel_sigma);
   // Normalised innovation squared of a position measurement with noise sigma.
   double nis(const Eigen::Vector2d& z, double sigma) const;
   void update(const Eigen::Vector2d& z, double sigma);
@@ -23,14 +24,18 @@ class PlanarVelocityFilter {
   void set_velocity(const Eigen::Vector2d& v);
   void set_position(const Eigen::Vector2d& p);
 
-  Eigen::Vector2d pos() const { return x_.head<2>(); }
-  Eigen::Vector2d vel() const { return x_.tail<2>(); }
+  Eigen::Vector2d pos() const { return {x_[0].p, x_[1].p}; }
+  Eigen::Vector2d vel() const { return {x_[0].v, x_[1].v}; }
   double time() const { return t_; }
-  const Eigen::Matrix4d& covariance() const { return p_; }
+  // Position variance of one axis (both are equal unless reset differently).
+  double pos_variance() const { return x_[0].pp; }
 
  private:
-  Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
-  Eigen::Matrix4d p_ = Eigen::Matrix4d::Identity();
+  struct Axis {
+    double p = 0, v = 0;            // state
+    double pp = 1, pv = 0, vv = 1;  // covariance
+  };
+  Axis x_[2];
   double t_ = 0;
 };
 
@@ -41,6 +46,8 @@ class PlanarAccelFilter {
  public:
   void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma, double acc_sigma);
   void predict(double t, double jerk_sigma, double accel_tau);
+  // Mean position at t without touching the state (gating; decay ignored over short gaps).
+  Eigen::Vector2d predicted_pos(double t) const;
   double nis(const Eigen::Vector2d& z, double sigma) const;
   void update(const Eigen::Vector2d& z, double sigma);
   // As PlanarVelocityFilter::inflate_velocity; also forgets the acceleration.

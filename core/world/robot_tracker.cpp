@@ -103,17 +103,24 @@ void RobotTracker::prune(double t) {
 
 void RobotTracker::states(double t, double cycle_start, std::vector<RobotState>& out) const {
   out.clear();
+  out.reserve(tracks_.size());
   for (const auto& [key, track] : tracks_) {
     if (track.updates < cfg_.robot_confirm_updates) continue;
-    Track copy = track;
-    predict(copy, t);
+    // The mean alone, predicted as predict() would: coast until the extrapolation limit,
+    // then hold.
+    const double coast_end = std::min(t, track.last_update + cfg_.max_extrapolation_s);
+    const double coast = std::max(0.0, coast_end - track.pos.time());
+    const bool holding = t > track.last_update + cfg_.max_extrapolation_s;
     RobotState s;
     s.team = static_cast<TeamColor>(key.first);
     s.id = key.second;
-    s.pos = copy.pos.pos();
-    s.vel = copy.pos.vel();
-    s.heading = copy.has_heading ? copy.heading.angle() : 0.0;
-    s.omega = copy.has_heading ? copy.heading.omega() : 0.0;
+    s.pos = track.pos.pos() + coast * track.pos.vel();
+    s.vel = holding ? Eigen::Vector2d::Zero() : track.pos.vel();
+    if (track.has_heading) {
+      const double turn = std::max(0.0, coast_end - track.heading.time());
+      s.heading = wrap_angle(track.heading.angle() + turn * track.heading.omega());
+      s.omega = holding ? 0.0 : track.heading.omega();
+    }
     s.seen = track.last_update >= cycle_start;
     s.age = Duration::seconds(std::max(0.0, t - track.last_update));
     out.push_back(s);

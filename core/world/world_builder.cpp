@@ -84,7 +84,7 @@ void WorldBuilder::on_vision(const SSL_DetectionFrame& detection, const log::Rec
   translate_detection(detection, options_.fusion.min_confidence, camera_frame_);
   camera_frame_.received = record.timestamp;
   camera_frame_.offset = record.offset;
-  if (auto step = fusion_->add(camera_frame_)) emit(*step);
+  if (auto step = fusion_->add(camera_frame_)) emit(std::move(*step));
   // Referee messages that came before this packet belong to the cycle it opened or joined.
   apply_pending_referee();
 }
@@ -133,16 +133,16 @@ void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::Rec
   step.time = record.timestamp;
   step.ball = s.ball;
   step.robots = std::move(s.robots);
-  emit(step);
+  emit(std::move(step));
 }
 
-void WorldBuilder::emit(const FusedStep& step) {
+void WorldBuilder::emit(FusedStep&& step) {
   WorldFrame f;
   f.index = next_index_++;
   f.time = step.time;
   f.t_capture = step.t_capture;
   f.ball = step.ball;
-  f.robots = step.robots;
+  f.robots = std::move(step.robots);
   f.referee = referee_.take_frame_state();
   f.field = field_;
   ready_.push_back(std::move(f));
@@ -150,7 +150,7 @@ void WorldBuilder::emit(const FusedStep& step) {
 }
 
 void WorldBuilder::finish() {
-  if (auto step = fusion_->flush()) emit(*step);
+  if (auto step = fusion_->flush()) emit(std::move(*step));
   apply_pending_referee();
   stats_.fusion = fusion_->counters();
   if (options_.source == WorldSource::kTracked && stats_.tracker_frames_used == 0) {

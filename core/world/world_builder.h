@@ -47,7 +47,7 @@ class WorldBuilder {
   void on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record, bool legacy);
   void on_referee(const Referee& referee, const log::RecordView& record);
   void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
-  void emit(const FusedStep& step);
+  void emit(FusedStep&& step);
   void apply_pending_referee();
   void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
 

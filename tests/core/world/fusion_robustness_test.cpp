@@ -146,7 +146,9 @@ TEST(FusionRobustness, DuplicateAndReorderedPacketsGiveTheSameFrames) {
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
     ASSERT_EQ(a.frames[i].t_capture, b.frames[i].t_capture);
     ASSERT_EQ(a.frames[i].ball.has_value(), b.frames[i].ball.has_value());
-    if (a.frames[i].ball) EXPECT_EQ(a.frames[i].ball->pos, b.frames[i].ball->pos) << i;
+    if (a.frames[i].ball) {
+      EXPECT_EQ(a.frames[i].ball->pos, b.frames[i].ball->pos) << i;
+    }
     EXPECT_EQ(a.frames[i].robots.size(), b.frames[i].robots.size());
   }
 }
