@@ -44,20 +44,32 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
   track.outlier_pos.reset();
 }
 
+RobotTracker::Track& RobotTracker::find_or_add(const Key& key, bool& added) {
+  auto it = std::lower_bound(tracks_.begin(), tracks_.end(), key,
+                             [](const auto& entry, const Key& k) { return entry.first < k; });
+  added = it == tracks_.end() || it->first != key;
+  if (added) it = tracks_.insert(it, {key, Track{}});
+  return it->second;
+}
+
 void RobotTracker::update(const CameraFrame& frame) {
   const double t = frame.t_capture;
   scratch_.clear();
   for (const auto& d : frame.robots) {
     if (d.has_id) scratch_.emplace_back(Key{static_cast<int>(d.team), d.id}, &d);
   }
-  // Group by robot; stable so that equal keys keep packet order (determinism).
-  std::stable_sort(scratch_.begin(), scratch_.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Group by robot; a stable insertion sort (a packet holds a handful of robots) keeps
+  // equal keys in packet order (determinism).
+  for (std::size_t i = 1; i < scratch_.size(); ++i) {
+    for (std::size_t j = i; j > 0 && scratch_[j].first < scratch_[j - 1].first; --j) {
+      std::swap(scratch_[j], scratch_[j - 1]);
+    }
+  }
   for (std::size_t i = 0; i < scratch_.size();) {
     std::size_t j = i;
     while (j < scratch_.size() && scratch_[j].first == scratch_[i].first) ++j;
-    auto [it, inserted] = tracks_.try_emplace(scratch_[i].first);
-    Track& track = it->second;
+    bool inserted = false;
+    Track& track = find_or_add(scratch_[i].first, inserted);
     if (inserted) {
       start(track, *scratch_[i].second, t);
       i = j;

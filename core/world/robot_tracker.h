@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -44,7 +43,10 @@ class RobotTracker {
   void apply(Track& track, const RobotDetection& d, double t);
 
   const FusionConfig& cfg_;
-  std::map<Key, Track> tracks_;
+  // A flat map sorted by key: a match has at most a few dozen robots, and lookups run for
+  // every detection.
+  std::vector<std::pair<Key, Track>> tracks_;
+  Track& find_or_add(const Key& key, bool& added);
   std::vector<std::pair<Key, const RobotDetection*>> scratch_;
 };
 

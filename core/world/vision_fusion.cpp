@@ -10,39 +10,54 @@ VisionFusion::VisionFusion(FusionConfig config,
                            std::function<void(const CameraFrame&, std::string)> warn)
     : cfg_(config), warn_(std::move(warn)), robots_(cfg_), balls_(cfg_) {}
 
+CameraFrame& VisionFusion::staging() {
+  if (cycle_.size() <= cycle_size_) cycle_.resize(cycle_size_ + 1);
+  return cycle_[cycle_size_];
+}
+
 std::optional<FusedStep> VisionFusion::add(const CameraFrame& frame) {
+  staging() = frame;
+  return add_staged();
+}
+
+std::optional<FusedStep> VisionFusion::add_staged() {
+  // The frame sits in the slot after the open cycle; swapping slots never copies it.
+  std::size_t slot = cycle_size_;
+  const CameraFrame* frame = &cycle_[slot];
   ++counters_.camera_frames;
-  const double t = frame.t_capture;
+  const double t = frame->t_capture;
   char buf[160];
   const double newest = last_fused_t_.value_or(-1e300);
   if (last_fused_t_ && t < newest - cfg_.time_reset_backwards_s) {
     std::snprintf(buf, sizeof buf, "camera %u: t_capture went back by %.3f s; tracks reset",
-                  frame.camera_id, newest - t);
-    warn_(frame, buf);
+                  frame->camera_id, newest - t);
+    warn_(*frame, buf);
     ++counters_.resets;
     robots_.clear();
     balls_.clear();
-    cycle_size_ = 0;
+    std::swap(cycle_[0], cycle_[slot]);
+    slot = cycle_size_ = 0;
+    frame = &cycle_[0];
     last_by_camera_.clear();
     last_fused_t_.reset();
   }
-  auto cam = last_by_camera_.find(frame.camera_id);
-  if (cam != last_by_camera_.end() && cam->second.frame_number == frame.frame_number &&
+  auto cam = last_by_camera_.find(frame->camera_id);
+  if (cam != last_by_camera_.end() && cam->second.frame_number == frame->frame_number &&
       cam->second.t_capture == t) {
     ++counters_.duplicates;
-    std::snprintf(buf, sizeof buf, "camera %u: duplicate frame %u dropped", frame.camera_id,
-                  frame.frame_number);
-    warn_(frame, buf);
+    std::snprintf(buf, sizeof buf, "camera %u: duplicate frame %u dropped", frame->camera_id,
+                  frame->frame_number);
+    warn_(*frame, buf);
     return std::nullopt;
   }
   if ((last_fused_t_ && t < newest) || (cam != last_by_camera_.end() && t < cam->second.t_capture)) {
     ++counters_.late;
     std::snprintf(buf, sizeof buf, "camera %u: frame %u arrived after newer frames; dropped",
-                  frame.camera_id, frame.frame_number);
-    warn_(frame, buf);
+                  frame->camera_id, frame->frame_number);
+    warn_(*frame, buf);
     return std::nullopt;
   }
-  last_by_camera_[frame.camera_id] = {frame.frame_number, t};
+  last_by_camera_[frame->camera_id] = {frame->frame_number, t};
 
   std::optional<FusedStep> closed;
   if (cycle_size_ > 0) {
@@ -50,12 +65,14 @@ std::optional<FusedStep> VisionFusion::add(const CameraFrame& frame) {
     bool repeat = false;
     for (std::size_t i = 0; i < cycle_size_; ++i) {
       first = std::min(first, cycle_[i].t_capture);
-      repeat = repeat || cycle_[i].camera_id == frame.camera_id;
+      repeat = repeat || cycle_[i].camera_id == frame->camera_id;
     }
-    if (repeat || t - first > cfg_.cycle_max_span_s) closed = fuse();
+    if (repeat || t - first > cfg_.cycle_max_span_s) {
+      closed = fuse();  // empties the cycle
+      std::swap(cycle_[0], cycle_[slot]);
+    }
   }
-  if (cycle_.size() <= cycle_size_) cycle_.emplace_back();
-  cycle_[cycle_size_++] = frame;
+  ++cycle_size_;
   return closed;
 }
 
@@ -69,10 +86,13 @@ FusedStep VisionFusion::fuse() {
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   // Apply in capture order; camera id, then arrival, break ties so results never depend on
   // network reordering inside a cycle.
-  std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+  const auto before = [&](std::size_t a, std::size_t b) {
     if (cycle_[a].t_capture != cycle_[b].t_capture) return cycle_[a].t_capture < cycle_[b].t_capture;
     return cycle_[a].camera_id < cycle_[b].camera_id;
-  });
+  };
+  for (std::size_t i = 1; i < order_.size(); ++i) {  // stable insertion sort: a few cameras
+    for (std::size_t j = i; j > 0 && before(order_[j], order_[j - 1]); --j) std::swap(order_[j], order_[j - 1]);
+  }
   FusedStep step;
   step.t_capture = cycle_[order_.front()].t_capture;
   const double cycle_start = step.t_capture;

@@ -38,6 +38,9 @@ class VisionFusion {
   // Adds one camera frame. When it belongs to a new cycle, the previous cycle is fused
   // first and returned.
   std::optional<FusedStep> add(const CameraFrame& frame);
+  // The same without a copy: fill staging(), then call add_staged().
+  CameraFrame& staging();
+  std::optional<FusedStep> add_staged();
   // Fuses the open cycle, if any (end of the log).
   std::optional<FusedStep> flush();
   const FusionCounters& counters() const { return counters_; }

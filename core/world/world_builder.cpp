@@ -81,10 +81,11 @@ void WorldBuilder::on_vision(const SSL_DetectionFrame& detection, const log::Rec
     field_chosen_ = true;
   }
   if (options_.source != WorldSource::kFused) return;
-  translate_detection(detection, options_.fusion.min_confidence, camera_frame_);
-  camera_frame_.received = record.timestamp;
-  camera_frame_.offset = record.offset;
-  if (auto step = fusion_->add(camera_frame_)) emit(std::move(*step));
+  CameraFrame& frame = fusion_->staging();
+  translate_detection(detection, options_.fusion.min_confidence, frame);
+  frame.received = record.timestamp;
+  frame.offset = record.offset;
+  if (auto step = fusion_->add_staged()) emit(std::move(*step));
   // Referee messages that came before this packet belong to the cycle it opened or joined.
   apply_pending_referee();
 }

@@ -66,7 +66,6 @@ class WorldBuilder {
   std::deque<std::pair<RefereeMessage, Timestamp>> pending_referee_;  // arrived mid-cycle
   FieldGeometry field_;
   bool field_chosen_ = false;
-  CameraFrame camera_frame_;
   std::optional<std::string> tracker_uuid_;  // the tracker followed in kTracked mode
   std::vector<std::string> ignored_trackers_;
   std::deque<WorldFrame> ready_;
