@@ -12,4 +12,6 @@ skillscope_warnings(skillscope_core)
 
 add_subdirectory(common)
 add_subdirectory(log)
+add_subdirectory(motion)
 add_subdirectory(world)
+add_subdirectory(skills)

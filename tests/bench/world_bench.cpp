@@ -1,13 +1,12 @@
 // World-model throughput: WorldFrames per second over a long synthetic log, against
 // reading and parsing the same log alone in the same run. Not run by ctest.
-//   world_bench [MINUTES=20] [--gzip] [--keep PATH]
+//   world_bench [MINUTES=60] [--gzip] [--keep PATH]
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <span>
 #include <string>
 #include <unistd.h>
 
@@ -15,17 +14,12 @@
 #include "core/log/log_writer.h"
 #include "core/log/message_decoder.h"
 #include "core/world/world_stream.h"
-#include "tests/support/messages.h"
-#include "tests/support/synthetic_vision.h"
+#include "tests/support/synthetic_match.h"
 
 namespace {
 
 using namespace skillscope;
 using Clock = std::chrono::steady_clock;
-
-std::span<const std::uint8_t> bytes(const std::string& s) {
-  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
-}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -38,34 +32,20 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
-// Four cameras at 60 Hz, 12 robots and a ball kicked every 4 s, a referee message a second.
+// The project's synthetic match: 4 cameras at 75 Hz, 6 + 6 robots, referee at 10 Hz.
 void write_log(const std::string& path, double minutes, bool gzip) {
   auto writer = log::LogWriter::create(path, gzip ? log::Compression::kGzip : log::Compression::kNone);
   if (!writer) {
     std::fprintf(stderr, "%s\n", writer.error().to_string().c_str());
     std::exit(1);
   }
-  testing::VisionSimOptions o;
-  o.seed = 99;
-  o.duration = minutes * 60;
-  o.camera_phase_s = 0.002;
-  o.false_ball_probability = 0.05;
-  o.ball_drop_probability = 0.02;
-  std::string buf;
-  std::int64_t next_referee = o.receive_t0_ns;
-  std::uint32_t counter = 0;
-  testing::generate_vision(testing::match_like_scene(), o, [&](std::int64_t ns, const SSL_WrapperPacket& p) {
-    if (ns >= next_referee) {
-      const auto cmd = (counter / 30) % 2 == 0 ? Referee::FORCE_START : Referee::STOP;
-      testing::make_referee(static_cast<std::uint64_t>(ns / 1000), Referee::NORMAL_FIRST_HALF, cmd,
-                            counter / 30, "Yellow", "Blue").SerializeToString(&buf);
-      (void)writer->write(Timestamp::from_ns(ns), 3, bytes(buf));
-      next_referee += 1'000'000'000;
-      ++counter;
-    }
-    p.SerializeToString(&buf);
-    (void)writer->write(Timestamp::from_ns(ns), 4, bytes(buf));
-  });
+  testing::SyntheticMatchOptions o;
+  o.duration_s = minutes * 60;
+  auto stats = testing::write_synthetic_match(*writer, o);
+  if (!stats) {
+    std::fprintf(stderr, "%s\n", stats.error().to_string().c_str());
+    std::exit(1);
+  }
   if (auto st = writer->close(); !st.ok()) {
     std::fprintf(stderr, "%s\n", st.error().to_string().c_str());
     std::exit(1);
@@ -103,7 +83,7 @@ Timing fuse(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  double minutes = 20;
+  double minutes = 60;
   bool gzip = false;
   std::string keep;
   for (int i = 1; i < argc; ++i) {
@@ -120,7 +100,7 @@ int main(int argc, char** argv) {
                               ("world_bench_" + std::to_string(::getpid()) + (gzip ? ".log.gz" : ".log"))).string();
   auto t0 = Clock::now();
   if (keep.empty() || !std::filesystem::exists(path)) write_log(path, minutes, gzip);
-  std::printf("log: %s, %.1f min of 4 cameras at 60 Hz, %.1f MB, written in %.1f s\n", path.c_str(), minutes,
+  std::printf("log: %s, %.1f min of synthetic match, %.1f MB, written in %.1f s\n", path.c_str(), minutes,
               static_cast<double>(std::filesystem::file_size(path)) / 1e6, seconds_since(t0));
   // Best of five of each (CPU time), interleaved, so that both see the same cache state.
   Timing base{1e300, 0}, full{1e300, 0};

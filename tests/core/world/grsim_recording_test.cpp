@@ -16,7 +16,8 @@
 namespace skillscope::world {
 namespace {
 
-const std::string kData = std::string(SKILLSCOPE_SOURCE_DIR) + "/../shared/data/";
+// ${PROJECT_SOURCE_DIR}/../shared/data unless configured otherwise.
+const std::string kData = std::string(SKILLSCOPE_SHARED_DATA_DIR) + "/";
 const std::string kLog = kData + "grsim_divB_s1_seed11.log.gz";
 const std::string kTruth = kData + "grsim_divB_s1_seed11.truth.csv.gz";
 

@@ -1,0 +1,42 @@
+// One log from file to analysis result: the world stream, every analyzer, the log's facts.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analyzers/analyzer_config.h"
+#include "analyzers/match_analyzer.h"
+#include "analyzers/store/run_writer.h"
+#include "core/skills/skills_config.h"
+#include "core/common/result.h"
+#include "core/world/world_options.h"
+
+namespace skillscope::analyzers {
+
+struct LogAnalysisOptions {
+  AnalyzerConfig config;
+  world::WorldOptions world;
+  // With the skills engine's config: the threat and SDA replay on every episode, and
+  // threat episodes of every carrier; without it those columns stay empty.
+  std::optional<skills::SkillsConfig> skills;
+  bool frame_decisions = false;  // also the SDA decision on every carrier frame
+  // Called on every frame after the analyzers saw it (per-frame decisions, progress).
+  std::function<void(const world::WorldFrame&)> on_frame;
+};
+
+struct LogAnalysis {
+  store::LogRecord log;
+  AnalysisResult result;
+  std::vector<ThreatEpisode> threats;
+  std::vector<store::FrameDecisionRow> decisions;
+  bool complete = true;         // false when the log ended in a fault
+  std::vector<Error> problems;  // everything reported while reading
+};
+
+// Fails only when the log cannot be opened or hashed; problems met while reading are
+// kept in `problems` and the analysis covers what was read.
+Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions options);
+
+}  // namespace skillscope::analyzers
