@@ -1,6 +1,7 @@
 target_sources(core_tests PRIVATE
   fusion_accuracy_test.cpp
   fusion_robustness_test.cpp
+  kalman_filters_test.cpp
   world_frame_test.cpp
   proto_translation_test.cpp
   referee_tracker_test.cpp
