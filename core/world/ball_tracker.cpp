@@ -14,6 +14,14 @@ void BallTracker::clear() {
   chosen_.reset();
 }
 
+void BallTracker::prune(double t) {
+  std::erase_if(tracks_, [&](const Track& tr) {
+    const double unseen = t - tr.last_update;
+    if (!tr.confirmed(cfg_)) return unseen > cfg_.ball_candidate_timeout_s;
+    return unseen > (tr.hidden ? cfg_.ball_occluded_timeout_s : cfg_.ball_lost_timeout_s);
+  });
+}
+
 void BallTracker::predict(Track& track, double t) const {
   const double dt = t - track.kf.time();
   if (!(dt > 0)) return;
@@ -153,11 +161,7 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
       tr.kf.set_velocity(under->vel);
     }
   }
-  std::erase_if(tracks_, [&](const Track& tr) {
-    const double unseen = t - tr.last_update;
-    if (!tr.confirmed(cfg_)) return unseen > cfg_.ball_candidate_timeout_s;
-    return unseen > (tr.hidden ? cfg_.ball_occluded_timeout_s : cfg_.ball_lost_timeout_s);
-  });
+  prune(t);
   const Track* ball = choose(t, cycle_start);
   if (ball == nullptr) {
     chosen_.reset();

@@ -21,6 +21,8 @@ class BallTracker {
   // Closes a fused step at t: hides unseen balls under a robot that covers them, drops
   // dead tracks and chooses the ball (docs/world.md). `robots` are the fused robots at t.
   std::optional<BallState> step(double t, double cycle_start, const std::vector<RobotState>& robots);
+  // Drops tracks unseen for longer than their timeout before t (step() does it too).
+  void prune(double t);
   void clear();
   std::size_t size() const { return tracks_.size(); }
 

@@ -26,7 +26,7 @@ struct RobotState {
   double heading = 0;                             // rad, in (-pi, pi]
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // m/s
   double omega = 0;                               // rad/s
-  bool seen = true;    // detected in the latest camera frames that cover it
+  bool seen = true;    // detected in this frame's camera cycle
   Duration age;        // time since it was last detected
 };
 
@@ -40,7 +40,7 @@ struct BallState {
 
 struct WorldFrame {
   std::uint64_t index = 0;  // 0, 1, 2, ... in the order frames are produced
-  Timestamp time;           // receiver clock of the log record that completed the frame
+  Timestamp time;           // receiver clock: the latest packet of the frame's camera cycle
   double t_capture = 0;     // vision capture time of the fused estimate, s
   std::optional<BallState> ball;   // nullopt while no ball track exists
   std::vector<RobotState> robots;  // both teams, sorted by (team, id)
