@@ -36,6 +36,7 @@ void BallTracker::predict(Track& track, double t) const {
 }
 
 void BallTracker::update(const CameraFrame& frame) {
+  if (frame.balls.empty()) return;  // most cameras see no ball at a given moment
   const double t = frame.t_capture;
   pairs_.clear();
   for (std::size_t i = 0; i < tracks_.size(); ++i) {

@@ -78,16 +78,17 @@ void RobotTracker::update(const CameraFrame& frame) {
     predict(track, t);
     // Of several detections with one id (a misread pattern), take the nearest.
     const RobotDetection* best = nullptr;
-    double best_d = 0;
+    double best_d2 = 0;  // squared distances: no square root per detection
+    const Eigen::Vector2d predicted = track.pos.pos();
     for (std::size_t k = i; k < j; ++k) {
-      const double dist = (scratch_[k].second->pos - track.pos.pos()).norm();
-      if (best == nullptr || dist < best_d) {
+      const double d2 = (scratch_[k].second->pos - predicted).squaredNorm();
+      if (best == nullptr || d2 < best_d2) {
         best = scratch_[k].second;
-        best_d = dist;
+        best_d2 = d2;
       }
     }
     const double reach = cfg_.robot_gate_margin_m + cfg_.robot_max_speed * (t - track.last_update);
-    if (best_d <= reach) {
+    if (best_d2 <= reach * reach) {
       apply(track, *best, t);
     } else {
       // An outlier. Two consistent outliers after robot_reinit_after_s without an accepted
