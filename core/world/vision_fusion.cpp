@@ -97,8 +97,10 @@ FusedStep VisionFusion::fuse() {
   step.t_capture = cycle_[order_.front()].t_capture;
   const double cycle_start = step.t_capture;
   // After a gap in the vision, tracks that died meanwhile must not catch new detections.
-  robots_.prune(cycle_start);
-  balls_.prune(cycle_start);
+  if (last_fused_t_ && cycle_start - *last_fused_t_ > cfg_.cycle_max_span_s * 10) {
+    robots_.prune(cycle_start);
+    balls_.prune(cycle_start);
+  }
   step.time = cycle_[0].received;
   for (std::size_t i : order_) {
     const CameraFrame& f = cycle_[i];
