@@ -12,6 +12,8 @@ struct FusionConfig {
   // A packet older than the last fused step by more than this resets all tracks (the
   // vision clock restarted); a smaller step back drops the packet as late.
   double time_reset_backwards_s = 0.5;
+  // A pause in the vision longer than this drops dead tracks before the next detections.
+  double vision_gap_s = 0.1;
   // Detections below this confidence are ignored (SSL-Vision reports [0, 1]).
   double min_confidence = 0.1;
 
@@ -45,6 +47,8 @@ struct FusionConfig {
   double robot_max_speed = 5.0;           // gate reach per second, m/s
   double robot_gate_margin_m = 0.15;
   double robot_reinit_after_s = 0.15;     // outliers this long replace the track
+  double robot_initial_speed_sigma = 2.5;  // m/s, a new track's unknown velocity
+  double robot_initial_omega_sigma = 10.0;  // rad/s
   int robot_confirm_updates = 2;
   double robot_lost_timeout_s = 1.0;
   // Beyond this time without a detection a track stops extrapolating its velocity.

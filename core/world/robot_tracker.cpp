@@ -5,9 +5,9 @@
 namespace skillscope::world {
 
 void RobotTracker::start(Track& track, const RobotDetection& d, double t) const {
-  track.pos.reset(t, d.pos, cfg_.robot_meas_sigma_m, cfg_.robot_max_speed / 2);
+  track.pos.reset(t, d.pos, cfg_.robot_meas_sigma_m, cfg_.robot_initial_speed_sigma);
   track.has_heading = d.heading.has_value();
-  if (d.heading) track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, 10.0);
+  if (d.heading) track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, cfg_.robot_initial_omega_sigma);
   track.last_update = t;
   track.updates = 1;
   track.outlier_pos.reset();
@@ -35,7 +35,7 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
     if (track.has_heading) {
       track.heading.update(*d.heading, cfg_.robot_heading_sigma);
     } else {
-      track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, 10.0);
+      track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, cfg_.robot_initial_omega_sigma);
       track.has_heading = true;
     }
   }

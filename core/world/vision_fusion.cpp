@@ -97,7 +97,7 @@ FusedStep VisionFusion::fuse() {
   step.t_capture = cycle_[order_.front()].t_capture;
   const double cycle_start = step.t_capture;
   // After a gap in the vision, tracks that died meanwhile must not catch new detections.
-  if (last_fused_t_ && cycle_start - *last_fused_t_ > cfg_.cycle_max_span_s * 10) {
+  if (last_fused_t_ && cycle_start - *last_fused_t_ > cfg_.vision_gap_s) {
     robots_.prune(cycle_start);
     balls_.prune(cycle_start);
   }
