@@ -5,9 +5,9 @@
 namespace skillscope::world {
 
 void RobotTracker::start(Track& track, const RobotDetection& d, double t) const {
-  track.pos.reset(t, d.pos, cfg_.robot_meas_sigma_m, cfg_.robot_max_speed / 2);
+  track.pos.reset(t, d.pos, cfg_.robot_meas_sigma_m, cfg_.robot_initial_speed_sigma);
   track.has_heading = d.heading.has_value();
-  if (d.heading) track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, 10.0);
+  if (d.heading) track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, cfg_.robot_initial_omega_sigma);
   track.last_update = t;
   track.updates = 1;
   track.outlier_pos.reset();
@@ -35,7 +35,7 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
     if (track.has_heading) {
       track.heading.update(*d.heading, cfg_.robot_heading_sigma);
     } else {
-      track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, 10.0);
+      track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, cfg_.robot_initial_omega_sigma);
       track.has_heading = true;
     }
   }
@@ -44,20 +44,32 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
   track.outlier_pos.reset();
 }
 
+RobotTracker::Track& RobotTracker::find_or_add(const Key& key, bool& added) {
+  auto it = std::lower_bound(tracks_.begin(), tracks_.end(), key,
+                             [](const auto& entry, const Key& k) { return entry.first < k; });
+  added = it == tracks_.end() || it->first != key;
+  if (added) it = tracks_.insert(it, {key, Track{}});
+  return it->second;
+}
+
 void RobotTracker::update(const CameraFrame& frame) {
   const double t = frame.t_capture;
   scratch_.clear();
   for (const auto& d : frame.robots) {
     if (d.has_id) scratch_.emplace_back(Key{static_cast<int>(d.team), d.id}, &d);
   }
-  // Group by robot; stable so that equal keys keep packet order (determinism).
-  std::stable_sort(scratch_.begin(), scratch_.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Group by robot; a stable insertion sort (a packet holds a handful of robots) keeps
+  // equal keys in packet order (determinism).
+  for (std::size_t i = 1; i < scratch_.size(); ++i) {
+    for (std::size_t j = i; j > 0 && scratch_[j].first < scratch_[j - 1].first; --j) {
+      std::swap(scratch_[j], scratch_[j - 1]);
+    }
+  }
   for (std::size_t i = 0; i < scratch_.size();) {
     std::size_t j = i;
     while (j < scratch_.size() && scratch_[j].first == scratch_[i].first) ++j;
-    auto [it, inserted] = tracks_.try_emplace(scratch_[i].first);
-    Track& track = it->second;
+    bool inserted = false;
+    Track& track = find_or_add(scratch_[i].first, inserted);
     if (inserted) {
       start(track, *scratch_[i].second, t);
       i = j;
@@ -66,16 +78,17 @@ void RobotTracker::update(const CameraFrame& frame) {
     predict(track, t);
     // Of several detections with one id (a misread pattern), take the nearest.
     const RobotDetection* best = nullptr;
-    double best_d = 0;
+    double best_d2 = 0;  // squared distances: no square root per detection
+    const Eigen::Vector2d predicted = track.pos.pos();
     for (std::size_t k = i; k < j; ++k) {
-      const double dist = (scratch_[k].second->pos - track.pos.pos()).norm();
-      if (best == nullptr || dist < best_d) {
+      const double d2 = (scratch_[k].second->pos - predicted).squaredNorm();
+      if (best == nullptr || d2 < best_d2) {
         best = scratch_[k].second;
-        best_d = dist;
+        best_d2 = d2;
       }
     }
     const double reach = cfg_.robot_gate_margin_m + cfg_.robot_max_speed * (t - track.last_update);
-    if (best_d <= reach) {
+    if (best_d2 <= reach * reach) {
       apply(track, *best, t);
     } else {
       // An outlier. Two consistent outliers after robot_reinit_after_s without an accepted
@@ -103,17 +116,24 @@ void RobotTracker::prune(double t) {
 
 void RobotTracker::states(double t, double cycle_start, std::vector<RobotState>& out) const {
   out.clear();
+  out.reserve(tracks_.size());
   for (const auto& [key, track] : tracks_) {
     if (track.updates < cfg_.robot_confirm_updates) continue;
-    Track copy = track;
-    predict(copy, t);
+    // The mean alone, predicted as predict() would: coast until the extrapolation limit,
+    // then hold.
+    const double coast_end = std::min(t, track.last_update + cfg_.max_extrapolation_s);
+    const double coast = std::max(0.0, coast_end - track.pos.time());
+    const bool holding = t > track.last_update + cfg_.max_extrapolation_s;
     RobotState s;
     s.team = static_cast<TeamColor>(key.first);
     s.id = key.second;
-    s.pos = copy.pos.pos();
-    s.vel = copy.pos.vel();
-    s.heading = copy.has_heading ? copy.heading.angle() : 0.0;
-    s.omega = copy.has_heading ? copy.heading.omega() : 0.0;
+    s.pos = track.pos.pos() + coast * track.pos.vel();
+    s.vel = holding ? Eigen::Vector2d::Zero() : track.pos.vel();
+    if (track.has_heading) {
+      const double turn = std::max(0.0, coast_end - track.heading.time());
+      s.heading = wrap_angle(track.heading.angle() + turn * track.heading.omega());
+      s.omega = holding ? 0.0 : track.heading.omega();
+    }
     s.seen = track.last_update >= cycle_start;
     s.age = Duration::seconds(std::max(0.0, t - track.last_update));
     out.push_back(s);
