@@ -2,9 +2,10 @@ add_executable(skillscope
   main.cpp
   commands/config_command.cpp
   commands/cut_command.cpp
+  commands/decisions_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp)
 target_include_directories(skillscope PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(skillscope PRIVATE skillscope::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(skillscope PRIVATE skillscope::core skillscope::analyzers CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(skillscope PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")
 skillscope_warnings(skillscope)

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   add_index_command(app, exit_code);
   add_cut_command(app, exit_code);
   add_config_command(app, exit_code);
+  add_decisions_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,5 +15,6 @@ void add_info_command(CLI::App& app, int& exit_code);
 void add_index_command(CLI::App& app, int& exit_code);
 void add_cut_command(CLI::App& app, int& exit_code);
 void add_config_command(CLI::App& app, int& exit_code);
+void add_decisions_command(CLI::App& app, int& exit_code);
 
 }  // namespace skillscope::app

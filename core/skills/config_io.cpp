@@ -147,6 +147,7 @@ Status validate_config(const config::Config& cfg, const std::string& source) {
   c.check("skills.motion.dribble_a_max", m.dribble_a_max(), 0, 50, true);
   c.check("skills.carrier.max_distance", s.carrier().max_distance(), 0, 5, true);
   c.check("skills.carrier.chunk_frames", s.carrier().chunk_frames(), 1, kInf);
+  c.check("skills.carrier.hindsight_horizon", s.carrier().hindsight_horizon(), 0, 600, true);
   return c.status();
 }
 

@@ -10,9 +10,9 @@ namespace skillscope::skills {
 const char* skill_name(Skill s) {
   switch (s) {
     case Skill::kKick: return "K";
-    case Skill::kAlignNonDribbling: return "A_ND";
-    case Skill::kDribbleRotate: return "D_R";
-    case Skill::kDribbleMove: return "D_M";
+    case Skill::kAlignNonDribbling: return "AnotD";
+    case Skill::kDribbleRotate: return "DR";
+    case Skill::kDribbleMove: return "DM";
   }
   return "?";
 }

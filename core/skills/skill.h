@@ -16,7 +16,8 @@ enum class Skill : std::uint8_t {
   kDribbleRotate,      // D_R
   kDribbleMove,        // D_M
 };
-const char* skill_name(Skill s);  // "K", "A_ND", "D_R", "D_M"
+// "K", "AnotD", "DR", "DM": the spelling the analyzers and the store use.
+const char* skill_name(Skill s);
 
 // What a skill asks of the robot's controller this step.
 struct SkillCommand {

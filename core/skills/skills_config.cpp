@@ -63,6 +63,7 @@ SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   c.dribble_limits = {mo.dribble_v_max(), mo.dribble_a_max()};
   c.carrier_max_distance = m.carrier().max_distance();
   c.chunk_frames = m.carrier().chunk_frames();
+  c.hindsight_horizon = m.carrier().hindsight_horizon();
   return c;
 }
 

@@ -65,6 +65,7 @@ struct SkillsConfig {
   // Ball carrier.
   double carrier_max_distance = 0;
   std::uint32_t chunk_frames = 0;
+  double hindsight_horizon = 0;  // s
 
   // Centre-to-ball distance with the ball on the dribbler: R in eq. (5).
   double dribble_radius() const { return center_to_dribbler + ball_radius; }

@@ -102,7 +102,7 @@ TEST(ConfigHash, AnyChangedValueChangesTheHash) {
 TEST(ConfigHash, DefaultHashIsPinned) {
   // Results carry this hash: a new value means a default or the canonical serialization
   // changed, which must be deliberate (update docs/skills.md with it).
-  EXPECT_EQ(config_hash_hex(config::Config()), "fe34626b9f0a09fd");
+  EXPECT_EQ(config_hash_hex(config::Config()), "f3831c999b202c7a");
   EXPECT_EQ(config_hash(config::Config()), config_hash(with_defaults(config::Config())));
 }
 

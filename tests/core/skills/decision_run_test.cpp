@@ -94,7 +94,7 @@ TEST(DecisionRun, OutputDoesNotDependOnTheNumberOfJobs) {
   two.jobs = 2;
   three.jobs = 3;
   const std::string a = render(frames, cfg, one, DecisionFormat::kJson);
-  EXPECT_NE(a.find("\"skill\":\"D_M\""), std::string::npos);
+  EXPECT_NE(a.find("\"skill\":\"DM\""), std::string::npos);
   EXPECT_EQ(a, render(frames, cfg, two, DecisionFormat::kJson));
   EXPECT_EQ(a, render(frames, cfg, three, DecisionFormat::kJson));
 }

@@ -1,0 +1,143 @@
+// `skillscope decisions LOG`: the SDA and the chosen skill replayed on every frame with a
+// ball carrier (docs/skills.md, docs/cli.md).
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analyzers/match_analyzer.h"
+#include "app/commands/commands.h"
+#include "core/skills/config_io.h"
+#include "core/skills/decision_format.h"
+#include "core/skills/decision_run.h"
+#include "core/world/world_stream.h"
+
+namespace skillscope::app {
+namespace {
+
+struct DecisionsArgs {
+  std::string log, config, team = "both", target = "planner", world = "fused";
+  std::optional<double> from, to;
+  bool csv = false, json = false;
+  unsigned jobs = 1;
+};
+
+// Problems in the log are reported and counted; the stream goes on.
+Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings) {
+  world::WorldOptions o;
+  o.on_problem = [&warnings](const Error& e) {
+    ++warnings;
+    std::cerr << "skillscope decisions: " << e.to_string() << "\n";
+  };
+  if (Status st = world::parse_world_source(a.world, o); !st) return st.error();
+  return o;
+}
+
+// Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
+// completed pass: at its receiver).
+Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a, int& warnings) {
+  auto o = world_options(a, warnings);
+  if (!o) return o.error();
+  auto stream = world::WorldStream::open(a.log, *o);
+  if (!stream) return stream.error();
+  analyzers::MatchAnalyzer analyzer{analyzers::AnalyzerConfig{}};
+  stream->for_each([&](const world::WorldFrame& f) { analyzer.on_frame(f); });
+  analyzer.finish();
+  std::vector<skills::KickTarget> kicks;
+  for (const auto& p : analyzer.result().passes) {
+    skills::KickTarget k;
+    k.time = p.kick.time;
+    k.team = p.kick.kicker.team;
+    k.robot = p.kick.kicker.id;
+    k.target = p.end_position;
+    if (p.receiver && p.receiver->team == k.team && p.outcome == analyzers::PassOutcome::kCompleted) {
+      k.receiver = p.receiver->id;
+    }
+    kicks.push_back(k);
+  }
+  return kicks;
+}
+
+int run(const DecisionsArgs& a) {
+  config::Config proto;
+  if (!a.config.empty()) {
+    auto loaded = skills::load_config_file(a.config);
+    if (!loaded) {
+      std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
+      return kExitFailed;
+    }
+    proto = *loaded;
+  }
+  const skills::SkillsConfig cfg = skills::SkillsConfig::from_proto(proto.skills());
+  const std::string hash = skills::config_hash_hex(proto);
+  int warnings = 0;
+  std::unique_ptr<skills::TargetProvider> targets;
+  if (a.target == "hindsight") {
+    auto kicks = hindsight_kicks(a, warnings);
+    if (!kicks) {
+      std::cerr << "skillscope decisions: " << kicks.error().to_string() << "\n";
+      return kExitFailed;
+    }
+    targets = std::make_unique<skills::HindsightTargets>(std::move(*kicks),
+                                                         Duration::seconds(cfg.hindsight_horizon));
+  } else {
+    targets = std::make_unique<skills::PlannerTargets>();
+  }
+  auto o = world_options(a, warnings);
+  if (!o) {
+    std::cerr << "skillscope decisions: " << o.error().to_string() << "\n";
+    return kExitUsage;
+  }
+  if (a.to) o->to_s = *a.to;  // later frames cannot change earlier decisions
+  auto stream = world::WorldStream::open(a.log, *o);
+  if (!stream) {
+    std::cerr << "skillscope decisions: " << stream.error().to_string() << "\n";
+    return kExitFailed;
+  }
+  skills::DecisionRunOptions opt;
+  if (a.team != "both") opt.team = a.team == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow;
+  opt.from_s = a.from;
+  opt.to_s = a.to;
+  opt.jobs = a.jobs;
+  world::WorldStream& s = *stream;
+  opt.origin = [&s](const world::WorldFrame& first) { return s.first_record_time().value_or(first.time); };
+  skills::FrameSource source = [&s](world::WorldFrame& out) {
+    auto f = s.next();
+    if (!f) return false;
+    out = std::move(*f);
+    return true;
+  };
+  const auto format = a.json ? skills::DecisionFormat::kJson
+                             : (a.csv ? skills::DecisionFormat::kCsv : skills::DecisionFormat::kText);
+  skills::write_decision_header(std::cout, format, hash);
+  const auto stats = skills::run_decisions(source, *targets, cfg, opt, [&](const skills::DecisionRow& r) {
+    skills::write_decision(std::cout, format, r, hash);
+  });
+  std::cerr << "skillscope decisions: " << stats.frames << " frames, " << stats.carrier_frames
+            << " with a ball carrier, " << stats.rows << " decisions (config " << hash << ")\n";
+  return s.complete() ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+void add_decisions_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "decisions", "Replay the SDA and its skills on every frame with a ball carrier");
+  auto a = std::make_shared<DecisionsArgs>();
+  cmd->add_option("LOG", a->log, "Log file (plain or gzip)")->required();
+  cmd->add_option("--config", a->config, "Config file (.pbtxt); defaults when omitted");
+  cmd->add_option("--team", a->team, "Carriers of this team")->check(CLI::IsMember({"blue", "yellow", "both"}));
+  cmd->add_option("--target", a->target, "pt from the planner or the next kick in the log")
+      ->check(CLI::IsMember({"planner", "hindsight"}));
+  cmd->add_option("--from", a->from, "Start, s after the log's first record");
+  cmd->add_option("--to", a->to, "End, s after the log's first record");
+  auto* csv = cmd->add_flag("--csv", a->csv, "Print CSV");
+  cmd->add_flag("--json", a->json, "Print JSON Lines")->excludes(csv);
+  cmd->add_option("--jobs", a->jobs, "Worker threads (output is the same for any value)")
+      ->check(CLI::Range(1u, 256u));
+  cmd->add_option("--world", a->world, "Frame source: fused, tracked or tracked:SOURCE");
+  cmd->callback([a, &exit_code] { exit_code = run(*a); });
+}
+
+}  // namespace skillscope::app
