@@ -68,8 +68,11 @@ double interception_time(const Vec2& p0, const Vec2& v0, const Vec2& point,
   const Vec2 d = point - p0;
   const double dist = d.norm();
   if (dist < 1e-12) return 0.0;
-  const double through = pass_through_time(dist, v0.dot(d) / dist, limits);
-  return std::min(through, motion::time_to_reach(p0, v0, point, limits));
+  const Vec2 u = d / dist;
+  const double v_par = v0.dot(u), v_perp = std::abs(cross(u, v0));
+  // Along the line: accelerate through the point. Across it: the sideways drift must be
+  // undone by the time of arrival, x(T) = v T - a T^2 / 2 = 0, so T >= 2 |v_perp| / a.
+  return std::max(pass_through_time(dist, v_par, limits), 2 * v_perp / limits.a_max);
 }
 
 OpenAngle widest_open_angle(const Vec2& from, double center, double half_window,

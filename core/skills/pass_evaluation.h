@@ -37,10 +37,11 @@ struct PassEvaluation {
   Vec2 aim_point = Vec2::Zero();
 };
 
-// Time for an opponent at (p0, v0) to get to `point`: the smaller of the bang-bang time
-// to rest there (motion::time_to_reach) and the time to pass through it along the straight
-// line, accelerating from the velocity component toward it (an interceptor need not stop;
-// the sideways component is ignored, which favours the opponent).
+// Time for an opponent at (p0, v0) to get to `point`, not stopping there: the larger of
+// the 1D time along the line (accelerating through the point from the velocity component
+// toward it) and the time to undo the sideways drift, each with the full a_max. Both are
+// lower bounds, so this never exceeds motion::time_to_reach (which must also stop): it
+// errs on the opponent's side, as a pass evaluation should.
 double interception_time(const Vec2& p0, const Vec2& v0, const Vec2& point,
                          const motion::Limits& limits);
 

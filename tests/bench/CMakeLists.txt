@@ -7,3 +7,8 @@ target_link_libraries(log_read_bench PRIVATE skillscope::test_support CLI11::CLI
 foreach(t make_synthetic_log log_read_bench)
   skillscope_warnings(${t})
 endforeach()
+
+add_executable(skills_bench skills_bench.cpp)
+target_link_libraries(skills_bench PRIVATE skillscope::core CLI11::CLI11)
+target_include_directories(skills_bench PRIVATE ${PROJECT_SOURCE_DIR})
+skillscope_warnings(skills_bench)

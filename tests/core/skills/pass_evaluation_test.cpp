@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "core/motion/trajectory.h"
 #include "core/skills/pass_evaluation.h"
+#include "core/skills/rng.h"
 #include "tests/core/skills/skills_test_frames.h"
 
 namespace skillscope::skills {
@@ -123,6 +125,33 @@ TEST(InterceptionTime, RunningTowardThePointIsFasterThanRunningAway) {
   EXPECT_GT(away, toward + 1.0);
   // Cruising at v_max: 3 m at 3 m/s.
   EXPECT_NEAR(interception_time({0, 0}, {3, 0}, {3, 0}, lim), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace skillscope::skills
+
+namespace skillscope::skills {
+namespace {
+
+TEST(InterceptionTime, NeverExceedsTheBangBangTimeToRest) {
+  const motion::Limits lim{3.0, 3.0};
+  Rng rng(5);
+  int strictly_faster = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec2 p0(rng.uniform(-3, 3), rng.uniform(-3, 3)), target(rng.uniform(-3, 3), rng.uniform(-3, 3));
+    const Vec2 v0(rng.uniform(-2, 2), rng.uniform(-2, 2));
+    const double t = interception_time(p0, v0, target, lim);
+    const double rest = motion::time_to_reach(p0, v0, target, lim);
+    EXPECT_LE(t, rest + 1e-6) << p0.transpose() << " v " << v0.transpose() << " -> " << target.transpose();
+    if (t < rest - 0.05) ++strictly_faster;
+  }
+  EXPECT_GT(strictly_faster, 1000);  // not stopping saves time in most cases
+}
+
+TEST(InterceptionTime, SidewaysVelocityMustBeUndone) {
+  const motion::Limits lim{3.0, 3.0};
+  // 0.1 m ahead but drifting sideways at 3 m/s: at least 2 * 3 / 3 = 2 s.
+  EXPECT_NEAR(interception_time({0, 0}, {0, 3}, {0.1, 0}, lim), 2.0, 1e-9);
 }
 
 }  // namespace
