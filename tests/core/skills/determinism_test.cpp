@@ -52,3 +52,49 @@ TEST(Rng, BelowStaysInRange) {
 
 }  // namespace
 }  // namespace skillscope::skills
+
+#include "core/skills/skills.h"
+#include "tests/core/skills/skills_test_frames.h"
+
+namespace skillscope::skills {
+namespace {
+
+// Yellow 0 holds the ball facing +x with a wall of opponents ahead: D_M needs the ERRT.
+world::WorldFrame walled(std::uint64_t index) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  return testing::FrameBuilder({0, 0}, index)
+      .yellow(0, testing::carrier_pos({0, 0}, 0, cfg), 0)
+      .blue(1, {1.0, 0.0})
+      .blue(2, {1.0, 0.4})
+      .blue(3, {1.0, -0.4})
+      .blue(4, {1.4, 0.8})
+      .build();
+}
+
+std::vector<Vec2> dribble_move_path(std::uint64_t frame_index) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  const auto f = walled(frame_index);
+  SkillState state;
+  Rng rng = Rng::for_robot(cfg.seed, f.index, f.robots[0].team, f.robots[0].id);
+  return run_skill(Skill::kDribbleMove, f, f.robots[0], {3, 0}, cfg, state, rng).path;
+}
+
+TEST(SkillDeterminism, SameFrameAndSeedGiveTheSameCommand) {
+  const auto a = dribble_move_path(17), b = dribble_move_path(17);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GE(a.size(), 2u);  // a real detour, not the direct line
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]);
+}
+
+TEST(SkillDeterminism, OtherFramesDrawOtherRandomTrees) {
+  const auto a = dribble_move_path(17);
+  int differing = 0;
+  for (std::uint64_t f = 18; f < 28; ++f) {
+    const auto b = dribble_move_path(f);
+    if (b.size() != a.size() || !std::equal(a.begin(), a.end(), b.begin())) ++differing;
+  }
+  EXPECT_GE(differing, 5);
+}
+
+}  // namespace
+}  // namespace skillscope::skills
