@@ -1,5 +1,6 @@
 #include "core/skills/decision_format.h"
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -8,6 +9,7 @@ namespace {
 
 std::string num(double v, int decimals = 4) {
   char buf[64];
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.0000"
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
@@ -92,15 +94,16 @@ void write_decision(std::ostream& out, DecisionFormat format, const DecisionRow&
     out << "]},\"config_hash\":" << quoted(config_hash) << "}\n";
     return;
   }
+  auto z = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%7llu %9.3f %-6s %3u %-5s %7.3f %7.3f %6.3f %d %d %6.3f %6s %-5s %-10s %7.3f "
                 "%7.3f %6.3f %4s %5s %4zu\n",
                 static_cast<unsigned long long>(row.frame_index), row.t_rel, team, row.robot, kind,
-                d.target.point.x(), d.target.point.y(), d.evaluation.e, d.alignment.aligned ? 1 : 0,
+                z(d.target.point.x()), z(d.target.point.y()), d.evaluation.e, d.alignment.aligned ? 1 : 0,
                 d.threat.threat ? 1 : 0, d.threat.d_rho, opt(d.threat.d_t, format, 3).c_str(),
-                skill_name(d.skill), sda_branch_reason(d.branch), c.target_location.x(),
-                c.target_location.y(), c.target_angle, c.dribbler ? "on" : "off",
+                skill_name(d.skill), sda_branch_reason(d.branch), z(c.target_location.x()),
+                z(c.target_location.y()), z(c.target_angle), c.dribbler ? "on" : "off",
                 opt(kick, format, 2).c_str(), c.path.size());
   out << buf;
 }

@@ -42,6 +42,29 @@ std::string dribble_log(const TempDir& dir) {
   return b.write(dir.file("dribble.log"));
 }
 
+// Two seconds of yellow 0 holding the ball facing +x, then a 4 m/s pass to yellow 1 at
+// (2.5, 0) that it receives; blue 1 stands off to the side.
+std::string pass_log(const TempDir& dir) {
+  testing::LogBuilder b;
+  b.record(kT0, log::MessageType::kVision2014, testing::make_geometry());
+  b.record(kT0 + 1'000'000, log::MessageType::kRefbox2013,
+           testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::FORCE_START, 1));
+  double bx = -405, by = 0, v = 0;
+  for (int i = 0; i < 240; ++i) {
+    const double t = i / 60.0;
+    if (t >= 2.0 && bx < 2400) {
+      if (v == 0) v = 4000;
+      bx += v / 60.0;
+      v = std::max(1000.0, v - 500.0 / 60.0);
+    }
+    auto frame = testing::make_detection_frame(0, i, t, {{bx, by}}, {{0, -500, 0, 0}, {1, 2500, 0, M_PI}},
+                                               {{0, -4300, 0, 0}, {1, 0, 1500, 0}});
+    b.record(kT0 + 2'000'000 + static_cast<std::int64_t>(t * 1e9), log::MessageType::kVision2014,
+             testing::make_vision(frame));
+  }
+  return b.write(dir.file("pass.log"));
+}
+
 TEST(CliDecisions, CsvHasAHeaderAndOneRowPerCarrierFrame) {
   TempDir dir;
   const auto log = dribble_log(dir);
@@ -106,6 +129,27 @@ TEST(CliDecisions, ConfigChangesTheHashAndBadConfigFails) {
   auto b = run_command(bin() + " decisions --config " + shell_quote(bad) + " " + shell_quote(log));
   EXPECT_EQ(b.exit_code, 1);
   EXPECT_NE(b.err.find("skills.sda.m_exit"), std::string::npos) << b.err;
+}
+
+TEST(CliDecisions, HindsightTargetsAreTheNextKicksDestination) {
+  TempDir dir;
+  const auto log = pass_log(dir);
+  auto r = run_command(bin() + " decisions --json --target hindsight " + shell_quote(log));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    auto j = nlohmann::json::parse(line);
+    if (j["robot"] != 0) continue;
+    ++rows;
+    EXPECT_EQ(j["target"]["kind"], "pass") << line;
+    EXPECT_EQ(j["target"]["receiver"], 1);
+    EXPECT_NEAR(j["target"]["x"].get<double>(), 2.4, 0.2) << line;
+    EXPECT_NEAR(j["target"]["y"].get<double>(), 0.0, 0.05);
+    EXPECT_LE(j["t"].get<double>(), 2.1);  // only before the kick
+  }
+  EXPECT_GT(rows, 60);
 }
 
 TEST(CliDecisions, MissingLogFails) {
