@@ -1,12 +1,15 @@
 # Streaming analyses over WorldFrames. No Qt, no protobuf types in the public headers.
 add_library(skillscope_analyzers STATIC
+  config_from_proto.cpp
   episode_tracker.cpp
   events.cpp
   field_sides.cpp
   kick_detector.cpp
+  log_analysis.cpp
   match_analyzer.cpp
   pass_tracker.cpp
   possession.cpp
+  skill_replay.cpp
   report/stats_format.cpp
   store/content_hash.cpp
   store/database.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analyzers/config_from_proto.h"
 #include "analyzers/match_analyzer.h"
 #include "app/commands/commands.h"
 #include "core/skills/config_io.h"
@@ -36,12 +37,13 @@ Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings)
 
 // Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
 // completed pass: at its receiver).
-Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a, int& warnings) {
+Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
+                                                        const config::Config& proto, int& warnings) {
   auto o = world_options(a, warnings);
   if (!o) return o.error();
   auto stream = world::WorldStream::open(a.log, *o);
   if (!stream) return stream.error();
-  analyzers::MatchAnalyzer analyzer{analyzers::AnalyzerConfig{}};
+  analyzers::MatchAnalyzer analyzer{analyzers::analyzer_config_from(proto.analyzers())};
   stream->for_each([&](const world::WorldFrame& f) { analyzer.on_frame(f); });
   analyzer.finish();
   std::vector<skills::KickTarget> kicks;
@@ -67,6 +69,10 @@ int run(const DecisionsArgs& a) {
       std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
       return kExitFailed;
     }
+    if (Status st = analyzers::validate_analyzer_config(loaded->analyzers(), a.config); !st) {
+      std::cerr << "skillscope decisions: " << st.error().to_string() << "\n";
+      return kExitFailed;
+    }
     proto = *loaded;
   }
   const skills::SkillsConfig cfg = skills::SkillsConfig::from_proto(proto.skills());
@@ -74,7 +80,7 @@ int run(const DecisionsArgs& a) {
   int warnings = 0;
   std::unique_ptr<skills::TargetProvider> targets;
   if (a.target == "hindsight") {
-    auto kicks = hindsight_kicks(a, warnings);
+    auto kicks = hindsight_kicks(a, proto, warnings);
     if (!kicks) {
       std::cerr << "skillscope decisions: " << kicks.error().to_string() << "\n";
       return kExitFailed;

@@ -181,3 +181,19 @@ TEST(CliConfig, CheckRejectsUnknownFieldsNamingThem) {
 
 }  // namespace
 }  // namespace skillscope
+
+namespace skillscope {
+namespace {
+
+TEST(CliConfig, CheckValidatesTheAnalyzersPartToo) {
+  testing::TempDir dir;
+  const auto path = dir.file("bad.pbtxt");
+  std::ofstream(path) << "analyzers { kick { end_radius: 0.05 } }\n";
+  auto c = testing::run_command(testing::shell_quote(SKILLSCOPE_BIN) + " config --check " +
+                                testing::shell_quote(path));
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("analyzers.kick.end_radius"), std::string::npos) << c.err;
+}
+
+}  // namespace
+}  // namespace skillscope
