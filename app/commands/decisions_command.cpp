@@ -53,6 +53,7 @@ Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
     k.team = p.kick.kicker.team;
     k.robot = p.kick.kicker.id;
     k.target = p.end_position;
+    k.shot = p.shot;
     if (p.receiver && p.receiver->team == k.team && p.outcome == analyzers::PassOutcome::kCompleted) {
       k.receiver = p.receiver->id;
     }

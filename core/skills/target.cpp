@@ -49,7 +49,7 @@ std::optional<Target> HindsightTargets::target(const world::WorldFrame& frame,
   // The next kick was someone else's: rho lost the ball first, so it had no target.
   if (it->team != rho.team || it->robot != rho.id) return std::nullopt;
   const int side = attacked_goal_side(frame, rho.team);
-  if (in_goal_mouth(frame.field, side, it->target)) {
+  if (it->shot || in_goal_mouth(frame.field, side, it->target)) {
     return Target{it->target, TargetKind::kShot, std::nullopt};
   }
   return Target{it->target, it->receiver ? TargetKind::kPass : TargetKind::kPoint, it->receiver};

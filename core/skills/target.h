@@ -46,11 +46,13 @@ struct KickTarget {
   std::uint32_t robot = 0;
   Vec2 target = Vec2::Zero();
   std::optional<std::uint32_t> receiver;
+  bool shot = false;  // aimed at the goal (a shot that missed ends outside the mouth)
 };
 
 // The target of the next kick at or after the frame's time, if rho makes it within
-// `horizon` (a kick by anyone else first means rho had no target). A target in the mouth
-// of the goal rho attacks is a shot; one with a receiver a pass.
+// `horizon` (a kick by anyone else first means rho had no target). A kick marked as a shot,
+// or whose target lies in the mouth of the goal rho attacks, is a shot; one with a
+// receiver a pass.
 class HindsightTargets final : public TargetProvider {
  public:
   HindsightTargets(std::vector<KickTarget> kicks, Duration horizon);

@@ -58,6 +58,11 @@ TEST(HindsightTargets, KickIntoTheGoalMouthIsAShot) {
   const auto t = h.target(f, f.robots[0], cfg);
   ASSERT_TRUE(t);
   EXPECT_EQ(t->kind, TargetKind::kShot);
+  // A missed shot ends beside the goal but is still a shot.
+  KickTarget missed{f.time, TeamColor::kYellow, 0, {4.6, 1.2}, std::nullopt, true};
+  const auto m = HindsightTargets({missed}, Duration::seconds(3)).target(f, f.robots[0], cfg);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->kind, TargetKind::kShot);
 }
 
 TEST(HindsightTargets, SomeoneElseKickingFirstOrTooLateMeansNoTarget) {
