@@ -108,9 +108,9 @@ RrtResult plan_rrt(const RrtProblem& pr, const SkillsConfig& cfg, std::vector<Ve
     const Vec2 next = dist <= cfg.rrt_step ? aim : Vec2(from + (aim - from) * (cfg.rrt_step / dist));
     if (!pr.in_bounds(next) || !pr.segment_free(from, next)) continue;
     tree.push_back({next, static_cast<std::int32_t>(near)});
-    const double to_goal = (pr.goal - next).norm();
-    if (to_goal <= cfg.rrt_goal_tolerance ||
-        (to_goal <= cfg.rrt_step && pr.segment_free(next, pr.goal))) {
+    // Done when the goal is within tolerance or in a free straight line: the final
+    // segment may be longer than a step (the path is a list of waypoints anyway).
+    if ((pr.goal - next).norm() <= cfg.rrt_goal_tolerance || pr.segment_free(next, pr.goal)) {
       tree.push_back({pr.goal, static_cast<std::int32_t>(tree.size() - 1)});
       end = static_cast<std::int32_t>(tree.size() - 1);
       res.reached = true;

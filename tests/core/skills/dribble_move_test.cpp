@@ -41,12 +41,13 @@ TEST(DribbleMove, TurnBeyondAlphaRotatesInPlaceTowardP1) {
 
 TEST(DribbleMove, TurningThreatOnTheShortSideMakesItTurnTheOtherWay) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.0, 0.3}));
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.15, 0.3}));
   ASSERT_TRUE(turning_threat(f, rho, +1, cfg));
   ASSERT_FALSE(turning_threat(f, rho, -1, cfg));
   SkillState st;
   Rng rng(1);
-  const auto c = dribble_move(f, rho, {0, 3}, cfg, st, rng);
+  const auto c = dribble_move(f, rho, {0, 2.5}, cfg, st, rng);
+  ASSERT_EQ(c.path.size(), 1u);  // the opponent is beside the way, not on it: P1 = pt
   ASSERT_TRUE(c.angular_velocity);
   EXPECT_LT(*c.angular_velocity, 0);  // CW, away from the opponent on the left
   EXPECT_NEAR((c.target_location - rho.pos).norm(), 0, 1e-12);
@@ -54,10 +55,11 @@ TEST(DribbleMove, TurningThreatOnTheShortSideMakesItTurnTheOtherWay) {
 
 TEST(DribbleMove, ThreatsOnBothSidesKeepTheShortWay) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.0, 0.3}).blue(6, {0.0, -0.3}));
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.15, 0.3}).blue(6, {0.15, -0.3}));
   SkillState st;
   Rng rng(1);
-  const auto c = dribble_move(f, rho, {0, 3}, cfg, st, rng);
+  const auto c = dribble_move(f, rho, {0, 2.5}, cfg, st, rng);
+  ASSERT_EQ(c.path.size(), 1u);
   ASSERT_TRUE(c.angular_velocity);
   EXPECT_GT(*c.angular_velocity, 0);
 }

@@ -39,26 +39,30 @@ void expect_valid_path(const RrtProblem& pr, const RrtResult& r) {
 
 TEST(Rrt, PathsAreCollisionFreeAndReachTheGoalOnClutteredFields) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  int reached = 0, detours = 0;
-  constexpr int kFields = 300;
-  for (std::uint64_t seed = 0; seed < kFields; ++seed) {
+  // 200 fields where the straight line from start to goal is blocked.
+  constexpr int kFields = 200;
+  int reached = 0, fields = 0;
+  for (std::uint64_t seed = 0; fields < kFields; ++seed) {
     Vec2 start, goal;
     const auto f = cluttered_field(seed, start, goal);
     const RrtProblem pr = make_rrt_problem(f, f.robots.front(), goal, cfg);
+    if (pr.segment_free(pr.start, pr.goal)) continue;
+    ++fields;
     std::vector<Vec2> cache;
     Rng rng(seed * 7 + 1);
     const RrtResult r = plan_rrt(pr, cfg, cache, rng);
     ASSERT_FALSE(r.path.empty()) << "seed " << seed;
+    EXPECT_GT(r.nodes, 1u);
     expect_valid_path(pr, r);
     if (r.reached) {
       ++reached;
       EXPECT_NEAR((r.path.back() - pr.goal).norm(), 0, 1e-12);
+      EXPECT_FALSE(cache.empty());
     }
-    if (r.nodes > 1) ++detours;
     EXPECT_LE(cache.size(), cfg.rrt_cache_size);
   }
+  RecordProperty("reached", reached);
   EXPECT_GE(reached, kFields * 98 / 100);
-  EXPECT_GE(detours, kFields / 5);  // the clutter really is in the way on many fields
 }
 
 TEST(Rrt, DirectLineIsUsedWhenFree) {
