@@ -62,6 +62,10 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
   // turns toward the next point, so the sign is (P1_angle - R_angle).
   c.target_location = p1;
   c.target_angle = wrap_angle(rho.heading + error * cfg.gamma);
+  // Toward P1 within the dribbling limits, slow enough to stop there: the bang-bang
+  // braking curve v = sqrt(2 a d), capped at the dribbling speed.
+  const double speed = std::min(cfg.dribble_limits.v_max, std::sqrt(2 * cfg.dribble_limits.a_max * dist));
+  c.velocity = (p1 - rho.pos) / dist * speed;
   return c;
 }
 

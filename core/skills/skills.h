@@ -43,7 +43,8 @@ SkillCommand dribble_rotate(const world::WorldFrame& frame, const world::RobotSt
 
 // D_M, Algorithm 2: a lost ball means an ERRT path to the ball; beyond alpha or within
 // D_min of P1, rotate in place (opposite to a turning threat); else step to P1 turning by
-// gamma of the heading error. `state` carries the ERRT waypoint cache.
+// gamma of the heading error, at most at the dribbling speed. `state` carries the ERRT
+// waypoint cache.
 SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotState& rho,
                           const Vec2& target, const SkillsConfig& cfg, SkillState& state,
                           Rng& rng);

@@ -84,6 +84,10 @@ TEST(DribbleMove, SmallTurnStepsToP1TurningByGamma) {
   EXPECT_NEAR(c.target_angle, p1_angle * cfg.gamma, 1e-9);  // turns toward P1, by gamma
   EXPECT_GT(c.target_angle, 0);
   EXPECT_FALSE(c.angular_velocity);
+  // Pushing the ball at the dribbling speed, toward P1.
+  ASSERT_TRUE(c.velocity);
+  EXPECT_NEAR(c.velocity->norm(), cfg.dribble_limits.v_max, 1e-12);
+  EXPECT_NEAR(std::atan2(c.velocity->y(), c.velocity->x()), p1_angle, 1e-12);
 }
 
 TEST(DribbleMove, WithinDMinOfP1RotatesInPlace) {
