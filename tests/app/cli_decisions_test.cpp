@@ -197,3 +197,24 @@ TEST(CliConfig, CheckValidatesTheAnalyzersPartToo) {
 
 }  // namespace
 }  // namespace skillscope
+
+namespace skillscope {
+namespace {
+
+// The third-party grSim recording: real fused frames, scripted passes and shots.
+TEST(CliDecisions, GrsimRecordingIsThreadCountIndependentAndUsesEverySkill) {
+  const std::string path = std::string(SKILLSCOPE_SHARED_DATA) + "/grsim_divB_s1_seed11.log.gz";
+  if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
+  const std::string bin = testing::shell_quote(SKILLSCOPE_BIN);
+  const std::string args = " decisions --csv --target hindsight " + testing::shell_quote(path);
+  auto one = testing::run_command(bin + args + " --jobs 1");
+  auto three = testing::run_command(bin + args + " --jobs 3");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, three.out);
+  for (const char* skill : {",K,", ",AnotD,", ",DR,", ",DM,"}) {
+    EXPECT_NE(one.out.find(skill), std::string::npos) << skill;
+  }
+}
+
+}  // namespace
+}  // namespace skillscope
