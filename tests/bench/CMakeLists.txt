@@ -8,6 +8,10 @@ foreach(t make_synthetic_log log_read_bench)
   skillscope_warnings(${t})
 endforeach()
 
+add_executable(analyze_bench analyze_bench.cpp)
+target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope::test_support CLI11::CLI11)
+skillscope_warnings(analyze_bench)
+
 add_executable(skills_bench skills_bench.cpp)
 target_link_libraries(skills_bench PRIVATE skillscope::core CLI11::CLI11)
 target_include_directories(skills_bench PRIVATE ${PROJECT_SOURCE_DIR})
