@@ -55,7 +55,7 @@ struct StealEvent {
 };
 
 enum class ObservedSkill { kKick, kAlignNonDribbling, kDribblingRotate, kDribblingMove, kNone };
-const char* to_string(ObservedSkill s);  // "K", "A_ND", "D_R", "D_M", "none"
+const char* to_string(ObservedSkill s);  // "K", "AnotD", "DR", "DM", "none"
 
 enum class EpisodeEnd { kKicked, kLost, kStopped };
 const char* to_string(EpisodeEnd e);

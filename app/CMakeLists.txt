@@ -6,6 +6,7 @@ add_executable(skillscope
   commands/stats_command.cpp
   commands/config_command.cpp
   commands/cut_command.cpp
+  commands/decisions_command.cpp
   commands/frames_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp

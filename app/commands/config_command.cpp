@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "analyzers/config_from_proto.h"
 #include "app/commands/commands.h"
 #include "core/skills/config_io.h"
 
@@ -29,6 +30,11 @@ void add_config_command(CLI::App& app, int& exit_code) {
     auto cfg = skills::load_config_file(*check);
     if (!cfg) {
       std::cerr << "skillscope config: " << cfg.error().to_string() << "\n";
+      exit_code = kExitFailed;
+      return;
+    }
+    if (Status st = analyzers::validate_analyzer_config(cfg->analyzers(), *check); !st) {
+      std::cerr << "skillscope config: " << st.error().to_string() << "\n";
       exit_code = kExitFailed;
       return;
     }

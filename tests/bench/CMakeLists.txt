@@ -12,6 +12,11 @@ add_executable(analyze_bench analyze_bench.cpp)
 target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope::test_support CLI11::CLI11)
 skillscope_warnings(analyze_bench)
 
+add_executable(skills_bench skills_bench.cpp)
+target_link_libraries(skills_bench PRIVATE skillscope::core CLI11::CLI11)
+target_include_directories(skills_bench PRIVATE ${PROJECT_SOURCE_DIR})
+skillscope_warnings(skills_bench)
+
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE skillscope::core)
 skillscope_warnings(sim_bench)
