@@ -38,8 +38,7 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
     p.duration = a->duration;
     p.seed = a->seed;
     p.robots_per_team = a->robots;
-    auto sk = skills::SkillsConfig::from_proto(skills::with_defaults(cfg).skills());
-    sk.seed ^= a->seed;
+    const auto sk = skills::SkillsConfig::from_proto(skills::with_defaults(cfg).skills());
     auto r = sim::run_match(p, sk, a->out, a->truth);
     if (!r) {
       std::cerr << "skillscope sim match: " << r.error().to_string() << "\n";

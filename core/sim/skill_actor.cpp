@@ -35,7 +35,15 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   // Every draw is seeded from (config seed, step, robot): the run is reproducible.
   auto rng = skills::Rng::for_robot(cfg_.seed, steps_++, self.team, self.id);
   const skills::SkillCommand c = skills::run_skill(skill, f, self, target->point, cfg_, state_, rng);
+  // Follow the skill's path (around the ball, or D_M's ERRT path): head for its first
+  // waypoint not yet reached; the pose controller drives straight.
   out.target_pos = c.target_location;
+  for (const auto& w : c.path) {
+    if ((w - self.pos).norm() > 0.05) {
+      out.target_pos = w;
+      break;
+    }
+  }
   out.target_heading = c.target_angle;
   out.dribbler = c.dribbler;
   out.kick_speed = c.kick_speed;

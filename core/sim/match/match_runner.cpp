@@ -21,13 +21,21 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   if (!(p.duration > 0)) return Error{"--duration", std::nullopt, "the match needs a positive duration"};
   SimWorld world(p.sim, p.field);
   MatchReferee referee(p.field, p.rules);
+  skills::SkillsConfig sk = skills;
+  sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
   std::vector<TeamController> teams;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
-    teams.emplace_back(c, p.robots_per_team, p.sim, skills, p.field, p.seed);
+    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed);
   }
+  // The seed moves every robot a little from its formation spot, so that matches differ.
+  Random start_rng = Random::stream(p.seed, 0, 999);
   for (const auto& t : teams) {
     for (const auto& [ref, pos] : t.start_positions()) {
-      world.add_robot(ref, pos, ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846);
+      const Eigen::Vector2d jitter(start_rng.uniform(-p.start_jitter, p.start_jitter),
+                                   start_rng.uniform(-p.start_jitter, p.start_jitter));
+      const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846) +
+                             start_rng.uniform(-0.5, 0.5);
+      world.add_robot(ref, pos + jitter, heading);
     }
   }
   world.place_ball(Eigen::Vector2d::Zero());

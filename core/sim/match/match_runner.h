@@ -18,6 +18,7 @@ struct MatchParams {
   int robots_per_team = 6;     // 1..6; robot 0 keeps goal
   std::uint64_t seed = 1;
   double control_dt = 1.0 / 60.0;  // s between two commands to the robots
+  double start_jitter = 0.25;      // m each robot starts off its formation spot, per axis
   MatchRules rules;
   SimParams sim;
   world::FieldGeometry field = world::FieldGeometry::division_b();
