@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
   add_info_command(app, exit_code);
   add_index_command(app, exit_code);
   add_cut_command(app, exit_code);
+  add_config_command(app, exit_code);
+  add_analyze_command(app, exit_code);
+  add_stats_command(app, exit_code);
+  add_events_command(app, exit_code);
   add_sim_command(app, exit_code);
   try {
     app.parse(argc, argv);
