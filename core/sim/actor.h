@@ -22,6 +22,11 @@ struct RobotCommand {
   // Kick at this speed (m/s) as soon as the ball is on the kicker face; stays armed for
   // as long as the actor keeps sending it.
   std::optional<double> kick_speed;
+  // A prescribed motion instead of a pose (e.g. D_R's s = omega R and omega, D_M's turn in
+  // place): when set, the robot tracks this velocity / angular velocity within its
+  // acceleration limits instead of planning to target_pos / target_heading.
+  std::optional<Eigen::Vector2d> velocity;   // m/s, world frame
+  std::optional<double> angular_velocity;    // rad/s, counter-clockwise positive
   // Tighter limits for this command (e.g. while dribbling); nullopt keeps the robot's.
   std::optional<double> max_speed;   // m/s
   std::optional<double> max_omega;   // rad/s

@@ -42,4 +42,15 @@ VelocityCommand next_velocity(const Eigen::Vector2d& pos, const Eigen::Vector2d&
   return cmd;
 }
 
+Eigen::Vector2d track_velocity(const Eigen::Vector2d& vel, const Eigen::Vector2d& target,
+                               const MotionLimits& limits, double dt) {
+  const Eigen::Vector2d goal = limit_norm(target, limits.v_max);
+  return vel + limit_norm(goal - vel, limits.a_max * dt);
+}
+
+double track_omega(double omega, double target, const MotionLimits& limits, double dt) {
+  const double goal = std::clamp(target, -limits.omega_max, limits.omega_max);
+  return omega + std::clamp(goal - omega, -limits.alpha_max * dt, limits.alpha_max * dt);
+}
+
 }  // namespace skillscope::sim

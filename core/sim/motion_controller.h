@@ -28,4 +28,10 @@ VelocityCommand next_velocity(const Eigen::Vector2d& pos, const Eigen::Vector2d&
                               double heading, double omega, const Eigen::Vector2d& target,
                               double target_heading, const MotionLimits& limits, double dt);
 
+// For commands that prescribe a motion rather than a pose: moves the current velocity
+// toward `target` (capped at v_max / omega_max) within the acceleration limits.
+Eigen::Vector2d track_velocity(const Eigen::Vector2d& vel, const Eigen::Vector2d& target,
+                               const MotionLimits& limits, double dt);
+double track_omega(double omega, double target, const MotionLimits& limits, double dt);
+
 }  // namespace skillscope::sim

@@ -166,6 +166,40 @@ TEST(DribblerForce, NoOffsetSpeedLimitFollowsEquation5AndScalesWithSqrtMu) {
               1e-3);
 }
 
+// In the Box2D world: a robot driving a circle of radius 0.5 m at 1 m/s with prescribed
+// velocities, holding the ball, in the paper's setting (no backspin, no bar pull). The
+// heading is kept at the tangent plus phi_scale times eq. 5's phi for the current speed.
+bool sim_keeps_ball_on_circle(double phi_scale) {
+  SimParams p = paper_setting(0.306);
+  SimWorld w(p);
+  const Eigen::Vector2d centre(0, 0.5);
+  w.add_robot(kBlue0, {0, 0}, 0);
+  w.place_ball({contact(p), 0});
+  RobotCommand c;
+  c.dribbler = true;
+  for (int i = 0; i < 1000; ++i) {  // 5 s: 1.6 laps
+    const auto r = *w.robot(kBlue0);
+    const Eigen::Vector2d rel = r.pos - centre;
+    const Eigen::Vector2d tangent = Eigen::Vector2d(-rel.y(), rel.x()).normalized();  // ccw
+    const Eigen::Vector2d radial = -rel.normalized();
+    const double speed = r.vel.norm();
+    c.velocity = 1.0 * tangent + 2.0 * (rel.norm() - 0.5) * radial;  // stay on the circle
+    const double phi = std::atan(speed * speed / 0.5 / (p.dribbler.mu * p.dribbler.g));
+    const double heading = std::atan2(tangent.y(), tangent.x()) + phi_scale * phi;
+    c.angular_velocity = speed / 0.5 + 10.0 * wrap_angle(heading - r.heading);
+    w.set_command(kBlue0, c);
+    w.step();
+    if (w.ball_on_dribbler().empty()) return false;
+  }
+  return true;
+}
+
+TEST(Dribbler, CircleInTheSimulatorNeedsTheHeadingOffsetOfEquation5) {
+  EXPECT_TRUE(sim_keeps_ball_on_circle(1.0));
+  EXPECT_FALSE(sim_keeps_ball_on_circle(0.0));
+  EXPECT_FALSE(sim_keeps_ball_on_circle(2.5));  // far too much inward fails too
+}
+
 TEST(DribblerForce, BackspinPullsAStillBallIntoTheFace) {
   SimParams p;
   RobotKinematics k;

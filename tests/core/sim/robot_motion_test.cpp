@@ -107,3 +107,27 @@ TEST(SimWorldDeterminism, SameCallsGiveBitIdenticalStates) {
 
 }  // namespace
 }  // namespace skillscope::sim
+
+namespace skillscope::sim {
+namespace {
+using namespace testing;
+
+TEST(SimRobot, PrescribedVelocityIsTrackedWithinTheAccelerationLimit) {
+  SimWorld w;
+  w.place_ball({0, 2.5});
+  w.add_robot(kBlue0, {0, 0}, 0);
+  RobotCommand c;
+  c.velocity = Eigen::Vector2d(1.0, -0.5);
+  c.angular_velocity = 2.0;
+  w.set_command(kBlue0, c);
+  run_for(w, 0.2);  // 0.2 s at 3 m/s^2: not there yet
+  EXPECT_LT(w.robot(kBlue0)->vel.norm(), std::hypot(1.0, 0.5) - 0.1);
+  run_for(w, 0.8);
+  const auto r = *w.robot(kBlue0);
+  EXPECT_NEAR(r.vel.x(), 1.0, 1e-3);
+  EXPECT_NEAR(r.vel.y(), -0.5, 1e-3);
+  EXPECT_NEAR(r.omega, 2.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace skillscope::sim
