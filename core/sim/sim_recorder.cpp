@@ -90,12 +90,13 @@ Status SimRecorder::step(const SimWorld& world, const std::vector<BallEvent>& ev
     queue(p_.start + Duration::seconds(received), log::MessageType::kVision2014, w);
   }
 
+  // Referee messages only for runs that have a referee state (episodes set one).
   const world::RefereeState& ref = truth.referee;
-  const bool changed = !s.last_referee || s.last_referee->command != ref.command ||
+  const bool changed = ref.known && (!s.last_referee || s.last_referee->command != ref.command ||
                        s.last_referee->stage != ref.stage ||
-                       s.last_referee->command_counter != ref.command_counter;
+                       s.last_referee->command_counter != ref.command_counter);
   if (changed) s.command_time = at;
-  if (changed || now >= s.next_referee - 1e-9) {
+  if (ref.known && (changed || now >= s.next_referee - 1e-9)) {
     Referee r;
     r.set_packet_timestamp(static_cast<std::uint64_t>(at.ns() / 1000));
     r.set_stage(static_cast<Referee::Stage>(static_cast<int>(ref.stage)));

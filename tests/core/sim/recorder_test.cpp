@@ -153,5 +153,27 @@ TEST(SimRecorder, SameEpisodeGivesTheSameLogBytes) {
   EXPECT_EQ(sa, sb);
 }
 
+TEST(SimRecorder, RecordsAnyWorldRunOutsideEpisodes) {
+  testing::TempDir dir;
+  SimWorld w;
+  w.add_robot(kRho, {0, 0}, 0);
+  w.place_ball({1.0, 0.0}, {-1.0, 0.2});
+  SimRecorder rec(dir.file("free.log"));
+  ASSERT_TRUE(rec.begin(w, 5, 0).ok());
+  for (int i = 0; i < 200; ++i) {
+    w.step();
+    ASSERT_TRUE(rec.step(w, w.take_events()).ok());
+  }
+  ASSERT_TRUE(rec.finish(w, nullptr).ok());
+  const LogStats s = read_log(rec.log_path());
+  EXPECT_TRUE(s.ordered);
+  EXPECT_EQ(s.captures.size(), 4u);
+  EXPECT_EQ(s.referee, 0);  // no referee state was set: none is invented
+  std::ifstream in(rec.truth_path());
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["outcome"].is_null());
+  EXPECT_NEAR(j["duration_s"].get<double>(), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace skillscope::sim
