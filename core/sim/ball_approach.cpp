@@ -31,7 +31,8 @@ double lane_clearance(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
 }
 
 Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                       std::span<const Eigen::Vector2d> obstacles, double clearance) {
+                       std::span<const Eigen::Vector2d> obstacles, double clearance,
+                       double margin) {
   const Eigen::Vector2d seg = to - from;
   const double len2 = seg.squaredNorm();
   if (len2 <= 1e-12) return to;
@@ -47,7 +48,7 @@ Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
     Eigen::Vector2d side(-seg.y(), seg.x());
     side.normalize();
     if ((closest - o).dot(side) < 0) side = -side;
-    out = o + side * (clearance + 0.02);
+    out = o + side * (clearance + margin);
   }
   return out;
 }
@@ -64,7 +65,7 @@ Pose approach_ball(const Eigen::Vector2d& robot, double heading, const Eigen::Ve
   pose.heading = target_heading;
   const bool facing = std::abs(wrap_angle(heading - target_heading)) < p.aligned;
   if (std::abs(off) < p.aligned && facing) {
-    pose.pos = ball - dir * (face - 0.01);  // drive in: the face reaches the ball
+    pose.pos = ball - dir * (face - p.push_depth);  // drive in: the face reaches the ball
     pose.aligned = true;
     const double lateral = std::abs(dir.x() * rel.y() - dir.y() * rel.x());
     pose.kick_ready = std::abs(wrap_angle(heading - target_heading)) < p.kick_heading &&

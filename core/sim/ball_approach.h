@@ -16,16 +16,19 @@ double lane_clearance(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                       std::span<const Eigen::Vector2d> obstacles, double half_width);
 
 // Target to head for on the way from `from` to `to`: `to` itself when the segment keeps
-// `clearance` (centre to centre) from every obstacle, else a point beside the first
-// obstacle in the way, on the side nearer the segment.
+// `clearance` (centre to centre) from every obstacle, else a point `margin` beyond that
+// clearance beside the first obstacle in the way, on the side nearer the segment.
 Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                       std::span<const Eigen::Vector2d> obstacles, double clearance);
+                       std::span<const Eigen::Vector2d> obstacles, double clearance,
+                       double margin = 0.02);
 
 struct ApproachParams {
   double standoff = 0.12;     // m, gap between the face and the ball while lining up
   double circle_radius = 0.28;// m, centre distance from the ball while going around it
   double aligned = 0.26;      // rad (15 deg): close enough to the line to drive in
   double max_step = 1.0;      // rad, how far around the ball one waypoint may reach
+  double push_depth = 0.01;   // m: driving in, the face aims this far into the ball
+  double avoid_margin = 0.03; // m added to two robot radii when going around a robot
   double kick_heading = 0.05; // rad (3 deg): heading error below which a kick may fire
   double kick_lateral = 0.01; // m: and the robot centre this close to the kick line
   double kick_drift = 0.05;   // m/s: and moving sideways slower than this (the ball keeps it)

@@ -70,7 +70,8 @@ std::optional<Outcome> EpisodeJudge::update(const SimWorld& world,
     }
     // Anyone else touching the ball ends the pass in flight (rho's own face right after
     // its kick does not).
-    const bool kicker_contact = e.robot == kRho && pass_time_ && e.time - *pass_time_ < 0.1;
+    const bool kicker_contact =
+        e.robot == kRho && pass_time_ && e.time - *pass_time_ < p_.own_contact_time;
     if (e.kind == BallEventKind::kTouch && !(e.robot == kRho2) && !kicker_contact) {
       pass_in_flight_ = false;
     }

@@ -43,8 +43,9 @@ struct ExperimentParams {
   double timeout = 15.0;                    // s without a result: a failure
   double steal_time = 1.0;                  // s, paper: T holds the ball this long
   double steal_tolerance = 0.005;           // m beyond robot radius + ball radius
+  double own_contact_time = 0.1;            // s: rho's face touching its own kick is no touch
   double min_pass_distance = 0.3;           // m: a kick from nearer to rho2 is a touch, not a pass
-  double receive_bearing = 1.05;            // rad (60 deg): largest touch bearing off rho2's heading
+  double receive_bearing = 1.05;            // rad (60 deg): widest touch bearing off rho2's heading
   TakerParams taker;
   TeammateParams teammate;                  // rho2 starts at the centre of its area's near edge
 };

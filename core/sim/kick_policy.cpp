@@ -25,7 +25,8 @@ RobotCommand KickPolicy::act(const ActorContext& ctx) {
   for (const auto& r : ctx.frame.robots) {
     if (!(r.team == ctx.self.team && r.id == ctx.self.id)) others.push_back(r.pos);
   }
-  c.target_pos = detour(ctx.self.pos, pose.pos, others, 2 * sim_.robot.radius + 0.03);
+  c.target_pos =
+      detour(ctx.self.pos, pose.pos, others, 2 * sim_.robot.radius + p_.approach.avoid_margin);
   c.target_heading = pose.heading;
   if (pose.kick_ready) {
     c.kick_speed = ball_model_.kick_speed_for(d, p_.arrival_speed, sim_.kicker.max_speed);

@@ -95,7 +95,9 @@ struct SimWorld::Impl {
       VelocityCommand v = next_velocity(k.pos, k.vel, k.heading, k.omega, r.cmd.target_pos,
                                         r.cmd.target_heading, limits, dt);
       if (r.cmd.velocity) v.vel = track_velocity(k.vel, *r.cmd.velocity, limits, dt);
-      if (r.cmd.angular_velocity) v.omega = track_omega(k.omega, *r.cmd.angular_velocity, limits, dt);
+      if (r.cmd.angular_velocity) {
+        v.omega = track_omega(k.omega, *r.cmd.angular_velocity, limits, dt);
+      }
       k.accel = (v.vel - k.vel) / dt;
       k.alpha = (v.omega - k.omega) / dt;
       k.vel = v.vel;

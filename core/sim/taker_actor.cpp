@@ -32,8 +32,8 @@ RobotCommand TakerActor::drive_to_ball(const ActorContext& ctx, const Eigen::Vec
   const Eigen::Vector2d to_ball = ball - ctx.self.pos;
   const double d = to_ball.norm();
   const Eigen::Vector2d dir = d > 1e-6 ? Eigen::Vector2d(to_ball / d) : Eigen::Vector2d(1, 0);
-  // Aim the face a centimetre into the ball: the taker keeps pushing to take it.
-  c.target_pos = ball - dir * (contact_distance(sim_.robot, sim_.ball) - 0.01);
+  // Aim the face into the ball: the taker keeps pushing to take it.
+  c.target_pos = ball - dir * (contact_distance(sim_.robot, sim_.ball) - p_.approach.push_depth);
   c.target_heading = angle_of(dir);
   c.dribbler = d < p_.dribbler_range;
   return c;
@@ -68,7 +68,8 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
   }
   RobotCommand c;
   c.label = "clear_ball";
-  c.target_pos = detour(ctx.self.pos, pose.pos, others, 2 * sim_.robot.radius + 0.03);
+  c.target_pos =
+      detour(ctx.self.pos, pose.pos, others, 2 * sim_.robot.radius + p_.approach.avoid_margin);
   c.target_heading = pose.heading;
   if (pose.kick_ready) c.kick_speed = p_.clear_kick_speed;
   return c;

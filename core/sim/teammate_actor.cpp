@@ -74,7 +74,7 @@ RobotCommand TeammateActor::act(const ActorContext& ctx) {
   }
   c.target_pos = target_;
   c.target_heading = angle_of(b.pos - ctx.self.pos);
-  c.dribbler = (b.pos - ctx.self.pos).norm() < 0.3;  // a loose ball nearby: catch it
+  c.dribbler = (b.pos - ctx.self.pos).norm() < p_.catch_range;  // a loose ball nearby
   c.label = "get_open";
   return c;
 }

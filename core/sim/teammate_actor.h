@@ -21,6 +21,7 @@ struct TeammateParams {
   // passing within `receive_radius` of it.
   double receive_speed = 0.3;    // m/s
   double receive_radius = 1.0;   // m
+  double catch_range = 0.3;      // m: a loose ball this near gets the dribbler running
 };
 
 class TeammateActor : public Actor {
