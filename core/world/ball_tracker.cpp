@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <tuple>
 
 namespace skillscope::world {
 namespace {
@@ -13,26 +14,38 @@ void BallTracker::clear() {
   chosen_.reset();
 }
 
+void BallTracker::prune(double t) {
+  std::erase_if(tracks_, [&](const Track& tr) {
+    const double unseen = t - tr.last_update;
+    if (!tr.confirmed(cfg_)) return unseen > cfg_.ball_candidate_timeout_s;
+    return unseen > (tr.hidden ? cfg_.ball_occluded_timeout_s : cfg_.ball_lost_timeout_s);
+  });
+}
+
 void BallTracker::predict(Track& track, double t) const {
   const double dt = t - track.kf.time();
   if (!(dt > 0)) return;
-  // Rolling friction as a known input, never reversing the motion.
-  const Eigen::Vector2d v = track.kf.vel();
-  const double speed = v.norm();
-  Eigen::Vector2d accel = Eigen::Vector2d::Zero();
-  if (speed > 1e-9) accel = -std::min(cfg_.ball_roll_deceleration, speed / dt) * v / speed;
-  track.kf.predict(t, cfg_.ball_accel_sigma, accel);
+  const Eigen::Vector2d v0 = track.kf.vel();
+  track.kf.predict(t, cfg_.ball_jerk_sigma, cfg_.ball_accel_tau_s);
+  // Friction stops a ball; it never drives it backwards.
+  const Eigen::Vector2d v1 = track.kf.vel();
+  if (v0.dot(v1) < 0 || (v0.isZero() && !v1.isZero())) {
+    track.kf.set_velocity(Eigen::Vector2d::Zero());
+    track.kf.set_acceleration(Eigen::Vector2d::Zero());
+  }
 }
 
 void BallTracker::update(const CameraFrame& frame) {
+  if (frame.balls.empty()) return;  // most cameras see no ball at a given moment
   const double t = frame.t_capture;
-  for (auto& tr : tracks_) predict(tr, t);
   pairs_.clear();
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Track& tr = tracks_[i];
+    // Only the mean is needed to gate; the covariance is predicted for tracks that update.
+    const Eigen::Vector2d predicted = tr.kf.predicted_pos(t);
     const double reach = cfg_.ball_gate_margin_m + cfg_.ball_max_speed * (t - tr.last_update);
     for (std::size_t j = 0; j < frame.balls.size(); ++j) {
-      const double d = (frame.balls[j].pos - tr.kf.pos()).norm();
+      const double d = (frame.balls[j].pos - predicted).norm();
       if (d <= reach) pairs_.push_back({d, i, j});
     }
   }
@@ -50,12 +63,15 @@ void BallTracker::update(const CameraFrame& frame) {
     det_used_[p.det] = track_used_[p.track] = 1;
     Track& tr = tracks_[p.track];
     const BallDetection& d = frame.balls[p.det];
+    predict(tr, t);
     if (tr.kf.nis(d.pos, cfg_.ball_meas_sigma_m) > cfg_.ball_maneuver_nis) {
-      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma);  // kicked, bounced or released
+      // Kicked, bounced or released since the previous detection.
+      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma, t - tr.last_update, cfg_.ball_accel_sigma);
     }
     tr.kf.update(d.pos, cfg_.ball_meas_sigma_m);
     tr.last_update = t;
     ++tr.updates;
+    if (!tr.moved && (tr.kf.pos() - tr.birth_pos).norm() > cfg_.ball_moved_distance_m) tr.moved = true;
     tr.z = d.z.value_or(0.0);
     tr.hidden.reset();
   }
@@ -63,12 +79,14 @@ void BallTracker::update(const CameraFrame& frame) {
     if (det_used_[j]) continue;
     const BallDetection& d = frame.balls[j];
     const bool near_track = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& tr) {
-      return (tr.kf.pos() - d.pos).norm() < cfg_.ball_new_track_min_distance_m;
+      return (tr.kf.predicted_pos(t) - d.pos).norm() < cfg_.ball_new_track_min_distance_m;
     });
     if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
     Track tr;
     tr.id = next_id_++;
-    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma);
+    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma, cfg_.ball_accel_sigma);
+    tr.born = t;
+    tr.birth_pos = d.pos;
     tr.last_update = t;
     tr.updates = 1;
     tr.z = d.z.value_or(0.0);
@@ -81,22 +99,33 @@ const BallTracker::Track* BallTracker::choose(double t, double cycle_start) {
   for (const auto& tr : tracks_) {
     if (chosen_ && tr.id == *chosen_) current = &tr;
   }
-  const Track* best = nullptr;
-  for (const auto& tr : tracks_) {
-    if (!tr.confirmed(cfg_)) continue;
-    if (best == nullptr || tr.last_update > best->last_update ||
-        (tr.last_update == best->last_update && tr.updates > best->updates)) {
-      best = &tr;
+  // Among candidates: moved beats still, then the most recent detection, then the most
+  // detections; creation order breaks ties.
+  const auto rank = [](const Track& tr) { return std::tuple{tr.moved, tr.last_update, tr.updates}; };
+  const Track* pick = nullptr;
+  if (current != nullptr) {
+    // Keep the chosen ball while it lives. A confirmed track seen now replaces it when the
+    // chosen one has been unseen (and not hidden under a robot) for ball_switch_after_s;
+    // at once when the track was born after the chosen one vanished (the ball was moved
+    // beyond the gate: placement, teleport, a kick while hidden), while older candidates
+    // are likely false; and when the chosen one is still but the other rolls away (a
+    // reflection against the ball).
+    const bool missing = current->last_update < cycle_start;
+    const bool stale = !current->hidden && t - current->last_update > cfg_.ball_switch_after_s;
+    for (const auto& tr : tracks_) {
+      if (&tr == current || !tr.confirmed(cfg_) || tr.last_update < cycle_start) continue;
+      const bool reborn = missing && tr.born > current->last_update;
+      const bool outmoved = !current->moved && tr.moved;
+      if ((stale || reborn || outmoved) && (pick == nullptr || rank(tr) > rank(*pick))) pick = &tr;
+    }
+    if (pick == nullptr) return current;
+  } else {
+    for (const auto& tr : tracks_) {
+      if (tr.confirmed(cfg_) && (pick == nullptr || rank(tr) > rank(*pick))) pick = &tr;
     }
   }
-  // Keep the chosen ball while it lives; give it up only when it has been unseen (and not
-  // hidden under a robot) for ball_switch_after_s and another track is seen now.
-  if (current != nullptr) {
-    const bool stale = !current->hidden && t - current->last_update > cfg_.ball_switch_after_s;
-    if (!stale || best == nullptr || best->last_update < cycle_start) return current;
-  }
-  if (best != nullptr) chosen_ = best->id;
-  return best;
+  if (pick != nullptr) chosen_ = pick->id;
+  return pick;
 }
 
 std::optional<BallState> BallTracker::step(double t, double cycle_start,
@@ -114,6 +143,7 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
       } else {
         tr.kf.set_position(it->pos + rotate(tr.hidden->offset, it->heading));
         tr.kf.set_velocity(it->vel);
+        tr.kf.set_acceleration(Eigen::Vector2d::Zero());
       }
       continue;
     }
@@ -132,11 +162,7 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
       tr.kf.set_velocity(under->vel);
     }
   }
-  std::erase_if(tracks_, [&](const Track& tr) {
-    const double unseen = t - tr.last_update;
-    if (!tr.confirmed(cfg_)) return unseen > cfg_.ball_candidate_timeout_s;
-    return unseen > (tr.hidden ? cfg_.ball_occluded_timeout_s : cfg_.ball_lost_timeout_s);
-  });
+  prune(t);
   const Track* ball = choose(t, cycle_start);
   if (ball == nullptr) {
     chosen_.reset();

@@ -47,7 +47,7 @@ class WorldBuilder {
   void on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record, bool legacy);
   void on_referee(const Referee& referee, const log::RecordView& record);
   void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
-  void emit(const FusedStep& step);
+  void emit(FusedStep&& step);
   void apply_pending_referee();
   void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
 
@@ -66,7 +66,6 @@ class WorldBuilder {
   std::deque<std::pair<RefereeMessage, Timestamp>> pending_referee_;  // arrived mid-cycle
   FieldGeometry field_;
   bool field_chosen_ = false;
-  CameraFrame camera_frame_;
   std::optional<std::string> tracker_uuid_;  // the tracker followed in kTracked mode
   std::vector<std::string> ignored_trackers_;
   std::deque<WorldFrame> ready_;

@@ -15,3 +15,7 @@ skillscope_warnings(analyze_bench)
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE skillscope::core)
 skillscope_warnings(sim_bench)
+
+add_executable(world_bench world_bench.cpp)
+target_link_libraries(world_bench PRIVATE skillscope::core skillscope::test_support)
+skillscope_warnings(world_bench)
