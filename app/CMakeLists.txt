@@ -3,6 +3,7 @@ add_executable(skillscope
   commands/analyze_command.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp
+  commands/sim_tables_command.cpp
   commands/stats_command.cpp
   commands/config_command.cpp
   commands/cut_command.cpp

@@ -23,5 +23,7 @@ void add_decisions_command(CLI::App& app, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 // `sim match`, added under the `sim` command.
 void add_sim_match_command(CLI::App& sim, int& exit_code);
+// `sim table2` and `sim table3`.
+void add_sim_table_commands(CLI::App& sim, int& exit_code);
 
 }  // namespace skillscope::app

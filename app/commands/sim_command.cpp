@@ -125,6 +125,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->callback([a, &exit_code] { exit_code = run_sim(*a); });
   }
   add_sim_match_command(*sim, exit_code);
+  add_sim_table_commands(*sim, exit_code);
 }
 
 }  // namespace skillscope::app

@@ -16,6 +16,7 @@ target_sources(skillscope_core PRIVATE
   sim_recorder.cpp
   sim_world.cpp
   skill_actor.cpp
+  tables.cpp
   taker_actor.cpp
   teammate_actor.cpp
   vision_cameras.cpp)

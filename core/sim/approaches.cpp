@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/sim/kick_policy.h"
+#include "core/sim/skill_actor.h"
 
 namespace skillscope::sim {
 namespace {
@@ -39,9 +40,13 @@ Result<PolicyFactory> policy_for(Approach a) {
       return std::make_unique<KickPolicy>(p.sim);
     });
   }
-  return Error{"--approach", std::nullopt,
-               "approach '" + std::string(approach_name(a)) +
-                   "' is not available until the skills engine is merged; use 'kick'"};
+  std::optional<skills::Skill> fixed;
+  if (a == Approach::kAlignNonDribbling) fixed = skills::Skill::kAlignNonDribbling;
+  if (a == Approach::kDribblingRotate) fixed = skills::Skill::kDribbleRotate;
+  if (a == Approach::kDribblingMove) fixed = skills::Skill::kDribbleMove;
+  return PolicyFactory([fixed](const ExperimentParams&) -> std::unique_ptr<Actor> {
+    return std::make_unique<SkillActor>(fixed, skills::SkillsConfig::defaults());
+  });
 }
 
 }  // namespace skillscope::sim

@@ -17,8 +17,8 @@ enum class Approach { kAlignNonDribbling, kDribblingRotate, kDribblingMove, kSda
 std::string_view approach_name(Approach a);
 std::optional<Approach> approach_from_name(std::string_view name);
 
-// The policy for an approach; an error for the skill approaches until a skill-driven
-// actor (one Actor per approach, calling the skills engine each control step) is wired.
+// The policy for an approach: the baseline kick, or a SkillActor running the skills
+// engine (one skill and K once aligned, or the full SDA) toward rho2 each control step.
 Result<PolicyFactory> policy_for(Approach a);
 
 }  // namespace skillscope::sim

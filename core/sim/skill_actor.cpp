@@ -1,5 +1,6 @@
 #include "core/sim/skill_actor.h"
 
+#include "core/skills/alignment.h"
 #include "core/skills/rng.h"
 #include "core/skills/sda.h"
 #include "core/skills/skills.h"
@@ -26,7 +27,9 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   if (!target) return out;
   skills::Skill skill;
   if (fixed_) {
-    skill = *fixed_;
+    // A single-skill approach maneuvers with its skill and kicks once aligned (eq. 1).
+    const bool aligned = skills::alignment(self, f.ball->pos, target->point, cfg_).aligned;
+    skill = aligned ? skills::Skill::kKick : *fixed_;
   } else {
     auto d = skills::decide(f, self, *target, cfg_);
     if (!d) return out;
@@ -45,6 +48,8 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
     }
   }
   out.target_heading = c.target_angle;
+  out.velocity = c.velocity;  // D_R's s = omega R, D_M's turn in place
+  out.angular_velocity = c.angular_velocity;
   out.dribbler = c.dribbler;
   out.kick_speed = c.kick_speed;
   out.label = skills::skill_name(skill);

@@ -16,7 +16,8 @@ class SkillActor final : public Actor {
  public:
   enum class TargetSource { kContext, kPlanner };
 
-  // `fixed`: that skill on every step; nullopt: the SDA decides each step.
+  // `fixed`: that skill on every step, and K once aligned (eq. 1); nullopt: the SDA
+  // (Algorithm 1) decides each step.
   SkillActor(std::optional<skills::Skill> fixed, const skills::SkillsConfig& cfg,
              TargetSource targets = TargetSource::kContext);
 

@@ -2,6 +2,8 @@ target_sources(core_tests PRIVATE
   actors_test.cpp
   ball_physics_test.cpp
   episode_test.cpp
+  match_test.cpp
+  tables_test.cpp
   recorder_test.cpp
   dribbler_test.cpp
   robot_motion_test.cpp)

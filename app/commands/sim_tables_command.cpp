@@ -1,0 +1,32 @@
+// `skillscope sim table2|table3 [--episodes N] [--seed S]`: the paper's Tables 2 and 3 in
+// simulation, every approach plus the SDA, beside the paper's figures, as Markdown.
+#include <iostream>
+
+#include "app/commands/commands.h"
+#include "core/sim/tables.h"
+
+namespace skillscope::app {
+
+void add_sim_table_commands(CLI::App& sim, int& exit_code) {
+  for (int number : {2, 3}) {
+    auto* cmd = sim.add_subcommand("table" + std::to_string(number),
+                                   number == 2 ? "The paper's Table 2 (EXP1) for every approach and the SDA"
+                                               : "The paper's Table 3 (EXP2) for every approach and the SDA");
+    auto episodes = std::make_shared<int>(100);
+    auto seed = std::make_shared<std::uint64_t>(1);
+    cmd->add_option("--episodes", *episodes, "Episodes per cell")->check(CLI::Range(1, 100000));
+    cmd->add_option("--seed", *seed, "Seed of the start perturbations and all noise");
+    cmd->callback([number, episodes, seed, &exit_code] {
+      auto t = sim::run_table(number, *episodes, *seed, sim::ExperimentParams{});
+      if (!t) {
+        std::cerr << "skillscope sim table" << number << ": " << t.error().to_string() << "\n";
+        exit_code = kExitFailed;
+        return;
+      }
+      std::cout << sim::table_markdown(*t);
+      exit_code = kExitOk;
+    });
+  }
+}
+
+}  // namespace skillscope::app
