@@ -37,7 +37,9 @@ struct KickConfig {
 };
 
 struct PassConfig {
-  double receive_radius = 0.15;  // m, centre to ball: a robot got the ball
+  double receive_radius = 0.15;  // m, centre to ball: a robot may have got the ball...
+  double receive_slowdown = 0.6; // ...confirmed when the ball's speed falls below this share
+  double receive_turn = 0.5235987755982988;  // ...or its direction turns more than this (30 deg)
   double kicker_grace = 0.4;     // s during which the kicker itself does not count
   double stop_speed = 0.1;       // m/s; below it for stop_time the pass is over
   double stop_time = 0.3;

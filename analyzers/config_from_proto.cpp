@@ -40,6 +40,8 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.kick.lateral_per_m", k.lateral_per_m(), 0, 5},
       {"analyzers.kick.min_separation", k.min_separation(), 0, 5},
       {"analyzers.pass.receive_radius", s.receive_radius(), 0.05, 1},
+      {"analyzers.pass.receive_slowdown", s.receive_slowdown(), 0, 1},
+      {"analyzers.pass.receive_turn_deg", s.receive_turn_deg(), 0, 180},
       {"analyzers.pass.kicker_grace", s.kicker_grace(), 0, 5},
       {"analyzers.pass.stop_speed", s.stop_speed(), 0, 5},
       {"analyzers.pass.stop_time", s.stop_time(), 0, 10},
@@ -67,8 +69,15 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
 AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   AnalyzerConfig a;
   const auto& p = c.possession();
-  a.possession = {p.near_margin(), p.far_margin(), p.hold_time(), p.release_time(), p.max_ball_height(),
-                  p.robot_radius(), p.ball_radius(), p.steal_time(), p.steal_tolerance()};
+  a.possession.near_margin = p.near_margin();
+  a.possession.far_margin = p.far_margin();
+  a.possession.hold_time = p.hold_time();
+  a.possession.release_time = p.release_time();
+  a.possession.max_ball_height = p.max_ball_height();
+  a.possession.robot_radius = p.robot_radius();
+  a.possession.ball_radius = p.ball_radius();
+  a.possession.steal_time = p.steal_time();
+  a.possession.steal_tolerance = p.steal_tolerance();
   const auto& k = c.kick();
   a.kick.window = k.window();
   a.kick.speed_window = k.speed_window();
@@ -82,11 +91,23 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.kick.lateral_per_m = k.lateral_per_m();
   a.kick.min_separation = k.min_separation();
   const auto& s = c.pass();
-  a.pass = {s.receive_radius(), s.kicker_grace(), s.stop_speed(), s.stop_time(), s.min_length(),
-            s.max_duration(), s.goal_event_window(), s.shot_margin(), s.lane_width()};
+  a.pass.receive_radius = s.receive_radius();
+  a.pass.receive_slowdown = s.receive_slowdown();
+  a.pass.receive_turn = s.receive_turn_deg() * kDeg;
+  a.pass.kicker_grace = s.kicker_grace();
+  a.pass.stop_speed = s.stop_speed();
+  a.pass.stop_time = s.stop_time();
+  a.pass.min_length = s.min_length();
+  a.pass.max_duration = s.max_duration();
+  a.pass.goal_event_window = s.goal_event_window();
+  a.pass.shot_margin = s.shot_margin();
+  a.pass.lane_width = s.lane_width();
   const auto& o = c.observed();
-  a.observed = {o.kick_at_once(), o.contact_distance(), o.contact_angle_deg() * kDeg, o.contact_fraction(),
-                o.move_distance()};
+  a.observed.kick_at_once = o.kick_at_once();
+  a.observed.contact_distance = o.contact_distance();
+  a.observed.contact_angle = o.contact_angle_deg() * kDeg;
+  a.observed.contact_fraction = o.contact_fraction();
+  a.observed.move_distance = o.move_distance();
   a.only_running_play = c.only_running_play();
   return a;
 }

@@ -101,34 +101,38 @@ void PassTracker::update(const world::WorldFrame& f) {
   a.last_time = f.time;
   a.last_ball = ball;
 
-  if (!a.seen_frame) {
-    a.seen_frame = true;
-    for (const auto& r : f.robots)
-      if (!(RobotRef{r.team, r.id} == kicker) && (r.pos - ball).norm() <= cfg_.receive_radius)
-        a.at_ball.push_back({r.team, r.id});
-  }
-  // The nearest robot within reach gets the ball.
+  // The nearest eligible robot within reach is the candidate receiver.
   const world::RobotState* best = nullptr;
   double best_d = cfg_.receive_radius;
   for (const auto& r : f.robots) {
     const double d = (r.pos - ball).norm();
-    const RobotRef ref{r.team, r.id};
-    auto at = std::find(a.at_ball.begin(), a.at_ball.end(), ref);
-    if (at != a.at_ball.end()) {
-      if (d > cfg_.receive_radius) a.at_ball.erase(at);
-      continue;
-    }
     if (d > best_d) continue;
-    if (ref == kicker && since < cfg_.kicker_grace) continue;
+    if (RobotRef{r.team, r.id} == kicker && since < cfg_.kicker_grace) continue;
     best = &r;
     best_d = d;
   }
-  if (best) {
-    const RobotRef who{best->team, best->id};
-    PassOutcome o = PassOutcome::kOther;  // the kicker touched it again
-    if (!(who == kicker)) o = who.team == kicker.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted;
-    return finish(o, who, f.time, ball);
+  const Eigen::Vector2d vel = f.ball->vel;
+  if (best && (!a.candidate || !(a.candidate->robot == RobotRef{best->team, best->id}))) {
+    a.candidate = Active::Candidate{{best->team, best->id}, a.last_vel};
   }
+  if (a.candidate) {
+    const auto who = a.candidate->robot;
+    const auto rs = f.robot(who.team, who.id);
+    const double d = rs ? ((*rs)->pos - ball).norm() : 1e9;
+    const Eigen::Vector2d in = a.candidate->incoming;
+    const double turn = in.norm() > 0.2 && vel.norm() > 0.2
+                            ? std::acos(std::clamp(in.dot(vel) / (in.norm() * vel.norm()), -1.0, 1.0))
+                            : 0.0;
+    const bool changed = vel.norm() < cfg_.receive_slowdown * in.norm() || turn > cfg_.receive_turn ||
+                         vel.norm() < cfg_.stop_speed;
+    if (d <= cfg_.receive_radius + 0.05 && changed) {
+      PassOutcome o = PassOutcome::kOther;  // the kicker touched it again
+      if (!(who == kicker)) o = who.team == kicker.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted;
+      return finish(o, who, f.time, ball);
+    }
+    if (d > cfg_.receive_radius + 0.05) a.candidate.reset();  // it ran past unchanged
+  }
+  a.last_vel = vel;
   const double r = f.field.ball_radius;
   if (std::abs(ball.x()) > f.field.length / 2 + r) {
     const int side = ball.x() > 0 ? 1 : -1;

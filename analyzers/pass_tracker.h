@@ -36,10 +36,14 @@ class PassTracker {
     std::optional<Timestamp> slow_since;
     Timestamp last_time;
     Eigen::Vector2d last_ball;
-    bool seen_frame = false;
-    // Robots already at the ball when it was kicked (a contesting opponent): they can
-    // receive it only after they have once been beyond the receive radius.
-    std::vector<RobotRef> at_ball;
+    // A robot within the receive radius; it receives the ball once the ball's motion
+    // shows it (slowed or turned), and not if the ball runs past it unchanged.
+    struct Candidate {
+      RobotRef robot;
+      Eigen::Vector2d incoming = Eigen::Vector2d::Zero();  // ball velocity as it arrived
+    };
+    std::optional<Candidate> candidate;
+    Eigen::Vector2d last_vel = Eigen::Vector2d::Zero();
   };
   void finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t, const Eigen::Vector2d& where);
   void emit(PassEvent p);

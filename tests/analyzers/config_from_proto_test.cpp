@@ -22,6 +22,15 @@ TEST(AnalyzerConfigProto, ProtoDefaultsEqualTheStructDefaults) {
   EXPECT_EQ(a.kick.lateral_per_m, b.kick.lateral_per_m);
   EXPECT_EQ(a.pass.receive_radius, b.pass.receive_radius);
   EXPECT_EQ(a.pass.lane_width, b.pass.lane_width);
+  EXPECT_EQ(a.pass.receive_slowdown, b.pass.receive_slowdown);
+  EXPECT_NEAR(a.pass.receive_turn, b.pass.receive_turn, 1e-15);
+  EXPECT_EQ(a.pass.kicker_grace, b.pass.kicker_grace);
+  EXPECT_EQ(a.pass.stop_speed, b.pass.stop_speed);
+  EXPECT_EQ(a.pass.stop_time, b.pass.stop_time);
+  EXPECT_EQ(a.pass.min_length, b.pass.min_length);
+  EXPECT_EQ(a.pass.max_duration, b.pass.max_duration);
+  EXPECT_EQ(a.pass.goal_event_window, b.pass.goal_event_window);
+  EXPECT_EQ(a.pass.shot_margin, b.pass.shot_margin);
   EXPECT_EQ(a.observed.kick_at_once, b.observed.kick_at_once);
   EXPECT_NEAR(a.observed.contact_angle, b.observed.contact_angle, 1e-15);
   EXPECT_EQ(a.observed.move_distance, b.observed.move_distance);

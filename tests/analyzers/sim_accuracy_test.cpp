@@ -74,6 +74,11 @@ void score_match(std::uint64_t seed, Figures& fig) {
       const PassEvent* pass = nullptr;
       for (const auto& ps : res.passes)
         if (ps.kick.time == res.kicks[i].time) pass = &ps;
+      // Pass outcomes are judged as the analyzers define a pass: a touch shorter than
+      // 0.3 m that stayed on the field is no pass.
+      const std::string label = k["outcome"];
+      const bool left = label == "goal" || label == "out_touch_line" || label == "out_goal_line";
+      if (k["length_m"].get<double>() < 0.3 && !left) break;
       ++fig.outcome_n;
       const PassOutcome got = pass ? pass->outcome : PassOutcome::kOther;
       if (outcome_agrees(k["outcome"], got)) {

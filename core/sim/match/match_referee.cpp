@@ -47,10 +47,34 @@ void MatchReferee::stop(double t, double duration, Next next, std::optional<worl
   slow_since_.reset();
 }
 
+void MatchReferee::call(double t, double duration, Next next, std::optional<world::TeamColor> team,
+                        std::optional<Eigen::Vector2d> placement, std::optional<world::TeamColor> scorer,
+                        Eigen::Vector2d where) {
+  pending_ = Pending{t + rules_.call_delay, duration, next, team, placement, scorer, where};
+}
+
 std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallState& ball,
                                                     std::optional<world::TeamColor> last_touch) {
   state_.new_events.clear();
   std::optional<Eigen::Vector2d> place;
+  if (pending_) {
+    if (t < pending_->at) return place;  // the call is made; the STOP is on its way
+    const Pending pc = *pending_;
+    pending_.reset();
+    if (pc.scorer) {
+      (*pc.scorer == world::TeamColor::kBlue ? state_.blue.score : state_.yellow.score) += 1;
+      world::GameEventInfo ev;
+      ev.type = 8;  // GOAL
+      ev.by_team = *pc.scorer == world::TeamColor::kYellow ? 1 : 2;
+      ev.has_location = true;
+      ev.x = pc.where.x();
+      ev.y = pc.where.y();
+      ev.received = Timestamp::from_seconds(t);
+      state_.new_events.push_back(ev);
+    }
+    stop(t, pc.duration, pc.next, pc.team, pc.placement);
+    return place;
+  }
   if (phase_ == MatchPhase::kStop && t >= phase_end_) {
     place = std::exchange(placement_, std::nullopt);
     if (next_ == Next::kKickoff) {
@@ -84,37 +108,28 @@ std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallS
     if (std::abs(p.y()) < field_.goal_width / 2) {
       // Blue attacks +x: a ball over the +x goal line is blue's goal.
       const world::TeamColor scorer = p.x() > 0 ? world::TeamColor::kBlue : world::TeamColor::kYellow;
-      (scorer == world::TeamColor::kBlue ? state_.blue.score : state_.yellow.score) += 1;
       calls_.push_back({t, RefereeCall::Kind::kGoal, scorer, p});
-      world::GameEventInfo ev;
-      ev.type = 8;  // GOAL
-      ev.by_team = scorer == world::TeamColor::kYellow ? 1 : 2;
-      ev.has_location = true;
-      ev.x = p.x();
-      ev.y = p.y();
-      ev.received = Timestamp::from_seconds(t);
-      state_.new_events.push_back(ev);
-      stop(t, rules_.goal_stop, Next::kKickoff, world::opponent(scorer), Eigen::Vector2d::Zero());
+      call(t, rules_.goal_stop, Next::kKickoff, world::opponent(scorer), Eigen::Vector2d::Zero(), scorer, p);
       return place;
     }
     calls_.push_back({t, RefereeCall::Kind::kOutGoalLine, last_touch, p});
     const double y = std::clamp(p.y(), -hy + rules_.placement_inset, hy - rules_.placement_inset);
     const double x = (p.x() > 0 ? 1 : -1) * (hx - rules_.placement_inset);
-    stop(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y));
+    call(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y));
     return place;
   }
   if (std::abs(p.y()) > hy + r) {
     calls_.push_back({t, RefereeCall::Kind::kOutTouchLine, last_touch, p});
     const double x = std::clamp(p.x(), -hx + rules_.placement_inset, hx - rules_.placement_inset);
     const double y = (p.y() > 0 ? 1 : -1) * (hy - rules_.placement_inset);
-    stop(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y));
+    call(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y));
     return place;
   }
   if (ball.vel.norm() < rules_.stall_speed) {
     if (!slow_since_) slow_since_ = t;
     if (t - *slow_since_ >= rules_.stall_time) {
       calls_.push_back({t, RefereeCall::Kind::kStall, last_touch, p});
-      stop(t, rules_.stop_time, Next::kForceStart, std::nullopt, std::nullopt);
+      call(t, rules_.stop_time, Next::kForceStart, std::nullopt, std::nullopt);
     }
   } else {
     slow_since_.reset();

@@ -22,6 +22,9 @@ struct MatchRules {
   double stall_speed = 0.1;       // m/s; a ball slower than this for stall_time stalls
   double stall_time = 6.0;        // s
   double placement_inset = 0.2;   // m inside the lines where a ball that left is placed
+  // s from the ball leaving the field to the STOP: referees (and auto-referees) see the
+  // ball over the line first, so vision shows it before the command changes.
+  double call_delay = 0.3;
 };
 
 enum class MatchPhase { kStop, kPrepareKickoff, kRunning };
@@ -67,6 +70,20 @@ class MatchReferee {
   std::optional<Eigen::Vector2d> placement_;
   std::optional<double> slow_since_;
   std::vector<RefereeCall> calls_;
+  // A call made but not yet announced: its STOP goes out call_delay later.
+  struct Pending {
+    double at;
+    double duration;
+    Next next;
+    std::optional<world::TeamColor> team;
+    std::optional<Eigen::Vector2d> placement;
+    std::optional<world::TeamColor> scorer;
+    Eigen::Vector2d where;
+  };
+  std::optional<Pending> pending_;
+  void call(double t, double duration, Next next, std::optional<world::TeamColor> team,
+            std::optional<Eigen::Vector2d> placement, std::optional<world::TeamColor> scorer = std::nullopt,
+            Eigen::Vector2d where = Eigen::Vector2d::Zero());
 };
 
 }  // namespace skillscope::sim

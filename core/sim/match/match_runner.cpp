@@ -65,7 +65,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
     for (int i = 0; i < substeps; ++i) {
       world.step();
       const auto events = world.take_events();
-      truth.on_events(events);
+      truth.on_events(events, world.ball().pos);
       if (auto s = recorder.step(world, events); !s) return s.error();
     }
     t = world.time();

@@ -14,10 +14,12 @@ void MatchTruth::resolve(const std::string& outcome, std::optional<RobotRef> who
   k.outcome = outcome;
   k.receiver = who;
   k.end_time = t;
+  k.end_pos = ball_;
   open_.reset();
 }
 
-void MatchTruth::on_events(const std::vector<BallEvent>& events) {
+void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Vector2d& ball) {
+  ball_ = ball;
   for (const auto& e : events) {
     last_touch_ = e.robot.team;
     if (e.kind == BallEventKind::kKick) {
@@ -26,6 +28,7 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events) {
       k.time = e.time;
       k.kicker = e.robot;
       k.speed = e.speed;
+      k.start_pos = ball;
       kicks_.push_back(k);
       open_ = kicks_.size() - 1;
       dribbling_.reset();
@@ -99,7 +102,7 @@ nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
   for (const auto& k : kicks_) {
     kicks.push_back({{"t_ns", ns(k.time)}, {"kicker", robot(k.kicker)}, {"speed_mps", k.speed},
                      {"outcome", k.outcome}, {"receiver", k.receiver ? robot(*k.receiver) : J()},
-                     {"end_t_ns", ns(k.end_time)}});
+                     {"end_t_ns", ns(k.end_time)}, {"length_m", (k.end_pos - k.start_pos).norm()}});
   }
   J calls = J::array();
   for (const auto& c : calls_) {

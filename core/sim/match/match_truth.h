@@ -20,11 +20,13 @@ struct TruthKick {
   std::string outcome = "pending";  // completed | intercepted | out_touch_line | out_goal_line | goal | other
   std::optional<RobotRef> receiver;
   double end_time = 0;
+  Eigen::Vector2d start_pos = Eigen::Vector2d::Zero(), end_pos = Eigen::Vector2d::Zero();  // ball
 };
 
 class MatchTruth {
  public:
-  void on_events(const std::vector<BallEvent>& events);
+  // `ball`: where the ball is after the step that produced the events.
+  void on_events(const std::vector<BallEvent>& events, const Eigen::Vector2d& ball);
   void on_calls(const std::vector<RefereeCall>& calls);
   // What each robot's actor did this control step (its label: a skill name, "keeper"...).
   void on_commands(double t, const std::vector<std::pair<RobotRef, RobotCommand>>& commands);
@@ -38,6 +40,7 @@ class MatchTruth {
 
  private:
   void resolve(const std::string& outcome, std::optional<RobotRef> who, double t);
+  Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
 
   std::vector<TruthKick> kicks_;
   std::optional<std::size_t> open_;  // the kick still in flight

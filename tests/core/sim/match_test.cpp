@@ -28,11 +28,13 @@ TEST(MatchReferee, BallOverTheTouchLineStopsThenGivesTheOtherTeamAFreeKickInside
   ball.pos = {1.0, 3.1};
   ball.vel = {0, 1};
   ref.update(5.0, ball, world::TeamColor::kBlue);
+  EXPECT_EQ(ref.state().command, world::Command::kNormalStart);  // the call is on its way
+  ref.update(5.3, ball, world::TeamColor::kBlue);
   EXPECT_EQ(ref.state().command, world::Command::kStop);
   auto calls = ref.take_calls();
   ASSERT_EQ(calls.size(), 1u);
   EXPECT_EQ(calls[0].kind, RefereeCall::Kind::kOutTouchLine);
-  place = ref.update(6.6, ball, world::TeamColor::kBlue);
+  place = ref.update(6.9, ball, world::TeamColor::kBlue);
   ASSERT_TRUE(place);
   EXPECT_NEAR(place->y(), 3.0 - 0.2, 1e-9);
   EXPECT_EQ(ref.state().command, world::Command::kDirectFreeYellow);  // blue touched last
@@ -46,6 +48,8 @@ TEST(MatchReferee, GoalScoresAndTheConcedingTeamKicksOff) {
   ball.pos = {4.6, 0.1};  // into the +x goal: blue attacks +x
   ball.vel = {2, 0};
   ref.update(4.0, ball, world::TeamColor::kBlue);
+  EXPECT_EQ(ref.state().blue.score, 0u);
+  ref.update(4.3, ball, world::TeamColor::kBlue);
   EXPECT_EQ(ref.state().blue.score, 1u);
   ASSERT_EQ(ref.state().new_events.size(), 1u);
   EXPECT_EQ(ref.state().new_events[0].type, 8);
