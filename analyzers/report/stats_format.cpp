@@ -1,5 +1,7 @@
 #include "analyzers/report/stats_format.h"
 
+#include "analyzers/report/csv.h"
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -19,13 +21,6 @@ std::string pct(double part, double whole) {
 std::string threat_cell(const store::SkillStats& s) {
   if (s.uses_total > 0 && s.threat_unknown == s.uses_total) return "n/a";
   return frac(s.threat_pass_success, s.threat_pass_total);
-}
-
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 std::string latex_escape(const std::string& s) {
@@ -72,7 +67,7 @@ std::string csv(const std::vector<store::MatchStats>& all) {
   for (const auto& m : all)
     for (const auto& t : m.teams)
       for (const auto& s : t.skills)
-        o << csv_quote(m.log_path) << "," << t.color << "," << csv_quote(t.name) << "," << s.skill << ","
+        o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << s.skill << ","
           << s.uses_success << "," << s.uses_total << "," << s.threat_pass_success << "," << s.threat_pass_total
           << "," << (s.threat_unknown == 0 ? 1 : 0) << "\n";
   o << "\nlog,team_color,team_name,possession_s,running_s,passes,passes_completed,interceptions,steals,shots,goals\n";
@@ -81,7 +76,7 @@ std::string csv(const std::vector<store::MatchStats>& all) {
       const auto& f = t.figures;
       char num[64];
       std::snprintf(num, sizeof num, "%.3f,%.3f", f.possession_s, f.running_s);
-      o << csv_quote(m.log_path) << "," << t.color << "," << csv_quote(t.name) << "," << num << "," << f.passes << ","
+      o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << num << "," << f.passes << ","
         << f.passes_completed << "," << f.interceptions << "," << f.steals << "," << f.shots << "," << f.goals << "\n";
     }
   return o.str();

@@ -3,6 +3,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "analyzers/report/csv.h"
 #include "analyzers/store/database.h"
 #include "app/commands/commands.h"
 
@@ -15,13 +16,6 @@ const std::map<std::string, std::pair<const char*, const char*>> kTypes = {
     {"possession", {"possession_changes", "t_ns"}}, {"steals", {"steals", "t_ns"}},
     {"threats", {"threats", "start_t_ns"}}, {"episodes", {"episodes", "start_t_ns"}},
     {"decisions", {"frame_decisions", "t_ns"}}};
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 }  // namespace
 
@@ -82,7 +76,7 @@ void add_events_command(CLI::App& app, int& exit_code) {
           else if (st->is_real(c)) row[st->column_name(c)] = st->real(c);
           else row[st->column_name(c)] = st->text(c);
         } else {
-          std::cout << (c ? "," : "") << (st->is_null(c) ? "" : csv_cell(st->text(c)));
+          std::cout << (c ? "," : "") << (st->is_null(c) ? "" : analyzers::report::csv_cell(st->text(c)));
         }
       }
       if (a->json) rows.push_back(row);

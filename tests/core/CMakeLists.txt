@@ -1,5 +1,6 @@
 # One test executable for skillscope::core; each subfolder adds its sources.
-add_executable(core_tests)
+add_executable(core_tests engine_has_no_qt_test.cpp)
+target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(core_tests PRIVATE skillscope::core skillscope::test_support
                                          GTest::gtest_main ZLIB::ZLIB)
 if(TARGET PkgConfig::ISAL)
