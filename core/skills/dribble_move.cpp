@@ -37,11 +37,15 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
     c.path = plan_rrt(pr, cfg, state.waypoint_cache, rng).path;
     if (!c.path.empty()) c.target_location = c.path.front();
     c.target_angle = angle_of(unit_or(ball - rho.pos, unit_vector(rho.heading)));
+    state.turn_direction = 0;
     return c;
   }
   const RrtProblem pr = make_rrt_problem(frame, rho, target, cfg);
   c.path = plan_rrt(pr, cfg, state.waypoint_cache, rng).path;
-  if (c.path.empty()) return c;  // already there, nowhere to go
+  if (c.path.empty()) {  // already there, nowhere to go
+    state.turn_direction = 0;
+    return c;
+  }
   const Vec2 p1 = c.path.front();
   const double dist = (p1 - rho.pos).norm();
   const double p1_angle = dist > 1e-9 ? angle_of(p1 - rho.pos) : rho.heading;
@@ -49,14 +53,19 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
   if (std::abs(error) > cfg.alpha || dist < cfg.d_min) {
     // Stop and rotate in place with the ball toward P1; the long way round when an
     // opponent is close on the side of the short way (and not on the other side).
-    int dir = error >= 0 ? 1 : -1;
-    if (turning_threat(frame, rho, dir, cfg) && !turning_threat(frame, rho, -dir, cfg)) dir = -dir;
+    int dir = state.turn_direction;
+    if (dir == 0) {
+      dir = error >= 0 ? 1 : -1;
+      if (turning_threat(frame, rho, dir, cfg) && !turning_threat(frame, rho, -dir, cfg)) dir = -dir;
+      state.turn_direction = dir;
+    }
     c.target_location = rho.pos;
     c.target_angle = p1_angle;
     if (std::abs(error) > 1e-9) c.angular_velocity = dir * cfg.turn_in_place_omega;
     c.velocity = Vec2::Zero();
     return c;
   }
+  state.turn_direction = 0;
   // Step to P1 turning by gamma of the heading error. The paper prints
   // R_angle + (R_angle - P1_angle) * gamma, which turns away from P1; the text says D_M
   // turns toward the next point, so the sign is (P1_angle - R_angle).

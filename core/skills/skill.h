@@ -36,7 +36,14 @@ struct SkillCommand {
 // The caller owns one per robot and passes it in and out, so skills stay pure functions.
 struct SkillState {
   std::vector<Vec2> waypoint_cache;
-  void reset() { waypoint_cache.clear(); }
+  // D_M's direction of an in-place rotation under way (+1 CCW, -1 CW, 0 none): kept until
+  // the rotation ends, so that a threat or a new ERRT path seen mid-turn cannot make the
+  // robot reverse every step.
+  int turn_direction = 0;
+  void reset() {
+    waypoint_cache.clear();
+    turn_direction = 0;
+  }
 };
 
 }  // namespace skillscope::skills

@@ -53,6 +53,26 @@ TEST(DribbleMove, TurningThreatOnTheShortSideMakesItTurnTheOtherWay) {
   EXPECT_NEAR((c.target_location - rho.pos).norm(), 0, 1e-12);
 }
 
+TEST(DribbleMove, AnInPlaceTurnKeepsItsDirectionWhenTheThreatGoesAway) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.15, 0.3}));
+  SkillState st;
+  Rng rng(1);
+  const auto first = dribble_move(f, rho, {0, 2.5}, cfg, st, rng);
+  ASSERT_TRUE(first.angular_velocity);
+  ASSERT_LT(*first.angular_velocity, 0);  // the long way, away from the threat
+  // Mid-turn the opponent is gone: the robot finishes the turn it began instead of
+  // reversing (which, step after step, would leave it shaking in place).
+  auto [g, rho2] = carrier_facing(0);
+  const auto next = dribble_move(g, rho2, {0, 2.5}, cfg, st, rng);
+  ASSERT_TRUE(next.angular_velocity);
+  EXPECT_LT(*next.angular_velocity, 0);
+  // A fresh state (a new maneuver) takes the short way again.
+  SkillState fresh;
+  const auto again = dribble_move(g, rho2, {0, 2.5}, cfg, fresh, rng);
+  EXPECT_GT(*again.angular_velocity, 0);
+}
+
 TEST(DribbleMove, ThreatsOnBothSidesKeepTheShortWay) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.15, 0.3}).blue(6, {0.15, -0.3}));
