@@ -1,0 +1,57 @@
+// The simulator's commands, run as a user runs them.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/run_command.h"
+#include "tests/support/temp_dir.h"
+
+namespace skillscope {
+namespace {
+
+using testing::run_command;
+using testing::shell_quote;
+
+std::string bin() { return shell_quote(SKILLSCOPE_BIN); }
+
+TEST(CliSim, ExperimentCellWithTheSdaReportsItsCounts) {
+  auto r = run_command(bin() + " sim exp1 --opponent drive --dT 260 --approach sda --episodes 3 --seed 4 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["episodes"], 3);
+  EXPECT_EQ(j["successes"].get<int>() + j["steals"].get<int>() + j["out_of_bounds"].get<int>() + j["timeouts"].get<int>(), 3);
+  auto again = run_command(bin() + " sim exp1 --opponent drive --dT 260 --approach sda --episodes 3 --seed 4 --json");
+  auto k = nlohmann::json::parse(again.out);
+  j.erase("wall_time_s");
+  k.erase("wall_time_s");
+  EXPECT_EQ(j, k);  // the same seed gives the same cell
+}
+
+TEST(CliSim, TableCommandPrintsThePapersLayout) {
+  auto r = run_command(bin() + " sim table3 --episodes 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("EXP2"), std::string::npos);
+  EXPECT_NE(r.out.find("| D_M |"), std::string::npos);
+  EXPECT_NE(r.out.find("(paper 96)"), std::string::npos);
+}
+
+TEST(CliSim, MatchWritesALogThatAnalyzeReads) {
+  testing::TempDir dir;
+  auto r = run_command(bin() + " sim match --duration 8 --seed 3 -o " + shell_quote(dir.file("m.log.gz")) + " --truth " +
+                       shell_quote(dir.file("m.json")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir.file("m.json"));
+  EXPECT_EQ(nlohmann::json::parse(in)["seed"], 3);
+  auto a = run_command(bin() + " analyze " + shell_quote(dir.file("m.log.gz")) + " --db " + shell_quote(dir.file("a.db")) + " -q");
+  EXPECT_EQ(a.exit_code, 0) << a.err;
+}
+
+TEST(CliSim, UnknownExperimentAndMissingOptionsAreUsageErrors) {
+  EXPECT_EQ(run_command(bin() + " sim exp3 --dT 260").exit_code, 2);
+  EXPECT_EQ(run_command(bin() + " sim exp1").exit_code, 2);
+  EXPECT_EQ(run_command(bin() + " sim match --duration 5").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace skillscope
