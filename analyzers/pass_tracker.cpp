@@ -111,7 +111,13 @@ void PassTracker::update(const world::WorldFrame& f) {
     best = &r;
     best_d = d;
   }
-  const Eigen::Vector2d vel = f.ball->vel;
+  // Velocity over the last ~50 ms of positions (the fused velocity until there are some).
+  a.trail.emplace_back(f.time, ball);
+  while (a.trail.size() > 2 && f.time - a.trail[1].first >= Duration::milliseconds(50)) a.trail.pop_front();
+  Eigen::Vector2d vel = f.ball->vel;
+  if (const double span = (f.time - a.trail.front().first).to_seconds(); span >= 0.03) {
+    vel = (ball - a.trail.front().second) / span;
+  }
   if (best && (!a.candidate || !(a.candidate->robot == RobotRef{best->team, best->id}))) {
     a.candidate = Active::Candidate{{best->team, best->id}, a.last_vel};
   }

@@ -1,6 +1,7 @@
 // Follows a kicked ball to its outcome: received, intercepted, out, goal, or other.
 #pragma once
 
+#include <deque>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -44,6 +45,9 @@ class PassTracker {
     };
     std::optional<Candidate> candidate;
     Eigen::Vector2d last_vel = Eigen::Vector2d::Zero();
+    // Recent ball positions: the ball's velocity for receptions is taken from how it
+    // moved, which a filter glitch beside a robot does not fake.
+    std::deque<std::pair<Timestamp, Eigen::Vector2d>> trail;
   };
   void finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t, const Eigen::Vector2d& where);
   void emit(PassEvent p);
