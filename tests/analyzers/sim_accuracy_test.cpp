@@ -141,6 +141,14 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
               fig.outcome_ok, fig.outcome_n, skill, fig.skill_ok, fig.skill_n);
   for (const auto& [k, n] : fig.confusion) std::printf("  executed->observed %s: %d\n", k.c_str(), n);
   EXPECT_GT(fig.truth_kicks, 10);
+  // Regression floors under today's figures on the reported seeds (with room for other
+  // CPUs, whose libm may round differently and so play a different match); the issue's
+  // goals (F1 0.95, outcome 0.90, observed 0.80) are not met yet and are not asserted.
+  if (std::getenv("SKILLSCOPE_SIM_SEEDS") == nullptr) {
+    EXPECT_GE(f1, 0.85);
+    EXPECT_GE(outcome, 0.75);
+    EXPECT_GE(skill, 0.45);
+  }
 }
 
 }  // namespace
