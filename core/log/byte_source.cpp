@@ -13,46 +13,14 @@
 #include <vector>
 
 #include "core/log/inflater.h"
+#include "core/log/posix_file.h"
 
 namespace skillscope::log {
 namespace {
 
-// Owns a POSIX file descriptor; reads retry on EINTR.
-class File {
- public:
-  explicit File(int fd) : fd_(fd) {}
-  ~File() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  File(const File&) = delete;
-  File& operator=(const File&) = delete;
-
-  // Returns bytes read (short only at end of file) or -1 with errno set.
-  long read_full(std::uint8_t* dst, std::size_t n) {
-    std::size_t got = 0;
-    while (got < n) {
-      const ssize_t r = ::read(fd_, dst + got, n - got);
-      if (r < 0) {
-        if (errno == EINTR) continue;
-        return -1;
-      }
-      if (r == 0) break;
-      got += static_cast<std::size_t>(r);
-    }
-    return static_cast<long>(got);
-  }
-
-  bool seek(std::uint64_t offset) {
-    return ::lseek(fd_, static_cast<off_t>(offset), SEEK_SET) == static_cast<off_t>(offset);
-  }
-
- private:
-  int fd_;
-};
-
 class PlainSource final : public ByteSource {
  public:
-  PlainSource(std::string path, std::unique_ptr<File> file, std::vector<std::uint8_t> prefix)
+  PlainSource(std::string path, std::unique_ptr<PosixFile> file, std::vector<std::uint8_t> prefix)
       : path_(std::move(path)), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
   std::size_t read(std::uint8_t* dst, std::size_t n) override {
@@ -87,7 +55,7 @@ class PlainSource final : public ByteSource {
 
  private:
   std::string path_;
-  std::unique_ptr<File> file_;
+  std::unique_ptr<PosixFile> file_;
   std::vector<std::uint8_t> prefix_;
   std::size_t prefix_pos_ = 0;
   std::uint64_t consumed_ = 0;
@@ -103,7 +71,7 @@ class GzipSource final : public ByteSource {
   static constexpr std::size_t kBlockSize = 1 << 20;
   static constexpr std::size_t kQueueBlocks = 6;
 
-  GzipSource(std::string path, std::unique_ptr<File> file, std::vector<std::uint8_t> prefix)
+  GzipSource(std::string path, std::unique_ptr<PosixFile> file, std::vector<std::uint8_t> prefix)
       : path_(std::move(path)), file_(std::move(file)), prefix_(std::move(prefix)) {
     worker_ = std::thread([this] { run(); });
   }
@@ -271,7 +239,7 @@ class GzipSource final : public ByteSource {
   }
 
   std::string path_;
-  std::unique_ptr<File> file_;
+  std::unique_ptr<PosixFile> file_;
   std::vector<std::uint8_t> prefix_;
 
   mutable std::mutex mu_;
@@ -299,7 +267,7 @@ Result<std::unique_ptr<ByteSource>> open_byte_source(const std::string& path) {
   if (S_ISDIR(st.st_mode)) return Error{path, std::nullopt, "is a directory, not a log file"};
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
-  auto file = std::make_unique<File>(fd);
+  auto file = std::make_unique<PosixFile>(fd);
 #ifdef POSIX_FADV_SEQUENTIAL
   ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);
 #endif

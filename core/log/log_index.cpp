@@ -10,49 +10,21 @@
 #include "core/log/log_format.h"
 #include "core/log/log_reader.h"
 #include "core/log/log_writer.h"
+#include "core/log/posix_file.h"
 
 namespace skillscope::log {
-namespace {
-
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
-
-bool pread_full(int fd, std::uint8_t* dst, std::size_t n, std::uint64_t at) {
-  std::size_t got = 0;
-  while (got < n) {
-    const ssize_t r = ::pread(fd, dst + got, n - got, static_cast<off_t>(at + got));
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    got += static_cast<std::size_t>(r);
-  }
-  return true;
-}
-
-}  // namespace
-
 Result<std::optional<LogIndex>> read_index(const std::string& path) {
-  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (fd.get() < 0) return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
+  PosixFile fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (fd.fd() < 0) return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
   struct stat st {};
-  if (::fstat(fd.get(), &st) != 0 || S_ISDIR(st.st_mode)) {
+  if (::fstat(fd.fd(), &st) != 0 || S_ISDIR(st.st_mode)) {
     return Error{path, std::nullopt, "not a regular file"};
   }
   const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
   constexpr std::uint64_t kTail = 8 + kIndexMarker.size();
   if (size < kFileHeaderSize + kRecordHeaderSize + kTail) return std::optional<LogIndex>{};
   std::uint8_t tail[kTail];
-  if (!pread_full(fd.get(), tail, kTail, size - kTail)) return Error{path, size - kTail, "read failed"};
+  if (!fd.pread_full(tail, kTail, size - kTail)) return Error{path, size - kTail, "read failed"};
   if (std::memcmp(tail + 8, kIndexMarker.data(), kIndexMarker.size()) != 0) {
     return std::optional<LogIndex>{};
   }
@@ -62,7 +34,7 @@ Result<std::optional<LogIndex>> read_index(const std::string& path) {
   }
   const std::uint64_t start = size - back;
   std::uint8_t h[kRecordHeaderSize];
-  if (!pread_full(fd.get(), h, sizeof h, start)) return Error{path, start, "read failed"};
+  if (!fd.pread_full(h, sizeof h, start)) return Error{path, start, "read failed"};
   const auto type = static_cast<std::int32_t>(load_be32(h + 8));
   const auto psize = static_cast<std::int64_t>(static_cast<std::int32_t>(load_be32(h + 12)));
   if (type != static_cast<std::int32_t>(MessageType::kIndex2021) ||
@@ -72,7 +44,7 @@ Result<std::optional<LogIndex>> read_index(const std::string& path) {
   }
   const std::size_t n = static_cast<std::size_t>((psize - 15) / 8);
   std::vector<std::uint8_t> raw(n * 8);
-  if (n > 0 && !pread_full(fd.get(), raw.data(), raw.size(), start + kRecordHeaderSize)) {
+  if (n > 0 && !fd.pread_full(raw.data(), raw.size(), start + kRecordHeaderSize)) {
     return Error{path, start, "read failed"};
   }
   LogIndex idx;
