@@ -53,7 +53,6 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   out.dribbler = c.dribbler;
   out.kick_speed = c.kick_speed;
   out.label = skills::skill_name(skill);
-  last_ = skill;
   return out;
 }
 

@@ -23,8 +23,6 @@ class SkillActor final : public Actor {
 
   RobotCommand act(const ActorContext& ctx) override;
   std::string_view name() const override { return name_; }
-  // The skill run on the last step.
-  std::optional<skills::Skill> last_skill() const { return last_; }
 
  private:
   std::optional<skills::Skill> fixed_;
@@ -32,7 +30,6 @@ class SkillActor final : public Actor {
   TargetSource targets_;
   skills::SkillState state_;
   std::uint64_t steps_ = 0;
-  std::optional<skills::Skill> last_;
   std::string name_;
 };
 

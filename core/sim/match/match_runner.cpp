@@ -51,8 +51,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
   double t = 0;
   while (t < p.duration) {
-    const auto frame = world.frame();
-    if (auto place = referee.update(t, *frame.ball, truth.last_touch())) world.place_ball(*place);
+    if (auto place = referee.update(t, world.ball(), truth.last_touch())) world.place_ball(*place);
     truth.on_calls(referee.take_calls());
     world.set_referee(referee.state());
     const auto now = world.frame();
