@@ -34,6 +34,10 @@ struct KickConfig {
   double lateral = 0.04;         // m, sideways tolerance at the robot
   double lateral_per_m = 0.27;   // extra sideways tolerance per metre ahead (about 15 deg)
   double min_separation = 0.1;   // s between two kicks
+  // A kick sends the ball off faster than it came in (measured over the arrival window
+  // before the contact); a ball that leaves slower bounced off the robot.
+  double rebound_margin = 0.3;   // m/s
+  double arrival_window = 0.1;   // s before the contact over which the arrival is measured
 };
 
 struct PassConfig {

@@ -39,6 +39,8 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.kick.lateral", k.lateral(), 0, 1},
       {"analyzers.kick.lateral_per_m", k.lateral_per_m(), 0, 5},
       {"analyzers.kick.min_separation", k.min_separation(), 0, 5},
+      {"analyzers.kick.rebound_margin", k.rebound_margin(), 0, 20},
+      {"analyzers.kick.arrival_window", k.arrival_window(), 0.02, 1},
       {"analyzers.pass.receive_radius", s.receive_radius(), 0.05, 1},
       {"analyzers.pass.receive_slowdown", s.receive_slowdown(), 0, 1},
       {"analyzers.pass.receive_turn_deg", s.receive_turn_deg(), 0, 180},
@@ -90,6 +92,8 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.kick.lateral = k.lateral();
   a.kick.lateral_per_m = k.lateral_per_m();
   a.kick.min_separation = k.min_separation();
+  a.kick.rebound_margin = k.rebound_margin();
+  a.kick.arrival_window = k.arrival_window();
   const auto& s = c.pass();
   a.pass.receive_radius = s.receive_radius();
   a.pass.receive_slowdown = s.receive_slowdown();

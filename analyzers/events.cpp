@@ -11,6 +11,7 @@ const char* to_string(PassOutcome o) {
     case PassOutcome::kGoal: return "goal";
     case PassOutcome::kShotMissed: return "shot_missed";
     case PassOutcome::kOther: return "other";
+    case PassOutcome::kOwnGoal: return "own_goal";
   }
   return "other";
 }

@@ -28,7 +28,8 @@ struct KickEvent {
   bool set_piece = false;     // play was not running (kick-off, free kick...)
 };
 
-enum class PassOutcome { kCompleted, kIntercepted, kOutTouchLine, kOutGoalLine, kGoal, kShotMissed, kOther };
+// kOwnGoal: the ball went into the kicker's own goal (a goal for the other team).
+enum class PassOutcome { kCompleted, kIntercepted, kOutTouchLine, kOutGoalLine, kGoal, kShotMissed, kOther, kOwnGoal };
 const char* to_string(PassOutcome o);
 
 struct PassEvent {
@@ -39,7 +40,7 @@ struct PassEvent {
   Timestamp end_time;
   Eigen::Vector2d end_position = Eigen::Vector2d::Zero();
   double length = 0;                  // m, kick point to where it ended
-  bool goal_confirmed = false;        // a referee goal event agreed
+  bool goal_confirmed = false;        // a referee goal event (or score) agreed, own goals too
 };
 
 struct PossessionChange {

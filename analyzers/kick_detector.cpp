@@ -4,7 +4,6 @@
 #include <utility>
 
 namespace skillscope::analyzers {
-
 void KickDetector::update(const world::WorldFrame& f) {
   Sample s;
   s.time = f.time;
@@ -32,14 +31,33 @@ void KickDetector::update(const world::WorldFrame& f) {
   buf_.push_back(s);
   while (buf_.size() > 1 && buf_.back().time - buf_.front().time > Duration::seconds(cfg_.speed_window)) {
     evaluate_front();
-    buf_.pop_front();
+    pop_front();
   }
+}
+
+void KickDetector::pop_front() {
+  past_.push_back(std::move(buf_.front()));
+  buf_.pop_front();
+  const Timestamp now = buf_.empty() ? past_.back().time : buf_.front().time;
+  while (!past_.empty() && now - past_.front().time > Duration::seconds(cfg_.arrival_window)) past_.pop_front();
+}
+
+std::optional<Eigen::Vector2d> KickDetector::arrival_velocity(const Sample& k) const {
+  // The oldest sample in the window, at least 30 ms before: a baseline long enough that
+  // 3 mm of vision noise stays under 0.15 m/s.
+  for (const Sample& s : past_) {
+    const double dt = (k.time - s.time).to_seconds();
+    if (dt > cfg_.arrival_window || !s.has_ball) continue;
+    if (dt < 0.03) break;
+    return (k.ball - s.ball) / dt;
+  }
+  return std::nullopt;
 }
 
 void KickDetector::flush() {
   while (!buf_.empty()) {
     evaluate_front();
-    buf_.pop_front();
+    pop_front();
   }
 }
 
@@ -76,6 +94,12 @@ void KickDetector::evaluate_front() {
   if (side > cfg_.lateral + cfg_.lateral_per_m * ahead) return;
   const double dt = (end->time - k.time).to_seconds();
   if (dt <= 0 || (end->ball - k.ball).norm() / dt < cfg_.min_speed) return;
+  // A ball that leaves the robot slower than it came bounced off it.
+  // (Ground speeds: a kicker's speed is not always added to its own motion, so a one-touch
+  // kick by a robot driving into the ball can leave slower relative to the robot.)
+  if (const auto in = arrival_velocity(k)) {
+    if ((end->ball - k.ball).norm() / dt < in->norm() + cfg_.rebound_margin) return;
+  }
 
   KickEvent e;
   e.kicker = *k.robot;

@@ -39,9 +39,14 @@ class KickDetector {
     std::vector<std::pair<RobotRef, Eigen::Vector2d>> robots;  // every robot's position
   };
   void evaluate_front();
+  void pop_front();
+  // The ball's velocity as it arrived at the contact sample `k` (from its positions over
+  // up to arrival_window before it); nullopt without such history.
+  std::optional<Eigen::Vector2d> arrival_velocity(const Sample& k) const;
 
   KickConfig cfg_;
   std::deque<Sample> buf_;
+  std::deque<Sample> past_;  // samples before buf_'s front, up to arrival_window old
   std::optional<Timestamp> last_kick_;
   std::vector<KickEvent> kicks_;
 };

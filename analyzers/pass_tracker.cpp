@@ -66,7 +66,7 @@ void PassTracker::finish(PassOutcome outcome, std::optional<RobotRef> receiver, 
   p.end_time = t;
   p.end_position = where;
   p.length = (where - p.kick.position).norm();
-  if (outcome == PassOutcome::kGoal) {
+  if (outcome == PassOutcome::kGoal || outcome == PassOutcome::kOwnGoal) {
     pending_goal_ = p;
     return;
   }
@@ -75,14 +75,16 @@ void PassTracker::finish(PassOutcome outcome, std::optional<RobotRef> receiver, 
 
 void PassTracker::emit(PassEvent p) {
   const bool left_field = p.outcome == PassOutcome::kOutGoalLine || p.outcome == PassOutcome::kOutTouchLine ||
-                          p.outcome == PassOutcome::kGoal || p.outcome == PassOutcome::kShotMissed;
+                          p.outcome == PassOutcome::kGoal || p.outcome == PassOutcome::kShotMissed ||
+                          p.outcome == PassOutcome::kOwnGoal;
   if (p.length < cfg_.min_length && !left_field) return;  // a touch, not a pass
   done_.push_back(std::move(p));
 }
 
 void PassTracker::update(const world::WorldFrame& f) {
   if (pending_goal_) {
-    const auto team = pending_goal_->kick.kicker.team;
+    const auto kicker_team = pending_goal_->kick.kicker.team;
+    const auto team = pending_goal_->outcome == PassOutcome::kOwnGoal ? world::opponent(kicker_team) : kicker_team;
     const int wire_team = team == world::TeamColor::kYellow ? 1 : 2;
     bool confirmed = score_before_ && score_of(f.referee, team) > *score_before_;
     for (const auto& e : f.referee.new_events) confirmed = confirmed || (e.type == kGoalEventType && e.by_team == wire_team);
@@ -143,11 +145,11 @@ void PassTracker::update(const world::WorldFrame& f) {
   if (std::abs(ball.x()) > f.field.length / 2 + r) {
     const int side = ball.x() > 0 ? 1 : -1;
     const bool in_mouth = std::abs(ball.y()) <= f.field.goal_width / 2;
-    if (in_mouth && (!a.attacked_side || *a.attacked_side == side)) {
-      score_before_ = score_of(f.referee, kicker.team);
-      return finish(PassOutcome::kGoal, std::nullopt, f.time, ball);
+    if (in_mouth) {
+      const bool own = a.attacked_side && *a.attacked_side != side;
+      score_before_ = score_of(f.referee, own ? world::opponent(kicker.team) : kicker.team);
+      return finish(own ? PassOutcome::kOwnGoal : PassOutcome::kGoal, std::nullopt, f.time, ball);
     }
-    if (in_mouth) return finish(PassOutcome::kOther, std::nullopt, f.time, ball);  // own goal
     return finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutGoalLine, std::nullopt, f.time, ball);
   }
   if (std::abs(ball.y()) > f.field.width / 2 + r) {

@@ -51,16 +51,19 @@ Result<Database> Database::open(const std::string& path) {
                                          " is newer than this skillscope understands (" +
                                          std::to_string(kSchemaVersion) + ")"};
   }
-  if (version < kSchemaVersion) {
-    if (version != 0) {
-      return Error{path, std::nullopt, "database schema version " + std::to_string(version) +
-                                           " is older than " + std::to_string(kSchemaVersion) +
-                                           "; analyse into a new database"};
-    }
-    if (auto s = db.exec(std::string("BEGIN;") + kSchemaSql + "PRAGMA user_version=" +
+  if (version == 0) {
+    if (auto s = db.exec(std::string("BEGIN;") + kSchemaSql + kViewsSql + "PRAGMA user_version=" +
                          std::to_string(kSchemaVersion) + ";COMMIT;");
         !s) {
       return s.error();
+    }
+  } else if (version < kSchemaVersion) {
+    // Version 1 has today's tables; only the views changed since.
+    if (auto s = db.exec(std::string("BEGIN;") + kDropViewsSql + kViewsSql + "PRAGMA user_version=" +
+                         std::to_string(kSchemaVersion) + ";COMMIT;");
+        !s) {
+      return Error{path, std::nullopt, "cannot migrate the database from schema version " + std::to_string(version) +
+                                           ": " + s.error().message};
     }
   }
   return db;

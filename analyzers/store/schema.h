@@ -3,7 +3,10 @@
 
 namespace skillscope::analyzers::store {
 
-inline constexpr int kSchemaVersion = 1;
+// Version 2: passes may end as `own_goal`; match_figures counts an opponent's own goal
+// among a team's goals and has `own_goals`. A version-1 database is migrated in place
+// (its tables are unchanged; only the views are recreated).
+inline constexpr int kSchemaVersion = 2;
 
 inline constexpr const char* kSchemaSql = R"SQL(
 CREATE TABLE logs (
@@ -109,7 +112,10 @@ CREATE INDEX kicks_run ON kicks(run_id, t_ns);
 CREATE INDEX passes_run ON passes(run_id, t_ns);
 CREATE INDEX episodes_run ON episodes(run_id, start_t_ns);
 CREATE INDEX frame_decisions_run ON frame_decisions(run_id, t_ns);
+)SQL";
 
+// The statistics views; dropped and recreated when an older schema is migrated.
+inline constexpr const char* kViewsSql = R"SQL(
 -- The paper's Table 1: per run, team and observed skill (set pieces left out).
 CREATE VIEW table1 AS
 SELECT e.run_id, e.team, e.observed_skill,
@@ -143,8 +149,13 @@ SELECT r.id AS run_id, t.team,
        (SELECT COUNT(*) FROM passes p WHERE p.run_id = r.id AND p.receiver_team = t.team AND p.team <> t.team AND p.outcome = 'intercepted') AS interceptions,
        (SELECT COUNT(*) FROM steals s WHERE s.run_id = r.id AND s.team = t.team) AS steals,
        (SELECT COUNT(*) FROM passes p WHERE p.run_id = r.id AND p.team = t.team AND p.shot = 1) AS shots,
-       (SELECT COUNT(*) FROM passes p WHERE p.run_id = r.id AND p.team = t.team AND p.outcome = 'goal') AS goals
+       (SELECT COUNT(*) FROM passes p WHERE p.run_id = r.id AND
+          ((p.team = t.team AND p.outcome = 'goal') OR (p.team <> t.team AND p.outcome = 'own_goal'))) AS goals,
+       (SELECT COUNT(*) FROM passes p WHERE p.run_id = r.id AND p.team = t.team AND p.outcome = 'own_goal') AS own_goals
 FROM runs r CROSS JOIN (SELECT 'yellow' AS team UNION ALL SELECT 'blue') t;
 )SQL";
+
+inline constexpr const char* kDropViewsSql =
+    "DROP VIEW IF EXISTS table1; DROP VIEW IF EXISTS sda_agreement; DROP VIEW IF EXISTS match_figures;";
 
 }  // namespace skillscope::analyzers::store

@@ -20,6 +20,8 @@ TEST(AnalyzerConfigProto, ProtoDefaultsEqualTheStructDefaults) {
   EXPECT_EQ(a.kick.end_radius, b.kick.end_radius);
   EXPECT_EQ(a.kick.min_speed, b.kick.min_speed);
   EXPECT_EQ(a.kick.lateral_per_m, b.kick.lateral_per_m);
+  EXPECT_EQ(a.kick.rebound_margin, b.kick.rebound_margin);
+  EXPECT_EQ(a.kick.arrival_window, b.kick.arrival_window);
   EXPECT_EQ(a.pass.receive_radius, b.pass.receive_radius);
   EXPECT_EQ(a.pass.lane_width, b.pass.lane_width);
   EXPECT_EQ(a.pass.receive_slowdown, b.pass.receive_slowdown);

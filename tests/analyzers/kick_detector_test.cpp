@@ -74,6 +74,33 @@ TEST(KickDetector, SlowPushIsNoKick) {
   EXPECT_TRUE(detect(frames).empty());
 }
 
+TEST(KickDetector, BallBouncingOffTheFrontSlowerThanItCameIsNoKick) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);  // faces +x, toward the incoming ball
+  s.ball().pos = {1.0, 0.0};
+  s.ball().vel = {-2.0, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(1.2, frames, [](ScriptedScene& sc, double) {
+    if (sc.ball().pos.x() < 0.11 && sc.ball().vel.x() < 0) sc.ball().vel = {0.9, 0};  // restitution about 0.45
+  });
+  EXPECT_TRUE(detect(frames).empty());
+}
+
+TEST(KickDetector, OneTouchRedirectFasterThanTheArrivalIsAKick) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.ball().pos = {1.0, 0.0};
+  s.ball().vel = {-2.0, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(1.2, frames, [](ScriptedScene& sc, double) {
+    if (sc.ball().pos.x() < 0.11 && sc.ball().vel.x() < 0) sc.ball().vel = {4.0, 0};
+  });
+  const auto kicks = detect(frames);
+  ASSERT_EQ(kicks.size(), 1u);
+  EXPECT_EQ(kicks[0].kicker.id, 1u);
+  EXPECT_NEAR(kicks[0].direction, 0.0, 0.05);
+}
+
 TEST(KickDetector, TwoKicksOfTwoRobotsAreTwoEvents) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0}, 0);

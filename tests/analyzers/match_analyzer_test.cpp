@@ -107,6 +107,24 @@ TEST(MatchAnalyzer, KickTowardOwnGoalIsNotAShot) {
   EXPECT_FALSE(r.passes[0].shot);
 }
 
+TEST(MatchAnalyzer, BallIntoTheKickersOwnGoalIsAnOwnGoalConfirmedByTheOtherScore) {
+  ScriptedScene s;
+  // Blue defends negative x; its robot kicks toward that goal.
+  s.add(TeamColor::kBlue, 3, {-3.5, 0.1}, kPi);
+  s.attach(TeamColor::kBlue, 3);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(4.0);
+  s.run(0.6, frames);
+  s.frame().referee.yellow.score = 1;
+  s.run(1.0, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_FALSE(r.passes[0].shot);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kOwnGoal);
+  EXPECT_TRUE(r.passes[0].goal_confirmed);
+}
+
 TEST(MatchAnalyzer, FramesOutsideRunningPlayAreNotAnalysed) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0}, 0);

@@ -27,8 +27,8 @@ struct Figures {
 };
 
 std::string our_outcome_name(const std::string& truth) {
-  if (truth == "out_touch_line" || truth == "out_goal_line" || truth == "goal" || truth == "completed" ||
-      truth == "intercepted")
+  if (truth == "out_touch_line" || truth == "out_goal_line" || truth == "goal" || truth == "own_goal" ||
+      truth == "completed" || truth == "intercepted")
     return truth;
   return "other";
 }
@@ -67,9 +67,11 @@ void score_match(std::uint64_t seed, Figures& fig) {
   for (const auto& k : truth["kicks"]) {
     const RobotRef who{team_of(k["kicker"]), k["kicker"]["id"].get<std::uint32_t>()};
     const std::int64_t t = k["t_ns"];
+    bool found = false;
     for (std::size_t i = 0; i < res.kicks.size(); ++i) {
       if (used[i] || !(res.kicks[i].kicker == who) || std::abs(res.kicks[i].time.ns() - t) > 300'000'000) continue;
       used[i] = true;
+      found = true;
       ++fig.matched;
       const PassEvent* pass = nullptr;
       for (const auto& ps : res.passes)
@@ -89,6 +91,11 @@ void score_match(std::uint64_t seed, Figures& fig) {
                     k["outcome"].get<std::string>().c_str(), to_string(got));
       }
       break;
+    }
+    if (!found) {
+      std::printf("  seed %llu: kick %s%u at %.2f s (%.1f m/s) not detected\n", static_cast<unsigned long long>(seed),
+                  who.team == world::TeamColor::kBlue ? "b" : "y", who.id, (t - kT0) * 1e-9,
+                  k["speed_mps"].get<double>());
     }
   }
   for (std::size_t i = 0; i < res.kicks.size(); ++i) {

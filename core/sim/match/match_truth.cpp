@@ -56,8 +56,13 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
 void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   for (const auto& c : calls) {
     calls_.push_back(c);
-    if (c.kind != RefereeCall::Kind::kStall) resolve(call_name(c.kind), std::nullopt, c.time);
-    else resolve("other", std::nullopt, c.time);
+    if (c.kind == RefereeCall::Kind::kStall) {
+      resolve("other", std::nullopt, c.time);
+    } else if (c.kind == RefereeCall::Kind::kGoal && open_ && c.team && *c.team != kicks_[*open_].kicker.team) {
+      resolve("own_goal", std::nullopt, c.time);  // into the kicker's own goal
+    } else {
+      resolve(call_name(c.kind), std::nullopt, c.time);
+    }
     dribbling_.reset();
   }
 }

@@ -6,6 +6,7 @@
 #include "analyzers/report/stats_format.h"
 #include "analyzers/store/database.h"
 #include "analyzers/store/run_writer.h"
+#include "analyzers/store/schema.h"
 #include "analyzers/store/stats_query.h"
 #include "tests/support/temp_dir.h"
 
@@ -169,6 +170,52 @@ TEST(Store, NewerSchemaVersionIsRefused) {
   auto db = Database::open(dir.file("v.db"));
   ASSERT_FALSE(db.ok());
   EXPECT_NE(db.error().message.find("newer"), std::string::npos);
+}
+
+TEST(Store, AnOwnGoalCountsAmongTheOtherTeamsGoals) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok());
+  AnalysisResult r = sample_result();
+  auto own = episode(TeamColor::kYellow, 3, ObservedSkill::kKick, true, false, 20);
+  own.pass = pass_of(own, PassOutcome::kOwnGoal, std::nullopt);
+  r.kicks.push_back(own.pass->kick);
+  r.passes.push_back(*own.pass);
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, r).ok());
+  auto q = db->prepare("SELECT team, goals, own_goals FROM match_figures ORDER BY team");
+  ASSERT_TRUE(q.ok());
+  ASSERT_TRUE(q->step().value());
+  EXPECT_EQ(q->text(0), "blue");
+  EXPECT_EQ(q->int64(1), 1);
+  EXPECT_EQ(q->int64(2), 0);
+  ASSERT_TRUE(q->step().value());
+  EXPECT_EQ(q->text(0), "yellow");
+  EXPECT_EQ(q->int64(1), 0);
+  EXPECT_EQ(q->int64(2), 1);
+}
+
+TEST(Store, VersionOneDatabaseIsMigratedKeepingItsRows) {
+  testing::TempDir dir;
+  const std::string path = dir.file("v1.db");
+  {
+    auto db = Database::open(path);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+    // What version 1 had: the same tables, a match_figures view without own_goals.
+    ASSERT_TRUE(db->exec("DROP VIEW match_figures; CREATE VIEW match_figures AS SELECT r.id AS run_id, 'blue' AS team, "
+                         "0 AS goals FROM runs r; PRAGMA user_version = 1;")
+                    .ok());
+  }
+  auto db = Database::open(path);
+  ASSERT_TRUE(db.ok()) << db.error().to_string();
+  auto v = db->prepare("PRAGMA user_version");
+  ASSERT_TRUE(v->step().value());
+  EXPECT_EQ(v->int64(0), kSchemaVersion);
+  auto q = db->prepare("SELECT COUNT(*), SUM(own_goals) FROM match_figures");
+  ASSERT_TRUE(q.ok()) << q.error().to_string();
+  ASSERT_TRUE(q->step().value());
+  EXPECT_EQ(q->int64(0), 2);  // both teams of the one run kept
+  EXPECT_EQ(q->int64(1), 0);
 }
 
 TEST(Store, UnwritableLocationIsAnErrorNamingIt) {
