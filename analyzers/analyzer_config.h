@@ -60,6 +60,9 @@ struct ObservedSkillConfig {
   double contact_angle = 0.7853981633974483;  // rad (45 deg) either side of the heading
   double contact_fraction = 0.6;   // share of the episode in contact to count as dribbling
   double move_distance = 0.3;      // m of ball displacement that makes dribbling D_M
+  // A ball off the dribbler and faster than this is loose (rolling, being chased): the
+  // maneuver, and the clock of K, start once the robot controls the ball.
+  double loose_ball_speed = 0.3;   // m/s
 };
 
 struct AnalyzerConfig {

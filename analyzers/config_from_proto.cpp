@@ -57,6 +57,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.contact_angle_deg", o.contact_angle_deg(), 0, 180},
       {"analyzers.observed.contact_fraction", o.contact_fraction(), 0, 1},
       {"analyzers.observed.move_distance", o.move_distance(), 0, 10},
+      {"analyzers.observed.loose_ball_speed", o.loose_ball_speed(), 0, 20},
   };
   for (const auto& ch : checks) {
     if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
@@ -112,6 +113,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.contact_angle = o.contact_angle_deg() * kDeg;
   a.observed.contact_fraction = o.contact_fraction();
   a.observed.move_distance = o.move_distance();
+  a.observed.loose_ball_speed = o.loose_ball_speed();
   a.only_running_play = c.only_running_play();
   return a;
 }

@@ -19,7 +19,7 @@ constexpr double kAwaitPass = 10.0;      // s a kicked episode waits for its pas
 }  // namespace
 
 ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const ObservedSkillConfig& c) {
-  const double duration = (e.end - e.start).to_seconds();
+  const double duration = (e.end - e.control_start).to_seconds();
   const bool kicked = e.end_reason == EpisodeEnd::kKicked;
   if (duration <= c.kick_at_once) return kicked ? ObservedSkill::kKick : ObservedSkill::kNone;
   if (e.contact_fraction >= c.contact_fraction) {
@@ -38,7 +38,6 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
     o.ep.start = f.time;
     o.ep.set_piece = set_piece;
     o.ball_start = o.ball_last = f.ball->pos;
-    if (auto r = f.robot(holder->team, holder->id)) o.heading_start = (*r)->heading;
     o.start_frame = f;
     open_ = std::move(o);
   }
@@ -49,15 +48,24 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
       const world::RobotState& rs = **r;
       const Eigen::Vector2d rel = f.ball->pos - rs.pos;
       const double bearing = wrap(std::atan2(rel.y(), rel.x()) - rs.heading);
-      ++o.frames;
-      if (rel.norm() <= cfg_.contact_distance && std::abs(bearing) <= cfg_.contact_angle) ++o.contact_frames;
-      o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap(rs.heading - o.heading_start)));
-      const double orbit = std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
-      if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap(orbit - o.last_orbit));
-      o.last_orbit = orbit;
-      o.orbit_started = true;
+      const bool contact = rel.norm() <= cfg_.contact_distance && std::abs(bearing) <= cfg_.contact_angle;
+      if (!o.controlled && (contact || f.ball->vel.norm() <= cfg_.loose_ball_speed)) {
+        o.controlled = true;
+        o.ep.control_start = f.time;
+        o.ball_start = f.ball->pos;
+        o.heading_start = rs.heading;
+      }
+      if (o.controlled) {
+        ++o.frames;
+        if (contact) ++o.contact_frames;
+        o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap(rs.heading - o.heading_start)));
+        const double orbit = std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
+        if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap(orbit - o.last_orbit));
+        o.last_orbit = orbit;
+        o.orbit_started = true;
+      }
     }
-    o.ball_last = f.ball->pos;
+    if (o.controlled) o.ball_last = f.ball->pos;
     o.ep.end = f.time;
   }
   // Closed episodes that saw no kick in time ended by losing the ball.
@@ -70,6 +78,7 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
 
 void EpisodeTracker::close(Timestamp now) {
   Open& o = *open_;
+  if (!o.controlled) o.ep.control_start = o.ep.end;
   o.ep.contact_fraction = o.frames > 0 ? static_cast<double>(o.contact_frames) / o.frames : 0;
   o.ep.ball_displacement = (o.ball_last - o.ball_start).norm();
   o.ep.end_reason = EpisodeEnd::kLost;
@@ -88,6 +97,7 @@ void EpisodeTracker::on_kick(const KickEvent& k) {
     if (it->ep.end_reason == EpisodeEnd::kLost && matches(it->ep)) {
       it->ep.end_reason = EpisodeEnd::kKicked;
       it->ep.end = std::min(it->ep.end, k.time);
+      it->ep.control_start = std::min(it->ep.control_start, it->ep.end);
       it->ep.observed = classify(it->ep, cfg_);
       it->awaiting_pass = true;
       return;

@@ -40,6 +40,7 @@ class EpisodeTracker {
     Eigen::Vector2d ball_start, ball_last;
     double heading_start = 0, last_orbit = 0;
     bool orbit_started = false;
+    bool controlled = false;  // the maneuver has begun (see ObservedSkillConfig)
   };
   struct Closed {
     PossessionEpisode ep;

@@ -65,6 +65,9 @@ const char* to_string(EpisodeEnd e);
 struct PossessionEpisode {
   RobotRef robot;
   Timestamp start, end;
+  // When the robot first controlled the ball: on its dribbler, or the ball at rest near it
+  // (a loose ball it was still chasing is not under control). `end` when it never did.
+  Timestamp control_start;
   EpisodeEnd end_reason = EpisodeEnd::kStopped;
   ObservedSkill observed = ObservedSkill::kNone;
   double contact_fraction = 0;   // share of frames with the ball on the dribbler

@@ -9,6 +9,7 @@ target_sources(skillscope_core PRIVATE
   kick_policy.cpp
   match/match_referee.cpp
   match/match_runner.cpp
+  match/maneuver_tracker.cpp
   match/match_truth.cpp
   match/team_controller.cpp
   motion_controller.cpp

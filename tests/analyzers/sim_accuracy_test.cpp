@@ -104,25 +104,25 @@ void score_match(std::uint64_t seed, Figures& fig) {
     std::printf("  seed %llu: detected kick %s%u at %.2f s (%.1f m/s) has no label\n", static_cast<unsigned long long>(seed),
                 k.kicker.team == world::TeamColor::kBlue ? "b" : "y", k.kicker.id, (k.time.ns() - kT0) * 1e-9, k.speed);
   }
-  // Observed skill of each episode that ended in a kick against the skill executed most
-  // of its time (K only when nothing else ran for 0.1 s).
+  // Observed skill of each episode that ended in a kick against what the simulator's
+  // kicker did with the ball before that kick (the truth's executed_skill).
   for (const auto& ep : res.episodes) {
     if (ep.end_reason != EpisodeEnd::kKicked || ep.set_piece) continue;
-    std::map<std::string, double> time_in;
-    for (const auto& seg : truth["executed"]) {
-      if (team_of(seg["robot"]) != ep.robot.team || seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id) continue;
-      const std::int64_t s = std::max(seg["start_ns"].get<std::int64_t>(), ep.start.ns());
-      const std::int64_t e = std::min(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
-      if (e > s) time_in[seg["label"]] += (e - s) * 1e-9;
+    const nlohmann::json* kick = nullptr;
+    for (const auto& k : truth["kicks"]) {
+      if (team_of(k["kicker"]) == ep.robot.team && k["kicker"]["id"].get<std::uint32_t>() == ep.robot.id &&
+          std::abs(k["t_ns"].get<std::int64_t>() - ep.end.ns()) <= 300'000'000)
+        kick = &k;
     }
-    std::string executed;
-    double best = 0;
-    for (const char* sk : {"AnotD", "DR", "DM"})
-      if (time_in[sk] > std::max(best, 0.1)) best = time_in[sk], executed = sk;
-    if (executed.empty() && time_in["K"] > 0) executed = "K";
-    if (executed.empty()) continue;  // the kicker was not running a skill (a keeper's clearance)
+    if (!kick || (*kick)["executed_skill"].is_null()) continue;  // no ball skill ran (a keeper's clearance)
+    const std::string executed = (*kick)["executed_skill"];
     ++fig.skill_n;
     fig.skill_ok += executed == to_string(ep.observed);
+    if (executed != to_string(ep.observed)) {
+      std::printf("  seed %llu: episode %s%u %.2f-%.2f s executed %s, observed %s\n", static_cast<unsigned long long>(seed),
+                  ep.robot.team == world::TeamColor::kBlue ? "b" : "y", ep.robot.id, (ep.start.ns() - kT0) * 1e-9,
+                  (ep.end.ns() - kT0) * 1e-9, executed.c_str(), to_string(ep.observed));
+    }
     ++fig.confusion[executed + "->" + to_string(ep.observed)];
   }
 }

@@ -60,7 +60,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
       for (auto& c : team.control(now, referee, t)) commands.push_back(std::move(c));
     }
     for (const auto& [ref, cmd] : commands) world.set_command(ref, cmd);
-    truth.on_commands(t, commands);
+    truth.on_commands(t, p.control_dt, commands, now, world.ball_on_dribbler());
     for (int i = 0; i < substeps; ++i) {
       world.step();
       const auto events = world.take_events();

@@ -29,6 +29,7 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
       k.kicker = e.robot;
       k.speed = e.speed;
       k.start_pos = ball;
+      k.executed_skill = maneuvers_.executed_before_kick(e.robot, e.time);
       kicks_.push_back(k);
       open_ = kicks_.size() - 1;
       dribbling_.reset();
@@ -67,7 +68,9 @@ void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   }
 }
 
-void MatchTruth::on_commands(double t, const std::vector<std::pair<RobotRef, RobotCommand>>& commands) {
+void MatchTruth::on_commands(double t, double dt, const std::vector<std::pair<RobotRef, RobotCommand>>& commands,
+                             const world::WorldFrame& frame, const std::vector<RobotRef>& on_dribbler) {
+  maneuvers_.on_step(t, dt, commands, frame, on_dribbler);
   for (const auto& [ref, cmd] : commands) {
     auto it = open_segments_.find(ref);
     if (it != open_segments_.end() && it->second.label == cmd.label) {
@@ -107,6 +110,7 @@ nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
   for (const auto& k : kicks_) {
     kicks.push_back({{"t_ns", ns(k.time)}, {"kicker", robot(k.kicker)}, {"speed_mps", k.speed},
                      {"outcome", k.outcome}, {"receiver", k.receiver ? robot(*k.receiver) : J()},
+                     {"executed_skill", k.executed_skill ? J(*k.executed_skill) : J()},
                      {"end_t_ns", ns(k.end_time)}, {"length_m", (k.end_pos - k.start_pos).norm()}});
   }
   J calls = J::array();

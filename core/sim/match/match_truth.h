@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/match/maneuver_tracker.h"
 #include "core/sim/match/match_referee.h"
 #include "core/sim/sim_world.h"
 
@@ -19,6 +20,7 @@ struct TruthKick {
   double speed = 0;
   std::string outcome = "pending";  // completed | intercepted | out_touch_line | out_goal_line | goal | other
   std::optional<RobotRef> receiver;
+  std::optional<std::string> executed_skill;  // what the kicker did with the ball first (ManeuverTracker)
   double end_time = 0;
   Eigen::Vector2d start_pos = Eigen::Vector2d::Zero(), end_pos = Eigen::Vector2d::Zero();  // ball
 };
@@ -28,8 +30,10 @@ class MatchTruth {
   // `ball`: where the ball is after the step that produced the events.
   void on_events(const std::vector<BallEvent>& events, const Eigen::Vector2d& ball);
   void on_calls(const std::vector<RefereeCall>& calls);
-  // What each robot's actor did this control step (its label: a skill name, "keeper"...).
-  void on_commands(double t, const std::vector<std::pair<RobotRef, RobotCommand>>& commands);
+  // What each robot's actor did in the control step of `dt` from `t` (its label: a skill
+  // name, "keeper"...), with the true world and who holds the ball on a dribbler.
+  void on_commands(double t, double dt, const std::vector<std::pair<RobotRef, RobotCommand>>& commands,
+                   const world::WorldFrame& frame, const std::vector<RobotRef>& on_dribbler);
   void finish(double t);
   std::optional<world::TeamColor> last_touch() const { return last_touch_; }
 
@@ -61,6 +65,7 @@ class MatchTruth {
   };
   std::vector<Segment> segments_;                // finished, in start order
   std::map<RobotRef, Segment> open_segments_;    // per robot
+  ManeuverTracker maneuvers_;
 };
 
 }  // namespace skillscope::sim

@@ -1,0 +1,54 @@
+// What a robot did with the ball before each of its kicks, from the simulator's true
+// state: the ball skill (K, A-not-D, D_R, D_M) its actor ran while the robot handled the
+// ball. Actors label their commands with the skill they run even while still driving to
+// a loose ball; only the time the robot had the ball counts as executing the skill.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/sim/actor.h"
+#include "core/sim/sim_world.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::sim {
+
+struct ManeuverParams {
+  // A robot running a dribbling skill or K handles the ball while it is on its dribbler;
+  // one running A-not-D, which works the ball without touching it, while the ball lies
+  // within `reach` of its centre and moves slower than `slow` relative to it.
+  double reach = 0.25;           // m
+  double slow = 0.5;             // m/s
+  double gap = 0.1;              // s without handling that ends a stretch
+  double kick_at_once = 0.3;     // s: a kick this soon after taking the ball is K (the paper's "kick")
+  double min_skill_time = 0.1;   // s a maneuvering skill must have run to count
+};
+
+class ManeuverTracker {
+ public:
+  explicit ManeuverTracker(ManeuverParams p = {}) : p_(p) {}
+
+  // One control step of `dt` seconds from `t`: each robot's command (its label), the true
+  // world, and the robots holding the ball on their dribbler.
+  void on_step(double t, double dt, const std::vector<std::pair<RobotRef, RobotCommand>>& commands,
+               const world::WorldFrame& frame, const std::vector<RobotRef>& on_dribbler);
+
+  // The skill `robot` executed with the ball before kicking at `t`: "K", "AnotD", "DR",
+  // "DM", or nullopt when it ran no ball skill then (a keeper's or a set-piece kick).
+  std::optional<std::string> executed_before_kick(const RobotRef& robot, double t) const;
+
+ private:
+  struct Stretch {
+    double since = 0, last = -1e9;
+    std::map<std::string, double> time_in;  // label -> seconds while handling
+  };
+  ManeuverParams p_;
+  std::map<RobotRef, Stretch> stretches_;
+};
+
+bool is_ball_skill(const std::string& label);  // K, AnotD, DR or DM
+
+}  // namespace skillscope::sim
