@@ -49,13 +49,16 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
       const Eigen::Vector2d rel = f.ball->pos - rs.pos;
       const double bearing = wrap(std::atan2(rel.y(), rel.x()) - rs.heading);
       const bool contact = rel.norm() <= cfg_.contact_distance && std::abs(bearing) <= cfg_.contact_angle;
-      if (!o.controlled && (contact || f.ball->vel.norm() <= cfg_.loose_ball_speed)) {
+      const bool in_hand = contact || f.ball->vel.norm() <= cfg_.loose_ball_speed;
+      if (!o.controlled && in_hand) {
         o.controlled = true;
         o.ep.control_start = f.time;
         o.ball_start = f.ball->pos;
         o.heading_start = rs.heading;
       }
       if (o.controlled) {
+        // Where the ball was last under control: not where a kick sent it.
+        if (in_hand) o.ball_last = f.ball->pos;
         ++o.frames;
         if (contact) ++o.contact_frames;
         o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap(rs.heading - o.heading_start)));
@@ -65,7 +68,6 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
         o.orbit_started = true;
       }
     }
-    if (o.controlled) o.ball_last = f.ball->pos;
     o.ep.end = f.time;
   }
   // Closed episodes that saw no kick in time ended by losing the ball.

@@ -1,5 +1,7 @@
 #include "analyzers/match_analyzer.h"
 
+#include <cmath>
+
 namespace skillscope::analyzers {
 namespace {
 using world::Command;
@@ -14,6 +16,24 @@ bool is_restart(Command c) {
       return false;
   }
 }
+// The robot whose dribbler the ball is on (the closest, should two touch it).
+std::optional<RobotRef> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c) {
+  if (!f.ball) return std::nullopt;
+  std::optional<RobotRef> best;
+  double best_d = c.contact_distance;
+  for (const auto& r : f.robots) {
+    const Eigen::Vector2d rel = f.ball->pos - r.pos;
+    const double d = rel.norm();
+    if (d > best_d) continue;
+    double bearing = std::atan2(rel.y(), rel.x()) - r.heading;
+    bearing = std::remainder(bearing, 2 * 3.14159265358979323846);
+    if (std::abs(bearing) > c.contact_angle) continue;
+    best = RobotRef{r.team, r.id};
+    best_d = d;
+  }
+  return best;
+}
+
 }  // namespace
 
 MatchAnalyzer::MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator evaluator)
@@ -68,8 +88,10 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   }
   if (!fed) passes_.update(f);
   possession_.update(f, passes_.in_flight());
-  std::optional<RobotRef> holder;
-  if (auto team = possession_.team(); team && possession_.closest(*team).robot) {
+  // The robot with the ball on its dribbler holds it, even while the teams contest it;
+  // otherwise the closest robot of the team in possession, if near enough.
+  std::optional<RobotRef> holder = on_dribbler(f, cfg_.observed);
+  if (auto team = possession_.team(); !holder && team && possession_.closest(*team).robot) {
     const auto& cl = possession_.closest(*team);
     const double hold = cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;
     if (cl.distance <= hold) holder = cl.robot;

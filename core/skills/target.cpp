@@ -23,8 +23,12 @@ std::optional<Target> PlannerTargets::target(const world::WorldFrame& frame,
   const PassEvaluation shot = evaluate_shot(frame, rho.team, ball, cfg);
   Target best{shot.aim_point, TargetKind::kShot, std::nullopt};
   double best_e = shot.e;
+  // No pass into the own defence area: its receiver is the keeper, and a pass it misses
+  // rolls toward the own goal.
+  const int own_side = -attacked_goal_side(frame, rho.team);
   for (const auto& r : frame.robots) {
     if (r.team != rho.team || r.id == rho.id) continue;
+    if (frame.field.in_defense_area(r.pos, own_side, cfg.robot_radius)) continue;
     const double e = evaluate_pass(frame, rho.team, ball, r.pos, cfg).e;
     if (e > best_e) {
       best_e = e;

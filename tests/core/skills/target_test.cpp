@@ -35,6 +35,16 @@ TEST(PlannerTargets, ShootsWhenCloseToAnOpenGoal) {
   EXPECT_NEAR(t->point.x(), 4.5, 1e-9);
 }
 
+TEST(PlannerTargets, NeverPassesIntoTheOwnDefenceArea) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  // Yellow attacks +x; its only teammate is the keeper in front of its own goal.
+  const auto f = FrameBuilder({-3.0, 0.5}).yellow(0, {-2.9, 0.5}).yellow(1, {-4.35, 0}).build();
+  const auto t = PlannerTargets().target(f, robot_of(f, TeamColor::kYellow, 0), cfg);
+  ASSERT_TRUE(t);
+  EXPECT_NE(t->kind, TargetKind::kPass);
+  EXPECT_FALSE(t->receiver);
+}
+
 TEST(HindsightTargets, GivesTheTargetOfTheCarriersNextKick) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto f = FrameBuilder({0, 0}, 60).yellow(0, {-0.1, 0}).build();
