@@ -63,6 +63,7 @@ struct ObservedSkillConfig {
   // A ball off the dribbler and faster than this is loose (rolling, being chased): the
   // maneuver, and the clock of K, start once the robot controls the ball.
   double loose_ball_speed = 0.3;   // m/s
+  double holder_gap = 0.1;         // s nobody may hold the ball before the holder's episode ends
 };
 
 struct AnalyzerConfig {

@@ -58,6 +58,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.contact_fraction", o.contact_fraction(), 0, 1},
       {"analyzers.observed.move_distance", o.move_distance(), 0, 10},
       {"analyzers.observed.loose_ball_speed", o.loose_ball_speed(), 0, 20},
+      {"analyzers.observed.holder_gap", o.holder_gap(), 0, 10},
   };
   for (const auto& ch : checks) {
     if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
@@ -114,6 +115,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.contact_fraction = o.contact_fraction();
   a.observed.move_distance = o.move_distance();
   a.observed.loose_ball_speed = o.loose_ball_speed();
+  a.observed.holder_gap = o.holder_gap();
   a.only_running_play = c.only_running_play();
   return a;
 }

@@ -31,7 +31,12 @@ ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const Observe
 
 void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotRef>& holder, bool set_piece) {
   now_ = f.time;
-  if (open_ && (!holder || !(*holder == open_->ep.robot))) close(f.time);
+  // Another robot ends the episode at once; nobody, only after a gap (the ball hopping
+  // off the dribbler for a frame or two does not end the maneuver).
+  if (open_ && !(holder && *holder == open_->ep.robot) &&
+      (holder || f.time - open_->last_held > Duration::seconds(cfg_.holder_gap))) {
+    close(f.time);
+  }
   if (holder && !open_ && f.ball) {
     Open o;
     o.ep.robot = *holder;
@@ -41,7 +46,8 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
     o.start_frame = f;
     open_ = std::move(o);
   }
-  if (open_ && f.ball) {
+  if (open_ && holder && *holder == open_->ep.robot) open_->last_held = f.time;
+  if (open_ && f.ball && open_->last_held == f.time) {
     Open& o = *open_;
     auto r = f.robot(o.ep.robot.team, o.ep.robot.id);
     if (r) {

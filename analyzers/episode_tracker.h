@@ -27,6 +27,10 @@ class EpisodeTracker {
   void on_pass(const PassEvent& pass);
   // Closes everything (end of the log or of play).
   void flush();
+  // The robot of the episode still open, if any.
+  std::optional<RobotRef> current() const {
+    return open_ ? std::optional<RobotRef>(open_->ep.robot) : std::nullopt;
+  }
   // Episodes whose outcome is known, in start order.
   std::vector<PossessionEpisode> take_done();
 
@@ -41,6 +45,7 @@ class EpisodeTracker {
     double heading_start = 0, last_orbit = 0;
     bool orbit_started = false;
     bool controlled = false;  // the maneuver has begun (see ObservedSkillConfig)
+    Timestamp last_held;      // the last frame the robot held the ball
   };
   struct Closed {
     PossessionEpisode ep;

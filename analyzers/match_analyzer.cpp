@@ -16,20 +16,25 @@ bool is_restart(Command c) {
       return false;
   }
 }
-// The robot whose dribbler the ball is on (the closest, should two touch it).
-std::optional<RobotRef> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c) {
+// The robot whose dribbler the ball is on. Should two touch it (a stalemate), the one
+// already holding it keeps it, else the closer.
+std::optional<RobotRef> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c,
+                                    const std::optional<RobotRef>& current) {
   if (!f.ball) return std::nullopt;
   std::optional<RobotRef> best;
   double best_d = c.contact_distance;
   for (const auto& r : f.robots) {
     const Eigen::Vector2d rel = f.ball->pos - r.pos;
     const double d = rel.norm();
-    if (d > best_d) continue;
-    double bearing = std::atan2(rel.y(), rel.x()) - r.heading;
-    bearing = std::remainder(bearing, 2 * 3.14159265358979323846);
+    if (d > c.contact_distance) continue;
+    const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - r.heading, 2 * 3.14159265358979323846);
     if (std::abs(bearing) > c.contact_angle) continue;
-    best = RobotRef{r.team, r.id};
-    best_d = d;
+    const RobotRef ref{r.team, r.id};
+    if (current && *current == ref) return current;
+    if (d <= best_d) {
+      best = ref;
+      best_d = d;
+    }
   }
   return best;
 }
@@ -90,7 +95,7 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   possession_.update(f, passes_.in_flight());
   // The robot with the ball on its dribbler holds it, even while the teams contest it;
   // otherwise the closest robot of the team in possession, if near enough.
-  std::optional<RobotRef> holder = on_dribbler(f, cfg_.observed);
+  std::optional<RobotRef> holder = on_dribbler(f, cfg_.observed, episodes_.current());
   if (auto team = possession_.team(); !holder && team && possession_.closest(*team).robot) {
     const auto& cl = possession_.closest(*team);
     const double hold = cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;
