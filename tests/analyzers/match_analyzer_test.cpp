@@ -221,6 +221,27 @@ TEST(MatchAnalyzer, CirclingTheBallWithoutContactThenKickingIsObservedAnotD) {
   EXPECT_GT(r.episodes[0].orbit_angle, 1.0);
 }
 
+TEST(MatchAnalyzer, ChasingALooseBallThenShootingAtOnceIsObservedK) {
+  ScriptedScene s;
+  s.rolling_deceleration = 0;
+  auto& r = s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  r.vel = {0.8, 0};
+  s.ball().pos = {0.14, 0};  // just ahead of the dribbler, rolling away as fast as the robot
+  s.ball().vel = {0.8, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(1.5, frames);
+  s.attach(TeamColor::kBlue, 1);
+  s.run(0.15, frames);
+  s.kick(4.0);
+  s.run(1.0, frames);
+  auto res = analyze(frames);
+  ASSERT_FALSE(res.episodes.empty());
+  const auto& e = res.episodes[0];
+  EXPECT_EQ(e.end_reason, EpisodeEnd::kKicked);
+  EXPECT_GT((e.end - e.start).to_seconds(), 1.0);  // held (near, in possession) all along
+  EXPECT_EQ(e.observed, ObservedSkill::kKick);     // but controlled only for the last 0.15 s
+}
+
 TEST(MatchAnalyzer, EvaluatorSeesTheEpisodeStartFrame) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0}, 0);
