@@ -41,7 +41,17 @@ static bool teammate_on_lane(const KickEvent& k, const world::WorldFrame& f, dou
 
 void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, const FieldSides& sides) {
   const world::FieldGeometry& field = frame.field;
-  if (active_) finish(PassOutcome::kOther, std::nullopt, active_->last_time, active_->last_ball);
+  if (active_) {
+    // Another robot kicked the ball in flight: it received the pass (a one-touch pass can
+    // turn the ball before its velocity shows a reception near the robot).
+    const RobotRef prev = active_->pass.kick.kicker;
+    if (kick.kicker == prev) {
+      finish(PassOutcome::kOther, std::nullopt, kick.time, kick.position);
+    } else {
+      finish(kick.kicker.team == prev.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted, kick.kicker,
+             kick.time, kick.position);
+    }
+  }
   Active a;
   a.pass.kick = kick;
   a.attacked_side = sides.attacked_side(kick.kicker.team);

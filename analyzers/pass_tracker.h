@@ -17,7 +17,8 @@ class PassTracker {
  public:
   explicit PassTracker(const PassConfig& config) : cfg_(config) {}
 
-  // Starts following a kick; a pass still in flight ends as "other". A kick is a shot
+  // Starts following a kick. A pass still in flight ends received by the new kicker
+  // (completed or intercepted), or as "other" when its own kicker kicked again. A kick is a shot
   // when its line crosses the mouth of the goal the kicker attacks (per `sides`) and no
   // teammate stands on that line to receive it.
   void start(const KickEvent& kick, const world::WorldFrame& frame, const FieldSides& sides);
