@@ -64,6 +64,9 @@ struct ObservedSkillConfig {
   // maneuver, and the clock of K, start once the robot controls the ball.
   double loose_ball_speed = 0.3;   // m/s
   double holder_gap = 0.1;         // s nobody may hold the ball before the holder's episode ends
+  // An opponent whose centre is this close to the holder's centre or to the ball pushes
+  // them; the ball's travel meanwhile is not the holder's (D_M's displacement).
+  double press_radius = 0.2;       // m
 };
 
 struct AnalyzerConfig {

@@ -59,6 +59,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.move_distance", o.move_distance(), 0, 10},
       {"analyzers.observed.loose_ball_speed", o.loose_ball_speed(), 0, 20},
       {"analyzers.observed.holder_gap", o.holder_gap(), 0, 10},
+      {"analyzers.observed.press_radius", o.press_radius(), 0, 2},
   };
   for (const auto& ch : checks) {
     if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
@@ -116,6 +117,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.move_distance = o.move_distance();
   a.observed.loose_ball_speed = o.loose_ball_speed();
   a.observed.holder_gap = o.holder_gap();
+  a.observed.press_radius = o.press_radius();
   a.only_running_play = c.only_running_play();
   return a;
 }

@@ -29,6 +29,15 @@ ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const Observe
   return ObservedSkill::kAlignNonDribbling;
 }
 
+bool EpisodeTracker::pressed(const world::WorldFrame& f, const world::RobotState& holder) const {
+  for (const auto& r : f.robots) {
+    if (r.team == holder.team) continue;
+    if ((r.pos - holder.pos).norm() <= cfg_.press_radius || (r.pos - f.ball->pos).norm() <= cfg_.press_radius)
+      return true;
+  }
+  return false;
+}
+
 void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotRef>& holder, bool set_piece) {
   now_ = f.time;
   // Another robot ends the episode at once; nobody, only after a gap (the ball hopping
@@ -42,7 +51,7 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
     o.ep.robot = *holder;
     o.ep.start = f.time;
     o.ep.set_piece = set_piece;
-    o.ball_start = o.ball_last = f.ball->pos;
+    o.ball_last = f.ball->pos;
     o.start_frame = f;
     open_ = std::move(o);
   }
@@ -59,12 +68,17 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
       if (!o.controlled && in_hand) {
         o.controlled = true;
         o.ep.control_start = f.time;
-        o.ball_start = f.ball->pos;
+        o.ball_last = f.ball->pos;
         o.heading_start = rs.heading;
       }
       if (o.controlled) {
-        // Where the ball was last under control: not where a kick sent it.
-        if (in_hand) o.ball_last = f.ball->pos;
+        // The ball's travel under control (not where a kick sent it), leaving out the steps
+        // an opponent in contact pushed robot and ball through: D_R's robot circles a ball
+        // that stays put, unless someone shoves the pair.
+        if (in_hand) {
+          if (!pressed(f, rs)) o.own_move += f.ball->pos - o.ball_last;
+          o.ball_last = f.ball->pos;
+        }
         ++o.frames;
         if (contact) ++o.contact_frames;
         o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap(rs.heading - o.heading_start)));
@@ -88,7 +102,7 @@ void EpisodeTracker::close(Timestamp now) {
   Open& o = *open_;
   if (!o.controlled) o.ep.control_start = o.ep.end;
   o.ep.contact_fraction = o.frames > 0 ? static_cast<double>(o.contact_frames) / o.frames : 0;
-  o.ep.ball_displacement = (o.ball_last - o.ball_start).norm();
+  o.ep.ball_displacement = o.own_move.norm();
   o.ep.end_reason = EpisodeEnd::kLost;
   o.ep.observed = classify(o.ep, cfg_);
   closed_.push_back({o.ep, std::move(o.start_frame), now, true});

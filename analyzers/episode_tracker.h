@@ -41,7 +41,8 @@ class EpisodeTracker {
     PossessionEpisode ep;
     world::WorldFrame start_frame;
     int frames = 0, contact_frames = 0;
-    Eigen::Vector2d ball_start, ball_last;
+    Eigen::Vector2d ball_last = Eigen::Vector2d::Zero();  // last seen under control
+    Eigen::Vector2d own_move = Eigen::Vector2d::Zero();   // its travel, unpushed steps only
     double heading_start = 0, last_orbit = 0;
     bool orbit_started = false;
     bool controlled = false;  // the maneuver has begun (see ObservedSkillConfig)
@@ -54,6 +55,8 @@ class EpisodeTracker {
     bool awaiting_pass = false;
   };
   void close(Timestamp now);
+  // An opponent in contact with the holder or the ball.
+  bool pressed(const world::WorldFrame& f, const world::RobotState& holder) const;
 
   ObservedSkillConfig cfg_;
   EpisodeEvaluator evaluate_;

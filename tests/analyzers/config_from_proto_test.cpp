@@ -38,6 +38,7 @@ TEST(AnalyzerConfigProto, ProtoDefaultsEqualTheStructDefaults) {
   EXPECT_EQ(a.observed.move_distance, b.observed.move_distance);
   EXPECT_EQ(a.observed.loose_ball_speed, b.observed.loose_ball_speed);
   EXPECT_EQ(a.observed.holder_gap, b.observed.holder_gap);
+  EXPECT_EQ(a.observed.press_radius, b.observed.press_radius);
   EXPECT_EQ(a.only_running_play, b.only_running_play);
 }
 
