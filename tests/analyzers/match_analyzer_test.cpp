@@ -195,6 +195,30 @@ TEST(MatchAnalyzer, RotatingWithTheBallInPlaceThenPassingIsObservedDR) {
   EXPECT_GT(r.episodes[0].heading_change, 1.0);
 }
 
+TEST(MatchAnalyzer, RotatingWithTheBallWhileAnOpponentShovesThePairIsObservedDR) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, kPi / 2);
+  s.add(TeamColor::kBlue, 2, {2, 1.5}, kPi);
+  s.add(TeamColor::kYellow, 7, {-0.19, 0}, 0);  // in contact with the holder's side
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  s.robot(TeamColor::kBlue, 1).omega = -kPi / 2;
+  s.robot(TeamColor::kBlue, 1).vel = {0.6, 0};  // shoved along: 0.6 m in the second
+  s.robot(TeamColor::kYellow, 7).vel = {0.6, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(1.0, frames);
+  s.robot(TeamColor::kBlue, 1).omega = 0;
+  s.robot(TeamColor::kBlue, 1).vel = {0, 0};
+  s.robot(TeamColor::kYellow, 7).vel = {0, 0};
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_EQ(r.episodes[0].robot.id, 1u);
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kDribblingRotate);
+  EXPECT_LT(r.episodes[0].ball_displacement, 0.3);
+}
+
 TEST(MatchAnalyzer, CirclingTheBallWithoutContactThenKickingIsObservedAnotD) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0.15}, -kPi / 2);  // beside the ball, not touching
