@@ -45,6 +45,7 @@ struct PassConfig {
   double receive_slowdown = 0.6; // ...confirmed when the ball's speed falls below this share
   double receive_turn = 0.5235987755982988;  // ...or its direction turns more than this (30 deg)
   double kicker_grace = 0.4;     // s during which the kicker itself does not count
+  double launch_distance = 0.1;  // m the ball travels from the kick point before anyone can receive it
   double stop_speed = 0.1;       // m/s; below it for stop_time the pass is over
   double stop_time = 0.3;
   double min_length = 0.3;       // m; shorter passes are touches

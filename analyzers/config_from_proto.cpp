@@ -45,6 +45,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.pass.receive_slowdown", s.receive_slowdown(), 0, 1},
       {"analyzers.pass.receive_turn_deg", s.receive_turn_deg(), 0, 180},
       {"analyzers.pass.kicker_grace", s.kicker_grace(), 0, 5},
+      {"analyzers.pass.launch_distance", s.launch_distance(), 0, 2},
       {"analyzers.pass.stop_speed", s.stop_speed(), 0, 5},
       {"analyzers.pass.stop_time", s.stop_time(), 0, 10},
       {"analyzers.pass.min_length", s.min_length(), 0, 5},
@@ -102,6 +103,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.pass.receive_slowdown = s.receive_slowdown();
   a.pass.receive_turn = s.receive_turn_deg() * kDeg;
   a.pass.kicker_grace = s.kicker_grace();
+  a.pass.launch_distance = s.launch_distance();
   a.pass.stop_speed = s.stop_speed();
   a.pass.stop_time = s.stop_time();
   a.pass.min_length = s.min_length();

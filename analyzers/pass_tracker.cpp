@@ -130,6 +130,10 @@ void PassTracker::update(const world::WorldFrame& f) {
   if (const double span = (f.time - a.trail.front().first).to_seconds(); span >= 0.03) {
     vel = (ball - a.trail.front().second) / span;
   }
+  // Nobody receives a ball that has not left the kicker yet (an opponent pressing the
+  // kicker is beside the still ball at the contact frame).
+  if (!a.launched && (ball - a.pass.kick.position).norm() >= cfg_.launch_distance) a.launched = true;
+  if (!a.launched) best = nullptr;
   if (best && (!a.candidate || !(a.candidate->robot == RobotRef{best->team, best->id}))) {
     a.candidate = Active::Candidate{{best->team, best->id}, a.last_vel};
   }

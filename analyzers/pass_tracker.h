@@ -45,6 +45,7 @@ class PassTracker {
       Eigen::Vector2d incoming = Eigen::Vector2d::Zero();  // ball velocity as it arrived
     };
     std::optional<Candidate> candidate;
+    bool launched = false;  // the ball has left the kick point
     Eigen::Vector2d last_vel = Eigen::Vector2d::Zero();
     // Recent ball positions: the ball's velocity for receptions is taken from how it
     // moved, which a filter glitch beside a robot does not fake.

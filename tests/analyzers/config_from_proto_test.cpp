@@ -27,6 +27,7 @@ TEST(AnalyzerConfigProto, ProtoDefaultsEqualTheStructDefaults) {
   EXPECT_EQ(a.pass.receive_slowdown, b.pass.receive_slowdown);
   EXPECT_NEAR(a.pass.receive_turn, b.pass.receive_turn, 1e-15);
   EXPECT_EQ(a.pass.kicker_grace, b.pass.kicker_grace);
+  EXPECT_EQ(a.pass.launch_distance, b.pass.launch_distance);
   EXPECT_EQ(a.pass.stop_speed, b.pass.stop_speed);
   EXPECT_EQ(a.pass.stop_time, b.pass.stop_time);
   EXPECT_EQ(a.pass.min_length, b.pass.min_length);

@@ -60,6 +60,24 @@ TEST(MatchAnalyzer, OpponentOnTheLaneInterceptsThePass) {
   EXPECT_TRUE(r.steals.empty());  // an interception is no steal
 }
 
+TEST(MatchAnalyzer, OpponentPressingTheKickerDoesNotReceiveTheBallAtTheContact) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.add(TeamColor::kYellow, 5, {0.12, 0.14}, -kPi / 2);  // beside the ball on the dribbler
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_EQ(r.passes.size(), 1u);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kCompleted);
+  ASSERT_TRUE(r.passes[0].receiver);
+  EXPECT_EQ(r.passes[0].receiver->id, 2u);
+}
+
 TEST(MatchAnalyzer, BallOverTheTouchLineIsOut) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 2}, kPi / 2);
