@@ -6,6 +6,7 @@ namespace skillscope::sim {
 namespace {
 constexpr double kKickerGrace = 0.4;   // s during which the kicker's own touches do not count
 constexpr double kStealWindow = 0.5;   // s: taking a ball this soon after the other team dribbled it
+constexpr double kDeflectWindow = 1.0; // s: a goal this soon after a touch of a kicked ball counts for the kick
 }
 
 void MatchTruth::resolve(const std::string& outcome, std::optional<RobotRef> who, double t) {
@@ -15,6 +16,8 @@ void MatchTruth::resolve(const std::string& outcome, std::optional<RobotRef> who
   k.receiver = who;
   k.end_time = t;
   k.end_pos = ball_;
+  // A touch that did not take the ball may still send it in: see on_calls.
+  deflected_ = who ? open_ : std::nullopt;
   open_.reset();
 }
 
@@ -42,6 +45,7 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
         resolve(kicker ? "other" : (e.robot.team == k.kicker.team ? "completed" : "intercepted"), e.robot, e.time);
       }
     }
+    if (e.kind == BallEventKind::kDribbleStart || e.kind == BallEventKind::kKick) deflected_.reset();
     if (e.kind == BallEventKind::kDribbleStart) {
       if (dribbling_ && dribbling_->team != e.robot.team && e.time - dribble_end_ < kStealWindow) {
         steals_.push_back({e.time, e.robot, dribbling_->team});
@@ -57,6 +61,15 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
 void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   for (const auto& c : calls) {
     calls_.push_back(c);
+    if (c.kind == RefereeCall::Kind::kGoal && !open_ && deflected_ && c.time - kicks_[*deflected_].end_time <= kDeflectWindow) {
+      // The shot was only deflected (a keeper's touch) and went in: a goal for the kick.
+      TruthKick& k = kicks_[*deflected_];
+      k.outcome = c.team && *c.team != k.kicker.team ? "own_goal" : "goal";
+      k.receiver.reset();
+      k.end_time = c.time;
+      k.end_pos = c.where;
+    }
+    deflected_.reset();
     if (c.kind == RefereeCall::Kind::kStall) {
       resolve("other", std::nullopt, c.time);
     } else if (c.kind == RefereeCall::Kind::kGoal && open_ && c.team && *c.team != kicks_[*open_].kicker.team) {

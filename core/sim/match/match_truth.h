@@ -48,6 +48,7 @@ class MatchTruth {
 
   std::vector<TruthKick> kicks_;
   std::optional<std::size_t> open_;  // the kick still in flight
+  std::optional<std::size_t> deflected_;  // a kick just ended by a touch, the ball still free
   std::vector<RefereeCall> calls_;
   struct Steal {
     double time;
