@@ -3,6 +3,7 @@ target_sources(core_tests PRIVATE
   ball_physics_test.cpp
   episode_test.cpp
   match_test.cpp
+  match_truth_test.cpp
   tables_test.cpp
   recorder_test.cpp
   dribbler_test.cpp
