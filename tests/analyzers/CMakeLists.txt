@@ -9,7 +9,8 @@ add_executable(analyzers_tests
   store/store_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)
 target_link_libraries(analyzers_tests PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(analyzers_tests PRIVATE SKILLSCOPE_SHARED_DATA="${SKILLSCOPE_SHARED_DATA_DIR}")
+target_compile_definitions(analyzers_tests PRIVATE SKILLSCOPE_SHARED_DATA="${SKILLSCOPE_SHARED_DATA_DIR}"
+                                                  SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(analyzers_tests)
 include(GoogleTest)
 gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60)
