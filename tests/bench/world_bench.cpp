@@ -88,14 +88,13 @@ struct Timing {
   return n;
 }
 
-// FNV-1a over the bit patterns of everything a frame carries about the fused world.
+// A 64-bit multiply-xorshift hash over the bit patterns of everything a frame carries
+// about the fused world (a regression check, not cryptography).
 class Digest {
  public:
   void add(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      h_ ^= (v >> (8 * i)) & 0xff;
-      h_ *= 0x100000001b3ULL;
-    }
+    h_ = (h_ ^ v) * 0x9e3779b97f4a7c15ULL;
+    h_ ^= h_ >> 29;
   }
   void add(double v) { add(std::bit_cast<std::uint64_t>(v)); }
   void add(const Eigen::Vector2d& v) {
