@@ -2,11 +2,15 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace skillscope::world {
 
 // State [x, y, vx, vy]; discrete white-noise acceleration model; time in seconds. With
-// isotropic noise the axes never correlate, so each is a 2-state filter of its own.
+// isotropic noise the axes never correlate, so each is a 2-state filter of its own; and
+// since both axes start with the same variances and see the same dt and noise, their
+// covariances are equal at all times: one copy serves both (half the arithmetic, the
+// same numbers bit for bit).
 class PlanarVelocityFilter {
  public:
   void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma,
@@ -24,24 +28,22 @@ class PlanarVelocityFilter {
   void set_velocity(const Eigen::Vector2d& v);
   void set_position(const Eigen::Vector2d& p);
 
-  Eigen::Vector2d pos() const { return {x_[0].p, x_[1].p}; }
-  Eigen::Vector2d vel() const { return {x_[0].v, x_[1].v}; }
+  Eigen::Vector2d pos() const { return {p_[0], p_[1]}; }
+  Eigen::Vector2d vel() const { return {v_[0], v_[1]}; }
   double time() const { return t_; }
-  // Position variance of one axis (both are equal unless reset differently).
-  double pos_variance() const { return x_[0].pp; }
+  // Position variance of one axis (both axes are equal).
+  double pos_variance() const { return pp_; }
 
  private:
-  struct Axis {
-    double p = 0, v = 0;            // state
-    double pp = 1, pv = 0, vv = 1;  // covariance
-  };
-  Axis x_[2];
+  double p_[2] = {0, 0}, v_[2] = {0, 0};  // state per axis
+  double pp_ = 1, pv_ = 0, vv_ = 1;       // covariance of each axis
   double t_ = 0;
 };
 
 // Per axis [p, v, a] with a Singer acceleration (decays with time constant tau, driven by
 // white jerk): follows a ball's unknown, piecewise constant deceleration without bias.
-// The axes are independent because the measurement noise is isotropic.
+// The axes are independent because the measurement noise is isotropic, and share one
+// covariance as in PlanarVelocityFilter.
 class PlanarAccelFilter {
  public:
   void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma, double acc_sigma);
@@ -56,14 +58,18 @@ class PlanarAccelFilter {
   void set_acceleration(const Eigen::Vector2d& a);
   void set_position(const Eigen::Vector2d& p);
 
-  Eigen::Vector2d pos() const { return {x_[0](0), x_[1](0)}; }
-  Eigen::Vector2d vel() const { return {x_[0](1), x_[1](1)}; }
-  Eigen::Vector2d accel() const { return {x_[0](2), x_[1](2)}; }
+  Eigen::Vector2d pos() const { return {x_[0].p, x_[1].p}; }
+  Eigen::Vector2d vel() const { return {x_[0].v, x_[1].v}; }
+  Eigen::Vector2d accel() const { return {x_[0].a, x_[1].a}; }
   double time() const { return t_; }
 
  private:
-  Eigen::Vector3d x_[2];
-  Eigen::Matrix3d p_[2];
+  struct Axis {
+    double p = 0, v = 0, a = 0;
+  };
+  Axis x_[2];
+  // The six distinct entries of each axis' symmetric 3x3 covariance.
+  double p00_ = 1, p01_ = 0, p02_ = 0, p11_ = 1, p12_ = 0, p22_ = 1;
   double t_ = 0;
 };
 
@@ -73,19 +79,26 @@ class AngleFilter {
   void reset(double t, double theta, double theta_sigma, double omega_sigma);
   void predict(double t, double alpha_sigma);
   void update(double z, double sigma);
-  void set_omega(double omega) { x_(1) = omega; }
+  void set_omega(double omega) { omega_ = omega; }
 
-  double angle() const { return x_(0); }
-  double omega() const { return x_(1); }
+  double angle() const { return theta_; }
+  double omega() const { return omega_; }
   double time() const { return t_; }
 
  private:
-  Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d p_ = Eigen::Matrix2d::Identity();
+  double theta_ = 0, omega_ = 0;
+  double p00_ = 1, p01_ = 0, p11_ = 1;  // symmetric covariance
   double t_ = 0;
 };
 
-// Wraps an angle to (-pi, pi].
-double wrap_angle(double a);
+// wrap_angle for an angle outside (-pi, pi].
+double wrap_angle_slow(double a);
+
+// Wraps an angle to (-pi, pi]. Inline: it runs on every heading prediction and update,
+// and almost every angle is already in range.
+inline double wrap_angle(double a) {
+  if (a > M_PI || a <= -M_PI) return wrap_angle_slow(a);
+  return a;
+}
 
 }  // namespace skillscope::world
