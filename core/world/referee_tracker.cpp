@@ -75,10 +75,18 @@ void RefereeTracker::apply(const RefereeMessage& m, Timestamp received) {
 }
 
 RefereeState RefereeTracker::take_frame_state() {
-  RefereeState out = state_;
-  out.new_events = std::move(unreported_);
-  unreported_.clear();
+  RefereeState out;
+  take_frame_state(out);
   return out;
+}
+
+void RefereeTracker::take_frame_state(RefereeState& out) {
+  // Copy-assignment keeps out's string capacity; the event vectors trade places.
+  std::vector<GameEventInfo> events = std::move(out.new_events);
+  out = state_;
+  events.clear();
+  out.new_events.swap(unreported_);
+  unreported_.swap(events);
 }
 
 }  // namespace skillscope::world

@@ -18,6 +18,8 @@ class RefereeTracker {
   // The state to put on the next WorldFrame; its new_events are the events first seen
   // since the previous call (then cleared).
   RefereeState take_frame_state();
+  // The same into `out`, reusing its storage (no allocation per frame).
+  void take_frame_state(RefereeState& out);
   const RefereeState& state() const { return state_; }
 
  private:

@@ -44,99 +44,148 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
   track.outlier_pos.reset();
 }
 
-RobotTracker::Track& RobotTracker::find_or_add(const Key& key, bool& added) {
-  auto it = std::lower_bound(tracks_.begin(), tracks_.end(), key,
-                             [](const auto& entry, const Key& k) { return entry.first < k; });
-  added = it == tracks_.end() || it->first != key;
-  if (added) it = tracks_.insert(it, {key, Track{}});
+RobotTracker::Track& RobotTracker::find_or_add(TeamColor team, std::uint32_t id, bool& added) {
+  const auto t = static_cast<std::size_t>(team);
+  if (id < kTableIds && t < 2) {
+    Track& track = table_[t * kTableIds + id];
+    added = !track.live;
+    if (added) {
+      track = Track{};
+      track.live = true;
+      ++live_;
+    }
+    return track;
+  }
+  const auto [it, inserted] = others_.try_emplace(Key{static_cast<int>(team), id});
+  added = inserted;
   return it->second;
+}
+
+void RobotTracker::associate(Track& track, const RobotDetection& best, double t) {
+  const double best_d2 = (best.pos - track.pos.pos()).squaredNorm();  // no square root
+  const double reach = cfg_.robot_gate_margin_m + cfg_.robot_max_speed * (t - track.last_update);
+  if (best_d2 <= reach * reach) {
+    apply(track, best, t);
+    return;
+  }
+  // An outlier. Two consistent outliers after robot_reinit_after_s without an accepted
+  // detection mean the robot really is elsewhere (placed, or the track was wrong).
+  const bool consistent =
+      track.outlier_pos &&
+      (best.pos - *track.outlier_pos).norm() <=
+          cfg_.robot_gate_margin_m + cfg_.robot_max_speed * (t - track.outlier_time);
+  if (consistent && t - track.last_update >= cfg_.robot_reinit_after_s) {
+    start(track, best, t);
+  } else {
+    track.outlier_pos = best.pos;
+    track.outlier_time = t;
+  }
 }
 
 void RobotTracker::update(const CameraFrame& frame) {
   const double t = frame.t_capture;
-  scratch_.clear();
-  for (const auto& d : frame.robots) {
-    if (d.has_id) scratch_.emplace_back(Key{static_cast<int>(d.team), d.id}, &d);
-  }
-  // Group by robot; a stable insertion sort (a packet holds a handful of robots) keeps
-  // equal keys in packet order (determinism).
-  for (std::size_t i = 1; i < scratch_.size(); ++i) {
-    for (std::size_t j = i; j > 0 && scratch_[j].first < scratch_[j - 1].first; --j) {
-      std::swap(scratch_[j], scratch_[j - 1]);
+  const std::size_t n = frame.robots.size();
+  // First pass: the track of every detection, and which tracks have several (a misread
+  // pattern) in this packet. Tracks never interact, so the order in which they are then
+  // updated is free; within one id the packet order decides ties (determinism).
+  ++serial_;
+  slots_.assign(n, nullptr);
+  for (std::size_t k = 0; k < n; ++k) {
+    const RobotDetection& d = frame.robots[k];
+    if (!d.has_id) continue;
+    bool added = false;
+    Track& track = find_or_add(d.team, d.id, added);
+    slots_[k] = &track;
+    if (track.stamp == serial_) {
+      track.several = true;
+    } else {
+      track.stamp = serial_;
+      track.first = static_cast<std::uint32_t>(k);
+      track.several = false;
+      track.added = added;
     }
   }
-  for (std::size_t i = 0; i < scratch_.size();) {
-    std::size_t j = i;
-    while (j < scratch_.size() && scratch_[j].first == scratch_[i].first) ++j;
-    bool inserted = false;
-    Track& track = find_or_add(scratch_[i].first, inserted);
-    if (inserted) {
-      start(track, *scratch_[i].second, t);
-      i = j;
+  for (std::size_t k = 0; k < n; ++k) {
+    Track* track = slots_[k];
+    if (track == nullptr || track->first != k) continue;
+    if (track->added) {  // a new track starts at its first detection
+      start(*track, frame.robots[k], t);
       continue;
     }
-    predict(track, t);
-    // Of several detections with one id (a misread pattern), take the nearest.
-    const RobotDetection* best = nullptr;
-    double best_d2 = 0;  // squared distances: no square root per detection
-    const Eigen::Vector2d predicted = track.pos.pos();
-    for (std::size_t k = i; k < j; ++k) {
-      const double d2 = (scratch_[k].second->pos - predicted).squaredNorm();
-      if (best == nullptr || d2 < best_d2) {
-        best = scratch_[k].second;
-        best_d2 = d2;
+    predict(*track, t);
+    const RobotDetection* best = &frame.robots[k];
+    if (track->several) {
+      // Of several detections with one id, take the nearest to the prediction.
+      const Eigen::Vector2d predicted = track->pos.pos();
+      double best_d2 = (best->pos - predicted).squaredNorm();
+      for (std::size_t m = k + 1; m < n; ++m) {
+        if (slots_[m] != track) continue;
+        const double d2 = (frame.robots[m].pos - predicted).squaredNorm();
+        if (d2 < best_d2) {
+          best = &frame.robots[m];
+          best_d2 = d2;
+        }
       }
     }
-    const double reach = cfg_.robot_gate_margin_m + cfg_.robot_max_speed * (t - track.last_update);
-    if (best_d2 <= reach * reach) {
-      apply(track, *best, t);
-    } else {
-      // An outlier. Two consistent outliers after robot_reinit_after_s without an accepted
-      // detection mean the robot really is elsewhere (placed, or the track was wrong).
-      const bool consistent =
-          track.outlier_pos &&
-          (best->pos - *track.outlier_pos).norm() <=
-              cfg_.robot_gate_margin_m + cfg_.robot_max_speed * (t - track.outlier_time);
-      if (consistent && t - track.last_update >= cfg_.robot_reinit_after_s) {
-        start(track, *best, t);
-      } else {
-        track.outlier_pos = best->pos;
-        track.outlier_time = t;
-      }
-    }
-    i = j;
+    associate(*track, *best, t);
   }
 }
 
+void RobotTracker::clear() {
+  for (Track& track : table_) track.live = false;
+  live_ = 0;
+  others_.clear();
+}
+
 void RobotTracker::prune(double t) {
-  std::erase_if(tracks_, [&](const auto& kv) {
-    return t - kv.second.last_update > cfg_.robot_lost_timeout_s;
-  });
+  for (Track& track : table_) {
+    if (track.live && t - track.last_update > cfg_.robot_lost_timeout_s) {
+      track.live = false;
+      --live_;
+    }
+  }
+  std::erase_if(others_, [&](const auto& kv) { return t - kv.second.last_update > cfg_.robot_lost_timeout_s; });
+}
+
+void RobotTracker::push_state(TeamColor team, std::uint32_t id, const Track& track, double t,
+                              double cycle_start, std::vector<RobotState>& out) const {
+  if (track.updates < cfg_.robot_confirm_updates) return;
+  // The mean alone, predicted as predict() would: coast until the extrapolation limit,
+  // then hold.
+  const double coast_end = std::min(t, track.last_update + cfg_.max_extrapolation_s);
+  const double coast = std::max(0.0, coast_end - track.pos.time());
+  const bool holding = t > track.last_update + cfg_.max_extrapolation_s;
+  RobotState& s = out.emplace_back();
+  s.team = team;
+  s.id = id;
+  s.pos = track.pos.pos() + coast * track.pos.vel();
+  s.vel = holding ? Eigen::Vector2d::Zero() : track.pos.vel();
+  if (track.has_heading) {
+    const double turn = std::max(0.0, coast_end - track.heading.time());
+    s.heading = wrap_angle(track.heading.angle() + turn * track.heading.omega());
+    s.omega = holding ? 0.0 : track.heading.omega();
+  }
+  s.seen = track.last_update >= cycle_start;
+  s.age = Duration::seconds(std::max(0.0, t - track.last_update));
 }
 
 void RobotTracker::states(double t, double cycle_start, std::vector<RobotState>& out) const {
   out.clear();
-  out.reserve(tracks_.size());
-  for (const auto& [key, track] : tracks_) {
-    if (track.updates < cfg_.robot_confirm_updates) continue;
-    // The mean alone, predicted as predict() would: coast until the extrapolation limit,
-    // then hold.
-    const double coast_end = std::min(t, track.last_update + cfg_.max_extrapolation_s);
-    const double coast = std::max(0.0, coast_end - track.pos.time());
-    const bool holding = t > track.last_update + cfg_.max_extrapolation_s;
-    RobotState s;
-    s.team = static_cast<TeamColor>(key.first);
-    s.id = key.second;
-    s.pos = track.pos.pos() + coast * track.pos.vel();
-    s.vel = holding ? Eigen::Vector2d::Zero() : track.pos.vel();
-    if (track.has_heading) {
-      const double turn = std::max(0.0, coast_end - track.heading.time());
-      s.heading = wrap_angle(track.heading.angle() + turn * track.heading.omega());
-      s.omega = holding ? 0.0 : track.heading.omega();
+  auto other = others_.begin();
+  for (int team = 0; team < 2; ++team) {
+    const auto color = static_cast<TeamColor>(team);
+    for (std::uint32_t id = 0; id < kTableIds; ++id) {
+      const Track& track = table_[static_cast<std::size_t>(team) * kTableIds + id];
+      if (track.live) push_state(color, id, track, t, cycle_start, out);
     }
-    s.seen = track.last_update >= cycle_start;
-    s.age = Duration::seconds(std::max(0.0, t - track.last_update));
-    out.push_back(s);
+    // Map entries are sorted by (team, id), and their ids all come after the table's.
+    for (; other != others_.end() && other->first.first == team; ++other) {
+      push_state(color, other->first.second, other->second, t, cycle_start, out);
+    }
+  }
+  for (; other != others_.end(); ++other) {  // a team value beyond blue (never translated)
+    push_state(static_cast<TeamColor>(other->first.first), other->first.second, other->second, t,
+               cycle_start, out);
   }
 }
 

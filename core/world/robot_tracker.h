@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -23,31 +24,45 @@ class RobotTracker {
   // Confirmed tracks predicted to t, sorted by (team, id); `seen` when a detection came at
   // or after cycle_start. Replaces the contents of `out`.
   void states(double t, double cycle_start, std::vector<RobotState>& out) const;
-  void clear() { tracks_.clear(); }
-  std::size_t size() const { return tracks_.size(); }
+  void clear();
+  std::size_t size() const { return live_ + others_.size(); }
 
  private:
+  // SSL-Vision robot ids are 0-15: those tracks live in a table indexed by (team, id),
+  // found without a search; larger ids (only in odd logs) go to a map.
+  static constexpr std::uint32_t kTableIds = 16;
   using Key = std::pair<int, std::uint32_t>;
   struct Track {
     PlanarVelocityFilter pos;
     AngleFilter heading;
+    bool live = false;  // table slots only; map entries always are
     bool has_heading = false;
     double last_update = 0;
     int updates = 0;
     std::optional<Eigen::Vector2d> outlier_pos;  // last rejected detection
     double outlier_time = 0;
+    // Bookkeeping of the packet being applied (valid while stamp == packet serial).
+    std::uint64_t stamp = 0;
+    std::uint32_t first = 0;  // index of the track's first detection in the packet
+    bool several = false;     // more than one detection with this id in the packet
+    bool added = false;       // opened by this packet
   };
 
   void start(Track& track, const RobotDetection& d, double t) const;
   void predict(Track& track, double t) const;
   void apply(Track& track, const RobotDetection& d, double t);
+  void associate(Track& track, const RobotDetection& d, double t);
+  // The track of (team, id), opened (not yet started) when there is none.
+  Track& find_or_add(TeamColor team, std::uint32_t id, bool& added);
+  void push_state(TeamColor team, std::uint32_t id, const Track& track, double t, double cycle_start,
+                  std::vector<RobotState>& out) const;
 
   const FusionConfig& cfg_;
-  // A flat map sorted by key: a match has at most a few dozen robots, and lookups run for
-  // every detection.
-  std::vector<std::pair<Key, Track>> tracks_;
-  Track& find_or_add(const Key& key, bool& added);
-  std::vector<std::pair<Key, const RobotDetection*>> scratch_;
+  Track table_[2 * kTableIds];
+  std::size_t live_ = 0;  // live table slots
+  std::map<Key, Track> others_;
+  std::uint64_t serial_ = 0;  // packets applied
+  std::vector<Track*> slots_;  // per detection of the packet being applied
 };
 
 }  // namespace skillscope::world

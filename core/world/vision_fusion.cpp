@@ -17,10 +17,11 @@ CameraFrame& VisionFusion::staging() {
 
 std::optional<FusedStep> VisionFusion::add(const CameraFrame& frame) {
   staging() = frame;
-  return add_staged();
+  if (const FusedStep* step = add_staged()) return *step;
+  return std::nullopt;
 }
 
-std::optional<FusedStep> VisionFusion::add_staged() {
+const FusedStep* VisionFusion::add_staged() {
   // The frame sits in the slot after the open cycle; swapping slots never copies it.
   std::size_t slot = cycle_size_;
   const CameraFrame* frame = &cycle_[slot];
@@ -41,25 +42,30 @@ std::optional<FusedStep> VisionFusion::add_staged() {
     last_by_camera_.clear();
     last_fused_t_.reset();
   }
-  auto cam = last_by_camera_.find(frame->camera_id);
+  auto cam = std::find_if(last_by_camera_.begin(), last_by_camera_.end(),
+                          [&](const auto& entry) { return entry.first == frame->camera_id; });
   if (cam != last_by_camera_.end() && cam->second.frame_number == frame->frame_number &&
       cam->second.t_capture == t) {
     ++counters_.duplicates;
     std::snprintf(buf, sizeof buf, "camera %u: duplicate frame %u dropped", frame->camera_id,
                   frame->frame_number);
     warn_(*frame, buf);
-    return std::nullopt;
+    return nullptr;
   }
   if ((last_fused_t_ && t < newest) || (cam != last_by_camera_.end() && t < cam->second.t_capture)) {
     ++counters_.late;
     std::snprintf(buf, sizeof buf, "camera %u: frame %u arrived after newer frames; dropped",
                   frame->camera_id, frame->frame_number);
     warn_(*frame, buf);
-    return std::nullopt;
+    return nullptr;
   }
-  last_by_camera_[frame->camera_id] = {frame->frame_number, t};
+  if (cam == last_by_camera_.end()) {
+    last_by_camera_.push_back({frame->camera_id, {frame->frame_number, t}});
+  } else {
+    cam->second = {frame->frame_number, t};
+  }
 
-  std::optional<FusedStep> closed;
+  const FusedStep* closed = nullptr;
   if (cycle_size_ > 0) {
     double first = cycle_[0].t_capture;
     bool repeat = false;
@@ -68,7 +74,8 @@ std::optional<FusedStep> VisionFusion::add_staged() {
       repeat = repeat || cycle_[i].camera_id == frame->camera_id;
     }
     if (repeat || t - first > cfg_.cycle_max_span_s) {
-      closed = fuse();  // empties the cycle
+      fuse();  // empties the cycle
+      closed = &step_;
       std::swap(cycle_[0], cycle_[slot]);
     }
   }
@@ -76,12 +83,13 @@ std::optional<FusedStep> VisionFusion::add_staged() {
   return closed;
 }
 
-std::optional<FusedStep> VisionFusion::flush() {
-  if (cycle_size_ == 0) return std::nullopt;
-  return fuse();
+const FusedStep* VisionFusion::flush() {
+  if (cycle_size_ == 0) return nullptr;
+  fuse();
+  return &step_;
 }
 
-FusedStep VisionFusion::fuse() {
+void VisionFusion::fuse() {
   order_.resize(cycle_size_);
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   // Apply in capture order; camera id, then arrival, break ties so results never depend on
@@ -93,7 +101,8 @@ FusedStep VisionFusion::fuse() {
   for (std::size_t i = 1; i < order_.size(); ++i) {  // stable insertion sort: a few cameras
     for (std::size_t j = i; j > 0 && before(order_[j], order_[j - 1]); --j) std::swap(order_[j], order_[j - 1]);
   }
-  FusedStep step;
+  FusedStep& step = step_;
+  step.ball.reset();
   step.t_capture = cycle_[order_.front()].t_capture;
   const double cycle_start = step.t_capture;
   // After a gap in the vision, tracks that died meanwhile must not catch new detections.
@@ -114,7 +123,6 @@ FusedStep VisionFusion::fuse() {
   step.ball = balls_.step(step.t_capture, cycle_start, step.robots);
   last_fused_t_ = step.t_capture;
   cycle_size_ = 0;
-  return step;
 }
 
 }  // namespace skillscope::world

@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <optional>
 #include <vector>
 
@@ -38,16 +37,18 @@ class VisionFusion {
   // Adds one camera frame. When it belongs to a new cycle, the previous cycle is fused
   // first and returned.
   std::optional<FusedStep> add(const CameraFrame& frame);
-  // The same without a copy: fill staging(), then call add_staged().
+  // The same without copies: fill staging(), then call add_staged(). The step it returns
+  // (null when no cycle closed) lives inside the fusion until the next call.
   CameraFrame& staging();
-  std::optional<FusedStep> add_staged();
-  // Fuses the open cycle, if any (end of the log).
-  std::optional<FusedStep> flush();
+  const FusedStep* add_staged();
+  // Fuses the open cycle, if any (end of the log); the step lives as add_staged()'s.
+  const FusedStep* flush();
   const FusionCounters& counters() const { return counters_; }
   bool has_open_cycle() const { return cycle_size_ > 0; }
 
  private:
-  FusedStep fuse();
+  // Fuses the open cycle into step_ and empties the cycle.
+  void fuse();
 
   FusionConfig cfg_;
   std::function<void(const CameraFrame&, std::string)> warn_;
@@ -60,7 +61,9 @@ class VisionFusion {
     std::uint32_t frame_number = 0;
     double t_capture = 0;
   };
-  std::map<std::uint32_t, CameraLast> last_by_camera_;
+  // By camera id; a handful of cameras, so a flat vector searched in order.
+  std::vector<std::pair<std::uint32_t, CameraLast>> last_by_camera_;
+  FusedStep step_;  // reused: its robot vector keeps its capacity
   std::optional<double> last_fused_t_;
   FusionCounters counters_;
 };

@@ -1,5 +1,6 @@
 #include "core/world/world_builder.h"
 
+#include <algorithm>
 #include <variant>
 
 #include "core/common/overloaded.h"
@@ -85,7 +86,7 @@ void WorldBuilder::on_vision(const SSL_DetectionFrame& detection, const log::Rec
   translate_detection(detection, options_.fusion.min_confidence, frame);
   frame.received = record.timestamp;
   frame.offset = record.offset;
-  if (auto step = fusion_->add_staged()) emit(std::move(*step));
+  if (const FusedStep* step = fusion_->add_staged()) emit(*step);
   // Referee messages that came before this packet belong to the cycle it opened or joined.
   apply_pending_referee();
 }
@@ -134,24 +135,30 @@ void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::Rec
   step.time = record.timestamp;
   step.ball = s.ball;
   step.robots = std::move(s.robots);
-  emit(std::move(step));
+  emit(step);
 }
 
-void WorldBuilder::emit(FusedStep&& step) {
-  WorldFrame f;
+void WorldBuilder::emit(const FusedStep& step) {
+  if (ready_count_ == ready_.size()) {
+    // Full: grow, after rotating the oldest frame to the front so the ring stays in order.
+    std::rotate(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(ready_head_), ready_.end());
+    ready_head_ = 0;
+    ready_.emplace_back();
+  }
+  WorldFrame& f = ready_[(ready_head_ + ready_count_) % ready_.size()];
+  ++ready_count_;
   f.index = next_index_++;
   f.time = step.time;
   f.t_capture = step.t_capture;
   f.ball = step.ball;
-  f.robots = std::move(step.robots);
-  f.referee = referee_.take_frame_state();
+  f.robots.assign(step.robots.begin(), step.robots.end());  // keeps the slot's capacity
+  referee_.take_frame_state(f.referee);
   f.field = field_;
-  ready_.push_back(std::move(f));
   ++stats_.frames;
 }
 
 void WorldBuilder::finish() {
-  if (auto step = fusion_->flush()) emit(std::move(*step));
+  if (const FusedStep* step = fusion_->flush()) emit(*step);
   apply_pending_referee();
   stats_.fusion = fusion_->counters();
   if (options_.source == WorldSource::kTracked && stats_.tracker_frames_used == 0) {
@@ -164,11 +171,18 @@ void WorldBuilder::finish() {
 }
 
 std::optional<WorldFrame> WorldBuilder::pop() {
-  stats_.fusion = fusion_->counters();
-  if (ready_.empty()) return std::nullopt;
-  WorldFrame f = std::move(ready_.front());
-  ready_.pop_front();
+  WorldFrame f;
+  if (!pop(f)) return std::nullopt;
   return f;
+}
+
+bool WorldBuilder::pop(WorldFrame& out) {
+  stats_.fusion = fusion_->counters();
+  if (ready_count_ == 0) return false;
+  std::swap(out, ready_[ready_head_]);
+  ready_head_ = (ready_head_ + 1) % ready_.size();
+  --ready_count_;
+  return true;
 }
 
 }  // namespace skillscope::world

@@ -40,6 +40,9 @@ class WorldBuilder {
   void finish();
   // The oldest frame not yet taken, if any.
   std::optional<WorldFrame> pop();
+  // The same into `out`, false when there is none. The builder keeps out's previous
+  // buffers for a later frame, so a caller that reuses one frame allocates nothing.
+  bool pop(WorldFrame& out);
   const WorldStats& stats() const { return stats_; }
   const FieldGeometry& field() const { return field_; }
 
@@ -47,7 +50,7 @@ class WorldBuilder {
   void on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record, bool legacy);
   void on_referee(const Referee& referee, const log::RecordView& record);
   void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
-  void emit(FusedStep&& step);
+  void emit(const FusedStep& step);
   void apply_pending_referee();
   void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
 
@@ -68,7 +71,9 @@ class WorldBuilder {
   bool field_chosen_ = false;
   std::optional<std::string> tracker_uuid_;  // the tracker followed in kTracked mode
   std::vector<std::string> ignored_trackers_;
-  std::deque<WorldFrame> ready_;
+  // Frames not yet taken: a ring (rarely more than one) whose slots are reused.
+  std::vector<WorldFrame> ready_;
+  std::size_t ready_head_ = 0, ready_count_ = 0;
   std::uint64_t next_index_ = 0;
   std::uint64_t current_offset_ = 0;
   WorldStats stats_;

@@ -12,17 +12,23 @@ WorldStream::WorldStream(log::LogReader reader, WorldOptions options)
     : reader_(std::move(reader)), options_(options), builder_(std::move(options), reader_.path()) {}
 
 std::optional<WorldFrame> WorldStream::next() {
+  WorldFrame frame;
+  if (!next(frame)) return std::nullopt;
+  return frame;
+}
+
+bool WorldStream::next(WorldFrame& out) {
   while (!past_window_) {
-    if (auto frame = builder_.pop()) {
-      const double t = first_ ? (frame->time - *first_).to_seconds() : 0.0;
+    if (builder_.pop(out)) {
+      const double t = first_ ? (out.time - *first_).to_seconds() : 0.0;
       if (options_.to_s && t > *options_.to_s) {
         past_window_ = true;
-        return std::nullopt;
+        return false;
       }
       if (t < options_.from_s) continue;
-      return frame;
+      return true;
     }
-    if (finished_) return std::nullopt;
+    if (finished_) return false;
     if (auto record = reader_.next()) {
       if (!first_) first_ = record->timestamp;
       builder_.add(*record);
@@ -32,7 +38,7 @@ std::optional<WorldFrame> WorldStream::next() {
       finished_ = true;
     }
   }
-  return std::nullopt;
+  return false;
 }
 
 }  // namespace skillscope::world

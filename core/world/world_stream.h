@@ -23,13 +23,17 @@ class WorldStream {
   // The next frame inside the time window, or nullopt at the end of the log (or past
   // options.to_s).
   std::optional<WorldFrame> next();
+  // The same into `out`, false at the end. Reusing one frame across calls allocates
+  // nothing per frame (its buffers go back to the stream).
+  bool next(WorldFrame& out);
 
   // Calls f(const WorldFrame&) for every remaining frame; returns how many there were.
   template <typename F>
   std::uint64_t for_each(F&& f) {
     std::uint64_t n = 0;
-    while (auto frame = next()) {
-      f(*frame);
+    WorldFrame frame;
+    while (next(frame)) {
+      f(static_cast<const WorldFrame&>(frame));
       ++n;
     }
     return n;
