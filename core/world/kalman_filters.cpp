@@ -26,45 +26,6 @@ void PlanarVelocityFilter::reset(double t, const Eigen::Vector2d& pos, double po
   vv_ = vel_sigma * vel_sigma;
 }
 
-void PlanarVelocityFilter::predict(double t, double accel_sigma) {
-  const double dt = t - t_;
-  if (!(dt > 0)) return;
-  const double q = accel_sigma * accel_sigma;
-  const double dt2 = dt * dt;
-  // F = [1 dt; 0 1], Q = q [dt^4/4 dt^3/2; dt^3/2 dt^2].
-  for (int a = 0; a < 2; ++a) p_[a] += dt * v_[a];
-  const double pp = pp_ + 2 * dt * pv_ + dt2 * vv_ + q * dt2 * dt2 / 4;
-  const double pv = pv_ + dt * vv_ + q * dt2 * dt / 2;
-  vv_ += q * dt2;
-  pp_ = pp;
-  pv_ = pv;
-  t_ = t;
-}
-
-double PlanarVelocityFilter::nis(const Eigen::Vector2d& z, double sigma) const {
-  double sum = 0;
-  for (int a = 0; a < 2; ++a) {
-    const double y = z(a) - p_[a];
-    sum += y * y / (pp_ + sigma * sigma);
-  }
-  return sum;
-}
-
-void PlanarVelocityFilter::update(const Eigen::Vector2d& z, double sigma) {
-  const double s = pp_ + sigma * sigma;
-  const double kp = pp_ / s, kv = pv_ / s;
-  for (int a = 0; a < 2; ++a) {
-    const double y = z(a) - p_[a];
-    p_[a] += kp * y;
-    v_[a] += kv * y;
-  }
-  // P - K H P with H = [1 0].
-  const double pp = pp_ - kp * pp_, pv = pv_ - kp * pv_, vv = vv_ - kv * pv_;
-  pp_ = pp;
-  pv_ = pv;
-  vv_ = vv;
-}
-
 void PlanarVelocityFilter::inflate_velocity(double sigma, double since) {
   // P += G s^2 G^T with G = [since; 1]: the velocity error has moved the position.
   const double q = sigma * sigma;
@@ -117,11 +78,6 @@ void PlanarAccelFilter::predict(double t, double jerk_sigma, double accel_tau) {
   p12_ = decay * r12 + q * d2 / 2;
   p22_ = decay * decay * p22_ + q * dt;
   t_ = t;
-}
-
-Eigen::Vector2d PlanarAccelFilter::predicted_pos(double t) const {
-  const double dt = std::max(0.0, t - t_);
-  return pos() + dt * vel() + 0.5 * dt * dt * accel();
 }
 
 double PlanarAccelFilter::nis(const Eigen::Vector2d& z, double sigma) const {
@@ -188,37 +144,6 @@ void AngleFilter::reset(double t, double theta, double theta_sigma, double omega
   p00_ = theta_sigma * theta_sigma;
   p01_ = 0;
   p11_ = omega_sigma * omega_sigma;
-}
-
-void AngleFilter::predict(double t, double alpha_sigma) {
-  const double dt = t - t_;
-  if (!(dt > 0)) return;
-  theta_ = wrap_angle(theta_ + dt * omega_);
-  const double q = alpha_sigma * alpha_sigma;
-  const double dt2 = dt * dt;
-  // P' = F P F^T + Q with F = [1 dt; 0 1], written out.
-  const double n00 = p00_ + 2 * dt * p01_ + dt2 * p11_ + q * dt2 * dt2 / 4;
-  const double n01 = p01_ + dt * p11_ + q * dt2 * dt / 2;
-  const double n11 = p11_ + q * dt2;
-  p00_ = n00;
-  p01_ = n01;
-  p11_ = n11;
-  t_ = t;
-}
-
-void AngleFilter::update(double z, double sigma) {
-  const double y = wrap_angle(z - theta_);
-  const double s = p00_ + sigma * sigma;
-  const double k0 = p00_ / s, k1 = p01_ / s;
-  theta_ = wrap_angle(theta_ + k0 * y);
-  omega_ += k1 * y;
-  // P - K P.row(0), symmetrised as in PlanarAccelFilter::update.
-  const double n00 = p00_ - k0 * p00_;
-  const double n01 = 0.5 * ((p01_ - k0 * p01_) + (p01_ - k1 * p00_));
-  const double n11 = p11_ - k1 * p01_;
-  p00_ = n00;
-  p01_ = n01;
-  p11_ = n11;
 }
 
 }  // namespace skillscope::world

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 namespace skillscope::world {
@@ -99,6 +100,83 @@ double wrap_angle_slow(double a);
 inline double wrap_angle(double a) {
   if (a > M_PI || a <= -M_PI) return wrap_angle_slow(a);
   return a;
+}
+
+// Inline: these run for every detection, from other translation units.
+
+inline void PlanarVelocityFilter::predict(double t, double accel_sigma) {
+  const double dt = t - t_;
+  if (!(dt > 0)) return;
+  const double q = accel_sigma * accel_sigma;
+  const double dt2 = dt * dt;
+  // F = [1 dt; 0 1], Q = q [dt^4/4 dt^3/2; dt^3/2 dt^2].
+  for (int a = 0; a < 2; ++a) p_[a] += dt * v_[a];
+  const double pp = pp_ + 2 * dt * pv_ + dt2 * vv_ + q * dt2 * dt2 / 4;
+  const double pv = pv_ + dt * vv_ + q * dt2 * dt / 2;
+  vv_ += q * dt2;
+  pp_ = pp;
+  pv_ = pv;
+  t_ = t;
+}
+
+inline double PlanarVelocityFilter::nis(const Eigen::Vector2d& z, double sigma) const {
+  double sum = 0;
+  for (int a = 0; a < 2; ++a) {
+    const double y = z(a) - p_[a];
+    sum += y * y / (pp_ + sigma * sigma);
+  }
+  return sum;
+}
+
+inline void PlanarVelocityFilter::update(const Eigen::Vector2d& z, double sigma) {
+  const double s = pp_ + sigma * sigma;
+  const double kp = pp_ / s, kv = pv_ / s;
+  for (int a = 0; a < 2; ++a) {
+    const double y = z(a) - p_[a];
+    p_[a] += kp * y;
+    v_[a] += kv * y;
+  }
+  // P - K H P with H = [1 0].
+  const double pp = pp_ - kp * pp_, pv = pv_ - kp * pv_, vv = vv_ - kv * pv_;
+  pp_ = pp;
+  pv_ = pv;
+  vv_ = vv;
+}
+
+inline Eigen::Vector2d PlanarAccelFilter::predicted_pos(double t) const {
+  const double dt = std::max(0.0, t - t_);
+  return pos() + dt * vel() + 0.5 * dt * dt * accel();
+}
+
+inline void AngleFilter::predict(double t, double alpha_sigma) {
+  const double dt = t - t_;
+  if (!(dt > 0)) return;
+  theta_ = wrap_angle(theta_ + dt * omega_);
+  const double q = alpha_sigma * alpha_sigma;
+  const double dt2 = dt * dt;
+  // P' = F P F^T + Q with F = [1 dt; 0 1], written out.
+  const double n00 = p00_ + 2 * dt * p01_ + dt2 * p11_ + q * dt2 * dt2 / 4;
+  const double n01 = p01_ + dt * p11_ + q * dt2 * dt / 2;
+  const double n11 = p11_ + q * dt2;
+  p00_ = n00;
+  p01_ = n01;
+  p11_ = n11;
+  t_ = t;
+}
+
+inline void AngleFilter::update(double z, double sigma) {
+  const double y = wrap_angle(z - theta_);
+  const double s = p00_ + sigma * sigma;
+  const double k0 = p00_ / s, k1 = p01_ / s;
+  theta_ = wrap_angle(theta_ + k0 * y);
+  omega_ += k1 * y;
+  // P - K P.row(0), symmetrised as in PlanarAccelFilter::update.
+  const double n00 = p00_ - k0 * p00_;
+  const double n01 = 0.5 * ((p01_ - k0 * p01_) + (p01_ - k1 * p00_));
+  const double n11 = p11_ - k1 * p01_;
+  p00_ = n00;
+  p01_ = n01;
+  p11_ = n11;
 }
 
 }  // namespace skillscope::world

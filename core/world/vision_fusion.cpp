@@ -17,11 +17,12 @@ CameraFrame& VisionFusion::staging() {
 
 std::optional<FusedStep> VisionFusion::add(const CameraFrame& frame) {
   staging() = frame;
-  if (const FusedStep* step = add_staged()) return *step;
+  FusedStep step;
+  if (add_staged(step)) return step;
   return std::nullopt;
 }
 
-const FusedStep* VisionFusion::add_staged() {
+bool VisionFusion::add_staged(FusedStep& out) {
   // The frame sits in the slot after the open cycle; swapping slots never copies it.
   std::size_t slot = cycle_size_;
   const CameraFrame* frame = &cycle_[slot];
@@ -50,14 +51,14 @@ const FusedStep* VisionFusion::add_staged() {
     std::snprintf(buf, sizeof buf, "camera %u: duplicate frame %u dropped", frame->camera_id,
                   frame->frame_number);
     warn_(*frame, buf);
-    return nullptr;
+    return false;
   }
   if ((last_fused_t_ && t < newest) || (cam != last_by_camera_.end() && t < cam->second.t_capture)) {
     ++counters_.late;
     std::snprintf(buf, sizeof buf, "camera %u: frame %u arrived after newer frames; dropped",
                   frame->camera_id, frame->frame_number);
     warn_(*frame, buf);
-    return nullptr;
+    return false;
   }
   if (cam == last_by_camera_.end()) {
     last_by_camera_.push_back({frame->camera_id, {frame->frame_number, t}});
@@ -65,7 +66,7 @@ const FusedStep* VisionFusion::add_staged() {
     cam->second = {frame->frame_number, t};
   }
 
-  const FusedStep* closed = nullptr;
+  bool closed = false;
   if (cycle_size_ > 0) {
     double first = cycle_[0].t_capture;
     bool repeat = false;
@@ -74,8 +75,8 @@ const FusedStep* VisionFusion::add_staged() {
       repeat = repeat || cycle_[i].camera_id == frame->camera_id;
     }
     if (repeat || t - first > cfg_.cycle_max_span_s) {
-      fuse();  // empties the cycle
-      closed = &step_;
+      fuse(out);  // empties the cycle
+      closed = true;
       std::swap(cycle_[0], cycle_[slot]);
     }
   }
@@ -83,13 +84,13 @@ const FusedStep* VisionFusion::add_staged() {
   return closed;
 }
 
-const FusedStep* VisionFusion::flush() {
-  if (cycle_size_ == 0) return nullptr;
-  fuse();
-  return &step_;
+bool VisionFusion::flush(FusedStep& out) {
+  if (cycle_size_ == 0) return false;
+  fuse(out);
+  return true;
 }
 
-void VisionFusion::fuse() {
+void VisionFusion::fuse(FusedStep& step) {
   order_.resize(cycle_size_);
   std::iota(order_.begin(), order_.end(), std::size_t{0});
   // Apply in capture order; camera id, then arrival, break ties so results never depend on
@@ -101,8 +102,6 @@ void VisionFusion::fuse() {
   for (std::size_t i = 1; i < order_.size(); ++i) {  // stable insertion sort: a few cameras
     for (std::size_t j = i; j > 0 && before(order_[j], order_[j - 1]); --j) std::swap(order_[j], order_[j - 1]);
   }
-  FusedStep& step = step_;
-  step.ball.reset();
   step.t_capture = cycle_[order_.front()].t_capture;
   const double cycle_start = step.t_capture;
   // After a gap in the vision, tracks that died meanwhile must not catch new detections.

@@ -37,18 +37,18 @@ class VisionFusion {
   // Adds one camera frame. When it belongs to a new cycle, the previous cycle is fused
   // first and returned.
   std::optional<FusedStep> add(const CameraFrame& frame);
-  // The same without copies: fill staging(), then call add_staged(). The step it returns
-  // (null when no cycle closed) lives inside the fusion until the next call.
+  // The same without copies: fill staging(), then call add_staged(); a closed cycle is
+  // fused into `out` (true), whose buffers are reused.
   CameraFrame& staging();
-  const FusedStep* add_staged();
-  // Fuses the open cycle, if any (end of the log); the step lives as add_staged()'s.
-  const FusedStep* flush();
+  bool add_staged(FusedStep& out);
+  // Fuses the open cycle, if any (end of the log), into `out`.
+  bool flush(FusedStep& out);
   const FusionCounters& counters() const { return counters_; }
   bool has_open_cycle() const { return cycle_size_ > 0; }
 
  private:
-  // Fuses the open cycle into step_ and empties the cycle.
-  void fuse();
+  // Fuses the open cycle into `step` and empties the cycle.
+  void fuse(FusedStep& step);
 
   FusionConfig cfg_;
   std::function<void(const CameraFrame&, std::string)> warn_;
@@ -63,7 +63,6 @@ class VisionFusion {
   };
   // By camera id; a handful of cameras, so a flat vector searched in order.
   std::vector<std::pair<std::uint32_t, CameraLast>> last_by_camera_;
-  FusedStep step_;  // reused: its robot vector keeps its capacity
   std::optional<double> last_fused_t_;
   FusionCounters counters_;
 };

@@ -86,12 +86,13 @@ void WorldBuilder::on_vision(const SSL_DetectionFrame& detection, const log::Rec
   translate_detection(detection, options_.fusion.min_confidence, frame);
   frame.received = record.timestamp;
   frame.offset = record.offset;
-  if (const FusedStep* step = fusion_->add_staged()) emit(*step);
+  if (fusion_->add_staged(step_)) emit(step_);
   // Referee messages that came before this packet belong to the cycle it opened or joined.
   apply_pending_referee();
 }
 
 void WorldBuilder::apply_pending_referee() {
+  if (pending_referee_.empty()) return;
   for (const auto& [message, received] : pending_referee_) referee_.apply(message, received);
   pending_referee_.clear();
 }
@@ -138,7 +139,7 @@ void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::Rec
   emit(step);
 }
 
-void WorldBuilder::emit(const FusedStep& step) {
+void WorldBuilder::emit(FusedStep& step) {
   if (ready_count_ == ready_.size()) {
     // Full: grow, after rotating the oldest frame to the front so the ring stays in order.
     std::rotate(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(ready_head_), ready_.end());
@@ -151,14 +152,14 @@ void WorldBuilder::emit(const FusedStep& step) {
   f.time = step.time;
   f.t_capture = step.t_capture;
   f.ball = step.ball;
-  f.robots.assign(step.robots.begin(), step.robots.end());  // keeps the slot's capacity
+  f.robots.swap(step.robots);  // both keep their capacity for later cycles
   referee_.take_frame_state(f.referee);
   f.field = field_;
   ++stats_.frames;
 }
 
 void WorldBuilder::finish() {
-  if (const FusedStep* step = fusion_->flush()) emit(*step);
+  if (fusion_->flush(step_)) emit(step_);
   apply_pending_referee();
   stats_.fusion = fusion_->counters();
   if (options_.source == WorldSource::kTracked && stats_.tracker_frames_used == 0) {

@@ -50,7 +50,8 @@ class WorldBuilder {
   void on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record, bool legacy);
   void on_referee(const Referee& referee, const log::RecordView& record);
   void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
-  void emit(const FusedStep& step);
+  // Moves the step's robots into the frame (the step gets the frame slot's old buffer).
+  void emit(FusedStep& step);
   void apply_pending_referee();
   void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
 
@@ -74,6 +75,7 @@ class WorldBuilder {
   // Frames not yet taken: a ring (rarely more than one) whose slots are reused.
   std::vector<WorldFrame> ready_;
   std::size_t ready_head_ = 0, ready_count_ = 0;
+  FusedStep step_;  // reused for every fused cycle
   std::uint64_t next_index_ = 0;
   std::uint64_t current_offset_ = 0;
   WorldStats stats_;
