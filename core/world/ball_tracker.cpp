@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 namespace skillscope::world {
@@ -39,13 +40,17 @@ void BallTracker::update(const CameraFrame& frame) {
   if (frame.balls.empty()) return;  // most cameras see no ball at a given moment
   const double t = frame.t_capture;
   pairs_.clear();
+  predicted_.resize(tracks_.size());
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const Track& tr = tracks_[i];
     // Only the mean is needed to gate; the covariance is predicted for tracks that update.
-    const Eigen::Vector2d predicted = tr.kf.predicted_pos(t);
+    predicted_[i] = tr.kf.predicted_pos(t);
     const double reach = cfg_.ball_gate_margin_m + cfg_.ball_max_speed * (t - tr.last_update);
     for (std::size_t j = 0; j < frame.balls.size(); ++j) {
-      const double d = (frame.balls[j].pos - predicted).norm();
+      // Squared distances reject most pairs without a square root.
+      const double d2 = (frame.balls[j].pos - predicted_[i]).squaredNorm();
+      if (d2 > 4 * reach * reach) continue;
+      const double d = std::sqrt(d2);
       if (d <= reach) pairs_.push_back({d, i, j});
     }
   }
@@ -74,13 +79,20 @@ void BallTracker::update(const CameraFrame& frame) {
     if (!tr.moved && (tr.kf.pos() - tr.birth_pos).norm() > cfg_.ball_moved_distance_m) tr.moved = true;
     tr.z = d.z.value_or(0.0);
     tr.hidden.reset();
+    predicted_[p.track] = tr.kf.pos();  // predicted_pos(t) of an updated track
   }
   for (std::size_t j = 0; j < frame.balls.size(); ++j) {
     if (det_used_[j]) continue;
     const BallDetection& d = frame.balls[j];
-    const bool near_track = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& tr) {
-      return (tr.kf.predicted_pos(t) - d.pos).norm() < cfg_.ball_new_track_min_distance_m;
-    });
+    // Against every track, including candidates opened by earlier detections of this
+    // packet (their predicted position is their birth place).
+    const double min_d = cfg_.ball_new_track_min_distance_m;
+    bool near_track = false;
+    for (std::size_t i = 0; i < tracks_.size() && !near_track; ++i) {
+      const Eigen::Vector2d p = i < predicted_.size() ? predicted_[i] : tracks_[i].kf.predicted_pos(t);
+      const double d2 = (p - d.pos).squaredNorm();
+      near_track = d2 < 4 * min_d * min_d && std::sqrt(d2) < min_d;
+    }
     if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
     Track tr;
     tr.id = next_id_++;

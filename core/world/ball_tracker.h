@@ -58,6 +58,7 @@ class BallTracker {
   };
   std::vector<Pair> pairs_;
   std::vector<char> det_used_, track_used_;
+  std::vector<Eigen::Vector2d> predicted_;  // per track: mean position at the packet's time
 };
 
 }  // namespace skillscope::world

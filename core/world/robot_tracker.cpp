@@ -46,16 +46,20 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
 
 RobotTracker::Track& RobotTracker::find_or_add(TeamColor team, std::uint32_t id, bool& added) {
   const auto t = static_cast<std::size_t>(team);
-  if (id < kTableIds && t < 2) {
+  if (id < kTableIds && t < 2) [[likely]] {
     Track& track = table_[t * kTableIds + id];
     added = !track.live;
-    if (added) {
+    if (added) [[unlikely]] {
       track = Track{};
       track.live = true;
       ++live_;
     }
     return track;
   }
+  return find_or_add_other(team, id, added);
+}
+
+RobotTracker::Track& RobotTracker::find_or_add_other(TeamColor team, std::uint32_t id, bool& added) {
   const auto [it, inserted] = others_.try_emplace(Key{static_cast<int>(team), id});
   added = inserted;
   return it->second;

@@ -54,6 +54,7 @@ class RobotTracker {
   void associate(Track& track, const RobotDetection& d, double t);
   // The track of (team, id), opened (not yet started) when there is none.
   Track& find_or_add(TeamColor team, std::uint32_t id, bool& added);
+  [[gnu::noinline]] Track& find_or_add_other(TeamColor team, std::uint32_t id, bool& added);
   void push_state(TeamColor team, std::uint32_t id, const Track& track, double t, double cycle_start,
                   std::vector<RobotState>& out) const;
 
