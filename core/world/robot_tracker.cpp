@@ -47,12 +47,12 @@ void RobotTracker::apply(Track& track, const RobotDetection& d, double t) {
 RobotTracker::Track& RobotTracker::find_or_add(TeamColor team, std::uint32_t id, bool& added) {
   const auto t = static_cast<std::size_t>(team);
   if (id < kTableIds && t < 2) [[likely]] {
-    Track& track = table_[t * kTableIds + id];
-    added = !track.live;
+    const std::size_t slot = t * kTableIds + id;
+    Track& track = table_[slot];
+    added = (live_ >> slot & 1U) == 0;
     if (added) [[unlikely]] {
       track = Track{};
-      track.live = true;
-      ++live_;
+      live_ |= 1U << slot;
     }
     return track;
   }
@@ -136,17 +136,14 @@ void RobotTracker::update(const CameraFrame& frame) {
 }
 
 void RobotTracker::clear() {
-  for (Track& track : table_) track.live = false;
   live_ = 0;
   others_.clear();
 }
 
 void RobotTracker::prune(double t) {
-  for (Track& track : table_) {
-    if (track.live && t - track.last_update > cfg_.robot_lost_timeout_s) {
-      track.live = false;
-      --live_;
-    }
+  for (std::uint32_t bits = live_; bits != 0; bits &= bits - 1) {
+    const int slot = std::countr_zero(bits);
+    if (t - table_[slot].last_update > cfg_.robot_lost_timeout_s) live_ &= ~(1U << slot);
   }
   std::erase_if(others_, [&](const auto& kv) { return t - kv.second.last_update > cfg_.robot_lost_timeout_s; });
 }
@@ -159,7 +156,7 @@ void RobotTracker::push_state(TeamColor team, std::uint32_t id, const Track& tra
   const double coast_end = std::min(t, track.last_update + cfg_.max_extrapolation_s);
   const double coast = std::max(0.0, coast_end - track.pos.time());
   const bool holding = t > track.last_update + cfg_.max_extrapolation_s;
-  RobotState& s = out.emplace_back();
+  RobotState s;
   s.team = team;
   s.id = id;
   s.pos = track.pos.pos() + coast * track.pos.vel();
@@ -171,6 +168,7 @@ void RobotTracker::push_state(TeamColor team, std::uint32_t id, const Track& tra
   }
   s.seen = track.last_update >= cycle_start;
   s.age = Duration::seconds(std::max(0.0, t - track.last_update));
+  out.push_back(s);
 }
 
 void RobotTracker::states(double t, double cycle_start, std::vector<RobotState>& out) const {
@@ -178,9 +176,10 @@ void RobotTracker::states(double t, double cycle_start, std::vector<RobotState>&
   auto other = others_.begin();
   for (int team = 0; team < 2; ++team) {
     const auto color = static_cast<TeamColor>(team);
-    for (std::uint32_t id = 0; id < kTableIds; ++id) {
-      const Track& track = table_[static_cast<std::size_t>(team) * kTableIds + id];
-      if (track.live) push_state(color, id, track, t, cycle_start, out);
+    const std::uint32_t team_bits = live_ >> (team * kTableIds) & ((1U << kTableIds) - 1);
+    for (std::uint32_t bits = team_bits; bits != 0; bits &= bits - 1) {
+      const auto id = static_cast<std::uint32_t>(std::countr_zero(bits));
+      push_state(color, id, table_[static_cast<std::size_t>(team) * kTableIds + id], t, cycle_start, out);
     }
     // Map entries are sorted by (team, id), and their ids all come after the table's.
     for (; other != others_.end() && other->first.first == team; ++other) {

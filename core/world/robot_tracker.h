@@ -1,6 +1,7 @@
 // One filtered track per robot (team, id): position, velocity, heading and turn rate.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -25,7 +26,7 @@ class RobotTracker {
   // or after cycle_start. Replaces the contents of `out`.
   void states(double t, double cycle_start, std::vector<RobotState>& out) const;
   void clear();
-  std::size_t size() const { return live_ + others_.size(); }
+  std::size_t size() const { return static_cast<std::size_t>(std::popcount(live_)) + others_.size(); }
 
  private:
   // SSL-Vision robot ids are 0-15: those tracks live in a table indexed by (team, id),
@@ -35,7 +36,6 @@ class RobotTracker {
   struct Track {
     PlanarVelocityFilter pos;
     AngleFilter heading;
-    bool live = false;  // table slots only; map entries always are
     bool has_heading = false;
     double last_update = 0;
     int updates = 0;
@@ -60,7 +60,10 @@ class RobotTracker {
 
   const FusionConfig& cfg_;
   Track table_[2 * kTableIds];
-  std::size_t live_ = 0;  // live table slots
+  // Bit team * kTableIds + id set for each live table slot: the bits in order are the
+  // tracks sorted by (team, id).
+  std::uint32_t live_ = 0;
+  static_assert(2 * kTableIds <= 32);
   std::map<Key, Track> others_;
   std::uint64_t serial_ = 0;  // packets applied
   std::vector<Track*> slots_;  // per detection of the packet being applied
