@@ -87,6 +87,41 @@ void RobotTracker::associate(Track& track, const RobotDetection& best, double t)
 }
 
 void RobotTracker::update(const CameraFrame& frame) {
+  // The usual packet: table ids only, each at most once. Tracks never interact, so each
+  // detection goes straight to its track.
+  std::uint32_t in_packet = 0;
+  bool usual = true;
+  for (const RobotDetection& d : frame.robots) {
+    if (!d.has_id) continue;
+    const auto team = static_cast<std::uint32_t>(d.team);
+    if (d.id >= kTableIds || team >= 2) {
+      usual = false;
+      break;
+    }
+    const std::uint32_t bit = 1U << (team * kTableIds + d.id);
+    usual = (in_packet & bit) == 0;
+    if (!usual) break;
+    in_packet |= bit;
+  }
+  if (!usual) {
+    update_general(frame);
+    return;
+  }
+  const double t = frame.t_capture;
+  for (const RobotDetection& d : frame.robots) {
+    if (!d.has_id) continue;
+    bool added = false;
+    Track& track = find_or_add(d.team, d.id, added);
+    if (added) {
+      start(track, d, t);
+    } else {
+      predict(track, t);
+      associate(track, d, t);
+    }
+  }
+}
+
+void RobotTracker::update_general(const CameraFrame& frame) {
   const double t = frame.t_capture;
   const std::size_t n = frame.robots.size();
   // First pass: the track of every detection, and which tracks have several (a misread

@@ -48,6 +48,8 @@ class RobotTracker {
     bool added = false;       // opened by this packet
   };
 
+  // Any packet: large ids, or several detections with one id.
+  void update_general(const CameraFrame& frame);
   void start(Track& track, const RobotDetection& d, double t) const;
   void predict(Track& track, double t) const;
   void apply(Track& track, const RobotDetection& d, double t);
