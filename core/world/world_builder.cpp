@@ -180,7 +180,21 @@ std::optional<WorldFrame> WorldBuilder::pop() {
 bool WorldBuilder::pop(WorldFrame& out) {
   stats_.fusion = fusion_->counters();
   if (ready_count_ == 0) return false;
-  std::swap(out, ready_[ready_head_]);
+  // Vectors trade places (no copy, both keep capacity); the rest is copied, which for the
+  // referee's strings reuses out's storage and is cheaper than swapping whole frames.
+  WorldFrame& f = ready_[ready_head_];
+  out.index = f.index;
+  out.time = f.time;
+  out.t_capture = f.t_capture;
+  out.ball = f.ball;
+  out.robots.swap(f.robots);
+  std::vector<GameEventInfo> events;
+  events.swap(f.referee.new_events);
+  out.referee = f.referee;
+  out.referee.new_events.swap(events);
+  f.referee.new_events.swap(events);
+  f.referee.new_events.clear();
+  out.field = f.field;
   ready_head_ = (ready_head_ + 1) % ready_.size();
   --ready_count_;
   return true;
