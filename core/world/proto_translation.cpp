@@ -21,14 +21,15 @@ void add_robots(const google::protobuf::RepeatedPtrField<SSL_DetectionRobot>& in
                 double min_confidence, CameraFrame& out) {
   for (const auto& r : in) {
     if (r.confidence() < min_confidence) continue;
-    RobotDetection d;
+    // Filled in place: a temporary copied in afterwards costs a store-forwarding stall
+    // per detection (its optional is written in parts and read back whole).
+    RobotDetection& d = out.robots.emplace_back();
     d.team = team;
     d.has_id = r.has_robot_id();
     d.id = r.robot_id();
     d.pos = {mm(r.x()), mm(r.y())};
     if (r.has_orientation()) d.heading = r.orientation();
     d.confidence = r.confidence();
-    out.robots.push_back(d);
   }
 }
 
@@ -120,11 +121,10 @@ void translate_detection(const SSL_DetectionFrame& in, double min_confidence, Ca
   // pixel_x / pixel_y are image coordinates and never used: positions come from x, y only.
   for (const auto& b : in.balls()) {
     if (b.confidence() < min_confidence) continue;
-    BallDetection d;
+    BallDetection& d = out.balls.emplace_back();  // in place, as for robots
     d.pos = {mm(b.x()), mm(b.y())};
     if (b.has_z()) d.z = mm(b.z());
     d.confidence = b.confidence();
-    out.balls.push_back(d);
   }
   add_robots(in.robots_yellow(), TeamColor::kYellow, min_confidence, out);
   add_robots(in.robots_blue(), TeamColor::kBlue, min_confidence, out);
