@@ -94,7 +94,7 @@ void BallTracker::update(const CameraFrame& frame) {
       near_track = d2 < 4 * min_d * min_d && std::sqrt(d2) < min_d;
     }
     if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
-    Track tr;
+    Track& tr = tracks_.emplace_back();  // filled in place, not copied in
     tr.id = next_id_++;
     tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma, cfg_.ball_accel_sigma);
     tr.born = t;
@@ -102,7 +102,6 @@ void BallTracker::update(const CameraFrame& frame) {
     tr.last_update = t;
     tr.updates = 1;
     tr.z = d.z.value_or(0.0);
-    tracks_.push_back(tr);
   }
 }
 
