@@ -162,7 +162,8 @@ void bench(const std::string& label, const std::string& path, int reps) {
               static_cast<double>(full.count) / full.cpu, static_cast<double>(full.count) / full.wall);
   std::printf("  fusion adds     %7.1f%%  %7.1f%%  (goal: at most 50%%)\n",
               100.0 * (full.cpu - base.cpu) / base.cpu, 100.0 * (full.wall - base.wall) / base.wall);
-  std::printf("  fusion alone    %8.1f ns CPU per record\n", 1e9 * (full.cpu - base.cpu) / static_cast<double>(base.count));
+  std::printf("  fusion alone    %8.1f ns CPU per record\n",
+              1e9 * (full.cpu - base.cpu) / static_cast<double>(base.count));
   std::printf("  frames digest   %016llx%s\n", static_cast<unsigned long long>(digest),
               digest == again ? "" : "  NOT DETERMINISTIC: a second run differs");
 }
@@ -200,7 +201,8 @@ int main(int argc, char** argv) {
     bench(log_path, log_path, reps);
     return 0;
   }
-  const std::filesystem::path dir = keep_dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(keep_dir);
+  const std::filesystem::path dir =
+      keep_dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(keep_dir);
   const std::string stem = keep_dir.empty() ? "world_bench_" + std::to_string(::getpid()) + "_" : "world_bench_";
   const std::string minutes_tag = std::to_string(static_cast<long>(minutes * 60)) + "s";
   for (const bool gz : {false, true}) {
