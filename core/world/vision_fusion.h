@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <optional>
 #include <vector>
 
@@ -38,16 +37,18 @@ class VisionFusion {
   // Adds one camera frame. When it belongs to a new cycle, the previous cycle is fused
   // first and returned.
   std::optional<FusedStep> add(const CameraFrame& frame);
-  // The same without a copy: fill staging(), then call add_staged().
+  // The same without copies: fill staging(), then call add_staged(); a closed cycle is
+  // fused into `out` (true), whose buffers are reused.
   CameraFrame& staging();
-  std::optional<FusedStep> add_staged();
-  // Fuses the open cycle, if any (end of the log).
-  std::optional<FusedStep> flush();
+  bool add_staged(FusedStep& out);
+  // Fuses the open cycle, if any (end of the log), into `out`.
+  bool flush(FusedStep& out);
   const FusionCounters& counters() const { return counters_; }
   bool has_open_cycle() const { return cycle_size_ > 0; }
 
  private:
-  FusedStep fuse();
+  // Fuses the open cycle into `step` and empties the cycle.
+  void fuse(FusedStep& step);
 
   FusionConfig cfg_;
   std::function<void(const CameraFrame&, std::string)> warn_;
@@ -60,7 +61,8 @@ class VisionFusion {
     std::uint32_t frame_number = 0;
     double t_capture = 0;
   };
-  std::map<std::uint32_t, CameraLast> last_by_camera_;
+  // By camera id; a handful of cameras, so a flat vector searched in order.
+  std::vector<std::pair<std::uint32_t, CameraLast>> last_by_camera_;
   std::optional<double> last_fused_t_;
   FusionCounters counters_;
 };
