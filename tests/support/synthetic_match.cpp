@@ -1,6 +1,8 @@
 #include "tests/support/synthetic_match.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -40,6 +42,97 @@ Pose object_pose(int k, double t) {
           0.45 * kWidth * std::sin(2 * kPi * fy * t + 2 * ph), std::fmod(0.5 * t + ph, 2 * kPi) - kPi};
 }
 
+double wrap(double a) { return std::remainder(a, 2 * kPi); }
+
+// The ball plays between the robots: held on a robot's dribbler for a while (the robot
+// turning to face its receiver), then kicked along that heading at a realistic speed to
+// where the receiver, facing the ball, will be on arrival; held there, and so on.
+// Everything comes from a schedule made up front, so any time can be asked.
+class BallScript {
+ public:
+  BallScript(int robots_per_team, double duration) {
+    const int n = 2 * robots_per_team;
+    auto robot_k = [robots_per_team](int i) { return (i / robots_per_team) * 16 + i % robots_per_team; };
+    double t = 0;
+    int holder = 0;
+    double heading_in = object_pose(robot_k(0), 0).theta;
+    for (int i = 0; t < duration + 10; ++i) {
+      const double hold = 1.0 + 0.5 * (i % 4);  // 1 to 2.5 s on the dribbler
+      const int next = (holder + 1 + 4 * (i % 3)) % n;  // teammates and opponents alike
+      const double speed = 2.5 + 0.5 * (i % 5);         // 2.5 to 4.5 m/s
+      const int k = robot_k(holder), r = robot_k(next);
+      Hold h{t, t + hold, k, heading_in, heading_in};
+      Pass p{t + hold, t + hold + 0.5, r, {}, {}};
+      for (int it = 0; it < 6; ++it) {  // release point, heading and travel time agree
+        p.from = ball_on(h, h.t1);
+        const Pose rp = object_pose(r, p.t1);
+        const double dx = p.from.x - rp.x, dy = p.from.y - rp.y, d = std::max(1e-9, std::hypot(dx, dy));
+        p.to = {rp.x + kReach * dx / d, rp.y + kReach * dy / d, std::atan2(dy, dx)};
+        h.heading_out = std::atan2(p.to.y - p.from.y, p.to.x - p.from.x);
+        p.t1 = p.t0 + std::max(0.05, std::hypot(p.to.x - p.from.x, p.to.y - p.from.y) / speed);
+      }
+      holds_.push_back(h);
+      passes_.push_back(p);
+      t = p.t1;
+      holder = next;
+      heading_in = p.to.theta;  // the receiver faces where the ball came from
+    }
+  }
+
+  // Where the ball is at t.
+  Pose ball(double t) const {
+    seek(t);
+    const Hold& h = holds_[cursor_];
+    if (t < h.t1) return ball_on(h, t);
+    const Pass& p = passes_[cursor_];
+    const double u = std::clamp((t - p.t0) / (p.t1 - p.t0), 0.0, 1.0);
+    return {p.from.x + u * (p.to.x - p.from.x), p.from.y + u * (p.to.y - p.from.y), 0};
+  }
+
+  // The heading the script gives robot k at t (holding, or waiting for a pass), if any.
+  std::optional<double> heading(int k, double t) const {
+    seek(t);
+    const Hold& h = holds_[cursor_];
+    if (t < h.t1) return h.k == k ? std::optional<double>(heading_at(h, t)) : std::nullopt;
+    const Pass& p = passes_[cursor_];
+    if (p.receiver == k) return p.to.theta;
+    if (h.k == k) return h.heading_out;
+    return std::nullopt;
+  }
+
+ private:
+  static constexpr double kReach = 0.0965;  // robot centre to a ball on its dribbler
+  static constexpr double kTurn = 0.5;      // s to turn from the receiving to the kicking heading
+  struct Hold {
+    double t0, t1;
+    int k;
+    double heading_in, heading_out;
+  };
+  struct Pass {
+    double t0, t1;
+    int receiver;
+    Pose from, to;  // to.theta: the receiver's heading, toward the ball
+  };
+  static double heading_at(const Hold& h, double t) {
+    const double u = std::clamp((t - h.t0) / kTurn, 0.0, 1.0);
+    const double s = u * u * (3 - 2 * u);
+    return wrap(h.heading_in + s * wrap(h.heading_out - h.heading_in));
+  }
+  static Pose ball_on(const Hold& h, double t) {
+    const Pose r = object_pose(h.k, t);
+    const double a = heading_at(h, t);
+    return {r.x + kReach * std::cos(a), r.y + kReach * std::sin(a), 0};
+  }
+  // Holds and passes alternate: hold i, then pass i.
+  void seek(double t) const {
+    while (cursor_ + 1 < holds_.size() && passes_[cursor_].t1 <= t) ++cursor_;
+    while (cursor_ > 0 && holds_[cursor_].t0 > t) --cursor_;
+  }
+  std::vector<Hold> holds_;
+  std::vector<Pass> passes_;
+  mutable std::size_t cursor_ = 0;
+};
+
 bool camera_sees(int cam, int cameras, double x, double y) {
   if (cameras == 1) return true;
   const bool right = cam % 2 == 1, top = (cam / 2) % 2 == 1;
@@ -52,6 +145,7 @@ bool camera_sees(int cam, int cameras, double x, double y) {
 
 Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const SyntheticMatchOptions& o) {
   Noise noise(o.seed);
+  const BallScript ball_script(o.robots_per_team, o.duration_s);
   SyntheticMatchStats stats;
   const double period = 1.0 / o.camera_rate_hz;
   const double ref_period = 1.0 / o.referee_rate_hz;
@@ -95,7 +189,7 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const Synth
       d->set_t_capture(t);
       d->set_t_sent(t + 0.003);
       d->set_camera_id(static_cast<std::uint32_t>(cam));
-      const Pose ball = object_pose(99, t * 3);
+      const Pose ball = ball_script.ball(t);
       if (camera_sees(cam, o.cameras, ball.x, ball.y)) {
         auto* b = d->add_balls();
         b->set_confidence(0.93f);
@@ -108,7 +202,8 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const Synth
       }
       for (int team = 0; team < 2; ++team) {
         for (int id = 0; id < o.robots_per_team; ++id) {
-          const Pose p = object_pose(team * 16 + id, t);
+          Pose p = object_pose(team * 16 + id, t);
+          if (auto h = ball_script.heading(team * 16 + id, t)) p.theta = *h;
           if (!camera_sees(cam, o.cameras, p.x, p.y)) continue;
           auto* r = team == 0 ? d->add_robots_yellow() : d->add_robots_blue();
           r->set_confidence(0.9f);

@@ -1,6 +1,7 @@
 // A long synthetic match log (vision from several cameras, referee at 10 Hz), streamed to
 // a LogWriter so that an hour-long log never sits in memory. For benchmarks and demos;
-// the motion is smooth but not soccer.
+// robots move on smooth paths and the ball is held on a dribbler, then passed at 2.5-4.5
+// m/s to another robot, over and over: not soccer, but every analyzer has work to do.
 #pragma once
 
 #include <cstdint>
