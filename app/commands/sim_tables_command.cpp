@@ -1,4 +1,4 @@
-// `skillscope sim table2|table3 [--episodes N] [--seed S]`: the paper's Tables 2 and 3 in
+// `skillscope sim table2|table3 [--episodes N] [--seed S] [--causes]`: the paper's Tables 2 and 3 in
 // simulation, every approach plus the SDA, beside the paper's figures, as Markdown.
 #include <iostream>
 
@@ -14,9 +14,12 @@ void add_sim_table_commands(CLI::App& sim, int& exit_code) {
                                                : "The paper's Table 3 (EXP2) for every approach and the SDA");
     auto episodes = std::make_shared<int>(100);
     auto seed = std::make_shared<std::uint64_t>(1);
+    auto causes = std::make_shared<bool>(false);
     cmd->add_option("--episodes", *episodes, "Episodes per cell")->check(CLI::Range(1, 100000));
     cmd->add_option("--seed", *seed, "Seed of the start perturbations and all noise");
-    cmd->callback([number, episodes, seed, &exit_code] {
+    cmd->add_flag("--causes", *causes,
+                  "Also print every cell's failures by cause (steals, out of bounds, timeouts)");
+    cmd->callback([number, episodes, seed, causes, &exit_code] {
       auto t = sim::run_table(number, *episodes, *seed, sim::ExperimentParams{});
       if (!t) {
         std::cerr << "skillscope sim table" << number << ": " << t.error().to_string() << "\n";
@@ -24,6 +27,7 @@ void add_sim_table_commands(CLI::App& sim, int& exit_code) {
         return;
       }
       std::cout << sim::table_markdown(*t);
+      if (*causes) std::cout << "\n" << sim::table_causes_markdown(*t);
       exit_code = kExitOk;
     });
   }

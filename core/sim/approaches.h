@@ -18,7 +18,7 @@ std::string_view approach_name(Approach a);
 std::optional<Approach> approach_from_name(std::string_view name);
 
 // The policy for an approach: the baseline kick, or a SkillActor running the skills
-// engine (one skill and K once aligned, or the full SDA) toward rho2 each control step.
+// engine (one maneuvering skill plus K, or the full SDA) toward rho2 each control step.
 Result<PolicyFactory> policy_for(Approach a);
 
 }  // namespace skillscope::sim

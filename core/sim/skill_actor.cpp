@@ -26,10 +26,20 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   }
   if (!target) return out;
   skills::Skill skill;
-  if (fixed_) {
-    // A single-skill approach maneuvers with its skill and kicks once aligned (eq. 1).
+  if (fixed_ && *fixed_ == skills::Skill::kAlignNonDribbling) {
+    // A-not-D alone is the previous CMDragons approach, "purely on alignment" (section
+    // 3.1): it kicks once aligned (eq. 1), whatever E(pt); the paper's conclusion names
+    // this, kicking when E was low, as its second major failing.
     const bool aligned = skills::alignment(self, f.ball->pos, target->point, cfg_).aligned;
     skill = aligned ? skills::Skill::kKick : *fixed_;
+  } else if (fixed_) {
+    // D_R or D_M alone: Algorithm 1 with its one maneuvering skill in every branch that
+    // does not kick, so K fires as in the SDA, when E(pt) > delta and A. D_M exists to
+    // raise a low E before passing, and the paper's D_R "stalls pushing against T" in
+    // EXP1 rather than kicking into the T that blocks the lane.
+    auto d = skills::decide(f, self, *target, cfg_);
+    if (!d) return out;
+    skill = d->skill == skills::Skill::kKick ? skills::Skill::kKick : *fixed_;
   } else {
     auto d = skills::decide(f, self, *target, cfg_);
     if (!d) return out;

@@ -17,6 +17,19 @@ const char* approach_label(Approach a) {
   return "?";
 }
 
+void header(std::ostringstream& o, const Table& t, const std::string& title) {
+  o << "### " << title << "\n\n| Approach |";
+  for (const auto& c : t.cells) {
+    char b[64];
+    std::snprintf(b, sizeof b, " %s d_T=%.0f mm |", c.opponent == TakerMode::kDriveToBall ? "Drive to ball" : "Clear ball",
+                  c.d_t * 1000);
+    o << b;
+  }
+  o << "\n|---|";
+  for (std::size_t i = 0; i < t.cells.size(); ++i) o << "---|";
+  o << "\n";
+}
+
 }  // namespace
 
 Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p) {
@@ -43,31 +56,41 @@ Result<Table> run_table(int number, int episodes, std::uint64_t seed, const Expe
     if (!policy) return policy.error();
     TableRow row{approaches[i], {}, i < 3 ? paper[i] : std::vector<int>{}};
     for (const auto& c : t.cells) {
-      row.successes.push_back(run_cell(c.experiment, c.opponent, c.d_t, episodes, seed, *policy, p).successes);
+      const CellResult cell = run_cell(c.experiment, c.opponent, c.d_t, episodes, seed, *policy, p);
+      row.successes.push_back(cell.successes);
+      row.steals.push_back(cell.steals);
+      row.out_of_bounds.push_back(cell.out_of_bounds);
+      row.timeouts.push_back(cell.timeouts);
     }
     t.rows.push_back(row);
   }
   return t;
 }
 
+
 std::string table_markdown(const Table& t) {
   std::ostringstream o;
-  o << "### " << t.title << "\n\n| Approach |";
-  for (const auto& c : t.cells) {
-    char b[64];
-    std::snprintf(b, sizeof b, " %s d_T=%.0f mm |", c.opponent == TakerMode::kDriveToBall ? "Drive to ball" : "Clear ball",
-                  c.d_t * 1000);
-    o << b;
-  }
-  o << "\n|---|";
-  for (std::size_t i = 0; i < t.cells.size(); ++i) o << "---|";
-  o << "\n";
+  header(o, t, t.title);
   for (const auto& r : t.rows) {
     o << "| " << approach_label(r.approach) << " |";
     for (std::size_t i = 0; i < r.successes.size(); ++i) {
       o << " " << r.successes[i];
       if (!r.paper.empty()) o << " (paper " << r.paper[i] << ")";
       o << " |";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string table_causes_markdown(const Table& t) {
+  std::ostringstream o;
+  header(o, t, t.title + ": successes / steals / out of bounds / timeouts");
+  for (const auto& r : t.rows) {
+    o << "| " << approach_label(r.approach) << " |";
+    for (std::size_t i = 0; i < r.successes.size(); ++i) {
+      o << " " << r.successes[i] << " / " << r.steals[i] << " / " << r.out_of_bounds[i] << " / " << r.timeouts[i]
+        << " |";
     }
     o << "\n";
   }

@@ -20,6 +20,9 @@ struct TableRow {
   Approach approach;
   std::vector<int> successes;  // per cell, out of `episodes`
   std::vector<int> paper;      // the paper's figures per cell (empty for the SDA row)
+  // The failures per cell by cause (EpisodeJudge): T held the ball for 1 s, the ball left
+  // the field, nothing decided within the timeout.
+  std::vector<int> steals, out_of_bounds, timeouts;
 };
 
 struct Table {
@@ -35,5 +38,7 @@ struct Table {
 Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p);
 
 std::string table_markdown(const Table& t);
+// The same table with every cell as "successes / steals / out of bounds / timeouts".
+std::string table_causes_markdown(const Table& t);
 
 }  // namespace skillscope::sim

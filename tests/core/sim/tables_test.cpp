@@ -21,6 +21,20 @@ TEST(SimTables, Table3HasThePapersCellsAndRowsBesideItsFigures) {
   EXPECT_NE(md.find("| SDA |"), std::string::npos);
 }
 
+TEST(SimTables, EveryEpisodeOfACellIsASuccessOrAFailureWithItsCause) {
+  auto t = run_table(3, 2, 1, ExperimentParams{});
+  ASSERT_TRUE(t.ok()) << t.error().to_string();
+  for (const auto& r : t->rows) {
+    ASSERT_EQ(r.steals.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(r.successes[i] + r.steals[i] + r.out_of_bounds[i] + r.timeouts[i], 2);
+    }
+  }
+  const std::string md = table_causes_markdown(*t);
+  EXPECT_NE(md.find("successes / steals / out of bounds / timeouts"), std::string::npos);
+  EXPECT_NE(md.find("| D_M |"), std::string::npos);
+}
+
 TEST(SimTables, OnlyTablesTwoAndThreeExist) { EXPECT_FALSE(run_table(4, 1, 1, ExperimentParams{}).ok()); }
 
 TEST(SimApproaches, EverySkillApproachHasAPolicy) {
