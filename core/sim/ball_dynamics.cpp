@@ -44,7 +44,7 @@ bool on_kicker(const RobotKinematics& k, const Eigen::Vector2d& ball, const SimP
 }
 
 DribblerForce dribbler_force(const RobotKinematics& k, const Eigen::Vector2d& ball_pos,
-                             const Eigen::Vector2d& ball_vel, const SimParams& p) {
+                             const Eigen::Vector2d& ball_vel, const SimParams& p, double pressed) {
   const DribblerParams& d = p.dribbler;
   const double xc = contact_distance(p.robot, p.ball);
   const Eigen::Vector2d h(std::cos(k.heading), std::sin(k.heading));  // face normal
@@ -71,7 +71,7 @@ DribblerForce dribbler_force(const RobotKinematics& k, const Eigen::Vector2d& ba
   const Eigen::Vector2d need =
       ac + wn * wn * (pc - ball_pos) + 2 * d.spring_zeta * wn * (vc - ball_vel);
   const double grip_needed = (need - drag).dot(b);
-  const double grip_max = d.lateral_grip * normal;
+  const double grip_max = d.lateral_grip * std::max(normal, touching ? pressed : 0.0);
   const double grip = std::clamp(grip_needed, -grip_max, grip_max);
   const bool saturated = normal_needed < 0 || std::abs(grip_needed) > grip_max;
   return {drag + pull + grip * b, need, saturated};

@@ -63,8 +63,13 @@ struct DribblerForce {
 // need, and slides along the bar when the grip cannot; with no backspin, driving a circle
 // needs G = 0 exactly when the heading is turned inward by phi = atan(omega^2 R / (mu g)),
 // the paper's eq. 5.
+// `pressed` is the face's normal force per unit ball mass that Box2D's contact actually
+// gave in the last step (m/s^2): when something presses the ball into the face (another
+// robot's face in a stalemate), the grip is bounded by that force, not only by what
+// following the contact point needs (Coulomb friction scales with the real normal force).
 DribblerForce dribbler_force(const RobotKinematics& k, const Eigen::Vector2d& ball_pos,
-                             const Eigen::Vector2d& ball_vel, const SimParams& p);
+                             const Eigen::Vector2d& ball_vel, const SimParams& p,
+                             double pressed = 0);
 
 // Ball velocity right after a kick at `speed` (capped at the rules' maximum) along the
 // heading; the robot's sideways velocity is kept.

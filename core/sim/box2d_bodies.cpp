@@ -1,5 +1,6 @@
 #include "core/sim/box2d_bodies.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -134,6 +135,25 @@ void ContactRules::BeginContact(b2Contact* contact) {
   const std::uintptr_t base = static_cast<std::uintptr_t>(BodyKind::kRobotBase);
   if (is_ball(a) && is_robot(b)) touches_.push_back(b - base);
   if (is_ball(b) && is_robot(a)) touches_.push_back(a - base);
+}
+
+void ContactRules::PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) {
+  b2Fixture* fa = contact->GetFixtureA();
+  b2Fixture* fb = contact->GetFixtureB();
+  const std::uintptr_t a = tag_of(fa), b = tag_of(fb);
+  b2Fixture* robot = is_ball(a) && is_robot(b) ? fb : is_ball(b) && is_robot(a) ? fa : nullptr;
+  if (robot == nullptr || !is_front(robot)) return;
+  const std::size_t index = tag_of(robot) - static_cast<std::uintptr_t>(BodyKind::kRobotBase);
+  if (index >= face_impulse_.size()) face_impulse_.resize(index + 1, 0.0);
+  double sum = 0;
+  for (int i = 0; i < impulse->count; ++i) sum += impulse->normalImpulses[i];
+  face_impulse_[index] += sum / kUnitsPerMetre;  // Box2D runs in decimetres
+}
+
+std::vector<double> ContactRules::take_face_impulses() {
+  std::vector<double> out = face_impulse_;
+  std::fill(face_impulse_.begin(), face_impulse_.end(), 0.0);
+  return out;
 }
 
 std::vector<std::size_t> ContactRules::take_touches() {

@@ -42,6 +42,11 @@ class ContactRules : public b2ContactListener {
   explicit ContactRules(const SimParams& p) : p_(p) {}
   void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
   void BeginContact(b2Contact* contact) override;
+  // Sums the normal impulses between the ball and each robot's face (front fixture).
+  void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override;
+  // Normal impulse (kg m/s) the ball got from the robot's face since the last call, per
+  // robot index; resets the sums.
+  std::vector<double> take_face_impulses();
   // Robot indices whose body began touching the ball since the last call.
   std::vector<std::size_t> take_touches();
   // Whether each robot's dribbler runs (its bar damps the ball's bounce off the front).
@@ -54,6 +59,7 @@ class ContactRules : public b2ContactListener {
   const SimParams& p_;
   std::vector<bool> dribbler_on_;
   std::vector<std::size_t> touches_;
+  std::vector<double> face_impulse_;
 };
 
 }  // namespace skillscope::sim::detail

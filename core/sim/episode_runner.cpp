@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/motion/ball_model.h"
 #include "core/sim/random.h"
 #include "core/sim/taker_actor.h"
 #include "core/sim/teammate_actor.h"
@@ -19,6 +20,21 @@ world::RefereeState running_referee() {
   r.blue.name = "passer";
   r.yellow.name = "taker";
   return r;
+}
+
+// pt: where rho2 will be when a pass kicked now reaches it, its position plus its
+// velocity times the ball's travel time (a lead pass), kept inside its area. A pass at
+// rho2's present position misses a receiver running across the lane, which cannot turn
+// back in the ball's travel time.
+Eigen::Vector2d lead_point(const SimWorld& world, const ExperimentParams& p) {
+  const world::RobotState rho2 = *world.robot(kRho2);
+  const Eigen::Vector2d ball = world.ball().pos;
+  const double d = (rho2.pos - ball).norm();
+  const motion::BallModel model{p.sim.ball.acc_slide, p.sim.ball.acc_roll, p.sim.ball.k_switch};
+  const double v0 = model.kick_speed_for(d, p.pass_arrival_speed, p.sim.kicker.max_speed);
+  const double t = model.time_to_distance(v0, d).value_or(0.0);
+  const TeammateParams& area = p.teammate;
+  return (rho2.pos + rho2.vel * t).cwiseMax(area.area_min).cwiseMin(area.area_max);
 }
 
 struct Participant {
@@ -56,11 +72,11 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Actor& rho_policy, const Expe
   std::vector<std::pair<RobotRef, RobotCommand>> commands;
   while (!outcome) {
     const world::WorldFrame frame = world.frame();
-    const auto rho2 = world.robot(kRho2);
+    const Eigen::Vector2d pass_target = lead_point(world, p);
     commands.clear();
     for (Participant& c : cast) {
       const auto self = world.robot(c.ref);
-      const ActorContext ctx{frame, *self, rho2->pos, world.time(), c.rng};
+      const ActorContext ctx{frame, *self, pass_target, world.time(), c.rng};
       commands.emplace_back(c.ref, c.actor->act(ctx));
       world.set_command(c.ref, commands.back().second);
     }

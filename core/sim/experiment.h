@@ -46,6 +46,9 @@ struct ExperimentParams {
   double own_contact_time = 0.1;            // s: rho's face touching its own kick is no touch
   double min_pass_distance = 0.3;           // m: a kick from nearer to rho2 is a touch, not a pass
   double receive_bearing = 1.05;            // rad (60 deg): widest touch bearing off rho2's heading
+  // Ball speed at rho2 of the passes the passer is told to lead rho2 for (the skills'
+  // receive_speed): pt is rho2's position plus its velocity times that pass's travel time.
+  double pass_arrival_speed = 2.0;          // m/s
   TakerParams taker;
   TeammateParams teammate;                  // rho2 starts at the centre of its area's near edge
 };

@@ -29,6 +29,7 @@ struct SimRobot {
   RobotCommand cmd;
   double last_kick = -1e9;
   bool dribbling = false;  // ball in the zone of the running dribbler during the last step
+  double face_pressed = 0;  // m/s^2: the face's normal force on the ball in the last step, per unit ball mass
 };
 
 Eigen::Vector2d scaled_down(const b2Vec2& v) { return from_b2(v); }
@@ -118,7 +119,7 @@ struct SimWorld::Impl {
         kicked = true;
         events.push_back({now, BallEventKind::kKick, r.ref, ball_vel.norm()});
       } else if (r.dribbling) {
-        dribble_accel += dribbler_force(k, ball_pos, ball_vel, params).accel;
+        dribble_accel += dribbler_force(k, ball_pos, ball_vel, params, r.face_pressed).accel;
         held = true;
       }
     }
@@ -138,6 +139,10 @@ struct SimWorld::Impl {
 
     world.Step(static_cast<float>(dt), params.velocity_iterations, params.position_iterations);
     ++steps;
+    const std::vector<double> impulses = rules.take_face_impulses();
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      robots[i].face_pressed = i < impulses.size() ? impulses[i] / (dt * params.ball.mass) : 0.0;
+    }
 
     Eigen::Vector2d after = scaled_down(ball->GetLinearVelocity());
     if ((after - ball_vel).norm() > params.ball.impulse_threshold) {

@@ -1,5 +1,7 @@
 #include "core/sim/skill_actor.h"
 
+#include <cmath>
+
 #include "core/skills/alignment.h"
 #include "core/skills/rng.h"
 #include "core/skills/sda.h"
@@ -62,6 +64,19 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   out.angular_velocity = c.angular_velocity;
   out.dribbler = c.dribbler;
   out.kick_speed = c.kick_speed;
+  if (c.kick_speed) {
+    // The kicked ball keeps the robot's sideways velocity (kick_velocity): a robot still
+    // circling the ball (D_R's s = omega R) sends it off its aim. Arm the kicker only while
+    // the ball would leave within A's tolerance, acos(a), of the direction to pt.
+    const Eigen::Vector2d h(std::cos(self.heading), std::sin(self.heading));
+    const Eigen::Vector2d side(-h.y(), h.x());
+    const Eigen::Vector2d v = h * *c.kick_speed + side * side.dot(self.vel);
+    const Eigen::Vector2d to_target = target->point - f.ball->pos;
+    if (to_target.norm() > 1e-9 && v.norm() > 1e-9 &&
+        v.normalized().dot(to_target.normalized()) <= cfg_.align_cos) {
+      out.kick_speed.reset();
+    }
+  }
   out.label = skills::skill_name(skill);
   return out;
 }

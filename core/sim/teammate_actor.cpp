@@ -58,10 +58,14 @@ RobotCommand TeammateActor::act(const ActorContext& ctx) {
   if (!ctx.frame.ball) return c;
   const auto& b = *ctx.frame.ball;
   if (pass_incoming(ctx)) {
-    // Step sideways onto the ball's line (staying in the area), facing the ball.
+    // Step sideways onto the ball's line, facing the ball. The area bounds where rho2 gets
+    // open (section 4.2), not where it may take a pass: a pass crossing just beyond its
+    // edge is still received (inside the field lines, a robot radius in).
     const Eigen::Vector2d dir = b.vel.normalized();
     const double along = (ctx.self.pos - b.pos).dot(dir);
-    c.target_pos = (b.pos + dir * along).cwiseMax(p_.area_min).cwiseMin(p_.area_max);
+    const Eigen::Vector2d half(ctx.frame.field.length / 2 - sim_.robot.radius,
+                               ctx.frame.field.width / 2 - sim_.robot.radius);
+    c.target_pos = (b.pos + dir * along).cwiseMax(-half).cwiseMin(half);
     c.target_heading = angle_of(-dir);
     c.dribbler = true;
     c.label = "receive";
