@@ -50,7 +50,12 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
   const double dist = (p1 - rho.pos).norm();
   const double p1_angle = dist > 1e-9 ? angle_of(p1 - rho.pos) : rho.heading;
   const double error = wrap_angle(p1_angle - rho.heading);
-  if (std::abs(error) > cfg.alpha || dist < cfg.d_min) {
+  // An in-place turn under way goes on until the heading reaches P1_angle ("rotates in
+  // place", then moves): ending it as soon as the error dips under alpha let a P1 that
+  // moves with each new ERRT path end and restart the turn, reversing it mid-way while
+  // the opponent closed in.
+  const bool turning = state.turn_direction != 0 && state.turn_direction * error > cfg.rotate_done;
+  if (turning || std::abs(error) > cfg.alpha || dist < cfg.d_min) {
     // Stop and rotate in place with the ball toward P1; the long way round when an
     // opponent is close on the side of the short way (and not on the other side).
     int dir = state.turn_direction;
