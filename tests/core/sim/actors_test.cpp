@@ -131,6 +131,21 @@ TEST(TeammateActor, ReceivesAPassThatWouldMissIt) {
   EXPECT_LT((s.world.ball().pos - s.world.robot(kBlue0)->pos).norm(), 0.15);
 }
 
+TEST(TeammateActor, TakesAPassCrossingJustBeyondTheEdgeOfItsArea) {
+  Scene s;
+  s.world.add_robot(kBlue0, {1.5, 1.4}, kPi);  // near the area's edge at y = 1.5
+  s.world.place_ball({-1.0, 1.2}, {3.0, 0.17});  // crosses x = 1.5 at y = 1.7
+  TeammateActor mate(s.world.params());
+  s.cast = {{kBlue0, &mate}};
+  s.run(2.0);
+  bool touched = false;
+  for (const auto& e : s.world.take_events()) {
+    const bool contact = e.kind == BallEventKind::kTouch || e.kind == BallEventKind::kDribbleStart;
+    touched = touched || (contact && e.robot == kBlue0);
+  }
+  EXPECT_TRUE(touched);
+}
+
 TEST(KickPolicy, KicksTowardTheTargetFromBehindTheBall) {
   Scene s;
   s.world.add_robot(kBlue0, {0.3, 0.2}, kPi);  // on the wrong side of the ball

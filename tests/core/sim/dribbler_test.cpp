@@ -208,5 +208,49 @@ TEST(DribblerForce, BackspinPullsAStillBallIntoTheFace) {
   EXPECT_NEAR(f.accel.y(), 0, 1e-12);
 }
 
+// Two robots face to face, slightly offset and turned (2 deg), both driving into the ball.
+// Returns the ball's top speed over 2 s.
+double pinched_ball_top_speed(bool dribblers) {
+  const SimParams p;
+  SimWorld w(p);
+  const double c = contact(p);
+  const double turn = 2.0 * kPi / 180;
+  w.add_robot(kBlue0, {-c - 0.002, 0}, 0);
+  w.add_robot(kYellow0, {c + 0.002, 0.01}, kPi + turn);
+  w.place_ball({0, 0});
+  RobotCommand a, b;
+  a.target_pos = {-c + 0.05, 0};
+  a.dribbler = dribblers;
+  b.target_pos = {c - 0.05, 0.01};
+  b.target_heading = kPi + turn;
+  b.dribbler = dribblers;
+  w.set_command(kBlue0, a);
+  w.set_command(kYellow0, b);
+  double top = 0;
+  for (int i = 0; i < 400; ++i) {
+    w.step();
+    top = std::max(top, w.ball().vel.norm());
+  }
+  return top;
+}
+
+// The bars' sideways grip is bounded by the faces' real contact force, which is large when
+// the robots push each other through the ball: the ball stays pinched (the paper's
+// stalemate, which its 1 s steal rule ends). Without the bars' grip (dribblers off) the
+// frictionless faces squeeze it out sideways.
+TEST(Dribbler, BallPinchedBetweenTwoRunningDribblersStallsInsteadOfSquirtingOut) {
+  EXPECT_LT(pinched_ball_top_speed(true), 0.25);
+  EXPECT_GT(pinched_ball_top_speed(false), 0.4);
+}
+
+TEST(DribblerForce, PressedFaceRaisesTheSidewaysGrip) {
+  const SimParams p;
+  RobotKinematics k;  // at rest, facing +x
+  const Eigen::Vector2d ball(contact(p), 0.01);  // 1 cm off the bar's centre
+  const DribblerForce free = dribbler_force(k, ball, {0, 0}, p);
+  const DribblerForce pressed = dribbler_force(k, ball, {0, 0}, p, 40.0);
+  EXPECT_GT(std::abs(pressed.accel.y()), 2 * std::abs(free.accel.y()));
+}
+
 }  // namespace
 }  // namespace skillscope::sim

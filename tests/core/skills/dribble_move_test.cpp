@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/skills/rrt.h"
 #include "core/skills/skills.h"
@@ -71,6 +72,26 @@ TEST(DribbleMove, AnInPlaceTurnKeepsItsDirectionWhenTheThreatGoesAway) {
   SkillState fresh;
   const auto again = dribble_move(g, rho2, {0, 2.5}, cfg, fresh, rng);
   EXPECT_GT(*again.angular_velocity, 0);
+}
+
+TEST(DribbleMove, AnInPlaceTurnGoesOnInsideAlphaUntilTheHeadingReachesP1) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto [f, rho] = carrier_facing(0);
+  Rng rng(1);
+  const Vec2 target(2.5, 2.5 * std::tan(30 * std::numbers::pi / 180));  // 30 deg left: inside alpha
+  SkillState fresh;
+  EXPECT_FALSE(dribble_move(f, rho, target, cfg, fresh, rng).angular_velocity);  // steps to P1
+  SkillState turning;
+  turning.turn_direction = +1;  // a CCW in-place turn under way
+  const auto c = dribble_move(f, rho, target, cfg, turning, rng);
+  ASSERT_TRUE(c.angular_velocity);
+  EXPECT_GT(*c.angular_velocity, 0);
+  EXPECT_NEAR((c.target_location - rho.pos).norm(), 0, 1e-12);
+  // Past P1_angle (the turn went CW, P1 is to the left): the turn is over.
+  SkillState past;
+  past.turn_direction = -1;
+  EXPECT_FALSE(dribble_move(f, rho, target, cfg, past, rng).angular_velocity);
+  EXPECT_EQ(past.turn_direction, 0);
 }
 
 TEST(DribbleMove, ThreatsOnBothSidesKeepTheShortWay) {
