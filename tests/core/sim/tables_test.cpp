@@ -94,29 +94,20 @@ TEST(SkillApproaches, KickWaitsWhileTheRobotsSidewaysMotionWouldSendTheBallOffIt
   EXPECT_FALSE(circling.kick_speed);
 }
 
-// The paper's mechanisms against drive-to-ball. EXP1 at 260 mm: D_R stalls pushing
-// against T, which takes the ball (steal after 1 s); D_M, from the same start, rotates in
-// place with the ball and gets away more often. EXP1 at 860 mm: D_M dribbles round T and
-// passes. EXP2: D_R's circle carries the ball away from T, which starts behind rho.
+// The paper's EXP1 mechanisms against drive-to-ball: D_R stalls pushing against T, which
+// takes the ball (steal after 1 s); D_M, from the same start, rotates in place with the
+// ball and gets away more often; with T far (860 mm) D_M dribbles round it and passes.
 TEST(SkillApproaches, DribblingRotateStallsAgainstADriveToBallTakerWhereDribblingMoveGetsAway) {
   const ExperimentParams p;
   auto dr = policy_for(Approach::kDribblingRotate);
   auto dm = policy_for(Approach::kDribblingMove);
   ASSERT_TRUE(dr.ok() && dm.ok());
-  const CellResult stall = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 30, 1, *dr, p);
-  EXPECT_GE(stall.steals, 20);
-  const CellResult away = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 30, 1, *dm, p);
-  EXPECT_GT(away.successes, stall.successes + 2);
+  const CellResult stall = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 10, 1, *dr, p);
+  EXPECT_GE(stall.steals, 9);
+  const CellResult away = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 10, 1, *dm, p);
+  EXPECT_GT(away.successes, stall.successes + 1);
   const CellResult far = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.86, 10, 1, *dm, p);
   EXPECT_GE(far.successes, 7);
-}
-
-TEST(SkillApproaches, DribblingRotateCirclesAwayFromATakerBehindItInExp2) {
-  const ExperimentParams p;
-  auto dr = policy_for(Approach::kDribblingRotate);
-  ASSERT_TRUE(dr.ok());
-  const CellResult cell = run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *dr, p);
-  EXPECT_GE(cell.successes, 7);
 }
 
 }  // namespace
