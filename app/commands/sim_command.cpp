@@ -1,5 +1,5 @@
 // `skillscope sim exp1|exp2 --opponent drive|clear --dT MM --approach A --episodes N
-// --seed S [--record DIR] [--json]`: the paper's passing-with-marking experiments.
+// --seed S [--record DIR] [--json] [--config F]`: the paper's passing-with-marking experiments.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -9,12 +9,14 @@
 #include "core/sim/approaches.h"
 #include "core/sim/episode_runner.h"
 #include "core/sim/sim_recorder.h"
+#include "core/skills/config_io.h"
+#include "skillscope_config.pb.h"
 
 namespace skillscope::app {
 namespace {
 
 struct SimArgs {
-  std::string experiment, opponent = "drive", approach = "kick", record_dir;
+  std::string experiment, opponent = "drive", approach = "kick", record_dir, config;
   double d_t_mm = 0;
   int episodes = 100;
   std::uint64_t seed = 1;
@@ -30,7 +32,16 @@ int run_sim(const SimArgs& a) {
     std::cerr << "skillscope sim: unknown approach '" << a.approach << "'\n";
     return kExitUsage;
   }
-  auto policy = policy_for(*approach);
+  config::Config proto;
+  if (!a.config.empty()) {
+    auto loaded = skills::load_config_file(a.config);
+    if (!loaded) {
+      std::cerr << "skillscope sim: " << loaded.error().to_string() << "\n";
+      return kExitFailed;
+    }
+    proto = *loaded;
+  }
+  auto policy = policy_for(*approach, skills::SkillsConfig::from_proto(proto.skills()));
   if (!policy) {
     std::cerr << "skillscope sim: " << policy.error().to_string() << "\n";
     return kExitFailed;
@@ -122,6 +133,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--record", a->record_dir,
                     "Write every episode as an SSL log plus ground-truth JSON into this folder");
     cmd->add_flag("--json", a->json, "Print the cell's results as JSON");
+    cmd->add_option("--config", a->config, "Skills configuration (.pbtxt) for the approach: a skill variant");
     cmd->callback([a, &exit_code] { exit_code = run_sim(*a); });
   }
   add_sim_match_command(*sim, exit_code);

@@ -1,9 +1,11 @@
-// `skillscope sim table2|table3 [--episodes N] [--seed S] [--causes]`: the paper's Tables 2 and 3 in
+// `skillscope sim table2|table3 [--episodes N] [--seed S] [--causes] [--config F]`: the paper's Tables 2 and 3 in
 // simulation, every approach plus the SDA, beside the paper's figures, as Markdown.
 #include <iostream>
 
 #include "app/commands/commands.h"
 #include "core/sim/tables.h"
+#include "core/skills/config_io.h"
+#include "skillscope_config.pb.h"
 
 namespace skillscope::app {
 
@@ -15,12 +17,25 @@ void add_sim_table_commands(CLI::App& sim, int& exit_code) {
     auto episodes = std::make_shared<int>(100);
     auto seed = std::make_shared<std::uint64_t>(1);
     auto causes = std::make_shared<bool>(false);
+    auto config = std::make_shared<std::string>();
     cmd->add_option("--episodes", *episodes, "Episodes per cell")->check(CLI::Range(1, 100000));
     cmd->add_option("--seed", *seed, "Seed of the start perturbations and all noise");
     cmd->add_flag("--causes", *causes,
                   "Also print every cell's failures by cause (steals, out of bounds, timeouts)");
-    cmd->callback([number, episodes, seed, causes, &exit_code] {
-      auto t = sim::run_table(number, *episodes, *seed, sim::ExperimentParams{});
+    cmd->add_option("--config", *config, "Skills configuration (.pbtxt) for the approaches: a skill variant");
+    cmd->callback([number, episodes, seed, causes, config, &exit_code] {
+      config::Config proto;
+      if (!config->empty()) {
+        auto loaded = skills::load_config_file(*config);
+        if (!loaded) {
+          std::cerr << "skillscope sim table" << number << ": " << loaded.error().to_string() << "\n";
+          exit_code = kExitFailed;
+          return;
+        }
+        proto = *loaded;
+      }
+      auto t = sim::run_table(number, *episodes, *seed, sim::ExperimentParams{},
+                              skills::SkillsConfig::from_proto(proto.skills()));
       if (!t) {
         std::cerr << "skillscope sim table" << number << ": " << t.error().to_string() << "\n";
         exit_code = kExitFailed;

@@ -34,7 +34,7 @@ std::optional<Approach> approach_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-Result<PolicyFactory> policy_for(Approach a) {
+Result<PolicyFactory> policy_for(Approach a, const skills::SkillsConfig& skills) {
   if (a == Approach::kKick) {
     return PolicyFactory([](const ExperimentParams& p) -> std::unique_ptr<Actor> {
       return std::make_unique<KickPolicy>(p.sim);
@@ -44,8 +44,8 @@ Result<PolicyFactory> policy_for(Approach a) {
   if (a == Approach::kAlignNonDribbling) fixed = skills::Skill::kAlignNonDribbling;
   if (a == Approach::kDribblingRotate) fixed = skills::Skill::kDribbleRotate;
   if (a == Approach::kDribblingMove) fixed = skills::Skill::kDribbleMove;
-  return PolicyFactory([fixed](const ExperimentParams&) -> std::unique_ptr<Actor> {
-    return std::make_unique<SkillActor>(fixed, skills::SkillsConfig::defaults());
+  return PolicyFactory([fixed, skills](const ExperimentParams&) -> std::unique_ptr<Actor> {
+    return std::make_unique<SkillActor>(fixed, skills);
   });
 }
 

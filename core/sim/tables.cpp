@@ -32,7 +32,8 @@ void header(std::ostringstream& o, const Table& t, const std::string& title) {
 
 }  // namespace
 
-Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p) {
+Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p,
+                        const skills::SkillsConfig& skills) {
   Table t;
   t.episodes = episodes;
   std::vector<std::vector<int>> paper;
@@ -52,7 +53,7 @@ Result<Table> run_table(int number, int episodes, std::uint64_t seed, const Expe
   const Approach approaches[] = {Approach::kAlignNonDribbling, Approach::kDribblingRotate,
                                  Approach::kDribblingMove, Approach::kSda};
   for (std::size_t i = 0; i < 4; ++i) {
-    auto policy = policy_for(approaches[i]);
+    auto policy = policy_for(approaches[i], skills);
     if (!policy) return policy.error();
     TableRow row{approaches[i], {}, i < 3 ? paper[i] : std::vector<int>{}};
     for (const auto& c : t.cells) {

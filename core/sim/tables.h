@@ -35,7 +35,8 @@ struct Table {
 // Table 2: EXP1, drive-to-ball at d_T 260, 360, 460, 860 mm and clear-ball at 260 mm.
 // Table 3: EXP2, drive-to-ball at 590 mm and clear-ball at 590 and 690 mm.
 // Rows A-not-D, D_R, D_M (with the paper's numbers) and the full SDA.
-Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p);
+Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p,
+                        const skills::SkillsConfig& skills = skills::SkillsConfig::defaults());
 
 std::string table_markdown(const Table& t);
 // The same table with every cell as "successes / steals / out of bounds / timeouts".

@@ -110,6 +110,7 @@ Status validate_config(const config::Config& cfg, const std::string& source) {
   c.check("skills.dribble.turn_in_place_omega", d.turn_in_place_omega(), 0, 50, true);
   c.check("skills.dribble.turning_threat_distance", d.turning_threat_distance(), 0, 10);
   c.check("skills.dribble.rotate_done_deg", d.rotate_done_deg(), 0, 90, true);
+  c.check("skills.dribble.rotate_speed", d.rotate_speed(), 0, 10);
   const auto& rrt = s.rrt();
   c.check("skills.rrt.max_nodes", rrt.max_nodes(), 2, 100000);
   c.check("skills.rrt.step", rrt.step(), 0, 5, true);

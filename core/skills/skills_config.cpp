@@ -33,6 +33,7 @@ SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   c.turn_in_place_omega = d.turn_in_place_omega();
   c.turning_threat_distance = d.turning_threat_distance();
   c.rotate_done = d.rotate_done_deg() * kDeg;
+  c.rotate_speed = d.rotate_speed();
   const auto& rrt = m.rrt();
   c.rrt_max_nodes = rrt.max_nodes();
   c.rrt_step = rrt.step();

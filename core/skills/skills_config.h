@@ -37,6 +37,7 @@ struct SkillsConfig {
   double turn_in_place_omega = 0;
   double turning_threat_distance = 0;
   double rotate_done = 0;  // rad
+  double rotate_speed = 0;  // m/s; 0: D_R orbits the ball
   // ERRT.
   std::uint32_t rrt_max_nodes = 0;
   double rrt_step = 0;

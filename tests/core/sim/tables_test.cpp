@@ -110,5 +110,21 @@ TEST(SkillApproaches, DribblingRotateStallsAgainstADriveToBallTakerWhereDribblin
   EXPECT_GE(far.successes, 7);
 }
 
+// EXP2 against drive-to-ball: D_R orbiting the ball leaves it where T, starting behind rho,
+// drives in (stalemate, steal); driving forward round its circle (section 3.3 read
+// literally, the dr_forward_circle variant) carries the ball away from T.
+TEST(SkillApproaches, ForwardCircleDribblingRotateCarriesTheBallAwayFromATakerBehindIt) {
+  const ExperimentParams p;
+  skills::SkillsConfig circle = skills::SkillsConfig::defaults();
+  circle.rotate_speed = 1.0;
+  auto orbit = policy_for(Approach::kDribblingRotate);
+  auto forward = policy_for(Approach::kDribblingRotate, circle);
+  ASSERT_TRUE(orbit.ok() && forward.ok());
+  const CellResult stuck = run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *orbit, p);
+  const CellResult away = run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *forward, p);
+  EXPECT_GE(stuck.steals, 8);
+  EXPECT_GE(away.successes, 7);
+}
+
 }  // namespace
 }  // namespace skillscope::sim

@@ -102,7 +102,7 @@ TEST(ConfigHash, AnyChangedValueChangesTheHash) {
 TEST(ConfigHash, DefaultHashIsPinned) {
   // Results carry this hash: a new value means a default or the canonical serialization
   // changed, which must be deliberate (update docs/skills.md with it).
-  EXPECT_EQ(config_hash_hex(config::Config()), "cacd6dea1b8a7428");
+  EXPECT_EQ(config_hash_hex(config::Config()), "05354f5310473bc1");
   EXPECT_EQ(config_hash(config::Config()), config_hash(with_defaults(config::Config())));
 }
 

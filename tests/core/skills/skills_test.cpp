@@ -109,6 +109,45 @@ TEST(DribbleRotate, RotatesAboutTheBallKeepingSEqualsOmegaR) {
   EXPECT_NEAR((c.path.back() - Vec2(ball.x() - R, ball.y())).norm(), 0, 1e-9);
 }
 
+SkillsConfig forward_circle() {
+  SkillsConfig cfg = SkillsConfig::defaults();
+  cfg.rotate_speed = 1.0;
+  return cfg;
+}
+
+TEST(DribbleRotate, WithARotateSpeedDrivesForwardRoundACircleKeepingSEqualsOmegaR) {
+  const SkillsConfig cfg = forward_circle();
+  const double heading = -M_PI / 2;
+  const Vec2 ball(0.5, 0.5);
+  const auto f = FrameBuilder(ball).yellow(0, carrier_pos(ball, heading, cfg), heading).build();
+  const auto c = dribble_rotate(f, f.robots[0], {3, 0.5}, cfg);  // target at +x: turn CCW
+  ASSERT_TRUE(c.velocity && c.angular_velocity);
+  // 90 deg to go: the full turn rate, at s = omega R.
+  const double R = cfg.rotate_speed / cfg.rotate_omega;
+  EXPECT_NEAR(c.velocity->norm(), cfg.rotate_speed, 1e-12);
+  EXPECT_NEAR(*c.angular_velocity, cfg.rotate_omega, 1e-12);
+  // Forward, with the heading turned inward of the motion (to the left) by phi of eq. (5).
+  const double phi = dribble_heading_offset(cfg.rotate_omega, R, cfg.mu, cfg.g);
+  EXPECT_NEAR(wrap_angle(heading - std::atan2(c.velocity->y(), c.velocity->x())), phi, 1e-9);
+  EXPECT_GT(wrap_angle(c.target_angle - heading), 0);
+  // The waypoints lie on the circle of radius R.
+  ASSERT_FALSE(c.path.empty());
+  const Vec2 centre = f.robots[0].pos + Vec2(-std::sin(heading - phi), std::cos(heading - phi)) * R;
+  for (const Vec2& p : c.path) EXPECT_NEAR((p - centre).norm(), R, 1e-9);
+}
+
+TEST(DribbleRotate, WithARotateSpeedSlowsItsTurnIntoTheFinalHeading) {
+  const SkillsConfig cfg = forward_circle();
+  const double heading = -0.1;  // 5.7 deg to go
+  const Vec2 ball(0, 0);
+  const auto f = FrameBuilder(ball).yellow(0, carrier_pos(ball, heading, cfg), heading).build();
+  const auto c = dribble_rotate(f, f.robots[0], {3, 0}, cfg);
+  ASSERT_TRUE(c.velocity && c.angular_velocity);
+  const double R = cfg.rotate_speed / cfg.rotate_omega;
+  EXPECT_LT(*c.angular_velocity, cfg.rotate_omega);
+  EXPECT_NEAR(c.velocity->norm(), *c.angular_velocity * R, 1e-12);
+}
+
 TEST(DribbleRotate, TurnsClockwiseWhenTheTargetIsToTheRight) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const double heading = M_PI / 2;
