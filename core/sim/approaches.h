@@ -7,6 +7,7 @@
 
 #include "core/common/result.h"
 #include "core/sim/episode_runner.h"
+#include "core/skills/skills_config.h"
 
 namespace skillscope::sim {
 
@@ -18,7 +19,9 @@ std::string_view approach_name(Approach a);
 std::optional<Approach> approach_from_name(std::string_view name);
 
 // The policy for an approach: the baseline kick, or a SkillActor running the skills
-// engine (one skill and K once aligned, or the full SDA) toward rho2 each control step.
-Result<PolicyFactory> policy_for(Approach a);
+// engine (one maneuvering skill plus K, or the full SDA) toward rho2 each control step.
+// `skills` configures the skills engine's approaches (a skill variant is a config).
+Result<PolicyFactory> policy_for(Approach a,
+                                 const skills::SkillsConfig& skills = skills::SkillsConfig::defaults());
 
 }  // namespace skillscope::sim

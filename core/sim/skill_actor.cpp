@@ -1,5 +1,7 @@
 #include "core/sim/skill_actor.h"
 
+#include <cmath>
+
 #include "core/skills/alignment.h"
 #include "core/skills/rng.h"
 #include "core/skills/sda.h"
@@ -26,10 +28,20 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   }
   if (!target) return out;
   skills::Skill skill;
-  if (fixed_) {
-    // A single-skill approach maneuvers with its skill and kicks once aligned (eq. 1).
+  if (fixed_ && *fixed_ == skills::Skill::kAlignNonDribbling) {
+    // A-not-D alone is the previous CMDragons approach, "purely on alignment" (section
+    // 3.1): it kicks once aligned (eq. 1), whatever E(pt); the paper's conclusion names
+    // this, kicking when E was low, as its second major failing.
     const bool aligned = skills::alignment(self, f.ball->pos, target->point, cfg_).aligned;
     skill = aligned ? skills::Skill::kKick : *fixed_;
+  } else if (fixed_) {
+    // D_R or D_M alone: Algorithm 1 with its one maneuvering skill in every branch that
+    // does not kick, so K fires as in the SDA, when E(pt) > delta and A. D_M exists to
+    // raise a low E before passing, and the paper's D_R "stalls pushing against T" in
+    // EXP1 rather than kicking into the T that blocks the lane.
+    auto d = skills::decide(f, self, *target, cfg_);
+    if (!d) return out;
+    skill = d->skill == skills::Skill::kKick ? skills::Skill::kKick : *fixed_;
   } else {
     auto d = skills::decide(f, self, *target, cfg_);
     if (!d) return out;
@@ -52,6 +64,19 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   out.angular_velocity = c.angular_velocity;
   out.dribbler = c.dribbler;
   out.kick_speed = c.kick_speed;
+  if (c.kick_speed) {
+    // The kicked ball keeps the robot's sideways velocity (kick_velocity): a robot still
+    // circling the ball (D_R's s = omega R) sends it off its aim. Arm the kicker only while
+    // the ball would leave within A's tolerance, acos(a), of the direction to pt.
+    const Eigen::Vector2d h(std::cos(self.heading), std::sin(self.heading));
+    const Eigen::Vector2d side(-h.y(), h.x());
+    const Eigen::Vector2d v = h * *c.kick_speed + side * side.dot(self.vel);
+    const Eigen::Vector2d to_target = target->point - f.ball->pos;
+    if (to_target.norm() > 1e-9 && v.norm() > 1e-9 &&
+        v.normalized().dot(to_target.normalized()) <= cfg_.align_cos) {
+      out.kick_speed.reset();
+    }
+  }
   out.label = skills::skill_name(skill);
   return out;
 }

@@ -20,6 +20,9 @@ struct TableRow {
   Approach approach;
   std::vector<int> successes;  // per cell, out of `episodes`
   std::vector<int> paper;      // the paper's figures per cell (empty for the SDA row)
+  // The failures per cell by cause (EpisodeJudge): T held the ball for 1 s, the ball left
+  // the field, nothing decided within the timeout.
+  std::vector<int> steals, out_of_bounds, timeouts;
 };
 
 struct Table {
@@ -32,8 +35,11 @@ struct Table {
 // Table 2: EXP1, drive-to-ball at d_T 260, 360, 460, 860 mm and clear-ball at 260 mm.
 // Table 3: EXP2, drive-to-ball at 590 mm and clear-ball at 590 and 690 mm.
 // Rows A-not-D, D_R, D_M (with the paper's numbers) and the full SDA.
-Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p);
+Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p,
+                        const skills::SkillsConfig& skills = skills::SkillsConfig::defaults());
 
 std::string table_markdown(const Table& t);
+// The same table with every cell as "successes / steals / out of bounds / timeouts".
+std::string table_causes_markdown(const Table& t);
 
 }  // namespace skillscope::sim
