@@ -43,15 +43,21 @@ void KickDetector::pop_front() {
 }
 
 std::optional<Eigen::Vector2d> KickDetector::arrival_velocity(const Sample& k) const {
-  // The oldest sample in the window, at least 30 ms before: a baseline long enough that
-  // 3 mm of vision noise stays under 0.15 m/s.
+  // Between the oldest sample in the window and the newest one at least 30 ms before the
+  // contact frame, so that the contact (which may already have turned the ball) stays out
+  // of it; a baseline of 30 ms or more keeps 3 mm of vision noise under 0.15 m/s.
+  constexpr double kClear = 0.03;  // s
+  const Sample* first = nullptr;
+  const Sample* last = nullptr;
   for (const Sample& s : past_) {
     const double dt = (k.time - s.time).to_seconds();
     if (dt > cfg_.arrival_window || !s.has_ball) continue;
-    if (dt < 0.03) break;
-    return (k.ball - s.ball) / dt;
+    if (dt < kClear) break;
+    if (!first) first = &s;
+    last = &s;
   }
-  return std::nullopt;
+  if (!first || (last->time - first->time).to_seconds() < kClear) return std::nullopt;
+  return (last->ball - first->ball) / (last->time - first->time).to_seconds();
 }
 
 void KickDetector::flush() {

@@ -86,6 +86,20 @@ TEST(KickDetector, BallBouncingOffTheFrontSlowerThanItCameIsNoKick) {
   EXPECT_TRUE(detect(frames).empty());
 }
 
+TEST(KickDetector, BallBouncingOffARobotDrivingIntoItIsNoKick) {
+  ScriptedScene s;
+  auto& r = s.add(TeamColor::kBlue, 1, {0, 0}, 0);  // faces the ball, drives into it
+  r.vel = {0.9, 0};
+  s.ball().pos = {1.0, 0.0};
+  s.ball().vel = {-1.6, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(1.2, frames, [](ScriptedScene& sc, double) {
+    const auto& me = sc.robot(TeamColor::kBlue, 1);
+    if ((sc.ball().pos - me.pos).norm() < 0.105 && sc.ball().vel.x() < 0) sc.ball().vel = {1.3, 0.1};
+  });
+  EXPECT_TRUE(detect(frames).empty());
+}
+
 TEST(KickDetector, OneTouchRedirectFasterThanTheArrivalIsAKick) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0}, 0);

@@ -182,7 +182,7 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   Figures fresh, samples, all;
   for (std::uint64_t seed : seeds) score_seed(seed, fresh);
   if (!env) {
-    for (const char* name : {"match_seed1", "match_seed2"}) {
+    for (const char* name : {"match_seed1", "match_seed2", "match_seed21"}) {
       const std::string base = std::string(SKILLSCOPE_SAMPLE_LOGS) + "/" + name;
       score_log(name, base + ".log.gz", base + ".truth.json", samples);
     }
