@@ -22,7 +22,8 @@ namespace skillscope::analyzers {
 namespace {
 
 struct Figures {
-  int truth_kicks = 0, detected = 0, matched = 0;
+  int truth_kicks = 0, detected = 0, matched = 0;  // truth_kicks: the observable ones
+  int matched_observable = 0, unobservable = 0;
   int outcome_ok = 0, outcome_n = 0;
   int skill_ok = 0, skill_n = 0;
   std::map<std::string, int> confusion;  // "executed->observed"
@@ -61,7 +62,16 @@ void score_log(const std::string& name, const std::string& log, const std::strin
   ASSERT_TRUE(a.ok()) << a.error().to_string();
   const auto& res = a->result;
 
-  fig.truth_kicks += static_cast<int>(truth["kicks"].size());
+  // Recall counts the kicks a camera can see: those that sent the ball 0.2 m or more
+  // before anyone else touched it, or out of the field. A kick into a ball pinched against
+  // another robot moves nothing (printed, but not counted).
+  auto observable = [](const nlohmann::json& k) {
+    const std::string o = k["outcome"];
+    return k["length_m"].get<double>() >= 0.2 || o == "goal" || o == "own_goal" || o == "out_touch_line" ||
+           o == "out_goal_line";
+  };
+  for (const auto& k : truth["kicks"]) fig.truth_kicks += observable(k) ? 1 : 0;
+  for (const auto& k : truth["kicks"]) fig.unobservable += observable(k) ? 0 : 1;
   fig.detected += static_cast<int>(res.kicks.size());
   std::vector<bool> used(res.kicks.size(), false);
   for (const auto& k : truth["kicks"]) {
@@ -73,6 +83,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
       used[i] = true;
       found = true;
       ++fig.matched;
+      if (observable(k)) ++fig.matched_observable;
       const PassEvent* pass = nullptr;
       for (const auto& ps : res.passes)
         if (ps.kick.time == res.kicks[i].time) pass = &ps;
@@ -92,7 +103,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
       }
       break;
     }
-    if (!found) {
+    if (!found && observable(k)) {
       std::printf("  %s: kick %s%u at %.2f s (%.1f m/s) not detected\n", name.c_str(),
                   who.team == world::TeamColor::kBlue ? "b" : "y", who.id, (t - kT0) * 1e-9,
                   k["speed_mps"].get<double>());
@@ -146,14 +157,18 @@ struct Rates {
 Rates report(const char* what, const Figures& fig) {
   Rates r;
   r.precision = fig.detected ? static_cast<double>(fig.matched) / fig.detected : 0;
-  r.recall = fig.truth_kicks ? static_cast<double>(fig.matched) / fig.truth_kicks : 0;
+  r.recall = fig.truth_kicks ? static_cast<double>(fig.matched_observable) / fig.truth_kicks : 0;
   r.f1 = r.precision + r.recall > 0 ? 2 * r.precision * r.recall / (r.precision + r.recall) : 0;
   r.outcome = fig.outcome_n ? static_cast<double>(fig.outcome_ok) / fig.outcome_n : 0;
   r.skill = fig.skill_n ? static_cast<double>(fig.skill_ok) / fig.skill_n : 0;
-  std::printf("%s: kicks %d labelled, %d detected, %d matched: precision %.3f recall %.3f F1 %.3f\n", what,
-              fig.truth_kicks, fig.detected, fig.matched, r.precision, r.recall, r.f1);
+  std::printf("%s: kicks %d labelled and seen (%d more moved no ball), %d detected, %d matched: precision %.3f "
+              "recall %.3f F1 %.3f\n",
+              what, fig.truth_kicks, fig.unobservable, fig.detected, fig.matched, r.precision, r.recall, r.f1);
   std::printf("%s: pass outcome accuracy %.3f (%d/%d); observed skill accuracy %.3f (%d/%d)\n", what, r.outcome,
               fig.outcome_ok, fig.outcome_n, r.skill, fig.skill_ok, fig.skill_n);
+  const int fired = fig.truth_kicks + fig.unobservable;
+  std::printf("%s: recall over every kick fired, seen or not, %.3f (%d/%d)\n", what,
+              fired ? static_cast<double>(fig.matched) / fired : 0.0, fig.matched, fired);
   for (const auto& [k, n] : fig.confusion) std::printf("  executed->observed %s: %d\n", k.c_str(), n);
   return r;
 }
@@ -162,6 +177,8 @@ void add(Figures& to, const Figures& f) {
   to.truth_kicks += f.truth_kicks;
   to.detected += f.detected;
   to.matched += f.matched;
+  to.matched_observable += f.matched_observable;
+  to.unobservable += f.unobservable;
   to.outcome_ok += f.outcome_ok;
   to.outcome_n += f.outcome_n;
   to.skill_ok += f.skill_ok;

@@ -96,18 +96,20 @@ std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const wor
   const bool ours = referee.restart_team() && *referee.restart_team() == team_;
 
   // The carrier: the field player closest to the ball; the keeper when the ball is in
-  // front of its own goal and it is closer.
+  // front of its own goal and it is closer. The carrier of the last step stays carrier
+  // unless another is clearly closer, so two teammates at the ball do not take turns.
   const world::RobotState* carrier = nullptr;
   double best = 1e9;
+  const bool keeper_zone = std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
   for (const auto* r : mine) {
-    const double d = (r->pos - ball).norm();
-    const bool keeper_zone = std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
     if (r->id == kKeeper && !keeper_zone) continue;
+    const double d = (r->pos - ball).norm() - (last_carrier_ && *last_carrier_ == r->id ? kCarrierHysteresis : 0.0);
     if (d < best) {
       best = d;
       carrier = r;
     }
   }
+  last_carrier_ = carrier ? std::optional<std::uint32_t>(carrier->id) : std::nullopt;
   for (const auto* r : mine) {
     const RobotRef ref{team_, r->id};
     RobotCommand c;
@@ -128,6 +130,11 @@ std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const wor
       ActorContext ctx{f, *r, ball, t, rngs_.at(r->id)};
       c = supporters_.at(r->id)->act(ctx);
       if (c.label.empty()) c.label = "support";
+      // Getting open leaves the ball to the carrier (receiving a pass goes to it).
+      if (c.label == "get_open" && (c.target_pos - ball).norm() < kSupportClearance) {
+        const Eigen::Vector2d away = c.target_pos - ball;
+        c.target_pos = ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * kSupportClearance;
+      }
     }
     out.emplace_back(ref, c);
   }

@@ -43,6 +43,9 @@ class TeamController {
   std::map<std::uint32_t, std::unique_ptr<SkillActor>> carriers_;
   std::map<std::uint32_t, std::unique_ptr<TeammateActor>> supporters_;
   std::map<std::uint32_t, Random> rngs_;
+  std::optional<std::uint32_t> last_carrier_;
+  static constexpr double kCarrierHysteresis = 0.15;  // m closer another robot must be to take over
+  static constexpr double kSupportClearance = 0.5;    // m a supporter getting open keeps from the ball
 };
 
 }  // namespace skillscope::sim
