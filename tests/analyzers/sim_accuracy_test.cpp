@@ -44,7 +44,7 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 }
 
 // Regression floors (see the test).
-constexpr double kFloorF1 = 0.0, kFloorOutcome = 0.0, kFloorSkill = 0.0;
+constexpr double kFloorF1 = 0.93, kFloorOutcome = 0.88, kFloorSkill = 0.65;
 
 constexpr std::int64_t kT0 = 1'767'225'600'000'000'000;  // the recorder's start time
 
@@ -213,8 +213,9 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   add(all, samples);
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
-  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.80. The floors
-  // sit under today's figures on the reported seeds and the sample logs, with room for
+  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.80. Today, on
+  // seeds 11-20 and the sample logs together: F1 0.984, outcome 0.946, observed 0.745
+  // (under its goal, not asserted). The floors sit under those figures, with room for
   // other CPUs, whose libm may round differently and so play a different match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);
