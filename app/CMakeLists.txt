@@ -11,7 +11,8 @@ add_executable(skillscope
   commands/frames_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp
-  commands/sim_command.cpp)
+  commands/sim_command.cpp
+  commands/sim_run_config.cpp)
 target_include_directories(skillscope PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skillscope PRIVATE skillscope::analyzers skillscope::core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(skillscope PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")

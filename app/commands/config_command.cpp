@@ -5,6 +5,7 @@
 
 #include "analyzers/config_from_proto.h"
 #include "app/commands/commands.h"
+#include "core/sim/sim_config_io.h"
 #include "core/skills/config_io.h"
 
 namespace skillscope::app {
@@ -34,6 +35,11 @@ void add_config_command(CLI::App& app, int& exit_code) {
       return;
     }
     if (Status st = analyzers::validate_analyzer_config(cfg->analyzers(), *check); !st) {
+      std::cerr << "skillscope config: " << st.error().to_string() << "\n";
+      exit_code = kExitFailed;
+      return;
+    }
+    if (Status st = sim::validate_sim_config(cfg->sim(), *check); !st) {
       std::cerr << "skillscope config: " << st.error().to_string() << "\n";
       exit_code = kExitFailed;
       return;

@@ -6,11 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/commands.h"
+#include "app/commands/sim_run_config.h"
 #include "core/sim/approaches.h"
 #include "core/sim/episode_runner.h"
 #include "core/sim/sim_recorder.h"
-#include "core/skills/config_io.h"
-#include "skillscope_config.pb.h"
 
 namespace skillscope::app {
 namespace {
@@ -32,21 +31,14 @@ int run_sim(const SimArgs& a) {
     std::cerr << "skillscope sim: unknown approach '" << a.approach << "'\n";
     return kExitUsage;
   }
-  config::Config proto;
-  if (!a.config.empty()) {
-    auto loaded = skills::load_config_file(a.config);
-    if (!loaded) {
-      std::cerr << "skillscope sim: " << loaded.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    proto = *loaded;
-  }
-  auto policy = policy_for(*approach, skills::SkillsConfig::from_proto(proto.skills()));
+  const auto cfg = load_sim_run_config(a.config, "skillscope sim");
+  if (!cfg) return kExitFailed;
+  auto policy = policy_for(*approach, cfg->skills);
   if (!policy) {
     std::cerr << "skillscope sim: " << policy.error().to_string() << "\n";
     return kExitFailed;
   }
-  const ExperimentParams params;
+  const ExperimentParams& params = cfg->sim.experiment;
   const double d_t = a.d_t_mm / 1000.0;
   if (!a.record_dir.empty()) {
     std::error_code ec;
@@ -64,7 +56,7 @@ int run_sim(const SimArgs& a) {
     auto rho = policy.value()(params);
     std::optional<SimRecorder> rec;
     if (!a.record_dir.empty()) {
-      rec.emplace(a.record_dir + "/" + episode_log_name(spec, rho->name()));
+      rec.emplace(a.record_dir + "/" + episode_log_name(spec, rho->name()), cfg->sim.recorder);
     }
     EpisodeResult r = run_episode(spec, *rho, params, rec ? &*rec : nullptr);
     if (rec && !rec->status().ok()) {
@@ -133,7 +125,8 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--record", a->record_dir,
                     "Write every episode as an SSL log plus ground-truth JSON into this folder");
     cmd->add_flag("--json", a->json, "Print the cell's results as JSON");
-    cmd->add_option("--config", a->config, "Skills configuration (.pbtxt) for the approach: a skill variant");
+    cmd->add_option("--config", a->config, "Configuration (.pbtxt): its skills part tunes the approach (a skill variant), "
+                    "its sim part the simulator");
     cmd->callback([a, &exit_code] { exit_code = run_sim(*a); });
   }
   add_sim_match_command(*sim, exit_code);

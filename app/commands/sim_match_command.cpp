@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "app/commands/commands.h"
+#include "app/commands/sim_run_config.h"
 #include "core/sim/match/match_runner.h"
-#include "core/skills/config_io.h"
 
 namespace skillscope::app {
 
@@ -22,24 +22,18 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
   cmd->add_option("--robots", a->robots, "Robots per team, robot 0 keeps goal")->check(CLI::Range(1, 6));
   cmd->add_option("-o,--output", a->out, "Log to write (gzip when it ends in .gz)")->required();
   cmd->add_option("--truth", a->truth, "Ground-truth JSON to write")->required();
-  cmd->add_option("--config", a->config, "Configuration in protobuf text format (the skills part drives the robots)");
+  cmd->add_option("--config", a->config, "Configuration (.pbtxt): its skills part drives the robots, its sim part the simulator");
   cmd->callback([a, &exit_code] {
-    config::Config cfg;
-    if (!a->config.empty()) {
-      auto loaded = skills::load_config_file(a->config);
-      if (!loaded) {
-        std::cerr << "skillscope sim match: " << loaded.error().to_string() << "\n";
-        exit_code = kExitFailed;
-        return;
-      }
-      cfg = loaded.value();
+    const auto cfg = load_sim_run_config(a->config, "skillscope sim match");
+    if (!cfg) {
+      exit_code = kExitFailed;
+      return;
     }
-    sim::MatchParams p;
+    sim::MatchParams p = cfg->sim.match;
     p.duration = a->duration;
     p.seed = a->seed;
     p.robots_per_team = a->robots;
-    const auto sk = skills::SkillsConfig::from_proto(skills::with_defaults(cfg).skills());
-    auto r = sim::run_match(p, sk, a->out, a->truth);
+    auto r = sim::run_match(p, cfg->skills, a->out, a->truth);
     if (!r) {
       std::cerr << "skillscope sim match: " << r.error().to_string() << "\n";
       exit_code = kExitFailed;

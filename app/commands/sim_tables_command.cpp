@@ -3,9 +3,8 @@
 #include <iostream>
 
 #include "app/commands/commands.h"
+#include "app/commands/sim_run_config.h"
 #include "core/sim/tables.h"
-#include "core/skills/config_io.h"
-#include "skillscope_config.pb.h"
 
 namespace skillscope::app {
 
@@ -22,20 +21,15 @@ void add_sim_table_commands(CLI::App& sim, int& exit_code) {
     cmd->add_option("--seed", *seed, "Seed of the start perturbations and all noise");
     cmd->add_flag("--causes", *causes,
                   "Also print every cell's failures by cause (steals, out of bounds, timeouts)");
-    cmd->add_option("--config", *config, "Skills configuration (.pbtxt) for the approaches: a skill variant");
+    cmd->add_option("--config", *config, "Configuration (.pbtxt): its skills part tunes the approaches (a skill variant), "
+                    "its sim part the simulator");
     cmd->callback([number, episodes, seed, causes, config, &exit_code] {
-      config::Config proto;
-      if (!config->empty()) {
-        auto loaded = skills::load_config_file(*config);
-        if (!loaded) {
-          std::cerr << "skillscope sim table" << number << ": " << loaded.error().to_string() << "\n";
-          exit_code = kExitFailed;
-          return;
-        }
-        proto = *loaded;
+      const auto cfg = load_sim_run_config(*config, "skillscope sim table" + std::to_string(number));
+      if (!cfg) {
+        exit_code = kExitFailed;
+        return;
       }
-      auto t = sim::run_table(number, *episodes, *seed, sim::ExperimentParams{},
-                              skills::SkillsConfig::from_proto(proto.skills()));
+      auto t = sim::run_table(number, *episodes, *seed, cfg->sim.experiment, cfg->skills);
       if (!t) {
         std::cerr << "skillscope sim table" << number << ": " << t.error().to_string() << "\n";
         exit_code = kExitFailed;

@@ -14,6 +14,8 @@ target_sources(skillscope_core PRIVATE
   match/team_controller.cpp
   motion_controller.cpp
   random.cpp
+  sim_config_check.cpp
+  sim_config_io.cpp
   sim_recorder.cpp
   sim_world.cpp
   skill_actor.cpp

@@ -37,7 +37,7 @@ std::optional<Approach> approach_from_name(std::string_view name) {
 Result<PolicyFactory> policy_for(Approach a, const skills::SkillsConfig& skills) {
   if (a == Approach::kKick) {
     return PolicyFactory([](const ExperimentParams& p) -> std::unique_ptr<Actor> {
-      return std::make_unique<KickPolicy>(p.sim);
+      return std::make_unique<KickPolicy>(p.sim, p.kick_policy);
     });
   }
   std::optional<skills::Skill> fixed;

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "core/sim/sim_config.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
@@ -23,15 +24,26 @@ Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                        double margin = 0.02);
 
 struct ApproachParams {
-  double standoff = 0.12;     // m, gap between the face and the ball while lining up
-  double circle_radius = 0.28;// m, centre distance from the ball while going around it
-  double aligned = 0.26;      // rad (15 deg): close enough to the line to drive in
-  double max_step = 1.0;      // rad, how far around the ball one waypoint may reach
-  double push_depth = 0.01;   // m: driving in, the face aims this far into the ball
-  double avoid_margin = 0.03; // m added to two robot radii when going around a robot
-  double kick_heading = 0.05; // rad (3 deg): heading error below which a kick may fire
-  double kick_lateral = 0.01; // m: and the robot centre this close to the kick line
-  double kick_drift = 0.05;   // m/s: and moving sideways slower than this (the ball keeps it)
+  // Defaults: config::ApproachConfig (proto/skillscope_sim.proto), their single source.
+  static const config::ApproachConfig& proto_defaults() { return config::ApproachConfig::default_instance(); }
+  // m, gap between the face and the ball while lining up
+  double standoff = proto_defaults().standoff();
+  // m, centre distance from the ball while going around it
+  double circle_radius = proto_defaults().circle_radius();
+  // rad (15 deg): close enough to the line to drive in
+  double aligned = proto_defaults().aligned_rad();
+  // rad, how far around the ball one waypoint may reach
+  double max_step = proto_defaults().max_step_rad();
+  // m: driving in, the face aims this far into the ball
+  double push_depth = proto_defaults().push_depth();
+  // m added to two robot radii when going around a robot
+  double avoid_margin = proto_defaults().avoid_margin();
+  // rad (3 deg): heading error below which a kick may fire
+  double kick_heading = proto_defaults().kick_heading_rad();
+  // m: and the robot centre this close to the kick line
+  double kick_lateral = proto_defaults().kick_lateral();
+  // m/s: and moving sideways slower than this (the ball keeps it)
+  double kick_drift = proto_defaults().kick_drift();
 };
 
 struct Pose {

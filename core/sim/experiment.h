@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/kick_policy.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_world.h"
 #include "core/sim/taker_actor.h"
 #include "core/sim/teammate_actor.h"
 #include "core/world/field_geometry.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
@@ -30,26 +32,35 @@ inline constexpr RobotRef kRho2{world::TeamColor::kBlue, 1};
 inline constexpr RobotRef kTaker{world::TeamColor::kYellow, 0};
 
 struct ExperimentParams {
+  // Defaults: config::ExperimentConfig (proto/skillscope_sim.proto), their single source.
+  static const config::ExperimentConfig& proto_defaults() { return config::ExperimentConfig::default_instance(); }
   SimParams sim;
   world::FieldGeometry field;  // 9 x 6 m; the ball is out once it crosses the field lines
-  Eigen::Vector2d ball_start{-1.0, 0.0};    // m
-  double rho_distance_exp1 = 0.15;          // m, rho's centre to the ball, facing it (EXP1)
-  double rho_gap_exp2 = 0.005;              // m, ball to rho's face (EXP2)
+  // m
+  Eigen::Vector2d ball_start{proto_defaults().ball_start_x(), proto_defaults().ball_start_y()};
+  // m, rho's centre to the ball, facing it (EXP1)
+  double rho_distance_exp1 = proto_defaults().rho_distance_exp1();
+  double rho_gap_exp2 = proto_defaults().rho_gap_exp2();  // m, ball to rho's face (EXP2)
   // Random start perturbations, uniform in [-x, x] per coordinate.
-  double position_jitter = 0.01;            // m, rho, T and the ball
-  double heading_jitter = 0.035;            // rad (2 deg), rho and T
-  double teammate_jitter = 0.1;             // m, rho2 inside its area
-  double control_dt = 0.01;                 // s: actors run at 100 Hz
-  double timeout = 15.0;                    // s without a result: a failure
-  double steal_time = 1.0;                  // s, paper: T holds the ball this long
-  double steal_tolerance = 0.005;           // m beyond robot radius + ball radius
-  double own_contact_time = 0.1;            // s: rho's face touching its own kick is no touch
-  double min_pass_distance = 0.3;           // m: a kick from nearer to rho2 is a touch, not a pass
-  double receive_bearing = 1.05;            // rad (60 deg): widest touch bearing off rho2's heading
+  double position_jitter = proto_defaults().position_jitter();  // m, rho, T and the ball
+  double heading_jitter = proto_defaults().heading_jitter_rad();  // rad (2 deg), rho and T
+  double teammate_jitter = proto_defaults().teammate_jitter();  // m, rho2 inside its area
+  double control_dt = proto_defaults().control_dt();  // s: actors run at 100 Hz
+  double timeout = proto_defaults().timeout();  // s without a result: a failure
+  double steal_time = proto_defaults().steal_time();  // s, paper: T holds the ball this long
+  // m beyond robot radius + ball radius
+  double steal_tolerance = proto_defaults().steal_tolerance();
+  // s: rho's face touching its own kick is no touch
+  double own_contact_time = proto_defaults().own_contact_time();
+  // m: a kick from nearer to rho2 is a touch, not a pass
+  double min_pass_distance = proto_defaults().min_pass_distance();
+  // rad (60 deg): widest touch bearing off rho2's heading
+  double receive_bearing = proto_defaults().receive_bearing_rad();
   // Ball speed at rho2 of the passes the passer is told to lead rho2 for (the skills'
   // receive_speed): pt is rho2's position plus its velocity times that pass's travel time.
-  double pass_arrival_speed = 2.0;          // m/s
+  double pass_arrival_speed = proto_defaults().pass_arrival_speed();  // m/s
   TakerParams taker;
+  KickPolicyParams kick_policy;             // the baseline passer "kick"
   TeammateParams teammate;                  // rho2 starts at the centre of its area's near edge
 };
 

@@ -7,11 +7,15 @@
 #include "core/sim/actor.h"
 #include "core/sim/ball_approach.h"
 #include "core/sim/sim_config.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct KickPolicyParams {
-  double arrival_speed = 1.5;  // m/s the ball should still have at the target
+  // Defaults: config::KickPolicyConfig (proto/skillscope_sim.proto), their single source.
+  static const config::KickPolicyConfig& proto_defaults() { return config::KickPolicyConfig::default_instance(); }
+  // m/s the ball should still have at the target
+  double arrival_speed = proto_defaults().arrival_speed();
   ApproachParams approach;
 };
 

@@ -11,15 +11,20 @@
 #include "core/common/time.h"
 #include "core/sim/episode_runner.h"
 #include "core/sim/vision_cameras.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct RecorderParams {
+  // Defaults: config::RecorderConfig (proto/skillscope_sim.proto), their single source.
+  static const config::RecorderConfig& proto_defaults() { return config::RecorderConfig::default_instance(); }
   CameraParams cameras;
-  double geometry_period = 3.0;   // s between geometry packets (and one at the start)
-  double referee_period = 0.1;    // s: 10 Hz, plus one at once on every change
+  // s between geometry packets (and one at the start)
+  double geometry_period = proto_defaults().geometry_period();
+  // s: 10 Hz, plus one at once on every change
+  double referee_period = proto_defaults().referee_period();
   // Receiver clock of run time 0 (2026-01-01T00:00:00Z); every episode starts here.
-  Timestamp start = Timestamp::from_seconds(1767225600.0);
+  Timestamp start = Timestamp::from_seconds(proto_defaults().start_unix_s());
   bool gzip = false;
   // Off for runs that write their own ground truth (matches).
   bool write_ground_truth = true;

@@ -6,6 +6,7 @@
 #include "core/sim/actor.h"
 #include "core/sim/ball_approach.h"
 #include "core/sim/sim_config.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
@@ -13,9 +14,14 @@ enum class TakerMode { kDriveToBall, kClearBall };
 const char* taker_mode_name(TakerMode m);
 
 struct TakerParams {
-  double dribbler_range = 0.3;   // m, centre-to-ball distance below which the dribbler runs
-  double clear_kick_speed = 6.5; // m/s, the rules' maximum: the ball should leave the field
-  double side_hysteresis = 0.15; // m, how much cheaper another line must be to switch
+  // Defaults: config::TakerConfig (proto/skillscope_sim.proto), their single source.
+  static const config::TakerConfig& proto_defaults() { return config::TakerConfig::default_instance(); }
+  // m, centre-to-ball distance below which the dribbler runs
+  double dribbler_range = proto_defaults().dribbler_range();
+  // m/s, the rules' maximum: the ball should leave the field
+  double clear_kick_speed = proto_defaults().clear_kick_speed();
+  // m, how much cheaper another line must be to switch
+  double side_hysteresis = proto_defaults().side_hysteresis();
   ApproachParams approach;
 };
 

@@ -7,21 +7,28 @@
 
 #include "core/sim/actor.h"
 #include "core/sim/sim_config.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct TeammateParams {
-  Eigen::Vector2d area_min{0.5, -1.5};  // m, the bounded area rho2 moves in
-  Eigen::Vector2d area_max{2.5, 1.5};
-  double grid_step = 0.25;       // m, candidate points of the area
-  double reevaluate = 0.5;       // s between two choices of the open point
-  double keep_margin = 0.03;     // rad: keep the current point unless another is this much wider
-  double distance_penalty = 0.02;// rad per metre of travel, to prefer nearby points
+  // Defaults: config::TeammateConfig (proto/skillscope_sim.proto), their single source.
+  static const config::TeammateConfig& proto_defaults() { return config::TeammateConfig::default_instance(); }
+  // m, the bounded area rho2 moves in
+  Eigen::Vector2d area_min{proto_defaults().area_min_x(), proto_defaults().area_min_y()};
+  Eigen::Vector2d area_max{proto_defaults().area_max_x(), proto_defaults().area_max_y()};
+  double grid_step = proto_defaults().grid_step();  // m, candidate points of the area
+  double reevaluate = proto_defaults().reevaluate();  // s between two choices of the open point
+  // rad: keep the current point unless another is this much wider
+  double keep_margin = proto_defaults().keep_margin_rad();
+  // rad per metre of travel, to prefer nearby points
+  double distance_penalty = proto_defaults().distance_penalty_rad();
   // A ball is a pass to receive when it moves faster than this toward rho2 on a line
   // passing within `receive_radius` of it.
-  double receive_speed = 0.3;    // m/s
-  double receive_radius = 1.0;   // m
-  double catch_range = 0.3;      // m: a loose ball this near gets the dribbler running
+  double receive_speed = proto_defaults().receive_speed();  // m/s
+  double receive_radius = proto_defaults().receive_radius();  // m
+  // m: a loose ball this near gets the dribbler running
+  double catch_range = proto_defaults().catch_range();
 };
 
 class TeammateActor : public Actor {

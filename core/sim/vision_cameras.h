@@ -12,21 +12,27 @@
 #include "core/sim/random.h"
 #include "core/world/world_frame.h"
 #include "ssl_vision_wrapper.pb.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct CameraParams {
+  // Defaults: config::CameraConfig (proto/skillscope_sim.proto), their single source.
+  static const config::CameraConfig& proto_defaults() { return config::CameraConfig::default_instance(); }
   // Four cameras, one per quadrant, each reaching `overlap` past the centre lines.
-  double overlap = 0.25;                                // m
-  std::array<double, 4> rates = {60.0, 65.0, 70.0, 75.0};  // Hz, one per camera
-  std::array<double, 4> phases = {0.0, 0.0041, 0.0083, 0.0127};  // s, first capture
-  double latency = 0.004;         // s, capture to t_sent (processing)
-  double network_delay = 0.0008;  // s, t_sent to the receiver's timestamp
-  double sigma_position = 0.003;  // m, per coordinate
-  double sigma_orientation = 0.0175;  // rad (1 deg)
-  double miss_probability = 0.03; // per object and frame
-  double height = 4.0;            // m, camera above the field (calibration, pixels)
-  double focal_length = 600.0;    // px
+  double overlap = proto_defaults().overlap();  // m
+  std::array<double, 4> rates = {proto_defaults().rate_0(), proto_defaults().rate_1(),
+                                 proto_defaults().rate_2(), proto_defaults().rate_3()};  // Hz
+  std::array<double, 4> phases = {proto_defaults().phase_0(), proto_defaults().phase_1(),
+                                  // s, first capture
+                                  proto_defaults().phase_2(), proto_defaults().phase_3()};
+  double latency = proto_defaults().latency();  // s, capture to t_sent (processing)
+  double network_delay = proto_defaults().network_delay();  // s, t_sent to the receiver's timestamp
+  double sigma_position = proto_defaults().sigma_position();  // m, per coordinate
+  double sigma_orientation = proto_defaults().sigma_orientation_rad();  // rad (1 deg)
+  double miss_probability = proto_defaults().miss_probability();  // per object and frame
+  double height = proto_defaults().height();  // m, camera above the field (calibration, pixels)
+  double focal_length = proto_defaults().focal_length();  // px
 };
 
 // One camera's frame: its capture time (s since the run started) and the packet.

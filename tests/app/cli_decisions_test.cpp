@@ -162,6 +162,8 @@ TEST(CliConfig, DefaultsPrintEveryParameterAndCheckAcceptsThem) {
   auto d = run_command(bin() + " config --defaults");
   ASSERT_EQ(d.exit_code, 0) << d.err;
   EXPECT_NE(d.out.find("alpha_deg: 40"), std::string::npos);
+  EXPECT_NE(d.out.find("sim {"), std::string::npos);
+  EXPECT_NE(d.out.find("backspin_speed: 2"), std::string::npos);
   const auto path = dir.file("defaults.pbtxt");
   std::ofstream(path) << d.out;
   auto c = run_command(bin() + " config --check " + shell_quote(path));
@@ -179,6 +181,16 @@ TEST(CliConfig, CheckRejectsUnknownFieldsNamingThem) {
   EXPECT_NE(c.err.find(path), std::string::npos);
 }
 
+TEST(CliConfig, CheckRejectsAnOutOfRangeSimFieldNamingIt) {
+  TempDir dir;
+  const auto path = dir.file("bad.pbtxt");
+  std::ofstream(path) << "sim { dribbler { width: -0.01 } }\n";
+  auto c = run_command(bin() + " config --check " + shell_quote(path));
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("sim.dribbler.width"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find(path), std::string::npos);
+}
+
 }  // namespace
 }  // namespace skillscope
 
@@ -193,6 +205,16 @@ TEST(CliConfig, CheckValidatesTheAnalyzersPartToo) {
                                 testing::shell_quote(path));
   EXPECT_EQ(c.exit_code, 1);
   EXPECT_NE(c.err.find("analyzers.kick.end_radius"), std::string::npos) << c.err;
+}
+
+TEST(CliConfig, CheckRejectsAnOutOfRangeSimFieldNamingIt) {
+  TempDir dir;
+  const auto path = dir.file("bad.pbtxt");
+  std::ofstream(path) << "sim { dribbler { width: -0.01 } }\n";
+  auto c = run_command(bin() + " config --check " + shell_quote(path));
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("sim.dribbler.width"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find(path), std::string::npos);
 }
 
 }  // namespace
@@ -214,6 +236,16 @@ TEST(CliDecisions, GrsimRecordingIsThreadCountIndependentAndUsesEverySkill) {
   for (const char* skill : {",K,", ",AnotD,", ",DR,", ",DM,"}) {
     EXPECT_NE(one.out.find(skill), std::string::npos) << skill;
   }
+}
+
+TEST(CliConfig, CheckRejectsAnOutOfRangeSimFieldNamingIt) {
+  TempDir dir;
+  const auto path = dir.file("bad.pbtxt");
+  std::ofstream(path) << "sim { dribbler { width: -0.01 } }\n";
+  auto c = run_command(bin() + " config --check " + shell_quote(path));
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("sim.dribbler.width"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find(path), std::string::npos);
 }
 
 }  // namespace

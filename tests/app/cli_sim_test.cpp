@@ -36,6 +36,29 @@ TEST(CliSim, TableCommandPrintsThePapersLayout) {
   EXPECT_NE(r.out.find("(paper 96)"), std::string::npos);
 }
 
+TEST(CliSim, OutOfRangeSimFieldInTheConfigFailsNamingIt) {
+  testing::TempDir dir;
+  const auto path = dir.file("bad.pbtxt");
+  std::ofstream(path) << "sim { experiment { timeout: -1 } }\n";
+  for (const std::string cmd : {" sim exp1 --dT 260 --episodes 1", " sim table2 --episodes 1",
+                                " sim match --duration 1 -o x.log --truth x.json"}) {
+    auto r = run_command(bin() + cmd + " --config " + shell_quote(path));
+    EXPECT_EQ(r.exit_code, 1) << cmd;
+    EXPECT_NE(r.err.find("sim.experiment.timeout"), std::string::npos) << cmd << ": " << r.err;
+  }
+}
+
+TEST(CliSim, SimFieldInTheConfigChangesTheCell) {
+  testing::TempDir dir;
+  const auto path = dir.file("slow.pbtxt");
+  // A 0.2 s timeout ends every episode before the baseline can pass.
+  std::ofstream(path) << "sim { experiment { timeout: 0.2 } }\n";
+  auto r = run_command(bin() + " sim exp1 --dT 860 --approach kick --episodes 3 --json --config " +
+                       shell_quote(path));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["timeouts"], 3);
+}
+
 TEST(CliSim, MatchWritesALogThatAnalyzeReads) {
   testing::TempDir dir;
   auto r = run_command(bin() + " sim match --duration 8 --seed 3 -o " + shell_quote(dir.file("m.log.gz")) + " --truth " +

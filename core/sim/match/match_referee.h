@@ -11,20 +11,27 @@
 
 #include "core/world/field_geometry.h"
 #include "core/world/world_frame.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct MatchRules {
-  double first_stop = 1.0;        // s of STOP at the start
-  double kickoff_prepare = 2.0;   // s between PREPARE_KICKOFF and NORMAL_START
-  double stop_time = 1.5;         // s of STOP before a free kick or forced restart
-  double goal_stop = 2.5;         // s of STOP after a goal
-  double stall_speed = 0.1;       // m/s; a ball slower than this for stall_time stalls
-  double stall_time = 6.0;        // s
-  double placement_inset = 0.2;   // m inside the lines where a ball that left is placed
+  // Defaults: config::MatchRulesConfig (proto/skillscope_sim.proto), their single source.
+  static const config::MatchRulesConfig& proto_defaults() { return config::MatchRulesConfig::default_instance(); }
+  double first_stop = proto_defaults().first_stop();  // s of STOP at the start
+  // s between PREPARE_KICKOFF and NORMAL_START
+  double kickoff_prepare = proto_defaults().kickoff_prepare();
+  // s of STOP before a free kick or forced restart
+  double stop_time = proto_defaults().stop_time();
+  double goal_stop = proto_defaults().goal_stop();  // s of STOP after a goal
+  // m/s; a ball slower than this for stall_time stalls
+  double stall_speed = proto_defaults().stall_speed();
+  double stall_time = proto_defaults().stall_time();  // s
+  // m inside the lines where a ball that left is placed
+  double placement_inset = proto_defaults().placement_inset();
   // s from the ball leaving the field to the STOP: referees (and auto-referees) see the
   // ball over the line first, so vision shows it before the command changes.
-  double call_delay = 0.3;
+  double call_delay = proto_defaults().call_delay();
 };
 
 enum class MatchPhase { kStop, kPrepareKickoff, kRunning };

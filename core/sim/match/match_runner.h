@@ -9,18 +9,24 @@
 #include "core/sim/match/match_referee.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_recorder.h"
+#include "core/sim/teammate_actor.h"
 #include "core/skills/skills_config.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct MatchParams {
+  // Defaults: config::MatchConfig (proto/skillscope_sim.proto), their single source.
+  static const config::MatchConfig& proto_defaults() { return config::MatchConfig::default_instance(); }
   double duration = 60;        // s of simulated time
   int robots_per_team = 6;     // 1..6; robot 0 keeps goal
   std::uint64_t seed = 1;
-  double control_dt = 1.0 / 60.0;  // s between two commands to the robots
-  double start_jitter = 0.25;      // m each robot starts off its formation spot, per axis
+  double control_dt = proto_defaults().control_dt();  // s between two commands to the robots
+  // m each robot starts off its formation spot, per axis
+  double start_jitter = proto_defaults().start_jitter();
   MatchRules rules;
   SimParams sim;
+  TeammateParams teammate;     // the supporters' (each gets its zone as the area)
   world::FieldGeometry field = world::FieldGeometry::division_b();
   RecorderParams recorder;     // gzip is chosen from the log name (".gz")
 };

@@ -31,7 +31,7 @@ double heading_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
 
 TeamController::TeamController(world::TeamColor team, int robots, const SimParams& sim,
                                const skills::SkillsConfig& skills, const world::FieldGeometry& field,
-                               std::uint64_t seed)
+                               std::uint64_t seed, const TeammateParams& teammate)
     : team_(team), robots_(robots), side_(team == world::TeamColor::kBlue ? 1 : -1), sim_(sim), skills_(skills),
       field_(field) {
   const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
@@ -40,7 +40,7 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
     carriers_[id] = std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
     if (id != kKeeper) {
       const Zone& z = kZones[(id - 1) % 5];
-      TeammateParams tp;
+      TeammateParams tp = teammate;
       const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
       tp.area_min = {std::min(xa, xb), z.y0 * sy};
       tp.area_max = {std::max(xa, xb), z.y1 * sy};

@@ -19,8 +19,9 @@ namespace skillscope::sim {
 
 class TeamController {
  public:
+  // `teammate` tunes the supporters; each gets its own zone as the area.
   TeamController(world::TeamColor team, int robots, const SimParams& sim, const skills::SkillsConfig& skills,
-                 const world::FieldGeometry& field, std::uint64_t seed);
+                 const world::FieldGeometry& field, std::uint64_t seed, const TeammateParams& teammate = {});
 
   // Where each robot starts (kick-off formation in its own half).
   std::vector<std::pair<RobotRef, Eigen::Vector2d>> start_positions() const;

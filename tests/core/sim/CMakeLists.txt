@@ -7,4 +7,5 @@ target_sources(core_tests PRIVATE
   tables_test.cpp
   recorder_test.cpp
   dribbler_test.cpp
-  robot_motion_test.cpp)
+  robot_motion_test.cpp
+  sim_config_test.cpp)

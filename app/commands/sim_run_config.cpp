@@ -1,0 +1,29 @@
+#include "app/commands/sim_run_config.h"
+
+#include <iostream>
+
+#include "core/skills/config_io.h"
+
+namespace skillscope::app {
+
+std::optional<SimRunConfig> load_sim_run_config(const std::string& path, const std::string& command) {
+  SimRunConfig out;
+  if (!path.empty()) {
+    auto loaded = skills::load_config_file(path);
+    if (!loaded) {
+      std::cerr << command << ": " << loaded.error().to_string() << "\n";
+      return std::nullopt;
+    }
+    out.proto = *loaded;
+  }
+  auto sim = sim::sim_settings_from(out.proto.sim(), path.empty() ? "defaults" : path);
+  if (!sim) {
+    std::cerr << command << ": " << sim.error().to_string() << "\n";
+    return std::nullopt;
+  }
+  out.skills = skills::SkillsConfig::from_proto(out.proto.skills());
+  out.sim = std::move(sim.value());
+  return out;
+}
+
+}  // namespace skillscope::app
