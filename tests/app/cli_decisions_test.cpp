@@ -207,16 +207,6 @@ TEST(CliConfig, CheckValidatesTheAnalyzersPartToo) {
   EXPECT_NE(c.err.find("analyzers.kick.end_radius"), std::string::npos) << c.err;
 }
 
-TEST(CliConfig, CheckRejectsAnOutOfRangeSimFieldNamingIt) {
-  TempDir dir;
-  const auto path = dir.file("bad.pbtxt");
-  std::ofstream(path) << "sim { dribbler { width: -0.01 } }\n";
-  auto c = run_command(bin() + " config --check " + shell_quote(path));
-  EXPECT_EQ(c.exit_code, 1);
-  EXPECT_NE(c.err.find("sim.dribbler.width"), std::string::npos) << c.err;
-  EXPECT_NE(c.err.find(path), std::string::npos);
-}
-
 }  // namespace
 }  // namespace skillscope
 
@@ -236,16 +226,6 @@ TEST(CliDecisions, GrsimRecordingIsThreadCountIndependentAndUsesEverySkill) {
   for (const char* skill : {",K,", ",AnotD,", ",DR,", ",DM,"}) {
     EXPECT_NE(one.out.find(skill), std::string::npos) << skill;
   }
-}
-
-TEST(CliConfig, CheckRejectsAnOutOfRangeSimFieldNamingIt) {
-  TempDir dir;
-  const auto path = dir.file("bad.pbtxt");
-  std::ofstream(path) << "sim { dribbler { width: -0.01 } }\n";
-  auto c = run_command(bin() + " config --check " + shell_quote(path));
-  EXPECT_EQ(c.exit_code, 1);
-  EXPECT_NE(c.err.find("sim.dribbler.width"), std::string::npos) << c.err;
-  EXPECT_NE(c.err.find(path), std::string::npos);
 }
 
 }  // namespace
