@@ -6,11 +6,12 @@
 
 namespace skillscope::sim {
 
+// A robot's limits of the moment (SimWorld fills them from RobotParams).
 struct MotionLimits {
-  double v_max = 3.0;       // m/s
-  double a_max = 3.0;       // m/s^2
-  double omega_max = 10.0;  // rad/s
-  double alpha_max = 40.0;  // rad/s^2
+  double v_max = 0;      // m/s
+  double a_max = 0;      // m/s^2
+  double omega_max = 0;  // rad/s
+  double alpha_max = 0;  // rad/s^2
 };
 
 struct VelocityCommand {

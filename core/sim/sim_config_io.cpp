@@ -162,7 +162,15 @@ MatchParams match_params_from(const config::SimConfig& cfg) {
   p.start_jitter = cfg.match().start_jitter();
   p.rules = match_rules_from(cfg.match().rules());
   p.sim = sim_params_from(cfg);
-  p.teammate = teammate_params_from(cfg.teammate());
+  p.team.carrier_hysteresis = cfg.match().carrier_hysteresis();
+  p.team.support_clearance = cfg.match().support_clearance();
+  p.team.teammate = teammate_params_from(cfg.teammate());
+  const auto& t = cfg.match().truth();
+  p.maneuver.reach = t.reach();
+  p.maneuver.slow = t.slow();
+  p.maneuver.gap = t.gap();
+  p.maneuver.kick_at_once = t.kick_at_once();
+  p.maneuver.min_skill_time = t.min_skill_time();
   p.recorder = recorder_params_from(cfg.recorder());
   return p;
 }

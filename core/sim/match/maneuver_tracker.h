@@ -13,6 +13,7 @@
 #include "core/sim/actor.h"
 #include "core/sim/sim_world.h"
 #include "core/world/world_frame.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
@@ -20,11 +21,14 @@ struct ManeuverParams {
   // A robot running a dribbling skill or K handles the ball while it is on its dribbler;
   // one running A-not-D, which works the ball without touching it, while the ball lies
   // within `reach` of its centre and moves slower than `slow` relative to it.
-  double reach = 0.25;           // m
-  double slow = 0.5;             // m/s
-  double gap = 0.1;              // s without handling that ends a stretch
-  double kick_at_once = 0.3;     // s: a kick this soon after taking the ball is K (the paper's "kick")
-  double min_skill_time = 0.1;   // s a maneuvering skill must have run to count
+  // Defaults: config::ManeuverConfig (proto/skillscope_sim.proto), their single source.
+  static const config::ManeuverConfig& proto_defaults() { return config::ManeuverConfig::default_instance(); }
+  double reach = proto_defaults().reach();  // m
+  double slow = proto_defaults().slow();    // m/s
+  double gap = proto_defaults().gap();      // s without handling that ends a stretch
+  // s: a kick this soon after taking the ball is K (the paper's "kick")
+  double kick_at_once = proto_defaults().kick_at_once();
+  double min_skill_time = proto_defaults().min_skill_time();  // s a maneuvering skill must have run
 };
 
 class ManeuverTracker {

@@ -25,7 +25,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
   std::vector<TeamController> teams;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
-    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, p.teammate);
+    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, p.team);
   }
   // The seed moves every robot a little from its formation spot, so that matches differ.
   Random start_rng = Random::stream(p.seed, 0, 999);
@@ -46,7 +46,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   rp.write_ground_truth = false;  // the match writes its own
   SimRecorder recorder(log_path, rp);
   if (auto s = recorder.begin(world, p.seed, 0); !s) return s.error();
-  MatchTruth truth;
+  MatchTruth truth(p.maneuver);
 
   const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
   double t = 0;

@@ -9,7 +9,8 @@
 #include "core/sim/match/match_referee.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_recorder.h"
-#include "core/sim/teammate_actor.h"
+#include "core/sim/match/maneuver_tracker.h"
+#include "core/sim/match/team_controller.h"
 #include "core/skills/skills_config.h"
 #include "skillscope_sim.pb.h"
 
@@ -26,7 +27,8 @@ struct MatchParams {
   double start_jitter = proto_defaults().start_jitter();
   MatchRules rules;
   SimParams sim;
-  TeammateParams teammate;     // the supporters' (each gets its zone as the area)
+  TeamParams team;             // carrier hand-over, supporters
+  ManeuverParams maneuver;     // the ground truth's executed skills
   world::FieldGeometry field = world::FieldGeometry::division_b();
   RecorderParams recorder;     // gzip is chosen from the log name (".gz")
 };

@@ -27,6 +27,7 @@ struct TruthKick {
 
 class MatchTruth {
  public:
+  explicit MatchTruth(const ManeuverParams& maneuvers = {}) : maneuvers_(maneuvers) {}
   // `ball`: where the ball is after the step that produced the events.
   void on_events(const std::vector<BallEvent>& events, const Eigen::Vector2d& ball);
   void on_calls(const std::vector<RefereeCall>& calls);

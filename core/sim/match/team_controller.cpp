@@ -31,16 +31,16 @@ double heading_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
 
 TeamController::TeamController(world::TeamColor team, int robots, const SimParams& sim,
                                const skills::SkillsConfig& skills, const world::FieldGeometry& field,
-                               std::uint64_t seed, const TeammateParams& teammate)
+                               std::uint64_t seed, const TeamParams& params)
     : team_(team), robots_(robots), side_(team == world::TeamColor::kBlue ? 1 : -1), sim_(sim), skills_(skills),
-      field_(field) {
+      field_(field), params_(params) {
   const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
   for (int i = 0; i < robots; ++i) {
     const auto id = static_cast<std::uint32_t>(i);
     carriers_[id] = std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
     if (id != kKeeper) {
       const Zone& z = kZones[(id - 1) % 5];
-      TeammateParams tp = teammate;
+      TeammateParams tp = params.teammate;
       const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
       tp.area_min = {std::min(xa, xb), z.y0 * sy};
       tp.area_max = {std::max(xa, xb), z.y1 * sy};
@@ -103,7 +103,7 @@ std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const wor
   const bool keeper_zone = std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
   for (const auto* r : mine) {
     if (r->id == kKeeper && !keeper_zone) continue;
-    const double d = (r->pos - ball).norm() - (last_carrier_ && *last_carrier_ == r->id ? kCarrierHysteresis : 0.0);
+    const double d = (r->pos - ball).norm() - (last_carrier_ && *last_carrier_ == r->id ? params_.carrier_hysteresis : 0.0);
     if (d < best) {
       best = d;
       carrier = r;
@@ -131,9 +131,9 @@ std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const wor
       c = supporters_.at(r->id)->act(ctx);
       if (c.label.empty()) c.label = "support";
       // Getting open leaves the ball to the carrier (receiving a pass goes to it).
-      if (c.label == "get_open" && (c.target_pos - ball).norm() < kSupportClearance) {
+      if (c.label == "get_open" && (c.target_pos - ball).norm() < params_.support_clearance) {
         const Eigen::Vector2d away = c.target_pos - ball;
-        c.target_pos = ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * kSupportClearance;
+        c.target_pos = ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * params_.support_clearance;
       }
     }
     out.emplace_back(ref, c);

@@ -17,11 +17,20 @@
 
 namespace skillscope::sim {
 
+// How a team shares the ball among its robots.
+struct TeamParams {
+  // Defaults: config::MatchConfig (proto/skillscope_sim.proto), their single source.
+  static const config::MatchConfig& proto_defaults() { return config::MatchConfig::default_instance(); }
+  // m closer another robot must be to take over as the carrier
+  double carrier_hysteresis = proto_defaults().carrier_hysteresis();
+  double support_clearance = proto_defaults().support_clearance();  // m a supporter keeps from the ball
+  TeammateParams teammate;  // the supporters' (each gets its zone as the area)
+};
+
 class TeamController {
  public:
-  // `teammate` tunes the supporters; each gets its own zone as the area.
   TeamController(world::TeamColor team, int robots, const SimParams& sim, const skills::SkillsConfig& skills,
-                 const world::FieldGeometry& field, std::uint64_t seed, const TeammateParams& teammate = {});
+                 const world::FieldGeometry& field, std::uint64_t seed, const TeamParams& params = {});
 
   // Where each robot starts (kick-off formation in its own half).
   std::vector<std::pair<RobotRef, Eigen::Vector2d>> start_positions() const;
@@ -45,8 +54,7 @@ class TeamController {
   std::map<std::uint32_t, std::unique_ptr<TeammateActor>> supporters_;
   std::map<std::uint32_t, Random> rngs_;
   std::optional<std::uint32_t> last_carrier_;
-  static constexpr double kCarrierHysteresis = 0.15;  // m closer another robot must be to take over
-  static constexpr double kSupportClearance = 0.5;    // m a supporter getting open keeps from the ball
+  TeamParams params_;
 };
 
 }  // namespace skillscope::sim

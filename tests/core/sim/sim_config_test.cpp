@@ -129,7 +129,14 @@ void expect_tuned_match(const MatchParams& m) {
   ExperimentParams p;
   p.sim = m.sim;
   expect_tuned_experiment(p);
-  EXPECT_EQ(m.teammate.grid_step, 0.25);
+  EXPECT_EQ(m.team.teammate.grid_step, 0.25);
+  EXPECT_EQ(m.team.carrier_hysteresis, 0.15);  // were TeamController constants
+  EXPECT_EQ(m.team.support_clearance, 0.5);
+  EXPECT_EQ(m.maneuver.reach, 0.25);  // ManeuverParams
+  EXPECT_EQ(m.maneuver.slow, 0.5);
+  EXPECT_EQ(m.maneuver.gap, 0.1);
+  EXPECT_EQ(m.maneuver.kick_at_once, 0.3);
+  EXPECT_EQ(m.maneuver.min_skill_time, 0.1);
   EXPECT_EQ(m.duration, 60);
   EXPECT_EQ(m.seed, 1u);
 }
@@ -165,7 +172,7 @@ TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
   EXPECT_EQ(s->experiment.taker.approach.standoff, 0.2);
   EXPECT_EQ(s->experiment.kick_policy.approach.standoff, 0.12);
   EXPECT_EQ(s->experiment.teammate.grid_step, 0.5);
-  EXPECT_EQ(s->match.teammate.grid_step, 0.5);
+  EXPECT_EQ(s->match.team.teammate.grid_step, 0.5);
   EXPECT_EQ(s->recorder.cameras.rates[2], 50.0);
   EXPECT_EQ(s->match.recorder.cameras.rates[2], 50.0);
   EXPECT_EQ(s->match.rules.stall_time, 4.0);
