@@ -166,11 +166,15 @@ MatchParams match_params_from(const config::SimConfig& cfg) {
   p.team.support_clearance = cfg.match().support_clearance();
   p.team.teammate = teammate_params_from(cfg.teammate());
   const auto& t = cfg.match().truth();
-  p.maneuver.reach = t.reach();
-  p.maneuver.slow = t.slow();
-  p.maneuver.gap = t.gap();
-  p.maneuver.kick_at_once = t.kick_at_once();
-  p.maneuver.min_skill_time = t.min_skill_time();
+  p.truth.maneuvers.reach = t.reach();
+  p.truth.maneuvers.slow = t.slow();
+  p.truth.maneuvers.gap = t.gap();
+  p.truth.maneuvers.kick_at_once = t.kick_at_once();
+  p.truth.maneuvers.min_skill_time = t.min_skill_time();
+  p.truth.kicker_grace = t.kicker_grace();
+  p.truth.steal_window = t.steal_window();
+  p.truth.deflect_window = t.deflect_window();
+  p.start_heading_jitter = cfg.match().start_heading_jitter_rad();
   p.recorder = recorder_params_from(cfg.recorder());
   return p;
 }

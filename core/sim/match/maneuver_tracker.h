@@ -21,8 +21,8 @@ struct ManeuverParams {
   // A robot running a dribbling skill or K handles the ball while it is on its dribbler;
   // one running A-not-D, which works the ball without touching it, while the ball lies
   // within `reach` of its centre and moves slower than `slow` relative to it.
-  // Defaults: config::ManeuverConfig (proto/skillscope_sim.proto), their single source.
-  static const config::ManeuverConfig& proto_defaults() { return config::ManeuverConfig::default_instance(); }
+  // Defaults: config::MatchTruthConfig (proto/skillscope_sim.proto), their single source.
+  static const config::MatchTruthConfig& proto_defaults() { return config::MatchTruthConfig::default_instance(); }
   double reach = proto_defaults().reach();  // m
   double slow = proto_defaults().slow();    // m/s
   double gap = proto_defaults().gap();      // s without handling that ends a stretch

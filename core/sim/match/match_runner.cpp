@@ -34,7 +34,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
       const Eigen::Vector2d jitter(start_rng.uniform(-p.start_jitter, p.start_jitter),
                                    start_rng.uniform(-p.start_jitter, p.start_jitter));
       const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846) +
-                             start_rng.uniform(-0.5, 0.5);
+                             start_rng.uniform(-p.start_heading_jitter, p.start_heading_jitter);
       world.add_robot(ref, pos + jitter, heading);
     }
   }
@@ -46,7 +46,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   rp.write_ground_truth = false;  // the match writes its own
   SimRecorder recorder(log_path, rp);
   if (auto s = recorder.begin(world, p.seed, 0); !s) return s.error();
-  MatchTruth truth(p.maneuver);
+  MatchTruth truth(p.truth);
 
   const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
   double t = 0;

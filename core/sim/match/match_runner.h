@@ -9,7 +9,7 @@
 #include "core/sim/match/match_referee.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_recorder.h"
-#include "core/sim/match/maneuver_tracker.h"
+#include "core/sim/match/match_truth_params.h"
 #include "core/sim/match/team_controller.h"
 #include "core/skills/skills_config.h"
 #include "skillscope_sim.pb.h"
@@ -25,10 +25,11 @@ struct MatchParams {
   double control_dt = proto_defaults().control_dt();  // s between two commands to the robots
   // m each robot starts off its formation spot, per axis
   double start_jitter = proto_defaults().start_jitter();
+  double start_heading_jitter = proto_defaults().start_heading_jitter_rad();  // rad, either way
   MatchRules rules;
   SimParams sim;
   TeamParams team;             // carrier hand-over, supporters
-  ManeuverParams maneuver;     // the ground truth's executed skills
+  TruthParams truth;           // the ground truth's executed skills and outcome windows
   world::FieldGeometry field = world::FieldGeometry::division_b();
   RecorderParams recorder;     // gzip is chosen from the log name (".gz")
 };

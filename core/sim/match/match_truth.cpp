@@ -4,9 +4,6 @@
 
 namespace skillscope::sim {
 namespace {
-constexpr double kKickerGrace = 0.4;   // s during which the kicker's own touches do not count
-constexpr double kStealWindow = 0.5;   // s: taking a ball this soon after the other team dribbled it
-constexpr double kDeflectWindow = 1.0; // s: a goal this soon after a touch of a kicked ball counts for the kick
 }
 
 void MatchTruth::resolve(const std::string& outcome, std::optional<RobotRef> who, double t) {
@@ -41,13 +38,13 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
     if (open_) {
       const TruthKick& k = kicks_[*open_];
       const bool kicker = e.robot == k.kicker;
-      if (!kicker || e.time - k.time > kKickerGrace) {
+      if (!kicker || e.time - k.time > p_.kicker_grace) {
         resolve(kicker ? "other" : (e.robot.team == k.kicker.team ? "completed" : "intercepted"), e.robot, e.time);
       }
     }
     if (e.kind == BallEventKind::kDribbleStart || e.kind == BallEventKind::kKick) deflected_.reset();
     if (e.kind == BallEventKind::kDribbleStart) {
-      if (dribbling_ && dribbling_->team != e.robot.team && e.time - dribble_end_ < kStealWindow) {
+      if (dribbling_ && dribbling_->team != e.robot.team && e.time - dribble_end_ < p_.steal_window) {
         steals_.push_back({e.time, e.robot, dribbling_->team});
       }
       dribbling_ = e.robot;
@@ -61,7 +58,7 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
 void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   for (const auto& c : calls) {
     calls_.push_back(c);
-    if (c.kind == RefereeCall::Kind::kGoal && !open_ && deflected_ && c.time - kicks_[*deflected_].end_time <= kDeflectWindow) {
+    if (c.kind == RefereeCall::Kind::kGoal && !open_ && deflected_ && c.time - kicks_[*deflected_].end_time <= p_.deflect_window) {
       // The shot was only deflected (a keeper's touch) and went in: a goal for the kick.
       TruthKick& k = kicks_[*deflected_];
       k.outcome = c.team && *c.team != k.kicker.team ? "own_goal" : "goal";

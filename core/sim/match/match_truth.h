@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/sim/match/maneuver_tracker.h"
+#include "core/sim/match/match_truth_params.h"
 #include "core/sim/match/match_referee.h"
 #include "core/sim/sim_world.h"
 
@@ -27,7 +28,7 @@ struct TruthKick {
 
 class MatchTruth {
  public:
-  explicit MatchTruth(const ManeuverParams& maneuvers = {}) : maneuvers_(maneuvers) {}
+  explicit MatchTruth(const TruthParams& p = {}) : p_(p), maneuvers_(p.maneuvers) {}
   // `ball`: where the ball is after the step that produced the events.
   void on_events(const std::vector<BallEvent>& events, const Eigen::Vector2d& ball);
   void on_calls(const std::vector<RefereeCall>& calls);
@@ -67,6 +68,7 @@ class MatchTruth {
   };
   std::vector<Segment> segments_;                // finished, in start order
   std::map<RobotRef, Segment> open_segments_;    // per robot
+  TruthParams p_;
   ManeuverTracker maneuvers_;
 };
 

@@ -132,11 +132,15 @@ void expect_tuned_match(const MatchParams& m) {
   EXPECT_EQ(m.team.teammate.grid_step, 0.25);
   EXPECT_EQ(m.team.carrier_hysteresis, 0.15);  // were TeamController constants
   EXPECT_EQ(m.team.support_clearance, 0.5);
-  EXPECT_EQ(m.maneuver.reach, 0.25);  // ManeuverParams
-  EXPECT_EQ(m.maneuver.slow, 0.5);
-  EXPECT_EQ(m.maneuver.gap, 0.1);
-  EXPECT_EQ(m.maneuver.kick_at_once, 0.3);
-  EXPECT_EQ(m.maneuver.min_skill_time, 0.1);
+  EXPECT_EQ(m.truth.maneuvers.reach, 0.25);  // ManeuverParams
+  EXPECT_EQ(m.truth.maneuvers.slow, 0.5);
+  EXPECT_EQ(m.truth.maneuvers.gap, 0.1);
+  EXPECT_EQ(m.truth.maneuvers.kick_at_once, 0.3);
+  EXPECT_EQ(m.truth.maneuvers.min_skill_time, 0.1);
+  EXPECT_EQ(m.truth.kicker_grace, 0.4);  // were MatchTruth constants
+  EXPECT_EQ(m.truth.steal_window, 0.5);
+  EXPECT_EQ(m.truth.deflect_window, 1.0);
+  EXPECT_EQ(m.start_heading_jitter, 0.5);  // was a literal in run_match
   EXPECT_EQ(m.duration, 60);
   EXPECT_EQ(m.seed, 1u);
 }
