@@ -25,7 +25,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
   std::vector<TeamController> teams;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
-    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed);
+    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, p.team);
   }
   // The seed moves every robot a little from its formation spot, so that matches differ.
   Random start_rng = Random::stream(p.seed, 0, 999);
@@ -34,7 +34,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
       const Eigen::Vector2d jitter(start_rng.uniform(-p.start_jitter, p.start_jitter),
                                    start_rng.uniform(-p.start_jitter, p.start_jitter));
       const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846) +
-                             start_rng.uniform(-0.5, 0.5);
+                             start_rng.uniform(-p.start_heading_jitter, p.start_heading_jitter);
       world.add_robot(ref, pos + jitter, heading);
     }
   }
@@ -46,7 +46,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   rp.write_ground_truth = false;  // the match writes its own
   SimRecorder recorder(log_path, rp);
   if (auto s = recorder.begin(world, p.seed, 0); !s) return s.error();
-  MatchTruth truth;
+  MatchTruth truth(p.truth);
 
   const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
   double t = 0;

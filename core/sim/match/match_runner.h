@@ -9,18 +9,27 @@
 #include "core/sim/match/match_referee.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_recorder.h"
+#include "core/sim/match/match_truth_params.h"
+#include "core/sim/match/team_controller.h"
 #include "core/skills/skills_config.h"
+#include "skillscope_sim.pb.h"
 
 namespace skillscope::sim {
 
 struct MatchParams {
+  // Defaults: config::MatchConfig (proto/skillscope_sim.proto), their single source.
+  static const config::MatchConfig& proto_defaults() { return config::MatchConfig::default_instance(); }
   double duration = 60;        // s of simulated time
   int robots_per_team = 6;     // 1..6; robot 0 keeps goal
   std::uint64_t seed = 1;
-  double control_dt = 1.0 / 60.0;  // s between two commands to the robots
-  double start_jitter = 0.25;      // m each robot starts off its formation spot, per axis
+  double control_dt = proto_defaults().control_dt();  // s between two commands to the robots
+  // m each robot starts off its formation spot, per axis
+  double start_jitter = proto_defaults().start_jitter();
+  double start_heading_jitter = proto_defaults().start_heading_jitter_rad();  // rad, either way
   MatchRules rules;
   SimParams sim;
+  TeamParams team;             // carrier hand-over, supporters
+  TruthParams truth;           // the ground truth's executed skills and outcome windows
   world::FieldGeometry field = world::FieldGeometry::division_b();
   RecorderParams recorder;     // gzip is chosen from the log name (".gz")
 };
