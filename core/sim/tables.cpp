@@ -55,7 +55,7 @@ Result<Table> run_table(int number, int episodes, std::uint64_t seed, const Expe
   for (std::size_t i = 0; i < 4; ++i) {
     auto policy = policy_for(approaches[i], skills);
     if (!policy) return policy.error();
-    TableRow row{approaches[i], {}, i < 3 ? paper[i] : std::vector<int>{}};
+    TableRow row{approaches[i], {}, i < 3 ? paper[i] : std::vector<int>{}, {}, {}, {}};
     for (const auto& c : t.cells) {
       const CellResult cell = run_cell(c.experiment, c.opponent, c.d_t, episodes, seed, *policy, p);
       row.successes.push_back(cell.successes);
