@@ -18,6 +18,12 @@ constexpr double kAwaitKick = 0.5;       // s a closed episode waits for its kic
 constexpr double kAwaitPass = 10.0;      // s a kicked episode waits for its pass outcome
 }  // namespace
 
+bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball, const ObservedSkillConfig& c) {
+  const Eigen::Vector2d rel = ball - r.pos;
+  if (rel.norm() > c.contact_distance) return false;
+  return std::abs(wrap(std::atan2(rel.y(), rel.x()) - r.heading)) <= c.contact_angle;
+}
+
 ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const ObservedSkillConfig& c) {
   const double duration = (e.end - e.control_start).to_seconds();
   const bool kicked = e.end_reason == EpisodeEnd::kKicked;
@@ -62,8 +68,7 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
     if (r) {
       const world::RobotState& rs = **r;
       const Eigen::Vector2d rel = f.ball->pos - rs.pos;
-      const double bearing = wrap(std::atan2(rel.y(), rel.x()) - rs.heading);
-      const bool contact = rel.norm() <= cfg_.contact_distance && std::abs(bearing) <= cfg_.contact_angle;
+      const bool contact = ball_on_dribbler(rs, f.ball->pos, cfg_);
       const bool in_hand = contact || f.ball->vel.norm() <= cfg_.loose_ball_speed;
       if (!o.controlled && in_hand) {
         o.controlled = true;

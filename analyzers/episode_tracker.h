@@ -16,6 +16,10 @@ namespace skillscope::analyzers {
 // hindsight target), or leaves them empty.
 using EpisodeEvaluator = std::function<void(const world::WorldFrame&, PossessionEpisode&)>;
 
+// The ball sits on r's dribbler: centre within contact_distance and within contact_angle
+// of the heading.
+bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball, const ObservedSkillConfig& c);
+
 class EpisodeTracker {
  public:
   EpisodeTracker(const ObservedSkillConfig& config, EpisodeEvaluator evaluator = {})

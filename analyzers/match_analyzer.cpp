@@ -24,14 +24,10 @@ std::optional<RobotRef> on_dribbler(const world::WorldFrame& f, const ObservedSk
   std::optional<RobotRef> best;
   double best_d = c.contact_distance;
   for (const auto& r : f.robots) {
-    const Eigen::Vector2d rel = f.ball->pos - r.pos;
-    const double d = rel.norm();
-    if (d > c.contact_distance) continue;
-    const double bearing = std::remainder(std::atan2(rel.y(), rel.x()) - r.heading, 2 * 3.14159265358979323846);
-    if (std::abs(bearing) > c.contact_angle) continue;
+    if (!ball_on_dribbler(r, f.ball->pos, c)) continue;
     const RobotRef ref{r.team, r.id};
     if (current && *current == ref) return current;
-    if (d <= best_d) {
+    if (const double d = (f.ball->pos - r.pos).norm(); d <= best_d) {
       best = ref;
       best_d = d;
     }
