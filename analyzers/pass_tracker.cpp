@@ -25,6 +25,12 @@ bool aims_at_goal(const Eigen::Vector2d& p, double dir, int side, const world::F
   return std::abs(y) <= f.goal_width / 2 + margin;
 }
 
+// The outcome of a pass that `who` got: the kicker's own touch is "other".
+PassOutcome reception_outcome(const RobotRef& who, const RobotRef& kicker) {
+  if (who == kicker) return PassOutcome::kOther;
+  return who.team == kicker.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted;
+}
+
 }  // namespace
 
 // A teammate ahead of the kick and close to its line is the likely receiver.
@@ -45,12 +51,8 @@ void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, c
     // Another robot kicked the ball in flight: it received the pass (a one-touch pass can
     // turn the ball before its velocity shows a reception near the robot).
     const RobotRef prev = active_->pass.kick.kicker;
-    if (kick.kicker == prev) {
-      finish(PassOutcome::kOther, std::nullopt, kick.time, kick.position);
-    } else {
-      finish(kick.kicker.team == prev.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted, kick.kicker,
-             kick.time, kick.position);
-    }
+    const std::optional<RobotRef> receiver = kick.kicker == prev ? std::nullopt : std::optional<RobotRef>(kick.kicker);
+    finish(reception_outcome(kick.kicker, prev), receiver, kick.time, kick.position);
   }
   Active a;
   a.pass.kick = kick;
@@ -148,9 +150,7 @@ void PassTracker::update(const world::WorldFrame& f) {
     const bool changed = vel.norm() < cfg_.receive_slowdown * in.norm() || turn > cfg_.receive_turn ||
                          vel.norm() < cfg_.stop_speed;
     if (d <= cfg_.receive_radius + 0.05 && changed) {
-      PassOutcome o = PassOutcome::kOther;  // the kicker touched it again
-      if (!(who == kicker)) o = who.team == kicker.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted;
-      return finish(o, who, f.time, ball);
+      return finish(reception_outcome(who, kicker), who, f.time, ball);
     }
     if (d > cfg_.receive_radius + 0.05) a.candidate.reset();  // it ran past unchanged
   }
