@@ -69,7 +69,9 @@ TakerParams taker_params_from(const config::TakerConfig& m) {
   TakerParams t;
   t.dribbler_range = m.dribbler_range();
   t.clear_kick_speed = m.clear_kick_speed();
-  t.side_hysteresis = m.side_hysteresis();
+  t.clear_press_distance = m.clear_press_distance();
+  t.clear_reach = m.clear_reach();
+  t.clear_glance = m.clear_glance_rad();
   t.approach = approach_params_from(m.approach());
   return t;
 }

@@ -9,10 +9,51 @@
 namespace skillscope::sim {
 namespace {
 double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
+
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
 }  // namespace
 
 const char* taker_mode_name(TakerMode m) {
   return m == TakerMode::kDriveToBall ? "drive_to_ball" : "clear_ball";
+}
+
+ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
+                     std::span<const Eigen::Vector2d> others, const SimParams& sim,
+                     double glance) {
+  ClearView v;
+  const Eigen::Vector2d to_ball = ball - self;
+  if (to_ball.norm() > 1e-9) v.dir = to_ball.normalized();
+  v.strike = ball - v.dir * contact_distance(sim.robot, sim.ball);
+  v.reachable = true;
+  v.clears = true;
+  const double bodies = 2 * sim.robot.radius;                 // centre to centre, touching
+  const double meets = sim.robot.radius + sim.ball.radius;     // robot centre to ball centre
+  const double head_on = std::cos(glance);
+  for (const Eigen::Vector2d& o : others) {
+    // The drive to the ball comes closer to `o` than touching it, and closer than now (a
+    // taker already leaning on a robot may move along or away from it).
+    const double path = segment_distance(o, self, v.strike);
+    if (path < bodies && path < (self - o).norm() - 1e-6) v.reachable = false;
+    // Where the kicked ball first meets o's disc, and the cosine of its incidence there.
+    const Eigen::Vector2d rel = ball - o;
+    double incidence_cos;
+    if (rel.norm() <= meets) {
+      incidence_cos = -v.dir.dot(rel.normalized());  // touching o already (on its dribbler)
+    } else {
+      const double b = rel.dot(v.dir);
+      const double disc = b * b - (rel.squaredNorm() - meets * meets);
+      if (b >= 0 || disc < 0) continue;  // moving away from o, or passing it by
+      const double t = -b - std::sqrt(disc);
+      incidence_cos = -v.dir.dot((rel + t * v.dir) / meets);
+    }
+    if (incidence_cos > head_on) v.clears = false;
+  }
+  return v;
 }
 
 RobotCommand TakerActor::act(const ActorContext& ctx) {
@@ -39,39 +80,35 @@ RobotCommand TakerActor::drive_to_ball(const ActorContext& ctx, const Eigen::Vec
   return c;
 }
 
-RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) {
-  // Kick straight toward one of the four field lines: the one whose kicking spot (beside
-  // the ball, usually to the right or left of the marked robot) the taker reaches at the
-  // least cost, counting the ball's distance to the line at half weight; switch only when
-  // another is clearly cheaper, so that the taker does not dither.
-  const world::FieldGeometry& f = ctx.frame.field;
-  const Eigen::Vector2d dirs[4] = {{0, 1}, {0, -1}, {1, 0}, {-1, 0}};
-  const double to_line[4] = {f.width / 2 - ball.y(), f.width / 2 + ball.y(),
-                             f.length / 2 - ball.x(), f.length / 2 + ball.x()};
-  const double behind = contact_distance(sim_.robot, sim_.ball) + p_.approach.standoff;
-  auto cost = [&](int i) {
-    return (ctx.self.pos - (ball - dirs[i] * behind)).norm() + 0.5 * std::max(0.0, to_line[i]);
-  };
-  int best = 0;
-  for (int i = 1; i < 4; ++i) {
-    if (cost(i) < cost(best)) best = i;
-  }
-  if (side_ < 0 || cost(best) + p_.side_hysteresis < cost(side_)) side_ = best;
-  const Eigen::Vector2d dir = dirs[side_];
-
-  const Pose pose =
-      approach_ball(ctx.self.pos, ctx.self.heading, ctx.self.vel, ball, dir, sim_, p_.approach);
-  // Go around the other robots on the way (the ball's approach handles the ball).
+RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) const {
+  // Section 4.2: "T would stay on facing direction until rho rotated to a side and then T
+  // would kick it away". T faces the ball from where it stands; while the ball is
+  // shielded (behind a robot's body, or a kick would drive it into one) it waits close by
+  // on its own side; once the ball is exposed within reach it drives through it, the
+  // kicker armed, and the ball leaves along T's line at the rules' maximum speed.
   std::vector<Eigen::Vector2d> others;
   for (const auto& r : ctx.frame.robots) {
     if (!(r.team == ctx.self.team && r.id == ctx.self.id)) others.push_back(r.pos);
   }
+  const ClearView v = clear_view(ctx.self.pos, ball, others, sim_, p_.clear_glance);
   RobotCommand c;
   c.label = "clear_ball";
-  c.target_pos =
-      detour(ctx.self.pos, pose.pos, others, 2 * sim_.robot.radius + p_.approach.avoid_margin);
-  c.target_heading = pose.heading;
-  if (pose.kick_ready) c.kick_speed = p_.clear_kick_speed;
+  c.target_heading = angle_of(v.dir);
+  if (v.exposed() && (ball - ctx.self.pos).norm() <= p_.clear_reach) {
+    c.target_pos = ball - v.dir * (contact_distance(sim_.robot, sim_.ball) - p_.approach.push_depth);
+    c.kick_speed = p_.clear_kick_speed;
+    return c;
+  }
+  // Wait press_distance from the ball on T's side of it, and off every robot's body: a
+  // robot shielding the ball keeps T beside it, on the side T came from.
+  const double keep = 2 * sim_.robot.radius + p_.approach.avoid_margin;
+  Eigen::Vector2d wait = ball - v.dir * p_.clear_press_distance;
+  for (const Eigen::Vector2d& o : others) {
+    if ((wait - o).norm() >= keep) continue;
+    const Eigen::Vector2d away = ctx.self.pos - o;
+    wait = o + (away.norm() > 1e-9 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d(-v.dir)) * keep;
+  }
+  c.target_pos = detour(ctx.self.pos, wait, others, keep);
   return c;
 }
 

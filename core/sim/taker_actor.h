@@ -1,7 +1,10 @@
 // The taker T of the paper's passing-with-marking domain (section 4.2): drive-to-ball heads
-// for the ball and tries to take it; clear-ball goes to a side of the ball and kicks it
-// out of bounds.
+// for the ball and tries to take it; clear-ball waits facing the ball beside the robot
+// that shields it and kicks it away as soon as that robot's turn exposes it.
 #pragma once
+
+#include <Eigen/Core>
+#include <span>
 
 #include "core/sim/actor.h"
 #include "core/sim/ball_approach.h"
@@ -20,10 +23,32 @@ struct TakerParams {
   double dribbler_range = proto_defaults().dribbler_range();
   // m/s, the rules' maximum: the ball should leave the field
   double clear_kick_speed = proto_defaults().clear_kick_speed();
-  // m, how much cheaper another line must be to switch
-  double side_hysteresis = proto_defaults().side_hysteresis();
+  // m, centre to ball while clear-ball waits for the ball to be exposed
+  double clear_press_distance = proto_defaults().clear_press_distance();
+  // m, centre to ball within which clear-ball strikes an exposed ball
+  double clear_reach = proto_defaults().clear_reach();
+  // rad: a kick meeting a robot's body nearer its normal than this does not clear the ball
+  double clear_glance = proto_defaults().clear_glance_rad();
   ApproachParams approach;
 };
+
+// How the ball looks to a clear-ball taker at `self`: can its face reach the ball on the
+// straight line it stands on, and would a kick along that line clear the ball?
+struct ClearView {
+  Eigen::Vector2d dir = Eigen::Vector2d(1, 0);      // unit, self to the ball: the kick
+  Eigen::Vector2d strike = Eigen::Vector2d::Zero();  // self's centre with its face on the ball
+  // The straight drive to `strike` keeps two robot radii from every other robot: the
+  // ball is not behind another robot's body.
+  bool reachable = false;
+  // The ball kicked along `dir` meets no robot's body (robots as discs) closer than
+  // `glance` to the body's normal: it is not driven into a robot, a ball on a dribbler
+  // included.
+  bool clears = false;
+  bool exposed() const { return reachable && clears; }
+};
+ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
+                     std::span<const Eigen::Vector2d> others, const SimParams& sim,
+                     double glance);
 
 class TakerActor : public Actor {
  public:
@@ -34,12 +59,11 @@ class TakerActor : public Actor {
 
  private:
   RobotCommand drive_to_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) const;
-  RobotCommand clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball);
+  RobotCommand clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) const;
 
   TakerMode mode_;
   SimParams sim_;
   TakerParams p_;
-  int side_ = -1;  // clear-ball: index of the field line the taker kicks toward
 };
 
 }  // namespace skillscope::sim

@@ -67,7 +67,9 @@ void expect_tuned_experiment(const ExperimentParams& p) {
   EXPECT_EQ(p.ball_start, Eigen::Vector2d(-1.0, 0.0));
   EXPECT_EQ(p.taker.dribbler_range, 0.3);
   EXPECT_EQ(p.taker.clear_kick_speed, 6.5);
-  EXPECT_EQ(p.taker.side_hysteresis, 0.15);
+  EXPECT_EQ(p.taker.clear_press_distance, 0.25);
+  EXPECT_EQ(p.taker.clear_reach, 0.4);
+  EXPECT_EQ(p.taker.clear_glance, 0.48);
   EXPECT_EQ(p.taker.approach.standoff, 0.12);
   EXPECT_EQ(p.taker.approach.circle_radius, 0.28);
   EXPECT_EQ(p.taker.approach.aligned, 0.26);
