@@ -80,7 +80,7 @@ RobotCommand TakerActor::drive_to_ball(const ActorContext& ctx, const Eigen::Vec
   return c;
 }
 
-RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) const {
+RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) {
   // Section 4.2: "T would stay on facing direction until rho rotated to a side and then T
   // would kick it away". T faces the ball from where it stands; while the ball is
   // shielded (behind a robot's body, or a kick would drive it into one) it waits close by
@@ -94,7 +94,15 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
   RobotCommand c;
   c.label = "clear_ball";
   c.target_heading = angle_of(v.dir);
-  if (v.exposed() && (ball - ctx.self.pos).norm() <= p_.clear_reach) {
+  // Once started, the drive goes through, even if the ball swings in front of the robot
+  // meanwhile (the kick then meets the ball where it is); it stops only when the ball goes
+  // behind a body again or out of reach.
+  if (!v.reachable || (ball - ctx.self.pos).norm() > p_.clear_reach) {
+    striking_ = false;
+  } else if (v.exposed()) {
+    striking_ = true;
+  }
+  if (striking_) {
     c.target_pos = ball - v.dir * (contact_distance(sim_.robot, sim_.ball) - p_.approach.push_depth);
     c.kick_speed = p_.clear_kick_speed;
     return c;
@@ -108,7 +116,8 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
     const Eigen::Vector2d away = ctx.self.pos - o;
     wait = o + (away.norm() > 1e-9 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d(-v.dir)) * keep;
   }
-  c.target_pos = detour(ctx.self.pos, wait, others, keep);
+  // On the way, pass beside any robot whose body the straight drive would touch.
+  c.target_pos = detour(ctx.self.pos, wait, others, 2 * sim_.robot.radius, p_.approach.avoid_margin);
   return c;
 }
 

@@ -59,11 +59,12 @@ class TakerActor : public Actor {
 
  private:
   RobotCommand drive_to_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) const;
-  RobotCommand clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) const;
+  RobotCommand clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball);
 
   TakerMode mode_;
   SimParams sim_;
   TakerParams p_;
+  bool striking_ = false;  // clear-ball: driving through an exposed ball
 };
 
 }  // namespace skillscope::sim

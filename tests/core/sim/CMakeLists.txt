@@ -8,4 +8,5 @@ target_sources(core_tests PRIVATE
   recorder_test.cpp
   dribbler_test.cpp
   robot_motion_test.cpp
-  sim_config_test.cpp)
+  sim_config_test.cpp
+  taker_test.cpp)
