@@ -103,7 +103,9 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
     striking_ = true;
   }
   if (striking_) {
-    c.target_pos = ball - v.dir * (contact_distance(sim_.robot, sim_.ball) - p_.approach.push_depth);
+    // Through the ball: the centre aims at the ball's centre, so the face meets the ball
+    // at speed rather than braking onto it.
+    c.target_pos = ball;
     c.kick_speed = p_.clear_kick_speed;
     return c;
   }
