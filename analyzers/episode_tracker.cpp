@@ -46,6 +46,19 @@ bool EpisodeTracker::pressed(const world::WorldFrame& f, const world::RobotState
 
 void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotRef>& holder, bool set_piece) {
   now_ = f.time;
+  if (f.ball) {
+    for (const auto& r : f.robots) {
+      if (!ball_on_dribbler(r, f.ball->pos, cfg_)) continue;
+      ContactStretch& cs = contact_[slot(r.team, r.id)];
+      if (!cs.any || f.time - cs.last > Duration::seconds(cfg_.holder_gap)) {
+        cs.since = f.time;
+        cs.frames = 0;
+      }
+      cs.last = f.time;
+      ++cs.frames;
+      cs.any = true;
+    }
+  }
   // Another robot ends the episode at once; nobody, only after a gap (the ball hopping
   // off the dribbler for a frame or two does not end the maneuver).
   if (open_ && !(holder && *holder == open_->ep.robot) &&
@@ -58,6 +71,18 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
     o.ep.start = f.time;
     o.ep.set_piece = set_piece;
     o.ball_last = f.ball->pos;
+    // A contested ball the robot has had on its dribbler since before the episode opened
+    // (two dribblers pinching it, the other robot its holder): the maneuver began then,
+    // and those frames were all in contact. K, "kicked almost at once", is timed from it.
+    const ContactStretch& cs = contact_[slot(holder->team, holder->id)];
+    if (cs.any && f.time - cs.last <= Duration::seconds(cfg_.holder_gap) && cs.since < f.time) {
+      if (auto r = f.robot(holder->team, holder->id)) {
+        o.controlled = true;
+        o.ep.control_start = cs.since;
+        o.heading_start = (*r)->heading;
+        o.frames = o.contact_frames = cs.frames - (cs.last == f.time ? 1 : 0);
+      }
+    }
     o.start_frame = f;
     open_ = std::move(o);
   }
@@ -81,8 +106,11 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
         // an opponent in contact pushed robot and ball through: D_R's robot circles a ball
         // that stays put, unless someone shoves the pair.
         if (in_hand) {
-          if (!pressed(f, rs)) o.own_move += f.ball->pos - o.ball_last;
+          const bool pushed = pressed(f, rs);
+          if (!pushed) o.own_move += f.ball->pos - o.ball_last;
           o.ball_last = f.ball->pos;
+          ++o.in_hand_frames;
+          if (pushed) ++o.pressed_frames;
         }
         ++o.frames;
         if (contact) ++o.contact_frames;
@@ -108,6 +136,7 @@ void EpisodeTracker::close(Timestamp now) {
   if (!o.controlled) o.ep.control_start = o.ep.end;
   o.ep.contact_fraction = o.frames > 0 ? static_cast<double>(o.contact_frames) / o.frames : 0;
   o.ep.ball_displacement = o.own_move.norm();
+  o.ep.contested_share = o.in_hand_frames > 0 ? static_cast<double>(o.pressed_frames) / o.in_hand_frames : 0;
   o.ep.end_reason = EpisodeEnd::kLost;
   o.ep.observed = classify(o.ep, cfg_);
   closed_.push_back({o.ep, std::move(o.start_frame), now, true});

@@ -1,6 +1,8 @@
 // Possession episodes of single robots and the skill each was seen to use.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -44,7 +46,7 @@ class EpisodeTracker {
   struct Open {
     PossessionEpisode ep;
     world::WorldFrame start_frame;
-    int frames = 0, contact_frames = 0;
+    int frames = 0, contact_frames = 0, in_hand_frames = 0, pressed_frames = 0;
     Eigen::Vector2d ball_last = Eigen::Vector2d::Zero();  // last seen under control
     Eigen::Vector2d own_move = Eigen::Vector2d::Zero();   // its travel, unpushed steps only
     double heading_start = 0, last_orbit = 0;
@@ -61,6 +63,20 @@ class EpisodeTracker {
   void close(Timestamp now);
   // An opponent in contact with the holder or the ball.
   bool pressed(const world::WorldFrame& f, const world::RobotState& holder) const;
+
+  // Per robot: since when the ball has been on its dribbler with no break longer than
+  // holder_gap. Two robots pinching the ball both handle it, though only one at a time
+  // is its holder; the time the other spent on it before its episode opened is part of
+  // its maneuver.
+  struct ContactStretch {
+    Timestamp since, last;
+    int frames = 0;
+    bool any = false;
+  };
+  static std::size_t slot(world::TeamColor team, std::uint32_t id) {
+    return (team == world::TeamColor::kBlue ? 64 : 0) + (id & 63);
+  }
+  std::array<ContactStretch, 128> contact_{};
 
   ObservedSkillConfig cfg_;
   EpisodeEvaluator evaluate_;

@@ -74,6 +74,9 @@ struct PossessionEpisode {
   double ball_displacement = 0;  // m
   double heading_change = 0;     // rad, total absolute
   double orbit_angle = 0;        // rad the robot travelled around the ball
+  // Share of the controlled frames with an opponent pressing the holder or the ball
+  // (within press_radius): a contested ball. Not stored.
+  double contested_share = 0;
   std::optional<PassEvent> pass; // the kick that ended it, once resolved
   bool set_piece = false;
   // Filled by the skills replay when available, on the episode's first frame: the threat

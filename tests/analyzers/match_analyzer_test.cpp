@@ -237,6 +237,35 @@ TEST(MatchAnalyzer, RotatingWithTheBallWhileAnOpponentShovesThePairIsObservedDR)
   EXPECT_LT(r.episodes[0].ball_displacement, 0.3);
 }
 
+// Two dribblers pinch the ball; the opponent, there first, is its holder. When it backs
+// off and the other robot kicks 0.1 s later, that robot had been handling the ball for
+// 0.7 s: its maneuver is timed from its first contact, so it is no quick kick (K).
+TEST(MatchAnalyzer, KickAfterWinningAPinchedBallIsTimedFromTheFirstContact) {
+  ScriptedScene s;
+  s.add(TeamColor::kYellow, 7, {0.18, 0}, kPi);
+  s.add(TeamColor::kBlue, 1, {-0.5, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kYellow, 7);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames);
+  s.robot(TeamColor::kBlue, 1).pos = {0, 0};  // its dribbler on the ball too, the pinch
+  s.run(0.6, frames);
+  s.attach(TeamColor::kBlue, 1);  // the pinch won: the opponent backs off
+  s.robot(TeamColor::kYellow, 7).pos = {0.6, 0.8};
+  s.run(0.1, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  const PossessionEpisode* blue = nullptr;
+  for (const auto& e : r.episodes)
+    if (e.robot.team == TeamColor::kBlue && e.robot.id == 1u) blue = &e;
+  ASSERT_NE(blue, nullptr);
+  EXPECT_EQ(blue->end_reason, EpisodeEnd::kKicked);
+  EXPECT_NEAR((blue->end - blue->control_start).to_seconds(), 0.7, 0.05);
+  EXPECT_NE(blue->observed, ObservedSkill::kKick);
+}
+
 TEST(MatchAnalyzer, CirclingTheBallWithoutContactThenKickingIsObservedAnotD) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0.15}, -kPi / 2);  // beside the ball, not touching

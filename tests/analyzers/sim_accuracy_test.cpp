@@ -1,7 +1,7 @@
 // The analyzers on simulated matches with ground truth: kick detection, pass outcomes and
 // observed skill against the skill the simulator executed, on freshly simulated matches
 // (seeds 11-20) and on the committed sample logs. The analyzers' rules were worked out on
-// development seeds (3-10); seeds 11-20 were not looked at while choosing them. Prints
+// development seeds (3-10, 22-25); seeds 11-20 were not looked at while choosing them. Prints
 // the figures and every disagreement.
 #include <gtest/gtest.h>
 
@@ -26,6 +26,7 @@ struct Figures {
   int matched_observable = 0, unobservable = 0;
   int outcome_ok = 0, outcome_n = 0;
   int skill_ok = 0, skill_n = 0;
+  int free_ok = 0, free_n = 0;  // episodes mostly uncontested (no opponent pressing)
   std::map<std::string, int> confusion;  // "executed->observed"
 };
 
@@ -44,7 +45,7 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 }
 
 // Regression floors (see the test).
-constexpr double kFloorF1 = 0.93, kFloorOutcome = 0.88, kFloorSkill = 0.65;
+constexpr double kFloorF1 = 0.93, kFloorOutcome = 0.88, kFloorSkill = 0.70;
 
 constexpr std::int64_t kT0 = 1'767'225'600'000'000'000;  // the recorder's start time
 
@@ -135,6 +136,27 @@ void score_log(const std::string& name, const std::string& log, const std::strin
                   (ep.end.ns() - kT0) * 1e-9, executed.c_str(), to_string(ep.observed));
     }
     ++fig.confusion[executed + "->" + to_string(ep.observed)];
+    if (ep.contested_share < 0.5) {
+      ++fig.free_n;
+      fig.free_ok += executed == to_string(ep.observed);
+    }
+    // SKILLSCOPE_SIM_DUMP=FILE appends each scored episode's features, for working out
+    // rules on development seeds.
+    if (const char* dump = std::getenv("SKILLSCOPE_SIM_DUMP")) {
+      std::ofstream out(dump, std::ios::app);
+      out << name << ',' << ep.robot.id << ',' << executed << ',' << to_string(ep.observed) << ','
+          << (ep.end - ep.control_start).to_seconds() << ',' << ep.contact_fraction << ',' << ep.ball_displacement
+          << ',' << ep.heading_change << ',' << ep.orbit_angle << ',' << ep.contested_share << ',';
+      std::map<std::string, double> mix;
+      for (const auto& seg : truth["executed"]) {
+        if (team_of(seg["robot"]) != ep.robot.team || seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id) continue;
+        const double a = std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
+        const double b = std::min<double>(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
+        if (b > a) mix[seg["label"]] += (b - a) * 1e-9;
+      }
+      for (const auto& [l, v] : mix) out << l << '=' << v << ' ';
+      out << '\n';
+    }
   }
 }
 
@@ -169,6 +191,10 @@ Rates report(const char* what, const Figures& fig) {
   const int fired = fig.truth_kicks + fig.unobservable;
   std::printf("%s: recall over every kick fired, seen or not, %.3f (%d/%d)\n", what,
               fired ? static_cast<double>(fig.matched) / fired : 0.0, fig.matched, fired);
+  std::printf("%s: observed skill accuracy on uncontested episodes %.3f (%d/%d), on contested ones %.3f (%d/%d)\n",
+              what, fig.free_n ? static_cast<double>(fig.free_ok) / fig.free_n : 0.0, fig.free_ok, fig.free_n,
+              fig.skill_n > fig.free_n ? static_cast<double>(fig.skill_ok - fig.free_ok) / (fig.skill_n - fig.free_n) : 0.0,
+              fig.skill_ok - fig.free_ok, fig.skill_n - fig.free_n);
   for (const auto& [k, n] : fig.confusion) std::printf("  executed->observed %s: %d\n", k.c_str(), n);
   return r;
 }
@@ -183,6 +209,8 @@ void add(Figures& to, const Figures& f) {
   to.outcome_n += f.outcome_n;
   to.skill_ok += f.skill_ok;
   to.skill_n += f.skill_n;
+  to.free_ok += f.free_ok;
+  to.free_n += f.free_n;
   for (const auto& [k, n] : f.confusion) to.confusion[k] += n;
 }
 
@@ -214,7 +242,7 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
   // The goals are F1 0.95, pass outcome 0.90, observed skill 0.80. Today, on
-  // seeds 11-20 and the sample logs together: F1 0.984, outcome 0.946, observed 0.745
+  // seeds 11-20 and the sample logs together: F1 0.984, outcome 0.946, observed 0.766
   // (under its goal, not asserted). The floors sit under those figures, with room for
   // other CPUs, whose libm may round differently and so play a different match.
   if (!env) {
