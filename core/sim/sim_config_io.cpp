@@ -70,6 +70,7 @@ TakerParams taker_params_from(const config::TakerConfig& m) {
   t.dribbler_range = m.dribbler_range();
   t.clear_kick_speed = m.clear_kick_speed();
   t.side_hysteresis = m.side_hysteresis();
+  t.drive_around_robots = m.drive_around_robots();
   t.approach = approach_params_from(m.approach());
   return t;
 }

@@ -9,6 +9,34 @@
 namespace skillscope::sim {
 namespace {
 double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
+
+// Where to head on the way to `target` (beside the ball) so as to go round, not through,
+// the first robot whose body lies on the straight way: a point beside it, `clear` from
+// its centre, on the side nearer the way. A robot with the ball in front of it, facing
+// the taker, is not in the way: the taker reaches the ball before it.
+Eigen::Vector2d way_round(const ActorContext& ctx, const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
+                          double clear, double margin) {
+  const Eigen::Vector2d from = ctx.self.pos;
+  const Eigen::Vector2d seg = target - from;
+  const double len2 = seg.squaredNorm();
+  if (len2 < 1e-12) return target;
+  Eigen::Vector2d out = target;
+  double first = 2.0;
+  for (const auto& r : ctx.frame.robots) {
+    if (r.team == ctx.self.team && r.id == ctx.self.id) continue;
+    const double t = std::clamp((r.pos - from).dot(seg) / len2, 0.0, 1.0);
+    const Eigen::Vector2d closest = from + t * seg;
+    if ((r.pos - closest).norm() >= clear || t >= first) continue;
+    if ((ball - r.pos).dot(from - r.pos) > 0 && (r.pos - target).norm() < clear) continue;
+    first = t;
+    Eigen::Vector2d side(-seg.y(), seg.x());
+    side.normalize();
+    const Eigen::Vector2d off = closest - r.pos;
+    if (off.norm() > 1e-6 ? off.dot(side) < 0 : (ball - r.pos).dot(side) < 0) side = -side;
+    out = r.pos + side * (clear + margin);
+  }
+  return out;
+}
 }  // namespace
 
 const char* taker_mode_name(TakerMode m) {
@@ -35,6 +63,10 @@ RobotCommand TakerActor::drive_to_ball(const ActorContext& ctx, const Eigen::Vec
   // Aim the face into the ball: the taker keeps pushing to take it.
   c.target_pos = ball - dir * (contact_distance(sim_.robot, sim_.ball) - p_.approach.push_depth);
   c.target_heading = angle_of(dir);
+  if (p_.drive_around_robots) {
+    const double clear = 2 * sim_.robot.radius + p_.approach.avoid_margin;
+    c.target_pos = way_round(ctx, ball, c.target_pos, clear, p_.approach.avoid_margin);
+  }
   c.dribbler = d < p_.dribbler_range;
   return c;
 }

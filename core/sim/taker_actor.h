@@ -22,6 +22,8 @@ struct TakerParams {
   double clear_kick_speed = proto_defaults().clear_kick_speed();
   // m, how much cheaper another line must be to switch
   double side_hysteresis = proto_defaults().side_hysteresis();
+  // drive-to-ball: round, not through, a robot on the way to the ball
+  bool drive_around_robots = proto_defaults().drive_around_robots();
   ApproachParams approach;
 };
 

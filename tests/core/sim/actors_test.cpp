@@ -82,6 +82,25 @@ TEST(TakerActor, DriveToBallTakesAFreeBallOnItsDribbler) {
   EXPECT_EQ(s.world.ball_on_dribbler()[0], kYellow0);
 }
 
+// A still robot stands between the taker and the ball: drive-to-ball goes round it and
+// takes the ball from the front; told to drive straight, it only shoves the robot along.
+TEST(TakerActor, DriveToBallGoesRoundARobotBetweenItAndTheBall) {
+  for (const bool around : {true, false}) {
+    Scene s;
+    s.world.add_robot(kBlue0, {0, 0}, 0);
+    s.world.add_robot(kYellow0, {-0.7, 0.02}, 0);
+    s.world.place_ball({0.1, 0});
+    TakerParams p;
+    p.drive_around_robots = around;
+    TakerActor t(TakerMode::kDriveToBall, s.world.params(), p);
+    s.cast = {{kYellow0, &t}};
+    s.run(3.0);
+    const auto on = s.world.ball_on_dribbler();
+    const bool taken = on.size() == 1 && on[0] == kYellow0;
+    EXPECT_EQ(taken, around) << (around ? "round" : "straight");
+  }
+}
+
 TEST(TakerActor, ClearBallKicksTheBallOverTheNearestLine) {
   Scene s;
   s.world.add_robot(kYellow0, {0.5, 0.0}, kPi);

@@ -113,8 +113,11 @@ TEST(SkillApproaches, DribblingRotateStallsAgainstADriveToBallTakerWhereDribblin
 // EXP2 against drive-to-ball: D_R orbiting the ball leaves it where T, starting behind rho,
 // drives in (stalemate, steal); driving forward round its circle (section 3.3 read
 // literally, the dr_forward_circle variant) carries the ball away from T.
-TEST(SkillApproaches, ForwardCircleDribblingRotateCarriesTheBallAwayFromATakerBehindIt) {
-  const ExperimentParams p;
+// Against a drive-to-ball taker that pushes straight through rho from behind (not the
+// default taker, which goes round rho).
+TEST(SkillApproaches, ForwardCircleDribblingRotateCarriesTheBallAwayFromATakerPushingFromBehind) {
+  ExperimentParams p;
+  p.taker.drive_around_robots = false;
   skills::SkillsConfig circle = skills::SkillsConfig::defaults();
   circle.rotate_speed = 1.0;
   auto orbit = policy_for(Approach::kDribblingRotate);
