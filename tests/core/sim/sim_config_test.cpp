@@ -165,7 +165,7 @@ TEST(SimConfig, EmptyConfigTranslatesToTheTunedValues) {
 
 TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
   auto cfg = skills::parse_config_text(
-      "sim { dribbler { mu: 0.6 } taker { approach { standoff: 0.2 } } "
+      "sim { dribbler { mu: 0.6 } taker { approach { standoff: 0.2 } clear_press_distance: 0.2 } "
       "teammate { grid_step: 0.5 } recorder { cameras { rate_2: 50 } } "
       "match { rules { stall_time: 4 } } }",
       "f.pbtxt");
@@ -176,6 +176,7 @@ TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
   EXPECT_EQ(s->match.sim.dribbler.mu, 0.6);
   EXPECT_EQ(s->experiment.sim.dribbler.width, 0.08);
   EXPECT_EQ(s->experiment.taker.approach.standoff, 0.2);
+  EXPECT_EQ(s->experiment.taker.clear_press_distance, 0.2);
   EXPECT_EQ(s->experiment.kick_policy.approach.standoff, 0.12);
   EXPECT_EQ(s->experiment.teammate.grid_step, 0.5);
   EXPECT_EQ(s->match.team.teammate.grid_step, 0.5);
@@ -185,13 +186,15 @@ TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
 }
 
 TEST(SimConfig, OutOfRangeValueIsAnErrorNamingTheField) {
-  for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 4>{{
+  for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 6>{{
            {"sim { dribbler { width: -0.01 } }", "sim.dribbler.width"},
            {"sim { physics { dt: 0 } }", "sim.physics.dt"},
            {"sim { kick_policy { approach { kick_heading_rad: 0 } } }",
             "sim.kick_policy.approach.kick_heading_rad"},
            {"sim { recorder { cameras { miss_probability: 1.5 } } }",
             "sim.recorder.cameras.miss_probability"},
+           {"sim { taker { clear_glance_rad: 2 } }", "sim.taker.clear_glance_rad"},
+           {"sim { taker { clear_reach: 0 } }", "sim.taker.clear_reach"},
        }}) {
     auto cfg = skills::parse_config_text(text, "bad.pbtxt");
     ASSERT_TRUE(cfg.ok()) << cfg.error().to_string();
