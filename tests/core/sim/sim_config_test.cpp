@@ -67,7 +67,9 @@ void expect_tuned_experiment(const ExperimentParams& p) {
   EXPECT_EQ(p.ball_start, Eigen::Vector2d(-1.0, 0.0));
   EXPECT_EQ(p.taker.dribbler_range, 0.3);
   EXPECT_EQ(p.taker.clear_kick_speed, 6.5);
-  EXPECT_EQ(p.taker.side_hysteresis, 0.15);
+  EXPECT_EQ(p.taker.clear_press_distance, 0.25);
+  EXPECT_EQ(p.taker.clear_reach, 0.4);
+  EXPECT_EQ(p.taker.clear_glance, 0.48);
   EXPECT_EQ(p.taker.approach.standoff, 0.12);
   EXPECT_EQ(p.taker.approach.circle_radius, 0.28);
   EXPECT_EQ(p.taker.approach.aligned, 0.26);
@@ -163,7 +165,7 @@ TEST(SimConfig, EmptyConfigTranslatesToTheTunedValues) {
 
 TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
   auto cfg = skills::parse_config_text(
-      "sim { dribbler { mu: 0.6 } taker { approach { standoff: 0.2 } } "
+      "sim { dribbler { mu: 0.6 } taker { approach { standoff: 0.2 } clear_press_distance: 0.2 } "
       "teammate { grid_step: 0.5 } recorder { cameras { rate_2: 50 } } "
       "match { rules { stall_time: 4 } } }",
       "f.pbtxt");
@@ -174,6 +176,7 @@ TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
   EXPECT_EQ(s->match.sim.dribbler.mu, 0.6);
   EXPECT_EQ(s->experiment.sim.dribbler.width, 0.08);
   EXPECT_EQ(s->experiment.taker.approach.standoff, 0.2);
+  EXPECT_EQ(s->experiment.taker.clear_press_distance, 0.2);
   EXPECT_EQ(s->experiment.kick_policy.approach.standoff, 0.12);
   EXPECT_EQ(s->experiment.teammate.grid_step, 0.5);
   EXPECT_EQ(s->match.team.teammate.grid_step, 0.5);
@@ -183,13 +186,15 @@ TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
 }
 
 TEST(SimConfig, OutOfRangeValueIsAnErrorNamingTheField) {
-  for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 4>{{
+  for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 6>{{
            {"sim { dribbler { width: -0.01 } }", "sim.dribbler.width"},
            {"sim { physics { dt: 0 } }", "sim.physics.dt"},
            {"sim { kick_policy { approach { kick_heading_rad: 0 } } }",
             "sim.kick_policy.approach.kick_heading_rad"},
            {"sim { recorder { cameras { miss_probability: 1.5 } } }",
             "sim.recorder.cameras.miss_probability"},
+           {"sim { taker { clear_glance_rad: 2 } }", "sim.taker.clear_glance_rad"},
+           {"sim { taker { clear_reach: 0 } }", "sim.taker.clear_reach"},
        }}) {
     auto cfg = skills::parse_config_text(text, "bad.pbtxt");
     ASSERT_TRUE(cfg.ok()) << cfg.error().to_string();
