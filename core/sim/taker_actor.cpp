@@ -112,7 +112,14 @@ RobotCommand TakerActor::drive_to_ball(const ActorContext& ctx, const Eigen::Vec
   return c;
 }
 
-RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball) {
+RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector2d& ball_now) {
+  // Optionally the ball where it will be when T gets there: T's time to cover the way to
+  // the contact from rest at its acceleration limit, the ball rolling on at its velocity.
+  Eigen::Vector2d ball = ball_now;
+  if (p_.clear_lead_ball) {
+    const double way = std::max(0.0, (ball_now - ctx.self.pos).norm() - contact_distance(sim_.robot, sim_.ball));
+    ball += ctx.frame.ball->vel * std::sqrt(2 * way / sim_.robot.a_max);
+  }
   // Section 4.2: "T would stay on facing direction until rho rotated to a side and then T
   // would kick it away". T faces the ball from where it stands; while the ball is
   // shielded (behind a robot's body, or a kick would drive it into one) it waits close by

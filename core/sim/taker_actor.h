@@ -29,6 +29,8 @@ struct TakerParams {
   double clear_reach = proto_defaults().clear_reach();
   // rad: a kick meeting a robot's body nearer its normal than this does not clear the ball
   double clear_glance = proto_defaults().clear_glance_rad();
+  // clear-ball: judge and strike the ball where it will be when T reaches it
+  bool clear_lead_ball = proto_defaults().clear_lead_ball();
   // drive-to-ball: round, not through, a robot on the way to the ball
   bool drive_around_robots = proto_defaults().drive_around_robots();
   ApproachParams approach;

@@ -70,6 +70,7 @@ void expect_tuned_experiment(const ExperimentParams& p) {
   EXPECT_EQ(p.taker.clear_press_distance, 0.25);
   EXPECT_EQ(p.taker.clear_reach, 0.4);
   EXPECT_EQ(p.taker.clear_glance, 0.48);
+  EXPECT_FALSE(p.taker.clear_lead_ball);
   EXPECT_EQ(p.taker.approach.standoff, 0.12);
   EXPECT_EQ(p.taker.approach.circle_radius, 0.28);
   EXPECT_EQ(p.taker.approach.aligned, 0.26);

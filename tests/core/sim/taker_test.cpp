@@ -135,5 +135,25 @@ TEST(TakerActor, ClearBallKicksTheBallAwayOnceTheRobotTurnsAndExposesIt) {
   EXPECT_GT(*s.first_taker_kick() * 2.0, kPi / 2);
 }
 
+// A free ball rolls across T's front. By default T strikes at the ball where it is; told to
+// lead it, where it will be when T arrives (its time to cover the way from rest).
+TEST(TakerActor, ClearBallLeadingTheBallStrikesWhereARollingBallWillBe) {
+  for (const bool lead : {false, true}) {
+    SimWorld world;
+    world.add_robot(kYellow0, {0.25, 0}, kPi);
+    world.place_ball({0, 0}, {0, 0.5});
+    TakerParams tp;
+    tp.clear_lead_ball = lead;
+    TakerActor taker(TakerMode::kClearBall, world.params(), tp);
+    Random rng{7};
+    const world::WorldFrame f = world.frame();
+    const RobotCommand c = taker.act({f, *world.robot(kYellow0), {2, 0}, world.time(), rng});
+    ASSERT_TRUE(c.kick_speed.has_value()) << lead;
+    const double way = 0.25 - contact(world.params());
+    const double ahead = lead ? std::sqrt(2 * way / world.params().robot.a_max) : 0.0;
+    EXPECT_NEAR(c.target_pos.y(), f.ball->pos.y() + f.ball->vel.y() * ahead, 1e-6) << lead;
+  }
+}
+
 }  // namespace
 }  // namespace skillscope::sim
