@@ -73,6 +73,7 @@ TakerParams taker_params_from(const config::TakerConfig& m) {
   t.clear_reach = m.clear_reach();
   t.clear_glance = m.clear_glance_rad();
   t.clear_lead_ball = m.clear_lead_ball();
+  t.clear_shove = m.clear_shove();
   t.drive_around_robots = m.drive_around_robots();
   t.approach = approach_params_from(m.approach());
   return t;

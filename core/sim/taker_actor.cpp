@@ -52,14 +52,14 @@ const char* taker_mode_name(TakerMode m) {
 
 ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
                      std::span<const Eigen::Vector2d> others, const SimParams& sim,
-                     double glance) {
+                     double glance, double shove) {
   ClearView v;
   const Eigen::Vector2d to_ball = ball - self;
   if (to_ball.norm() > 1e-9) v.dir = to_ball.normalized();
   v.strike = ball - v.dir * contact_distance(sim.robot, sim.ball);
   v.reachable = true;
   v.clears = true;
-  const double bodies = 2 * sim.robot.radius;                 // centre to centre, touching
+  const double bodies = 2 * sim.robot.radius - shove;         // centre to centre, touching
   const double meets = sim.robot.radius + sim.ball.radius;     // robot centre to ball centre
   const double head_on = std::cos(glance);
   for (const Eigen::Vector2d& o : others) {
@@ -129,7 +129,7 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
   for (const auto& r : ctx.frame.robots) {
     if (!(r.team == ctx.self.team && r.id == ctx.self.id)) others.push_back(r.pos);
   }
-  const ClearView v = clear_view(ctx.self.pos, ball, others, sim_, p_.clear_glance);
+  const ClearView v = clear_view(ctx.self.pos, ball, others, sim_, p_.clear_glance, p_.clear_shove);
   RobotCommand c;
   c.label = "clear_ball";
   c.target_heading = angle_of(v.dir);

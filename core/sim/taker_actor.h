@@ -31,6 +31,8 @@ struct TakerParams {
   double clear_glance = proto_defaults().clear_glance_rad();
   // clear-ball: judge and strike the ball where it will be when T reaches it
   bool clear_lead_ball = proto_defaults().clear_lead_ball();
+  // m: clear-ball strikes even if its body must shove another robot this much aside
+  double clear_shove = proto_defaults().clear_shove();
   // drive-to-ball: round, not through, a robot on the way to the ball
   bool drive_around_robots = proto_defaults().drive_around_robots();
   ApproachParams approach;
@@ -52,7 +54,7 @@ struct ClearView {
 };
 ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
                      std::span<const Eigen::Vector2d> others, const SimParams& sim,
-                     double glance);
+                     double glance, double shove = 0);
 
 class TakerActor : public Actor {
  public:

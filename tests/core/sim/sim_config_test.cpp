@@ -71,6 +71,7 @@ void expect_tuned_experiment(const ExperimentParams& p) {
   EXPECT_EQ(p.taker.clear_reach, 0.4);
   EXPECT_EQ(p.taker.clear_glance, 0.48);
   EXPECT_FALSE(p.taker.clear_lead_ball);
+  EXPECT_EQ(p.taker.clear_shove, 0.0);
   EXPECT_EQ(p.taker.approach.standoff, 0.12);
   EXPECT_EQ(p.taker.approach.circle_radius, 0.28);
   EXPECT_EQ(p.taker.approach.aligned, 0.26);
@@ -187,7 +188,7 @@ TEST(SimConfig, GivenValuesReachEveryStructThatUsesThem) {
 }
 
 TEST(SimConfig, OutOfRangeValueIsAnErrorNamingTheField) {
-  for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 6>{{
+  for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 7>{{
            {"sim { dribbler { width: -0.01 } }", "sim.dribbler.width"},
            {"sim { physics { dt: 0 } }", "sim.physics.dt"},
            {"sim { kick_policy { approach { kick_heading_rad: 0 } } }",
@@ -195,6 +196,7 @@ TEST(SimConfig, OutOfRangeValueIsAnErrorNamingTheField) {
            {"sim { recorder { cameras { miss_probability: 1.5 } } }",
             "sim.recorder.cameras.miss_probability"},
            {"sim { taker { clear_glance_rad: 2 } }", "sim.taker.clear_glance_rad"},
+           {"sim { taker { clear_shove: 0.5 } }", "sim.taker.clear_shove"},
            {"sim { taker { clear_reach: 0 } }", "sim.taker.clear_reach"},
        }}) {
     auto cfg = skills::parse_config_text(text, "bad.pbtxt");

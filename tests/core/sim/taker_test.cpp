@@ -54,6 +54,20 @@ TEST(ClearView, AFreeBallWithNoRobotOnItsWayIsExposed) {
   EXPECT_FALSE(clear_view({0.5, 0}, {0, 0}, kRhoAtOrigin, p, 0.48).exposed());  // into it
 }
 
+// rho stands 0.15 m from the free ball, beside the spot where T's face would meet it: T's
+// body there would overlap rho's by about 3 cm. Reachable only for a taker that shoves.
+TEST(ClearView, AFreeBallBesideARobotIsReachableOnlyForATakerThatShoves) {
+  const SimParams p;
+  const Eigen::Vector2d ball(0, 0), rho(0.05, 0.14), taker(0.3, 0);
+  const std::vector<Eigen::Vector2d> others = {rho};
+  const double overlap = 2 * p.robot.radius - (rho - (ball + Eigen::Vector2d(contact(p), 0))).norm();
+  ASSERT_GT(overlap, 0.0);
+  ASSERT_LT(overlap, 0.04);
+  EXPECT_FALSE(clear_view(taker, ball, others, p, 0.48).reachable);
+  EXPECT_FALSE(clear_view(taker, ball, others, p, 0.48, overlap - 0.005).reachable);
+  EXPECT_TRUE(clear_view(taker, ball, others, p, 0.48, overlap + 0.005).reachable);
+}
+
 // rho at the origin, the ball on its running dribbler; it turns in place at `omega`.
 class TurnInPlace : public Actor {
  public:
