@@ -5,17 +5,11 @@
 #include <vector>
 
 #include "core/sim/ball_dynamics.h"
+#include "core/skills/geometry.h"
 
 namespace skillscope::sim {
 namespace {
 double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
-
-double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
 
 // Where to head on the way to `target` (beside the ball) so as to go round, not through,
 // the first robot whose body lies on the straight way: a point beside it, `clear` from
@@ -65,7 +59,7 @@ ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
   for (const Eigen::Vector2d& o : others) {
     // The drive to the ball comes closer to `o` than touching it, and closer than now (a
     // taker already leaning on a robot may move along or away from it).
-    const double path = segment_distance(o, self, v.strike);
+    const double path = skills::segment_distance(self, v.strike, o);
     if (path < bodies && path < (self - o).norm() - 1e-6) v.reachable = false;
     // Where the kicked ball first meets o's disc, and the cosine of its incidence there.
     const Eigen::Vector2d rel = ball - o;
