@@ -23,3 +23,4 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 target_link_libraries(skillscope_analyzers PUBLIC skillscope::core SQLite::SQLite3
                                            PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 skillscope_warnings(skillscope_analyzers)
+add_subdirectory(replay)

@@ -7,6 +7,55 @@
 
 namespace skillscope::analyzers {
 
+struct FrameAnalyzer::State {
+  explicit State(const LogAnalysisOptions& o)
+      : only_running(o.config.only_running_play),
+        analyzer(o.config, o.skills ? make_skill_evaluator(*o.skills) : EpisodeEvaluator{}) {
+    if (o.skills) threats.emplace(*o.skills, o.frame_decisions);
+  }
+  bool only_running;
+  MatchAnalyzer analyzer;
+  std::optional<ThreatTracker> threats;
+  std::optional<Timestamp> first, last;
+  std::string yellow_team, blue_team;
+};
+
+FrameAnalyzer::FrameAnalyzer(const LogAnalysisOptions& options) : s_(std::make_unique<State>(options)) {}
+FrameAnalyzer::~FrameAnalyzer() = default;
+FrameAnalyzer::FrameAnalyzer(FrameAnalyzer&&) noexcept = default;
+FrameAnalyzer& FrameAnalyzer::operator=(FrameAnalyzer&&) noexcept = default;
+
+void FrameAnalyzer::on_frame(const world::WorldFrame& f) {
+  s_->analyzer.on_frame(f);
+  if (s_->threats && (!s_->only_running || !f.referee.known || f.referee.running)) s_->threats->update(f);
+  if (!s_->first) s_->first = f.time;
+  s_->last = f.time;
+  if (f.referee.known) {
+    s_->yellow_team = f.referee.yellow.name;
+    s_->blue_team = f.referee.blue.name;
+  }
+}
+
+const AnalysisResult& FrameAnalyzer::partial() const { return s_->analyzer.result(); }
+
+const std::vector<ThreatEpisode>& FrameAnalyzer::threats_so_far() const {
+  static const std::vector<ThreatEpisode> kNone;
+  return s_->threats ? s_->threats->episodes() : kNone;
+}
+
+void FrameAnalyzer::finish(LogAnalysis& out) {
+  s_->analyzer.finish();
+  out.result = s_->analyzer.result();
+  if (s_->threats) {
+    s_->threats->finish();
+    out.threats = std::move(s_->threats->episodes());
+    out.decisions = std::move(s_->threats->decisions());
+  }
+  out.log.yellow_team = s_->yellow_team;
+  out.log.blue_team = s_->blue_team;
+  out.log.duration_s = s_->first ? (*s_->last - *s_->first).to_seconds() : 0.0;
+}
+
 Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions options) {
   LogAnalysis out;
   auto hash = store::content_hash(path);
@@ -20,30 +69,13 @@ Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions opti
   };
   auto stream = world::WorldStream::open(path, options.world);
   if (!stream) return stream.error();
-  MatchAnalyzer analyzer(options.config, options.skills ? make_skill_evaluator(*options.skills) : EpisodeEvaluator{});
-  std::optional<ThreatTracker> threats;
-  if (options.skills) threats.emplace(*options.skills, options.frame_decisions);
-  std::optional<Timestamp> first, last;
+  FrameAnalyzer analyzer(options);
   while (auto f = stream->next()) {
     analyzer.on_frame(*f);
-    if (threats && (!options.config.only_running_play || !f->referee.known || f->referee.running)) threats->update(*f);
     if (options.on_frame) options.on_frame(*f);
-    if (!first) first = f->time;
-    last = f->time;
-    if (f->referee.known) {
-      out.log.yellow_team = f->referee.yellow.name;
-      out.log.blue_team = f->referee.blue.name;
-    }
   }
-  analyzer.finish();
-  out.result = analyzer.result();
-  if (threats) {
-    threats->finish();
-    out.threats = std::move(threats->episodes());
-    out.decisions = std::move(threats->decisions());
-  }
+  analyzer.finish(out);
   out.complete = stream->complete();
-  out.log.duration_s = first ? (*last - *first).to_seconds() : 0.0;
   return out;
 }
 

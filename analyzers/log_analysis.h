@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,28 @@ struct LogAnalysis {
   std::vector<store::FrameDecisionRow> decisions;
   bool complete = true;         // false when the log ended in a fault
   std::vector<Error> problems;  // everything reported while reading
+};
+
+// Every analyzer of analyze_log over frames fed one at a time: analyze_log drives it from
+// a file, the replay from the frames it indexes.
+class FrameAnalyzer {
+ public:
+  explicit FrameAnalyzer(const LogAnalysisOptions& options);
+  ~FrameAnalyzer();
+  FrameAnalyzer(FrameAnalyzer&&) noexcept;
+  FrameAnalyzer& operator=(FrameAnalyzer&&) noexcept;
+
+  void on_frame(const world::WorldFrame& frame);
+  // Events found so far (passes and episodes still open are not in it yet).
+  const AnalysisResult& partial() const;
+  const std::vector<ThreatEpisode>& threats_so_far() const;
+  // Ends open passes, episodes and threats and moves every result into `out` (result,
+  // threats, decisions, team names, duration). Call once, after the last frame.
+  void finish(LogAnalysis& out);
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
 };
 
 // Fails only when the log cannot be opened or hashed; problems met while reading are

@@ -53,6 +53,9 @@ class LogReader {
   const std::string& path() const { return path_; }
   // Decompressed bytes consumed so far (header included).
   std::uint64_t position() const { return pos_; }
+  // Bytes of the file itself read so far (compressed bytes for gzip): progress against
+  // the file's size.
+  std::uint64_t file_bytes_consumed() const { return src_ ? src_->file_bytes_consumed() : 0; }
 
  private:
   LogReader() = default;

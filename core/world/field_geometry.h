@@ -43,6 +43,8 @@ struct FieldGeometry {
   Eigen::Vector2d goal_center(int side) const { return {side * length / 2, 0.0}; }
   // True when p lies in the defence (penalty) area on the given side (+1 or -1).
   bool in_defense_area(const Eigen::Vector2d& p, int side, double margin = 0) const;
+
+  bool operator==(const FieldGeometry&) const = default;
 };
 
 }  // namespace skillscope::world

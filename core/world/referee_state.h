@@ -32,6 +32,7 @@ struct TeamInfo {
   std::uint32_t red_cards = 0, yellow_cards = 0;
   std::uint32_t timeouts = 0;          // timeouts left
   std::optional<std::uint32_t> max_allowed_bots;
+  bool operator==(const TeamInfo&) const = default;
 };
 
 // A game event the analyzers use (ball left the field, goals); others keep type only.
@@ -46,6 +47,7 @@ struct GameEventInfo {
   std::optional<Timestamp> created;       // GameEvent.created_timestamp
   std::optional<std::uint32_t> kicking_bot;  // goal events
   std::optional<Eigen::Vector2d> kick_location;  // goal events, m
+  bool operator==(const GameEventInfo&) const = default;
 };
 
 // Wire values of GameEvent.Type that the analyzers act on.
@@ -77,6 +79,7 @@ struct RefereeState {
   TeamInfo yellow, blue;
   std::optional<bool> blue_on_positive_half;
   std::vector<GameEventInfo> new_events;  // events first seen in this frame's referee update
+  bool operator==(const RefereeState&) const = default;
 };
 
 }  // namespace skillscope::world

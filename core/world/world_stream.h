@@ -42,6 +42,8 @@ class WorldStream {
   const WorldStats& stats() const { return builder_.stats(); }
   // False when the log ended in a fault (truncated or corrupt; already reported).
   bool complete() const { return !reader_.problem().has_value(); }
+  // Bytes of the file read so far (compressed bytes for gzip), for progress.
+  std::uint64_t file_bytes_consumed() const { return reader_.file_bytes_consumed(); }
   // Receive time of the log's first record, the origin of from_s / to_s.
   std::optional<Timestamp> first_record_time() const { return first_; }
 

@@ -14,3 +14,4 @@ target_compile_definitions(analyzers_tests PRIVATE SKILLSCOPE_SHARED_DATA="${SKI
 skillscope_warnings(analyzers_tests)
 include(GoogleTest)
 gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(replay)

@@ -1,0 +1,69 @@
+#include "analyzers/replay/frame_cache.h"
+
+#include <algorithm>
+
+namespace skillscope::replay {
+namespace {
+
+// Frames keep the referee's new_events only on the frame that first saw them, so a state
+// with events is never shared with the next frame.
+template <typename T>
+std::uint32_t shared_or_new(std::vector<T>& pool, const T& value) {
+  if (pool.empty() || !(pool.back() == value)) pool.push_back(value);
+  return static_cast<std::uint32_t>(pool.size() - 1);
+}
+
+}  // namespace
+
+void FrameCache::append(const world::WorldFrame& frame) {
+  Slot s;
+  s.index = frame.index;
+  s.time = frame.time;
+  s.time_max = slots_.empty() ? frame.time : std::max(slots_.back().time_max, frame.time);
+  s.t_capture = frame.t_capture;
+  s.ball = frame.ball;
+  s.robot_begin = robots_.size();
+  s.robot_count = static_cast<std::uint32_t>(frame.robots.size());
+  robots_.insert(robots_.end(), frame.robots.begin(), frame.robots.end());
+  s.referee = shared_or_new(referees_, frame.referee);
+  s.field = shared_or_new(fields_, frame.field);
+  slots_.push_back(s);
+}
+
+void FrameCache::frame(std::size_t i, world::WorldFrame& out) const {
+  const Slot& s = slots_[i];
+  out.index = s.index;
+  out.time = s.time;
+  out.t_capture = s.t_capture;
+  out.ball = s.ball;
+  const auto first = robots_.begin() + static_cast<std::ptrdiff_t>(s.robot_begin);
+  out.robots.assign(first, first + s.robot_count);
+  out.referee = referees_[s.referee];
+  out.field = fields_[s.field];
+}
+
+world::WorldFrame FrameCache::frame(std::size_t i) const {
+  world::WorldFrame f;
+  frame(i, f);
+  return f;
+}
+
+std::optional<std::size_t> FrameCache::index_at(Timestamp t) const {
+  if (slots_.empty()) return std::nullopt;
+  const auto it = std::upper_bound(slots_.begin(), slots_.end(), t,
+                                   [](Timestamp v, const Slot& s) { return v < s.time_max; });
+  if (it == slots_.begin()) return 0;
+  return static_cast<std::size_t>(it - slots_.begin()) - 1;
+}
+
+std::size_t FrameCache::bytes() const {
+  std::size_t n = slots_.size() * sizeof(Slot) + robots_.size() * sizeof(world::RobotState) +
+                  fields_.size() * sizeof(world::FieldGeometry);
+  for (const auto& r : referees_) {
+    n += sizeof(r) + r.yellow.name.capacity() + r.blue.name.capacity() +
+         r.new_events.capacity() * sizeof(world::GameEventInfo);
+  }
+  return n;
+}
+
+}  // namespace skillscope::replay

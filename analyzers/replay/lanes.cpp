@@ -1,0 +1,269 @@
+#include "analyzers/replay/lanes.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace skillscope::replay {
+namespace {
+
+std::string robot_text(const analyzers::RobotRef& r) {
+  return std::string(world::team_name(r.team)) + " " + std::to_string(r.id);
+}
+
+std::string fixed(double v, int decimals = 2) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+Category team_category(world::TeamColor c) {
+  return c == world::TeamColor::kYellow ? Category::kYellow : Category::kBlue;
+}
+
+Category observed_category(analyzers::ObservedSkill s) {
+  switch (s) {
+    case analyzers::ObservedSkill::kKick: return Category::kSkillKick;
+    case analyzers::ObservedSkill::kAlignNonDribbling: return Category::kSkillAlign;
+    case analyzers::ObservedSkill::kDribblingRotate: return Category::kSkillRotate;
+    case analyzers::ObservedSkill::kDribblingMove: return Category::kSkillMove;
+    case analyzers::ObservedSkill::kNone: break;
+  }
+  return Category::kObservedNone;
+}
+
+bool is_half(world::Stage s) {
+  using world::Stage;
+  return s == Stage::kNormalFirstHalf || s == Stage::kNormalSecondHalf || s == Stage::kExtraFirstHalf ||
+         s == Stage::kExtraSecondHalf || s == Stage::kPenaltyShootout;
+}
+
+// Frames further apart than this are a gap in the vision stream.
+constexpr double kCameraGapS = 0.2;
+
+void close_into(std::optional<Span>& open, Lane& lane, double t1) {
+  if (!open) return;
+  open->t1 = t1;
+  lane.spans.push_back(std::move(*open));
+  open.reset();
+}
+
+bool matches(EventKind kind, Category c) {
+  switch (kind) {
+    case EventKind::kKick:
+      return c >= Category::kPassCompleted && c <= Category::kKick;
+    case EventKind::kPassCompleted: return c == Category::kPassCompleted;
+    case EventKind::kPassIntercepted: return c == Category::kPassIntercepted;
+    case EventKind::kPassFailed:
+      return c == Category::kPassIntercepted || c == Category::kPassOut || c == Category::kShotMissed ||
+             c == Category::kPassOther;
+    case EventKind::kGoal: return c == Category::kGoal;
+    case EventKind::kRefereeCommand: return c == Category::kCommand;
+    case EventKind::kSkillChange: return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* lane_name(LaneKind k) {
+  switch (k) {
+    case LaneKind::kPossession: return "Possession";
+    case LaneKind::kSdaYellow: return "SDA yellow";
+    case LaneKind::kSdaBlue: return "SDA blue";
+    case LaneKind::kEpisodes: return "Observed skill";
+    case LaneKind::kThreats: return "Threats";
+    case LaneKind::kKicks: return "Kicks, passes";
+    case LaneKind::kReferee: return "Referee";
+    case LaneKind::kDataQuality: return "Data quality";
+  }
+  return "?";
+}
+
+const char* event_kind_name(EventKind k) {
+  switch (k) {
+    case EventKind::kKick: return "kick";
+    case EventKind::kPassCompleted: return "completed pass";
+    case EventKind::kPassIntercepted: return "intercepted pass";
+    case EventKind::kPassFailed: return "failed pass";
+    case EventKind::kGoal: return "goal";
+    case EventKind::kRefereeCommand: return "referee command";
+    case EventKind::kSkillChange: return "skill change";
+  }
+  return "?";
+}
+
+Category pass_category(const analyzers::PassEvent& p) {
+  using analyzers::PassOutcome;
+  switch (p.outcome) {
+    case PassOutcome::kCompleted: return Category::kPassCompleted;
+    case PassOutcome::kIntercepted: return Category::kPassIntercepted;
+    case PassOutcome::kOutTouchLine:
+    case PassOutcome::kOutGoalLine: return Category::kPassOut;
+    case PassOutcome::kGoal:
+    case PassOutcome::kOwnGoal: return Category::kGoal;
+    case PassOutcome::kShotMissed: return Category::kShotMissed;
+    case PassOutcome::kOther: break;
+  }
+  return Category::kPassOther;
+}
+
+Category skill_category(skills::Skill s) {
+  switch (s) {
+    case skills::Skill::kKick: return Category::kSkillKick;
+    case skills::Skill::kAlignNonDribbling: return Category::kSkillAlign;
+    case skills::Skill::kDribbleRotate: return Category::kSkillRotate;
+    case skills::Skill::kDribbleMove: return Category::kSkillMove;
+  }
+  return Category::kSkillAlign;
+}
+
+void LaneBuilder::add_frame(const world::WorldFrame& f) {
+  const double t = rel(f.time);
+  Lane& referee = frame_lanes_[0];
+  Lane& quality = frame_lanes_[1];
+  if (last_frame_t_ && t - *last_frame_t_ > kCameraGapS) {
+    quality.spans.push_back(Span{*last_frame_t_, t, Category::kCameraGap, "gap",
+                                 "no vision for " + fixed(t - *last_frame_t_) + " s"});
+  }
+  const bool unseen = !f.ball || !f.ball->seen;
+  if (unseen && !open_unseen_) open_unseen_ = Span{t, t, Category::kBallUnseen, "", "ball not seen"};
+  if (!unseen) close_into(open_unseen_, quality, t);
+  if (f.referee.known) {
+    const std::string stage = world::stage_name(f.referee.stage);
+    if (open_stage_ && open_stage_->label != stage) close_into(open_stage_, referee, t);
+    if (!open_stage_) {
+      open_stage_ = Span{t, t, is_half(f.referee.stage) ? Category::kStageRunning : Category::kStageBreak, stage,
+                         "stage " + stage};
+    }
+    // A new command, or the same one given again (the counter moves on).
+    if (!last_command_ || last_command_->first != f.referee.command || last_command_->second != f.referee.command_counter) {
+      const std::string cmd = world::command_name(f.referee.command);
+      referee.marks.push_back(
+          Mark{t, Category::kCommand, cmd, cmd + (f.referee.running ? " (ball in play)" : " (stopped)")});
+      last_command_ = {f.referee.command, f.referee.command_counter};
+    }
+  }
+  last_frame_t_ = t;
+  last_t_ = std::max(last_t_, t);
+}
+
+void LaneBuilder::add_decision(const skills::DecisionRow& row) {
+  const int team = row.team == world::TeamColor::kYellow ? 0 : 1;
+  const Category c = skill_category(row.decision.skill);
+  const double t = rel(row.time);
+  auto& open = open_sda_[team];
+  const bool consecutive = last_decision_frame_[team] && *last_decision_frame_[team] + 1 == row.frame_index;
+  const std::string label = std::string(skills::skill_name(row.decision.skill)) + " " + std::to_string(row.robot);
+  if (open && (!consecutive || open->label != label)) close_into(open, sda_[team], consecutive ? t : open->t1);
+  if (!open) {
+    open = Span{t, t, c, label,
+                std::string(world::team_name(row.team)) + " " + std::to_string(row.robot) + ": " +
+                    skills::skill_name(row.decision.skill) + ", " + skills::sda_branch_reason(row.decision.branch)};
+  }
+  open->t1 = t;
+  last_decision_frame_[team] = row.frame_index;
+}
+
+void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
+                             const std::vector<analyzers::ThreatEpisode>& threats) {
+  Lane possession, episodes, threat_lane, kicks;
+  for (std::size_t i = 0; i < r.possession_changes.size(); ++i) {
+    const auto& c = r.possession_changes[i];
+    const double t0 = rel(c.time);
+    const double t1 = i + 1 < r.possession_changes.size() ? rel(r.possession_changes[i + 1].time) : last_t_;
+    if (!c.to) continue;
+    possession.spans.push_back(Span{t0, t1, team_category(*c.to), world::team_name(*c.to),
+                                    std::string(world::team_name(*c.to)) + " in possession" +
+                                        (c.robot ? " (robot " + std::to_string(c.robot->id) + ")" : "")});
+  }
+  for (const auto& e : r.episodes) {
+    std::string detail = robot_text(e.robot) + ": observed " + analyzers::to_string(e.observed) + ", ended " +
+                         analyzers::to_string(e.end_reason);
+    if (e.sda_skill) detail += "; SDA chose " + *e.sda_skill;
+    if (e.threat_at_start) detail += *e.threat_at_start ? "; threat at start" : "; no threat at start";
+    episodes.spans.push_back(Span{rel(e.start), rel(e.end), observed_category(e.observed),
+                                  std::string(analyzers::to_string(e.observed)) + " " + std::to_string(e.robot.id),
+                                  detail});
+  }
+  for (const auto& th : threats) {
+    threat_lane.spans.push_back(Span{rel(th.start), rel(th.end), Category::kThreat, std::to_string(th.carrier.id),
+                                     "threat on " + robot_text(th.carrier) + ", closest opponent " +
+                                         fixed(th.min_d_t) + " m"});
+  }
+  std::vector<Timestamp> pass_kicks;
+  for (const auto& p : r.passes) {
+    pass_kicks.push_back(p.kick.time);
+    std::string detail = std::string(p.shot ? "shot" : "pass") + " by " + robot_text(p.kick.kicker) + ", " +
+                         analyzers::to_string(p.outcome) + ", " + fixed(p.length) + " m at " +
+                         fixed(p.kick.speed) + " m/s";
+    if (p.receiver) detail += ", to " + robot_text(*p.receiver);
+    kicks.marks.push_back(Mark{rel(p.kick.time), pass_category(p), analyzers::to_string(p.outcome), detail});
+  }
+  for (const auto& k : r.kicks) {
+    if (std::find(pass_kicks.begin(), pass_kicks.end(), k.time) != pass_kicks.end()) continue;
+    kicks.marks.push_back(Mark{rel(k.time), Category::kKick, "kick",
+                               "kick by " + robot_text(k.kicker) + " at " + fixed(k.speed) + " m/s"});
+  }
+  auto by_t0 = [](const Span& a, const Span& b) { return a.t0 < b.t0; };
+  auto by_t = [](const Mark& a, const Mark& b) { return a.t < b.t; };
+  std::stable_sort(episodes.spans.begin(), episodes.spans.end(), by_t0);
+  std::stable_sort(threat_lane.spans.begin(), threat_lane.spans.end(), by_t0);
+  std::stable_sort(kicks.marks.begin(), kicks.marks.end(), by_t);
+  events_[0] = std::move(possession);
+  events_[1] = std::move(episodes);
+  events_[2] = std::move(threat_lane);
+  events_[3] = std::move(kicks);
+}
+
+Lanes LaneBuilder::snapshot() const {
+  Lanes out;
+  out.end_s = last_t_;
+  out.lanes.resize(kLaneCount);
+  for (int i = 0; i < kLaneCount; ++i) out.lanes[static_cast<std::size_t>(i)].kind = static_cast<LaneKind>(i);
+  auto put = [&](LaneKind k, const Lane& from, const std::optional<Span>& open) {
+    Lane& l = out.lanes[static_cast<std::size_t>(k)];
+    l.spans = from.spans;
+    l.marks = from.marks;
+    if (open) {
+      Span s = *open;
+      if (k != LaneKind::kSdaYellow && k != LaneKind::kSdaBlue) s.t1 = last_t_;
+      l.spans.push_back(std::move(s));
+    }
+  };
+  put(LaneKind::kPossession, events_[0], std::nullopt);
+  put(LaneKind::kSdaYellow, sda_[0], open_sda_[0]);
+  put(LaneKind::kSdaBlue, sda_[1], open_sda_[1]);
+  put(LaneKind::kEpisodes, events_[1], std::nullopt);
+  put(LaneKind::kThreats, events_[2], std::nullopt);
+  put(LaneKind::kKicks, events_[3], std::nullopt);
+  put(LaneKind::kReferee, frame_lanes_[0], open_stage_);
+  put(LaneKind::kDataQuality, frame_lanes_[1], open_unseen_);
+  return out;
+}
+
+std::optional<double> next_event(const Lanes& lanes, EventKind kind, double t, bool forward) {
+  constexpr double kEps = 1e-6;
+  std::vector<double> times;
+  if (kind == EventKind::kSkillChange) {
+    for (LaneKind k : {LaneKind::kSdaYellow, LaneKind::kSdaBlue}) {
+      const Lane& l = lanes.lane(k);
+      for (std::size_t i = 1; i < l.spans.size(); ++i) {
+        if (l.spans[i].category != l.spans[i - 1].category) times.push_back(l.spans[i].t0);
+      }
+    }
+  } else {
+    for (LaneKind k : {LaneKind::kKicks, LaneKind::kReferee}) {
+      for (const Mark& m : lanes.lane(k).marks) {
+        if (matches(kind, m.category)) times.push_back(m.t);
+      }
+    }
+  }
+  std::optional<double> best;
+  for (double v : times) {
+    if (forward && v > t + kEps && (!best || v < *best)) best = v;
+    if (!forward && v < t - kEps && (!best || v > *best)) best = v;
+  }
+  return best;
+}
+
+}  // namespace skillscope::replay

@@ -1,0 +1,305 @@
+#include "analyzers/replay/replay_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <mutex>
+#include <shared_mutex>
+#include <thread>
+
+#include "analyzers/replay/frame_cache.h"
+#include "core/world/world_stream.h"
+
+namespace skillscope::replay {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+// How often the workers publish lanes and events for the GUI to pick up.
+constexpr auto kPublishEvery = std::chrono::milliseconds(200);
+
+}  // namespace
+
+struct ReplaySession::Impl {
+  std::string path;
+  ReplayOptions options;
+  std::uint64_t file_size = 1;
+  std::optional<world::WorldStream> stream;
+
+  mutable std::shared_mutex frames_mu;  // cache, origin
+  FrameCache cache;
+  std::optional<Timestamp> origin;
+  std::condition_variable_any frames_cv;
+
+  mutable std::mutex rows_mu;
+  std::vector<skills::DecisionRow> rows;  // in frame order
+
+  mutable std::mutex lanes_mu;  // builder
+  std::optional<LaneBuilder> builder;
+  mutable std::mutex publish_mu;  // the published pointers
+  std::shared_ptr<const Lanes> lanes = std::make_shared<Lanes>();
+  std::shared_ptr<const analyzers::LogAnalysis> analysis = std::make_shared<analyzers::LogAnalysis>();
+
+  mutable std::mutex problems_mu;
+  std::vector<Error> problems;
+
+  std::atomic<std::uint64_t> bytes_read{0};
+  std::atomic<bool> frames_done{false}, analysis_done{false}, decisions_done{false};
+  std::atomic<bool> cancel{false};
+  std::atomic<bool> complete{true};
+  std::thread indexer, decider;
+
+  void publish_lanes() {
+    auto snap = [&] {
+      std::lock_guard lock(lanes_mu);
+      return builder ? std::make_shared<const Lanes>(builder->snapshot()) : std::make_shared<const Lanes>();
+    }();
+    std::lock_guard lock(publish_mu);
+    lanes = std::move(snap);
+  }
+
+  void publish_events(const analyzers::AnalysisResult& result, const std::vector<analyzers::ThreatEpisode>& threats,
+                      std::shared_ptr<const analyzers::LogAnalysis> full) {
+    {
+      std::lock_guard lock(lanes_mu);
+      if (builder) builder->set_events(result, threats);
+    }
+    std::lock_guard lock(publish_mu);
+    analysis = std::move(full);
+  }
+
+  void index();
+  void decide();
+};
+
+void ReplaySession::Impl::index() {
+  std::optional<analyzers::FrameAnalyzer> analyzer;
+  if (options.analysis) {
+    analyzers::LogAnalysisOptions ao;
+    ao.config = options.analyzers;
+    ao.skills = options.skills;
+    analyzer.emplace(ao);
+  }
+  auto last_publish = Clock::now();
+  world::WorldFrame frame;
+  while (!cancel && stream->next(frame)) {
+    {
+      std::unique_lock lock(frames_mu);
+      if (!origin) origin = stream->first_record_time().value_or(frame.time);
+      cache.append(frame);
+    }
+    frames_cv.notify_all();
+    {
+      std::lock_guard lock(lanes_mu);
+      if (!builder) builder.emplace(*origin);
+      builder->add_frame(frame);
+    }
+    if (analyzer) analyzer->on_frame(frame);
+    bytes_read = stream->file_bytes_consumed();
+    if (Clock::now() - last_publish > kPublishEvery) {
+      if (analyzer) {
+        auto partial = std::make_shared<analyzers::LogAnalysis>();
+        partial->result = analyzer->partial();
+        partial->threats = analyzer->threats_so_far();
+        publish_events(partial->result, partial->threats, partial);
+      }
+      publish_lanes();
+      last_publish = Clock::now();
+    }
+  }
+  complete = stream->complete();
+  bytes_read = file_size;
+  frames_done = true;
+  frames_cv.notify_all();
+  if (analyzer && !cancel) {
+    auto full = std::make_shared<analyzers::LogAnalysis>();
+    full->log.path = path;
+    analyzer->finish(*full);
+    full->complete = complete;
+    {
+      std::lock_guard lock(problems_mu);
+      full->problems = problems;
+    }
+    publish_events(full->result, full->threats, full);
+  }
+  analysis_done = true;
+  publish_lanes();
+}
+
+void ReplaySession::Impl::decide() {
+  std::size_t next = 0;
+  skills::FrameSource source = [&](world::WorldFrame& out) {
+    std::shared_lock lock(frames_mu);
+    frames_cv.wait(lock, [&] { return cancel || next < cache.size() || frames_done; });
+    if (cancel || next >= cache.size()) return false;
+    cache.frame(next++, out);
+    return true;
+  };
+  skills::DecisionRunOptions opt;
+  opt.jobs = options.decision_jobs;
+  opt.origin = [&](const world::WorldFrame& first) {
+    std::shared_lock lock(frames_mu);
+    return origin.value_or(first.time);
+  };
+  const skills::PlannerTargets targets;
+  auto last_publish = Clock::now();
+  skills::run_decisions(source, targets, options.skills, opt, [&](const skills::DecisionRow& row) {
+    {
+      std::lock_guard lock(rows_mu);
+      rows.push_back(row);
+    }
+    {
+      std::lock_guard lock(lanes_mu);
+      if (builder) builder->add_decision(row);
+    }
+    if (Clock::now() - last_publish > kPublishEvery) {
+      publish_lanes();
+      last_publish = Clock::now();
+    }
+  });
+  decisions_done = true;
+  publish_lanes();
+}
+
+Result<std::unique_ptr<ReplaySession>> ReplaySession::open(const std::string& path, ReplayOptions options) {
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  Impl* raw = impl.get();
+  auto user_problem = options.world.on_problem;
+  options.world.on_problem = [raw, user_problem](const Error& e) {
+    {
+      std::lock_guard lock(raw->problems_mu);
+      raw->problems.push_back(e);
+    }
+    if (user_problem) user_problem(e);
+  };
+  impl->options = std::move(options);
+  auto stream = world::WorldStream::open(path, impl->options.world);
+  if (!stream) return stream.error();
+  impl->stream.emplace(std::move(stream.value()));
+  std::error_code ec;
+  impl->file_size = std::max<std::uint64_t>(1, std::filesystem::file_size(path, ec));
+  return std::unique_ptr<ReplaySession>(new ReplaySession(std::move(impl)));
+}
+
+ReplaySession::ReplaySession(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+ReplaySession::~ReplaySession() {
+  impl_->cancel = true;
+  impl_->frames_cv.notify_all();
+  if (impl_->indexer.joinable()) impl_->indexer.join();
+  if (impl_->decider.joinable()) impl_->decider.join();
+}
+
+void ReplaySession::start() {
+  if (impl_->indexer.joinable()) return;
+  if (!impl_->options.decisions) impl_->decisions_done = true;
+  if (!impl_->options.analysis) impl_->analysis_done = true;
+  impl_->indexer = std::thread([this] { impl_->index(); });
+  if (impl_->options.decisions) impl_->decider = std::thread([this] { impl_->decide(); });
+}
+
+void ReplaySession::wait() {
+  if (impl_->indexer.joinable()) impl_->indexer.join();
+  if (impl_->decider.joinable()) impl_->decider.join();
+}
+
+bool ReplaySession::wait_first_frame() {
+  std::shared_lock lock(impl_->frames_mu);
+  impl_->frames_cv.wait(lock, [&] { return !impl_->cache.empty() || impl_->frames_done; });
+  return !impl_->cache.empty();
+}
+
+const std::string& ReplaySession::path() const { return impl_->path; }
+
+std::size_t ReplaySession::frame_count() const {
+  std::shared_lock lock(impl_->frames_mu);
+  return impl_->cache.size();
+}
+
+bool ReplaySession::frame(std::size_t i, world::WorldFrame& out) const {
+  std::shared_lock lock(impl_->frames_mu);
+  if (i >= impl_->cache.size()) return false;
+  impl_->cache.frame(i, out);
+  return true;
+}
+
+double ReplaySession::t_rel(std::size_t i) const {
+  std::shared_lock lock(impl_->frames_mu);
+  if (i >= impl_->cache.size() || !impl_->origin) return 0;
+  return (impl_->cache.time(i) - *impl_->origin).to_seconds();
+}
+
+double ReplaySession::t_rel_of(Timestamp t) const {
+  std::shared_lock lock(impl_->frames_mu);
+  return impl_->origin ? (t - *impl_->origin).to_seconds() : 0.0;
+}
+
+std::optional<std::size_t> ReplaySession::index_at(double t) const {
+  std::shared_lock lock(impl_->frames_mu);
+  if (!impl_->origin) return std::nullopt;
+  return impl_->cache.index_at(*impl_->origin + Duration::seconds(t));
+}
+
+std::optional<Eigen::Vector2d> ReplaySession::ball_position(std::size_t i) const {
+  std::shared_lock lock(impl_->frames_mu);
+  if (i >= impl_->cache.size() || !impl_->cache.ball_seen(i)) return std::nullopt;
+  return impl_->cache.ball(i);
+}
+
+std::optional<skills::DecisionRow> ReplaySession::decision(std::uint64_t frame_index) const {
+  std::lock_guard lock(impl_->rows_mu);
+  const auto& rows = impl_->rows;
+  const auto it = std::lower_bound(rows.begin(), rows.end(), frame_index,
+                                   [](const skills::DecisionRow& r, std::uint64_t f) { return r.frame_index < f; });
+  if (it == rows.end() || it->frame_index != frame_index) return std::nullopt;
+  return *it;
+}
+
+std::size_t ReplaySession::decision_count() const {
+  std::lock_guard lock(impl_->rows_mu);
+  return impl_->rows.size();
+}
+
+std::shared_ptr<const Lanes> ReplaySession::lanes() const {
+  std::lock_guard lock(impl_->publish_mu);
+  return impl_->lanes;
+}
+
+std::shared_ptr<const analyzers::LogAnalysis> ReplaySession::analysis() const {
+  std::lock_guard lock(impl_->publish_mu);
+  return impl_->analysis;
+}
+
+ReplayProgress ReplaySession::progress() const {
+  ReplayProgress p;
+  p.fraction = std::min(1.0, static_cast<double>(impl_->bytes_read.load()) / static_cast<double>(impl_->file_size));
+  p.frames = frame_count();
+  p.frames_done = impl_->frames_done;
+  p.analysis_done = impl_->analysis_done;
+  p.decisions_done = impl_->decisions_done;
+  return p;
+}
+
+std::vector<Error> ReplaySession::problems() const {
+  std::lock_guard lock(impl_->problems_mu);
+  return impl_->problems;
+}
+
+bool ReplaySession::complete() const { return impl_->complete; }
+
+const skills::SkillsConfig& ReplaySession::skills_config() const { return impl_->options.skills; }
+
+std::size_t ReplaySession::memory_bytes() const {
+  std::size_t n = 0;
+  {
+    std::shared_lock lock(impl_->frames_mu);
+    n += impl_->cache.bytes();
+  }
+  std::lock_guard lock(impl_->rows_mu);
+  n += impl_->rows.capacity() * sizeof(skills::DecisionRow);
+  for (const auto& r : impl_->rows) n += r.command.path.capacity() * sizeof(skills::Vec2);
+  return n;
+}
+
+}  // namespace skillscope::replay

@@ -1,0 +1,89 @@
+// A log opened for replay: one pass indexes every frame into a frame cache while the
+// analyzers and the SDA run beside it on worker threads; every accessor is safe to call
+// from the GUI thread while they work. The Qt-free engine behind skillscope-gui.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analyzers/analyzer_config.h"
+#include "analyzers/log_analysis.h"
+#include "analyzers/replay/lanes.h"
+#include "core/common/result.h"
+#include "core/skills/decision_run.h"
+#include "core/skills/skills_config.h"
+#include "core/world/world_options.h"
+
+namespace skillscope::replay {
+
+struct ReplayOptions {
+  world::WorldOptions world;  // its on_problem is called from the indexing thread
+  analyzers::AnalyzerConfig analyzers;
+  skills::SkillsConfig skills;
+  bool analysis = true;   // run the analyzers (events, episodes, threats)
+  bool decisions = true;  // run the SDA on every carrier frame
+  unsigned decision_jobs = 2;
+};
+
+struct ReplayProgress {
+  double fraction = 0;  // of the file read
+  std::uint64_t frames = 0;
+  bool frames_done = false, analysis_done = false, decisions_done = false;
+  bool all_done() const { return frames_done && analysis_done && decisions_done; }
+};
+
+class ReplaySession {
+ public:
+  // Opens the log and checks its header; fails on a missing, empty or foreign file.
+  // Nothing runs until start().
+  static Result<std::unique_ptr<ReplaySession>> open(const std::string& path, ReplayOptions options);
+  ~ReplaySession();  // stops the workers and waits for them
+  ReplaySession(const ReplaySession&) = delete;
+  ReplaySession& operator=(const ReplaySession&) = delete;
+
+  void start();
+  // Blocks until every worker has finished (tests, benchmarks, --screenshot).
+  void wait();
+  // Blocks until frame 0 exists or indexing ended; false when the log has no frame.
+  bool wait_first_frame();
+
+  const std::string& path() const;
+  std::size_t frame_count() const;
+  // Frame i exactly as a linear pass of the world stream gives it; false past the end.
+  bool frame(std::size_t i, world::WorldFrame& out) const;
+  // Seconds since the log's first record (the CLI's --from / --to clock).
+  double t_rel(std::size_t i) const;
+  // A receive time as seconds since the first record.
+  double t_rel_of(Timestamp t) const;
+  // The frame shown at t seconds since the first record: the last one at or before it.
+  std::optional<std::size_t> index_at(double t_rel) const;
+  // The ball seen in frame i (the ball trail).
+  std::optional<Eigen::Vector2d> ball_position(std::size_t i) const;
+
+  // The SDA decision of the frame's ball carrier, equal to `skillscope decisions`' row.
+  std::optional<skills::DecisionRow> decision(std::uint64_t frame_index) const;
+  std::size_t decision_count() const;
+
+  // The latest lanes (rebuilt as work progresses); never null after start().
+  std::shared_ptr<const Lanes> lanes() const;
+  // The latest events; final once progress().analysis_done.
+  std::shared_ptr<const analyzers::LogAnalysis> analysis() const;
+  ReplayProgress progress() const;
+  // Problems met while reading, in order (a damaged log's fault is the last).
+  std::vector<Error> problems() const;
+  // False once the log ended in a fault.
+  bool complete() const;
+  const skills::SkillsConfig& skills_config() const;
+  std::size_t memory_bytes() const;  // frame cache and decisions
+
+ private:
+  struct Impl;
+  explicit ReplaySession(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace skillscope::replay

@@ -1,0 +1,11 @@
+# One test executable for skillscope::replay (Qt-free).
+add_executable(replay_tests
+  frame_cache_test.cpp
+  lanes_test.cpp
+  replay_session_test.cpp
+  replay_test_support.cpp)
+target_link_libraries(replay_tests PRIVATE skillscope::replay skillscope::test_support GTest::gtest_main)
+target_compile_definitions(replay_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
+skillscope_warnings(replay_tests)
+include(GoogleTest)
+gtest_discover_tests(replay_tests DISCOVERY_TIMEOUT 60)
