@@ -13,6 +13,7 @@ option(SKILLSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SKILLSCOPE_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
 set(SKILLSCOPE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party recordings with ground truth used by some tests (skipped when absent)")
+option(SKILLSCOPE_BUILD_GUI "Build the Qt 6 GUI (ui/, skillscope-gui)" ON)
 option(SKILLSCOPE_USE_ISAL "Inflate gzip logs with ISA-L when it is found" ON)
 
 find_package(Threads REQUIRED)
@@ -34,6 +35,9 @@ endfunction()
 add_subdirectory(proto)
 add_subdirectory(core)
 add_subdirectory(analyzers)
+if(SKILLSCOPE_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 if(SKILLSCOPE_BUILD_TESTS)

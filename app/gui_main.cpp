@@ -1,0 +1,111 @@
+// skillscope-gui: replay an SSL log with skill overlays (docs/gui.md), or render one frame
+// to an image with --screenshot and exit.
+#include <CLI/CLI.hpp>
+#include <QApplication>
+#include <QTimer>
+#include <cstdio>
+#include <iostream>
+
+#include "analyzers/replay/frame_view.h"
+#include "analyzers/replay/replay_config.h"
+#include "ui/main_window.h"
+#include "ui/screenshot.h"
+
+namespace {
+
+using namespace skillscope;
+
+struct Args {
+  std::string log, config, world = "fused", screenshot, size = "1920x1080", overlays = "all";
+  std::optional<double> at;
+};
+
+constexpr int kExitOk = 0, kExitFailed = 1, kExitUsage = 2;
+
+int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
+  auto session = replay::ReplaySession::open(a.log, options.replay);
+  if (!session) {
+    std::cerr << "skillscope-gui: " << session.error().to_string() << "\n";
+    return kExitFailed;
+  }
+  auto& s = **session;
+  s.start();
+  s.wait();
+  for (const auto& e : s.problems()) std::cerr << "skillscope-gui: " << e.to_string() << "\n";
+  const auto i = s.index_at(a.at.value_or(0));
+  replay::FrameView view;
+  if (!i || !replay::frame_view(s, *i, view)) {
+    std::cerr << "skillscope-gui: " << a.log << ": no frame to draw\n";
+    return kExitFailed;
+  }
+  QString error;
+  if (!ui::save_frame(QString::fromStdString(a.screenshot), view, options.replay.skills, options.overlays, size,
+                      &error)) {
+    std::cerr << "skillscope-gui: " << error.toStdString() << "\n";
+    return kExitFailed;
+  }
+  std::cerr << "skillscope-gui: wrote " << a.screenshot << " (frame " << view.frame.index << " at "
+            << view.t << " s)\n";
+  return s.complete() ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"skillscope-gui: replay an SSL log with skill overlays"};
+  Args a;
+  app.add_option("LOG", a.log, "Log file (plain or gzip)");
+  app.add_option("--config", a.config, "Config file (.pbtxt) for the SDA, skills and analyzers");
+  app.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
+  app.add_option("--at", a.at, "Start at this time, s after the log's first record")->check(CLI::NonNegativeNumber);
+  auto* shot = app.add_option("--screenshot", a.screenshot, "Render the frame at --at to this PNG or SVG and exit");
+  app.add_option("--size", a.size, "Screenshot size, WxH")->needs(shot);
+  app.add_option("--overlays", a.overlays, "Overlays to draw: all, none or a list such as skill,threat,path");
+  app.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  ui::GuiOptions options;
+  std::string bad;
+  auto overlays = ui::OverlaySet::parse(a.overlays, &bad);
+  if (!overlays) {
+    std::cerr << "skillscope-gui: unknown overlay '" << bad << "' (known:";
+    for (const auto& i : ui::overlay_infos()) std::cerr << " " << i.key;
+    std::cerr << ")\n";
+    return kExitUsage;
+  }
+  options.overlays = *overlays;
+  int w = 0, h = 0;
+  if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 16384 || h > 16384) {
+    std::cerr << "skillscope-gui: --size wants WxH between 64 and 16384, got '" << a.size << "'\n";
+    return kExitUsage;
+  }
+  auto replay_options = replay::replay_options(a.config, a.world);
+  if (!replay_options) {
+    std::cerr << "skillscope-gui: " << replay_options.error().to_string() << "\n";
+    return kExitUsage;
+  }
+  options.replay = std::move(*replay_options);
+  if (!a.screenshot.empty()) {
+    if (a.log.empty()) {
+      std::cerr << "skillscope-gui: --screenshot needs a LOG\n";
+      return kExitUsage;
+    }
+    // No display is needed to render an image.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication qapp(argc, argv);
+    return screenshot(a, options, QSize(w, h));
+  }
+  QApplication qapp(argc, argv);
+  QApplication::setOrganizationName("skillscope");
+  QApplication::setApplicationName("skillscope-gui");
+  ui::MainWindow window(options);
+  window.show();
+  if (!a.log.empty()) {
+    if (!window.open_log(QString::fromStdString(a.log))) return kExitFailed;
+    if (a.at) window.seek(*a.at);
+  }
+  return qapp.exec();
+}

@@ -1,0 +1,45 @@
+// Runs a piece of work in a child process, so that its wall time and peak resident size
+// are its own: the benchmarks' way of measuring a stage.
+#pragma once
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+
+namespace skillscope::bench {
+
+struct Measure {
+  double seconds = 0;
+  double peak_mb = 0;
+  std::uint64_t count = 0;  // what the work returned
+};
+
+template <typename F>
+Measure in_child(F work) {
+  int fds[2];
+  if (pipe(fds) != 0) std::exit(1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const std::uint64_t n = work();
+    if (write(fds[1], &n, sizeof n) != sizeof n) _exit(2);
+    _exit(0);
+  }
+  close(fds[1]);
+  Measure m;
+  if (read(fds[0], &m.count, sizeof m.count) != sizeof m.count) m.count = 0;
+  close(fds[0]);
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m.peak_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;
+  return m;
+}
+
+}  // namespace skillscope::bench

@@ -1,0 +1,14 @@
+# One test executable for skillscope::ui: real widgets on Qt's offscreen platform.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(ui_tests
+  field_view_test.cpp
+  main_window_test.cpp
+  overlays_test.cpp
+  screenshot_test.cpp
+  ui_test_main.cpp
+  ../analyzers/replay/replay_test_support.cpp)
+target_link_libraries(ui_tests PRIVATE skillscope::ui skillscope::test_support Qt6::Test GTest::gtest)
+target_compile_definitions(ui_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
+skillscope_warnings(ui_tests)
+include(GoogleTest)
+gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,0 +1,20 @@
+// GoogleTest main for the widget tests: one QApplication on the offscreen platform, with
+// settings kept in a temporary folder so that tests never touch the user's.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QStandardPaths>
+#include <cstdlib>
+
+#include "tests/support/temp_dir.h"
+
+int main(int argc, char** argv) {
+  if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  skillscope::testing::TempDir config;
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("skillscope-tests");
+  QApplication::setApplicationName("ui_tests");
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,24 @@
+# The Qt 6 Widgets front end: it only draws and handles input, over the replay engine's
+# value types (analyzers/replay). Nothing below core/ or analyzers/ sees Qt.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg)
+add_library(skillscope_ui STATIC
+  field_painter.cpp
+  field_transform.cpp
+  field_view.cpp
+  main_window.cpp
+  main_window_actions.cpp
+  overlay_painter.cpp
+  overlays.cpp
+  palette.cpp
+  playback.cpp
+  referee_bar.cpp
+  screenshot.cpp
+  session_host.cpp
+  timeline_view.cpp)
+add_library(skillscope::ui ALIAS skillscope_ui)
+set_target_properties(skillscope_ui PROPERTIES AUTOMOC ON)
+# Q_EMIT, Q_SIGNALS, Q_SLOTS: the engine has members named emit.
+target_compile_definitions(skillscope_ui PUBLIC QT_NO_KEYWORDS)
+target_include_directories(skillscope_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(skillscope_ui PUBLIC skillscope::replay Qt6::Widgets Qt6::Svg)
+skillscope_warnings(skillscope_ui)

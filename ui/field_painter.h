@@ -1,0 +1,33 @@
+// Draws one FrameView onto any QPainter (widget, image, SVG): field, robots, ball and the
+// chosen overlays. Pure drawing, no state: the widget and --screenshot share it.
+#pragma once
+
+#include <QPainter>
+
+#include "analyzers/replay/frame_view.h"
+#include "core/skills/skills_config.h"
+#include "ui/field_transform.h"
+#include "ui/overlays.h"
+
+namespace skillscope::ui {
+
+struct PaintContext {
+  const FieldTransform& transform;
+  const skills::SkillsConfig& cfg;
+  OverlaySet overlays;
+};
+
+// Everything, in order: background, field, trail, passes, overlays, robots, ball.
+void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx);
+
+void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
+                 const world::RefereeState& referee, const FieldTransform& t);
+void paint_robots(QPainter& p, const world::WorldFrame& frame, const PaintContext& ctx);
+void paint_ball(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
+
+// overlay_painter.cpp
+void paint_trail(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
+void paint_passes(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
+void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
+
+}  // namespace skillscope::ui

@@ -1,0 +1,229 @@
+#include "ui/main_window.h"
+
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "analyzers/replay/frame_view.h"
+
+namespace skillscope::ui {
+namespace {
+
+QString clock_text(double t) {
+  const double s = std::max(0.0, t);
+  const int m = static_cast<int>(s / 60);
+  return QString("%1:%2").arg(m).arg(s - 60 * m, 6, 'f', 3, QChar('0'));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent), options_(std::move(options)) {
+  setWindowTitle("skillscope");
+  setAcceptDrops(true);
+  host_ = new SessionHost(this);
+  playback_ = new Playback(this);
+  referee_ = new RefereeBar;
+  field_ = new FieldView;
+  field_->set_overlays(options_.overlays);
+  field_->set_config(options_.replay.skills);
+  timeline_ = new TimelineView;
+  auto* splitter = new QSplitter(Qt::Vertical);
+  splitter->addWidget(field_);
+  splitter->addWidget(timeline_);
+  splitter->setStretchFactor(0, 5);
+  splitter->setStretchFactor(1, 1);
+  auto* central = new QWidget;
+  auto* layout = new QVBoxLayout(central);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(referee_);
+  layout->addWidget(splitter, 1);
+  setCentralWidget(central);
+
+  status_ = new QLabel(tr("No log open"));
+  status_->setToolTip(tr("What was read, and any problem met in the log"));
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->setToolTip(tr("Indexing the log and running the analyzers and the SDA"));
+  progress_->setVisible(false);
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+
+  build_actions();
+  build_menus();
+  build_toolbar();
+  build_legend();
+
+  connect(playback_, &Playback::timeChanged, this, &MainWindow::on_time);
+  connect(timeline_, &TimelineView::seekRequested, this, &MainWindow::seek);
+  connect(host_, &SessionHost::progressed, this, &MainWindow::on_progress);
+  connect(host_, &SessionHost::finished, this, &MainWindow::on_progress);
+  connect(host_, &SessionHost::lanesChanged, this, [this] { timeline_->set_lanes(host_->lanes()); });
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  resize(1280, 860);
+}
+
+MainWindow::~MainWindow() = default;
+
+bool MainWindow::open_log(const QString& path) {
+  const QFileInfo info(path);
+  if (!info.exists()) {
+    show_problem(tr("Cannot open log"), tr("%1 does not exist.").arg(path));
+    return false;
+  }
+  if (info.isDir()) {
+    show_problem(tr("Cannot open log"), tr("%1 is a folder, not a log file.").arg(path));
+    return false;
+  }
+  playback_->pause();
+  if (auto error = host_->open(path, options_.replay)) {
+    show_problem(tr("Cannot open log"), tr("%1 is not a readable SSL log:\n%2").arg(path, *error));
+    return false;
+  }
+  index_.reset();
+  setWindowTitle(QString("skillscope - %1").arg(info.fileName()));
+  add_recent(info.absoluteFilePath());
+  progress_->setVisible(true);
+  host_->session()->wait_first_frame();
+  on_progress();
+  return true;
+}
+
+void MainWindow::seek(double t) { playback_->seek(t); }
+
+void MainWindow::show_index(std::size_t i) {
+  auto* s = host_->session();
+  if (!s || i >= s->frame_count()) return;
+  index_ = i;
+  showing_ = true;
+  playback_->seek(s->t_rel(i));
+  showing_ = false;
+  refresh_view();
+}
+
+void MainWindow::step_frame(int delta) {
+  auto* s = host_->session();
+  if (!s || s->frame_count() == 0) return;
+  playback_->pause();
+  const long long cur = index_ ? static_cast<long long>(*index_) : 0;
+  const long long n = static_cast<long long>(s->frame_count());
+  show_index(static_cast<std::size_t>(std::clamp(cur + delta, 0LL, n - 1)));
+}
+
+void MainWindow::on_time(double t) {
+  if (showing_) return;
+  auto* s = host_->session();
+  if (!s) return;
+  const auto i = s->index_at(t);
+  if (!i) return;
+  index_ = *i;
+  refresh_view();
+}
+
+void MainWindow::refresh_view() {
+  auto* s = host_->session();
+  if (!s || !index_) return;
+  replay::FrameView view;
+  if (!replay::frame_view(*s, *index_, view)) return;
+  referee_->set_state(view.frame.referee, view.t);
+  clock_->setText(QString("%1 / %2   frame %3   %4x")
+                      .arg(clock_text(playback_->time()), clock_text(playback_->end()))
+                      .arg(view.frame.index)
+                      .arg(playback_->rate() < 1 ? QString("1/%1").arg(std::lround(1 / playback_->rate()))
+                                                 : QString::number(playback_->rate())));
+  timeline_->set_cursor(playback_->time());
+  field_->set_view(std::move(view));
+}
+
+void MainWindow::on_progress() {
+  auto* s = host_->session();
+  if (!s) return;
+  const auto& p = host_->progress();
+  if (s->frame_count() > 0) playback_->set_end(s->t_rel(s->frame_count() - 1));
+  if (!index_ && s->frame_count() > 0) show_index(0);
+  progress_->setValue(static_cast<int>(1000 * (p.frames_done ? (p.all_done() ? 1.0 : 0.95) : p.fraction * 0.95)));
+  progress_->setVisible(!p.all_done());
+  refresh_status();
+  if (p.all_done()) refresh_view();
+}
+
+void MainWindow::refresh_status() {
+  auto* s = host_->session();
+  if (!s) return;
+  const auto& p = host_->progress();
+  QString text = tr("%1 frames").arg(p.frames);
+  if (!p.frames_done) text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
+  else if (!p.all_done()) text += tr(", analysing (%1 decisions)").arg(s->decision_count());
+  else text += tr(", %1 decisions").arg(s->decision_count());
+  const auto problems = s->problems();
+  if (!s->complete() && !problems.empty()) {
+    text += tr("  |  log damaged, shown up to its fault: %1").arg(QString::fromStdString(problems.back().to_string()));
+  } else if (!problems.empty()) {
+    text += tr("  |  %1 problem(s), last: %2").arg(problems.size()).arg(QString::fromStdString(problems.back().to_string()));
+  }
+  status_->setText(text);
+}
+
+void MainWindow::show_problem(const QString& title, const QString& text) {
+  status_->setText(title + ": " + text);
+  if (options_.dialogs) QMessageBox::warning(this, title, text);
+}
+
+void MainWindow::set_event_kind(replay::EventKind kind) {
+  event_kind_->setCurrentIndex(event_kind_->findData(static_cast<int>(kind)));
+}
+
+void MainWindow::jump_event(bool forward) {
+  const auto lanes = host_->lanes();
+  if (!lanes) return;
+  const auto kind = static_cast<replay::EventKind>(event_kind_->currentData().toInt());
+  if (auto t = replay::next_event(*lanes, kind, playback_->time(), forward)) {
+    seek(*t);
+  } else {
+    statusBar()->showMessage(tr("No %1 %2").arg(forward ? tr("later") : tr("earlier"), replay::event_kind_name(kind)),
+                             2000);
+  }
+}
+
+void MainWindow::set_overlay(Overlay o, bool on) {
+  OverlaySet set = field_->overlays();
+  set.set(o, on);
+  field_->set_overlays(set);
+  QSettings().setValue("view/overlays", QString::fromStdString(set.to_string()));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const auto urls = e->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) open_log(urls.front().toLocalFile());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  QSettings().setValue("window/geometry", saveGeometry());
+  QMainWindow::closeEvent(e);
+}
+
+void MainWindow::add_recent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > 10) recent.removeLast();
+  settings.setValue("recent", recent);
+  rebuild_recent();
+}
+
+}  // namespace skillscope::ui

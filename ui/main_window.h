@@ -1,0 +1,98 @@
+// The replay window: referee strip, field, timeline and legend over one clock (Playback).
+// Menus, the toolbar and every shortcut are built in main_window_actions.cpp.
+#pragma once
+
+#include <QComboBox>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMap>
+#include <QProgressBar>
+#include <optional>
+
+#include "analyzers/replay/lanes.h"
+#include "analyzers/replay/replay_session.h"
+#include "ui/field_view.h"
+#include "ui/overlays.h"
+#include "ui/playback.h"
+#include "ui/referee_bar.h"
+#include "ui/session_host.h"
+#include "ui/timeline_view.h"
+
+namespace skillscope::ui {
+
+struct GuiOptions {
+  replay::ReplayOptions replay;
+  OverlaySet overlays = OverlaySet::all();
+  // False (tests, --screenshot): problems go to the status line only, never a dialog.
+  bool dialogs = true;
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(GuiOptions options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a log; false (with a dialog when allowed) when it cannot be opened.
+  bool open_log(const QString& path);
+  // Shows the frame at t seconds since the log's first record.
+  void seek(double t);
+  // Shows frame i (frame steps land exactly on frames).
+  void show_index(std::size_t i);
+  std::optional<std::size_t> current_index() const { return index_; }
+  // Moves to the next or previous event of the kind chosen in the toolbar.
+  void jump_event(bool forward);
+  void set_event_kind(replay::EventKind kind);
+  void step_frame(int delta);
+
+  FieldView* field_view() const { return field_; }
+  TimelineView* timeline() const { return timeline_; }
+  Playback* playback() const { return playback_; }
+  SessionHost* host() const { return host_; }
+  QString status_text() const { return status_->text(); }
+  // The action of that objectName (tests press them).
+  QAction* action(const QString& name) const { return actions_.value(name, nullptr); }
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent*) override;
+  void dropEvent(QDropEvent*) override;
+  void closeEvent(QCloseEvent*) override;
+
+ private:
+  void build_actions();
+  void build_menus();
+  void build_toolbar();
+  void build_legend();
+  QAction* add_action(const QString& name, const QString& text, const QKeySequence& key, const QString& tip);
+  void on_time(double t);
+  void on_progress();
+  void refresh_view();
+  void refresh_status();
+  void show_problem(const QString& title, const QString& text);
+  void go_to_time();
+  void save_screenshot();
+  void show_shortcuts();
+  void open_dialog();
+  void add_recent(const QString& path);
+  void rebuild_recent();
+  void set_overlay(Overlay o, bool on);
+
+  GuiOptions options_;
+  SessionHost* host_ = nullptr;
+  Playback* playback_ = nullptr;
+  RefereeBar* referee_ = nullptr;
+  FieldView* field_ = nullptr;
+  TimelineView* timeline_ = nullptr;
+  QLabel* status_ = nullptr;
+  QLabel* clock_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QComboBox* event_kind_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMap<QString, QAction*> actions_;
+  std::optional<std::size_t> index_;
+  bool showing_ = false;  // guards seek -> timeChanged -> seek
+};
+
+}  // namespace skillscope::ui

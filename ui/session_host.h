@@ -1,0 +1,41 @@
+// Owns the open ReplaySession for the GUI and turns its progress into signals: it polls
+// the workers ten times a second, so the UI thread never waits on them.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+
+#include "analyzers/replay/replay_session.h"
+
+namespace skillscope::ui {
+
+class SessionHost : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit SessionHost(QObject* parent = nullptr);
+  ~SessionHost() override;
+  // Opens `path` and starts indexing; on failure returns the message and keeps the
+  // session that was open.
+  std::optional<QString> open(const QString& path, const replay::ReplayOptions& options);
+  replay::ReplaySession* session() const { return session_.get(); }
+  std::shared_ptr<const replay::Lanes> lanes() const { return lanes_; }
+  const replay::ReplayProgress& progress() const { return progress_; }
+
+ Q_SIGNALS:
+  void opened();
+  void progressed();     // more frames, or a worker finished
+  void lanesChanged();
+  void finished();
+
+ private:
+  void poll();
+  std::unique_ptr<replay::ReplaySession> session_;
+  std::shared_ptr<const replay::Lanes> lanes_;
+  replay::ReplayProgress progress_;
+  QTimer timer_;
+};
+
+}  // namespace skillscope::ui

@@ -1,0 +1,195 @@
+#include "ui/timeline_view.h"
+
+#include <QHelpEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QToolTip>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/palette.h"
+
+namespace skillscope::ui {
+namespace {
+
+constexpr int kHeader = 112;   // lane names
+constexpr int kRuler = 18;     // time ticks
+constexpr int kRow = 17;
+constexpr double kMarkHalfWidth = 3;
+
+QString clock(double t) {
+  const int s = static_cast<int>(std::floor(std::max(0.0, t)));
+  return QString("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QChar('0'));
+}
+
+}  // namespace
+
+TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setMinimumHeight(kRuler + replay::kLaneCount * kRow + 4);
+  setToolTip(tr("Timeline: click or drag to seek, hover for details, wheel to zoom, Shift+wheel to pan"));
+}
+
+QSize TimelineView::sizeHint() const { return {800, kRuler + replay::kLaneCount * kRow + 6}; }
+
+void TimelineView::set_lanes(std::shared_ptr<const replay::Lanes> lanes) {
+  lanes_ = std::move(lanes);
+  if (follow_end_) view1_ = end();
+  update();
+}
+
+void TimelineView::set_cursor(double t) {
+  cursor_ = t;
+  // Keep the cursor in view when zoomed in: page along with it.
+  const double span = view1_ - view0_;
+  if (!follow_end_ && span > 0 && (t < view0_ || t > view1_)) {
+    view0_ = std::max(0.0, t - span * 0.1);
+    view1_ = view0_ + span;
+  }
+  update();
+}
+
+void TimelineView::set_visible_range(double t0, double t1) {
+  view0_ = std::max(0.0, t0);
+  view1_ = std::max(view0_ + 0.5, t1);
+  follow_end_ = view0_ <= 0 && view1_ >= end();
+  update();
+}
+
+double TimelineView::x_of(double t) const {
+  const double v1 = view1_ > view0_ ? view1_ : end();
+  return kHeader + (t - view0_) / (v1 - view0_) * (width() - kHeader - 4);
+}
+
+double TimelineView::t_of(double x) const {
+  const double v1 = view1_ > view0_ ? view1_ : end();
+  return std::clamp(view0_ + (x - kHeader) / (width() - kHeader - 4) * (v1 - view0_), 0.0, end());
+}
+
+int TimelineView::lane_y(replay::LaneKind k) const { return kRuler + static_cast<int>(k) * kRow + kRow / 2; }
+
+void TimelineView::paint_lane(QPainter& p, const replay::Lane& lane, int y) const {
+  const int top = y - kRow / 2 + 2, h = kRow - 4;
+  const double left = kHeader, right = width() - 4;
+  for (const auto& s : lane.spans) {
+    const double x0 = std::max(left, x_of(s.t0)), x1 = std::min(right, x_of(s.t1));
+    if (x1 < left || x0 > right) continue;
+    const QRectF r(x0, top, std::max(1.0, x1 - x0), h);
+    p.fillRect(r, category_color(s.category));
+    if (r.width() > 40 && !s.label.empty()) {
+      p.setPen(QColor(15, 15, 15));
+      p.drawText(r.adjusted(3, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, QString::fromStdString(s.label));
+    }
+  }
+  for (const auto& m : lane.marks) {
+    const double x = x_of(m.t);
+    if (x < left || x > right) continue;
+    p.fillRect(QRectF(x - 1, top, 3, h), category_color(m.category));
+  }
+}
+
+void TimelineView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(26, 28, 32));
+  QFont f = font();
+  f.setPixelSize(11);
+  p.setFont(f);
+  // Ruler: ticks at a round step that leaves ~90 px between labels.
+  const double v1 = view1_ > view0_ ? view1_ : end();
+  const double per_px = (v1 - view0_) / std::max(1, width() - kHeader - 4);
+  double step = 1;
+  for (double s : {1.0, 2.0, 5.0, 10.0, 15.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1200.0}) {
+    step = s;
+    if (s / per_px >= 90) break;
+  }
+  p.setPen(QColor(150, 150, 150));
+  for (double t = std::ceil(view0_ / step) * step; t <= v1; t += step) {
+    const double x = x_of(t);
+    p.drawLine(QPointF(x, kRuler - 5), QPointF(x, kRuler));
+    p.drawText(QPointF(x + 2, kRuler - 6), clock(t));
+  }
+  for (int i = 0; i < replay::kLaneCount; ++i) {
+    const auto kind = static_cast<replay::LaneKind>(i);
+    const int y = lane_y(kind);
+    p.fillRect(QRectF(0, y - kRow / 2, width(), kRow), i % 2 ? QColor(32, 34, 39) : QColor(36, 38, 44));
+    p.setPen(QColor(200, 200, 200));
+    p.drawText(QRectF(4, y - kRow / 2, kHeader - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft, replay::lane_name(kind));
+    if (lanes_ && static_cast<std::size_t>(i) < lanes_->lanes.size()) paint_lane(p, lanes_->lanes[i], y);
+  }
+  const double cx = x_of(cursor_);
+  p.setPen(QPen(QColor(255, 255, 255), 1.5));
+  p.drawLine(QPointF(cx, 0), QPointF(cx, height()));
+}
+
+std::optional<QString> TimelineView::detail_at(const QPointF& pos) const {
+  if (!lanes_ || pos.x() < kHeader) return std::nullopt;
+  const int row = static_cast<int>((pos.y() - kRuler) / kRow);
+  if (pos.y() < kRuler || row < 0 || row >= static_cast<int>(lanes_->lanes.size())) return std::nullopt;
+  const replay::Lane& lane = lanes_->lanes[static_cast<std::size_t>(row)];
+  const double t = t_of(pos.x());
+  const double tol = kMarkHalfWidth * (t_of(pos.x() + 1) - t);
+  const replay::Mark* best = nullptr;
+  for (const auto& m : lane.marks) {
+    if (std::abs(m.t - t) <= tol && (!best || std::abs(m.t - t) < std::abs(best->t - t))) best = &m;
+  }
+  if (best) return QString("%1  %2").arg(clock(best->t), QString::fromStdString(best->detail));
+  for (const auto& s : lane.spans) {
+    if (s.t0 <= t && t <= s.t1) {
+      return QString("%1-%2  %3").arg(clock(s.t0), clock(s.t1), QString::fromStdString(s.detail));
+    }
+  }
+  return std::nullopt;
+}
+
+void TimelineView::mousePressEvent(QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton || e->position().x() < kHeader) return;
+  // A click on a mark lands on the mark itself, not a pixel beside it.
+  double t = t_of(e->position().x());
+  const int row = static_cast<int>((e->position().y() - kRuler) / kRow);
+  if (lanes_ && row >= 0 && row < static_cast<int>(lanes_->lanes.size())) {
+    const double tol = kMarkHalfWidth * (t_of(e->position().x() + 1) - t);
+    for (const auto& m : lanes_->lanes[static_cast<std::size_t>(row)].marks) {
+      if (std::abs(m.t - t) <= tol) {
+        t = m.t;
+        break;
+      }
+    }
+  }
+  Q_EMIT seekRequested(t);
+}
+
+void TimelineView::mouseMoveEvent(QMouseEvent* e) {
+  if ((e->buttons() & Qt::LeftButton) && e->position().x() >= kHeader) Q_EMIT seekRequested(t_of(e->position().x()));
+}
+
+void TimelineView::wheelEvent(QWheelEvent* e) {
+  const double v1 = view1_ > view0_ ? view1_ : end();
+  const double span = v1 - view0_;
+  if (e->modifiers() & Qt::ShiftModifier) {
+    const double shift = -e->angleDelta().y() / 1200.0 * span;
+    set_visible_range(std::max(0.0, view0_ + shift), std::max(0.0, view0_ + shift) + span);
+    return;
+  }
+  const double at = t_of(e->position().x());
+  const double factor = std::pow(0.998, e->angleDelta().y());
+  const double new_span = std::clamp(span * factor, 2.0, end());
+  const double frac = (at - view0_) / span;
+  const double n0 = std::clamp(at - frac * new_span, 0.0, std::max(0.0, end() - new_span));
+  set_visible_range(n0, n0 + new_span);
+}
+
+bool TimelineView::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(e);
+    if (auto text = detail_at(help->pos())) {
+      QToolTip::showText(help->globalPos(), *text, this);
+    } else {
+      QToolTip::showText(help->globalPos(), toolTip(), this);
+    }
+    return true;
+  }
+  return QWidget::event(e);
+}
+
+}  // namespace skillscope::ui
