@@ -91,6 +91,7 @@ bool MainWindow::open_log(const QString& path) {
     return false;
   }
   index_.reset();
+  pending_seek_.reset();
   setWindowTitle(QString("skillscope - %1").arg(info.fileName()));
   add_recent(info.absoluteFilePath());
   progress_->setVisible(true);
@@ -99,7 +100,16 @@ bool MainWindow::open_log(const QString& path) {
   return true;
 }
 
-void MainWindow::seek(double t) { playback_->seek(t); }
+void MainWindow::seek(double t) {
+  // A time the indexer has not reached yet (--at while opening): go there once it has.
+  auto* s = host_->session();
+  if (s && !host_->progress().frames_done && t > playback_->end()) {
+    pending_seek_ = t;
+    return;
+  }
+  pending_seek_.reset();
+  playback_->seek(t);
+}
 
 void MainWindow::show_index(std::size_t i) {
   auto* s = host_->session();
@@ -151,6 +161,7 @@ void MainWindow::on_progress() {
   const auto& p = host_->progress();
   if (s->frame_count() > 0) playback_->set_end(s->t_rel(s->frame_count() - 1));
   if (!index_ && s->frame_count() > 0) show_index(0);
+  if (pending_seek_ && (p.frames_done || playback_->end() >= *pending_seek_)) seek(*pending_seek_);
   progress_->setValue(static_cast<int>(1000 * (p.frames_done ? (p.all_done() ? 1.0 : 0.95) : p.fraction * 0.95)));
   progress_->setVisible(!p.all_done());
   refresh_status();

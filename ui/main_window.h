@@ -92,6 +92,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QMap<QString, QAction*> actions_;
   std::optional<std::size_t> index_;
+  std::optional<double> pending_seek_;
   bool showing_ = false;  // guards seek -> timeChanged -> seek
 };
 

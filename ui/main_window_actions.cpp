@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QSettings>
+#include <QStyle>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
@@ -107,6 +108,12 @@ void MainWindow::build_actions() {
           &QAction::triggered, field_, &FieldView::home);
   connect(add_action("shortcuts", tr("Keyboard shortcuts"), QKeySequence(Qt::Key_F1), tr("List every shortcut")),
           &QAction::triggered, this, &MainWindow::show_shortcuts);
+  const std::pair<const char*, QStyle::StandardPixmap> icons[] = {
+      {"play", QStyle::SP_MediaPlay},           {"frame_next", QStyle::SP_MediaSkipForward},
+      {"frame_prev", QStyle::SP_MediaSkipBackward}, {"step_fwd", QStyle::SP_MediaSeekForward},
+      {"step_back", QStyle::SP_MediaSeekBackward}, {"open", QStyle::SP_DialogOpenButton},
+      {"event_next", QStyle::SP_ArrowRight},     {"event_prev", QStyle::SP_ArrowLeft}};
+  for (const auto& [name, pixmap] : icons) action(name)->setIcon(style()->standardIcon(pixmap));
   int key = Qt::Key_1;
   for (const auto& info : overlay_infos()) {
     auto* a = add_action(QString("overlay_%1").arg(info.key), tr(info.label), QKeySequence(key++), tr(info.description));
@@ -144,6 +151,7 @@ void MainWindow::build_toolbar() {
   QToolBar* bar = addToolBar(tr("Playback"));
   bar->setObjectName("playback_toolbar");
   bar->setMovable(false);
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   for (const char* n : {"jump_back", "step_back", "frame_prev", "play", "frame_next", "step_fwd", "jump_fwd"}) {
     bar->addAction(action(n));
   }
@@ -162,8 +170,10 @@ void MainWindow::build_toolbar() {
     speed_->setCurrentIndex(speed_->findData(r));
     refresh_view();
   });
-  connect(playback_, &Playback::playingChanged, this,
-          [this](bool on) { action("play")->setText(on ? tr("Pause") : tr("Play")); });
+  connect(playback_, &Playback::playingChanged, this, [this](bool on) {
+    action("play")->setText(on ? tr("Pause") : tr("Play"));
+    action("play")->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  });
   action("play")->setText(tr("Play"));
   bar->addSeparator();
   bar->addAction(action("event_prev"));

@@ -24,7 +24,7 @@ void FrameCache::append(const world::WorldFrame& frame) {
   s.ball = frame.ball;
   s.robot_begin = robots_.size();
   s.robot_count = static_cast<std::uint32_t>(frame.robots.size());
-  robots_.insert(robots_.end(), frame.robots.begin(), frame.robots.end());
+  for (const auto& r : frame.robots) robots_.push_back(r);
   s.referee = shared_or_new(referees_, frame.referee);
   s.field = shared_or_new(fields_, frame.field);
   slots_.push_back(s);
@@ -36,8 +36,8 @@ void FrameCache::frame(std::size_t i, world::WorldFrame& out) const {
   out.time = s.time;
   out.t_capture = s.t_capture;
   out.ball = s.ball;
-  const auto first = robots_.begin() + static_cast<std::ptrdiff_t>(s.robot_begin);
-  out.robots.assign(first, first + s.robot_count);
+  out.robots.resize(s.robot_count);
+  for (std::uint32_t k = 0; k < s.robot_count; ++k) out.robots[k] = robots_[s.robot_begin + k];
   out.referee = referees_[s.referee];
   out.field = fields_[s.field];
 }
@@ -50,15 +50,17 @@ world::WorldFrame FrameCache::frame(std::size_t i) const {
 
 std::optional<std::size_t> FrameCache::index_at(Timestamp t) const {
   if (slots_.empty()) return std::nullopt;
-  const auto it = std::upper_bound(slots_.begin(), slots_.end(), t,
-                                   [](Timestamp v, const Slot& s) { return v < s.time_max; });
-  if (it == slots_.begin()) return 0;
-  return static_cast<std::size_t>(it - slots_.begin()) - 1;
+  // The first slot whose running maximum passes t; the frame before it is shown.
+  std::size_t lo = 0, hi = slots_.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (t < slots_[mid].time_max) hi = mid; else lo = mid + 1;
+  }
+  return lo == 0 ? 0 : lo - 1;
 }
 
 std::size_t FrameCache::bytes() const {
-  std::size_t n = slots_.size() * sizeof(Slot) + robots_.size() * sizeof(world::RobotState) +
-                  fields_.size() * sizeof(world::FieldGeometry);
+  std::size_t n = slots_.bytes() + robots_.bytes() + fields_.size() * sizeof(world::FieldGeometry);
   for (const auto& r : referees_) {
     n += sizeof(r) + r.yellow.name.capacity() + r.blue.name.capacity() +
          r.new_events.capacity() * sizeof(world::GameEventInfo);

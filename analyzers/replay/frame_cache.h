@@ -4,10 +4,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
+#include "analyzers/replay/chunked_store.h"
 #include "core/common/time.h"
 #include "core/world/world_frame.h"
 
@@ -50,8 +50,8 @@ class FrameCache {
     std::uint32_t field = 0;
   };
 
-  std::deque<Slot> slots_;
-  std::deque<world::RobotState> robots_;
+  ChunkedStore<Slot, std::size_t{1} << 15> slots_;
+  ChunkedStore<world::RobotState, std::size_t{1} << 16> robots_;
   std::vector<world::RefereeState> referees_;
   std::vector<world::FieldGeometry> fields_;
 };

@@ -39,6 +39,8 @@ bool is_half(world::Stage s) {
 
 // Frames further apart than this are a gap in the vision stream.
 constexpr double kCameraGapS = 0.2;
+// A ball missed for a frame or two is camera noise; the lane shows longer losses.
+constexpr double kBallUnseenMinS = 0.05;
 
 void close_into(std::optional<Span>& open, Lane& lane, double t1) {
   if (!open) return;
@@ -127,7 +129,13 @@ void LaneBuilder::add_frame(const world::WorldFrame& f) {
   }
   const bool unseen = !f.ball || !f.ball->seen;
   if (unseen && !open_unseen_) open_unseen_ = Span{t, t, Category::kBallUnseen, "", "ball not seen"};
-  if (!unseen) close_into(open_unseen_, quality, t);
+  if (!unseen && open_unseen_) {
+    if (t - open_unseen_->t0 >= kBallUnseenMinS) {
+      open_unseen_->detail = "ball not seen for " + fixed(t - open_unseen_->t0) + " s";
+      close_into(open_unseen_, quality, t);
+    }
+    open_unseen_.reset();
+  }
   if (f.referee.known) {
     const std::string stage = world::stage_name(f.referee.stage);
     if (open_stage_ && open_stage_->label != stage) close_into(open_stage_, referee, t);

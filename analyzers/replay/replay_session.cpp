@@ -8,6 +8,7 @@
 #include <shared_mutex>
 #include <thread>
 
+#include "analyzers/replay/chunked_store.h"
 #include "analyzers/replay/frame_cache.h"
 #include "core/world/world_stream.h"
 
@@ -17,6 +18,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 // How often the workers publish lanes and events for the GUI to pick up.
 constexpr auto kPublishEvery = std::chrono::milliseconds(200);
+constexpr std::size_t kWakeEvery = 256;
 
 }  // namespace
 
@@ -32,7 +34,7 @@ struct ReplaySession::Impl {
   std::condition_variable_any frames_cv;
 
   mutable std::mutex rows_mu;
-  std::vector<skills::DecisionRow> rows;  // in frame order
+  ChunkedStore<skills::DecisionRow, std::size_t{1} << 13> rows;  // in frame order
 
   mutable std::mutex lanes_mu;  // builder
   std::optional<LaneBuilder> builder;
@@ -88,7 +90,8 @@ void ReplaySession::Impl::index() {
       if (!origin) origin = stream->first_record_time().value_or(frame.time);
       cache.append(frame);
     }
-    frames_cv.notify_all();
+    // The decider takes frames in batches: waking it for each would cost a syscall a frame.
+    if (cache.size() % kWakeEvery == 1) frames_cv.notify_all();  // also on the first frame
     {
       std::lock_guard lock(lanes_mu);
       if (!builder) builder.emplace(*origin);
@@ -250,10 +253,13 @@ std::optional<Eigen::Vector2d> ReplaySession::ball_position(std::size_t i) const
 std::optional<skills::DecisionRow> ReplaySession::decision(std::uint64_t frame_index) const {
   std::lock_guard lock(impl_->rows_mu);
   const auto& rows = impl_->rows;
-  const auto it = std::lower_bound(rows.begin(), rows.end(), frame_index,
-                                   [](const skills::DecisionRow& r, std::uint64_t f) { return r.frame_index < f; });
-  if (it == rows.end() || it->frame_index != frame_index) return std::nullopt;
-  return *it;
+  std::size_t lo = 0, hi = rows.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (rows[mid].frame_index < frame_index) lo = mid + 1; else hi = mid;
+  }
+  if (lo == rows.size() || rows[lo].frame_index != frame_index) return std::nullopt;
+  return rows[lo];
 }
 
 std::size_t ReplaySession::decision_count() const {
@@ -297,8 +303,8 @@ std::size_t ReplaySession::memory_bytes() const {
     n += impl_->cache.bytes();
   }
   std::lock_guard lock(impl_->rows_mu);
-  n += impl_->rows.capacity() * sizeof(skills::DecisionRow);
-  for (const auto& r : impl_->rows) n += r.command.path.capacity() * sizeof(skills::Vec2);
+  n += impl_->rows.bytes();
+  for (std::size_t i = 0; i < impl_->rows.size(); ++i) n += impl_->rows[i].command.path.capacity() * sizeof(skills::Vec2);
   return n;
 }
 

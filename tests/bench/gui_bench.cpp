@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   if (log.empty()) return 1;
   QApplication app(argc, argv);
   ui::GuiOptions options;
-  options.replay = *replay::replay_options("");
+  options.replay = replay::replay_options("").value();
   options.dialogs = false;
   ui::MainWindow window(options);
   window.resize(1920, 1080);

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "analyzers/log_analysis.h"
@@ -41,9 +42,13 @@ double timed_seek(const replay::ReplaySession& s, double t, replay::FrameView& v
   return ms_since(t0);
 }
 
+bool g_decisions = true, g_analysis = true;
+
 SessionFigures run_session(const std::string& path, double log_s) {
   SessionFigures f;
   auto opts = replay::replay_options("");
+  opts->decisions = g_decisions;
+  opts->analysis = g_analysis;
   const auto t0 = Clock::now();
   auto s = replay::ReplaySession::open(path, *opts);
   if (!s) std::exit(1);
@@ -64,6 +69,7 @@ SessionFigures run_session(const std::string& path, double log_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(16));
   }
   f.lanes_s = ms_since(t0) / 1000;
+  if (f.frames_s == 0) f.frames_s = f.lanes_s;
   for (int k = 0; k < 2000; ++k) {
     f.seeks_after.push_back(timed_seek(**s, static_cast<double>(rng() % 100000) / 100000.0 * log_s, view));
   }
@@ -110,7 +116,13 @@ int main(int argc, char** argv) {
   std::string dir = "/tmp/skillscope-bench";
   app.add_option("--minutes", minutes, "Length of the synthetic log");
   app.add_option("--dir", dir, "Where the generated logs are kept between runs");
+  bool no_decisions = false, no_analysis = false, gzip_only = false;
+  app.add_flag("--no-decisions", no_decisions, "Leave the SDA worker out (to see what it costs)");
+  app.add_flag("--no-analysis", no_analysis, "Leave the analyzers out");
+  app.add_flag("--gzip-only", gzip_only, "Only the gzip log");
   CLI11_PARSE(app, argc, argv);
+  g_decisions = !no_decisions;
+  g_analysis = !no_analysis;
   const std::string gz = bench::synthetic_log(dir, minutes);
   const std::string plain = gz.empty() ? std::string() : bench::plain_copy(gz);
   if (gz.empty() || plain.empty()) return 1;
@@ -125,6 +137,6 @@ int main(int argc, char** argv) {
   std::printf("analyze (baseline, same log)  %8.2f s  peak %7.1f MB  (%llu frames)\n", analyze.seconds, analyze.peak_mb,
               static_cast<unsigned long long>(analyze.count));
   report("gzip", gz, analyze.seconds);
-  report("plain", plain, analyze.seconds);
+  if (!gzip_only) report("plain", plain, analyze.seconds);
   return 0;
 }

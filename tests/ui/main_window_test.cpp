@@ -164,6 +164,16 @@ TEST_F(OpenWindow, TheTrailOverlayDrawsARollingBallsPath) {
   window_->action("overlay_trail")->setChecked(true);
 }
 
+TEST(MainWindow, ASeekPastWhatIsIndexedLandsOnceTheIndexerGetsThere) {
+  MainWindow w(options());
+  ASSERT_TRUE(w.open_log(QString::fromStdString(sample_log())));
+  w.seek(55.0);  // what --at does, right after opening
+  w.host()->session()->wait();
+  QTest::qWait(300);
+  EXPECT_DOUBLE_EQ(w.playback()->time(), 55.0);
+  EXPECT_EQ(*w.current_index(), *w.host()->session()->index_at(55.0));
+}
+
 TEST(MainWindow, MissingFileIsRefusedWithItsName) {
   MainWindow w(options());
   EXPECT_FALSE(w.open_log("/nonexistent/match.log.gz"));

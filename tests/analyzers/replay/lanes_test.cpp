@@ -65,7 +65,7 @@ TEST(LaneBuilder, RefereeCommandsAreMarkedWhenTheCounterMoves) {
   EXPECT_NEAR(marks[2].t, 2.0, 1e-9);
 }
 
-TEST(LaneBuilder, VisionGapsAndAnUnseenBallShowInTheDataQualityLane) {
+TEST(LaneBuilder, VisionGapsAndABallLostForMoreThanAFewFramesShowInTheDataQualityLane) {
   LaneBuilder b(at(0));
   world::WorldFrame f;
   f.ball = world::BallState{};
@@ -73,7 +73,7 @@ TEST(LaneBuilder, VisionGapsAndAnUnseenBallShowInTheDataQualityLane) {
   for (int i = 0; i < 20; ++i) {
     t += i == 10 ? 0.5 : 0.016;
     f.time = at(t);
-    f.ball->seen = i < 5 || i > 7;
+    f.ball->seen = (i < 5 || i > 8) && i != 14;  // 4 frames unseen, then a single miss
     b.add_frame(f);
   }
   const auto& spans = b.snapshot().lane(LaneKind::kDataQuality).spans;

@@ -1,0 +1,50 @@
+// An append-only array in large fixed chunks: no element ever moves, growth never copies,
+// and each chunk asks the kernel for transparent huge pages, so an hour of frames costs a
+// few hundred page faults instead of a hundred thousand.
+#pragma once
+
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <vector>
+
+namespace skillscope::replay {
+
+template <typename T, std::size_t kChunk>
+class ChunkedStore {
+ public:
+  void push_back(const T& v) {
+    if (size_ == chunks_.size() * kChunk) add_chunk();
+    chunks_[size_ / kChunk].get()[size_ % kChunk] = v;
+    ++size_;
+  }
+  T& operator[](std::size_t i) { return chunks_[i / kChunk].get()[i % kChunk]; }
+  const T& operator[](std::size_t i) const { return chunks_[i / kChunk].get()[i % kChunk]; }
+  const T& back() const { return (*this)[size_ - 1]; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  std::size_t bytes() const { return chunks_.size() * kChunk * sizeof(T); }
+
+ private:
+  static constexpr std::size_t kAlign = std::size_t{2} << 20;  // one huge page
+  struct Free {
+    void operator()(T* p) const {
+      for (std::size_t i = 0; i < kChunk; ++i) p[i].~T();
+      ::operator delete(static_cast<void*>(p), std::align_val_t{kAlign});
+    }
+  };
+  void add_chunk() {
+    const std::size_t bytes = kChunk * sizeof(T);
+    void* raw = ::operator new(bytes, std::align_val_t{kAlign});
+    madvise(raw, bytes, MADV_HUGEPAGE);  // advice only: failure costs speed, not correctness
+    T* p = static_cast<T*>(raw);
+    for (std::size_t i = 0; i < kChunk; ++i) new (p + i) T();
+    chunks_.emplace_back(p);
+  }
+  std::vector<std::unique_ptr<T, Free>> chunks_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace skillscope::replay
