@@ -72,9 +72,20 @@ int TimelineView::lane_y(replay::LaneKind k) const { return kRuler + static_cast
 void TimelineView::paint_lane(QPainter& p, const replay::Lane& lane, int y) const {
   const int top = y - kRow / 2 + 2, h = kRow - 4;
   const double left = kHeader, right = width() - 4;
-  for (const auto& s : lane.spans) {
+  // An hour holds tens of thousands of spans: start at the first one in view, and give
+  // each pixel column one fill however many spans fall in it.
+  const double t_left = t_of(left);
+  auto first = std::lower_bound(lane.spans.begin(), lane.spans.end(), t_left,
+                                [](const replay::Span& s, double t) { return s.t0 < t; });
+  if (first != lane.spans.begin()) --first;  // a span that began before the view may reach into it
+  int last_px = -1;
+  for (auto it = first; it != lane.spans.end(); ++it) {
+    const auto& s = *it;
     const double x0 = std::max(left, x_of(s.t0)), x1 = std::min(right, x_of(s.t1));
-    if (x1 < left || x0 > right) continue;
+    if (x0 > right) break;
+    if (x1 < left) continue;
+    if (x1 - x0 < 1 && static_cast<int>(x0) == last_px) continue;
+    last_px = static_cast<int>(x1);
     const QRectF r(x0, top, std::max(1.0, x1 - x0), h);
     p.fillRect(r, category_color(s.category));
     if (r.width() > 40 && !s.label.empty()) {
@@ -82,9 +93,12 @@ void TimelineView::paint_lane(QPainter& p, const replay::Lane& lane, int y) cons
       p.drawText(r.adjusted(3, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, QString::fromStdString(s.label));
     }
   }
+  last_px = -1;
   for (const auto& m : lane.marks) {
     const double x = x_of(m.t);
-    if (x < left || x > right) continue;
+    if (x < left || static_cast<int>(x) == last_px) continue;
+    if (x > right) break;
+    last_px = static_cast<int>(x);
     p.fillRect(QRectF(x - 1, top, 3, h), category_color(m.category));
   }
 }

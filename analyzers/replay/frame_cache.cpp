@@ -7,8 +7,8 @@ namespace {
 
 // Frames keep the referee's new_events only on the frame that first saw them, so a state
 // with events is never shared with the next frame.
-template <typename T>
-std::uint32_t shared_or_new(std::vector<T>& pool, const T& value) {
+template <typename Pool, typename T>
+std::uint32_t shared_or_new(Pool& pool, const T& value) {
   if (pool.empty() || !(pool.back() == value)) pool.push_back(value);
   return static_cast<std::uint32_t>(pool.size() - 1);
 }
@@ -61,9 +61,10 @@ std::optional<std::size_t> FrameCache::index_at(Timestamp t) const {
 
 std::size_t FrameCache::bytes() const {
   std::size_t n = slots_.bytes() + robots_.bytes() + fields_.size() * sizeof(world::FieldGeometry);
-  for (const auto& r : referees_) {
-    n += sizeof(r) + r.yellow.name.capacity() + r.blue.name.capacity() +
-         r.new_events.capacity() * sizeof(world::GameEventInfo);
+  n += referees_.bytes();
+  for (std::size_t i = 0; i < referees_.size(); ++i) {
+    const auto& r = referees_[i];
+    n += r.yellow.name.capacity() + r.blue.name.capacity() + r.new_events.capacity() * sizeof(world::GameEventInfo);
   }
   return n;
 }

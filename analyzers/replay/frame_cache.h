@@ -52,7 +52,7 @@ class FrameCache {
 
   ChunkedStore<Slot, std::size_t{1} << 15> slots_;
   ChunkedStore<world::RobotState, std::size_t{1} << 16> robots_;
-  std::vector<world::RefereeState> referees_;
+  ChunkedStore<world::RefereeState, 4096> referees_;  // about 10 a second: one per referee packet
   std::vector<world::FieldGeometry> fields_;
 };
 

@@ -95,6 +95,13 @@ int main(int argc, char** argv) {
     window.field_view()->repaint();
     seeks.push_back(t.nsecsElapsed() / 1e6);
   }
+  std::vector<double> timeline;
+  for (int k = 0; k < 100; ++k) {
+    QElapsedTimer t;
+    t.start();
+    window.timeline()->repaint();
+    timeline.push_back(t.nsecsElapsed() / 1e6);
+  }
   // Drawing alone, on frames with a decision so that every overlay has something to draw.
   replay::FrameView view;
   int drawn = 0;
@@ -114,5 +121,6 @@ int main(int argc, char** argv) {
   print("seek + repaint while indexing", seeks_indexing, "");
   print("seek + repaint after", seeks, "(goal p99 < 50)");
   print("draw 1920x1080, every overlay", draws, "(goal p99 < 8)");
+  print("timeline repaint, whole hour in view", timeline, "");
   return 0;
 }
