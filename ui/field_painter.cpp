@@ -150,9 +150,11 @@ void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view,
   paint_field(p, area, view.frame.field, view.frame.referee, ctx.transform);
   if (ctx.overlays.has(Overlay::kTrail)) paint_trail(p, view, ctx);
   if (ctx.overlays.has(Overlay::kPasses)) paint_passes(p, view, ctx);
-  paint_decision(p, view, ctx);
+  OverlayLabels labels;
+  paint_decision(p, view, ctx, labels);
   paint_robots(p, view.frame, ctx);
   paint_ball(p, view, ctx);
+  paint_labels(p, labels);
 }
 
 }  // namespace skillscope::ui

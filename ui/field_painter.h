@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QPainter>
+#include <vector>
 
 #include "analyzers/replay/frame_view.h"
 #include "core/skills/skills_config.h"
@@ -25,9 +26,18 @@ void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& fi
 void paint_robots(QPainter& p, const world::WorldFrame& frame, const PaintContext& ctx);
 void paint_ball(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
 
+// A label of an overlay: drawn after the robots, so that none hides it.
+struct OverlayLabel {
+  QPointF at;
+  QString text;
+  QColor accent;
+};
+using OverlayLabels = std::vector<OverlayLabel>;
+
 // overlay_painter.cpp
+void paint_labels(QPainter& p, const OverlayLabels& labels);
 void paint_trail(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
 void paint_passes(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
-void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
+void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx, OverlayLabels& labels);
 
 }  // namespace skillscope::ui

@@ -15,17 +15,8 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 QString num(double v, int decimals = 2) { return QString::number(v, 'f', decimals); }
 
-void label(QPainter& p, const QPointF& at, const QString& text, const QColor& accent) {
-  const QFontMetricsF fm(p.font());
-  const QRectF box = fm.boundingRect(text).adjusted(-4, -2, 4, 2).translated(at);
-  p.setPen(Qt::NoPen);
-  p.setBrush(QColor(20, 22, 26, 210));
-  p.drawRoundedRect(box, 3, 3);
-  p.setPen(QPen(accent, 1));
-  p.setBrush(Qt::NoBrush);
-  p.drawRoundedRect(box, 3, 3);
-  p.setPen(QColor(240, 240, 240));
-  p.drawText(box, Qt::AlignCenter, text);
+void label(OverlayLabels& out, const QPointF& at, const QString& text, const QColor& accent) {
+  out.push_back(OverlayLabel{at, text, accent});
 }
 
 void arrow(QPainter& p, const QPointF& from, const QPointF& to, double head) {
@@ -49,7 +40,7 @@ const world::RobotState* find_robot(const world::WorldFrame& f, world::TeamColor
 }
 
 // P of eq. (2): the carrier's and the closest opponent's distances to the ball.
-void paint_threat(QPainter& p, const world::RobotState& rho, const world::WorldFrame& f,
+void paint_threat(QPainter& p, OverlayLabels& labels, const world::RobotState& rho, const world::WorldFrame& f,
                   const skills::Decision& d, const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const QPointF ball = t.to_screen(f.ball->pos);
@@ -68,7 +59,7 @@ void paint_threat(QPainter& p, const world::RobotState& rho, const world::WorldF
   QString text = "d_rho " + num(d.threat.d_rho) + " m";
   if (d.threat.d_t) text += "  d_T " + num(*d.threat.d_t) + " m";
   text += d.threat.threat ? "  P" : "  not P";
-  label(p, ball + QPointF(m + 6, m + 6), text, threat);
+  label(labels, ball + QPointF(m + 6, m + 6), text, threat);
 }
 
 // The cone of eq. (1): headings within acos(a) of the target count as aligned.
@@ -88,7 +79,7 @@ void paint_alignment(QPainter& p, const world::RobotState& rho, const skills::De
   p.setBrush(Qt::NoBrush);
 }
 
-void paint_target(QPainter& p, const world::WorldFrame& f, const skills::Decision& d, const PaintContext& ctx) {
+void paint_target(QPainter& p, OverlayLabels& labels, const world::WorldFrame& f, const skills::Decision& d, const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const QPointF pt = t.to_screen(d.target.point);
   const QPointF ball = t.to_screen(f.ball->pos);
@@ -99,7 +90,7 @@ void paint_target(QPainter& p, const world::WorldFrame& f, const skills::Decisio
   p.drawLine(pt + QPointF(-7, -7), pt + QPointF(7, 7));
   p.drawLine(pt + QPointF(-7, 7), pt + QPointF(7, -7));
   const auto& e = d.evaluation;
-  label(p, pt + QPointF(10, -26),
+  label(labels, pt + QPointF(10, -26),
         QString("%1  E %2 = %3 x %4 x %5")
             .arg(skills::target_kind_name(d.target.kind))
             .arg(num(e.e))
@@ -111,7 +102,7 @@ void paint_target(QPainter& p, const world::WorldFrame& f, const skills::Decisio
 
 // D_R's circle: the robot turns round the ball at R = centre-to-dribbler + r_b, its heading
 // offset by phi of eq. (5).
-void paint_rotate(QPainter& p, const world::RobotState& rho, const world::WorldFrame& f, const skills::DecisionRow& row,
+void paint_rotate(QPainter& p, OverlayLabels& labels, const world::RobotState& rho, const world::WorldFrame& f, const skills::DecisionRow& row,
                   const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const double R = ctx.cfg.dribble_radius();
@@ -121,7 +112,7 @@ void paint_rotate(QPainter& p, const world::RobotState& rho, const world::WorldF
   p.drawEllipse(ball, R * t.scale(), R * t.scale());
   const double omega = row.command.angular_velocity ? std::abs(*row.command.angular_velocity) : ctx.cfg.rotate_omega;
   const double phi = skills::dribble_heading_offset(omega, R, ctx.cfg.mu, ctx.cfg.g);
-  label(p, t.to_screen(rho.pos) + QPointF(14, 14), "phi " + num(phi * kDeg, 1) + " deg", col);
+  label(labels, t.to_screen(rho.pos) + QPointF(14, 14), "phi " + num(phi * kDeg, 1) + " deg", col);
 }
 
 void paint_path(QPainter& p, const skills::DecisionRow& row, const world::RobotState& rho, const PaintContext& ctx) {
@@ -139,7 +130,7 @@ void paint_path(QPainter& p, const skills::DecisionRow& row, const world::RobotS
   p.setBrush(Qt::NoBrush);
 }
 
-void paint_command(QPainter& p, const skills::DecisionRow& row, const world::WorldFrame& f, const PaintContext& ctx) {
+void paint_command(QPainter& p, OverlayLabels& labels, const skills::DecisionRow& row, const world::WorldFrame& f, const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const auto& c = row.command;
   const QColor col(230, 230, 255);
@@ -153,11 +144,26 @@ void paint_command(QPainter& p, const skills::DecisionRow& row, const world::Wor
     const double len = *c.kick_speed * 0.15 * t.scale();
     p.setPen(QPen(skill_color(skills::Skill::kKick), 2.5));
     arrow(p, ball, ball + QPointF(std::cos(c.target_angle), -std::sin(c.target_angle)) * len, 9);
-    label(p, ball + QPointF(8, 8), "kick " + num(*c.kick_speed, 1) + " m/s", skill_color(skills::Skill::kKick));
+    label(labels, ball + QPointF(8, 8), "kick " + num(*c.kick_speed, 1) + " m/s", skill_color(skills::Skill::kKick));
   }
 }
 
 }  // namespace
+
+void paint_labels(QPainter& p, const OverlayLabels& labels) {
+  for (const auto& [at, text, accent] : labels) {
+    const QFontMetricsF fm(p.font());
+    const QRectF box = fm.boundingRect(text).adjusted(-4, -2, 4, 2).translated(at);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(20, 22, 26, 210));
+    p.drawRoundedRect(box, 3, 3);
+    p.setPen(QPen(accent, 1));
+    p.setBrush(Qt::NoBrush);
+    p.drawRoundedRect(box, 3, 3);
+    p.setPen(QColor(240, 240, 240));
+    p.drawText(box, Qt::AlignCenter, text);
+  }
+}
 
 void paint_trail(QPainter& p, const replay::FrameView& view, const PaintContext& ctx) {
   for (std::size_t i = 1; i < view.trail.size(); ++i) {
@@ -176,7 +182,7 @@ void paint_passes(QPainter& p, const replay::FrameView& view, const PaintContext
   }
 }
 
-void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx) {
+void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx, OverlayLabels& labels) {
   if (!view.decision || !view.frame.ball) return;
   const auto& row = *view.decision;
   const auto* rho = find_robot(view.frame, row.team, row.robot);
@@ -185,18 +191,18 @@ void paint_decision(QPainter& p, const replay::FrameView& view, const PaintConte
   const OverlaySet& o = ctx.overlays;
   p.save();
   if (o.has(Overlay::kAlignment)) paint_alignment(p, *rho, d, ctx);
-  if (o.has(Overlay::kThreat)) paint_threat(p, *rho, view.frame, d, ctx);
-  if (o.has(Overlay::kRotate) && d.skill == skills::Skill::kDribbleRotate) paint_rotate(p, *rho, view.frame, row, ctx);
+  if (o.has(Overlay::kThreat)) paint_threat(p, labels, *rho, view.frame, d, ctx);
+  if (o.has(Overlay::kRotate) && d.skill == skills::Skill::kDribbleRotate) paint_rotate(p, labels, *rho, view.frame, row, ctx);
   if (o.has(Overlay::kPath)) paint_path(p, row, *rho, ctx);
-  if (o.has(Overlay::kCommand)) paint_command(p, row, view.frame, ctx);
-  if (o.has(Overlay::kTarget)) paint_target(p, view.frame, d, ctx);
+  if (o.has(Overlay::kCommand)) paint_command(p, labels, row, view.frame, ctx);
+  if (o.has(Overlay::kTarget)) paint_target(p, labels, view.frame, d, ctx);
   if (o.has(Overlay::kSkill)) {
     const QColor col = skill_color(d.skill);
     const QPointF c = ctx.transform.to_screen(rho->pos);
     const double r = 0.13 * ctx.transform.scale();
     p.setPen(QPen(col, 3));
     p.drawEllipse(c, r, r);
-    label(p, c + QPointF(-r, -r - 22),
+    label(labels, c + QPointF(-r, -r - 22),
           QString("%1  %2").arg(skills::skill_name(d.skill)).arg(skills::sda_branch_reason(d.branch)), col);
   }
   p.restore();

@@ -2,6 +2,7 @@
 add_executable(replay_tests
   frame_cache_test.cpp
   lanes_test.cpp
+  replay_formats_test.cpp
   replay_session_test.cpp
   replay_test_support.cpp)
 target_link_libraries(replay_tests PRIVATE skillscope::replay skillscope::test_support GTest::gtest_main)
