@@ -14,6 +14,7 @@ add_library(skillscope_analyzers STATIC
   report/stats_format.cpp
   store/content_hash.cpp
   store/database.cpp
+  store/run_reader.cpp
   store/run_writer.cpp
   store/stats_query.cpp)
 add_library(skillscope::analyzers ALIAS skillscope_analyzers)

@@ -16,7 +16,7 @@ namespace {
 using namespace skillscope;
 
 struct Args {
-  std::string log, config, world = "fused", screenshot, size = "1920x1080", overlays = "all";
+  std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all";
   std::optional<double> at;
 };
 
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   Args a;
   app.add_option("LOG", a.log, "Log file (plain or gzip)");
   app.add_option("--config", a.config, "Config file (.pbtxt) for the SDA, skills and analyzers");
+  app.add_option("--db", a.db, "Analysis database (skillscope analyze --db): read this log's events from it");
   app.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
   app.add_option("--at", a.at, "Start at this time, s after the log's first record")->check(CLI::NonNegativeNumber);
   auto* shot = app.add_option("--screenshot", a.screenshot, "Render the frame at --at to this PNG or SVG and exit");
@@ -88,6 +89,8 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   options.replay = std::move(*replay_options);
+  options.replay.database = a.db;
+  options.replay.worker_nice = 5;  // the window stays responsive while the workers run
   if (!a.screenshot.empty()) {
     if (a.log.empty()) {
       std::cerr << "skillscope-gui: --screenshot needs a LOG\n";

@@ -176,6 +176,7 @@ void MainWindow::refresh_status() {
   if (!p.frames_done) text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
   else if (!p.all_done()) text += tr(", analysing (%1 decisions)").arg(s->decision_count());
   else text += tr(", %1 decisions").arg(s->decision_count());
+  text += tr(", events from %1").arg(QString::fromStdString(s->events_source()));
   const auto problems = s->problems();
   if (!s->complete() && !problems.empty()) {
     text += tr("  |  log damaged, shown up to its fault: %1").arg(QString::fromStdString(problems.back().to_string()));

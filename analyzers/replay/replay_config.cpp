@@ -19,6 +19,7 @@ Result<ReplayOptions> replay_options(const std::string& config_path, const std::
   ReplayOptions o;
   o.analyzers = analyzers::analyzer_config_from(full.analyzers());
   o.skills = skills::SkillsConfig::from_proto(full.skills());
+  o.config_hash = skills::config_hash_hex(cfg);
   if (auto s = world::parse_world_source(world, o.world); !s) return s.error();
   return o;
 }

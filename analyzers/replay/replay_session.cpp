@@ -1,6 +1,10 @@
 #include "analyzers/replay/replay_session.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -10,6 +14,8 @@
 
 #include "analyzers/replay/chunked_store.h"
 #include "analyzers/replay/frame_cache.h"
+#include "analyzers/store/content_hash.h"
+#include "analyzers/store/run_reader.h"
 #include "core/world/world_stream.h"
 
 namespace skillscope::replay {
@@ -19,6 +25,15 @@ using Clock = std::chrono::steady_clock;
 // How often the workers publish lanes and events for the GUI to pick up.
 constexpr auto kPublishEvery = std::chrono::milliseconds(200);
 constexpr std::size_t kWakeEvery = 256;
+
+// Lowers the calling thread's priority by `nice` steps; best effort (a failure leaves it).
+void lower_priority(int nice) {
+  if (nice <= 0) return;
+  const int tid = static_cast<int>(gettid());
+  errno = 0;
+  const int current = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+  if (errno == 0) setpriority(PRIO_PROCESS, static_cast<id_t>(tid), std::min(19, current + nice));
+}
 
 }  // namespace
 
@@ -70,13 +85,55 @@ struct ReplaySession::Impl {
     analysis = std::move(full);
   }
 
+  // The stored run's events when options.database has one (problems say why not).
+  std::optional<analyzers::store::StoredRun> stored_events();
+  void problem(std::string message, Severity severity = Severity::kWarning) {
+    std::lock_guard lock(problems_mu);
+    problems.push_back(Error{options.database, std::nullopt, std::move(message), severity});
+  }
+  std::string events_source = "analyzers";
+
   void index();
   void decide();
 };
 
+std::optional<analyzers::store::StoredRun> ReplaySession::Impl::stored_events() {
+  if (!std::filesystem::is_regular_file(options.database)) {
+    problem("no such database; running the analyzers");
+    return std::nullopt;
+  }
+  auto hash = analyzers::store::content_hash(path);
+  if (!hash) {
+    problem(hash.error().to_string());
+    return std::nullopt;
+  }
+  auto db = analyzers::store::Database::open(options.database);
+  if (!db) {
+    problem(db.error().message + "; running the analyzers");
+    return std::nullopt;
+  }
+  auto run = analyzers::store::read_run(*db, *hash, options.config_hash);
+  if (!run) {
+    problem(run.error().message + "; running the analyzers");
+    return std::nullopt;
+  }
+  if (!*run) {
+    problem("holds no run of this log with config " + options.config_hash + "; running the analyzers");
+    return std::nullopt;
+  }
+  return std::move(**run);
+}
+
 void ReplaySession::Impl::index() {
+  lower_priority(options.worker_nice);
   std::optional<analyzers::FrameAnalyzer> analyzer;
-  if (options.analysis) {
+  std::optional<analyzers::store::StoredRun> stored;
+  std::shared_ptr<analyzers::LogAnalysis> stored_analysis;
+  if (options.analysis && !options.database.empty()) stored = stored_events();
+  if (stored) {
+    std::lock_guard lock(problems_mu);
+    events_source = options.database + " (run " + std::to_string(stored->run_id) + ")";
+  } else if (options.analysis) {
     analyzers::LogAnalysisOptions ao;
     ao.config = options.analyzers;
     ao.skills = options.skills;
@@ -96,6 +153,15 @@ void ReplaySession::Impl::index() {
       std::lock_guard lock(lanes_mu);
       if (!builder) builder.emplace(*origin);
       builder->add_frame(frame);
+    }
+    // Stored events are whole from the start: show them once the clock's origin is known.
+    if (stored && !stored_analysis) {
+      auto full = std::make_shared<analyzers::LogAnalysis>();
+      full->log.path = path;
+      full->result = std::move(stored->result);
+      full->threats = std::move(stored->threats);
+      stored_analysis = full;
+      publish_events(full->result, full->threats, full);
     }
     if (analyzer) analyzer->on_frame(frame);
     bytes_read = stream->file_bytes_consumed();
@@ -130,6 +196,7 @@ void ReplaySession::Impl::index() {
 }
 
 void ReplaySession::Impl::decide() {
+  lower_priority(options.worker_nice);
   std::size_t next = 0;
   skills::FrameSource source = [&](world::WorldFrame& out) {
     std::shared_lock lock(frames_mu);
@@ -290,6 +357,11 @@ ReplayProgress ReplaySession::progress() const {
 std::vector<Error> ReplaySession::problems() const {
   std::lock_guard lock(impl_->problems_mu);
   return impl_->problems;
+}
+
+std::string ReplaySession::events_source() const {
+  std::lock_guard lock(impl_->problems_mu);
+  return impl_->events_source;
 }
 
 bool ReplaySession::complete() const { return impl_->complete; }

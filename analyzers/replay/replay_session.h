@@ -27,6 +27,13 @@ struct ReplayOptions {
   bool analysis = true;   // run the analyzers (events, episodes, threats)
   bool decisions = true;  // run the SDA on every carrier frame
   unsigned decision_jobs = 2;
+  // Added to the workers' nice value (Linux: per thread), so that a GUI thread is served
+  // first on a machine the workers keep busy. 0 leaves them as they are.
+  int worker_nice = 0;
+  std::string config_hash;  // of the config the options came from
+  // An analysis database (`analyze --db`): the events of this log's run with config_hash
+  // are read from it instead of running the analyzers; without such a run they run.
+  std::string database;
 };
 
 struct ReplayProgress {
@@ -75,6 +82,8 @@ class ReplaySession {
   ReplayProgress progress() const;
   // Problems met while reading, in order (a damaged log's fault is the last).
   std::vector<Error> problems() const;
+  // Where the events came from: "analyzers", or the database and run they were read from.
+  std::string events_source() const;
   // False once the log ended in a fault.
   bool complete() const;
   const skills::SkillsConfig& skills_config() const;

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   ui::GuiOptions options;
   options.replay = replay::replay_options("").value();
   options.dialogs = false;
+  options.replay.worker_nice = 5;  // as skillscope-gui runs them
   ui::MainWindow window(options);
   window.resize(1920, 1080);
   window.show();

@@ -6,6 +6,8 @@
 #include <random>
 
 #include "analyzers/log_analysis.h"
+#include "analyzers/store/run_writer.h"
+#include <filesystem>
 #include "core/log/log_reader.h"
 #include "core/skills/decision_run.h"
 #include "core/world/world_stream.h"
@@ -198,6 +200,86 @@ TEST(ReplaySession, DestroyingWhileIndexingStopsTheWorkers) {
   ASSERT_TRUE((*s)->wait_first_frame());
   s.value().reset();  // joins without waiting for the whole log
   SUCCEED();
+}
+
+}  // namespace
+}  // namespace skillscope::replay
+
+namespace skillscope::replay {
+namespace {
+
+// The sample log analysed and stored as `analyze --db` stores it.
+std::string stored_sample(const testing::TempDir& dir, const ReplayOptions& o, analyzers::LogAnalysis* out) {
+  analyzers::LogAnalysisOptions ao;
+  ao.config = o.analyzers;
+  ao.skills = o.skills;
+  auto a = analyzers::analyze_log(test::sample_log(), ao);
+  EXPECT_TRUE(a.ok());
+  const std::string path = dir.file("analysis.db");
+  auto db = analyzers::store::Database::open(path);
+  EXPECT_TRUE(db.ok());
+  EXPECT_TRUE(analyzers::store::write_run(*db, a->log, analyzers::store::RunRecord{o.config_hash, "test"}, a->result,
+                                          a->threats)
+                  .ok());
+  *out = std::move(*a);
+  return path;
+}
+
+TEST(ReplaySession, EventsComeFromTheDatabaseWhenItHoldsTheLogsRun) {
+  testing::TempDir dir;
+  ReplayOptions o = test::default_options();
+  analyzers::LogAnalysis expected;
+  o.database = stored_sample(dir, o, &expected);
+  auto s = open_and_run(test::sample_log(), o);
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->events_source().find("analysis.db"), std::string::npos);
+  const auto got = s->analysis();
+  ASSERT_EQ(got->result.passes.size(), expected.result.passes.size());
+  ASSERT_EQ(got->result.episodes.size(), expected.result.episodes.size());
+  ASSERT_EQ(got->threats.size(), expected.threats.size());
+  ASSERT_EQ(got->result.possession_changes.size(), expected.result.possession_changes.size());
+  for (std::size_t i = 0; i < expected.result.passes.size(); ++i) {
+    const auto &g = got->result.passes[i], &e = expected.result.passes[i];
+    EXPECT_EQ(g.kick.time, e.kick.time);
+    EXPECT_EQ(g.kick.kicker, e.kick.kicker);
+    EXPECT_EQ(g.outcome, e.outcome);
+    EXPECT_EQ(g.receiver, e.receiver);
+    EXPECT_EQ(g.end_position, e.end_position);
+  }
+  for (std::size_t i = 0; i < expected.result.episodes.size(); ++i) {
+    const auto &g = got->result.episodes[i], &e = expected.result.episodes[i];
+    EXPECT_EQ(g.start, e.start);
+    EXPECT_EQ(g.observed, e.observed);
+    EXPECT_EQ(g.end_reason, e.end_reason);
+    EXPECT_EQ(g.sda_skill, e.sda_skill);
+    EXPECT_EQ(g.threat_at_start, e.threat_at_start);
+  }
+}
+
+TEST(ReplaySession, ADatabaseWithoutTheRunFallsBackToTheAnalyzersAndSaysSo) {
+  testing::TempDir dir;
+  ReplayOptions stored_with = test::default_options();
+  analyzers::LogAnalysis expected;
+  ReplayOptions o = test::default_options();
+  o.database = stored_sample(dir, stored_with, &expected);
+  o.config_hash = "0000000000000000";  // another variant than the stored one
+  auto s = open_and_run(test::sample_log(), o);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->events_source(), "analyzers");
+  EXPECT_EQ(s->analysis()->result.passes.size(), expected.result.passes.size());
+  ASSERT_FALSE(s->problems().empty());
+  EXPECT_NE(s->problems().front().to_string().find("holds no run of this log"), std::string::npos);
+}
+
+TEST(ReplaySession, AMissingDatabaseIsReportedAndNotCreated) {
+  testing::TempDir dir;
+  ReplayOptions o = test::default_options();
+  o.database = dir.file("none.db");
+  auto s = open_and_run(test::sample_log(), o);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(std::filesystem::exists(o.database));
+  EXPECT_EQ(s->events_source(), "analyzers");
+  EXPECT_NE(s->problems().front().to_string().find("no such database"), std::string::npos);
 }
 
 }  // namespace
