@@ -151,7 +151,7 @@ void MainWindow::build_toolbar() {
   QToolBar* bar = addToolBar(tr("Playback"));
   bar->setObjectName("playback_toolbar");
   bar->setMovable(false);
-  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->setToolButtonStyle(Qt::ToolButtonIconOnly);  // the time steps have no icon and show their text
   for (const char* n : {"jump_back", "step_back", "frame_prev", "play", "frame_next", "step_fwd", "jump_fwd"}) {
     bar->addAction(action(n));
   }
