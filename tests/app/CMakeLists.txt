@@ -8,3 +8,13 @@ add_dependencies(app_tests skillscope)
 skillscope_warnings(app_tests)
 include(GoogleTest)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+
+if(SKILLSCOPE_BUILD_GUI)
+  add_executable(gui_app_tests gui_screenshot_test.cpp)
+  target_link_libraries(gui_app_tests PRIVATE skillscope::test_support GTest::gtest_main)
+  target_compile_definitions(gui_app_tests PRIVATE SKILLSCOPE_GUI_BIN="$<TARGET_FILE:skillscope-gui>"
+    SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
+  add_dependencies(gui_app_tests skillscope-gui)
+  skillscope_warnings(gui_app_tests)
+  gtest_discover_tests(gui_app_tests DISCOVERY_TIMEOUT 60)
+endif()

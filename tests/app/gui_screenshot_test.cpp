@@ -1,0 +1,61 @@
+// `skillscope-gui --screenshot`, run as a user runs it: no display, an image, exit codes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/support/log_builder.h"
+#include "tests/support/run_command.h"
+#include "tests/support/temp_dir.h"
+
+namespace skillscope {
+namespace {
+
+using testing::run_command;
+using testing::shell_quote;
+
+std::string gui() { return "env -u DISPLAY -u QT_QPA_PLATFORM " + shell_quote(SKILLSCOPE_GUI_BIN); }
+std::string sample() { return shell_quote(std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_seed1.log.gz"); }
+
+TEST(GuiScreenshot, RendersTheFrameAtATimeWithoutADisplay) {
+  testing::TempDir dir;
+  const std::string out = dir.file("f.png");
+  auto r = run_command(gui() + " " + sample() + " --screenshot " + shell_quote(out) +
+                       " --at 21.5 --size 800x500 --overlays skill,threat,path");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("at 21.4"), std::string::npos) << r.err;
+  const std::string png = testing::read_file(out);
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(GuiScreenshot, AnSvgNameWritesAnSvgDrawing) {
+  testing::TempDir dir;
+  const std::string out = dir.file("f.svg");
+  auto r = run_command(gui() + " " + sample() + " --screenshot " + shell_quote(out) + " --at 5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(testing::read_file(out).find("<svg"), std::string::npos);
+}
+
+TEST(GuiScreenshot, AnUnknownOverlayIsAUsageErrorNamingIt) {
+  auto r = run_command(gui() + " " + sample() + " --screenshot /tmp/x.png --overlays skill,laser");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("laser"), std::string::npos);
+  EXPECT_NE(r.err.find("trail"), std::string::npos);  // the known ones are listed
+}
+
+TEST(GuiScreenshot, ABadSizeIsAUsageError) {
+  auto r = run_command(gui() + " " + sample() + " --screenshot /tmp/x.png --size huge");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--size"), std::string::npos);
+}
+
+TEST(GuiScreenshot, AMissingLogFailsNamingIt) {
+  testing::TempDir dir;
+  auto r = run_command(gui() + " /nonexistent/m.log.gz --screenshot " + shell_quote(dir.file("x.png")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent/m.log.gz"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
+}
+
+}  // namespace
+}  // namespace skillscope
