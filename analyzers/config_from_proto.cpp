@@ -3,9 +3,10 @@
 #include <cmath>
 #include <vector>
 
+#include "core/common/angles.h"
+
 namespace skillscope::analyzers {
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Check {
   const char* field;
@@ -101,7 +102,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   const auto& s = c.pass();
   a.pass.receive_radius = s.receive_radius();
   a.pass.receive_slowdown = s.receive_slowdown();
-  a.pass.receive_turn = s.receive_turn_deg() * kDeg;
+  a.pass.receive_turn = s.receive_turn_deg() * kRadiansPerDegree;
   a.pass.kicker_grace = s.kicker_grace();
   a.pass.launch_distance = s.launch_distance();
   a.pass.stop_speed = s.stop_speed();
@@ -114,7 +115,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   const auto& o = c.observed();
   a.observed.kick_at_once = o.kick_at_once();
   a.observed.contact_distance = o.contact_distance();
-  a.observed.contact_angle = o.contact_angle_deg() * kDeg;
+  a.observed.contact_angle = o.contact_angle_deg() * kRadiansPerDegree;
   a.observed.contact_fraction = o.contact_fraction();
   a.observed.move_distance = o.move_distance();
   a.observed.loose_ball_speed = o.loose_ball_speed();

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/angles.h"
+
 namespace skillscope::analyzers {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double wrap(double a) {
   while (a > kPi) a -= 2 * kPi;
   while (a <= -kPi) a += 2 * kPi;
@@ -44,7 +45,7 @@ bool EpisodeTracker::pressed(const world::WorldFrame& f, const world::RobotState
   return false;
 }
 
-void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotRef>& holder, bool set_piece) {
+void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotId>& holder, bool set_piece) {
   now_ = f.time;
   if (f.ball) {
     for (const auto& r : f.robots) {

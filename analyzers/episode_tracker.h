@@ -28,14 +28,14 @@ class EpisodeTracker {
       : cfg_(config), evaluate_(std::move(evaluator)) {}
 
   // `holder`: the robot that holds the ball this frame (near it, its team in possession).
-  void update(const world::WorldFrame& frame, const std::optional<RobotRef>& holder, bool set_piece);
+  void update(const world::WorldFrame& frame, const std::optional<RobotId>& holder, bool set_piece);
   void on_kick(const KickEvent& kick);
   void on_pass(const PassEvent& pass);
   // Closes everything (end of the log or of play).
   void flush();
   // The robot of the episode still open, if any.
-  std::optional<RobotRef> current() const {
-    return open_ ? std::optional<RobotRef>(open_->ep.robot) : std::nullopt;
+  std::optional<RobotId> current() const {
+    return open_ ? std::optional<RobotId>(open_->ep.robot) : std::nullopt;
   }
   // Episodes whose outcome is known, in start order.
   std::vector<PossessionEpisode> take_done();

@@ -11,14 +11,12 @@
 
 namespace skillscope::analyzers {
 
-struct RobotRef {
-  world::TeamColor team = world::TeamColor::kYellow;
-  std::uint32_t id = 0;
-  bool operator==(const RobotRef&) const = default;
-};
+using skillscope::RobotId;  // core/common/robot_id.h
+// The former name, kept for analyzers/kick_detector.* until the reliability branch is merged.
+using RobotRef = RobotId;
 
 struct KickEvent {
-  RobotRef kicker;
+  RobotId kicker;
   Timestamp time;             // contact frame (back-tracked)
   double t_capture = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // ball at the kick
@@ -36,7 +34,7 @@ struct PassEvent {
   KickEvent kick;
   bool shot = false;                  // aimed at the opponent goal mouth
   PassOutcome outcome = PassOutcome::kOther;
-  std::optional<RobotRef> receiver;   // who got the ball (teammate or opponent)
+  std::optional<RobotId> receiver;   // who got the ball (teammate or opponent)
   Timestamp end_time;
   Eigen::Vector2d end_position = Eigen::Vector2d::Zero();
   double length = 0;                  // m, kick point to where it ended
@@ -46,12 +44,12 @@ struct PassEvent {
 struct PossessionChange {
   Timestamp time;
   std::optional<world::TeamColor> from, to;  // nullopt: nobody
-  std::optional<RobotRef> robot;             // the new holder
+  std::optional<RobotId> robot;             // the new holder
 };
 
 struct StealEvent {
   Timestamp time;  // when the opponent first had the ball close
-  RobotRef by;
+  RobotId by;
   world::TeamColor from = world::TeamColor::kYellow;
 };
 
@@ -63,7 +61,7 @@ const char* to_string(EpisodeEnd e);
 
 // One robot's time with the ball, from gaining it to its kick or its loss.
 struct PossessionEpisode {
-  RobotRef robot;
+  RobotId robot;
   Timestamp start, end;
   // When the robot first controlled the ball: on its dribbler, or the ball at rest near it
   // (a loose ball it was still chasing is not under control). `end` when it never did.
@@ -90,7 +88,7 @@ struct PossessionEpisode {
 };
 
 struct ThreatEpisode {
-  RobotRef carrier;
+  RobotId carrier;
   Timestamp start, end;
   double min_d_t = 0;  // closest opponent distance to the ball during the threat, m
 };

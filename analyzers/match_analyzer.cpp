@@ -18,14 +18,14 @@ bool is_restart(Command c) {
 }
 // The robot whose dribbler the ball is on. Should two touch it (a stalemate), the one
 // already holding it keeps it, else the closer.
-std::optional<RobotRef> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c,
-                                    const std::optional<RobotRef>& current) {
+std::optional<RobotId> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c,
+                                    const std::optional<RobotId>& current) {
   if (!f.ball) return std::nullopt;
-  std::optional<RobotRef> best;
+  std::optional<RobotId> best;
   double best_d = c.contact_distance;
   for (const auto& r : f.robots) {
     if (!ball_on_dribbler(r, f.ball->pos, c)) continue;
-    const RobotRef ref{r.team, r.id};
+    const RobotId ref{r.team, r.id};
     if (current && *current == ref) return current;
     if (const double d = (f.ball->pos - r.pos).norm(); d <= best_d) {
       best = ref;
@@ -91,7 +91,7 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   possession_.update(f, passes_.in_flight());
   // The robot with the ball on its dribbler holds it, even while the teams contest it;
   // otherwise the closest robot of the team in possession, if near enough.
-  std::optional<RobotRef> holder = on_dribbler(f, cfg_.observed, episodes_.current());
+  std::optional<RobotId> holder = on_dribbler(f, cfg_.observed, episodes_.current());
   if (auto team = possession_.team(); !holder && team && possession_.closest(*team).robot) {
     const auto& cl = possession_.closest(*team);
     const double hold = cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;

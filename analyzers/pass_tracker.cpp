@@ -26,7 +26,7 @@ bool aims_at_goal(const Eigen::Vector2d& p, double dir, int side, const world::F
 }
 
 // The outcome of a pass that `who` got: the kicker's own touch is "other".
-PassOutcome reception_outcome(const RobotRef& who, const RobotRef& kicker) {
+PassOutcome reception_outcome(const RobotId& who, const RobotId& kicker) {
   if (who == kicker) return PassOutcome::kOther;
   return who.team == kicker.team ? PassOutcome::kCompleted : PassOutcome::kIntercepted;
 }
@@ -50,8 +50,8 @@ void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, c
   if (active_) {
     // Another robot kicked the ball in flight: it received the pass (a one-touch pass can
     // turn the ball before its velocity shows a reception near the robot).
-    const RobotRef prev = active_->pass.kick.kicker;
-    const std::optional<RobotRef> receiver = kick.kicker == prev ? std::nullopt : std::optional<RobotRef>(kick.kicker);
+    const RobotId prev = active_->pass.kick.kicker;
+    const std::optional<RobotId> receiver = kick.kicker == prev ? std::nullopt : std::optional<RobotId>(kick.kicker);
     finish(reception_outcome(kick.kicker, prev), receiver, kick.time, kick.position);
   }
   Active a;
@@ -69,7 +69,7 @@ void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, c
   active_ = a;
 }
 
-void PassTracker::finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t,
+void PassTracker::finish(PassOutcome outcome, std::optional<RobotId> receiver, Timestamp t,
                          const Eigen::Vector2d& where) {
   PassEvent p = active_->pass;
   active_.reset();
@@ -110,7 +110,7 @@ void PassTracker::update(const world::WorldFrame& f) {
   if (!active_ || !f.ball || f.time < active_->pass.kick.time) return;
   Active& a = *active_;
   const Eigen::Vector2d ball = f.ball->pos;
-  const RobotRef kicker = a.pass.kick.kicker;
+  const RobotId kicker = a.pass.kick.kicker;
   const double since = (f.time - a.pass.kick.time).to_seconds();
   a.last_time = f.time;
   a.last_ball = ball;
@@ -121,7 +121,7 @@ void PassTracker::update(const world::WorldFrame& f) {
   for (const auto& r : f.robots) {
     const double d = (r.pos - ball).norm();
     if (d > best_d) continue;
-    if (RobotRef{r.team, r.id} == kicker && since < cfg_.kicker_grace) continue;
+    if (RobotId{r.team, r.id} == kicker && since < cfg_.kicker_grace) continue;
     best = &r;
     best_d = d;
   }
@@ -136,7 +136,7 @@ void PassTracker::update(const world::WorldFrame& f) {
   // kicker is beside the still ball at the contact frame).
   if (!a.launched && (ball - a.pass.kick.position).norm() >= cfg_.launch_distance) a.launched = true;
   if (!a.launched) best = nullptr;
-  if (best && (!a.candidate || !(a.candidate->robot == RobotRef{best->team, best->id}))) {
+  if (best && (!a.candidate || !(a.candidate->robot == RobotId{best->team, best->id}))) {
     a.candidate = Active::Candidate{{best->team, best->id}, a.last_vel};
   }
   if (a.candidate) {

@@ -41,7 +41,7 @@ class PassTracker {
     // A robot within the receive radius; it receives the ball once the ball's motion
     // shows it (slowed or turned), and not if the ball runs past it unchanged.
     struct Candidate {
-      RobotRef robot;
+      RobotId robot;
       Eigen::Vector2d incoming = Eigen::Vector2d::Zero();  // ball velocity as it arrived
     };
     std::optional<Candidate> candidate;
@@ -51,7 +51,7 @@ class PassTracker {
     // moved, which a filter glitch beside a robot does not fake.
     std::deque<std::pair<Timestamp, Eigen::Vector2d>> trail;
   };
-  void finish(PassOutcome outcome, std::optional<RobotRef> receiver, Timestamp t, const Eigen::Vector2d& where);
+  void finish(PassOutcome outcome, std::optional<RobotId> receiver, Timestamp t, const Eigen::Vector2d& where);
   void emit(PassEvent p);
 
   PassConfig cfg_;

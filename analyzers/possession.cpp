@@ -4,7 +4,7 @@
 
 namespace skillscope::analyzers {
 
-std::optional<RobotRef> PossessionTracker::holder() const {
+std::optional<RobotId> PossessionTracker::holder() const {
   if (!team_) return std::nullopt;
   return side(*team_).closest.robot;
 }
@@ -49,7 +49,7 @@ void PossessionTracker::update(const world::WorldFrame& f, bool pass_in_flight) 
   for (const auto& r : f.robots) {
     Closest& cl = side(r.team).closest;
     const double d = (r.pos - ball).norm();
-    if (d < cl.distance) cl = {RobotRef{r.team, r.id}, d};
+    if (d < cl.distance) cl = {RobotId{r.team, r.id}, d};
   }
   const double base = cfg_.robot_radius + cfg_.ball_radius;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {

@@ -16,7 +16,7 @@ namespace skillscope::analyzers {
 class PossessionTracker {
  public:
   struct Closest {
-    std::optional<RobotRef> robot;
+    std::optional<RobotId> robot;
     double distance = std::numeric_limits<double>::infinity();  // centre to ball, m
   };
 
@@ -27,7 +27,7 @@ class PossessionTracker {
 
   std::optional<world::TeamColor> team() const { return team_; }
   // The holding team's closest robot.
-  std::optional<RobotRef> holder() const;
+  std::optional<RobotId> holder() const;
   bool contested() const { return contested_; }
   const Closest& closest(world::TeamColor c) const { return side(c).closest; }
 

@@ -24,7 +24,7 @@ void ThreatTracker::update(const world::WorldFrame& f) {
     std::optional<skills::PossessionThreat> p;
     if (carrier) p = skills::possession_threat(f, *carrier, f.ball->pos, cfg_);
     const bool threat = p && p->threat;
-    const RobotRef who = carrier ? RobotRef{team, carrier->id} : RobotRef{};
+    const RobotId who = carrier ? RobotId{team, carrier->id} : RobotId{};
     if (open && (!threat || !(open->ep.carrier == who))) {
       done_.push_back(open->ep);
       open.reset();

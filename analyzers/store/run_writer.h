@@ -25,7 +25,7 @@ struct RunRecord {
 // One SDA decision on one frame (the optional per-frame table).
 struct FrameDecisionRow {
   Timestamp time;
-  RobotRef robot;
+  RobotId robot;
   std::string skill;
   double e = 0;
   bool aligned = false, threat = false;

@@ -1,1 +1,1 @@
-target_sources(skillscope_core PRIVATE result.cpp)
+target_sources(skillscope_core PRIVATE angles.cpp result.cpp splitmix.cpp)

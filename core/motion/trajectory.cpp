@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/angles.h"
+
 namespace skillscope::motion {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double sgn(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
 }  // namespace
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/sim/ball_dynamics.h"
 #include "core/sim/motion_controller.h"
 
 namespace skillscope::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 Eigen::Vector2d unit(double a) { return {std::cos(a), std::sin(a)}; }
 }  // namespace

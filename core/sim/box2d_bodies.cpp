@@ -4,9 +4,10 @@
 #include <cmath>
 #include <vector>
 
+#include "core/common/angles.h"
+
 namespace skillscope::sim::detail {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 b2FixtureDef fixture(const b2Shape* shape, std::uintptr_t tag) {
   b2FixtureDef def;

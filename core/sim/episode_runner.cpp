@@ -38,7 +38,7 @@ Eigen::Vector2d lead_point(const SimWorld& world, const ExperimentParams& p) {
 }
 
 struct Participant {
-  RobotRef ref;
+  RobotId ref;
   Actor* actor;
   Random rng;
 };
@@ -69,7 +69,7 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Actor& rho_policy, const Expe
   const auto steps_per_control = std::max<long>(
       1, std::lround(p.control_dt / p.sim.physics_dt));
   std::optional<Outcome> outcome;
-  std::vector<std::pair<RobotRef, RobotCommand>> commands;
+  std::vector<std::pair<RobotId, RobotCommand>> commands;
   while (!outcome) {
     const world::WorldFrame frame = world.frame();
     const Eigen::Vector2d pass_target = lead_point(world, p);

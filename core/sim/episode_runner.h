@@ -30,7 +30,7 @@ class EpisodeObserver {
   virtual ~EpisodeObserver() = default;
   virtual void on_start(const SimWorld&, const EpisodeSpec&) {}
   // After the actors ran: their commands of this control step.
-  virtual void on_control(const SimWorld&, const std::vector<std::pair<RobotRef, RobotCommand>>&) {}
+  virtual void on_control(const SimWorld&, const std::vector<std::pair<RobotId, RobotCommand>>&) {}
   virtual void on_step(const SimWorld&, const std::vector<BallEvent>&) {}
   virtual void on_end(const SimWorld&, const EpisodeResult&) {}
 };

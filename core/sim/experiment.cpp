@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/sim/ball_dynamics.h"
 #include "core/sim/random.h"
 
 namespace skillscope::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 const char* experiment_name(Experiment e) { return e == Experiment::kExp1 ? "exp1" : "exp2"; }
@@ -77,7 +77,7 @@ std::optional<Outcome> EpisodeJudge::update(const SimWorld& world,
     }
   }
   if (pass_in_flight_) {
-    for (const RobotRef& r : world.ball_on_dribbler()) {
+    for (const RobotId& r : world.ball_on_dribbler()) {
       if (r == kRho2) return Outcome::kSuccess;
     }
   }

@@ -27,9 +27,9 @@ enum class Outcome { kSuccess, kSteal, kOutOfBounds, kTimeout };
 const char* outcome_name(Outcome o);
 
 // The robots of the domain: rho and rho2 play blue, the taker T yellow.
-inline constexpr RobotRef kRho{world::TeamColor::kBlue, 0};
-inline constexpr RobotRef kRho2{world::TeamColor::kBlue, 1};
-inline constexpr RobotRef kTaker{world::TeamColor::kYellow, 0};
+inline constexpr RobotId kRho{world::TeamColor::kBlue, 0};
+inline constexpr RobotId kRho2{world::TeamColor::kBlue, 1};
+inline constexpr RobotId kTaker{world::TeamColor::kYellow, 0};
 
 struct ExperimentParams {
   // Defaults: config::ExperimentConfig (proto/skillscope_sim.proto), their single source.

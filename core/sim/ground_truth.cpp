@@ -6,11 +6,11 @@ namespace skillscope::sim {
 namespace {
 using nlohmann::ordered_json;
 
-ordered_json robot_json(const RobotRef& r) {
+ordered_json robot_json(const RobotId& r) {
   return {{"team", world::team_name(r.team)}, {"id", r.id}};
 }
 
-const char* role_of(const RobotRef& r) {
+const char* role_of(const RobotId& r) {
   if (r == kRho) return "rho";
   if (r == kRho2) return "rho2";
   if (r == kTaker) return "taker";

@@ -15,7 +15,7 @@ namespace skillscope::sim {
 // What one robot's actor did during one control step.
 struct ActionRecord {
   double time = 0;  // s
-  RobotRef robot;
+  RobotId robot;
   std::string label;  // the actor's label: the skill executed, once skills drive rho
   bool dribbler = false;
   bool kick_armed = false;

@@ -3,24 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/motion/trajectory.h"
 
 namespace skillscope::sim {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector2d limit_norm(const Eigen::Vector2d& v, double max) {
   const double n = v.norm();
   return n > max && n > 0 ? Eigen::Vector2d(v * (max / n)) : v;
 }
 }  // namespace
-
-double wrap_angle(double a) {
-  a = std::fmod(a, 2 * kPi);
-  if (a > kPi) a -= 2 * kPi;
-  if (a <= -kPi) a += 2 * kPi;
-  return a;
-}
 
 VelocityCommand next_velocity(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel,
                               double heading, double omega, const Eigen::Vector2d& target,

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "core/common/angles.h"
+
 namespace skillscope::sim {
 
 // A robot's limits of the moment (SimWorld fills them from RobotParams).
@@ -19,8 +21,7 @@ struct VelocityCommand {
   double omega = 0;
 };
 
-// Wraps an angle to (-pi, pi].
-double wrap_angle(double a);
+using skillscope::wrap_angle;  // core/common/angles.h
 
 // Velocity and angular velocity for the next `dt`: the planned trajectory's velocity at
 // t = dt, with the change from the current velocity bounded by a_max * dt and alpha_max * dt

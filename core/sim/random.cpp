@@ -2,21 +2,16 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
+#include "core/common/splitmix.h"
+
 namespace skillscope::sim {
-namespace {
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-}  // namespace
 
 std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  std::uint64_t h = splitmix(seed);
-  h = splitmix(h ^ a);
-  h = splitmix(h ^ b);
-  return splitmix(h ^ c);
+  std::uint64_t h = splitmix64(seed);
+  h = splitmix64(h ^ a);
+  h = splitmix64(h ^ b);
+  return splitmix64(h ^ c);
 }
 
 double Random::uniform() {
@@ -32,7 +27,7 @@ double Random::gaussian() {
   while (u1 <= 0) u1 = uniform();
   const double u2 = uniform();
   const double r = std::sqrt(-2.0 * std::log(u1));
-  const double a = 2.0 * 3.14159265358979323846 * u2;
+  const double a = kTwoPi * u2;
   spare_ = r * std::sin(a);
   has_spare_ = true;
   return r * std::cos(a);

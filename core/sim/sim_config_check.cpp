@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/angles.h"
 #include "core/sim/sim_config_io.h"
 
 namespace skillscope::sim {
@@ -16,7 +17,6 @@ struct Check {
   bool lo_open = false;
 };
 
-constexpr double kPi = 3.14159265358979323846;
 
 void add_approach_checks(const std::string& p, const config::ApproachConfig& a,
                          std::vector<Check>& out) {

@@ -129,7 +129,7 @@ Status SimRecorder::step(const SimWorld& world, const std::vector<BallEvent>& ev
 }
 
 void SimRecorder::commands(const SimWorld& world,
-                           const std::vector<std::pair<RobotRef, RobotCommand>>& c) {
+                           const std::vector<std::pair<RobotId, RobotCommand>>& c) {
   for (const auto& [ref, cmd] : c) {
     s_->actions.push_back({world.time(), ref, cmd.label, cmd.dribbler, cmd.kick_speed.has_value()});
   }

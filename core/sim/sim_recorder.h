@@ -41,7 +41,7 @@ class SimRecorder : public EpisodeObserver {
   Status begin(const SimWorld& world, std::uint64_t seed, std::uint64_t episode);
   Status step(const SimWorld& world, const std::vector<BallEvent>& events);
   // What the actors commanded this control step (labels feed "actions" in the JSON).
-  void commands(const SimWorld& world, const std::vector<std::pair<RobotRef, RobotCommand>>& c);
+  void commands(const SimWorld& world, const std::vector<std::pair<RobotId, RobotCommand>>& c);
   // Writes the last records and the ground truth; `result` may be null outside episodes.
   Status finish(const SimWorld& world, const EpisodeResult* result);
 
@@ -52,7 +52,7 @@ class SimRecorder : public EpisodeObserver {
 
   void on_start(const SimWorld& w, const EpisodeSpec& spec) override;
   void on_control(const SimWorld& w,
-                  const std::vector<std::pair<RobotRef, RobotCommand>>& c) override {
+                  const std::vector<std::pair<RobotId, RobotCommand>>& c) override {
     commands(w, c);
   }
   void on_step(const SimWorld& w, const std::vector<BallEvent>& events) override;

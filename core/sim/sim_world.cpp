@@ -24,7 +24,7 @@ const char* ball_event_name(BallEventKind k) {
 
 namespace {
 struct SimRobot {
-  RobotRef ref;
+  RobotId ref;
   b2Body* body = nullptr;
   RobotCommand cmd;
   double last_kick = -1e9;
@@ -187,7 +187,7 @@ SimWorld::~SimWorld() = default;
 SimWorld::SimWorld(SimWorld&&) noexcept = default;
 SimWorld& SimWorld::operator=(SimWorld&&) noexcept = default;
 
-void SimWorld::add_robot(RobotRef robot, const Eigen::Vector2d& pos, double heading) {
+void SimWorld::add_robot(RobotId robot, const Eigen::Vector2d& pos, double heading) {
   SimRobot r;
   r.ref = robot;
   r.body = detail::create_robot(impl_->world, impl_->robots.size(), pos, heading,
@@ -203,7 +203,7 @@ void SimWorld::place_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel
   impl_->phase.restart(vel.norm(), impl_->params.ball);
 }
 
-void SimWorld::set_command(RobotRef robot, const RobotCommand& cmd) {
+void SimWorld::set_command(RobotId robot, const RobotCommand& cmd) {
   for (SimRobot& r : impl_->robots) {
     if (r.ref == robot) r.cmd = cmd;
   }
@@ -232,7 +232,7 @@ world::BallState SimWorld::ball() const {
   return b;
 }
 
-std::optional<world::RobotState> SimWorld::robot(RobotRef robot) const {
+std::optional<world::RobotState> SimWorld::robot(RobotId robot) const {
   for (const SimRobot& r : impl_->robots) {
     if (r.ref == robot) return impl_->robot_state(r);
   }
@@ -247,15 +247,15 @@ world::WorldFrame SimWorld::frame() const {
   f.ball = ball();
   for (const SimRobot& r : impl_->robots) f.robots.push_back(impl_->robot_state(r));
   std::sort(f.robots.begin(), f.robots.end(), [](const auto& a, const auto& b) {
-    return RobotRef{a.team, a.id} < RobotRef{b.team, b.id};
+    return RobotId{a.team, a.id} < RobotId{b.team, b.id};
   });
   f.referee = impl_->referee;
   f.field = impl_->field;
   return f;
 }
 
-std::vector<RobotRef> SimWorld::ball_on_dribbler() const {
-  std::vector<RobotRef> out;
+std::vector<RobotId> SimWorld::ball_on_dribbler() const {
+  std::vector<RobotId> out;
   for (const SimRobot& r : impl_->robots) {
     if (r.dribbling) out.push_back(r.ref);
   }

@@ -17,11 +17,7 @@
 
 namespace skillscope::sim {
 
-struct RobotRef {
-  world::TeamColor team = world::TeamColor::kYellow;
-  std::uint32_t id = 0;
-  auto operator<=>(const RobotRef&) const = default;
-};
+using skillscope::RobotId;  // core/common/robot_id.h
 
 enum class BallEventKind { kTouch, kKick, kDribbleStart, kDribbleEnd };
 const char* ball_event_name(BallEventKind k);
@@ -29,7 +25,7 @@ const char* ball_event_name(BallEventKind k);
 struct BallEvent {
   double time = 0;  // s of simulated time
   BallEventKind kind = BallEventKind::kTouch;
-  RobotRef robot;
+  RobotId robot;
   double speed = 0;  // ball speed right after the event, m/s
 };
 
@@ -41,10 +37,10 @@ class SimWorld {
   SimWorld(SimWorld&&) noexcept;
   SimWorld& operator=(SimWorld&&) noexcept;
 
-  void add_robot(RobotRef robot, const Eigen::Vector2d& pos, double heading);
+  void add_robot(RobotId robot, const Eigen::Vector2d& pos, double heading);
   void place_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel = Eigen::Vector2d::Zero());
   // The command stays in force until replaced. Unknown robots are ignored.
-  void set_command(RobotRef robot, const RobotCommand& cmd);
+  void set_command(RobotId robot, const RobotCommand& cmd);
   void set_referee(const world::RefereeState& referee);
   // Receiver time of simulated t = 0 in frames (default: 0).
   void set_start_time(Timestamp t0);
@@ -60,9 +56,9 @@ class SimWorld {
   // The true state; robots sorted by (team, id).
   world::WorldFrame frame() const;
   world::BallState ball() const;
-  std::optional<world::RobotState> robot(RobotRef robot) const;
+  std::optional<world::RobotState> robot(RobotId robot) const;
   // Robots whose running dribbler had the ball in its zone during the last step.
-  std::vector<RobotRef> ball_on_dribbler() const;
+  std::vector<RobotId> ball_on_dribbler() const;
   // Events since the last call, in time order.
   std::vector<BallEvent> take_events();
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/angles.h"
+
 namespace skillscope::sim {
 namespace {
 constexpr double kMm = 1000.0;
@@ -65,7 +67,7 @@ SSL_DetectionFrame CameraRig::build(Camera& c, const world::WorldFrame& truth, d
     const Eigen::Vector2d seen(pos.x() + c.rng.gaussian(p_.sigma_position),
                                pos.y() + c.rng.gaussian(p_.sigma_position));
     double heading = r.heading + r.omega * back + c.rng.gaussian(p_.sigma_orientation);
-    heading = std::remainder(heading, 2 * 3.14159265358979323846);
+    heading = wrap_angle(heading);
     auto* d = r.team == world::TeamColor::kYellow ? f.add_robots_yellow() : f.add_robots_blue();
     d->set_confidence(confidence(c.rng));
     d->set_robot_id(r.id);

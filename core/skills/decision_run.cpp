@@ -18,8 +18,6 @@ struct Chunk {
   std::vector<DecisionRow> rows;
 };
 
-using RobotKey = std::pair<world::TeamColor, std::uint32_t>;
-
 // A chunk wholly before the window is dropped unprocessed.
 bool has_output(const Chunk& c) {
   for (bool e : c.emit) {
@@ -29,7 +27,7 @@ bool has_output(const Chunk& c) {
 }
 
 void process(Chunk& chunk, double t0, const TargetProvider& targets, const SkillsConfig& cfg) {
-  std::map<RobotKey, SkillState> states;  // fresh at every chunk boundary
+  std::map<RobotId, SkillState> states;  // fresh at every chunk boundary
   for (std::size_t i = 0; i < chunk.frames.size(); ++i) {
     const world::WorldFrame& f = chunk.frames[i];
     const world::RobotState* rho = *find_ball_carrier(f, cfg);
@@ -38,7 +36,7 @@ void process(Chunk& chunk, double t0, const TargetProvider& targets, const Skill
     const auto decision = decide(f, *rho, *target, cfg);
     if (!decision) continue;
     Rng rng = Rng::for_robot(cfg.seed, f.index, rho->team, rho->id);
-    SkillState& state = states[{rho->team, rho->id}];
+    SkillState& state = states[rho->robot_id()];
     SkillCommand cmd = run_skill(decision->skill, f, *rho, decision->target.point, cfg, state, rng);
     if (!chunk.emit[i]) continue;
     DecisionRow row;

@@ -6,15 +6,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/common/angles.h"
+
 namespace skillscope::skills {
 
 using Vec2 = Eigen::Vector2d;
 
-// Wraps to (-pi, pi].
-inline double wrap_angle(double a) {
-  a = std::remainder(a, 2 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
-}
+using skillscope::wrap_angle;  // core/common/angles.h
 inline double angle_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 inline Vec2 unit_vector(double angle) { return {std::cos(angle), std::sin(angle)}; }
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }

@@ -1,13 +1,9 @@
 #include "core/skills/skills_config.h"
 
-#include <numbers>
-
+#include "core/common/angles.h"
 #include "skillscope_config.pb.h"
 
 namespace skillscope::skills {
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
 
 SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   SkillsConfig c;
@@ -26,13 +22,13 @@ SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   c.mu = r.mu();
   c.g = r.g();
   const auto& d = m.dribble();
-  c.alpha = d.alpha_deg() * kDeg;
+  c.alpha = d.alpha_deg() * kRadiansPerDegree;
   c.gamma = d.gamma();
   c.d_min = d.d_min();
   c.rotate_omega = d.rotate_omega();
   c.turn_in_place_omega = d.turn_in_place_omega();
   c.turning_threat_distance = d.turning_threat_distance();
-  c.rotate_done = d.rotate_done_deg() * kDeg;
+  c.rotate_done = d.rotate_done_deg() * kRadiansPerDegree;
   c.rotate_speed = d.rotate_speed();
   const auto& rrt = m.rrt();
   c.rrt_max_nodes = rrt.max_nodes();
@@ -44,8 +40,8 @@ SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   c.rrt_obstacle_margin = rrt.obstacle_margin();
   c.rrt_field_margin = rrt.field_margin();
   const auto& p = m.pass();
-  c.angle_mid = p.angle_mid_deg() * kDeg;
-  c.angle_scale = p.angle_scale_deg() * kDeg;
+  c.angle_mid = p.angle_mid_deg() * kRadiansPerDegree;
+  c.angle_scale = p.angle_scale_deg() * kRadiansPerDegree;
   c.receive_radius = p.receive_radius();
   c.intercept_margin_mid = p.intercept_margin_mid();
   c.intercept_margin_scale = p.intercept_margin_scale();

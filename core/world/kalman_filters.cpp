@@ -5,15 +5,6 @@
 
 namespace skillscope::world {
 
-double wrap_angle_slow(double a) {
-  constexpr double kTwoPi = 2 * M_PI;
-  // Angles here are at most a few turns off; std::remainder is slow and needs no loop.
-  if (std::abs(a) > 8 * kTwoPi) a = std::remainder(a, kTwoPi);
-  while (a > M_PI) a -= kTwoPi;
-  while (a <= -M_PI) a += kTwoPi;
-  return a;
-}
-
 void PlanarVelocityFilter::reset(double t, const Eigen::Vector2d& pos, double pos_sigma,
                                  double vel_sigma, const Eigen::Vector2d& vel) {
   t_ = t;

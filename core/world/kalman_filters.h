@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/angles.h"
+
 namespace skillscope::world {
 
 // State [x, y, vx, vy]; discrete white-noise acceleration model; time in seconds. With
@@ -92,15 +94,7 @@ class AngleFilter {
   double t_ = 0;
 };
 
-// wrap_angle for an angle outside (-pi, pi].
-double wrap_angle_slow(double a);
-
-// Wraps an angle to (-pi, pi]. Inline: it runs on every heading prediction and update,
-// and almost every angle is already in range.
-inline double wrap_angle(double a) {
-  if (a > M_PI || a <= -M_PI) return wrap_angle_slow(a);
-  return a;
-}
+using skillscope::wrap_angle;  // core/common/angles.h
 
 // Inline: these run for every detection, from other translation units.
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "core/common/angles.h"
 #include "ssl_gc_referee_message.pb.h"
 #include "ssl_vision_detection.pb.h"
 #include "ssl_vision_geometry.pb.h"
@@ -102,7 +103,7 @@ std::optional<RobotState> tracked_robot(const TrackedRobot& r) {
   s.team = r.robot_id().team() == YELLOW ? TeamColor::kYellow : TeamColor::kBlue;
   s.id = r.robot_id().id();
   s.pos = {r.pos().x(), r.pos().y()};
-  s.heading = std::remainder(static_cast<double>(r.orientation()), 2 * M_PI);
+  s.heading = wrap_angle(static_cast<double>(r.orientation()));
   if (r.has_vel()) s.vel = {r.vel().x(), r.vel().y()};
   s.omega = r.vel_angular();
   s.seen = !r.has_visibility() || r.visibility() > 0;
@@ -242,7 +243,7 @@ TrackedSnapshot translate_tracked(const TrackerWrapperPacket& in) {
   for (const auto& r : f.robots()) {
     if (auto st = tracked_robot(r)) s.robots.push_back(*st);
   }
-  const auto key = [](const RobotState& r) { return std::pair{static_cast<int>(r.team), r.id}; };
+  const auto key = [](const RobotState& r) { return r.robot_id(); };
   std::stable_sort(s.robots.begin(), s.robots.end(),
                    [&](const RobotState& a, const RobotState& b) { return key(a) < key(b); });
   // A robot listed twice keeps its first entry.

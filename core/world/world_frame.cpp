@@ -14,11 +14,10 @@ std::vector<const RobotState*> WorldFrame::team(TeamColor c) const {
 
 std::optional<const RobotState*> WorldFrame::robot(TeamColor c, std::uint32_t id) const {
   // robots is sorted by (team, id): binary search.
-  const auto key = [](const RobotState& r) { return std::pair{static_cast<int>(r.team), r.id}; };
-  const std::pair<int, std::uint32_t> want{static_cast<int>(c), id};
+  const RobotId want{c, id};
   auto it = std::lower_bound(robots.begin(), robots.end(), want,
-                             [&](const RobotState& r, const auto& w) { return key(r) < w; });
-  if (it == robots.end() || key(*it) != want) return std::nullopt;
+                             [](const RobotState& r, const RobotId& w) { return r.robot_id() < w; });
+  if (it == robots.end() || it->robot_id() != want) return std::nullopt;
   return &*it;
 }
 

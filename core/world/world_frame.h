@@ -7,17 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "core/common/robot_id.h"
 #include "core/common/time.h"
 #include "core/world/field_geometry.h"
 #include "core/world/referee_state.h"
 
 namespace skillscope::world {
 
-enum class TeamColor : std::uint8_t { kYellow = 0, kBlue = 1 };
-inline TeamColor opponent(TeamColor c) {
-  return c == TeamColor::kYellow ? TeamColor::kBlue : TeamColor::kYellow;
-}
-inline const char* team_name(TeamColor c) { return c == TeamColor::kYellow ? "yellow" : "blue"; }
+// core/common/robot_id.h: the team colours and the robot identity, shared by the engine.
+using skillscope::opponent;
+using skillscope::RobotId;
+using skillscope::team_name;
+using skillscope::TeamColor;
 
 struct RobotState {
   TeamColor team = TeamColor::kYellow;
@@ -28,6 +29,7 @@ struct RobotState {
   double omega = 0;                               // rad/s
   bool seen = true;    // detected in this frame's camera cycle
   Duration age;        // time since it was last detected
+  RobotId robot_id() const { return {team, id}; }
 };
 
 struct BallState {

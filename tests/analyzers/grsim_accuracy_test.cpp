@@ -14,9 +14,9 @@ namespace {
 
 const std::string kDir = SKILLSCOPE_SHARED_DATA;
 
-std::optional<RobotRef> robot_of(const nlohmann::json& j) {
+std::optional<RobotId> robot_of(const nlohmann::json& j) {
   if (!j.is_object()) return std::nullopt;
-  return RobotRef{j["team"] == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow, j["id"].get<std::uint32_t>()};
+  return RobotId{j["team"] == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow, j["id"].get<std::uint32_t>()};
 }
 
 // The label's result in our vocabulary.

@@ -1,3 +1,4 @@
+#include "core/common/angles.h"
 #include "analyzers/match_analyzer.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +18,6 @@ AnalysisResult analyze(const std::vector<world::WorldFrame>& frames, EpisodeEval
   return m.result();
 }
 
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(MatchAnalyzer, PassToATeammateIsCompletedAndNamesTheReceiver) {
   ScriptedScene s;

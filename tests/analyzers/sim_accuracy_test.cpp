@@ -76,7 +76,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
   fig.detected += static_cast<int>(res.kicks.size());
   std::vector<bool> used(res.kicks.size(), false);
   for (const auto& k : truth["kicks"]) {
-    const RobotRef who{team_of(k["kicker"]), k["kicker"]["id"].get<std::uint32_t>()};
+    const RobotId who{team_of(k["kicker"]), k["kicker"]["id"].get<std::uint32_t>()};
     const std::int64_t t = k["t_ns"];
     bool found = false;
     for (std::size_t i = 0; i < res.kicks.size(); ++i) {

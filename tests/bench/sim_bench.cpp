@@ -30,7 +30,7 @@ double seconds_since(Clock::time_point t0) {
 // Three robots chasing a rolling ball, commands changed at 100 Hz.
 void bench_physics() {
   SimWorld w;
-  const RobotRef robots[3] = {kRho, kRho2, kTaker};
+  const RobotId robots[3] = {kRho, kRho2, kTaker};
   w.add_robot(kRho, {-1, 0}, 0);
   w.add_robot(kRho2, {1, 0.5}, 3.1);
   w.add_robot(kTaker, {0.5, -0.5}, 1.5);

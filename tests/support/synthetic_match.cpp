@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/angles.h"
 #include "core/log/log_format.h"
 #include "ssl_gc_referee_message.pb.h"
 #include "ssl_vision_wrapper.pb.h"
@@ -15,7 +16,6 @@
 namespace skillscope::testing {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kLength = 12.0, kWidth = 9.0, kOverlap = 0.3;
 
 class Noise {

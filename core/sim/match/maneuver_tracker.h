@@ -37,12 +37,12 @@ class ManeuverTracker {
 
   // One control step of `dt` seconds from `t`: each robot's command (its label), the true
   // world, and the robots holding the ball on their dribbler.
-  void on_step(double t, double dt, const std::vector<std::pair<RobotRef, RobotCommand>>& commands,
-               const world::WorldFrame& frame, const std::vector<RobotRef>& on_dribbler);
+  void on_step(double t, double dt, const std::vector<std::pair<RobotId, RobotCommand>>& commands,
+               const world::WorldFrame& frame, const std::vector<RobotId>& on_dribbler);
 
   // The skill `robot` executed with the ball before kicking at `t`: "K", "AnotD", "DR",
   // "DM", or nullopt when it ran no ball skill then (a keeper's or a set-piece kick).
-  std::optional<std::string> executed_before_kick(const RobotRef& robot, double t) const;
+  std::optional<std::string> executed_before_kick(const RobotId& robot, double t) const;
 
  private:
   struct Stretch {
@@ -50,7 +50,7 @@ class ManeuverTracker {
     std::map<std::string, double> time_in;  // label -> seconds while handling
   };
   ManeuverParams p_;
-  std::map<RobotRef, Stretch> stretches_;
+  std::map<RobotId, Stretch> stretches_;
 };
 
 bool is_ball_skill(const std::string& label);  // K, AnotD, DR or DM

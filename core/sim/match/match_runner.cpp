@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/common/angles.h"
 #include "core/sim/match/match_truth.h"
 #include "core/sim/match/team_controller.h"
 
@@ -33,7 +34,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
     for (const auto& [ref, pos] : t.start_positions()) {
       const Eigen::Vector2d jitter(start_rng.uniform(-p.start_jitter, p.start_jitter),
                                    start_rng.uniform(-p.start_jitter, p.start_jitter));
-      const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846) +
+      const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : kPi) +
                              start_rng.uniform(-p.start_heading_jitter, p.start_heading_jitter);
       world.add_robot(ref, pos + jitter, heading);
     }
@@ -55,7 +56,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
     truth.on_calls(referee.take_calls());
     world.set_referee(referee.state());
     const auto now = world.frame();
-    std::vector<std::pair<RobotRef, RobotCommand>> commands;
+    std::vector<std::pair<RobotId, RobotCommand>> commands;
     for (auto& team : teams) {
       for (auto& c : team.control(now, referee, t)) commands.push_back(std::move(c));
     }

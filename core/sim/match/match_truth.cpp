@@ -6,7 +6,7 @@ namespace skillscope::sim {
 namespace {
 }
 
-void MatchTruth::resolve(const std::string& outcome, std::optional<RobotRef> who, double t) {
+void MatchTruth::resolve(const std::string& outcome, std::optional<RobotId> who, double t) {
   if (!open_) return;
   TruthKick& k = kicks_[*open_];
   k.outcome = outcome;
@@ -78,8 +78,8 @@ void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   }
 }
 
-void MatchTruth::on_commands(double t, double dt, const std::vector<std::pair<RobotRef, RobotCommand>>& commands,
-                             const world::WorldFrame& frame, const std::vector<RobotRef>& on_dribbler) {
+void MatchTruth::on_commands(double t, double dt, const std::vector<std::pair<RobotId, RobotCommand>>& commands,
+                             const world::WorldFrame& frame, const std::vector<RobotId>& on_dribbler) {
   maneuvers_.on_step(t, dt, commands, frame, on_dribbler);
   for (const auto& [ref, cmd] : commands) {
     auto it = open_segments_.find(ref);
@@ -115,7 +115,7 @@ int MatchTruth::count(const std::string& outcome) const {
 nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
   using J = nlohmann::ordered_json;
   auto ns = [&](double t) { return (start + Duration::seconds(t)).ns(); };
-  auto robot = [](const RobotRef& r) { return J{{"team", world::team_name(r.team)}, {"id", r.id}}; };
+  auto robot = [](const RobotId& r) { return J{{"team", world::team_name(r.team)}, {"id", r.id}}; };
   J kicks = J::array();
   for (const auto& k : kicks_) {
     kicks.push_back({{"t_ns", ns(k.time)}, {"kicker", robot(k.kicker)}, {"speed_mps", k.speed},

@@ -17,10 +17,10 @@ namespace skillscope::sim {
 
 struct TruthKick {
   double time = 0;
-  RobotRef kicker;
+  RobotId kicker;
   double speed = 0;
   std::string outcome = "pending";  // completed | intercepted | out_touch_line | out_goal_line | goal | other
-  std::optional<RobotRef> receiver;
+  std::optional<RobotId> receiver;
   std::optional<std::string> executed_skill;  // what the kicker did with the ball first (ManeuverTracker)
   double end_time = 0;
   Eigen::Vector2d start_pos = Eigen::Vector2d::Zero(), end_pos = Eigen::Vector2d::Zero();  // ball
@@ -34,8 +34,8 @@ class MatchTruth {
   void on_calls(const std::vector<RefereeCall>& calls);
   // What each robot's actor did in the control step of `dt` from `t` (its label: a skill
   // name, "keeper"...), with the true world and who holds the ball on a dribbler.
-  void on_commands(double t, double dt, const std::vector<std::pair<RobotRef, RobotCommand>>& commands,
-                   const world::WorldFrame& frame, const std::vector<RobotRef>& on_dribbler);
+  void on_commands(double t, double dt, const std::vector<std::pair<RobotId, RobotCommand>>& commands,
+                   const world::WorldFrame& frame, const std::vector<RobotId>& on_dribbler);
   void finish(double t);
   std::optional<world::TeamColor> last_touch() const { return last_touch_; }
 
@@ -45,7 +45,7 @@ class MatchTruth {
   nlohmann::ordered_json to_json(Timestamp start) const;
 
  private:
-  void resolve(const std::string& outcome, std::optional<RobotRef> who, double t);
+  void resolve(const std::string& outcome, std::optional<RobotId> who, double t);
   Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
 
   std::vector<TruthKick> kicks_;
@@ -54,20 +54,20 @@ class MatchTruth {
   std::vector<RefereeCall> calls_;
   struct Steal {
     double time;
-    RobotRef by;
+    RobotId by;
     world::TeamColor from;
   };
   std::vector<Steal> steals_;
-  std::optional<RobotRef> dribbling_;  // who had the ball on the dribbler last
+  std::optional<RobotId> dribbling_;  // who had the ball on the dribbler last
   double dribble_end_ = -1e9;
   std::optional<world::TeamColor> last_touch_;
   struct Segment {
-    RobotRef robot;
+    RobotId robot;
     std::string label;
     double start = 0, end = 0;
   };
   std::vector<Segment> segments_;                // finished, in start order
-  std::map<RobotRef, Segment> open_segments_;    // per robot
+  std::map<RobotId, Segment> open_segments_;    // per robot
   TruthParams p_;
   ManeuverTracker maneuvers_;
 };

@@ -55,11 +55,11 @@ Eigen::Vector2d TeamController::home(std::uint32_t id) const {
   return {side_ * h[0] * field_.length / 9.0, h[1] * field_.width / 6.0};
 }
 
-std::vector<std::pair<RobotRef, Eigen::Vector2d>> TeamController::start_positions() const {
-  std::vector<std::pair<RobotRef, Eigen::Vector2d>> out;
+std::vector<std::pair<RobotId, Eigen::Vector2d>> TeamController::start_positions() const {
+  std::vector<std::pair<RobotId, Eigen::Vector2d>> out;
   for (int i = 0; i < robots_; ++i) {
     const auto id = static_cast<std::uint32_t>(i);
-    out.push_back({RobotRef{team_, id}, home(id)});
+    out.push_back({RobotId{team_, id}, home(id)});
   }
   return out;
 }
@@ -86,9 +86,9 @@ RobotCommand TeamController::keeper(const world::RobotState& r, const Eigen::Vec
   return c;
 }
 
-std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const world::WorldFrame& f,
+std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const world::WorldFrame& f,
                                                                         const MatchReferee& referee, double t) {
-  std::vector<std::pair<RobotRef, RobotCommand>> out;
+  std::vector<std::pair<RobotId, RobotCommand>> out;
   if (!f.ball) return out;
   const Eigen::Vector2d ball = f.ball->pos;
   const auto mine = f.team(team_);
@@ -111,7 +111,7 @@ std::vector<std::pair<RobotRef, RobotCommand>> TeamController::control(const wor
   }
   last_carrier_ = carrier ? std::optional<std::uint32_t>(carrier->id) : std::nullopt;
   for (const auto* r : mine) {
-    const RobotRef ref{team_, r->id};
+    const RobotId ref{team_, r->id};
     RobotCommand c;
     if (phase == MatchPhase::kStop) {
       c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id) + 0.3 * ball, ball, 0.6);

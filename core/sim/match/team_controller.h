@@ -33,9 +33,9 @@ class TeamController {
                  const world::FieldGeometry& field, std::uint64_t seed, const TeamParams& params = {});
 
   // Where each robot starts (kick-off formation in its own half).
-  std::vector<std::pair<RobotRef, Eigen::Vector2d>> start_positions() const;
+  std::vector<std::pair<RobotId, Eigen::Vector2d>> start_positions() const;
   // Commands for every robot of the team this control step.
-  std::vector<std::pair<RobotRef, RobotCommand>> control(const world::WorldFrame& frame,
+  std::vector<std::pair<RobotId, RobotCommand>> control(const world::WorldFrame& frame,
                                                          const MatchReferee& referee, double t);
 
  private:

@@ -27,7 +27,7 @@ PossessionEpisode episode(TeamColor team, std::uint32_t id, ObservedSkill skill,
   return e;
 }
 
-PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome, std::optional<RobotRef> receiver) {
+PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome, std::optional<RobotId> receiver) {
   PassEvent p;
   p.kick.kicker = e.robot;
   p.kick.time = e.end;
@@ -49,9 +49,9 @@ AnalysisResult sample_result() {
   auto e2 = episode(TeamColor::kBlue, 2, ObservedSkill::kDribblingMove, true, true, 5);
   auto e3 = episode(TeamColor::kBlue, 3, ObservedSkill::kDribblingRotate, false, false, 9);
   auto e4 = episode(TeamColor::kYellow, 4, ObservedSkill::kAlignNonDribbling, true, true, 12);
-  e1.pass = pass_of(e1, PassOutcome::kCompleted, RobotRef{TeamColor::kBlue, 2});
-  e2.pass = pass_of(e2, PassOutcome::kIntercepted, RobotRef{TeamColor::kYellow, 4});
-  e4.pass = pass_of(e4, PassOutcome::kIntercepted, RobotRef{TeamColor::kBlue, 1});
+  e1.pass = pass_of(e1, PassOutcome::kCompleted, RobotId{TeamColor::kBlue, 2});
+  e2.pass = pass_of(e2, PassOutcome::kIntercepted, RobotId{TeamColor::kYellow, 4});
+  e4.pass = pass_of(e4, PassOutcome::kIntercepted, RobotId{TeamColor::kBlue, 1});
   e1.sda_skill = "DM";
   e2.sda_skill = "DR";
   for (auto* e : {&e1, &e2, &e4}) {

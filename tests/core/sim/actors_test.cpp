@@ -55,7 +55,7 @@ TEST(Detour, PassesBesideARobotInTheWay) {
 // Runs actors against each other in a world; returns the world after `seconds`.
 struct Scene {
   SimWorld world;
-  std::vector<std::pair<RobotRef, Actor*>> cast;
+  std::vector<std::pair<RobotId, Actor*>> cast;
   Random rng{7};
   void run(double seconds, Eigen::Vector2d target = {2, 0}) {
     const int steps = static_cast<int>(seconds / 0.01);

@@ -9,10 +9,10 @@ namespace skillscope::sim {
 namespace {
 
 using world::TeamColor;
-const RobotRef kBlue3{TeamColor::kBlue, 3};
-const RobotRef kYellowKeeper{TeamColor::kYellow, 0};
+const RobotId kBlue3{TeamColor::kBlue, 3};
+const RobotId kYellowKeeper{TeamColor::kYellow, 0};
 
-BallEvent event(double t, BallEventKind kind, RobotRef who, double speed = 0) { return {t, kind, who, speed}; }
+BallEvent event(double t, BallEventKind kind, RobotId who, double speed = 0) { return {t, kind, who, speed}; }
 
 TEST(MatchTruth, ShotOnlyDeflectedByTheKeeperIntoTheGoalIsAGoal) {
   MatchTruth truth;
@@ -58,7 +58,7 @@ void steps(ManeuverTracker& m, double t0, double t1, const std::string& label, b
   c.label = label;
   for (double t = t0; t < t1 - 1e-9; t += 0.01) {
     const auto f = frame_with({0, 0}, ball_near ? Eigen::Vector2d(0.11, 0) : Eigen::Vector2d(1.0, 0), {0, 0});
-    m.on_step(t, 0.01, {{kBlue3, c}}, f, held ? std::vector<RobotRef>{kBlue3} : std::vector<RobotRef>{});
+    m.on_step(t, 0.01, {{kBlue3, c}}, f, held ? std::vector<RobotId>{kBlue3} : std::vector<RobotId>{});
   }
 }
 

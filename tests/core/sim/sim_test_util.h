@@ -7,8 +7,8 @@
 
 namespace skillscope::sim::testing {
 
-inline constexpr RobotRef kBlue0{world::TeamColor::kBlue, 0};
-inline constexpr RobotRef kYellow0{world::TeamColor::kYellow, 0};
+inline constexpr RobotId kBlue0{world::TeamColor::kBlue, 0};
+inline constexpr RobotId kYellow0{world::TeamColor::kYellow, 0};
 inline constexpr double kPi = 3.14159265358979323846;
 
 // Runs the world for `seconds` of simulated time.

@@ -109,7 +109,7 @@ struct TakerScene {
   void run(double seconds) {
     for (int i = 0; i < static_cast<int>(seconds / 0.01); ++i) {
       const world::WorldFrame f = world.frame();
-      for (auto [ref, actor] : {std::pair<RobotRef, Actor*>{kBlue0, &rho}, {kYellow0, &taker}}) {
+      for (auto [ref, actor] : {std::pair<RobotId, Actor*>{kBlue0, &rho}, {kYellow0, &taker}}) {
         world.set_command(ref, actor->act({f, *world.robot(ref), {2, 0}, world.time(), rng}));
       }
       world.step();
