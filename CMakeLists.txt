@@ -31,6 +31,17 @@ function(skillscope_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
+# One folder = one library: skillscope_library(NAME SOURCES...) adds the static library
+# skillscope_NAME with the alias skillscope::NAME. Headers are included by their path from
+# the source root ("core/world/world_frame.h"); tests/core/include_boundaries_test.cpp
+# checks that a library includes only the libraries it links.
+function(skillscope_library name)
+  add_library(skillscope_${name} STATIC ${ARGN})
+  add_library(skillscope::${name} ALIAS skillscope_${name})
+  target_include_directories(skillscope_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  skillscope_warnings(skillscope_${name})
+endfunction()
+
 add_subdirectory(proto)
 add_subdirectory(core)
 add_subdirectory(analyzers)

@@ -1,5 +1,6 @@
-# Streaming analyses over WorldFrames. No Qt, no protobuf types in the public headers.
-add_library(skillscope_analyzers STATIC
+# Streaming analyses over WorldFrames, the SQLite store and the reports (tables, decision
+# rows). No Qt, no protobuf types in the public headers.
+skillscope_library(analyzers
   config_from_proto.cpp
   episode_tracker.cpp
   events.cpp
@@ -11,15 +12,15 @@ add_library(skillscope_analyzers STATIC
   possession.cpp
   skill_replay.cpp
   threat_tracker.cpp
+  report/decision_format.cpp
   report/stats_format.cpp
   store/content_hash.cpp
   store/database.cpp
   store/run_writer.cpp
   store/stats_query.cpp)
-add_library(skillscope::analyzers ALIAS skillscope_analyzers)
-target_include_directories(skillscope_analyzers PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
-target_link_libraries(skillscope_analyzers PUBLIC skillscope::core SQLite::SQLite3
+# The analyzers link the engine up to the skills; not the simulator (nor Box2D).
+target_link_libraries(skillscope_analyzers PUBLIC skillscope::skills skillscope::world
+                                                  skillscope::common SQLite::SQLite3
                                            PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
-skillscope_warnings(skillscope_analyzers)

@@ -1,8 +1,10 @@
-add_executable(skillscope
-  main.cpp
+# The `skillscope` command line: main.cpp over the commands library (one file per command),
+# which the tests also link (app/commands/sim_table_format.h).
+skillscope_library(commands
   commands/analyze_command.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp
+  commands/sim_table_format.cpp
   commands/sim_tables_command.cpp
   commands/stats_command.cpp
   commands/config_command.cpp
@@ -13,7 +15,11 @@ add_executable(skillscope
   commands/info_command.cpp
   commands/sim_command.cpp
   commands/sim_run_config.cpp)
-target_include_directories(skillscope PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(skillscope PRIVATE skillscope::analyzers skillscope::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(skillscope_commands PUBLIC skillscope::analyzers skillscope::sim skillscope::log
+                      CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(skillscope main.cpp)
+target_link_libraries(skillscope PRIVATE skillscope::commands)
 target_compile_definitions(skillscope PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(skillscope_commands PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")
 skillscope_warnings(skillscope)

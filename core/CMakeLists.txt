@@ -1,18 +1,14 @@
-# The engine: no Qt below this folder. Each subfolder adds its sources to skillscope_core.
-add_library(skillscope_core STATIC)
-add_library(skillscope::core ALIAS skillscope_core)
-target_include_directories(skillscope_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skillscope_core PUBLIC skillscope::proto Eigen3::Eigen Threads::Threads
-                                      PRIVATE ZLIB::ZLIB)
-if(TARGET PkgConfig::ISAL)
-  target_link_libraries(skillscope_core PRIVATE PkgConfig::ISAL)
-  target_compile_definitions(skillscope_core PRIVATE SKILLSCOPE_HAVE_ISAL=1)
-endif()
-skillscope_warnings(skillscope_core)
-
+# The engine: no Qt below this folder. One library per subfolder, in dependency order:
+# common <- log <- world <- skills <- sim, with motion beside them (docs/architecture.md).
 add_subdirectory(common)
 add_subdirectory(log)
 add_subdirectory(motion)
 add_subdirectory(world)
 add_subdirectory(skills)
 add_subdirectory(sim)
+
+# skillscope::core links every engine library, for code that wants the whole engine.
+add_library(skillscope_core INTERFACE)
+add_library(skillscope::core ALIAS skillscope_core)
+target_link_libraries(skillscope_core INTERFACE skillscope::common skillscope::log
+                      skillscope::motion skillscope::world skillscope::skills skillscope::sim)

@@ -8,9 +8,9 @@
 
 #include "analyzers/config_from_proto.h"
 #include "analyzers/match_analyzer.h"
+#include "analyzers/report/decision_format.h"
 #include "app/commands/commands.h"
 #include "core/skills/config_io.h"
-#include "core/skills/decision_format.h"
 #include "core/skills/decision_run.h"
 #include "core/world/world_stream.h"
 
@@ -115,11 +115,11 @@ int run(const DecisionsArgs& a) {
     out = std::move(*f);
     return true;
   };
-  const auto format = a.json ? skills::DecisionFormat::kJson
-                             : (a.csv ? skills::DecisionFormat::kCsv : skills::DecisionFormat::kText);
-  skills::write_decision_header(std::cout, format, hash);
+  const auto format = a.json ? analyzers::DecisionFormat::kJson
+                             : (a.csv ? analyzers::DecisionFormat::kCsv : analyzers::DecisionFormat::kText);
+  analyzers::write_decision_header(std::cout, format, hash);
   const auto stats = skills::run_decisions(source, *targets, cfg, opt, [&](const skills::DecisionRow& r) {
-    skills::write_decision(std::cout, format, r, hash);
+    analyzers::write_decision(std::cout, format, r, hash);
   });
   std::cerr << "skillscope decisions: " << stats.frames << " frames, " << stats.carrier_frames
             << " with a ball carrier, " << stats.rows << " decisions (config " << hash << ")\n";

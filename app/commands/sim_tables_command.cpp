@@ -4,7 +4,7 @@
 
 #include "app/commands/commands.h"
 #include "app/commands/sim_run_config.h"
-#include "core/sim/tables.h"
+#include "app/commands/sim_table_format.h"
 
 namespace skillscope::app {
 
@@ -35,8 +35,8 @@ void add_sim_table_commands(CLI::App& sim, int& exit_code) {
         exit_code = kExitFailed;
         return;
       }
-      std::cout << sim::table_markdown(*t);
-      if (*causes) std::cout << "\n" << sim::table_causes_markdown(*t);
+      std::cout << table_markdown(*t);
+      if (*causes) std::cout << "\n" << table_causes_markdown(*t);
       exit_code = kExitOk;
     });
   }

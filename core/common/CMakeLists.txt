@@ -1,1 +1,2 @@
-target_sources(skillscope_core PRIVATE angles.cpp result.cpp splitmix.cpp)
+# Shared basics: results and errors, time, angles, the seed mixer, robot identity.
+skillscope_library(common angles.cpp result.cpp splitmix.cpp)

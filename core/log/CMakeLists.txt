@@ -1,4 +1,5 @@
-target_sources(skillscope_core PRIVATE
+# The log container: read (plain, gzip), write, index, cut, summary.
+skillscope_library(log
   byte_source.cpp
   log_cut.cpp
   inflater.cpp
@@ -8,3 +9,8 @@ target_sources(skillscope_core PRIVATE
   log_summary.cpp
   log_writer.cpp
   message_decoder.cpp)
+target_link_libraries(skillscope_log PUBLIC skillscope::common skillscope::proto PRIVATE ZLIB::ZLIB)
+if(TARGET PkgConfig::ISAL)
+  target_link_libraries(skillscope_log PRIVATE PkgConfig::ISAL)
+  target_compile_definitions(skillscope_log PRIVATE SKILLSCOPE_HAVE_ISAL=1)
+endif()

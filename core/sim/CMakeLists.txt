@@ -1,4 +1,5 @@
-target_sources(skillscope_core PRIVATE
+# The 2D physics simulator: world, actors, experiments, matches, recorder, ground truth.
+skillscope_library(sim
   approaches.cpp
   ball_approach.cpp
   ball_dynamics.cpp
@@ -23,6 +24,9 @@ target_sources(skillscope_core PRIVATE
   taker_actor.cpp
   teammate_actor.cpp
   vision_cameras.cpp)
-# Box2D 2.4 (Debian libbox2d-dev); its headers stay inside core/sim's .cpp files.
+# Box2D 2.4 (Debian libbox2d-dev): linked by this library alone; its headers stay inside
+# core/sim's .cpp files and the private box2d_bodies.h.
 find_package(box2d 2.4 REQUIRED)
-target_link_libraries(skillscope_core PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
+target_link_libraries(skillscope_sim PUBLIC skillscope::skills skillscope::world skillscope::log
+                      skillscope::motion skillscope::common nlohmann_json::nlohmann_json
+                      PRIVATE box2d::box2d)

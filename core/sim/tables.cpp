@@ -1,36 +1,7 @@
 #include "core/sim/tables.h"
 
-#include <cstdio>
-#include <sstream>
 
 namespace skillscope::sim {
-namespace {
-
-const char* approach_label(Approach a) {
-  switch (a) {
-    case Approach::kAlignNonDribbling: return "A¬D";
-    case Approach::kDribblingRotate: return "D_R";
-    case Approach::kDribblingMove: return "D_M";
-    case Approach::kSda: return "SDA";
-    case Approach::kKick: return "kick";
-  }
-  return "?";
-}
-
-void header(std::ostringstream& o, const Table& t, const std::string& title) {
-  o << "### " << title << "\n\n| Approach |";
-  for (const auto& c : t.cells) {
-    char b[64];
-    std::snprintf(b, sizeof b, " %s d_T=%.0f mm |", c.opponent == TakerMode::kDriveToBall ? "Drive to ball" : "Clear ball",
-                  c.d_t * 1000);
-    o << b;
-  }
-  o << "\n|---|";
-  for (std::size_t i = 0; i < t.cells.size(); ++i) o << "---|";
-  o << "\n";
-}
-
-}  // namespace
 
 Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p,
                         const skills::SkillsConfig& skills) {
@@ -68,34 +39,5 @@ Result<Table> run_table(int number, int episodes, std::uint64_t seed, const Expe
   return t;
 }
 
-
-std::string table_markdown(const Table& t) {
-  std::ostringstream o;
-  header(o, t, t.title);
-  for (const auto& r : t.rows) {
-    o << "| " << approach_label(r.approach) << " |";
-    for (std::size_t i = 0; i < r.successes.size(); ++i) {
-      o << " " << r.successes[i];
-      if (!r.paper.empty()) o << " (paper " << r.paper[i] << ")";
-      o << " |";
-    }
-    o << "\n";
-  }
-  return o.str();
-}
-
-std::string table_causes_markdown(const Table& t) {
-  std::ostringstream o;
-  header(o, t, t.title + ": successes / steals / out of bounds / timeouts");
-  for (const auto& r : t.rows) {
-    o << "| " << approach_label(r.approach) << " |";
-    for (std::size_t i = 0; i < r.successes.size(); ++i) {
-      o << " " << r.successes[i] << " / " << r.steals[i] << " / " << r.out_of_bounds[i] << " / " << r.timeouts[i]
-        << " |";
-    }
-    o << "\n";
-  }
-  return o.str();
-}
 
 }  // namespace skillscope::sim

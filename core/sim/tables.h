@@ -37,9 +37,6 @@ struct Table {
 // Rows A-not-D, D_R, D_M (with the paper's numbers) and the full SDA.
 Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p,
                         const skills::SkillsConfig& skills = skills::SkillsConfig::defaults());
-
-std::string table_markdown(const Table& t);
-// The same table with every cell as "successes / steals / out of bounds / timeouts".
-std::string table_causes_markdown(const Table& t);
+// Their Markdown: app/commands/sim_table_format.h.
 
 }  // namespace skillscope::sim

@@ -1,8 +1,8 @@
-target_sources(skillscope_core PRIVATE
+# E(pt), P, A, the SDA (Algorithm 1), the four skills, the RRT, the config file, decision runs.
+skillscope_library(skills
   align_skill.cpp
   alignment.cpp
   config_io.cpp
-  decision_format.cpp
   decision_run.cpp
   dribble_move.cpp
   dribble_rotate.cpp
@@ -13,3 +13,5 @@ target_sources(skillscope_core PRIVATE
   skill.cpp
   skills_config.cpp
   target.cpp)
+target_link_libraries(skillscope_skills PUBLIC skillscope::world skillscope::motion
+                      skillscope::common skillscope::proto Threads::Threads)

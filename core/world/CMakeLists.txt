@@ -1,4 +1,5 @@
-target_sources(skillscope_core PRIVATE
+# Geometry, referee state, vision fusion, the protobuf-to-domain translation, WorldFrame.
+skillscope_library(world
   ball_tracker.cpp
   field_geometry.cpp
   kalman_filters.cpp
@@ -11,3 +12,5 @@ target_sources(skillscope_core PRIVATE
   world_frame.cpp
   world_options.cpp
   world_stream.cpp)
+target_link_libraries(skillscope_world PUBLIC skillscope::log skillscope::common skillscope::proto
+                      Eigen3::Eigen)

@@ -5,6 +5,7 @@ add_executable(analyzers_tests
   kick_detector_test.cpp
   match_analyzer_test.cpp
   possession_test.cpp
+  report/decision_output_test.cpp
   sim_accuracy_test.cpp
   store/store_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)

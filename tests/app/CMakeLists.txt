@@ -8,3 +8,9 @@ add_dependencies(app_tests skillscope)
 skillscope_warnings(app_tests)
 include(GoogleTest)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+
+# Unit tests of the commands library (renderings next to the commands).
+add_executable(commands_tests sim_table_format_test.cpp)
+target_link_libraries(commands_tests PRIVATE skillscope::commands GTest::gtest_main)
+skillscope_warnings(commands_tests)
+gtest_discover_tests(commands_tests DISCOVERY_TIMEOUT 60)

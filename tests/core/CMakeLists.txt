@@ -1,16 +1,18 @@
-# One test executable for skillscope::core; each subfolder adds its sources.
-add_executable(core_tests engine_has_no_qt_test.cpp)
+# One test executable per engine library (log_tests, world_tests, ...), each linking its
+# library and the shared builders; core_tests checks the house rules over the sources.
+include(GoogleTest)
+function(skillscope_test_executable name library)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${library} skillscope::test_support GTest::gtest_main)
+  skillscope_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+skillscope_test_executable(core_tests skillscope::core engine_has_no_qt_test.cpp
+                           include_boundaries_test.cpp)
 target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(core_tests PRIVATE skillscope::core skillscope::test_support
-                                         GTest::gtest_main ZLIB::ZLIB)
-if(TARGET PkgConfig::ISAL)
-  target_compile_definitions(core_tests PRIVATE SKILLSCOPE_HAVE_ISAL=1)
-endif()
-skillscope_warnings(core_tests)
 add_subdirectory(log)
 add_subdirectory(world)
 add_subdirectory(motion)
 add_subdirectory(skills)
 add_subdirectory(sim)
-include(GoogleTest)
-gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -1,4 +1,4 @@
-target_sources(core_tests PRIVATE
+skillscope_test_executable(log_tests skillscope::log
   inflater_test.cpp
   log_cut_test.cpp
   log_index_test.cpp
@@ -8,3 +8,7 @@ target_sources(core_tests PRIVATE
   log_summary_test.cpp
   log_writer_test.cpp
   message_decoder_test.cpp)
+target_link_libraries(log_tests PRIVATE ZLIB::ZLIB)
+if(TARGET PkgConfig::ISAL)
+  target_compile_definitions(log_tests PRIVATE SKILLSCOPE_HAVE_ISAL=1)
+endif()

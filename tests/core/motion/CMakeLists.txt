@@ -1,1 +1,1 @@
-target_sources(core_tests PRIVATE ball_model_test.cpp trajectory_test.cpp)
+skillscope_test_executable(motion_tests skillscope::motion ball_model_test.cpp trajectory_test.cpp)

@@ -1,4 +1,4 @@
-target_sources(core_tests PRIVATE
+skillscope_test_executable(sim_tests skillscope::sim
   actors_test.cpp
   ball_physics_test.cpp
   episode_test.cpp

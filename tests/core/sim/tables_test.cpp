@@ -21,10 +21,7 @@ TEST(SimTables, Table3HasThePapersCellsAndRowsBesideItsFigures) {
     ASSERT_EQ(r.successes.size(), 3u);
     for (int s : r.successes) EXPECT_TRUE(s >= 0 && s <= 2);
   }
-  const std::string md = table_markdown(*t);
-  EXPECT_NE(md.find("| D_R |"), std::string::npos);
-  EXPECT_NE(md.find("(paper 85)"), std::string::npos);
-  EXPECT_NE(md.find("| SDA |"), std::string::npos);
+  // Its Markdown: tests/app/sim_table_format_test.cpp.
 }
 
 TEST(SimTables, EveryEpisodeOfACellIsASuccessOrAFailureWithItsCause) {
@@ -36,9 +33,6 @@ TEST(SimTables, EveryEpisodeOfACellIsASuccessOrAFailureWithItsCause) {
       EXPECT_EQ(r.successes[i] + r.steals[i] + r.out_of_bounds[i] + r.timeouts[i], 2);
     }
   }
-  const std::string md = table_causes_markdown(*t);
-  EXPECT_NE(md.find("successes / steals / out of bounds / timeouts"), std::string::npos);
-  EXPECT_NE(md.find("| D_M |"), std::string::npos);
 }
 
 TEST(SimTables, OnlyTablesTwoAndThreeExist) { EXPECT_FALSE(run_table(4, 1, 1, ExperimentParams{}).ok()); }

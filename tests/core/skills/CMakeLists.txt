@@ -1,7 +1,7 @@
-target_sources(core_tests PRIVATE
+skillscope_test_executable(skills_tests skillscope::skills
   alignment_test.cpp
   config_test.cpp
-  decision_run_test.cpp
+  ball_carrier_test.cpp
   determinism_test.cpp
   dribble_move_test.cpp
   pass_evaluation_test.cpp

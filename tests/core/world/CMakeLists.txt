@@ -1,4 +1,4 @@
-target_sources(core_tests PRIVATE
+skillscope_test_executable(world_tests skillscope::world
   fusion_accuracy_test.cpp
   fusion_robustness_test.cpp
   kalman_filters_test.cpp
@@ -6,6 +6,7 @@ target_sources(core_tests PRIVATE
   proto_translation_test.cpp
   referee_tracker_test.cpp
   world_stream_test.cpp
-  world_test_util.cpp)
-target_sources(core_tests PRIVATE grsim_recording_test.cpp)
-target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SHARED_DATA_DIR="${SKILLSCOPE_SHARED_DATA_DIR}")
+  world_test_util.cpp
+  grsim_recording_test.cpp)
+target_compile_definitions(world_tests PRIVATE SKILLSCOPE_SHARED_DATA_DIR="${SKILLSCOPE_SHARED_DATA_DIR}")
+target_link_libraries(world_tests PRIVATE ZLIB::ZLIB)

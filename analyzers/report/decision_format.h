@@ -1,4 +1,4 @@
-// Stable text, CSV and JSON Lines renderings of decision rows (docs/skills.md lists the
+// Stable text, CSV and JSON Lines renderings of skills::run_decisions rows (docs/skills.md lists the
 // columns). Numbers are printed with fixed precision so equal results give equal bytes.
 #pragma once
 
@@ -7,13 +7,13 @@
 
 #include "core/skills/decision_run.h"
 
-namespace skillscope::skills {
+namespace skillscope::analyzers {
 
 enum class DecisionFormat { kText, kCsv, kJson };
 
 // The header line (text and CSV); nothing for JSON Lines, whose rows carry the hash.
 void write_decision_header(std::ostream& out, DecisionFormat format, const std::string& config_hash);
-void write_decision(std::ostream& out, DecisionFormat format, const DecisionRow& row,
+void write_decision(std::ostream& out, DecisionFormat format, const skills::DecisionRow& row,
                     const std::string& config_hash);
 
-}  // namespace skillscope::skills
+}  // namespace skillscope::analyzers
