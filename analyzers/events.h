@@ -78,7 +78,7 @@ struct PossessionEpisode {
   std::optional<PassEvent> pass; // the kick that ended it, once resolved
   bool set_piece = false;
   // Filled by the skills replay when available, on the episode's first frame: the threat
-  // P (eq. 2) and the SDA's choice for the hindsight target (the episode's own kick) and
+  // P (eq. (2)) and the SDA's choice for the hindsight target (the episode's own kick) and
   // for the planner's target. sda_skill is the hindsight choice where the episode ended
   // in a kick, else the planner's.
   std::optional<bool> threat_at_start;

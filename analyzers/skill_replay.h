@@ -1,4 +1,4 @@
-// The skills engine replayed on possession episodes: the threat P (eq. 2) on an episode's
+// The skills engine replayed on possession episodes: the threat P (eq. (2)) on an episode's
 // first frame, and the SDA (Algorithm 1) for the hindsight and the planner targets.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The possession threat P (eq. 2) on every frame for each team's ball carrier, gathered
+// The possession threat P (eq. (2)) on every frame for each team's ball carrier, gathered
 // into threat episodes; optionally the SDA decision on every such frame.
 #pragma once
 

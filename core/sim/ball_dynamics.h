@@ -1,5 +1,5 @@
 // Ball forces that Box2D does not model: two-phase carpet deceleration, the dribbler's
-// hold (paper eq. 5) and the kicker. Pure functions in SI units, independent of Box2D.
+// hold (paper eq. (5)) and the kicker. Pure functions in SI units, independent of Box2D.
 #pragma once
 
 #include <Eigen/Core>
@@ -62,7 +62,7 @@ struct DribblerForce {
 // contact point. The ball leaves the face when the pull cannot supply the centripetal
 // need, and slides along the bar when the grip cannot; with no backspin, driving a circle
 // needs G = 0 exactly when the heading is turned inward by phi = atan(omega^2 R / (mu g)),
-// the paper's eq. 5.
+// the paper's eq. (5).
 // `pressed` is the face's normal force per unit ball mass that Box2D's contact actually
 // gave in the last step (m/s^2): when something presses the ball into the face (another
 // robot's face in a stalemate), the grip is bounded by that force, not only by what

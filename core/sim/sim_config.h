@@ -48,7 +48,7 @@ struct RobotParams {
   double friction_robot = proto_defaults().friction_robot();
 };
 
-// Ball retention on the dribbler (docs/sim.md, "Dribbler"); paper eq. 5.
+// Ball retention on the dribbler (docs/sim.md, "Dribbler"); paper eq. (5).
 struct DribblerParams {
   // Defaults: config::SimDribblerConfig (proto/skillscope_sim.proto), their single source.
   static const config::SimDribblerConfig& proto_defaults() { return config::SimDribblerConfig::default_instance(); }
@@ -57,14 +57,14 @@ struct DribblerParams {
   // m, ball centre closer to the face than the contact point
   double zone_behind = proto_defaults().zone_behind();
   double zone_ahead = proto_defaults().zone_ahead();  // m, ball centre beyond the contact point
-  // Carpet friction coefficient mu of eq. 5: a dribbled ball slides on the carpet, and
+  // Carpet friction coefficient mu of eq. (5): a dribbled ball slides on the carpet, and
   // the carpet pushes it with mu * g against the slip of its contact patch. Default:
   // |acc_slide| / g, since the free ball's sliding phase is the same kinetic friction.
   double mu = proto_defaults().mu();
   double g = proto_defaults().g();  // m/s^2
   // Backspin: the bar drives the ball's contact patch forward at this speed relative to
   // the ball centre, so the carpet pulls the ball toward the robot. 0 gives the paper's
-  // eq. 5 setting, where the carpet only opposes the ball's motion.
+  // eq. (5) setting, where the carpet only opposes the ball's motion.
   double backspin_speed = proto_defaults().backspin_speed();  // m/s
   // m/s^2, extra pull of the spinning bar on the ball
   double bar_accel = proto_defaults().bar_accel();

@@ -30,7 +30,7 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   skills::Skill skill;
   if (fixed_ && *fixed_ == skills::Skill::kAlignNonDribbling) {
     // A-not-D alone is the previous CMDragons approach, "purely on alignment" (section
-    // 3.1): it kicks once aligned (eq. 1), whatever E(pt); the paper's conclusion names
+    // 3.1): it kicks once aligned (eq. (1)), whatever E(pt); the paper's conclusion names
     // this, kicking when E was low, as its second major failing.
     const bool aligned = skills::alignment(self, f.ball->pos, target->point, cfg_).aligned;
     skill = aligned ? skills::Skill::kKick : *fixed_;

@@ -16,7 +16,7 @@ class SkillActor final : public Actor {
  public:
   enum class TargetSource { kContext, kPlanner };
 
-  // `fixed`: that skill on every step except K: for A-not-D once aligned (eq. 1), the
+  // `fixed`: that skill on every step except K: for A-not-D once aligned (eq. (1)), the
   // previous team's rule; for D_R and D_M when Algorithm 1 would kick (E(pt) > delta and
   // A). nullopt: the SDA (Algorithm 1) decides each step.
   SkillActor(std::optional<skills::Skill> fixed, const skills::SkillsConfig& cfg,

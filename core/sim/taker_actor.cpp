@@ -114,7 +114,7 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
     const double way = std::max(0.0, (ball_now - ctx.self.pos).norm() - contact_distance(sim_.robot, sim_.ball));
     ball += ctx.frame.ball->vel * std::sqrt(2 * way / sim_.robot.a_max);
   }
-  // Section 4.2: "T would stay on facing direction until rho rotated to a side and then T
+  // section 4.2: "T would stay on facing direction until rho rotated to a side and then T
   // would kick it away". T faces the ball from where it stands; while the ball is
   // shielded (behind a robot's body, or a kick would drive it into one) it waits close by
   // on its own side; once the ball is exposed within reach it drives through it, the

@@ -16,7 +16,7 @@ struct Alignment {
   double distance = 0;  // |p_b - p_rho|
 };
 
-// Eq. (1): aligned when the heading is within acos(a) of the target and the ball within d.
+// eq. (1): aligned when the heading is within acos(a) of the target and the ball within d.
 // The paper prints "< a"; its own reading ("aligned by less than acos(a)") needs cos > a.
 Alignment alignment(const world::RobotState& rho, const Vec2& ball, const Vec2& target,
                     const SkillsConfig& cfg);
@@ -28,10 +28,10 @@ struct PossessionThreat {
   std::optional<std::uint32_t> opponent;  // its id
 };
 
-// Eq. (2): P = d_rho + d_rho * M_enter > d_T  or  d_T < M_exit.
+// eq. (2): P = d_rho + d_rho * M_enter > d_T  or  d_T < M_exit.
 bool possession_threat(double d_rho, double d_t, double m_enter, double m_exit);
 
-// Eq. (2) with d_T from the closest opponent of rho in the frame (every robot track the
+// eq. (2) with d_T from the closest opponent of rho in the frame (every robot track the
 // world model keeps counts); no opponent means no threat.
 PossessionThreat possession_threat(const world::WorldFrame& frame, const world::RobotState& rho,
                                    const Vec2& ball, const SkillsConfig& cfg);

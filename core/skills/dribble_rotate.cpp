@@ -1,4 +1,4 @@
-// D_R (section 3.3, eq. 3-5).
+// D_R (section 3.3, eq. (3)-(5)).
 #include <cmath>
 #include <numbers>
 
@@ -14,7 +14,7 @@ SkillCommand circle_forward(const world::WorldFrame& frame, const world::RobotSt
   c.dribbler = true;
   const Vec2 ball = frame.ball->pos;
   const Vec2 to_ball = unit_or(ball - rho.pos, unit_vector(rho.heading));
-  // Section 3.3 read literally: "the robot drives forward with speed s while gradually
+  // section 3.3 read literally: "the robot drives forward with speed s while gradually
   // changing its orientation with speed omega, forming a circle of radius R, the
   // constraint s = omega R holds". It carries the ball forward round the circle (R = s /
   // omega), facing inward of its motion by phi of eq. (5): the circling moves the ball away

@@ -22,7 +22,7 @@ struct BallContact {
 };
 BallContact ball_contact(const world::RobotState& rho, const Vec2& ball, const SkillsConfig& cfg);
 
-// Eq. (5): phi = atan(omega^2 R / (mu g)).
+// eq. (5): phi = atan(omega^2 R / (mu g)).
 double dribble_heading_offset(double omega, double radius, double mu, double g);
 
 // K: stay on the ball facing pt, dribbler on, kick at the pass speed (the maximum for a

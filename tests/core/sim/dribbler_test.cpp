@@ -1,4 +1,4 @@
-// Ball retention on the dribbler: turning in place and driving a circle (paper eq. 5).
+// Ball retention on the dribbler: turning in place and driving a circle (paper eq. (5)).
 #include <gtest/gtest.h>
 
 #include "core/sim/ball_dynamics.h"
@@ -146,13 +146,13 @@ double no_offset_speed_limit(const SimParams& p, double rc) {
 TEST(DribblerForce, CircleNeedsTheHeadingOffsetOfEquation5AboveTheGripLimit) {
   const SimParams p = paper_setting(0.306);
   const double rc = 0.5, s = 1.4 * no_offset_speed_limit(p, rc);
-  const double phi = std::atan(s * s / rc / (p.dribbler.mu * p.dribbler.g));  // eq. 5
+  const double phi = std::atan(s * s / rc / (p.dribbler.mu * p.dribbler.g));  // eq. (5)
   EXPECT_TRUE(circle_force(p, s, rc, 0.0).saturated);
   EXPECT_FALSE(circle_force(p, s, rc, phi).saturated);
   EXPECT_TRUE(circle_force(p, s, rc, phi + 0.6).saturated);  // too far inward fails too
 }
 
-// Facing along the motion, the needed force leans from the face normal by eq. 5's phi;
+// Facing along the motion, the needed force leans from the face normal by eq. (5)'s phi;
 // the grip holds while tan(phi) <= lateral_grip, so the limit is about
 // sqrt(R mu g lateral_grip) (lower in fact: the ball runs 9.65 cm ahead of the centre, so
 // its velocity, and the carpet's drag, lean from the heading) and scales with sqrt(mu).
@@ -168,7 +168,7 @@ TEST(DribblerForce, NoOffsetSpeedLimitFollowsEquation5AndScalesWithSqrtMu) {
 
 // In the Box2D world: a robot driving a circle of radius 0.5 m at 1 m/s with prescribed
 // velocities, holding the ball, in the paper's setting (no backspin, no bar pull). The
-// heading is kept at the tangent plus phi_scale times eq. 5's phi for the current speed.
+// heading is kept at the tangent plus phi_scale times eq. (5)'s phi for the current speed.
 bool sim_keeps_ball_on_circle(double phi_scale) {
   SimParams p = paper_setting(0.306);
   SimWorld w(p);

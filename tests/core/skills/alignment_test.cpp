@@ -22,7 +22,7 @@ TEST(PossessionThreat, OpponentFartherThanScaledOwnDistanceAndMExitIsNoThreat) {
 }
 
 TEST(PossessionThreat, ScaledDistanceEqualToOpponentDistanceIsNoThreat) {
-  // Eq. (2) is strict: d_rho + d_rho M_enter > d_T. 0.25 * (1 + 1) == 0.5 exactly.
+  // eq. (2) is strict: d_rho + d_rho M_enter > d_T. 0.25 * (1 + 1) == 0.5 exactly.
   EXPECT_FALSE(possession_threat(0.25, 0.5, 1.0, 0.1));
   EXPECT_TRUE(possession_threat(0.25, std::nextafter(0.5, 0.0), 1.0, 0.1));
 }
