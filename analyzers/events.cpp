@@ -2,29 +2,20 @@
 
 namespace skillscope::analyzers {
 
-const char* to_string(PassOutcome o) {
-  switch (o) {
-    case PassOutcome::kCompleted: return "completed";
-    case PassOutcome::kIntercepted: return "intercepted";
-    case PassOutcome::kOutTouchLine: return "out_touch_line";
-    case PassOutcome::kOutGoalLine: return "out_goal_line";
-    case PassOutcome::kGoal: return "goal";
-    case PassOutcome::kShotMissed: return "shot_missed";
-    case PassOutcome::kOther: return "other";
-    case PassOutcome::kOwnGoal: return "own_goal";
+std::optional<skills::Skill> as_skill(ObservedSkill s) {
+  switch (s) {
+    case ObservedSkill::kKick: return skills::Skill::kKick;
+    case ObservedSkill::kAlignNonDribbling: return skills::Skill::kAlignNonDribbling;
+    case ObservedSkill::kDribblingRotate: return skills::Skill::kDribbleRotate;
+    case ObservedSkill::kDribblingMove: return skills::Skill::kDribbleMove;
+    case ObservedSkill::kNone: return std::nullopt;
   }
-  return "other";
+  return std::nullopt;
 }
 
 const char* to_string(ObservedSkill s) {
-  switch (s) {
-    case ObservedSkill::kKick: return "K";
-    case ObservedSkill::kAlignNonDribbling: return "AnotD";
-    case ObservedSkill::kDribblingRotate: return "DR";
-    case ObservedSkill::kDribblingMove: return "DM";
-    case ObservedSkill::kNone: return "none";
-  }
-  return "none";
+  const auto skill = as_skill(s);
+  return skill ? skills::skill_name(*skill) : "none";
 }
 
 const char* to_string(EpisodeEnd e) {

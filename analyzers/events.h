@@ -7,6 +7,8 @@
 #include <string>
 
 #include "core/common/time.h"
+#include "core/skills/skill.h"
+#include "core/world/pass_outcome.h"
 #include "core/world/world_frame.h"
 
 namespace skillscope::analyzers {
@@ -26,9 +28,8 @@ struct KickEvent {
   bool set_piece = false;     // play was not running (kick-off, free kick...)
 };
 
-// kOwnGoal: the ball went into the kicker's own goal (a goal for the other team).
-enum class PassOutcome { kCompleted, kIntercepted, kOutTouchLine, kOutGoalLine, kGoal, kShotMissed, kOther, kOwnGoal };
-const char* to_string(PassOutcome o);
+using world::PassOutcome;  // core/world/pass_outcome.h, shared with the simulator's truth
+using world::to_string;
 
 struct PassEvent {
   KickEvent kick;
@@ -53,8 +54,10 @@ struct StealEvent {
   world::TeamColor from = world::TeamColor::kYellow;
 };
 
+// The skill a robot was seen to use: one of the SDA's four (skills::Skill), or none.
 enum class ObservedSkill { kKick, kAlignNonDribbling, kDribblingRotate, kDribblingMove, kNone };
-const char* to_string(ObservedSkill s);  // "K", "AnotD", "DR", "DM", "none"
+std::optional<skills::Skill> as_skill(ObservedSkill s);  // nullopt for kNone
+const char* to_string(ObservedSkill s);  // skills::skill_name ("K", "AnotD", "DR", "DM"), or "none"
 
 enum class EpisodeEnd { kKicked, kLost, kStopped };
 const char* to_string(EpisodeEnd e);

@@ -26,7 +26,7 @@ Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions opti
   std::optional<Timestamp> first, last;
   while (auto f = stream->next()) {
     analyzer.on_frame(*f);
-    if (threats && (!options.config.only_running_play || !f->referee.known || f->referee.running)) threats->update(*f);
+    if (threats && counts_as_play(*f, options.config)) threats->update(*f);
     if (options.on_frame) options.on_frame(*f);
     if (!first) first = f->time;
     last = f->time;

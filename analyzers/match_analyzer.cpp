@@ -44,6 +44,10 @@ MatchAnalyzer::MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator eval
       passes_(config.pass),
       episodes_(config.observed, std::move(evaluator)) {}
 
+bool counts_as_play(const world::WorldFrame& f, const AnalyzerConfig& cfg) {
+  return !cfg.only_running_play || !f.referee.known || f.referee.running;
+}
+
 void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   ++result_.frames;
   sides_.update(f);
@@ -54,7 +58,7 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
     // NORMAL_START starts the prepared kick-off or penalty; anything else ends it.
     if (f.referee.command != world::Command::kNormalStart) restart_pending_ = is_restart(f.referee.command);
   }
-  const bool running = !cfg_.only_running_play || !f.referee.known || f.referee.running;
+  const bool running = counts_as_play(f, cfg_);
   const double dt = last_time_ ? (f.time - *last_time_).to_seconds() : 0.0;
   last_time_ = f.time;
   if (!running) {

@@ -27,6 +27,10 @@ struct AnalysisResult {
   std::uint64_t frames = 0, running_frames = 0;
 };
 
+// Whether a frame counts for the analyses: while the referee says play is running, or
+// always when only_running_play is off or the log has had no referee message yet.
+bool counts_as_play(const world::WorldFrame& frame, const AnalyzerConfig& cfg);
+
 class MatchAnalyzer {
  public:
   explicit MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator evaluator = {});

@@ -1,32 +1,23 @@
 #include "analyzers/skill_replay.h"
 
-#include <cmath>
-
 #include "core/skills/alignment.h"
 #include "core/skills/sda.h"
 #include "core/skills/target.h"
 
 namespace skillscope::analyzers {
-namespace {
 
-std::optional<skills::Target> hindsight_target(const PossessionEpisode& e, const world::WorldFrame& f) {
-  if (!e.pass) return std::nullopt;
-  skills::Target t;
-  const PassEvent& p = *e.pass;
-  if (p.shot) {
-    t.kind = skills::TargetKind::kShot;
-    // The goal the kick was aimed at: the one in its direction.
-    const int side = std::cos(p.kick.direction) > 0 ? 1 : -1;
-    t.point = f.field.goal_center(side);
-    return t;
+skills::KickTarget kick_target(const PassEvent& p) {
+  skills::KickTarget k;
+  k.time = p.kick.time;
+  k.team = p.kick.kicker.team;
+  k.robot = p.kick.kicker.id;
+  k.target = p.end_position;
+  k.shot = p.shot;
+  if (p.receiver && p.receiver->team == k.team && p.outcome == PassOutcome::kCompleted) {
+    k.receiver = p.receiver->id;
   }
-  t.kind = skills::TargetKind::kPass;
-  t.point = p.end_position;
-  if (p.receiver && p.receiver->team == e.robot.team) t.receiver = p.receiver->id;
-  return t;
+  return k;
 }
-
-}  // namespace
 
 EpisodeEvaluator make_skill_evaluator(const skills::SkillsConfig& cfg) {
   return [cfg](const world::WorldFrame& f, PossessionEpisode& e) {
@@ -43,8 +34,9 @@ EpisodeEvaluator make_skill_evaluator(const skills::SkillsConfig& cfg) {
         e.e_planner = d->evaluation.e;
       }
     }
-    if (auto t = hindsight_target(e, f)) {
-      if (auto d = skills::decide(f, r, *t, cfg)) {
+    if (e.pass) {
+      const skills::Target t = skills::hindsight_target(f, kick_target(*e.pass));
+      if (auto d = skills::decide(f, r, t, cfg)) {
         e.sda_skill_hindsight = skills::skill_name(d->skill);
         e.e_hindsight = d->evaluation.e;
       }

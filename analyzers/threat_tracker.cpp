@@ -1,6 +1,7 @@
 #include "analyzers/threat_tracker.h"
 
 #include "core/skills/alignment.h"
+#include "core/skills/decision_run.h"
 #include "core/skills/sda.h"
 #include "core/skills/target.h"
 
@@ -10,17 +11,7 @@ void ThreatTracker::update(const world::WorldFrame& f) {
   for (auto team : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
     auto& open = open_[static_cast<int>(team)];
     // The team's carrier: its robot closest to the ball, within the carrier distance.
-    const world::RobotState* carrier = nullptr;
-    if (f.ball) {
-      double best = cfg_.carrier_max_distance;
-      for (const auto* r : f.team(team)) {
-        const double d = (r->pos - f.ball->pos).norm();
-        if (d <= best) {
-          best = d;
-          carrier = r;
-        }
-      }
-    }
+    const world::RobotState* carrier = skills::find_ball_carrier(f, cfg_, team).value_or(nullptr);
     std::optional<skills::PossessionThreat> p;
     if (carrier) p = skills::possession_threat(f, *carrier, f.ball->pos, cfg_);
     const bool threat = p && p->threat;

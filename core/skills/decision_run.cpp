@@ -56,11 +56,13 @@ void process(Chunk& chunk, double t0, const TargetProvider& targets, const Skill
 }  // namespace
 
 std::optional<const world::RobotState*> find_ball_carrier(const world::WorldFrame& frame,
-                                                          const SkillsConfig& cfg) {
+                                                          const SkillsConfig& cfg,
+                                                          std::optional<world::TeamColor> team) {
   if (!frame.ball) return std::nullopt;
   const world::RobotState* best = nullptr;
   double best_d = cfg.carrier_max_distance;
   for (const auto& r : frame.robots) {
+    if (team && r.team != *team) continue;
     const double d = (r.pos - frame.ball->pos).norm();
     if (d <= best_d) {
       best_d = d;

@@ -18,9 +18,12 @@ namespace skillscope::skills {
 // Frames in production order; writes the next into `out` and returns false at the end.
 using FrameSource = std::function<bool(world::WorldFrame& out)>;
 
-// The robot closest to the ball when its centre is within carrier_max_distance.
-std::optional<const world::RobotState*> find_ball_carrier(const world::WorldFrame& frame,
-                                                          const SkillsConfig& cfg);
+// The ball carrier, the one rule for the whole project: the robot (of `team` only, when
+// given) whose centre is closest to the ball and within carrier_max_distance; of robots at
+// the same distance the last in (team, id) order.
+std::optional<const world::RobotState*> find_ball_carrier(
+    const world::WorldFrame& frame, const SkillsConfig& cfg,
+    std::optional<world::TeamColor> team = std::nullopt);
 
 struct DecisionRow {
   std::uint64_t frame_index = 0;

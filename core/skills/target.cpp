@@ -52,11 +52,15 @@ std::optional<Target> HindsightTargets::target(const world::WorldFrame& frame,
   if (it == kicks_.end() || it->time - frame.time > horizon_) return std::nullopt;
   // The next kick was someone else's: rho lost the ball first, so it had no target.
   if (it->team != rho.team || it->robot != rho.id) return std::nullopt;
-  const int side = attacked_goal_side(frame, rho.team);
-  if (it->shot || in_goal_mouth(frame.field, side, it->target)) {
-    return Target{it->target, TargetKind::kShot, std::nullopt};
+  return hindsight_target(frame, *it);
+}
+
+Target hindsight_target(const world::WorldFrame& frame, const KickTarget& kick) {
+  const int side = attacked_goal_side(frame, kick.team);
+  if (kick.shot || in_goal_mouth(frame.field, side, kick.target)) {
+    return Target{kick.target, TargetKind::kShot, std::nullopt};
   }
-  return Target{it->target, it->receiver ? TargetKind::kPass : TargetKind::kPoint, it->receiver};
+  return Target{kick.target, kick.receiver ? TargetKind::kPass : TargetKind::kPoint, kick.receiver};
 }
 
 }  // namespace skillscope::skills

@@ -49,6 +49,11 @@ struct KickTarget {
   bool shot = false;  // aimed at the goal (a shot that missed ends outside the mouth)
 };
 
+// The target a kick had, the one hindsight rule of the project: a shot (aimed by E(pt)
+// like every shot) when the kick is marked as one or ended in the mouth of the goal rho's
+// team attacks, a pass to its receiver when it has one, else the point where it ended.
+Target hindsight_target(const world::WorldFrame& frame, const KickTarget& kick);
+
 // The target of the next kick at or after the frame's time, if rho makes it within
 // `horizon` (a kick by anyone else first means rho had no target). A kick marked as a shot,
 // or whose target lies in the mouth of the goal rho attacks, is a shot; one with a

@@ -92,9 +92,10 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   s.yellow_goals = static_cast<int>(referee.state().yellow.score);
   s.blue_goals = static_cast<int>(referee.state().blue.score);
   s.kicks = static_cast<int>(truth.kicks().size());
-  s.completed = truth.count("completed");
-  s.intercepted = truth.count("intercepted");
-  s.outs = truth.count("out_touch_line") + truth.count("out_goal_line");
+  s.completed = truth.count(world::PassOutcome::kCompleted);
+  s.intercepted = truth.count(world::PassOutcome::kIntercepted);
+  s.outs = truth.count(world::PassOutcome::kOutTouchLine) +
+           truth.count(world::PassOutcome::kOutGoalLine);
   s.steals = truth.steals();
   s.physics_steps = world.steps();
   return s;

@@ -4,9 +4,21 @@
 
 namespace skillscope::sim {
 namespace {
+
+// The outcome of the open kick when the referee makes a call (a stall is kOther).
+world::PassOutcome call_outcome(RefereeCall::Kind k) {
+  switch (k) {
+    case RefereeCall::Kind::kGoal: return world::PassOutcome::kGoal;
+    case RefereeCall::Kind::kOutTouchLine: return world::PassOutcome::kOutTouchLine;
+    case RefereeCall::Kind::kOutGoalLine: return world::PassOutcome::kOutGoalLine;
+    case RefereeCall::Kind::kStall: return world::PassOutcome::kOther;
+  }
+  return world::PassOutcome::kOther;
 }
 
-void MatchTruth::resolve(const std::string& outcome, std::optional<RobotId> who, double t) {
+}  // namespace
+
+void MatchTruth::resolve(world::PassOutcome outcome, std::optional<RobotId> who, double t) {
   if (!open_) return;
   TruthKick& k = kicks_[*open_];
   k.outcome = outcome;
@@ -23,7 +35,7 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
   for (const auto& e : events) {
     last_touch_ = e.robot.team;
     if (e.kind == BallEventKind::kKick) {
-      resolve("other", std::nullopt, e.time);  // kicked again before anyone got it
+      resolve(world::PassOutcome::kOther, std::nullopt, e.time);  // kicked again before anyone got it
       TruthKick k;
       k.time = e.time;
       k.kicker = e.robot;
@@ -39,7 +51,10 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
       const TruthKick& k = kicks_[*open_];
       const bool kicker = e.robot == k.kicker;
       if (!kicker || e.time - k.time > p_.kicker_grace) {
-        resolve(kicker ? "other" : (e.robot.team == k.kicker.team ? "completed" : "intercepted"), e.robot, e.time);
+        resolve(kicker ? world::PassOutcome::kOther
+                       : (e.robot.team == k.kicker.team ? world::PassOutcome::kCompleted
+                                                        : world::PassOutcome::kIntercepted),
+                e.robot, e.time);
       }
     }
     if (e.kind == BallEventKind::kDribbleStart || e.kind == BallEventKind::kKick) deflected_.reset();
@@ -61,18 +76,18 @@ void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
     if (c.kind == RefereeCall::Kind::kGoal && !open_ && deflected_ && c.time - kicks_[*deflected_].end_time <= p_.deflect_window) {
       // The shot was only deflected (a keeper's touch) and went in: a goal for the kick.
       TruthKick& k = kicks_[*deflected_];
-      k.outcome = c.team && *c.team != k.kicker.team ? "own_goal" : "goal";
+      k.outcome = c.team && *c.team != k.kicker.team ? world::PassOutcome::kOwnGoal : world::PassOutcome::kGoal;
       k.receiver.reset();
       k.end_time = c.time;
       k.end_pos = c.where;
     }
     deflected_.reset();
     if (c.kind == RefereeCall::Kind::kStall) {
-      resolve("other", std::nullopt, c.time);
+      resolve(world::PassOutcome::kOther, std::nullopt, c.time);
     } else if (c.kind == RefereeCall::Kind::kGoal && open_ && c.team && *c.team != kicks_[*open_].kicker.team) {
-      resolve("own_goal", std::nullopt, c.time);  // into the kicker's own goal
+      resolve(world::PassOutcome::kOwnGoal, std::nullopt, c.time);  // into the kicker's own goal
     } else {
-      resolve(call_name(c.kind), std::nullopt, c.time);
+      resolve(call_outcome(c.kind), std::nullopt, c.time);
     }
     dribbling_.reset();
   }
@@ -96,7 +111,7 @@ void MatchTruth::on_commands(double t, double dt, const std::vector<std::pair<Ro
 }
 
 void MatchTruth::finish(double t) {
-  resolve("other", std::nullopt, t);
+  resolve(world::PassOutcome::kOther, std::nullopt, t);
   for (auto& [ref, seg] : open_segments_) {
     seg.end = t;
     segments_.push_back(seg);
@@ -106,7 +121,7 @@ void MatchTruth::finish(double t) {
                    [](const Segment& a, const Segment& b) { return a.start < b.start; });
 }
 
-int MatchTruth::count(const std::string& outcome) const {
+int MatchTruth::count(world::PassOutcome outcome) const {
   int n = 0;
   for (const auto& k : kicks_) n += k.outcome == outcome;
   return n;
@@ -119,7 +134,7 @@ nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
   J kicks = J::array();
   for (const auto& k : kicks_) {
     kicks.push_back({{"t_ns", ns(k.time)}, {"kicker", robot(k.kicker)}, {"speed_mps", k.speed},
-                     {"outcome", k.outcome}, {"receiver", k.receiver ? robot(*k.receiver) : J()},
+                     {"outcome", k.outcome ? world::to_string(*k.outcome) : "pending"}, {"receiver", k.receiver ? robot(*k.receiver) : J()},
                      {"executed_skill", k.executed_skill ? J(*k.executed_skill) : J()},
                      {"end_t_ns", ns(k.end_time)}, {"length_m", (k.end_pos - k.start_pos).norm()}});
   }

@@ -11,6 +11,7 @@
 #include "core/sim/match/maneuver_tracker.h"
 #include "core/sim/match/match_truth_params.h"
 #include "core/sim/match/match_referee.h"
+#include "core/world/pass_outcome.h"
 #include "core/sim/sim_world.h"
 
 namespace skillscope::sim {
@@ -19,7 +20,7 @@ struct TruthKick {
   double time = 0;
   RobotId kicker;
   double speed = 0;
-  std::string outcome = "pending";  // completed | intercepted | out_touch_line | out_goal_line | goal | other
+  std::optional<world::PassOutcome> outcome;  // nullopt while pending; never kShotMissed
   std::optional<RobotId> receiver;
   std::optional<std::string> executed_skill;  // what the kicker did with the ball first (ManeuverTracker)
   double end_time = 0;
@@ -41,11 +42,11 @@ class MatchTruth {
 
   const std::vector<TruthKick>& kicks() const { return kicks_; }
   int steals() const { return static_cast<int>(steals_.size()); }
-  int count(const std::string& outcome) const;
+  int count(world::PassOutcome outcome) const;
   nlohmann::ordered_json to_json(Timestamp start) const;
 
  private:
-  void resolve(const std::string& outcome, std::optional<RobotId> who, double t);
+  void resolve(world::PassOutcome outcome, std::optional<RobotId> who, double t);
   Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
 
   std::vector<TruthKick> kicks_;

@@ -20,7 +20,7 @@ TEST(MatchTruth, ShotOnlyDeflectedByTheKeeperIntoTheGoalIsAGoal) {
   truth.on_events({event(1.3, BallEventKind::kTouch, kYellowKeeper)}, {4.4, 0.1});
   truth.on_calls({RefereeCall{1.4, RefereeCall::Kind::kGoal, TeamColor::kBlue, {4.55, 0.1}}});
   ASSERT_EQ(truth.kicks().size(), 1u);
-  EXPECT_EQ(truth.kicks()[0].outcome, "goal");
+  EXPECT_EQ(truth.kicks()[0].outcome, world::PassOutcome::kGoal);
   EXPECT_FALSE(truth.kicks()[0].receiver);
 }
 
@@ -29,14 +29,14 @@ TEST(MatchTruth, KeeperTakingTheShotOntoItsDribblerIsAnInterception) {
   truth.on_events({event(1.0, BallEventKind::kKick, kBlue3, 5)}, {3.0, 0});
   truth.on_events({event(1.3, BallEventKind::kDribbleStart, kYellowKeeper)}, {4.4, 0.1});
   truth.on_calls({RefereeCall{1.9, RefereeCall::Kind::kGoal, TeamColor::kBlue, {4.55, 0.1}}});
-  EXPECT_EQ(truth.kicks()[0].outcome, "intercepted");
+  EXPECT_EQ(truth.kicks()[0].outcome, world::PassOutcome::kIntercepted);
 }
 
 TEST(MatchTruth, KickIntoTheKickersOwnGoalIsAnOwnGoal) {
   MatchTruth truth;
   truth.on_events({event(1.0, BallEventKind::kKick, kBlue3, 3)}, {-3.5, 0});
   truth.on_calls({RefereeCall{1.5, RefereeCall::Kind::kGoal, TeamColor::kYellow, {-4.55, 0}}});
-  EXPECT_EQ(truth.kicks()[0].outcome, "own_goal");
+  EXPECT_EQ(truth.kicks()[0].outcome, world::PassOutcome::kOwnGoal);
 }
 
 world::WorldFrame frame_with(Eigen::Vector2d robot, Eigen::Vector2d ball, Eigen::Vector2d ball_vel) {
