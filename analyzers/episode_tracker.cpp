@@ -7,11 +7,6 @@
 
 namespace skillscope::analyzers {
 namespace {
-double wrap(double a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
-  return a;
-}
 // Kicks are detected from the frames after the contact, so the episode may already be
 // closed (the ball left the robot) when its kick is reported.
 constexpr double kKickMatchSlack = 0.3;  // s
@@ -22,7 +17,7 @@ constexpr double kAwaitPass = 10.0;      // s a kicked episode waits for its pas
 bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball, const ObservedSkillConfig& c) {
   const Eigen::Vector2d rel = ball - r.pos;
   if (rel.norm() > c.contact_distance) return false;
-  return std::abs(wrap(std::atan2(rel.y(), rel.x()) - r.heading)) <= c.contact_angle;
+  return std::abs(wrap_angle(std::atan2(rel.y(), rel.x()) - r.heading)) <= c.contact_angle;
 }
 
 ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const ObservedSkillConfig& c) {
@@ -45,85 +40,92 @@ bool EpisodeTracker::pressed(const world::WorldFrame& f, const world::RobotState
   return false;
 }
 
-void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotId>& holder, bool set_piece) {
-  now_ = f.time;
-  if (f.ball) {
-    for (const auto& r : f.robots) {
-      if (!ball_on_dribbler(r, f.ball->pos, cfg_)) continue;
-      ContactStretch& cs = contact_[slot(r.team, r.id)];
-      if (!cs.any || f.time - cs.last > Duration::seconds(cfg_.holder_gap)) {
-        cs.since = f.time;
-        cs.frames = 0;
-      }
-      cs.last = f.time;
-      ++cs.frames;
-      cs.any = true;
+void EpisodeTracker::track_contacts(const world::WorldFrame& f) {
+  if (!f.ball) return;
+  for (const auto& r : f.robots) {
+    if (!ball_on_dribbler(r, f.ball->pos, cfg_)) continue;
+    ContactStretch& cs = contact_[slot(r.team, r.id)];
+    if (!cs.any || f.time - cs.last > Duration::seconds(cfg_.holder_gap)) {
+      cs.since = f.time;
+      cs.frames = 0;
+    }
+    cs.last = f.time;
+    ++cs.frames;
+    cs.any = true;
+  }
+}
+
+void EpisodeTracker::open_episode(const world::WorldFrame& f, const RobotId& holder, bool set_piece) {
+  Open o;
+  o.ep.robot = holder;
+  o.ep.start = f.time;
+  o.ep.set_piece = set_piece;
+  o.ball_last = f.ball->pos;
+  // A contested ball the robot has had on its dribbler since before the episode opened
+  // (two dribblers pinching it, the other robot its holder): the maneuver began then,
+  // and those frames were all in contact. K, "kicked almost at once", is timed from it.
+  const ContactStretch& cs = contact_[slot(holder.team, holder.id)];
+  if (cs.any && f.time - cs.last <= Duration::seconds(cfg_.holder_gap) && cs.since < f.time) {
+    if (auto r = f.robot(holder.team, holder.id)) {
+      o.controlled = true;
+      o.ep.control_start = cs.since;
+      o.heading_start = (*r)->heading;
+      o.frames = o.contact_frames = cs.frames - (cs.last == f.time ? 1 : 0);
     }
   }
+  o.start_frame = f;
+  open_ = std::move(o);
+}
+
+void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
+  Open& o = *open_;
+  auto r = f.robot(o.ep.robot.team, o.ep.robot.id);
+  if (r) {
+    const world::RobotState& rs = **r;
+    const Eigen::Vector2d rel = f.ball->pos - rs.pos;
+    const bool contact = ball_on_dribbler(rs, f.ball->pos, cfg_);
+    const bool in_hand = contact || f.ball->vel.norm() <= cfg_.loose_ball_speed;
+    if (!o.controlled && in_hand) {
+      o.controlled = true;
+      o.ep.control_start = f.time;
+      o.ball_last = f.ball->pos;
+      o.heading_start = rs.heading;
+    }
+    if (o.controlled) {
+      // The ball's travel under control (not where a kick sent it), leaving out the steps
+      // an opponent in contact pushed robot and ball through: D_R's robot circles a ball
+      // that stays put, unless someone shoves the pair.
+      if (in_hand) {
+        const bool pushed = pressed(f, rs);
+        if (!pushed) o.own_move += f.ball->pos - o.ball_last;
+        o.ball_last = f.ball->pos;
+        ++o.in_hand_frames;
+        if (pushed) ++o.pressed_frames;
+      }
+      ++o.frames;
+      if (contact) ++o.contact_frames;
+      o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap_angle(rs.heading - o.heading_start)));
+      const double orbit = std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
+      if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap_angle(orbit - o.last_orbit));
+      o.last_orbit = orbit;
+      o.orbit_started = true;
+    }
+  }
+  o.ep.end = f.time;
+}
+
+void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotId>& holder, bool set_piece) {
+  now_ = f.time;
+  track_contacts(f);
   // Another robot ends the episode at once; nobody, only after a gap (the ball hopping
   // off the dribbler for a frame or two does not end the maneuver).
   if (open_ && !(holder && *holder == open_->ep.robot) &&
       (holder || f.time - open_->last_held > Duration::seconds(cfg_.holder_gap))) {
     close(f.time);
   }
-  if (holder && !open_ && f.ball) {
-    Open o;
-    o.ep.robot = *holder;
-    o.ep.start = f.time;
-    o.ep.set_piece = set_piece;
-    o.ball_last = f.ball->pos;
-    // A contested ball the robot has had on its dribbler since before the episode opened
-    // (two dribblers pinching it, the other robot its holder): the maneuver began then,
-    // and those frames were all in contact. K, "kicked almost at once", is timed from it.
-    const ContactStretch& cs = contact_[slot(holder->team, holder->id)];
-    if (cs.any && f.time - cs.last <= Duration::seconds(cfg_.holder_gap) && cs.since < f.time) {
-      if (auto r = f.robot(holder->team, holder->id)) {
-        o.controlled = true;
-        o.ep.control_start = cs.since;
-        o.heading_start = (*r)->heading;
-        o.frames = o.contact_frames = cs.frames - (cs.last == f.time ? 1 : 0);
-      }
-    }
-    o.start_frame = f;
-    open_ = std::move(o);
-  }
+  if (holder && !open_ && f.ball) open_episode(f, *holder, set_piece);
   if (open_ && holder && *holder == open_->ep.robot) open_->last_held = f.time;
-  if (open_ && f.ball && open_->last_held == f.time) {
-    Open& o = *open_;
-    auto r = f.robot(o.ep.robot.team, o.ep.robot.id);
-    if (r) {
-      const world::RobotState& rs = **r;
-      const Eigen::Vector2d rel = f.ball->pos - rs.pos;
-      const bool contact = ball_on_dribbler(rs, f.ball->pos, cfg_);
-      const bool in_hand = contact || f.ball->vel.norm() <= cfg_.loose_ball_speed;
-      if (!o.controlled && in_hand) {
-        o.controlled = true;
-        o.ep.control_start = f.time;
-        o.ball_last = f.ball->pos;
-        o.heading_start = rs.heading;
-      }
-      if (o.controlled) {
-        // The ball's travel under control (not where a kick sent it), leaving out the steps
-        // an opponent in contact pushed robot and ball through: D_R's robot circles a ball
-        // that stays put, unless someone shoves the pair.
-        if (in_hand) {
-          const bool pushed = pressed(f, rs);
-          if (!pushed) o.own_move += f.ball->pos - o.ball_last;
-          o.ball_last = f.ball->pos;
-          ++o.in_hand_frames;
-          if (pushed) ++o.pressed_frames;
-        }
-        ++o.frames;
-        if (contact) ++o.contact_frames;
-        o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap(rs.heading - o.heading_start)));
-        const double orbit = std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
-        if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap(orbit - o.last_orbit));
-        o.last_orbit = orbit;
-        o.orbit_started = true;
-      }
-    }
-    o.ep.end = f.time;
-  }
+  if (open_ && f.ball && open_->last_held == f.time) follow_maneuver(f);
   // Closed episodes that saw no kick in time ended by losing the ball.
   // A kick shorter than a pass (a touch) never gets an outcome: stop waiting at some point.
   for (auto& c : closed_) {

@@ -63,6 +63,10 @@ class EpisodeTracker {
   void close(Timestamp now);
   // An opponent in contact with the holder or the ball.
   bool pressed(const world::WorldFrame& f, const world::RobotState& holder) const;
+  // The steps of update().
+  void track_contacts(const world::WorldFrame& f);
+  void open_episode(const world::WorldFrame& f, const RobotId& holder, bool set_piece);
+  void follow_maneuver(const world::WorldFrame& f);
 
   // Per robot: since when the ball has been on its dribbler with no break longer than
   // holder_gap. Two robots pinching the ball both handle it, though only one at a time

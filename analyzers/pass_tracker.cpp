@@ -93,68 +93,68 @@ void PassTracker::emit(PassEvent p) {
   done_.push_back(std::move(p));
 }
 
-void PassTracker::update(const world::WorldFrame& f) {
-  if (pending_goal_) {
-    const auto kicker_team = pending_goal_->kick.kicker.team;
-    const auto team = pending_goal_->outcome == PassOutcome::kOwnGoal ? world::opponent(kicker_team) : kicker_team;
-    const int wire_team = team == world::TeamColor::kYellow ? 1 : 2;
-    bool confirmed = score_before_ && score_of(f.referee, team) > *score_before_;
-    for (const auto& e : f.referee.new_events) confirmed = confirmed || (e.type == kGoalEventType && e.by_team == wire_team);
-    const bool expired = f.time - pending_goal_->end_time > Duration::seconds(cfg_.goal_event_window);
-    if (confirmed || expired) {
-      pending_goal_->goal_confirmed = confirmed;
-      emit(*std::exchange(pending_goal_, std::nullopt));
-      score_before_.reset();
-    }
+void PassTracker::confirm_pending_goal(const world::WorldFrame& f) {
+  const auto kicker_team = pending_goal_->kick.kicker.team;
+  const auto team = pending_goal_->outcome == PassOutcome::kOwnGoal ? world::opponent(kicker_team) : kicker_team;
+  const int wire_team = team == world::TeamColor::kYellow ? 1 : 2;
+  bool confirmed = score_before_ && score_of(f.referee, team) > *score_before_;
+  for (const auto& e : f.referee.new_events) confirmed = confirmed || (e.type == kGoalEventType && e.by_team == wire_team);
+  const bool expired = f.time - pending_goal_->end_time > Duration::seconds(cfg_.goal_event_window);
+  if (confirmed || expired) {
+    pending_goal_->goal_confirmed = confirmed;
+    emit(*std::exchange(pending_goal_, std::nullopt));
+    score_before_.reset();
   }
-  if (!active_ || !f.ball || f.time < active_->pass.kick.time) return;
-  Active& a = *active_;
-  const Eigen::Vector2d ball = f.ball->pos;
-  const RobotId kicker = a.pass.kick.kicker;
-  const double since = (f.time - a.pass.kick.time).to_seconds();
-  a.last_time = f.time;
-  a.last_ball = ball;
+}
 
-  // The nearest eligible robot within reach is the candidate receiver.
+const world::RobotState* PassTracker::nearest_receiver(const world::WorldFrame& f, const Active& a,
+                                                       double since) const {
+  const Eigen::Vector2d ball = f.ball->pos;
   const world::RobotState* best = nullptr;
   double best_d = cfg_.receive_radius;
   for (const auto& r : f.robots) {
     const double d = (r.pos - ball).norm();
     if (d > best_d) continue;
-    if (RobotId{r.team, r.id} == kicker && since < cfg_.kicker_grace) continue;
+    if (r.robot_id() == a.pass.kick.kicker && since < cfg_.kicker_grace) continue;
     best = &r;
     best_d = d;
   }
-  // Velocity over the last ~50 ms of positions (the fused velocity until there are some).
+  return best;
+}
+
+Eigen::Vector2d PassTracker::trail_velocity(Active& a, const world::WorldFrame& f) {
+  const Eigen::Vector2d ball = f.ball->pos;
   a.trail.emplace_back(f.time, ball);
   while (a.trail.size() > 2 && f.time - a.trail[1].first >= Duration::milliseconds(50)) a.trail.pop_front();
   Eigen::Vector2d vel = f.ball->vel;
   if (const double span = (f.time - a.trail.front().first).to_seconds(); span >= 0.03) {
     vel = (ball - a.trail.front().second) / span;
   }
-  // Nobody receives a ball that has not left the kicker yet (an opponent pressing the
-  // kicker is beside the still ball at the contact frame).
-  if (!a.launched && (ball - a.pass.kick.position).norm() >= cfg_.launch_distance) a.launched = true;
-  if (!a.launched) best = nullptr;
-  if (best && (!a.candidate || !(a.candidate->robot == RobotId{best->team, best->id}))) {
-    a.candidate = Active::Candidate{{best->team, best->id}, a.last_vel};
+  return vel;
+}
+
+bool PassTracker::try_reception(const world::WorldFrame& f, Active& a, const Eigen::Vector2d& vel) {
+  const Eigen::Vector2d ball = f.ball->pos;
+  const auto who = a.candidate->robot;
+  const auto rs = f.robot(who.team, who.id);
+  const double d = rs ? ((*rs)->pos - ball).norm() : 1e9;
+  const Eigen::Vector2d in = a.candidate->incoming;
+  const double turn = in.norm() > 0.2 && vel.norm() > 0.2
+                          ? std::acos(std::clamp(in.dot(vel) / (in.norm() * vel.norm()), -1.0, 1.0))
+                          : 0.0;
+  const bool changed = vel.norm() < cfg_.receive_slowdown * in.norm() || turn > cfg_.receive_turn ||
+                       vel.norm() < cfg_.stop_speed;
+  if (d <= cfg_.receive_radius + 0.05 && changed) {
+    finish(reception_outcome(who, a.pass.kick.kicker), who, f.time, ball);
+    return true;
   }
-  if (a.candidate) {
-    const auto who = a.candidate->robot;
-    const auto rs = f.robot(who.team, who.id);
-    const double d = rs ? ((*rs)->pos - ball).norm() : 1e9;
-    const Eigen::Vector2d in = a.candidate->incoming;
-    const double turn = in.norm() > 0.2 && vel.norm() > 0.2
-                            ? std::acos(std::clamp(in.dot(vel) / (in.norm() * vel.norm()), -1.0, 1.0))
-                            : 0.0;
-    const bool changed = vel.norm() < cfg_.receive_slowdown * in.norm() || turn > cfg_.receive_turn ||
-                         vel.norm() < cfg_.stop_speed;
-    if (d <= cfg_.receive_radius + 0.05 && changed) {
-      return finish(reception_outcome(who, kicker), who, f.time, ball);
-    }
-    if (d > cfg_.receive_radius + 0.05) a.candidate.reset();  // it ran past unchanged
-  }
-  a.last_vel = vel;
+  if (d > cfg_.receive_radius + 0.05) a.candidate.reset();  // it ran past unchanged
+  return false;
+}
+
+bool PassTracker::try_out_of_field(const world::WorldFrame& f, const Active& a) {
+  const Eigen::Vector2d ball = f.ball->pos;
+  const RobotId kicker = a.pass.kick.kicker;
   const double r = f.field.ball_radius;
   if (std::abs(ball.x()) > f.field.length / 2 + r) {
     const int side = ball.x() > 0 ? 1 : -1;
@@ -162,21 +162,56 @@ void PassTracker::update(const world::WorldFrame& f) {
     if (in_mouth) {
       const bool own = a.attacked_side && *a.attacked_side != side;
       score_before_ = score_of(f.referee, own ? world::opponent(kicker.team) : kicker.team);
-      return finish(own ? PassOutcome::kOwnGoal : PassOutcome::kGoal, std::nullopt, f.time, ball);
+      finish(own ? PassOutcome::kOwnGoal : PassOutcome::kGoal, std::nullopt, f.time, ball);
+      return true;
     }
-    return finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutGoalLine, std::nullopt, f.time, ball);
+    finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutGoalLine, std::nullopt, f.time, ball);
+    return true;
   }
   if (std::abs(ball.y()) > f.field.width / 2 + r) {
-    return finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutTouchLine, std::nullopt, f.time, ball);
+    finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutTouchLine, std::nullopt, f.time, ball);
+    return true;
   }
+  return false;
+}
+
+bool PassTracker::try_stopped(const world::WorldFrame& f, Active& a) {
   if (f.ball->vel.norm() < cfg_.stop_speed) {
     if (!a.slow_since) a.slow_since = f.time;
     if (f.time - *a.slow_since >= Duration::seconds(cfg_.stop_time)) {
-      return finish(PassOutcome::kOther, std::nullopt, f.time, ball);
+      finish(PassOutcome::kOther, std::nullopt, f.time, f.ball->pos);
+      return true;
     }
   } else {
     a.slow_since.reset();
   }
+  return false;
+}
+
+void PassTracker::update(const world::WorldFrame& f) {
+  if (pending_goal_) confirm_pending_goal(f);
+  if (!active_ || !f.ball || f.time < active_->pass.kick.time) return;
+  Active& a = *active_;
+  const Eigen::Vector2d ball = f.ball->pos;
+  const double since = (f.time - a.pass.kick.time).to_seconds();
+  a.last_time = f.time;
+  a.last_ball = ball;
+
+  // The nearest eligible robot within reach is the candidate receiver.
+  const world::RobotState* best = nearest_receiver(f, a, since);
+  // Velocity over the last ~50 ms of positions (the fused velocity until there are some).
+  const Eigen::Vector2d vel = trail_velocity(a, f);
+  // Nobody receives a ball that has not left the kicker yet (an opponent pressing the
+  // kicker is beside the still ball at the contact frame).
+  if (!a.launched && (ball - a.pass.kick.position).norm() >= cfg_.launch_distance) a.launched = true;
+  if (!a.launched) best = nullptr;
+  if (best && (!a.candidate || !(a.candidate->robot == best->robot_id()))) {
+    a.candidate = Active::Candidate{best->robot_id(), a.last_vel};
+  }
+  // Each step below may finish the pass, after which `a` is gone.
+  if (a.candidate && try_reception(f, a, vel)) return;
+  a.last_vel = vel;
+  if (try_out_of_field(f, a) || try_stopped(f, a)) return;
   if (since > cfg_.max_duration) finish(PassOutcome::kOther, std::nullopt, f.time, ball);
 }
 

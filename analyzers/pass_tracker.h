@@ -51,6 +51,13 @@ class PassTracker {
     // moved, which a filter glitch beside a robot does not fake.
     std::deque<std::pair<Timestamp, Eigen::Vector2d>> trail;
   };
+  // The steps of update(); a try_ step returns true when it finished the pass.
+  void confirm_pending_goal(const world::WorldFrame& f);
+  const world::RobotState* nearest_receiver(const world::WorldFrame& f, const Active& a, double since) const;
+  static Eigen::Vector2d trail_velocity(Active& a, const world::WorldFrame& f);
+  bool try_reception(const world::WorldFrame& f, Active& a, const Eigen::Vector2d& vel);
+  bool try_out_of_field(const world::WorldFrame& f, const Active& a);
+  bool try_stopped(const world::WorldFrame& f, Active& a);
   void finish(PassOutcome outcome, std::optional<RobotId> receiver, Timestamp t, const Eigen::Vector2d& where);
   void emit(PassEvent p);
 
