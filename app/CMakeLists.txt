@@ -14,6 +14,7 @@ skillscope_library(commands
   commands/index_command.cpp
   commands/info_command.cpp
   commands/sim_command.cpp
+  commands/project_config.cpp
   commands/sim_run_config.cpp)
 target_link_libraries(skillscope_commands PUBLIC skillscope::analyzers skillscope::sim skillscope::log
                       CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)

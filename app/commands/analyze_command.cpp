@@ -8,12 +8,12 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <variant>
 
-#include "analyzers/config_from_proto.h"
 #include "analyzers/log_analysis.h"
 #include "analyzers/store/run_writer.h"
 #include "app/commands/commands.h"
-#include "core/skills/config_io.h"
+#include "app/commands/project_config.h"
 #include "core/world/world_options.h"
 
 namespace skillscope::app {
@@ -51,30 +51,110 @@ struct Args {
   bool frames = false, quiet = false;
 };
 
-int run(const Args& a) {
-  config::Config cfg;
-  if (!a.config.empty()) {
-    auto loaded = skills::load_config_file(a.config);
-    if (!loaded) {
-      std::cerr << "skillscope analyze: " << loaded.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    cfg = loaded.value();
-  }
-  if (auto s = analyzers::validate_analyzer_config(cfg.analyzers(), a.config.empty() ? "defaults" : a.config); !s) {
-    std::cerr << "skillscope analyze: " << s.error().to_string() << "\n";
+// What every log of the run is analysed with, or the exit code of a bad configuration.
+struct Setup {
+  analyzers::LogAnalysisOptions base;
+  analyzers::store::RunRecord run_record;
+};
+
+std::variant<Setup, int> load_setup(const Args& a) {
+  auto cfg = load_project_config(a.config);
+  if (!cfg) {
+    std::cerr << "skillscope analyze: " << cfg.error().to_string() << "\n";
     return kExitFailed;
   }
-  const config::Config full = skills::with_defaults(cfg);
-  analyzers::LogAnalysisOptions base;
-  base.config = analyzers::analyzer_config_from(full.analyzers());
-  base.skills = skills::SkillsConfig::from_proto(full.skills());
-  base.frame_decisions = a.frames;
-  if (auto s = world::parse_world_source(a.world, base.world); !s) {
+  Setup setup{{}, {cfg->hash, SKILLSCOPE_VERSION}};
+  setup.base.config = cfg->analyzers;
+  setup.base.skills = cfg->skills;
+  setup.base.frame_decisions = a.frames;
+  if (auto s = world::parse_world_source(a.world, setup.base.world); !s) {
     std::cerr << "skillscope analyze: " << s.error().to_string() << "\n";
     return kExitUsage;
   }
-  const analyzers::store::RunRecord run_record{skills::config_hash_hex(cfg), SKILLSCOPE_VERSION};
+  return setup;
+}
+
+// Analyses logs on `jobs` worker threads; take(i) waits for log i's result. Results are
+// taken in input order, so what is stored does not depend on the number of jobs.
+class ParallelAnalysis {
+ public:
+  ParallelAnalysis(const std::vector<std::string>& logs, const analyzers::LogAnalysisOptions& base,
+                   unsigned jobs)
+      : logs_(logs), base_(base), results_(logs.size()) {
+    for (unsigned j = 0; j < jobs; ++j) pool_.emplace_back([this] { work(); });
+  }
+  ~ParallelAnalysis() {
+    for (auto& t : pool_) t.join();
+  }
+
+  Result<analyzers::LogAnalysis> take(std::size_t i) {
+    std::unique_lock lock(mu_);
+    cv_.wait(lock, [&] { return results_[i].has_value(); });
+    auto r = std::move(*results_[i]);
+    results_[i].reset();
+    return r;
+  }
+  // Writes to standard error between the workers' problem reports.
+  template <typename Fn>
+  void with_stderr(Fn fn) {
+    std::lock_guard lock(mu_);
+    fn();
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      std::size_t i;
+      {
+        std::lock_guard lock(mu_);
+        if (next_ >= logs_.size()) return;
+        i = next_++;
+      }
+      auto opt = base_;
+      opt.world.on_problem = [this](const Error& e) {
+        std::lock_guard lock(mu_);
+        std::cerr << "\r\33[K" << "skillscope analyze: " << e.to_string() << "\n";
+      };
+      auto r = analyzers::analyze_log(logs_[i], std::move(opt));
+      std::lock_guard lock(mu_);
+      results_[i] = std::move(r);
+      cv_.notify_all();
+    }
+  }
+
+  const std::vector<std::string>& logs_;
+  const analyzers::LogAnalysisOptions& base_;
+  std::vector<std::optional<Result<analyzers::LogAnalysis>>> results_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::size_t next_ = 0;
+  std::vector<std::thread> pool_;
+};
+
+// Stores one log's analysis as a run and prints its summary line; false on a failure.
+bool store_analysis(analyzers::store::Database& db, const std::string& log, Result<analyzers::LogAnalysis> r,
+                    const analyzers::store::RunRecord& run_record, bool tty) {
+  if (!r) {
+    std::cerr << "\r\33[K" << "skillscope analyze: " << r.error().to_string() << "\n";
+    return false;
+  }
+  auto& la = r.value();
+  auto id = analyzers::store::write_run(db, la.log, run_record, la.result, la.threats, la.decisions);
+  if (!id) {
+    std::cerr << "\r\33[K" << "skillscope analyze: " << id.error().to_string() << "\n";
+    return false;
+  }
+  if (tty) std::cerr << "\r\33[K";
+  std::cout << log << ": " << la.result.kicks.size() << " kicks, " << la.result.passes.size() << " passes, "
+            << la.result.episodes.size() << " episodes, " << la.threats.size() << " threats (run "
+            << id.value() << ", config " << run_record.config_hash << ")\n";
+  return la.complete;
+}
+
+int run(const Args& a) {
+  auto setup = load_setup(a);
+  if (const int* rc = std::get_if<int>(&setup)) return *rc;
+  const Setup& s = std::get<Setup>(setup);
 
   std::vector<std::string> missing;
   const auto logs = expand_inputs(a.inputs, missing);
@@ -92,65 +172,16 @@ int run(const Args& a) {
     std::cerr << "skillscope analyze: " << db.error().to_string() << "\n";
     return kExitFailed;
   }
-
-  // Workers analyse logs in parallel; results are stored in input order, so the
-  // database is the same for any --jobs.
-  std::vector<std::optional<Result<analyzers::LogAnalysis>>> results(logs.size());
-  std::mutex mu;
-  std::condition_variable cv;
-  std::size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      std::size_t i;
-      {
-        std::lock_guard lock(mu);
-        if (next >= logs.size()) return;
-        i = next++;
-      }
-      auto opt = base;
-      opt.world.on_problem = [&](const Error& e) {
-        std::lock_guard lock(mu);
-        std::cerr << "\r\33[K" << "skillscope analyze: " << e.to_string() << "\n";
-      };
-      auto r = analyzers::analyze_log(logs[i], std::move(opt));
-      std::lock_guard lock(mu);
-      results[i] = std::move(r);
-      cv.notify_all();
-    }
-  };
   const unsigned jobs = std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(logs.size())));
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  ParallelAnalysis analysis(logs, s.base, jobs);
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   for (std::size_t i = 0; i < logs.size(); ++i) {
     if (tty) {
-      std::lock_guard lock(mu);
-      std::cerr << "\r\33[K[" << i << "/" << logs.size() << "] " << logs[i] << std::flush;
+      analysis.with_stderr(
+          [&] { std::cerr << "\r\33[K[" << i << "/" << logs.size() << "] " << logs[i] << std::flush; });
     }
-    std::unique_lock lock(mu);
-    cv.wait(lock, [&] { return results[i].has_value(); });
-    auto r = std::move(*results[i]);
-    results[i].reset();
-    lock.unlock();
-    if (!r) {
-      std::cerr << "\r\33[K" << "skillscope analyze: " << r.error().to_string() << "\n";
-      rc = kExitFailed;
-      continue;
-    }
-    auto& la = r.value();
-    auto id = analyzers::store::write_run(*db, la.log, run_record, la.result, la.threats, la.decisions);
-    if (!id) {
-      std::cerr << "\r\33[K" << "skillscope analyze: " << id.error().to_string() << "\n";
-      rc = kExitFailed;
-      continue;
-    }
-    if (!la.complete) rc = kExitFailed;
-    if (tty) std::cerr << "\r\33[K";
-    std::cout << logs[i] << ": " << la.result.kicks.size() << " kicks, " << la.result.passes.size() << " passes, "
-              << la.result.episodes.size() << " episodes, " << la.threats.size() << " threats (run "
-              << id.value() << ", config " << run_record.config_hash << ")\n";
+    if (!store_analysis(*db, logs[i], analysis.take(i), s.run_record, tty)) rc = kExitFailed;
   }
-  for (auto& t : pool) t.join();
   return rc;
 }
 
@@ -159,7 +190,7 @@ int run(const Args& a) {
 void add_analyze_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("analyze", "Analyse logs (files or folders of logs) into an SQLite database");
   auto a = std::make_shared<Args>();
-  cmd->add_option("LOGS", a->inputs, "Log files, or folders whose *.log and *.log.gz files are analysed")->required();
+  cmd->add_option("LOGS", a->inputs, "Log files, or folders whose *.log, *.log.gz and *.gz files are analysed")->required();
   cmd->add_option("--db", a->db, "SQLite database to write (created if missing)")->required();
   cmd->add_option("--config", a->config, "Configuration in protobuf text format (default: built-in defaults)");
   cmd->add_option("--jobs,-j", a->jobs, "Logs analysed in parallel")->check(CLI::Range(1u, 64u));

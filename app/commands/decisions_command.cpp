@@ -6,10 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "analyzers/config_from_proto.h"
 #include "analyzers/match_analyzer.h"
 #include "analyzers/report/decision_format.h"
+#include "analyzers/skill_replay.h"
 #include "app/commands/commands.h"
+#include "app/commands/project_config.h"
 #include "core/skills/config_io.h"
 #include "core/skills/decision_run.h"
 #include "core/world/world_stream.h"
@@ -38,50 +39,32 @@ Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings)
 // Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
 // completed pass: at its receiver).
 Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
-                                                        const config::Config& proto, int& warnings) {
+                                                        const analyzers::AnalyzerConfig& analyzer_cfg,
+                                                        int& warnings) {
   auto o = world_options(a, warnings);
   if (!o) return o.error();
   auto stream = world::WorldStream::open(a.log, *o);
   if (!stream) return stream.error();
-  analyzers::MatchAnalyzer analyzer{analyzers::analyzer_config_from(proto.analyzers())};
+  analyzers::MatchAnalyzer analyzer{analyzer_cfg};
   stream->for_each([&](const world::WorldFrame& f) { analyzer.on_frame(f); });
   analyzer.finish();
   std::vector<skills::KickTarget> kicks;
-  for (const auto& p : analyzer.result().passes) {
-    skills::KickTarget k;
-    k.time = p.kick.time;
-    k.team = p.kick.kicker.team;
-    k.robot = p.kick.kicker.id;
-    k.target = p.end_position;
-    k.shot = p.shot;
-    if (p.receiver && p.receiver->team == k.team && p.outcome == analyzers::PassOutcome::kCompleted) {
-      k.receiver = p.receiver->id;
-    }
-    kicks.push_back(k);
-  }
+  for (const auto& p : analyzer.result().passes) kicks.push_back(analyzers::kick_target(p));
   return kicks;
 }
 
 int run(const DecisionsArgs& a) {
-  config::Config proto;
-  if (!a.config.empty()) {
-    auto loaded = skills::load_config_file(a.config);
-    if (!loaded) {
-      std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    if (Status st = analyzers::validate_analyzer_config(loaded->analyzers(), a.config); !st) {
-      std::cerr << "skillscope decisions: " << st.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    proto = *loaded;
+  auto loaded = load_project_config(a.config);
+  if (!loaded) {
+    std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
+    return kExitFailed;
   }
-  const skills::SkillsConfig cfg = skills::SkillsConfig::from_proto(proto.skills());
-  const std::string hash = skills::config_hash_hex(proto);
+  const skills::SkillsConfig& cfg = loaded->skills;
+  const std::string& hash = loaded->hash;
   int warnings = 0;
   std::unique_ptr<skills::TargetProvider> targets;
   if (a.target == "hindsight") {
-    auto kicks = hindsight_kicks(a, proto, warnings);
+    auto kicks = hindsight_kicks(a, loaded->analyzers, warnings);
     if (!kicks) {
       std::cerr << "skillscope decisions: " << kicks.error().to_string() << "\n";
       return kExitFailed;

@@ -2,28 +2,17 @@
 
 #include <iostream>
 
-#include "core/skills/config_io.h"
+#include "app/commands/project_config.h"
 
 namespace skillscope::app {
 
 std::optional<SimRunConfig> load_sim_run_config(const std::string& path, const std::string& command) {
-  SimRunConfig out;
-  if (!path.empty()) {
-    auto loaded = skills::load_config_file(path);
-    if (!loaded) {
-      std::cerr << command << ": " << loaded.error().to_string() << "\n";
-      return std::nullopt;
-    }
-    out.proto = *loaded;
-  }
-  auto sim = sim::sim_settings_from(out.proto.sim(), path.empty() ? "defaults" : path);
-  if (!sim) {
-    std::cerr << command << ": " << sim.error().to_string() << "\n";
+  auto cfg = load_project_config(path);
+  if (!cfg) {
+    std::cerr << command << ": " << cfg.error().to_string() << "\n";
     return std::nullopt;
   }
-  out.skills = skills::SkillsConfig::from_proto(out.proto.skills());
-  out.sim = std::move(sim.value());
-  return out;
+  return SimRunConfig{std::move(cfg->proto), std::move(cfg->skills), std::move(cfg->sim)};
 }
 
 }  // namespace skillscope::app

@@ -1,0 +1,27 @@
+// The one configuration loader of the commands: reads a .pbtxt file (or takes the
+// defaults), validates every part of it the same way (skills, analyzers, simulator), and
+// returns the typed configuration of each part with the file's hash.
+#pragma once
+
+#include <string>
+
+#include "analyzers/analyzer_config.h"
+#include "core/common/result.h"
+#include "core/sim/sim_config_io.h"
+#include "core/skills/skills_config.h"
+#include "skillscope_config.pb.h"
+
+namespace skillscope::app {
+
+struct ProjectConfig {
+  config::Config proto;  // as read (unset fields default)
+  std::string hash;      // skills::config_hash_hex(proto): what results carry
+  skills::SkillsConfig skills;
+  analyzers::AnalyzerConfig analyzers;
+  sim::SimSettings sim;
+};
+
+// `path` empty: the defaults. Errors name the file and the field, as `config --check`.
+Result<ProjectConfig> load_project_config(const std::string& path);
+
+}  // namespace skillscope::app
