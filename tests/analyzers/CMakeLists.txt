@@ -4,7 +4,9 @@ add_executable(analyzers_tests
   grsim_accuracy_test.cpp
   kick_detector_test.cpp
   match_analyzer_test.cpp
+  field_sides_test.cpp
   possession_test.cpp
+  threat_tracker_test.cpp
   report/decision_output_test.cpp
   sim_accuracy_test.cpp
   store/store_test.cpp)

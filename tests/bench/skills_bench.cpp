@@ -11,7 +11,7 @@
 #include "core/skills/sda.h"
 #include "core/skills/skills.h"
 #include "core/skills/target.h"
-#include "tests/core/skills/random_frames.h"
+#include "tests/support/random_frames.h"
 
 using namespace skillscope;
 using namespace skillscope::skills;

@@ -1,4 +1,4 @@
-// Hand-built WorldFrames for the skills tests.
+// Hand-built WorldFrames (FrameBuilder) for the skills and analyzers tests.
 #pragma once
 
 #include <Eigen/Core>

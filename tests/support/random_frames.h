@@ -5,7 +5,7 @@
 
 #include "core/skills/rng.h"
 #include "core/skills/skills_config.h"
-#include "tests/core/skills/skills_test_frames.h"
+#include "tests/support/frame_builder.h"
 
 namespace skillscope::skills::testing {
 

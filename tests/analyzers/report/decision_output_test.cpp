@@ -6,7 +6,7 @@
 
 #include "analyzers/report/decision_format.h"
 #include "core/skills/decision_run.h"
-#include "tests/core/skills/random_frames.h"
+#include "tests/support/random_frames.h"
 #include "tests/support/scripted_scene.h"
 
 namespace skillscope::skills {

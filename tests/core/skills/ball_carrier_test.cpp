@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/skills/decision_run.h"
-#include "tests/core/skills/random_frames.h"
+#include "tests/support/random_frames.h"
 
 namespace skillscope::skills {
 namespace {

@@ -54,7 +54,7 @@ TEST(Rng, BelowStaysInRange) {
 }  // namespace skillscope::skills
 
 #include "core/skills/skills.h"
-#include "tests/core/skills/skills_test_frames.h"
+#include "tests/support/frame_builder.h"
 
 namespace skillscope::skills {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "core/skills/rrt.h"
 #include "core/skills/skills.h"
-#include "tests/core/skills/skills_test_frames.h"
+#include "tests/support/frame_builder.h"
 
 namespace skillscope::skills {
 namespace {

@@ -5,7 +5,7 @@
 #include "core/motion/trajectory.h"
 #include "core/skills/pass_evaluation.h"
 #include "core/skills/rng.h"
-#include "tests/core/skills/skills_test_frames.h"
+#include "tests/support/frame_builder.h"
 
 namespace skillscope::skills {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/skills/sda.h"
-#include "tests/core/skills/skills_test_frames.h"
+#include "tests/support/frame_builder.h"
 
 namespace skillscope::skills {
 namespace {

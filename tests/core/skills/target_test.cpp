@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/skills/target.h"
-#include "tests/core/skills/skills_test_frames.h"
+#include "tests/support/frame_builder.h"
 
 namespace skillscope::skills {
 namespace {
