@@ -28,14 +28,14 @@ class EpisodeTracker {
       : cfg_(config), evaluate_(std::move(evaluator)) {}
 
   // `holder`: the robot that holds the ball this frame (near it, its team in possession).
-  void update(const world::WorldFrame& frame, const std::optional<RobotRef>& holder, bool set_piece);
+  void update(const world::WorldFrame& frame, const std::optional<RobotId>& holder, bool set_piece);
   void on_kick(const KickEvent& kick);
   void on_pass(const PassEvent& pass);
   // Closes everything (end of the log or of play).
   void flush();
   // The robot of the episode still open, if any.
-  std::optional<RobotRef> current() const {
-    return open_ ? std::optional<RobotRef>(open_->ep.robot) : std::nullopt;
+  std::optional<RobotId> current() const {
+    return open_ ? std::optional<RobotId>(open_->ep.robot) : std::nullopt;
   }
   // Episodes whose outcome is known, in start order.
   std::vector<PossessionEpisode> take_done();
@@ -63,6 +63,10 @@ class EpisodeTracker {
   void close(Timestamp now);
   // An opponent in contact with the holder or the ball.
   bool pressed(const world::WorldFrame& f, const world::RobotState& holder) const;
+  // The steps of update().
+  void track_contacts(const world::WorldFrame& f);
+  void open_episode(const world::WorldFrame& f, const RobotId& holder, bool set_piece);
+  void follow_maneuver(const world::WorldFrame& f);
 
   // Per robot: since when the ball has been on its dribbler with no break longer than
   // holder_gap. Two robots pinching the ball both handle it, though only one at a time

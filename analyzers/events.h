@@ -7,18 +7,18 @@
 #include <string>
 
 #include "core/common/time.h"
+#include "core/skills/skill.h"
+#include "core/world/pass_outcome.h"
 #include "core/world/world_frame.h"
 
 namespace skillscope::analyzers {
 
-struct RobotRef {
-  world::TeamColor team = world::TeamColor::kYellow;
-  std::uint32_t id = 0;
-  bool operator==(const RobotRef&) const = default;
-};
+using skillscope::RobotId;  // core/common/robot_id.h
+// The former name, kept for analyzers/kick_detector.* until the reliability branch is merged.
+using RobotRef = RobotId;
 
 struct KickEvent {
-  RobotRef kicker;
+  RobotId kicker;
   Timestamp time;             // contact frame (back-tracked)
   double t_capture = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // ball at the kick
@@ -28,15 +28,14 @@ struct KickEvent {
   bool set_piece = false;     // play was not running (kick-off, free kick...)
 };
 
-// kOwnGoal: the ball went into the kicker's own goal (a goal for the other team).
-enum class PassOutcome { kCompleted, kIntercepted, kOutTouchLine, kOutGoalLine, kGoal, kShotMissed, kOther, kOwnGoal };
-const char* to_string(PassOutcome o);
+using world::PassOutcome;  // core/world/pass_outcome.h, shared with the simulator's truth
+using world::to_string;
 
 struct PassEvent {
   KickEvent kick;
   bool shot = false;                  // aimed at the opponent goal mouth
   PassOutcome outcome = PassOutcome::kOther;
-  std::optional<RobotRef> receiver;   // who got the ball (teammate or opponent)
+  std::optional<RobotId> receiver;   // who got the ball (teammate or opponent)
   Timestamp end_time;
   Eigen::Vector2d end_position = Eigen::Vector2d::Zero();
   double length = 0;                  // m, kick point to where it ended
@@ -46,24 +45,26 @@ struct PassEvent {
 struct PossessionChange {
   Timestamp time;
   std::optional<world::TeamColor> from, to;  // nullopt: nobody
-  std::optional<RobotRef> robot;             // the new holder
+  std::optional<RobotId> robot;             // the new holder
 };
 
 struct StealEvent {
   Timestamp time;  // when the opponent first had the ball close
-  RobotRef by;
+  RobotId by;
   world::TeamColor from = world::TeamColor::kYellow;
 };
 
+// The skill a robot was seen to use: one of the SDA's four (skills::Skill), or none.
 enum class ObservedSkill { kKick, kAlignNonDribbling, kDribblingRotate, kDribblingMove, kNone };
-const char* to_string(ObservedSkill s);  // "K", "AnotD", "DR", "DM", "none"
+std::optional<skills::Skill> as_skill(ObservedSkill s);  // nullopt for kNone
+const char* to_string(ObservedSkill s);  // skills::skill_name ("K", "AnotD", "DR", "DM"), or "none"
 
 enum class EpisodeEnd { kKicked, kLost, kStopped };
 const char* to_string(EpisodeEnd e);
 
 // One robot's time with the ball, from gaining it to its kick or its loss.
 struct PossessionEpisode {
-  RobotRef robot;
+  RobotId robot;
   Timestamp start, end;
   // When the robot first controlled the ball: on its dribbler, or the ball at rest near it
   // (a loose ball it was still chasing is not under control). `end` when it never did.
@@ -80,7 +81,7 @@ struct PossessionEpisode {
   std::optional<PassEvent> pass; // the kick that ended it, once resolved
   bool set_piece = false;
   // Filled by the skills replay when available, on the episode's first frame: the threat
-  // P (eq. 2) and the SDA's choice for the hindsight target (the episode's own kick) and
+  // P (eq. (2)) and the SDA's choice for the hindsight target (the episode's own kick) and
   // for the planner's target. sda_skill is the hindsight choice where the episode ended
   // in a kick, else the planner's.
   std::optional<bool> threat_at_start;
@@ -90,7 +91,7 @@ struct PossessionEpisode {
 };
 
 struct ThreatEpisode {
-  RobotRef carrier;
+  RobotId carrier;
   Timestamp start, end;
   double min_d_t = 0;  // closest opponent distance to the ball during the threat, m
 };

@@ -9,11 +9,11 @@ namespace skillscope::analyzers {
 
 struct FrameAnalyzer::State {
   explicit State(const LogAnalysisOptions& o)
-      : only_running(o.config.only_running_play),
+      : config(o.config),
         analyzer(o.config, o.skills ? make_skill_evaluator(*o.skills) : EpisodeEvaluator{}) {
     if (o.skills) threats.emplace(*o.skills, o.frame_decisions);
   }
-  bool only_running;
+  AnalyzerConfig config;
   MatchAnalyzer analyzer;
   std::optional<ThreatTracker> threats;
   std::optional<Timestamp> first, last;
@@ -27,7 +27,7 @@ FrameAnalyzer& FrameAnalyzer::operator=(FrameAnalyzer&&) noexcept = default;
 
 void FrameAnalyzer::on_frame(const world::WorldFrame& f) {
   s_->analyzer.on_frame(f);
-  if (s_->threats && (!s_->only_running || !f.referee.known || f.referee.running)) s_->threats->update(f);
+  if (s_->threats && counts_as_play(f, s_->config)) s_->threats->update(f);
   if (!s_->first) s_->first = f.time;
   s_->last = f.time;
   if (f.referee.known) {

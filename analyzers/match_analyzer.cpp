@@ -18,14 +18,14 @@ bool is_restart(Command c) {
 }
 // The robot whose dribbler the ball is on. Should two touch it (a stalemate), the one
 // already holding it keeps it, else the closer.
-std::optional<RobotRef> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c,
-                                    const std::optional<RobotRef>& current) {
+std::optional<RobotId> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c,
+                                    const std::optional<RobotId>& current) {
   if (!f.ball) return std::nullopt;
-  std::optional<RobotRef> best;
+  std::optional<RobotId> best;
   double best_d = c.contact_distance;
   for (const auto& r : f.robots) {
     if (!ball_on_dribbler(r, f.ball->pos, c)) continue;
-    const RobotRef ref{r.team, r.id};
+    const RobotId ref{r.team, r.id};
     if (current && *current == ref) return current;
     if (const double d = (f.ball->pos - r.pos).norm(); d <= best_d) {
       best = ref;
@@ -44,6 +44,10 @@ MatchAnalyzer::MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator eval
       passes_(config.pass),
       episodes_(config.observed, std::move(evaluator)) {}
 
+bool counts_as_play(const world::WorldFrame& f, const AnalyzerConfig& cfg) {
+  return !cfg.only_running_play || !f.referee.known || f.referee.running;
+}
+
 void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   ++result_.frames;
   sides_.update(f);
@@ -54,7 +58,7 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
     // NORMAL_START starts the prepared kick-off or penalty; anything else ends it.
     if (f.referee.command != world::Command::kNormalStart) restart_pending_ = is_restart(f.referee.command);
   }
-  const bool running = !cfg_.only_running_play || !f.referee.known || f.referee.running;
+  const bool running = counts_as_play(f, cfg_);
   const double dt = last_time_ ? (f.time - *last_time_).to_seconds() : 0.0;
   last_time_ = f.time;
   if (!running) {
@@ -91,7 +95,7 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   possession_.update(f, passes_.in_flight());
   // The robot with the ball on its dribbler holds it, even while the teams contest it;
   // otherwise the closest robot of the team in possession, if near enough.
-  std::optional<RobotRef> holder = on_dribbler(f, cfg_.observed, episodes_.current());
+  std::optional<RobotId> holder = on_dribbler(f, cfg_.observed, episodes_.current());
   if (auto team = possession_.team(); !holder && team && possession_.closest(*team).robot) {
     const auto& cl = possession_.closest(*team);
     const double hold = cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;

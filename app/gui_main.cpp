@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "analyzers/replay/frame_view.h"
-#include "analyzers/replay/replay_config.h"
+#include "app/commands/replay_options.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
 
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     std::cerr << "skillscope-gui: --size wants WxH between 64 and 16384, got '" << a.size << "'\n";
     return kExitUsage;
   }
-  auto replay_options = replay::replay_options(a.config, a.world);
+  auto replay_options = app::replay_options(a.config, a.world);
   if (!replay_options) {
     std::cerr << "skillscope-gui: " << replay_options.error().to_string() << "\n";
     return kExitUsage;

@@ -14,7 +14,6 @@
 
 #include "analyzers/replay/chunked_store.h"
 #include "analyzers/replay/frame_cache.h"
-#include "analyzers/store/content_hash.h"
 #include "analyzers/store/run_reader.h"
 #include "core/world/world_stream.h"
 
@@ -102,17 +101,12 @@ std::optional<analyzers::store::StoredRun> ReplaySession::Impl::stored_events() 
     problem("no such database; running the analyzers");
     return std::nullopt;
   }
-  auto hash = analyzers::store::content_hash(path);
-  if (!hash) {
-    problem(hash.error().to_string());
-    return std::nullopt;
-  }
   auto db = analyzers::store::Database::open(options.database);
   if (!db) {
     problem(db.error().message + "; running the analyzers");
     return std::nullopt;
   }
-  auto run = analyzers::store::read_run(*db, *hash, options.config_hash);
+  auto run = analyzers::store::read_run_of_log(*db, path, options.config_hash);
   if (!run) {
     problem(run.error().message + "; running the analyzers");
     return std::nullopt;

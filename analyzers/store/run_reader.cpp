@@ -1,5 +1,7 @@
 #include "analyzers/store/run_reader.h"
 
+#include "analyzers/store/content_hash.h"
+
 #include <initializer_list>
 #include <string_view>
 
@@ -223,6 +225,13 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
     return done.error();
   }
   return std::optional<StoredRun>(std::move(run));
+}
+
+Result<std::optional<StoredRun>> read_run_of_log(Database& db, const std::string& log_path,
+                                                 const std::optional<std::string>& config_hash) {
+  auto hash = content_hash(log_path);
+  if (!hash) return hash.error();
+  return read_run(db, *hash, config_hash);
 }
 
 }  // namespace skillscope::analyzers::store

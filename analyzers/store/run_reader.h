@@ -26,4 +26,9 @@ struct StoredRun {
 Result<std::optional<StoredRun>> read_run(Database& db, const std::string& content_hash,
                                           const std::optional<std::string>& config_hash = std::nullopt);
 
+// The same for the log file at `log_path`, found by its content hash (a renamed log still
+// matches).
+Result<std::optional<StoredRun>> read_run_of_log(Database& db, const std::string& log_path,
+                                                 const std::optional<std::string>& config_hash = std::nullopt);
+
 }  // namespace skillscope::analyzers::store

@@ -4,7 +4,10 @@ add_executable(analyzers_tests
   grsim_accuracy_test.cpp
   kick_detector_test.cpp
   match_analyzer_test.cpp
+  field_sides_test.cpp
   possession_test.cpp
+  threat_tracker_test.cpp
+  report/decision_output_test.cpp
   sim_accuracy_test.cpp
   store/store_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)

@@ -18,3 +18,9 @@ if(SKILLSCOPE_BUILD_GUI)
   skillscope_warnings(gui_app_tests)
   gtest_discover_tests(gui_app_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# Unit tests of the commands library (renderings next to the commands).
+add_executable(commands_tests sim_table_format_test.cpp)
+target_link_libraries(commands_tests PRIVATE skillscope::commands GTest::gtest_main)
+skillscope_warnings(commands_tests)
+gtest_discover_tests(commands_tests DISCOVERY_TIMEOUT 60)

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "analyzers/replay/frame_view.h"
-#include "analyzers/replay/replay_config.h"
+#include "app/commands/replay_options.h"
 #include "tests/bench/bench_logs.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   if (log.empty()) return 1;
   QApplication app(argc, argv);
   ui::GuiOptions options;
-  options.replay = replay::replay_options("").value();
+  options.replay = app::replay_options("").value();
   options.dialogs = false;
   options.replay.worker_nice = 5;  // as skillscope-gui runs them
   ui::MainWindow window(options);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/common/angles.h"
 #include "core/sim/match/match_truth.h"
 #include "core/sim/match/team_controller.h"
 
@@ -33,7 +34,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
     for (const auto& [ref, pos] : t.start_positions()) {
       const Eigen::Vector2d jitter(start_rng.uniform(-p.start_jitter, p.start_jitter),
                                    start_rng.uniform(-p.start_jitter, p.start_jitter));
-      const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : 3.14159265358979323846) +
+      const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : kPi) +
                              start_rng.uniform(-p.start_heading_jitter, p.start_heading_jitter);
       world.add_robot(ref, pos + jitter, heading);
     }
@@ -55,7 +56,7 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
     truth.on_calls(referee.take_calls());
     world.set_referee(referee.state());
     const auto now = world.frame();
-    std::vector<std::pair<RobotRef, RobotCommand>> commands;
+    std::vector<std::pair<RobotId, RobotCommand>> commands;
     for (auto& team : teams) {
       for (auto& c : team.control(now, referee, t)) commands.push_back(std::move(c));
     }
@@ -91,9 +92,10 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   s.yellow_goals = static_cast<int>(referee.state().yellow.score);
   s.blue_goals = static_cast<int>(referee.state().blue.score);
   s.kicks = static_cast<int>(truth.kicks().size());
-  s.completed = truth.count("completed");
-  s.intercepted = truth.count("intercepted");
-  s.outs = truth.count("out_touch_line") + truth.count("out_goal_line");
+  s.completed = truth.count(world::PassOutcome::kCompleted);
+  s.intercepted = truth.count(world::PassOutcome::kIntercepted);
+  s.outs = truth.count(world::PassOutcome::kOutTouchLine) +
+           truth.count(world::PassOutcome::kOutGoalLine);
   s.steals = truth.steals();
   s.physics_steps = world.steps();
   return s;

@@ -45,7 +45,7 @@ std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* o
 }
 
 ReplayOptions default_options() {
-  auto o = replay_options("");
+  auto o = app::replay_options("");
   EXPECT_TRUE(o.ok());
   return o.ok() ? *o : ReplayOptions{};
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "analyzers/replay/replay_config.h"
+#include "app/commands/replay_options.h"
 #include "core/world/world_frame.h"
 
 namespace skillscope::replay::test {

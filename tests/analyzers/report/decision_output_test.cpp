@@ -1,15 +1,20 @@
+// skills::run_decisions rendered by analyzers/report/decision_format.h: the same bytes for
+// every run, job count and chunking, and windows and team filters that slice them.
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "core/skills/decision_format.h"
+#include "analyzers/report/decision_format.h"
 #include "core/skills/decision_run.h"
-#include "tests/core/skills/random_frames.h"
+#include "tests/support/random_frames.h"
 #include "tests/support/scripted_scene.h"
 
 namespace skillscope::skills {
 namespace {
 
+using analyzers::DecisionFormat;
+using analyzers::write_decision;
+using analyzers::write_decision_header;
 using world::TeamColor;
 
 // A scripted attack: yellow 0 dribbles forward while blue 1 closes in, then passes.
@@ -132,16 +137,6 @@ TEST(DecisionRun, TeamFilterKeepsExactlyThatTeamsRows) {
     EXPECT_EQ(only, lines_of(full, tag));
     EXPECT_FALSE(only.empty());
   }
-}
-
-TEST(BallCarrier, ClosestRobotWithinTheDistanceCarries) {
-  const SkillsConfig cfg = SkillsConfig::defaults();
-  const auto f = testing::FrameBuilder({0, 0}).yellow(0, {-0.12, 0}).blue(1, {0.1, 0}).build();
-  const auto c = find_ball_carrier(f, cfg);
-  ASSERT_TRUE(c);
-  EXPECT_EQ((*c)->team, TeamColor::kBlue);
-  const auto far = testing::FrameBuilder({0, 0}).yellow(0, {-0.3, 0}).build();
-  EXPECT_FALSE(find_ball_carrier(far, cfg));
 }
 
 }  // namespace

@@ -1,0 +1,18 @@
+#include "app/commands/replay_options.h"
+
+#include "app/commands/project_config.h"
+
+namespace skillscope::app {
+
+Result<replay::ReplayOptions> replay_options(const std::string& config_path, const std::string& world) {
+  auto cfg = load_project_config(config_path);
+  if (!cfg) return cfg.error();
+  replay::ReplayOptions o;
+  o.analyzers = cfg->analyzers;
+  o.skills = cfg->skills;
+  o.config_hash = cfg->hash;
+  if (auto s = world::parse_world_source(world, o.world); !s) return s.error();
+  return o;
+}
+
+}  // namespace skillscope::app
