@@ -145,9 +145,34 @@ void paint_ball(QPainter& p, const replay::FrameView& view, const PaintContext& 
   p.restore();
 }
 
-void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx) {
+void FieldLayer::paint(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
+                       const world::RefereeState& referee, const FieldTransform& t, qreal device_pixel_ratio) {
+  const bool same = !image_.isNull() && area_ == area && transform_ == t && field_ == field &&
+                    blue_on_positive_ == referee.blue_on_positive_half && ratio_ == device_pixel_ratio;
+  if (!same) {
+    image_ = QImage((area.size() * device_pixel_ratio).toSize(), QImage::Format_ARGB32_Premultiplied);
+    image_.setDevicePixelRatio(device_pixel_ratio);
+    QPainter ip(&image_);
+    ip.setRenderHint(QPainter::Antialiasing, true);
+    ip.translate(-area.topLeft());
+    paint_field(ip, area, field, referee, t);
+    area_ = area;
+    transform_ = t;
+    field_ = field;
+    blue_on_positive_ = referee.blue_on_positive_half;
+    ratio_ = device_pixel_ratio;
+  }
+  p.drawImage(area.topLeft(), image_);
+}
+
+void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx,
+                 FieldLayer* layer, qreal device_pixel_ratio) {
   p.setRenderHint(QPainter::Antialiasing, true);
-  paint_field(p, area, view.frame.field, view.frame.referee, ctx.transform);
+  if (layer) {
+    layer->paint(p, area, view.frame.field, view.frame.referee, ctx.transform, device_pixel_ratio);
+  } else {
+    paint_field(p, area, view.frame.field, view.frame.referee, ctx.transform);
+  }
   if (ctx.overlays.has(Overlay::kTrail)) paint_trail(p, view, ctx);
   if (ctx.overlays.has(Overlay::kPasses)) paint_passes(p, view, ctx);
   OverlayLabels labels;

@@ -2,7 +2,9 @@
 // chosen overlays. Pure drawing, no state: the widget and --screenshot share it.
 #pragma once
 
+#include <QImage>
 #include <QPainter>
+#include <optional>
 #include <vector>
 
 #include "analyzers/replay/frame_view.h"
@@ -18,8 +20,26 @@ struct PaintContext {
   OverlaySet overlays;
 };
 
-// Everything, in order: background, field, trail, passes, overlays, robots, ball.
-void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx);
+// The background and the field's lines from an image kept while the view, the field and
+// the sides stay the same: a repaint then copies them instead of drawing them.
+class FieldLayer {
+ public:
+  void paint(QPainter& p, const QRectF& area, const world::FieldGeometry& field, const world::RefereeState& referee,
+             const FieldTransform& t, qreal device_pixel_ratio = 1);
+
+ private:
+  QImage image_;
+  QRectF area_;
+  FieldTransform transform_;
+  world::FieldGeometry field_;
+  std::optional<bool> blue_on_positive_;
+  qreal ratio_ = 0;
+};
+
+// Everything, in order: background, field, trail, passes, overlays, robots, ball, labels.
+// With a layer, the field comes from it.
+void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx,
+                 FieldLayer* layer = nullptr, qreal device_pixel_ratio = 1);
 
 void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
                  const world::RefereeState& referee, const FieldTransform& t);

@@ -7,6 +7,7 @@
 
 #include "analyzers/replay/frame_view.h"
 #include "core/skills/skills_config.h"
+#include "ui/field_painter.h"
 #include "ui/field_transform.h"
 #include "ui/overlays.h"
 
@@ -42,6 +43,7 @@ class FieldView : public QWidget {
   skills::SkillsConfig cfg_;
   OverlaySet overlays_ = OverlaySet::all();
   FieldTransform transform_;
+  FieldLayer layer_;
   std::optional<QPointF> drag_;
 };
 

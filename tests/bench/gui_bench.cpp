@@ -115,13 +115,27 @@ int main(int argc, char** argv) {
     draws.push_back(t.nsecsElapsed() / 1e6);
     ++drawn;
   }
+  // The same in the window's field view, as a user's repaint draws it (the field's lines
+  // come from the view's cached layer).
+  std::vector<double> widget_draws;
+  window.field_view()->resize(1920, 1080);
+  for (int k = 0; k < 20000 && widget_draws.size() < 400; ++k) {
+    const std::size_t i = rng() % s.frame_count();
+    if (!replay::frame_view(s, i, view) || !view.decision) continue;
+    window.field_view()->set_view(view);
+    QElapsedTimer t;
+    t.start();
+    window.field_view()->repaint();
+    widget_draws.push_back(t.nsecsElapsed() / 1e6);
+  }
   std::printf("[gui] %s (%zu frames, %zu decisions)\n", log.c_str(), s.frame_count(), s.decision_count());
   std::printf("  first frame on screen %8.1f ms (goal < 500)\n", first_ms);
   std::printf("  every lane complete   %8.2f s\n", done_s);
   std::printf("  longest event-loop stall while indexing %6.2f ms (goal < 20)\n", stall_ms);
   print("seek + repaint while indexing", seeks_indexing, "");
   print("seek + repaint after", seeks, "(goal p99 < 50)");
-  print("draw 1920x1080, every overlay", draws, "(goal p99 < 8)");
+  print("draw 1920x1080, every overlay (image)", draws, "");
+  print("field view repaint 1920x1080, every overlay", widget_draws, "(goal p99 < 8)");
   print("timeline repaint, whole hour in view", timeline, "");
   return 0;
 }
