@@ -38,6 +38,7 @@ struct KickConfig {
   // before the contact); a ball that leaves slower bounced off the robot.
   double rebound_margin = 0.3;   // m/s
   double arrival_window = 0.1;   // s before the contact over which the arrival is measured
+  double replay_margin = 0.1;    // s of frames kept beyond speed_window for a late-found kick
 };
 
 struct PassConfig {
@@ -53,6 +54,11 @@ struct PassConfig {
   double goal_event_window = 3.0;  // s to wait for a referee goal event after a goal
   double shot_margin = 0.1;      // m beyond each goal post still counted as on goal
   double lane_width = 0.3;       // m either side of a kick line where a teammate receives
+  double lane_min_ahead = 0.3;   // m ahead of the kicker a teammate on the lane stands
+  double velocity_window = 0.05;    // s of ball positions for the reception velocity
+  double velocity_min_span = 0.03;  // s: the shortest span used (the fused velocity before)
+  double turn_min_speed = 0.2;   // m/s in and out for the turn test
+  double receive_slack = 0.05;   // m beyond receive_radius the candidate still receives
 };
 
 struct ObservedSkillConfig {
@@ -68,6 +74,9 @@ struct ObservedSkillConfig {
   // An opponent whose centre is this close to the holder's centre or to the ball pushes
   // them; the ball's travel meanwhile is not the holder's (D_M's displacement).
   double press_radius = 0.2;       // m
+  double kick_match_slack = 0.3;   // s around an episode its kick may be reported
+  double await_kick = 0.5;         // s a closed episode waits for its kick
+  double await_pass = 10.0;        // s a kicked episode waits for its pass's outcome
 };
 
 struct AnalyzerConfig {
@@ -76,6 +85,7 @@ struct AnalyzerConfig {
   PassConfig pass;
   ObservedSkillConfig observed;
   bool only_running_play = true;  // count only while the referee says play is running
+  double max_frame_gap = 1.0;     // s; longer gaps between frames are not counted as time
 };
 
 }  // namespace skillscope::analyzers

@@ -42,6 +42,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.kick.min_separation", k.min_separation(), 0, 5},
       {"analyzers.kick.rebound_margin", k.rebound_margin(), 0, 20},
       {"analyzers.kick.arrival_window", k.arrival_window(), 0.02, 1},
+      {"analyzers.kick.replay_margin", k.replay_margin(), 0, 5},
       {"analyzers.pass.receive_radius", s.receive_radius(), 0.05, 1},
       {"analyzers.pass.receive_slowdown", s.receive_slowdown(), 0, 1},
       {"analyzers.pass.receive_turn_deg", s.receive_turn_deg(), 0, 180},
@@ -54,6 +55,11 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.pass.goal_event_window", s.goal_event_window(), 0, 60},
       {"analyzers.pass.shot_margin", s.shot_margin(), 0, 2},
       {"analyzers.pass.lane_width", s.lane_width(), 0, 3},
+      {"analyzers.pass.lane_min_ahead", s.lane_min_ahead(), 0, 5},
+      {"analyzers.pass.velocity_window", s.velocity_window(), 0, 1},
+      {"analyzers.pass.velocity_min_span", s.velocity_min_span(), 0, 1},
+      {"analyzers.pass.turn_min_speed", s.turn_min_speed(), 0, 10},
+      {"analyzers.pass.receive_slack", s.receive_slack(), 0, 1},
       {"analyzers.observed.kick_at_once", o.kick_at_once(), 0, 10},
       {"analyzers.observed.contact_distance", o.contact_distance(), 0.05, 0.5},
       {"analyzers.observed.contact_angle_deg", o.contact_angle_deg(), 0, 180},
@@ -62,6 +68,10 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.loose_ball_speed", o.loose_ball_speed(), 0, 20},
       {"analyzers.observed.holder_gap", o.holder_gap(), 0, 10},
       {"analyzers.observed.press_radius", o.press_radius(), 0, 2},
+      {"analyzers.observed.kick_match_slack", o.kick_match_slack(), 0, 5},
+      {"analyzers.observed.await_kick", o.await_kick(), 0, 60},
+      {"analyzers.observed.await_pass", o.await_pass(), 0, 600},
+      {"analyzers.max_frame_gap", c.max_frame_gap(), 0, 60},
   };
   for (const auto& ch : checks) {
     if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
@@ -99,6 +109,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.kick.min_separation = k.min_separation();
   a.kick.rebound_margin = k.rebound_margin();
   a.kick.arrival_window = k.arrival_window();
+  a.kick.replay_margin = k.replay_margin();
   const auto& s = c.pass();
   a.pass.receive_radius = s.receive_radius();
   a.pass.receive_slowdown = s.receive_slowdown();
@@ -112,6 +123,11 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.pass.goal_event_window = s.goal_event_window();
   a.pass.shot_margin = s.shot_margin();
   a.pass.lane_width = s.lane_width();
+  a.pass.lane_min_ahead = s.lane_min_ahead();
+  a.pass.velocity_window = s.velocity_window();
+  a.pass.velocity_min_span = s.velocity_min_span();
+  a.pass.turn_min_speed = s.turn_min_speed();
+  a.pass.receive_slack = s.receive_slack();
   const auto& o = c.observed();
   a.observed.kick_at_once = o.kick_at_once();
   a.observed.contact_distance = o.contact_distance();
@@ -121,7 +137,11 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.loose_ball_speed = o.loose_ball_speed();
   a.observed.holder_gap = o.holder_gap();
   a.observed.press_radius = o.press_radius();
+  a.observed.kick_match_slack = o.kick_match_slack();
+  a.observed.await_kick = o.await_kick();
+  a.observed.await_pass = o.await_pass();
   a.only_running_play = c.only_running_play();
+  a.max_frame_gap = c.max_frame_gap();
   return a;
 }
 

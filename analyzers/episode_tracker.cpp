@@ -7,11 +7,6 @@
 
 namespace skillscope::analyzers {
 namespace {
-// Kicks are detected from the frames after the contact, so the episode may already be
-// closed (the ball left the robot) when its kick is reported.
-constexpr double kKickMatchSlack = 0.3;  // s
-constexpr double kAwaitKick = 0.5;       // s a closed episode waits for its kick
-constexpr double kAwaitPass = 10.0;      // s a kicked episode waits for its pass outcome
 }  // namespace
 
 bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball, const ObservedSkillConfig& c) {
@@ -130,7 +125,7 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
   // A kick shorter than a pass (a touch) never gets an outcome: stop waiting at some point.
   for (auto& c : closed_) {
     const double waited = (f.time - c.closed_at).to_seconds();
-    if (waited > (c.ep.end_reason == EpisodeEnd::kKicked ? kAwaitPass : kAwaitKick)) c.awaiting_pass = false;
+    if (waited > (c.ep.end_reason == EpisodeEnd::kKicked ? cfg_.await_pass : cfg_.await_kick)) c.awaiting_pass = false;
   }
 }
 
@@ -148,8 +143,8 @@ void EpisodeTracker::close(Timestamp now) {
 
 void EpisodeTracker::on_kick(const KickEvent& k) {
   auto matches = [&](const PossessionEpisode& e) {
-    return e.robot == k.kicker && k.time >= e.start - Duration::seconds(kKickMatchSlack) &&
-           k.time <= e.end + Duration::seconds(kKickMatchSlack);
+    return e.robot == k.kicker && k.time >= e.start - Duration::seconds(cfg_.kick_match_slack) &&
+           k.time <= e.end + Duration::seconds(cfg_.kick_match_slack);
   };
   if (open_ && matches(open_->ep)) close(now_);
   for (auto it = closed_.rbegin(); it != closed_.rend(); ++it) {
@@ -167,7 +162,7 @@ void EpisodeTracker::on_kick(const KickEvent& k) {
 void EpisodeTracker::on_pass(const PassEvent& p) {
   for (auto& c : closed_) {
     if (c.ep.end_reason == EpisodeEnd::kKicked && !c.ep.pass && c.ep.robot == p.kick.kicker &&
-        p.kick.time <= c.ep.end + Duration::seconds(kKickMatchSlack) && p.kick.time >= c.ep.start - Duration::seconds(kKickMatchSlack)) {
+        p.kick.time <= c.ep.end + Duration::seconds(cfg_.kick_match_slack) && p.kick.time >= c.ep.start - Duration::seconds(cfg_.kick_match_slack)) {
       c.ep.pass = p;
       c.awaiting_pass = false;
       return;

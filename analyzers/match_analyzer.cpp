@@ -71,13 +71,13 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   }
   was_running_ = true;
   ++result_.running_frames;
-  if (dt > 0 && dt < 1.0) {
+  if (dt > 0 && dt < cfg_.max_frame_gap) {
     result_.running_s += dt;
     if (auto t = possession_.team()) (*t == world::TeamColor::kYellow ? result_.yellow_possession_s : result_.blue_possession_s) += dt;
   }
 
   recent_.push_back(f);
-  while (recent_.size() > 1 && f.time - recent_.front().time > Duration::seconds(cfg_.kick.speed_window + 0.1)) {
+  while (recent_.size() > 1 && f.time - recent_.front().time > Duration::seconds(cfg_.kick.speed_window + cfg_.kick.replay_margin)) {
     recent_.pop_front();
   }
   kicks_.update(f);

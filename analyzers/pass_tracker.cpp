@@ -4,10 +4,10 @@
 #include <cmath>
 #include <utility>
 
+#include "core/world/game_events.h"
+
 namespace skillscope::analyzers {
 namespace {
-
-constexpr int kGoalEventType = 8;  // GameEvent.Type GOAL
 
 std::uint32_t score_of(const world::RefereeState& r, world::TeamColor t) {
   return t == world::TeamColor::kYellow ? r.yellow.score : r.blue.score;
@@ -34,13 +34,14 @@ PassOutcome reception_outcome(const RobotId& who, const RobotId& kicker) {
 }  // namespace
 
 // A teammate ahead of the kick and close to its line is the likely receiver.
-static bool teammate_on_lane(const KickEvent& k, const world::WorldFrame& f, double lane) {
+static bool teammate_on_lane(const KickEvent& k, const world::WorldFrame& f, double lane,
+                             double min_ahead) {
   const Eigen::Vector2d d(std::cos(k.direction), std::sin(k.direction));
   for (const auto& r : f.robots) {
     if (r.team != k.kicker.team || r.id == k.kicker.id) continue;
     const Eigen::Vector2d rel = r.pos - k.position;
     const double along = rel.dot(d);
-    if (along > 0.3 && std::abs(rel.x() * d.y() - rel.y() * d.x()) < lane) return true;
+    if (along > min_ahead && std::abs(rel.x() * d.y() - rel.y() * d.x()) < lane) return true;
   }
   return false;
 }
@@ -63,7 +64,7 @@ void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, c
     a.pass.shot = aims_at_goal(kick.position, kick.direction, 1, field, cfg_.shot_margin) ||
                   aims_at_goal(kick.position, kick.direction, -1, field, cfg_.shot_margin);
   }
-  if (a.pass.shot && teammate_on_lane(kick, frame, cfg_.lane_width)) a.pass.shot = false;
+  if (a.pass.shot && teammate_on_lane(kick, frame, cfg_.lane_width, cfg_.lane_min_ahead)) a.pass.shot = false;
   a.last_time = kick.time;
   a.last_ball = kick.position;
   active_ = a;
@@ -96,9 +97,8 @@ void PassTracker::emit(PassEvent p) {
 void PassTracker::confirm_pending_goal(const world::WorldFrame& f) {
   const auto kicker_team = pending_goal_->kick.kicker.team;
   const auto team = pending_goal_->outcome == PassOutcome::kOwnGoal ? world::opponent(kicker_team) : kicker_team;
-  const int wire_team = team == world::TeamColor::kYellow ? 1 : 2;
   bool confirmed = score_before_ && score_of(f.referee, team) > *score_before_;
-  for (const auto& e : f.referee.new_events) confirmed = confirmed || (e.type == kGoalEventType && e.by_team == wire_team);
+  for (const auto& e : f.referee.new_events) confirmed = confirmed || (world::is_goal(e) && world::event_team(e) == team);
   const bool expired = f.time - pending_goal_->end_time > Duration::seconds(cfg_.goal_event_window);
   if (confirmed || expired) {
     pending_goal_->goal_confirmed = confirmed;
@@ -122,12 +122,12 @@ const world::RobotState* PassTracker::nearest_receiver(const world::WorldFrame& 
   return best;
 }
 
-Eigen::Vector2d PassTracker::trail_velocity(Active& a, const world::WorldFrame& f) {
+Eigen::Vector2d PassTracker::trail_velocity(Active& a, const world::WorldFrame& f) const {
   const Eigen::Vector2d ball = f.ball->pos;
   a.trail.emplace_back(f.time, ball);
-  while (a.trail.size() > 2 && f.time - a.trail[1].first >= Duration::milliseconds(50)) a.trail.pop_front();
+  while (a.trail.size() > 2 && f.time - a.trail[1].first >= Duration::seconds(cfg_.velocity_window)) a.trail.pop_front();
   Eigen::Vector2d vel = f.ball->vel;
-  if (const double span = (f.time - a.trail.front().first).to_seconds(); span >= 0.03) {
+  if (const double span = (f.time - a.trail.front().first).to_seconds(); span >= cfg_.velocity_min_span) {
     vel = (ball - a.trail.front().second) / span;
   }
   return vel;
@@ -139,16 +139,16 @@ bool PassTracker::try_reception(const world::WorldFrame& f, Active& a, const Eig
   const auto rs = f.robot(who.team, who.id);
   const double d = rs ? ((*rs)->pos - ball).norm() : 1e9;
   const Eigen::Vector2d in = a.candidate->incoming;
-  const double turn = in.norm() > 0.2 && vel.norm() > 0.2
+  const double turn = in.norm() > cfg_.turn_min_speed && vel.norm() > cfg_.turn_min_speed
                           ? std::acos(std::clamp(in.dot(vel) / (in.norm() * vel.norm()), -1.0, 1.0))
                           : 0.0;
   const bool changed = vel.norm() < cfg_.receive_slowdown * in.norm() || turn > cfg_.receive_turn ||
                        vel.norm() < cfg_.stop_speed;
-  if (d <= cfg_.receive_radius + 0.05 && changed) {
+  if (d <= cfg_.receive_radius + cfg_.receive_slack && changed) {
     finish(reception_outcome(who, a.pass.kick.kicker), who, f.time, ball);
     return true;
   }
-  if (d > cfg_.receive_radius + 0.05) a.candidate.reset();  // it ran past unchanged
+  if (d > cfg_.receive_radius + cfg_.receive_slack) a.candidate.reset();  // it ran past unchanged
   return false;
 }
 
@@ -199,7 +199,7 @@ void PassTracker::update(const world::WorldFrame& f) {
 
   // The nearest eligible robot within reach is the candidate receiver.
   const world::RobotState* best = nearest_receiver(f, a, since);
-  // Velocity over the last ~50 ms of positions (the fused velocity until there are some).
+  // Velocity over the last velocity_window of positions (the fused velocity until there are some).
   const Eigen::Vector2d vel = trail_velocity(a, f);
   // Nobody receives a ball that has not left the kicker yet (an opponent pressing the
   // kicker is beside the still ball at the contact frame).

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/world/game_events.h"
+
 namespace skillscope::sim {
 
 const char* call_name(RefereeCall::Kind k) {
@@ -64,8 +66,8 @@ std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallS
     if (pc.scorer) {
       (*pc.scorer == world::TeamColor::kBlue ? state_.blue.score : state_.yellow.score) += 1;
       world::GameEventInfo ev;
-      ev.type = 8;  // GOAL
-      ev.by_team = *pc.scorer == world::TeamColor::kYellow ? 1 : 2;
+      ev.type = world::game_event::kGoal;
+      ev.by_team = world::wire_team(*pc.scorer);
       ev.has_location = true;
       ev.x = pc.where.x();
       ev.y = pc.where.y();

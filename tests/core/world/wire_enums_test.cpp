@@ -1,11 +1,12 @@
 // Every wire enum the world translates, against its domain value: the referee's stages
 // and commands (whose domain values are the wire values), the game event types the
-// analyzers act on, and the teams.
+// analyzers act on, and the teams (core/world/game_events.h).
 #include <gtest/gtest.h>
 
 #include <utility>
 #include <vector>
 
+#include "core/world/game_events.h"
 #include "core/world/referee_state.h"
 #include "core/world/world_frame.h"
 #include "ssl_gc_common.pb.h"
@@ -85,6 +86,20 @@ TEST(WireEnums, GameEventTeamsAreYellowOneAndBlueTwo) {
   EXPECT_EQ(static_cast<int>(BLUE), 2);
   EXPECT_EQ(world::team_name(world::TeamColor::kYellow), std::string("yellow"));
   EXPECT_EQ(world::team_name(world::TeamColor::kBlue), std::string("blue"));
+}
+
+TEST(WireEnums, GameEventTeamsTranslateBothWays) {
+  EXPECT_EQ(world::team_from_wire(YELLOW), world::TeamColor::kYellow);
+  EXPECT_EQ(world::team_from_wire(BLUE), world::TeamColor::kBlue);
+  EXPECT_FALSE(world::team_from_wire(UNKNOWN).has_value());
+  for (auto t : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
+    EXPECT_EQ(world::team_from_wire(world::wire_team(t)), t);
+  }
+  world::GameEventInfo goal;
+  goal.type = GameEvent::GOAL;
+  goal.by_team = BLUE;
+  EXPECT_TRUE(world::is_goal(goal));
+  EXPECT_EQ(world::event_team(goal), world::TeamColor::kBlue);
 }
 
 }  // namespace
