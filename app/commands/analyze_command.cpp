@@ -66,6 +66,7 @@ std::variant<Setup, int> load_setup(const Args& a) {
   Setup setup{{}, {cfg->hash, SKILLSCOPE_VERSION}};
   setup.base.config = cfg->analyzers;
   setup.base.skills = cfg->skills;
+  setup.base.world.fusion = cfg->fusion;
   setup.base.frame_decisions = a.frames;
   if (auto s = world::parse_world_source(a.world, setup.base.world); !s) {
     std::cerr << "skillscope analyze: " << s.error().to_string() << "\n";

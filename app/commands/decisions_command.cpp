@@ -26,8 +26,10 @@ struct DecisionsArgs {
 };
 
 // Problems in the log are reported and counted; the stream goes on.
-Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings) {
+Result<world::WorldOptions> world_options(const DecisionsArgs& a, const world::FusionConfig& fusion,
+                                          int& warnings) {
   world::WorldOptions o;
+  o.fusion = fusion;
   o.on_problem = [&warnings](const Error& e) {
     ++warnings;
     std::cerr << "skillscope decisions: " << e.to_string() << "\n";
@@ -38,14 +40,13 @@ Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings)
 
 // Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
 // completed pass: at its receiver).
-Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
-                                                        const analyzers::AnalyzerConfig& analyzer_cfg,
+Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a, const ProjectConfig& cfg,
                                                         int& warnings) {
-  auto o = world_options(a, warnings);
+  auto o = world_options(a, cfg.fusion, warnings);
   if (!o) return o.error();
   auto stream = world::WorldStream::open(a.log, *o);
   if (!stream) return stream.error();
-  analyzers::MatchAnalyzer analyzer{analyzer_cfg};
+  analyzers::MatchAnalyzer analyzer{cfg.analyzers};
   stream->for_each([&](const world::WorldFrame& f) { analyzer.on_frame(f); });
   analyzer.finish();
   std::vector<skills::KickTarget> kicks;
@@ -64,7 +65,7 @@ int run(const DecisionsArgs& a) {
   int warnings = 0;
   std::unique_ptr<skills::TargetProvider> targets;
   if (a.target == "hindsight") {
-    auto kicks = hindsight_kicks(a, loaded->analyzers, warnings);
+    auto kicks = hindsight_kicks(a, *loaded, warnings);
     if (!kicks) {
       std::cerr << "skillscope decisions: " << kicks.error().to_string() << "\n";
       return kExitFailed;
@@ -74,7 +75,7 @@ int run(const DecisionsArgs& a) {
   } else {
     targets = std::make_unique<skills::PlannerTargets>();
   }
-  auto o = world_options(a, warnings);
+  auto o = world_options(a, loaded->fusion, warnings);
   if (!o) {
     std::cerr << "skillscope decisions: " << o.error().to_string() << "\n";
     return kExitUsage;

@@ -2,6 +2,7 @@
 
 #include "analyzers/config_from_proto.h"
 #include "core/skills/config_io.h"
+#include "core/world/fusion_config_io.h"
 
 namespace skillscope::app {
 
@@ -18,10 +19,12 @@ Result<ProjectConfig> load_project_config(const std::string& path) {
   }
   auto sim = sim::sim_settings_from(out.proto.sim(), source);  // validates the sim part
   if (!sim) return sim.error();
+  if (Status st = world::validate_fusion_config(out.proto.fusion(), source); !st) return st.error();
   out.hash = skills::config_hash_hex(out.proto);
   out.skills = skills::SkillsConfig::from_proto(out.proto.skills());
   out.analyzers = analyzers::analyzer_config_from(out.proto.analyzers());
   out.sim = std::move(sim.value());
+  out.fusion = world::fusion_config_from(out.proto.fusion());
   return out;
 }
 

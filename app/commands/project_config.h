@@ -1,5 +1,5 @@
 // The one configuration loader of the commands: reads a .pbtxt file (or takes the
-// defaults), validates every part of it the same way (skills, analyzers, simulator), and
+// defaults), validates every part of it the same way (skills, analyzers, simulator, fusion), and
 // returns the typed configuration of each part with the file's hash.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include "core/common/result.h"
 #include "core/sim/sim_config_io.h"
 #include "core/skills/skills_config.h"
+#include "core/world/fusion_config.h"
 #include "skillscope_config.pb.h"
 
 namespace skillscope::app {
@@ -19,6 +20,7 @@ struct ProjectConfig {
   skills::SkillsConfig skills;
   analyzers::AnalyzerConfig analyzers;
   sim::SimSettings sim;
+  world::FusionConfig fusion;
 };
 
 // `path` empty: the defaults. Errors name the file and the field, as `config --check`.

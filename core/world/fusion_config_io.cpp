@@ -1,0 +1,102 @@
+#include "core/world/fusion_config_io.h"
+
+#include <cmath>
+#include <vector>
+
+namespace skillscope::world {
+namespace {
+struct Check {
+  const char* field;
+  double value, lo, hi;
+};
+}  // namespace
+
+Status validate_fusion_config(const config::FusionConfig& m, const std::string& source) {
+  const std::vector<Check> checks = {
+      {"fusion.cycle_max_span_s", m.cycle_max_span_s(), 0, 1000},
+      {"fusion.time_reset_backwards_s", m.time_reset_backwards_s(), 0, 1000},
+      {"fusion.vision_gap_s", m.vision_gap_s(), 0, 1000},
+      {"fusion.min_confidence", m.min_confidence(), 0, 1},
+      {"fusion.ball_meas_sigma_m", m.ball_meas_sigma_m(), 1e-9, 1000},
+      {"fusion.ball_jerk_sigma", m.ball_jerk_sigma(), 1e-9, 1000},
+      {"fusion.ball_accel_tau_s", m.ball_accel_tau_s(), 1e-9, 1000},
+      {"fusion.ball_accel_sigma", m.ball_accel_sigma(), 1e-9, 1000},
+      {"fusion.ball_max_speed", m.ball_max_speed(), 1e-9, 1000},
+      {"fusion.ball_gate_margin_m", m.ball_gate_margin_m(), 0, 1000},
+      {"fusion.ball_maneuver_nis", m.ball_maneuver_nis(), 0, 1000},
+      {"fusion.ball_maneuver_vel_sigma", m.ball_maneuver_vel_sigma(), 1e-9, 1000},
+      {"fusion.ball_confirm_updates", static_cast<double>(m.ball_confirm_updates()), 1, 1000},
+      {"fusion.ball_candidate_timeout_s", m.ball_candidate_timeout_s(), 0, 1000},
+      {"fusion.ball_lost_timeout_s", m.ball_lost_timeout_s(), 0, 1000},
+      {"fusion.ball_occluded_timeout_s", m.ball_occluded_timeout_s(), 0, 1000},
+      {"fusion.ball_occlusion_margin_m", m.ball_occlusion_margin_m(), 0, 1000},
+      {"fusion.ball_switch_after_s", m.ball_switch_after_s(), 0, 1000},
+      {"fusion.ball_new_track_min_distance_m", m.ball_new_track_min_distance_m(), 0, 1000},
+      {"fusion.ball_max_tracks", static_cast<double>(m.ball_max_tracks()), 1, 1000},
+      {"fusion.ball_moved_distance_m", m.ball_moved_distance_m(), 0, 1000},
+      {"fusion.robot_meas_sigma_m", m.robot_meas_sigma_m(), 1e-9, 1000},
+      {"fusion.robot_heading_sigma", m.robot_heading_sigma(), 1e-9, 1000},
+      {"fusion.robot_accel_sigma", m.robot_accel_sigma(), 1e-9, 1000},
+      {"fusion.robot_angular_accel_sigma", m.robot_angular_accel_sigma(), 1e-9, 1000},
+      {"fusion.robot_max_speed", m.robot_max_speed(), 1e-9, 1000},
+      {"fusion.robot_gate_margin_m", m.robot_gate_margin_m(), 0, 1000},
+      {"fusion.robot_reinit_after_s", m.robot_reinit_after_s(), 0, 1000},
+      {"fusion.robot_initial_speed_sigma", m.robot_initial_speed_sigma(), 1e-9, 1000},
+      {"fusion.robot_initial_omega_sigma", m.robot_initial_omega_sigma(), 1e-9, 1000},
+      {"fusion.robot_confirm_updates", static_cast<double>(m.robot_confirm_updates()), 1, 1000},
+      {"fusion.robot_lost_timeout_s", m.robot_lost_timeout_s(), 0, 1000},
+      {"fusion.max_extrapolation_s", m.max_extrapolation_s(), 0, 1000},
+      {"fusion.robot_radius_m", m.robot_radius_m(), 0, 1000},
+      {"fusion.ball_radius_m", m.ball_radius_m(), 0, 1000},
+  };
+  for (const auto& ch : checks) {
+    if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
+      return Error{source, std::nullopt,
+                   std::string(ch.field) + " = " + std::to_string(ch.value) + " is outside [" +
+                       std::to_string(ch.lo) + ", " + std::to_string(ch.hi) + "]"};
+    }
+  }
+  return Status::Ok();
+}
+
+FusionConfig fusion_config_from(const config::FusionConfig& m) {
+  FusionConfig c;
+  c.cycle_max_span_s = m.cycle_max_span_s();
+  c.time_reset_backwards_s = m.time_reset_backwards_s();
+  c.vision_gap_s = m.vision_gap_s();
+  c.min_confidence = m.min_confidence();
+  c.ball_meas_sigma_m = m.ball_meas_sigma_m();
+  c.ball_jerk_sigma = m.ball_jerk_sigma();
+  c.ball_accel_tau_s = m.ball_accel_tau_s();
+  c.ball_accel_sigma = m.ball_accel_sigma();
+  c.ball_max_speed = m.ball_max_speed();
+  c.ball_gate_margin_m = m.ball_gate_margin_m();
+  c.ball_maneuver_nis = m.ball_maneuver_nis();
+  c.ball_maneuver_vel_sigma = m.ball_maneuver_vel_sigma();
+  c.ball_confirm_updates = m.ball_confirm_updates();
+  c.ball_candidate_timeout_s = m.ball_candidate_timeout_s();
+  c.ball_lost_timeout_s = m.ball_lost_timeout_s();
+  c.ball_occluded_timeout_s = m.ball_occluded_timeout_s();
+  c.ball_occlusion_margin_m = m.ball_occlusion_margin_m();
+  c.ball_switch_after_s = m.ball_switch_after_s();
+  c.ball_new_track_min_distance_m = m.ball_new_track_min_distance_m();
+  c.ball_max_tracks = m.ball_max_tracks();
+  c.ball_moved_distance_m = m.ball_moved_distance_m();
+  c.robot_meas_sigma_m = m.robot_meas_sigma_m();
+  c.robot_heading_sigma = m.robot_heading_sigma();
+  c.robot_accel_sigma = m.robot_accel_sigma();
+  c.robot_angular_accel_sigma = m.robot_angular_accel_sigma();
+  c.robot_max_speed = m.robot_max_speed();
+  c.robot_gate_margin_m = m.robot_gate_margin_m();
+  c.robot_reinit_after_s = m.robot_reinit_after_s();
+  c.robot_initial_speed_sigma = m.robot_initial_speed_sigma();
+  c.robot_initial_omega_sigma = m.robot_initial_omega_sigma();
+  c.robot_confirm_updates = m.robot_confirm_updates();
+  c.robot_lost_timeout_s = m.robot_lost_timeout_s();
+  c.max_extrapolation_s = m.max_extrapolation_s();
+  c.robot_radius_m = m.robot_radius_m();
+  c.ball_radius_m = m.ball_radius_m();
+  return c;
+}
+
+}  // namespace skillscope::world
