@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/world/field_sides.h"
+
 namespace skillscope::skills {
 namespace {
 
@@ -159,17 +161,9 @@ PassEvaluation evaluate_shot(const world::WorldFrame& frame, world::TeamColor te
 
 int attacked_goal_side(const world::WorldFrame& frame, world::TeamColor team) {
   if (frame.referee.blue_on_positive_half) {
-    const bool blue_defends_positive = *frame.referee.blue_on_positive_half;
-    const bool defends_positive = (team == world::TeamColor::kBlue) == blue_defends_positive;
-    return defends_positive ? -1 : 1;
+    return -world::defended_side_given(*frame.referee.blue_on_positive_half, team);
   }
-  if (frame.referee.known) {
-    const std::uint32_t keeper = team == world::TeamColor::kBlue ? frame.referee.blue.goalkeeper
-                                                                 : frame.referee.yellow.goalkeeper;
-    for (const auto& r : frame.robots) {
-      if (r.team == team && r.id == keeper) return r.pos.x() > 0 ? -1 : 1;
-    }
-  }
+  if (auto keeper = world::defended_side_by_keeper(frame, team)) return -*keeper;
   double sum = 0;
   int n = 0;
   for (const auto& r : frame.robots) {

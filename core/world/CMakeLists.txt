@@ -2,6 +2,7 @@
 skillscope_library(world
   ball_tracker.cpp
   field_geometry.cpp
+  field_sides.cpp
   fusion_config_io.cpp
   kalman_filters.cpp
   proto_translation.cpp

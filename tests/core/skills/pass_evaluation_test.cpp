@@ -156,3 +156,18 @@ TEST(InterceptionTime, SidewaysVelocityMustBeUndone) {
 
 }  // namespace
 }  // namespace skillscope::skills
+
+namespace skillscope::skills {
+namespace {
+
+// The keeper rule is the one of analyzers::FieldSides (core/world/field_sides.h): a keeper
+// near the centre line says nothing, and the team's mean x decides.
+TEST(AttackedGoal, KeeperNearTheCentreLineIsNoEvidence) {
+  auto f = testing::FrameBuilder().blue(0, {1.0, 0}).blue(1, {-2, 0}).blue(2, {-3, 0}).build();
+  f.referee.blue_on_positive_half.reset();
+  f.referee.blue.goalkeeper = 0;
+  EXPECT_EQ(attacked_goal_side(f, TeamColor::kBlue), 1);  // the team stands at negative x
+}
+
+}  // namespace
+}  // namespace skillscope::skills
