@@ -1,12 +1,12 @@
 // A-not-D (section 3.2, Fig. 4).
 #include <cmath>
-#include <numbers>
 
+#include "core/common/angles.h"
 #include "core/skills/skills.h"
 
 namespace skillscope::skills {
 namespace {
-constexpr double kArcStep = std::numbers::pi / 6;  // one waypoint per 30 deg of arc
+constexpr double kArcStep = kPi / 6;  // one waypoint per 30 deg of arc
 }
 
 SkillCommand align_non_dribbling(const world::WorldFrame& frame, const world::RobotState& rho,

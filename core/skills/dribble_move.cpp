@@ -1,7 +1,7 @@
 // D_M, Algorithm 2 (section 3.4).
 #include <cmath>
-#include <numbers>
 
+#include "core/common/angles.h"
 #include "core/skills/rrt.h"
 #include "core/skills/skills.h"
 
@@ -16,7 +16,7 @@ bool turning_threat(const world::WorldFrame& frame, const world::RobotState& rho
     if (off.norm() > cfg.turning_threat_distance) continue;
     const double bearing = wrap_angle(angle_of(off) - rho.heading);
     // On the side the ball sweeps toward: left for a CCW turn, right for a CW turn.
-    if (direction * bearing > 0 && direction * bearing < std::numbers::pi) return true;
+    if (direction * bearing > 0 && direction * bearing < kPi) return true;
   }
   return false;
 }

@@ -1,12 +1,12 @@
 // D_R (section 3.3, eq. (3)-(5)).
 #include <cmath>
-#include <numbers>
 
+#include "core/common/angles.h"
 #include "core/skills/skills.h"
 
 namespace skillscope::skills {
 namespace {
-constexpr double kArcStep = std::numbers::pi / 12;  // one waypoint per 15 deg of arc
+constexpr double kArcStep = kPi / 12;  // one waypoint per 15 deg of arc
 
 SkillCommand circle_forward(const world::WorldFrame& frame, const world::RobotState& rho,
                             const Vec2& target, const SkillsConfig& cfg) {
@@ -42,7 +42,7 @@ SkillCommand circle_forward(const world::WorldFrame& frame, const world::RobotSt
   c.velocity = unit_vector(motion) * s;
   c.angular_velocity = dir * omega;
   // Waypoints round the circle (centre to the turning side of the motion) until facing pt.
-  const Vec2 centre = rho.pos + unit_vector(motion + dir * std::numbers::pi / 2) * R;
+  const Vec2 centre = rho.pos + unit_vector(motion + dir * kPi / 2) * R;
   const int steps = static_cast<int>(std::ceil(std::abs(error) / kArcStep));
   const double from = angle_of(rho.pos - centre);
   for (int i = 1; i <= steps; ++i) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/common/angles.h"
 #include "tests/support/log_builder.h"
 #include "tests/support/messages.h"
 #include "tests/support/run_command.h"
@@ -35,7 +36,7 @@ std::string dribble_log(const TempDir& dir) {
     const double ox = 1200 - 450 * t, oy = 250 * std::cos(t);
     auto frame = testing::make_detection_frame(
         0, i, t, {{bx, by}}, {{0, x, 0, heading}, {1, 1500, 1800, 0}},
-        {{0, -4300, 0, 0}, {1, ox, oy, M_PI}});
+        {{0, -4300, 0, 0}, {1, ox, oy, kPi}});
     b.record(kT0 + 2'000'000 + static_cast<std::int64_t>(t * 1e9), log::MessageType::kVision2014,
              testing::make_vision(frame));
   }
@@ -57,7 +58,7 @@ std::string pass_log(const TempDir& dir) {
       bx += v / 60.0;
       v = std::max(1000.0, v - 500.0 / 60.0);
     }
-    auto frame = testing::make_detection_frame(0, i, t, {{bx, by}}, {{0, -500, 0, 0}, {1, 2500, 0, M_PI}},
+    auto frame = testing::make_detection_frame(0, i, t, {{bx, by}}, {{0, -500, 0, 0}, {1, 2500, 0, kPi}},
                                                {{0, -4300, 0, 0}, {1, 0, 1500, 0}});
     b.record(kT0 + 2'000'000 + static_cast<std::int64_t>(t * 1e9), log::MessageType::kVision2014,
              testing::make_vision(frame));

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/skills/rng.h"
 #include "core/skills/skills_config.h"
 #include "tests/support/frame_builder.h"
@@ -14,7 +15,7 @@ namespace skillscope::skills::testing {
 inline world::WorldFrame random_match_frame(std::uint64_t seed, const SkillsConfig& cfg,
                                             std::uint64_t index = 1) {
   Rng rng(seed);
-  const double heading = rng.uniform(-M_PI, M_PI);
+  const double heading = rng.uniform(-kPi, kPi);
   const Vec2 carrier(rng.uniform(-3.8, 3.8), rng.uniform(-2.6, 2.6));
   const Vec2 ball = carrier + Vec2(std::cos(heading), std::sin(heading)) * cfg.dribble_radius();
   FrameBuilder fb(ball, index);
@@ -25,20 +26,20 @@ inline world::WorldFrame random_match_frame(std::uint64_t seed, const SkillsConf
       if ((p - carrier).norm() > 0.4) return p;
     }
   };
-  for (std::uint32_t id = 1; id < 6; ++id) fb.yellow(id, free_spot(-4.2, 4.2), rng.uniform(-M_PI, M_PI));
-  fb.blue(0, {4.35, rng.uniform(-0.3, 0.3)}, M_PI);  // keeper
+  for (std::uint32_t id = 1; id < 6; ++id) fb.yellow(id, free_spot(-4.2, 4.2), rng.uniform(-kPi, kPi));
+  fb.blue(0, {4.35, rng.uniform(-0.3, 0.3)}, kPi);  // keeper
   const std::uint32_t pressing = 1 + rng.below(3);
   for (std::uint32_t id = 1; id < 6; ++id) {
     Vec2 p;
     if (id <= pressing) {
-      const double a = rng.uniform(-M_PI, M_PI), d = rng.uniform(0.15, 1.2);
+      const double a = rng.uniform(-kPi, kPi), d = rng.uniform(0.15, 1.2);
       p = ball + Vec2(std::cos(a), std::sin(a)) * d;
       if ((p - carrier).norm() < 0.19) p = carrier + (p - carrier).normalized() * 0.19;
     } else {
       p = free_spot(-4.2, 4.2);
     }
     const Vec2 v(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5));
-    fb.robot(world::TeamColor::kBlue, id, p, rng.uniform(-M_PI, M_PI), v);
+    fb.robot(world::TeamColor::kBlue, id, p, rng.uniform(-kPi, kPi), v);
   }
   return fb.build();
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "tests/support/messages.h"
 
 namespace skillscope::testing {
@@ -12,7 +13,7 @@ double Rng::gaussian() {
   // Box-Muller; 1 - u keeps the logarithm's argument in (0, 1].
   const double u1 = 1.0 - uniform();
   const double u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
 double TwoPhaseKick::switch_time() const { return (1 - k_switch) * v0.norm() / acc_slide; }
@@ -52,8 +53,8 @@ RobotTruth circle_robot(world::TeamColor team, std::uint32_t id, const Eigen::Ve
   const double a = phase + angular_speed * t;
   r.pos = center + radius * Eigen::Vector2d(std::cos(a), std::sin(a));
   r.vel = radius * angular_speed * Eigen::Vector2d(-std::sin(a), std::cos(a));
-  const double h = a + (angular_speed >= 0 ? M_PI / 2 : -M_PI / 2) + heading_offset;
-  r.heading = std::remainder(h, 2 * M_PI);
+  const double h = a + (angular_speed >= 0 ? kPi / 2 : -kPi / 2) + heading_offset;
+  r.heading = std::remainder(h, 2 * kPi);
   r.omega = angular_speed;
   return r;
 }
@@ -97,7 +98,7 @@ void generate_vision(const SyntheticScene& scene, const VisionSimOptions& o,
       f.set_t_capture(t);
       f.set_t_sent(t + 0.003);
       f.set_camera_id(static_cast<std::uint32_t>(k));
-      const double ba = M_PI / 4 + k * M_PI / 2;
+      const double ba = kPi / 4 + k * kPi / 2;
       const Eigen::Vector2d bias = o.camera_bias * Eigen::Vector2d(std::cos(ba), std::sin(ba));
       auto add_ball = [&](const Eigen::Vector2d& p) {
         auto* b = f.add_balls();
@@ -129,7 +130,7 @@ void generate_vision(const SyntheticScene& scene, const VisionSimOptions& o,
         d->set_robot_id(r.id);
         d->set_x(static_cast<float>((r.pos.x() + bias.x() + o.noise_sigma * rng.gaussian()) * 1000));
         d->set_y(static_cast<float>((r.pos.y() + bias.y() + o.noise_sigma * rng.gaussian()) * 1000));
-        d->set_orientation(static_cast<float>(std::remainder(r.heading + o.heading_sigma * rng.gaussian(), 2 * M_PI)));
+        d->set_orientation(static_cast<float>(std::remainder(r.heading + o.heading_sigma * rng.gaussian(), 2 * kPi)));
         d->set_pixel_x(0);
         d->set_pixel_y(0);
         d->set_height(150);

@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "core/common/angles.h"
 #include "analyzers/report/decision_format.h"
 #include "core/skills/decision_run.h"
 #include "tests/support/random_frames.h"
@@ -23,9 +24,9 @@ std::vector<world::WorldFrame> scripted_attack() {
   scene.add(TeamColor::kYellow, 0, {-2.0, 0.0}, 0.0);
   scene.add(TeamColor::kYellow, 1, {1.0, 1.5}, 0.0);
   scene.add(TeamColor::kYellow, 2, {1.5, -1.8}, 0.0);
-  scene.add(TeamColor::kBlue, 0, {4.3, 0.0}, M_PI);
-  scene.add(TeamColor::kBlue, 1, {1.0, 0.2}, M_PI);
-  scene.add(TeamColor::kBlue, 2, {0.0, -1.0}, M_PI);
+  scene.add(TeamColor::kBlue, 0, {4.3, 0.0}, kPi);
+  scene.add(TeamColor::kBlue, 1, {1.0, 0.2}, kPi);
+  scene.add(TeamColor::kBlue, 2, {0.0, -1.0}, kPi);
   scene.attach(TeamColor::kYellow, 0);
   std::vector<world::WorldFrame> frames;
   scene.run(6.0, frames, [](skillscope::testing::ScriptedScene& s, double t) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/skills/config_io.h"
 #include "core/skills/skills_config.h"
 
@@ -12,7 +13,7 @@ TEST(SkillsConfigFile, EmptyTextGivesThePaperDefaults) {
   auto cfg = parse_config_text("", "empty.pbtxt");
   ASSERT_TRUE(cfg.ok()) << cfg.error().to_string();
   const SkillsConfig c = SkillsConfig::from_proto(cfg->skills());
-  EXPECT_NEAR(c.alpha, 40.0 * M_PI / 180.0, 1e-12);  // the paper's alpha = 40 deg
+  EXPECT_NEAR(c.alpha, 40.0 * kPi / 180.0, 1e-12);  // the paper's alpha = 40 deg
   EXPECT_DOUBLE_EQ(c.delta, 0.1);
   EXPECT_DOUBLE_EQ(c.robot_radius, 0.09);
   EXPECT_DOUBLE_EQ(c.ball_radius, 0.0215);
@@ -26,7 +27,7 @@ TEST(SkillsConfigFile, GivenValuesOverrideDefaults) {
   const SkillsConfig c = SkillsConfig::from_proto(cfg->skills());
   EXPECT_DOUBLE_EQ(c.delta, 0.25);
   EXPECT_DOUBLE_EQ(c.m_exit, 0.4);
-  EXPECT_NEAR(c.alpha, M_PI / 6, 1e-12);
+  EXPECT_NEAR(c.alpha, kPi / 6, 1e-12);
   EXPECT_DOUBLE_EQ(c.m_enter, 0.5);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/common/angles.h"
 #include "core/skills/rrt.h"
 #include "core/skills/skills.h"
 #include "tests/support/frame_builder.h"
@@ -78,7 +79,7 @@ TEST(DribbleMove, AnInPlaceTurnGoesOnInsideAlphaUntilTheHeadingReachesP1) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   auto [f, rho] = carrier_facing(0);
   Rng rng(1);
-  const Vec2 target(2.5, 2.5 * std::tan(30 * std::numbers::pi / 180));  // 30 deg left: inside alpha
+  const Vec2 target(2.5, 2.5 * std::tan(30 * kPi / 180));  // 30 deg left: inside alpha
   SkillState fresh;
   EXPECT_FALSE(dribble_move(f, rho, target, cfg, fresh, rng).angular_velocity);  // steps to P1
   SkillState turning;
@@ -157,7 +158,7 @@ TEST(DribbleMove, LostBallMeansAPathToTheBall) {
     EXPECT_TRUE(pr.segment_free(from, p));
     from = p;
   }
-  EXPECT_NEAR(c.target_angle, M_PI, 1e-9);  // faces the ball
+  EXPECT_NEAR(c.target_angle, kPi, 1e-9);  // faces the ball
   EXPECT_TRUE(c.dribbler);
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/skills/sda.h"
 #include "tests/support/frame_builder.h"
 
@@ -59,7 +60,7 @@ TEST(Decide, FacingAwayWithACloseOpponentIsDribbleRotate) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   // rho faces -y, the pass goes to +x, an opponent stands 0.35 m behind the ball.
   const auto f = FrameBuilder({0, 0})
-                     .yellow(0, {0, 0.095}, -M_PI / 2)
+                     .yellow(0, {0, 0.095}, -kPi / 2)
                      .yellow(1, {2.5, 0})
                      .blue(3, {-0.2, -0.3})
                      .build();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/skills/skills.h"
 #include "tests/support/frame_builder.h"
 
@@ -13,7 +14,7 @@ using testing::FrameBuilder;
 using testing::robot_of;
 using world::TeamColor;
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 TEST(DribbleHeadingOffset, MatchesEquation5) {
   // R = 0.095 m, omega = 4 rad/s, mu = 0.5: phi = atan(16 * 0.095 / 4.905) = 17.2 deg.
@@ -36,7 +37,7 @@ TEST(Kick, FacesTheTargetFromBehindTheBallAndKicksAtPassSpeed) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto f = FrameBuilder({0, 0}).yellow(0, {-0.095, 0}).build();
   const auto c = kick(f, f.robots[0], {0, 3}, cfg);
-  EXPECT_NEAR(c.target_angle, M_PI / 2, 1e-12);
+  EXPECT_NEAR(c.target_angle, kPi / 2, 1e-12);
   EXPECT_NEAR((c.target_location - Vec2(0, -cfg.dribble_radius())).norm(), 0, 1e-12);
   ASSERT_TRUE(c.kick_speed);
   EXPECT_GT(*c.kick_speed, cfg.receive_speed);
@@ -68,7 +69,7 @@ TEST(AlignNonDribbling, GoesBehindTheBallAtRobotRadiusWithDribblerOff) {
 TEST(AlignNonDribbling, DrivesAroundTheBallWithoutTouchingIt) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   // Robot in front of the ball (between it and the target): it must go round.
-  const auto f = FrameBuilder({0, 0}).yellow(0, {0.3, 0.0}, M_PI).build();
+  const auto f = FrameBuilder({0, 0}).yellow(0, {0.3, 0.0}, kPi).build();
   const auto c = align_non_dribbling(f, f.robots[0], {3, 0}, cfg);
   ASSERT_GE(c.path.size(), 3u);
   Vec2 from = f.robots[0].pos;
@@ -84,14 +85,14 @@ TEST(DribbleRotate, ApproachesTheClosestPointFacingTheBallWhenNotHeld) {
   const auto f = FrameBuilder({1, 0}).yellow(0, {1, -0.5}, 0).build();
   const auto c = dribble_rotate(f, f.robots[0], {3, 3}, cfg);
   EXPECT_NEAR((c.target_location - Vec2(1, -cfg.robot_radius)).norm(), 0, 1e-12);
-  EXPECT_NEAR(c.target_angle, M_PI / 2, 1e-12);
+  EXPECT_NEAR(c.target_angle, kPi / 2, 1e-12);
   EXPECT_TRUE(c.dribbler);
   EXPECT_FALSE(c.velocity);
 }
 
 TEST(DribbleRotate, RotatesAboutTheBallKeepingSEqualsOmegaR) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  const double heading = -M_PI / 2;
+  const double heading = -kPi / 2;
   const Vec2 ball(0.5, 0.5);
   const auto f = FrameBuilder(ball).yellow(0, carrier_pos(ball, heading, cfg), heading).build();
   const auto c = dribble_rotate(f, f.robots[0], {3, 0.5}, cfg);  // target at +x: turn CCW
@@ -117,7 +118,7 @@ SkillsConfig forward_circle() {
 
 TEST(DribbleRotate, WithARotateSpeedDrivesForwardRoundACircleKeepingSEqualsOmegaR) {
   const SkillsConfig cfg = forward_circle();
-  const double heading = -M_PI / 2;
+  const double heading = -kPi / 2;
   const Vec2 ball(0.5, 0.5);
   const auto f = FrameBuilder(ball).yellow(0, carrier_pos(ball, heading, cfg), heading).build();
   const auto c = dribble_rotate(f, f.robots[0], {3, 0.5}, cfg);  // target at +x: turn CCW
@@ -150,7 +151,7 @@ TEST(DribbleRotate, WithARotateSpeedSlowsItsTurnIntoTheFinalHeading) {
 
 TEST(DribbleRotate, TurnsClockwiseWhenTheTargetIsToTheRight) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  const double heading = M_PI / 2;
+  const double heading = kPi / 2;
   const Vec2 ball(0, 0);
   const auto f = FrameBuilder(ball).yellow(0, carrier_pos(ball, heading, cfg), heading).build();
   const auto c = dribble_rotate(f, f.robots[0], {3, 0}, cfg);

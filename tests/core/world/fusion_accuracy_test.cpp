@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/angles.h"
 #include "core/world/kalman_filters.h"
 #include "tests/core/world/world_test_util.h"
 #include "tests/support/temp_dir.h"
@@ -138,14 +139,14 @@ TEST(FusionAccuracy, RobotsOnCurvesKeepPositionHeadingAndVelocity) {
       head2 += std::pow(wrap_angle((*r)->heading - truth.heading), 2);
       vel_max = std::max(vel_max, ((*r)->vel - truth.vel).norm());
       omega_max = std::max(omega_max, std::abs((*r)->omega - truth.omega));
-      EXPECT_GT((*r)->heading, -M_PI);
-      EXPECT_LE((*r)->heading, M_PI);
+      EXPECT_GT((*r)->heading, -kPi);
+      EXPECT_LE((*r)->heading, kPi);
       ++n;
     }
   }
   const double pos_rms = std::sqrt(pos2 / n), head_rms = std::sqrt(head2 / n);
   std::printf("robots on curves: position RMS %.2f mm, heading RMS %.2f deg, max velocity error %.3f m/s, "
-              "max omega error %.2f rad/s\n", pos_rms * 1000, head_rms * 180 / M_PI, vel_max, omega_max);
+              "max omega error %.2f rad/s\n", pos_rms * 1000, head_rms * 180 / kPi, vel_max, omega_max);
   EXPECT_LE(pos_rms, kSigma);
   EXPECT_LE(head_rms, 0.02);  // noise is 0.035 rad
   EXPECT_LE(vel_max, 0.3);

@@ -1,4 +1,5 @@
 // The small Kalman filters on noise-free inputs: wrap-around, convergence, deceleration.
+#include "core/common/angles.h"
 #include "core/world/kalman_filters.h"
 
 #include <gtest/gtest.h>
@@ -9,11 +10,11 @@ namespace skillscope::world {
 namespace {
 
 TEST(WrapAngle, MapsIntoHalfOpenInterval) {
-  EXPECT_DOUBLE_EQ(wrap_angle(M_PI), M_PI);
-  EXPECT_DOUBLE_EQ(wrap_angle(-M_PI), M_PI);
-  EXPECT_NEAR(wrap_angle(3 * M_PI / 2), -M_PI / 2, 1e-12);
-  EXPECT_NEAR(wrap_angle(-7.0), -7.0 + 2 * M_PI, 1e-12);
-  EXPECT_NEAR(wrap_angle(1000.0), std::remainder(1000.0, 2 * M_PI), 1e-9);
+  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
+  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);
+  EXPECT_NEAR(wrap_angle(3 * kPi / 2), -kPi / 2, 1e-12);
+  EXPECT_NEAR(wrap_angle(-7.0), -7.0 + 2 * kPi, 1e-12);
+  EXPECT_NEAR(wrap_angle(1000.0), std::remainder(1000.0, 2 * kPi), 1e-9);
 }
 
 TEST(AngleFilter, TurnsThroughPiTheShortWay) {
@@ -24,8 +25,8 @@ TEST(AngleFilter, TurnsThroughPiTheShortWay) {
     const double t = i / 60.0;
     f.predict(t, 20);
     f.update(wrap_angle(3.0 + 2.0 * t), 0.01);
-    EXPECT_GT(f.angle(), -M_PI);
-    EXPECT_LE(f.angle(), M_PI);
+    EXPECT_GT(f.angle(), -kPi);
+    EXPECT_LE(f.angle(), kPi);
   }
   EXPECT_NEAR(wrap_angle(f.angle() - (3.0 + 2.0)), 0.0, 1e-3);
   EXPECT_NEAR(f.omega(), 2.0, 0.05);

@@ -1,4 +1,5 @@
 // The protobuf-to-domain layer: units, optional fields, geometry variants.
+#include "core/common/angles.h"
 #include "core/world/proto_translation.h"
 
 #include <gtest/gtest.h>
@@ -205,7 +206,7 @@ TEST(ProtoTranslation, TrackedFrameIsAlreadyInMetres) {
   ASSERT_EQ(s.robots.size(), 2u);
   EXPECT_EQ(s.robots[0].team, TeamColor::kYellow);  // sorted by (team, id)
   EXPECT_NEAR(s.robots[0].pos.x(), 0.5, 1e-6);
-  EXPECT_NEAR(s.robots[0].heading, 4.0 - 2 * M_PI, 1e-6);
+  EXPECT_NEAR(s.robots[0].heading, 4.0 - 2 * kPi, 1e-6);
 }
 
 }  // namespace
