@@ -4,14 +4,11 @@
 #include <vector>
 
 #include "core/common/angles.h"
+#include "core/common/range_check.h"
 
 namespace skillscope::analyzers {
 namespace {
-
-struct Check {
-  const char* field;
-  double value, lo, hi;
-};
+using Check = RangeCheck;  // core/common/range_check.h
 }  // namespace
 
 Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::string& source) {
@@ -73,14 +70,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.await_pass", o.await_pass(), 0, 600},
       {"analyzers.max_frame_gap", c.max_frame_gap(), 0, 60},
   };
-  for (const auto& ch : checks) {
-    if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
-      return Error{source, std::nullopt,
-                   std::string(ch.field) + " = " + std::to_string(ch.value) + " is outside [" +
-                       std::to_string(ch.lo) + ", " + std::to_string(ch.hi) + "]"};
-    }
-  }
-  return Status::Ok();
+  return check_ranges(checks, source);
 }
 
 AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {

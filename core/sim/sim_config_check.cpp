@@ -5,17 +5,13 @@
 #include <vector>
 
 #include "core/common/angles.h"
+#include "core/common/range_check.h"
 #include "core/sim/sim_config_io.h"
 
 namespace skillscope::sim {
 namespace {
 
-// lo <= value <= hi, or lo < value when lo_open.
-struct Check {
-  std::string field;
-  double value, lo, hi;
-  bool lo_open = false;
-};
+using Check = RangeCheck;  // core/common/range_check.h
 
 
 void add_approach_checks(const std::string& p, const config::ApproachConfig& a,
@@ -163,16 +159,7 @@ Status validate_sim_config(const config::SimConfig& c, const std::string& source
   };
   add_approach_checks("sim.taker.approach.", t.approach(), checks);
   add_approach_checks("sim.kick_policy.approach.", kp.approach(), checks);
-  for (const auto& ch : checks) {
-    const bool ok = std::isfinite(ch.value) && (ch.lo_open ? ch.value > ch.lo : ch.value >= ch.lo) &&
-                    ch.value <= ch.hi;
-    if (ok) continue;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s = %g is out of range: expected %s%g, %g]", ch.field.c_str(), ch.value,
-                  ch.lo_open ? "(" : "[", ch.lo, ch.hi);
-    return Error{source, std::nullopt, buf};
-  }
-  return Status::Ok();
+  return check_ranges(checks, source);
 }
 
 }  // namespace skillscope::sim

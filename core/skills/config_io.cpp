@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/range_check.h"
+
 namespace skillscope::skills {
 namespace {
 
@@ -62,12 +64,7 @@ class RangeChecker {
   // lo <= v <= hi (or lo < v when lo_open).
   void check(const char* field, double v, double lo, double hi, bool lo_open = false) {
     if (!error_.empty()) return;
-    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
-    if (ok) return;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s = %g is out of range: expected %s%g, %g]", field, v,
-                  lo_open ? "(" : "[", lo, hi);
-    error_ = buf;
+    if (auto message = range_error({field, v, lo, hi, lo_open})) error_ = *message;
   }
   void require(bool ok, const std::string& message) {
     if (error_.empty() && !ok) error_ = message;

@@ -1,14 +1,12 @@
 #include "core/world/fusion_config_io.h"
 
-#include <cmath>
 #include <vector>
+
+#include "core/common/range_check.h"
 
 namespace skillscope::world {
 namespace {
-struct Check {
-  const char* field;
-  double value, lo, hi;
-};
+using Check = RangeCheck;  // core/common/range_check.h
 }  // namespace
 
 Status validate_fusion_config(const config::FusionConfig& m, const std::string& source) {
@@ -49,14 +47,7 @@ Status validate_fusion_config(const config::FusionConfig& m, const std::string& 
       {"fusion.robot_radius_m", m.robot_radius_m(), 0, 1000},
       {"fusion.ball_radius_m", m.ball_radius_m(), 0, 1000},
   };
-  for (const auto& ch : checks) {
-    if (!std::isfinite(ch.value) || ch.value < ch.lo || ch.value > ch.hi) {
-      return Error{source, std::nullopt,
-                   std::string(ch.field) + " = " + std::to_string(ch.value) + " is outside [" +
-                       std::to_string(ch.lo) + ", " + std::to_string(ch.hi) + "]"};
-    }
-  }
-  return Status::Ok();
+  return check_ranges(checks, source);
 }
 
 FusionConfig fusion_config_from(const config::FusionConfig& m) {
