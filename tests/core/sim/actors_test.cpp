@@ -7,7 +7,7 @@
 #include "core/sim/kick_policy.h"
 #include "core/sim/taker_actor.h"
 #include "core/sim/teammate_actor.h"
-#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/sim_test_util.h"
 
 namespace skillscope::sim {
 namespace {

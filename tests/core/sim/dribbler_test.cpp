@@ -3,7 +3,7 @@
 
 #include "core/sim/ball_dynamics.h"
 #include "core/sim/motion_controller.h"
-#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/sim_test_util.h"
 
 namespace skillscope::sim {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "core/sim/episode_runner.h"
 #include "core/sim/kick_policy.h"
-#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/sim_test_util.h"
 
 namespace skillscope::sim {
 namespace {

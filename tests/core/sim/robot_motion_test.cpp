@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/sim/motion_controller.h"
-#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/sim_test_util.h"
 
 namespace skillscope::sim {
 namespace {

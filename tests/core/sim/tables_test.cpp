@@ -6,7 +6,7 @@
 
 #include "core/sim/skill_actor.h"
 #include "core/skills/skills_config.h"
-#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/sim_test_util.h"
 
 namespace skillscope::sim {
 namespace {
@@ -51,8 +51,8 @@ struct PassScene {
   SimWorld world;
   explicit PassScene(const Eigen::Vector2d& taker) {
     world.add_robot(kRho, {0, 0}, 0);
-    world.add_robot(kRho2, {2, 0}, testing::kPi);
-    world.add_robot(kTaker, taker, testing::kPi);
+    world.add_robot(kRho2, {2, 0}, kPi);
+    world.add_robot(kTaker, taker, kPi);
     world.place_ball({testing::contact(world.params()), 0});
   }
   RobotCommand act(SkillActor& a, const Eigen::Vector2d& rho_vel = Eigen::Vector2d::Zero()) {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/sim/taker_actor.h"
-#include "tests/core/sim/sim_test_util.h"
+#include "tests/support/sim_test_util.h"
 
 namespace skillscope::sim {
 namespace {

@@ -8,7 +8,6 @@ skillscope_test_executable(world_tests skillscope::world
   world_stream_test.cpp
   wire_enums_test.cpp
   fusion_config_io_test.cpp
-  world_test_util.cpp
   grsim_recording_test.cpp)
 target_compile_definitions(world_tests PRIVATE SKILLSCOPE_SHARED_DATA_DIR="${SKILLSCOPE_SHARED_DATA_DIR}")
 target_link_libraries(world_tests PRIVATE ZLIB::ZLIB)

@@ -6,7 +6,7 @@
 
 #include "core/common/angles.h"
 #include "core/world/kalman_filters.h"
-#include "tests/core/world/world_test_util.h"
+#include "tests/support/world_test_util.h"
 #include "tests/support/temp_dir.h"
 
 namespace skillscope::world {

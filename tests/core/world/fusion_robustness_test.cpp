@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "tests/core/world/world_test_util.h"
+#include "tests/support/world_test_util.h"
 #include "tests/support/messages.h"
 #include "tests/support/temp_dir.h"
 

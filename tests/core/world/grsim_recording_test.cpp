@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/core/world/world_test_util.h"
+#include "tests/support/world_test_util.h"
 
 namespace skillscope::world {
 namespace {

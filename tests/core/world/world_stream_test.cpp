@@ -5,7 +5,7 @@
 
 #include <cstring>
 
-#include "tests/core/world/world_test_util.h"
+#include "tests/support/world_test_util.h"
 #include "tests/support/messages.h"
 #include "tests/support/temp_dir.h"
 

@@ -1,4 +1,4 @@
-#include "tests/core/world/world_test_util.h"
+#include "tests/support/world_test_util.h"
 
 #include <gtest/gtest.h>
 

@@ -3,13 +3,13 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/sim/sim_world.h"
 
 namespace skillscope::sim::testing {
 
 inline constexpr RobotId kBlue0{world::TeamColor::kBlue, 0};
 inline constexpr RobotId kYellow0{world::TeamColor::kYellow, 0};
-inline constexpr double kPi = 3.14159265358979323846;
 
 // Runs the world for `seconds` of simulated time.
 inline void run_for(SimWorld& w, double seconds) {
