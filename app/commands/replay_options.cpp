@@ -11,6 +11,7 @@ Result<replay::ReplayOptions> replay_options(const std::string& config_path, con
   o.analyzers = cfg->analyzers;
   o.skills = cfg->skills;
   o.config_hash = cfg->hash;
+  o.world.fusion = cfg->fusion;  // as analyze and decisions fuse
   if (auto s = world::parse_world_source(world, o.world); !s) return s.error();
   return o;
 }
