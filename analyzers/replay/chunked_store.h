@@ -16,7 +16,10 @@ template <typename T, std::size_t kChunk>
 class ChunkedStore {
  public:
   void push_back(const T& v) {
-    if (size_ == chunks_.size() * kChunk) add_chunk();
+    if (size_ == chunks_.size() * kChunk) {
+      if (!spare_) spare_ = new_chunk();
+      chunks_.push_back(std::move(spare_));
+    }
     chunks_[size_ / kChunk].get()[size_ % kChunk] = v;
     ++size_;
   }
@@ -25,7 +28,12 @@ class ChunkedStore {
   const T& back() const { return (*this)[size_ - 1]; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  std::size_t bytes() const { return chunks_.size() * kChunk * sizeof(T); }
+  std::size_t bytes() const { return (chunks_.size() + (spare_ ? 1 : 0)) * kChunk * sizeof(T); }
+  // Allocates the next chunk ahead, so that a writer can do it outside the lock its readers
+  // take: push_back then only moves a pointer. For the one writer, between its pushes.
+  void prepare(std::size_t more) {
+    if (!spare_ && size_ + more > chunks_.size() * kChunk) spare_ = new_chunk();
+  }
 
  private:
   static constexpr std::size_t kAlign = std::size_t{2} << 20;  // one huge page
@@ -35,15 +43,17 @@ class ChunkedStore {
       ::operator delete(static_cast<void*>(p), std::align_val_t{kAlign});
     }
   };
-  void add_chunk() {
+  using Chunk = std::unique_ptr<T, Free>;
+  static Chunk new_chunk() {
     const std::size_t bytes = kChunk * sizeof(T);
     void* raw = ::operator new(bytes, std::align_val_t{kAlign});
     madvise(raw, bytes, MADV_HUGEPAGE);  // advice only: failure costs speed, not correctness
     T* p = static_cast<T*>(raw);
     for (std::size_t i = 0; i < kChunk; ++i) new (p + i) T();
-    chunks_.emplace_back(p);
+    return Chunk(p);
   }
-  std::vector<std::unique_ptr<T, Free>> chunks_;
+  std::vector<Chunk> chunks_;
+  Chunk spare_;
   std::size_t size_ = 0;
 };
 

@@ -15,6 +15,12 @@ std::uint32_t shared_or_new(Pool& pool, const T& value) {
 
 }  // namespace
 
+void FrameCache::prepare(const world::WorldFrame& frame) {
+  slots_.prepare(1);
+  robots_.prepare(frame.robots.size());
+  referees_.prepare(1);
+}
+
 void FrameCache::append(const world::WorldFrame& frame) {
   Slot s;
   s.index = frame.index;

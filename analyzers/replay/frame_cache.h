@@ -18,6 +18,8 @@ namespace skillscope::replay {
 class FrameCache {
  public:
   void append(const world::WorldFrame& frame);
+  // Allocates what appending `frame` needs ahead (outside the readers' lock; one writer).
+  void prepare(const world::WorldFrame& frame);
   std::size_t size() const { return slots_.size(); }
   bool empty() const { return slots_.empty(); }
 

@@ -136,6 +136,7 @@ void ReplaySession::Impl::index() {
   auto last_publish = Clock::now();
   world::WorldFrame frame;
   while (!cancel && stream->next(frame)) {
+    cache.prepare(frame);  // the indexer is the cache's one writer
     {
       std::unique_lock lock(frames_mu);
       if (!origin) origin = stream->first_record_time().value_or(frame.time);
@@ -208,6 +209,7 @@ void ReplaySession::Impl::decide() {
   const skills::PlannerTargets targets;
   auto last_publish = Clock::now();
   skills::run_decisions(source, targets, options.skills, opt, [&](const skills::DecisionRow& row) {
+    rows.prepare(1);  // the decider is the rows' one writer
     {
       std::lock_guard lock(rows_mu);
       rows.push_back(row);
