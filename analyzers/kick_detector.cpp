@@ -28,6 +28,14 @@ void KickDetector::update(const world::WorldFrame& f) {
     }
     s.robot_distance = best;
   }
+  // Time went back (a new log segment, a clock set back): the buffered samples belong to
+  // another timeline. Evaluate them as at the end of a log and start afresh, so that the
+  // windows below, which prune by time, keep bounding the buffers.
+  if (!buf_.empty() && s.time < buf_.back().time) {
+    flush();
+    past_.clear();
+    last_kick_.reset();
+  }
   buf_.push_back(s);
   while (buf_.size() > 1 && buf_.back().time - buf_.front().time > Duration::seconds(cfg_.speed_window)) {
     evaluate_front();
@@ -39,7 +47,10 @@ void KickDetector::pop_front() {
   past_.push_back(std::move(buf_.front()));
   buf_.pop_front();
   const Timestamp now = buf_.empty() ? past_.back().time : buf_.front().time;
-  while (!past_.empty() && now - past_.front().time > Duration::seconds(cfg_.arrival_window)) past_.pop_front();
+  while (!past_.empty() && (now - past_.front().time > Duration::seconds(cfg_.arrival_window) ||
+                            past_.front().time > now)) {
+    past_.pop_front();
+  }
 }
 
 std::optional<Eigen::Vector2d> KickDetector::arrival_velocity(const Sample& k) const {

@@ -22,6 +22,8 @@ class KickDetector {
   // Evaluates the frames still buffered (end of the log).
   void flush();
   std::vector<KickEvent> take_kicks() { return std::exchange(kicks_, {}); }
+  // Frames held for evaluation: bounded by the windows, also when time goes back.
+  std::size_t buffered_samples() const { return buf_.size() + past_.size(); }
 
  private:
   struct Sample {

@@ -44,7 +44,25 @@ MatchAnalyzer::MatchAnalyzer(const AnalyzerConfig& config, EpisodeEvaluator eval
       passes_(config.pass),
       episodes_(config.observed, std::move(evaluator)) {}
 
+void MatchAnalyzer::start_segment(const world::WorldFrame& f) {
+  stop_play();
+  possession_ = PossessionTracker(cfg_.possession);
+  kicks_ = KickDetector(cfg_.kick);
+  passes_ = PassTracker(cfg_.pass);
+  sides_ = FieldSides();
+  last_time_.reset();
+  was_running_ = false;
+  restart_pending_ = false;
+  last_counter_.reset();
+  segment_ = f.segment;
+  ++result_.segments;
+}
+
 void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
+  // A new log segment: nothing before it can pair with what follows (a kick, a pass, a
+  // possession span), and time-pruned state must restart. Smaller steps back in time stay
+  // in the segment; the trackers' time windows absorb them.
+  if (f.segment != segment_) start_segment(f);
   ++result_.frames;
   sides_.update(f);
   // A restart is pending from the command that calls it until its kick; the command

@@ -25,6 +25,7 @@ struct AnalysisResult {
   // Seconds of running play each team held the ball, and in all.
   double yellow_possession_s = 0, blue_possession_s = 0, running_s = 0;
   std::uint64_t frames = 0, running_frames = 0;
+  std::uint32_t segments = 1;  // stretches of increasing time analysed apart (new log segments)
 };
 
 class MatchAnalyzer {
@@ -39,6 +40,8 @@ class MatchAnalyzer {
  private:
   void collect();
   void stop_play();
+  // Ends everything open and restarts the trackers (a new log segment).
+  void start_segment(const world::WorldFrame& f);
 
   AnalyzerConfig cfg_;
   PossessionTracker possession_;
@@ -52,6 +55,7 @@ class MatchAnalyzer {
   bool was_running_ = false;
   bool restart_pending_ = false;  // a kick-off, penalty or free kick is to be taken
   std::optional<std::uint32_t> last_counter_;
+  std::uint32_t segment_ = 0;
 };
 
 }  // namespace skillscope::analyzers

@@ -1,6 +1,7 @@
 add_executable(skillscope
   main.cpp
   commands/analyze_command.cpp
+  commands/checked_config.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp
   commands/sim_tables_command.cpp
@@ -11,6 +12,7 @@ add_executable(skillscope
   commands/frames_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp
+  commands/option_checks.cpp
   commands/sim_command.cpp
   commands/sim_run_config.cpp)
 target_include_directories(skillscope PRIVATE ${PROJECT_SOURCE_DIR})

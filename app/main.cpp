@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 
 int main(int argc, char** argv) {
   using namespace skillscope::app;
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   add_events_command(app, exit_code);
   add_decisions_command(app, exit_code);
   add_sim_command(app, exit_code);
+  reject_non_finite_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

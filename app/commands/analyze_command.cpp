@@ -12,6 +12,7 @@
 #include "analyzers/config_from_proto.h"
 #include "analyzers/log_analysis.h"
 #include "analyzers/store/run_writer.h"
+#include "app/commands/checked_config.h"
 #include "app/commands/commands.h"
 #include "core/skills/config_io.h"
 #include "core/world/world_options.h"
@@ -52,27 +53,20 @@ struct Args {
 };
 
 int run(const Args& a) {
-  config::Config cfg;
-  if (!a.config.empty()) {
-    auto loaded = skills::load_config_file(a.config);
-    if (!loaded) {
-      std::cerr << "skillscope analyze: " << loaded.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    cfg = loaded.value();
+  auto loaded = load_checked_config(a.config);
+  if (!loaded) {
+    std::cerr << "skillscope analyze: " << loaded.error().to_string() << "\n";
+    return exit_code_for(loaded.error());
   }
-  if (auto s = analyzers::validate_analyzer_config(cfg.analyzers(), a.config.empty() ? "defaults" : a.config); !s) {
-    std::cerr << "skillscope analyze: " << s.error().to_string() << "\n";
-    return kExitFailed;
-  }
+  const config::Config cfg = std::move(loaded.value());
   const config::Config full = skills::with_defaults(cfg);
   analyzers::LogAnalysisOptions base;
   base.config = analyzers::analyzer_config_from(full.analyzers());
   base.skills = skills::SkillsConfig::from_proto(full.skills());
   base.frame_decisions = a.frames;
   if (auto s = world::parse_world_source(a.world, base.world); !s) {
-    std::cerr << "skillscope analyze: " << s.error().to_string() << "\n";
-    return kExitUsage;
+    std::cerr << "skillscope analyze: --world: " << s.error().message << "\n";
+    return exit_code_for(s.error());
   }
   const analyzers::store::RunRecord run_record{skills::config_hash_hex(cfg), SKILLSCOPE_VERSION};
 
@@ -87,6 +81,9 @@ int run(const Args& a) {
     std::cerr << "skillscope analyze: no logs to analyse\n";
     return kExitFailed;
   }
+  // The progress line (and the codes that erase it) only on a terminal, and not with -q.
+  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
+  const char* erase = tty ? "\r\33[K" : "";
   auto db = analyzers::store::Database::open(a.db);
   if (!db) {
     std::cerr << "skillscope analyze: " << db.error().to_string() << "\n";
@@ -96,6 +93,7 @@ int run(const Args& a) {
   // Workers analyse logs in parallel; results are stored in input order, so the
   // database is the same for any --jobs.
   std::vector<std::optional<Result<analyzers::LogAnalysis>>> results(logs.size());
+  std::vector<char> damaged(logs.size(), 0);  // an error (not a warning) was reported
   std::mutex mu;
   std::condition_variable cv;
   std::size_t next = 0;
@@ -110,7 +108,8 @@ int run(const Args& a) {
       auto opt = base;
       opt.world.on_problem = [&](const Error& e) {
         std::lock_guard lock(mu);
-        std::cerr << "\r\33[K" << "skillscope analyze: " << e.to_string() << "\n";
+        std::cerr << erase << "skillscope analyze: " << e.to_string() << "\n";
+        if (e.severity == Severity::kError) damaged[i] = true;
       };
       auto r = analyzers::analyze_log(logs[i], std::move(opt));
       std::lock_guard lock(mu);
@@ -121,7 +120,6 @@ int run(const Args& a) {
   const unsigned jobs = std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(logs.size())));
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
-  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   for (std::size_t i = 0; i < logs.size(); ++i) {
     if (tty) {
       std::lock_guard lock(mu);
@@ -133,18 +131,20 @@ int run(const Args& a) {
     results[i].reset();
     lock.unlock();
     if (!r) {
-      std::cerr << "\r\33[K" << "skillscope analyze: " << r.error().to_string() << "\n";
+      std::cerr << erase << "skillscope analyze: " << r.error().to_string() << "\n";
       rc = kExitFailed;
       continue;
     }
     auto& la = r.value();
     auto id = analyzers::store::write_run(*db, la.log, run_record, la.result, la.threats, la.decisions);
     if (!id) {
-      std::cerr << "\r\33[K" << "skillscope analyze: " << id.error().to_string() << "\n";
+      // Name the log whose run could not be stored (a full disk, a locked database).
+      std::cerr << erase << "skillscope analyze: " << logs[i] << ": not stored: " << id.error().to_string() << "\n";
       rc = kExitFailed;
       continue;
     }
-    if (!la.complete) rc = kExitFailed;
+    // A log that ended in a fault or had undecodable payloads is stored, and fails the run.
+    if (!la.complete || damaged[i]) rc = kExitFailed;
     if (tty) std::cerr << "\r\33[K";
     std::cout << logs[i] << ": " << la.result.kicks.size() << " kicks, " << la.result.passes.size() << " passes, "
               << la.result.episodes.size() << " episodes, " << la.threats.size() << " threats (run "

@@ -3,12 +3,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/common/result.h"
+
 namespace skillscope::app {
 
 // Exit codes (docs/cli.md): 0 ok (warnings allowed), 1 failed or damaged input, 2 usage.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitUsage = 2;
+
+// The exit code an error calls for: 2 for a usage error (an impossible argument), 1 for
+// everything else (damaged input, a missing file, a bad config, a failed write).
+inline int exit_code_for(const Error& e) {
+  return e.code == ErrorCode::kInvalidArgument ? kExitUsage : kExitFailed;
+}
 
 // Each adds its subcommand to `app`; its callback stores the exit code in `exit_code`.
 void add_info_command(CLI::App& app, int& exit_code);

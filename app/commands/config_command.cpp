@@ -3,9 +3,8 @@
 #include <memory>
 #include <string>
 
-#include "analyzers/config_from_proto.h"
+#include "app/commands/checked_config.h"
 #include "app/commands/commands.h"
-#include "core/sim/sim_config_io.h"
 #include "core/skills/config_io.h"
 
 namespace skillscope::app {
@@ -28,20 +27,10 @@ void add_config_command(CLI::App& app, int& exit_code) {
       exit_code = kExitUsage;
       return;
     }
-    auto cfg = skills::load_config_file(*check);
+    auto cfg = load_checked_config(*check);
     if (!cfg) {
       std::cerr << "skillscope config: " << cfg.error().to_string() << "\n";
-      exit_code = kExitFailed;
-      return;
-    }
-    if (Status st = analyzers::validate_analyzer_config(cfg->analyzers(), *check); !st) {
-      std::cerr << "skillscope config: " << st.error().to_string() << "\n";
-      exit_code = kExitFailed;
-      return;
-    }
-    if (Status st = sim::validate_sim_config(cfg->sim(), *check); !st) {
-      std::cerr << "skillscope config: " << st.error().to_string() << "\n";
-      exit_code = kExitFailed;
+      exit_code = exit_code_for(cfg.error());
       return;
     }
     std::cout << *check << ": ok, config hash " << skills::config_hash_hex(*cfg) << "\n";

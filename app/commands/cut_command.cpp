@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 #include "core/log/log_cut.h"
 
 namespace skillscope::app {
@@ -17,9 +18,9 @@ void add_cut_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<Args>();
   cmd->add_option("LOG", a->in, "Input log (plain or gzip)")->required();
   cmd->add_option("--from", a->from, "Window start, seconds after the first record")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   cmd->add_option("--to", a->to, "Window end (inclusive), seconds after the first record")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   cmd->add_option("-o,--output", a->out, "Output log")->required();
   auto* gz = cmd->add_flag("--gzip", a->gzip, "Compress the output (default: as the input)");
   cmd->add_flag("--plain", a->plain, "Do not compress the output")->excludes(gz);
@@ -35,7 +36,7 @@ void add_cut_command(CLI::App& app, int& exit_code) {
     auto r = log::cut_log(a->in, a->out, opt);
     if (!r) {
       std::cerr << "skillscope cut: " << r.error().to_string() << "\n";
-      exit_code = r.error().source == "--to" ? kExitUsage : kExitFailed;
+      exit_code = exit_code_for(r.error());
       return;
     }
     if (r->input_problem) std::cerr << "skillscope cut: " << r->input_problem->to_string() << "\n";

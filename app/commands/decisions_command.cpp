@@ -8,7 +8,9 @@
 
 #include "analyzers/config_from_proto.h"
 #include "analyzers/match_analyzer.h"
+#include "app/commands/checked_config.h"
 #include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 #include "core/skills/config_io.h"
 #include "core/skills/decision_format.h"
 #include "core/skills/decision_run.h"
@@ -24,11 +26,18 @@ struct DecisionsArgs {
   unsigned jobs = 1;
 };
 
-// Problems in the log are reported and counted; the stream goes on.
-Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings) {
+// Problems in the log are reported and counted (errors apart: they fail the command);
+// the stream goes on.
+struct ProblemCount {
+  int all = 0;
+  int errors = 0;
+};
+
+Result<world::WorldOptions> world_options(const DecisionsArgs& a, ProblemCount& warnings) {
   world::WorldOptions o;
   o.on_problem = [&warnings](const Error& e) {
-    ++warnings;
+    ++warnings.all;
+    if (e.severity == Severity::kError) ++warnings.errors;
     std::cerr << "skillscope decisions: " << e.to_string() << "\n";
   };
   if (Status st = world::parse_world_source(a.world, o); !st) return st.error();
@@ -38,7 +47,7 @@ Result<world::WorldOptions> world_options(const DecisionsArgs& a, int& warnings)
 // Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
 // completed pass: at its receiver).
 Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
-                                                        const config::Config& proto, int& warnings) {
+                                                        const config::Config& proto, ProblemCount& warnings) {
   auto o = world_options(a, warnings);
   if (!o) return o.error();
   auto stream = world::WorldStream::open(a.log, *o);
@@ -63,22 +72,25 @@ Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
 }
 
 int run(const DecisionsArgs& a) {
-  config::Config proto;
-  if (!a.config.empty()) {
-    auto loaded = skills::load_config_file(a.config);
-    if (!loaded) {
-      std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    if (Status st = analyzers::validate_analyzer_config(loaded->analyzers(), a.config); !st) {
-      std::cerr << "skillscope decisions: " << st.error().to_string() << "\n";
-      return kExitFailed;
-    }
-    proto = *loaded;
+  if (a.from && a.to && *a.to < *a.from) {
+    std::cerr << "skillscope decisions: --to must not be before --from\n";
+    return kExitUsage;
   }
+  // A bad --world is a usage error whichever target provider runs first.
+  if (world::WorldOptions probe; Status st = world::parse_world_source(a.world, probe)) {
+  } else {
+    std::cerr << "skillscope decisions: --world: " << st.error().message << "\n";
+    return exit_code_for(st.error());
+  }
+  auto loaded = load_checked_config(a.config);
+  if (!loaded) {
+    std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
+    return exit_code_for(loaded.error());
+  }
+  const config::Config proto = std::move(loaded.value());
   const skills::SkillsConfig cfg = skills::SkillsConfig::from_proto(proto.skills());
   const std::string hash = skills::config_hash_hex(proto);
-  int warnings = 0;
+  ProblemCount warnings;
   std::unique_ptr<skills::TargetProvider> targets;
   if (a.target == "hindsight") {
     auto kicks = hindsight_kicks(a, proto, warnings);
@@ -123,7 +135,7 @@ int run(const DecisionsArgs& a) {
   });
   std::cerr << "skillscope decisions: " << stats.frames << " frames, " << stats.carrier_frames
             << " with a ball carrier, " << stats.rows << " decisions (config " << hash << ")\n";
-  return s.complete() ? kExitOk : kExitFailed;
+  return s.complete() && warnings.errors == 0 ? kExitOk : kExitFailed;
 }
 
 }  // namespace
@@ -137,8 +149,8 @@ void add_decisions_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--team", a->team, "Carriers of this team")->check(CLI::IsMember({"blue", "yellow", "both"}));
   cmd->add_option("--target", a->target, "pt from the planner or the next kick in the log")
       ->check(CLI::IsMember({"planner", "hindsight"}));
-  cmd->add_option("--from", a->from, "Start, s after the log's first record");
-  cmd->add_option("--to", a->to, "End, s after the log's first record");
+  cmd->add_option("--from", a->from, "Start, s after the log's first record")->check(non_negative_finite());
+  cmd->add_option("--to", a->to, "End, s after the log's first record")->check(non_negative_finite());
   auto* csv = cmd->add_flag("--csv", a->csv, "Print CSV");
   cmd->add_flag("--json", a->json, "Print JSON Lines")->excludes(csv);
   cmd->add_option("--jobs", a->jobs, "Worker threads (output is the same for any value)")

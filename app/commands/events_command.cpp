@@ -35,7 +35,7 @@ void add_events_command(CLI::App& app, int& exit_code) {
   auto* csv = cmd->add_flag("--csv", a->csv, "CSV (the default)");
   cmd->add_flag("--json", a->json, "JSON: an array of objects")->excludes(csv);
   cmd->callback([a, &exit_code] {
-    auto db = analyzers::store::Database::open(a->db);
+    auto db = analyzers::store::Database::open_read_only(a->db);
     if (!db) {
       std::cerr << "skillscope events: " << db.error().to_string() << "\n";
       exit_code = kExitFailed;

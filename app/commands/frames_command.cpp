@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 #include "core/world/world_stream.h"
 
 namespace skillscope::app {
@@ -159,17 +160,17 @@ void add_frames_command(CLI::App& app, int& exit_code) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("LOG", a->path, "Log file (plain or gzip)")->required();
-  cmd->add_option("--from", a->from, "First frame, seconds after the first record")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--from", a->from, "First frame, seconds after the first record")->check(non_negative_finite());
   cmd->add_option("--to", a->to, "Last frame (inclusive), seconds after the first record")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_finite());
   auto* csv = cmd->add_flag("--csv", a->csv, "CSV, one row per ball or robot and frame");
   cmd->add_flag("--json", a->json, "JSON Lines, one object per frame")->excludes(csv);
   cmd->add_option("--world", a->world, "fused (our fusion of raw vision, default), tracked or tracked:SOURCE");
   cmd->callback([a, &exit_code] {
     world::WorldOptions options;
     if (auto st = world::parse_world_source(a->world, options); !st.ok()) {
-      std::cerr << "skillscope frames: " << st.error().to_string() << "\n";
-      exit_code = kExitUsage;
+      std::cerr << "skillscope frames: --world: " << st.error().message << "\n";
+      exit_code = exit_code_for(st.error());
       return;
     }
     if (a->to && *a->to < a->from) {
@@ -181,8 +182,7 @@ void add_frames_command(CLI::App& app, int& exit_code) {
     options.to_s = a->to;
     bool failed = false;
     options.on_problem = [&failed](const Error& e) {
-      std::cerr << "skillscope frames: " << (e.severity == Severity::kError ? "error: " : "warning: ")
-                << e.to_string() << "\n";
+      std::cerr << "skillscope frames: " << e.to_string() << "\n";  // to_string marks warnings
       failed = failed || e.severity == Severity::kError;
     };
     auto stream = world::WorldStream::open(a->path, options);

@@ -56,6 +56,14 @@ nlohmann::ordered_json to_json(const log::LogSummary& s) {
   }
   j["tracker_sources"] = tr;
   j["has_index"] = s.has_index;
+  j["segments"] = s.segments;
+  ordered_json segs = ordered_json::array();
+  for (const auto& st : s.segment_starts) {
+    segs.push_back({{"segment", st.segment + 1}, {"offset", st.offset},
+                    {"cause", st.repeated_header ? "repeated_header" : "time_jump_back"},
+                    {"jump_s", st.jump.to_seconds()}});
+  }
+  j["segment_starts"] = segs;
   j["decode_errors"] = s.decode_errors;
   ordered_json probs = ordered_json::array();
   for (const auto& p : s.problems) {
@@ -107,6 +115,15 @@ void print_text(const log::LogSummary& s, std::ostream& o) {
     o << "trackers:\n";
     for (const auto& t : s.trackers) {
       o << "  " << t.uuid << " \"" << t.source_name << "\": " << t.frames << " frames\n";
+    }
+  }
+  if (s.segments > 1) {
+    o << "segments:    " << s.segments << " (analysed apart: trackers restart at each)\n";
+    for (const auto& st : s.segment_starts) {
+      o << "  segment " << st.segment + 1 << " at byte " << st.offset << ": "
+        << (st.repeated_header ? std::string("second SSL_LOG_FILE header")
+                               : "receive time jumps back " + fmt("%.3f", -st.jump.to_seconds()) + " s")
+        << "\n";
     }
   }
   if (s.decode_errors > 0) o << "undecodable: " << s.decode_errors << " payloads\n";

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 #include "app/commands/sim_run_config.h"
 #include "core/sim/approaches.h"
 #include "core/sim/episode_runner.h"
@@ -117,7 +118,7 @@ void add_sim_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--dT", a->d_t_mm, "Taker's start distance to the ball, mm (paper: "
                                        "260, 360, 460, 860 in exp1; 590, 690 in exp2)")
         ->required()
-        ->check(CLI::Range(120.0, 4000.0));
+        ->check(finite_range(120.0, 4000.0));
     cmd->add_option("--approach", a->approach, "Passer approach: and, dr, dm, sda or kick")
         ->check(CLI::IsMember({"and", "dr", "dm", "sda", "kick"}));
     cmd->add_option("--episodes", a->episodes, "Episodes in the cell")->check(CLI::Range(1, 100000));

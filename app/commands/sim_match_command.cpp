@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 #include "app/commands/sim_run_config.h"
 #include "core/sim/match/match_runner.h"
 
@@ -17,7 +18,7 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
     std::string out, truth, config;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--duration", a->duration, "Simulated seconds")->check(CLI::Range(1.0, 7200.0));
+  cmd->add_option("--duration", a->duration, "Simulated seconds")->check(finite_range(1.0, 7200.0));
   cmd->add_option("--seed", a->seed, "Seed of every random draw");
   cmd->add_option("--robots", a->robots, "Robots per team, robot 0 keeps goal")->check(CLI::Range(1, 6));
   cmd->add_option("-o,--output", a->out, "Log to write (gzip when it ends in .gz)")->required();

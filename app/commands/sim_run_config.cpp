@@ -2,20 +2,19 @@
 
 #include <iostream>
 
+#include "app/commands/checked_config.h"
 #include "core/skills/config_io.h"
 
 namespace skillscope::app {
 
 std::optional<SimRunConfig> load_sim_run_config(const std::string& path, const std::string& command) {
   SimRunConfig out;
-  if (!path.empty()) {
-    auto loaded = skills::load_config_file(path);
-    if (!loaded) {
-      std::cerr << command << ": " << loaded.error().to_string() << "\n";
-      return std::nullopt;
-    }
-    out.proto = *loaded;
+  auto loaded = load_checked_config(path);
+  if (!loaded) {
+    std::cerr << command << ": " << loaded.error().to_string() << "\n";
+    return std::nullopt;
   }
+  out.proto = std::move(loaded.value());
   auto sim = sim::sim_settings_from(out.proto.sim(), path.empty() ? "defaults" : path);
   if (!sim) {
     std::cerr << command << ": " << sim.error().to_string() << "\n";

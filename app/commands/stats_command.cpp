@@ -1,5 +1,7 @@
 // `skillscope stats --db DB [--format md|csv|latex|json] [--log PATTERN] [--team NAME]`.
+#include <algorithm>
 #include <iostream>
+#include <set>
 
 #include "analyzers/report/stats_format.h"
 #include "analyzers/store/stats_query.h"
@@ -19,7 +21,7 @@ void add_stats_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--log", a->log, "Only logs whose path matches this glob, e.g. '*final*'");
   cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
   cmd->callback([a, &exit_code] {
-    auto db = analyzers::store::Database::open(a->db);
+    auto db = analyzers::store::Database::open_read_only(a->db);
     if (!db) {
       std::cerr << "skillscope stats: " << db.error().to_string() << "\n";
       exit_code = kExitFailed;
@@ -29,6 +31,24 @@ void add_stats_command(CLI::App& app, int& exit_code) {
     if (!stats) {
       std::cerr << "skillscope stats: " << stats.error().to_string() << "\n";
       exit_code = kExitFailed;
+      return;
+    }
+    const bool any_team = std::any_of(stats->begin(), stats->end(), [](const auto& m) { return !m.teams.empty(); });
+    if (a->team && !any_team) {
+      // An unknown team is a usage error naming the teams there are.
+      auto all = analyzers::store::query_stats(*db, {a->log, std::nullopt});
+      std::set<std::string> known{"yellow", "blue"};
+      if (all) {
+        for (const auto& m : *all)
+          for (const auto& t : m.teams)
+            if (!t.name.empty()) known.insert(t.name);
+      }
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      std::cerr << "skillscope stats: --team: no team \"" << *a->team << "\" in " << a->db
+                << (a->log ? " (among logs matching " + *a->log + ")" : std::string()) << "; known teams: " << list
+                << "\n";
+      exit_code = kExitUsage;
       return;
     }
     std::cout << analyzers::report::format_stats(*stats, *analyzers::report::parse_format(a->format));

@@ -186,6 +186,7 @@ class GzipSource final : public ByteSource {
       flush_block(block);
       Error e{path_, file_pos, std::move(what)};
       e.severity = sev;
+      e.code = ErrorCode::kDamaged;
       finish(std::move(e));
     };
     const auto after = [&] { return " after " + std::to_string(inflated) + " decompressed bytes"; };
@@ -262,11 +263,12 @@ class GzipSource final : public ByteSource {
 Result<std::unique_ptr<ByteSource>> open_byte_source(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
-    return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
+    return Error::of(errno == ENOENT ? ErrorCode::kNotFound : ErrorCode::kIo, path, std::nullopt,
+                     std::string("cannot open: ") + std::strerror(errno));
   }
-  if (S_ISDIR(st.st_mode)) return Error{path, std::nullopt, "is a directory, not a log file"};
+  if (S_ISDIR(st.st_mode)) return Error::of(ErrorCode::kNotFound, path, std::nullopt, "is a directory, not a log file");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
+  if (fd < 0) return Error::of(ErrorCode::kIo, path, std::nullopt, std::string("cannot open: ") + std::strerror(errno));
   auto file = std::make_unique<PosixFile>(fd);
 #ifdef POSIX_FADV_SEQUENTIAL
   ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);

@@ -1,5 +1,6 @@
 #include "core/log/log_cut.h"
 
+#include <cmath>
 #include <vector>
 
 #include "core/common/time.h"
@@ -34,8 +35,11 @@ bool carries_geometry(const RecordView& r, MessageDecoder& dec) {
 }  // namespace
 
 Result<CutReport> cut_log(const std::string& in, const std::string& out, const CutOptions& opt) {
+  if (!std::isfinite(opt.from_s) || (opt.to_s && !std::isfinite(*opt.to_s))) {
+    return Error::of(ErrorCode::kInvalidArgument, "window", std::nullopt, "the window's bounds must be finite numbers");
+  }
   if (opt.to_s && *opt.to_s < opt.from_s) {
-    return Error{"--to", std::nullopt, "the window ends before it starts"};
+    return Error::of(ErrorCode::kInvalidArgument, "window", std::nullopt, "the window ends before it starts");
   }
   auto reader = LogReader::open(in);
   if (!reader) return reader.error();

@@ -15,6 +15,10 @@ inline constexpr std::size_t kRecordHeaderSize = 16;  // int64 ts + int32 type +
 // A record larger than this is treated as corruption, never allocated.
 inline constexpr std::int64_t kMaxRecordSize = 16 * 1024 * 1024;
 inline constexpr std::string_view kIndexMarker = "INDEXED";
+// A record stamped more than this before the latest receive time so far starts a new
+// segment (a log concatenated with another, a recorder restarted with its clock set back):
+// smaller steps back are jitter or reordering between sources and stay in the segment.
+inline constexpr std::int64_t kSegmentBackwardJumpNs = 5'000'000'000;
 
 enum class MessageType : std::int32_t {
   kBlank = 0,

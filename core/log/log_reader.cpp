@@ -28,17 +28,17 @@ Result<LogReader> LogReader::open(const std::string& path) {
   if (!r.fill(kFileHeaderSize)) {
     if (r.src_->error()) return *r.src_->error();
     const std::size_t have = r.tail_ - r.head_;
-    if (have == 0) return Error{path, 0, "empty file: expected the SSL_LOG_FILE header"};
+    if (have == 0) return Error::of(ErrorCode::kDamaged, path, 0, "empty file: expected the SSL_LOG_FILE header");
     if (std::memcmp(r.buf_.data(), kMagic.data(), std::min(have, kMagic.size())) != 0) {
-      return Error{path, 0, "not an SSL log: expected the magic \"SSL_LOG_FILE\""};
+      return Error::of(ErrorCode::kForeign, path, 0, "not an SSL log: expected the magic \"SSL_LOG_FILE\"");
     }
-    return Error{path, have, "truncated file header: " + std::to_string(have) + " of " +
-                                 std::to_string(kFileHeaderSize) + " bytes"};
+    return Error::of(ErrorCode::kDamaged, path, have, "truncated file header: " + std::to_string(have) + " of " +
+                                 std::to_string(kFileHeaderSize) + " bytes");
   }
   if (std::memcmp(r.buf_.data(), kMagic.data(), kMagic.size()) != 0) {
     std::string msg = "not an SSL log: expected the magic \"SSL_LOG_FILE\"";
     if (looks_like_legacy_logtools(r.buf_.data(), 4)) msg += " (is it a version 0 ssl-logtools log? those are not supported)";
-    return Error{path, 0, msg};
+    return Error::of(ErrorCode::kForeign, path, 0, msg);
   }
   r.header_.version = static_cast<std::int32_t>(load_be32(r.buf_.data() + kMagic.size()));
   if (r.header_.version != kSupportedVersion) {
@@ -46,7 +46,7 @@ Result<LogReader> LogReader::open(const std::string& path) {
                       " (only version 1 is read";
     if (r.header_.version == 0) msg += "; version 0 is the legacy ssl-logtools format";
     msg += ")";
-    return Error{path, kMagic.size(), msg};
+    return Error::of(ErrorCode::kUnsupported, path, kMagic.size(), msg);
   }
   r.head_ += kFileHeaderSize;
   r.pos_ = kFileHeaderSize;
@@ -74,11 +74,46 @@ Error LogReader::stream_error(std::uint64_t offset, std::string message, Severit
   if (header_.compression == Compression::kGzip) message += " [offset in the decompressed stream]";
   Error e{path_, offset, std::move(message)};
   e.severity = severity;
+  e.code = ErrorCode::kDamaged;
   return e;
+}
+
+void LogReader::start_segment(SegmentStart s) {
+  s.segment = ++segment_;
+  if (segment_starts_.size() == kMaxSegmentStarts) segment_starts_.erase(segment_starts_.begin());
+  segment_starts_.push_back(s);
+  latest_.reset();
+}
+
+bool LogReader::skip_repeated_header() {
+  const std::uint64_t at = pos_;
+  if (!fill(kFileHeaderSize)) {
+    ended_ = true;
+    problem_ = src_->error() ? *src_->error()
+                             : stream_error(at, "truncated SSL_LOG_FILE header of a concatenated log", Severity::kWarning);
+    return false;
+  }
+  const auto version = static_cast<std::int32_t>(load_be32(buf_.data() + head_ + kMagic.size()));
+  if (version != kSupportedVersion) {
+    ended_ = true;
+    problem_ = stream_error(at, "a second SSL_LOG_FILE header (a concatenated log) has unsupported version " +
+                                    std::to_string(version) + "; reading stops here");
+    problem_->code = ErrorCode::kUnsupported;
+    return false;
+  }
+  head_ += kFileHeaderSize;
+  pos_ += kFileHeaderSize;
+  header_pending_ = true;
+  return true;
 }
 
 std::optional<RecordView> LogReader::next() {
   if (ended_) return std::nullopt;
+  // Two logs concatenated (plain, or as gzip members): the second one's file header lies
+  // where a record header is expected. Read as a record it would have type 1179208773.
+  while (fill(kMagic.size()) && std::memcmp(buf_.data() + head_, kMagic.data(), kMagic.size()) == 0) {
+    if (!skip_repeated_header()) return std::nullopt;
+  }
   if (!fill(kRecordHeaderSize)) {
     ended_ = true;
     const std::size_t have = tail_ - head_;
@@ -121,6 +156,16 @@ std::optional<RecordView> LogReader::next() {
   }
   rec.payload = std::span<const std::uint8_t>(buf_.data() + head_ + kRecordHeaderSize,
                                               static_cast<std::size_t>(size));
+  const bool trailer = rec.type == static_cast<std::int32_t>(MessageType::kIndex2021);
+  if (header_pending_) {
+    header_pending_ = false;
+    start_segment(SegmentStart{0, pos_, true, latest_ ? rec.timestamp - *latest_ : Duration()});
+  } else if (!trailer && latest_ && rec.timestamp.ns() < latest_->ns() &&
+             (*latest_ - rec.timestamp).ns() > kSegmentBackwardJumpNs) {
+    start_segment(SegmentStart{0, pos_, false, rec.timestamp - *latest_});
+  }
+  if (!trailer && (!latest_ || rec.timestamp > *latest_)) latest_ = rec.timestamp;
+  rec.segment = segment_;
   head_ += total;
   pos_ += total;
   return rec;
@@ -137,6 +182,8 @@ Status LogReader::seek(std::uint64_t offset) {
   pos_ = offset;
   problem_.reset();
   ended_ = false;
+  latest_.reset();  // random access: no segment detection across a seek
+  header_pending_ = false;
   return Status::Ok();
 }
 

@@ -22,6 +22,18 @@ struct RecordView {
   std::int32_t type = 0;
   std::span<const std::uint8_t> payload;
   std::uint64_t offset = 0;  // byte offset of the record header in the (decompressed) stream
+  // 0 for the first segment; grows by one where a second SSL_LOG_FILE header follows (two
+  // logs concatenated, also as gzip members) or the receive time jumps back by more than
+  // kSegmentBackwardJumpNs (5 s). Consumers reset their time-based state where it changes.
+  std::uint32_t segment = 0;
+};
+
+// Where a segment after the first starts, and why.
+struct SegmentStart {
+  std::uint32_t segment = 0;
+  std::uint64_t offset = 0;  // of its first record (after the repeated header, if any)
+  bool repeated_header = false;  // a second SSL_LOG_FILE header; else a jump back in time
+  Duration jump;                 // receive time minus the latest before it (<= 0)
 };
 
 struct LogHeader {
@@ -46,6 +58,12 @@ class LogReader {
   // Set once next() has stopped before a clean end of file.
   const std::optional<Error>& problem() const { return problem_; }
 
+  // Segment starts met so far (at most the latest kMaxSegmentStarts are kept); segment()
+  // is the current segment's number.
+  const std::vector<SegmentStart>& segment_starts() const { return segment_starts_; }
+  std::uint32_t segment() const { return segment_; }
+  static constexpr std::size_t kMaxSegmentStarts = 64;
+
   // Repositions at a record header offset (plain files only). Clears problem().
   Status seek(std::uint64_t offset);
 
@@ -68,8 +86,17 @@ class LogReader {
   std::size_t head_ = 0;  // first unread byte in buf_
   std::size_t tail_ = 0;  // one past the last valid byte in buf_
   std::uint64_t pos_ = 0;  // stream offset of buf_[head_]
+  // A second file header at head_: checks it and starts a new segment; false (problem_
+  // set) when it is not a readable header.
+  bool skip_repeated_header();
+  void start_segment(SegmentStart s);
+
   std::optional<Error> problem_;
   bool ended_ = false;
+  std::uint32_t segment_ = 0;
+  std::optional<Timestamp> latest_;  // latest receive time in this segment
+  bool header_pending_ = false;      // a repeated header was skipped before the next record
+  std::vector<SegmentStart> segment_starts_;
 };
 
 }  // namespace skillscope::log

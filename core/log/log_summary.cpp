@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "core/common/overloaded.h"
 #include "core/log/log_format.h"
@@ -114,7 +115,20 @@ Result<LogSummary> summarize_log(const std::string& path,
   constexpr std::size_t kMaxReportedDecodeErrors = 20;
   MessageDecoder decoder;
   Summarizer sum(s);
+  std::uint32_t segment = 0;
   while (auto rec = reader->next()) {
+    if (rec->segment != segment) {
+      segment = rec->segment;
+      const SegmentStart& st = reader->segment_starts().back();
+      char jump[64];
+      std::snprintf(jump, sizeof jump, "%.3f", -st.jump.to_seconds());
+      Error e{path, st.offset,
+              "log segment " + std::to_string(segment + 1) + " starts here: " +
+                  (st.repeated_header ? std::string("a second SSL_LOG_FILE header (a concatenated log)")
+                                      : "the receive time jumps back " + std::string(jump) + " s"),
+              Severity::kWarning};
+      report(std::move(e));
+    }
     ++s.records;
     ++s.records_by_type[rec->type];
     if (rec->type == static_cast<std::int32_t>(MessageType::kIndex2021)) {
@@ -142,6 +156,8 @@ Result<LogSummary> summarize_log(const std::string& path,
   }
   if (reader->problem()) report(*reader->problem());
   s.bytes_read = reader->position();
+  s.segments = reader->segment() + 1;
+  s.segment_starts = reader->segment_starts();
   return s;
 }
 

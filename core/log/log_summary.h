@@ -11,6 +11,7 @@
 #include "core/common/result.h"
 #include "core/common/time.h"
 #include "core/log/byte_source.h"
+#include "core/log/log_reader.h"
 
 namespace skillscope::log {
 
@@ -52,6 +53,10 @@ struct LogSummary {
   std::vector<TrackerSource> trackers;            // in order of first appearance
   bool has_index = false;
   std::uint64_t decode_errors = 0;
+  // 1 + the segments that start later (log::SegmentStart: a second SSL_LOG_FILE header, or
+  // the receive time jumping back); the time span covers every segment.
+  std::uint32_t segments = 1;
+  std::vector<SegmentStart> segment_starts;
   std::vector<Error> problems;  // everything reported while reading, in order
 
   Duration duration() const { return first && last ? *last - *first : Duration(); }

@@ -108,10 +108,11 @@ Status validate_sim_config(const config::SimConfig& c, const std::string& source
       {"sim.taker.clear_reach", t.clear_reach(), 0, 5, true},
       {"sim.taker.clear_glance_rad", t.clear_glance_rad(), 0, kPi / 2},
       {"sim.taker.clear_shove", t.clear_shove(), 0, 0.1},
-      {"sim.teammate.area_max_x", tm.area_max_x(), tm.area_min_x(), 20},
-      {"sim.teammate.area_max_y", tm.area_max_y(), tm.area_min_y(), 20},
+      // The minima first: a NaN minimum is named as itself, not as a bad maximum.
       {"sim.teammate.area_min_x", tm.area_min_x(), -20, 20},
       {"sim.teammate.area_min_y", tm.area_min_y(), -20, 20},
+      {"sim.teammate.area_max_x", tm.area_max_x(), tm.area_min_x(), 20},
+      {"sim.teammate.area_max_y", tm.area_max_y(), tm.area_min_y(), 20},
       {"sim.teammate.grid_step", tm.grid_step(), 0.01, 10},
       {"sim.teammate.reevaluate", tm.reevaluate(), 0, 60},
       {"sim.teammate.keep_margin_rad", tm.keep_margin_rad(), 0, kPi},

@@ -133,8 +133,8 @@ Status validate_config(const config::Config& cfg, const std::string& source) {
   c.require(p.pass_short() < p.pass_long(), "skills.pass.pass_short must be below skills.pass.pass_long");
   c.check("skills.pass.shot_long", p.shot_long(), 0, 50, true);
   c.check("skills.pass.distance_scale", p.distance_scale(), 0, 10, true);
+  c.check("skills.pass.max_kick_speed", p.max_kick_speed(), 0, 20, true);  // before the field it bounds
   c.check("skills.pass.receive_speed", p.receive_speed(), 0, p.max_kick_speed());
-  c.check("skills.pass.max_kick_speed", p.max_kick_speed(), 0, 20, true);
   c.check("skills.pass.ball_acc_slide", p.ball_acc_slide(), -100, 0, false);
   c.require(p.ball_acc_slide() < 0, "skills.pass.ball_acc_slide must be negative (a deceleration)");
   c.check("skills.pass.ball_acc_roll", p.ball_acc_roll(), -100, 0);

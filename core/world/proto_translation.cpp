@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "ssl_gc_referee_message.pb.h"
@@ -63,7 +64,7 @@ GameEventInfo to_game_event(const GameEvent& g) {
   e.type = g.has_type() ? static_cast<int>(g.type()) : 0;
   e.id = g.id();
   if (g.has_created_timestamp()) {
-    e.created = Timestamp::from_ns(static_cast<std::int64_t>(g.created_timestamp()) * 1000);
+    e.created = timestamp_from_us(g.created_timestamp());
   }
   auto left_field = [&](const GameEvent::BallLeftField& b, int type) {
     if (e.type == 0) e.type = type;
@@ -110,6 +111,12 @@ std::optional<RobotState> tracked_robot(const TrackedRobot& r) {
 }
 
 }  // namespace
+
+Timestamp timestamp_from_us(std::uint64_t us) {
+  constexpr std::uint64_t kMaxUs = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max() / 1000);
+  if (us > kMaxUs) return Timestamp::from_ns(std::numeric_limits<std::int64_t>::max());
+  return Timestamp::from_ns(static_cast<std::int64_t>(us) * 1000);
+}
 
 void translate_detection(const SSL_DetectionFrame& in, double min_confidence, CameraFrame& out) {
   out.camera_id = in.camera_id();
@@ -205,8 +212,8 @@ RefereeMessage translate_referee(const Referee& in) {
   m.stage = static_cast<Stage>(in.stage());
   m.command = static_cast<Command>(in.command());
   m.command_counter = in.command_counter();
-  m.command_timestamp = Timestamp::from_ns(static_cast<std::int64_t>(in.command_timestamp()) * 1000);
-  m.packet_timestamp = Timestamp::from_ns(static_cast<std::int64_t>(in.packet_timestamp()) * 1000);
+  m.command_timestamp = timestamp_from_us(in.command_timestamp());
+  m.packet_timestamp = timestamp_from_us(in.packet_timestamp());
   if (in.has_stage_time_left()) m.stage_time_left_us = in.stage_time_left();
   if (in.has_next_command()) m.next_command = static_cast<Command>(in.next_command());
   m.yellow = team_info(in.yellow());

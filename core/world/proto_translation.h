@@ -43,6 +43,10 @@ struct RefereeMessage {
 };
 RefereeMessage translate_referee(const Referee& in);
 
+// A wire time in microseconds since the epoch (uint64, e.g. Referee.command_timestamp) as
+// a Timestamp; values beyond INT64_MAX ns (about year 2262) saturate at INT64_MAX.
+Timestamp timestamp_from_us(std::uint64_t us);
+
 // A tracker frame; robots sorted by (team, id), the ball is the most visible one.
 TrackedSnapshot translate_tracked(const TrackerWrapperPacket& in);
 

@@ -13,6 +13,17 @@ namespace skillscope::world {
 namespace {
 constexpr std::size_t kMaxPendingReferee = 64;
 constexpr std::uint64_t kMaxVisionWarnings = 50;
+// Undecodable payloads reported one by one; the rest are counted in one line at the end,
+// so that a log of well-framed garbage gives a few lines, not one per record.
+constexpr std::uint64_t kMaxReportedDecodeErrors = 10;
+
+FusionCounters plus(FusionCounters a, const FusionCounters& b) {
+  a.camera_frames += b.camera_frames;
+  a.duplicates += b.duplicates;
+  a.late += b.late;
+  a.resets += b.resets;
+  return a;
+}
 }  // namespace
 
 WorldBuilder::WorldBuilder(WorldOptions options, std::string source)
@@ -20,20 +31,40 @@ WorldBuilder::WorldBuilder(WorldOptions options, std::string source)
       source_(std::move(source)),
       decoder_(std::make_unique<log::MessageDecoder>()),
       sink_(std::make_shared<Sink>(Sink{options_.on_problem, source_, 0})) {
-  // The callback holds the sink, not `this`, so that the builder stays movable.
-  fusion_ = std::make_unique<VisionFusion>(
-      options_.fusion, [sink = sink_](const CameraFrame& f, std::string message) {
-        const std::uint64_t n = ++sink->vision_warnings;
-        if (!sink->callback || n > kMaxVisionWarnings) return;
-        if (n == kMaxVisionWarnings) message += " (further vision warnings are only counted)";
-        sink->callback(Error{sink->source, f.offset, std::move(message), Severity::kWarning});
-      });
+  fusion_ = make_fusion();
   if (options_.default_field) {
     field_ = *options_.default_field;
     field_chosen_ = true;
   } else {
     field_ = FieldGeometry::division_a();
   }
+}
+
+std::unique_ptr<VisionFusion> WorldBuilder::make_fusion() const {
+  // The callback holds the sink, not `this`, so that the builder stays movable.
+  return std::make_unique<VisionFusion>(
+      options_.fusion, [sink = sink_](const CameraFrame& f, std::string message) {
+        const std::uint64_t n = ++sink->vision_warnings;
+        if (!sink->callback || n > kMaxVisionWarnings) return;
+        if (n == kMaxVisionWarnings) message += " (further vision warnings are only counted)";
+        sink->callback(Error{sink->source, f.offset, std::move(message), Severity::kWarning});
+      });
+}
+
+void WorldBuilder::start_segment(const log::RecordView& record) {
+  if (fusion_->flush(step_)) emit(step_);
+  apply_pending_referee();
+  const FusionCounters before = fusion_->counters();
+  segment_ = record.segment;
+  ++stats_.segments;
+  fusion_ = make_fusion();
+  carried_counters_ = plus(carried_counters_, before);
+  referee_ = RefereeTracker();
+  tracker_uuid_.reset();
+  problem(record.offset,
+          "log segment " + std::to_string(segment_ + 1) +
+              " starts here (a concatenated log or a clock set back): filters and referee state restart",
+          Severity::kWarning);
 }
 
 WorldBuilder::~WorldBuilder() = default;
@@ -47,10 +78,14 @@ void WorldBuilder::problem(std::optional<std::uint64_t> offset, std::string mess
 void WorldBuilder::add(const log::RecordView& record) {
   ++stats_.records;
   current_offset_ = record.offset;
+  if (record.segment != segment_) start_segment(record);
   auto decoded = decoder_->decode(record, source_);
   if (!decoded) {
-    ++stats_.decode_errors;
-    if (options_.on_problem) options_.on_problem(decoded.error());
+    if (++stats_.decode_errors <= kMaxReportedDecodeErrors && options_.on_problem) {
+      Error e = decoded.error();
+      if (stats_.decode_errors == kMaxReportedDecodeErrors) e.message += " (further undecodable payloads are only counted)";
+      options_.on_problem(e);
+    }
     return;
   }
   std::visit(Overloaded{
@@ -149,6 +184,7 @@ void WorldBuilder::emit(FusedStep& step) {
   WorldFrame& f = ready_[(ready_head_ + ready_count_) % ready_.size()];
   ++ready_count_;
   f.index = next_index_++;
+  f.segment = segment_;
   f.time = step.time;
   f.t_capture = step.t_capture;
   f.ball = step.ball;
@@ -161,7 +197,13 @@ void WorldBuilder::emit(FusedStep& step) {
 void WorldBuilder::finish() {
   if (fusion_->flush(step_)) emit(step_);
   apply_pending_referee();
-  stats_.fusion = fusion_->counters();
+  stats_.fusion = plus(fusion_->counters(), carried_counters_);
+  if (stats_.decode_errors > kMaxReportedDecodeErrors) {
+    Error e = Error::of(ErrorCode::kDamaged, source_, std::nullopt,
+                        std::to_string(stats_.decode_errors) + " payloads in all failed to decode (" +
+                            std::to_string(stats_.decode_errors - kMaxReportedDecodeErrors) + " not shown)");
+    if (options_.on_problem) options_.on_problem(e);
+  }
   if (options_.source == WorldSource::kTracked && stats_.tracker_frames_used == 0) {
     problem(std::nullopt,
             options_.tracker_source.empty()
@@ -178,12 +220,13 @@ std::optional<WorldFrame> WorldBuilder::pop() {
 }
 
 bool WorldBuilder::pop(WorldFrame& out) {
-  stats_.fusion = fusion_->counters();
+  stats_.fusion = plus(fusion_->counters(), carried_counters_);
   if (ready_count_ == 0) return false;
   // Vectors trade places (no copy, both keep capacity); the rest is copied, which for the
   // referee's strings reuses out's storage and is cheaper than swapping whole frames.
   WorldFrame& f = ready_[ready_head_];
   out.index = f.index;
+  out.segment = f.segment;
   out.time = f.time;
   out.t_capture = f.t_capture;
   out.ball = f.ball;

@@ -21,6 +21,7 @@ struct WorldStats {
   std::uint64_t records = 0;
   std::uint64_t frames = 0;
   std::uint64_t decode_errors = 0;
+  std::uint32_t segments = 1;  // log segments met (see log::RecordView::segment)
   std::uint64_t tracker_frames_used = 0;
   std::uint64_t tracker_frames_skipped = 0;  // other sources
   FusionCounters fusion;
@@ -54,6 +55,9 @@ class WorldBuilder {
   void emit(FusedStep& step);
   void apply_pending_referee();
   void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
+  // A new log segment: fuses what is open, then starts with fresh filters and referee state.
+  void start_segment(const log::RecordView& record);
+  std::unique_ptr<VisionFusion> make_fusion() const;
 
   struct Sink {
     std::function<void(const Error&)> callback;
@@ -78,6 +82,8 @@ class WorldBuilder {
   FusedStep step_;  // reused for every fused cycle
   std::uint64_t next_index_ = 0;
   std::uint64_t current_offset_ = 0;
+  std::uint32_t segment_ = 0;
+  FusionCounters carried_counters_;  // of the fusions of earlier segments
   WorldStats stats_;
 };
 

@@ -40,6 +40,9 @@ struct BallState {
 
 struct WorldFrame {
   std::uint64_t index = 0;  // 0, 1, 2, ... in the order frames are produced
+  // The log segment the frame belongs to (log::RecordView::segment): a new segment starts
+  // with fresh filters, and analyzers reset their time-based state where it changes.
+  std::uint32_t segment = 0;
   Timestamp time;           // receiver clock: the latest packet of the frame's camera cycle
   double t_capture = 0;     // vision capture time of the fused estimate, s
   std::optional<BallState> ball;   // nullopt while no ball track exists

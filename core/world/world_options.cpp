@@ -15,8 +15,8 @@ Status parse_world_source(std::string_view text, WorldOptions& options) {
     options.tracker_source = std::string(text.size() > kTracked.size() ? text.substr(kTracked.size() + 1) : "");
     return Status::Ok();
   }
-  return Error{"--world", std::nullopt,
-               "expected fused, tracked or tracked:SOURCE, got \"" + std::string(text) + "\""};
+  return Error::of(ErrorCode::kInvalidArgument, "world source", std::nullopt,
+                   "expected fused, tracked or tracked:SOURCE, got \"" + std::string(text) + "\"");
 }
 
 }  // namespace skillscope::world

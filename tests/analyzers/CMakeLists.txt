@@ -6,6 +6,7 @@ add_executable(analyzers_tests
   match_analyzer_test.cpp
   possession_test.cpp
   sim_accuracy_test.cpp
+  store/store_safety_test.cpp
   store/store_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)
 target_link_libraries(analyzers_tests PRIVATE nlohmann_json::nlohmann_json)

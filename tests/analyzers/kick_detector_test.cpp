@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/support/scripted_scene.h"
@@ -131,6 +132,30 @@ TEST(KickDetector, TwoKicksOfTwoRobotsAreTwoEvents) {
   ASSERT_EQ(kicks.size(), 2u);
   EXPECT_EQ(kicks[0].kicker.id, 1u);
   EXPECT_EQ(kicks[1].kicker.id, 2u);
+}
+
+TEST(KickDetector, ReplayedTimelineFindsEveryKickWithBoundedHistory) {
+  ScriptedScene s;
+  s.add(TeamColor::kYellow, 4, {1, 1}, 0.5);
+  s.attach(TeamColor::kYellow, 4);
+  std::vector<world::WorldFrame> once;
+  s.run(0.5, once);
+  s.kick(3.0);
+  s.run(1.0, once);
+  // The same stretch three times, as in a log concatenated with itself: time goes back.
+  KickDetector d{KickConfig{}};
+  std::size_t kicks = 0, most = 0;
+  for (int copy = 0; copy < 3; ++copy) {
+    for (const auto& f : once) {
+      d.update(f);
+      kicks += d.take_kicks().size();
+      most = std::max(most, d.buffered_samples());
+    }
+  }
+  d.flush();
+  kicks += d.take_kicks().size();
+  EXPECT_EQ(kicks, 3u);
+  EXPECT_LT(most, once.size());  // never the whole history
 }
 
 }  // namespace

@@ -371,5 +371,28 @@ TEST(SkillReplay, FreeCarrierIsNoThreat) {
   EXPECT_FALSE(*r.episodes[0].threat_at_start);
 }
 
+TEST(MatchAnalyzer, ALogConcatenatedWithItselfIsTwoSegmentsWithEveryPassTwice) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> once;
+  s.run(0.1, once);
+  s.kick(3.0);
+  s.run(2.0, once);
+  std::vector<world::WorldFrame> twice = once;
+  for (auto f : once) {
+    f.segment = 1;  // the same times again, as the reader numbers a concatenated log
+    twice.push_back(f);
+  }
+  const auto r = analyze(twice);
+  EXPECT_EQ(r.segments, 2u);
+  ASSERT_EQ(r.passes.size(), 2u);
+  EXPECT_EQ(r.passes[0].outcome, PassOutcome::kCompleted);
+  EXPECT_EQ(r.passes[1].outcome, PassOutcome::kCompleted);
+  EXPECT_NEAR(r.running_s, 2 * analyze(once).running_s, 1e-9);
+}
+
 }  // namespace
 }  // namespace skillscope::analyzers

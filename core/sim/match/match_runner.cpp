@@ -16,9 +16,9 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& skills, const std::string& log_path,
                                const std::string& truth_path) {
   if (p.robots_per_team < 1 || p.robots_per_team > 6) {
-    return Error{"--robots", std::nullopt, "a team has 1 to 6 robots"};
+    return Error::of(ErrorCode::kInvalidArgument, "robots per team", std::nullopt, "a team has 1 to 6 robots");
   }
-  if (!(p.duration > 0)) return Error{"--duration", std::nullopt, "the match needs a positive duration"};
+  if (!(p.duration > 0) || !std::isfinite(p.duration)) return Error::of(ErrorCode::kInvalidArgument, "match duration", std::nullopt, "the match needs a positive, finite duration");
   SimWorld world(p.sim, p.field);
   MatchReferee referee(p.field, p.rules);
   skills::SkillsConfig sk = skills;

@@ -6,6 +6,7 @@ target_sources(core_tests PRIVATE
   proto_translation_test.cpp
   referee_tracker_test.cpp
   world_stream_test.cpp
+  world_segments_test.cpp
   world_test_util.cpp)
 target_sources(core_tests PRIVATE grsim_recording_test.cpp)
 target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SHARED_DATA_DIR="${SKILLSCOPE_SHARED_DATA_DIR}")

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "ssl_gc_referee_message.pb.h"
 #include "ssl_vision_legacy_wrapper.pb.h"
 #include "ssl_vision_wrapper.pb.h"
@@ -206,6 +208,19 @@ TEST(ProtoTranslation, TrackedFrameIsAlreadyInMetres) {
   EXPECT_EQ(s.robots[0].team, TeamColor::kYellow);  // sorted by (team, id)
   EXPECT_NEAR(s.robots[0].pos.x(), 0.5, 1e-6);
   EXPECT_NEAR(s.robots[0].heading, 4.0 - 2 * M_PI, 1e-6);
+}
+
+TEST(ProtoTranslation, RefereeMicrosecondTimesBeyondInt64NanosecondsSaturate) {
+  Referee r;
+  r.set_stage(Referee::NORMAL_FIRST_HALF);
+  r.set_command(Referee::HALT);
+  r.set_command_counter(1);
+  r.set_command_timestamp(std::numeric_limits<std::uint64_t>::max());
+  r.set_packet_timestamp(9'300'000'000'000'000ull);  // just past INT64_MAX / 1000
+  const RefereeMessage m = translate_referee(r);
+  EXPECT_EQ(m.command_timestamp.ns(), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(m.packet_timestamp.ns(), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(timestamp_from_us(1'600'000'000'000'000ull).ns(), 1'600'000'000'000'000'000);
 }
 
 }  // namespace
