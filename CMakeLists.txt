@@ -14,6 +14,13 @@ option(SKILLSCOPE_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
 set(SKILLSCOPE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party recordings with ground truth used by some tests (skipped when absent)")
 option(SKILLSCOPE_USE_ISAL "Inflate gzip logs with ISA-L when it is found" ON)
+# scripts/fuzz.sh: coverage instrumentation (and ASan + UBSan) over the whole tree, so
+# that the libFuzzer targets in tests/fuzz see the engine's branches. Clang only.
+option(SKILLSCOPE_FUZZ_INSTRUMENT "Instrument every target for libFuzzer (clang)" OFF)
+if(SKILLSCOPE_FUZZ_INSTRUMENT AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Protobuf REQUIRED)

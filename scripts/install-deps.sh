@@ -11,4 +11,5 @@ $SUDO apt-get install -y -q --no-install-recommends \
   zlib1g-dev libisal-dev isal gzip \
   libeigen3-dev libcli11-dev nlohmann-json3-dev \
   libsqlite3-dev libxxhash-dev libbox2d-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds the project with AddressSanitizer + UndefinedBehaviorSanitizer in a second build
+# folder and runs the whole test suite there; any sanitizer report fails the run.
+# Usage: scripts/sanitize.sh [BUILD_DIR]   (default: build-asan; benchmarks are skipped)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir="${1:-build-asan}"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKILLSCOPE_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
+cmake --build "$dir" -j2
+# halt_on_error: the first report ends the test with a failure; leaks count too.
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1"
+ctest --test-dir "$dir" -j2 --output-on-failure
