@@ -17,8 +17,11 @@
 namespace skillscope::log {
 
 double CameraSummary::frame_rate() const {
-  const double span = last_capture_s - first_capture_s;
-  return frames >= 2 && span > 0 ? static_cast<double>(frames - 1) / span : 0.0;
+  const std::uint64_t open_frames = frames - closed_frames;
+  const double span = closed_span_s + (open_frames > 0 ? last_capture_s - first_capture_s : 0.0);
+  // Intervals: frames minus one per segment that had frames.
+  const std::uint64_t segments = closed_segments + (open_frames > 0 ? 1 : 0);
+  return frames > segments && span > 0 ? static_cast<double>(frames - segments) / span : 0.0;
 }
 
 bool LogSummary::clean() const {
@@ -32,12 +35,23 @@ class Summarizer {
  public:
   explicit Summarizer(LogSummary& s) : s_(s) {}
 
+  // A new log segment: the cameras' spans so far are closed.
+  void new_segment() {
+    for (auto& [id, c] : s_.cameras) {
+      if (c.frames == c.closed_frames) continue;
+      c.closed_span_s += c.last_capture_s - c.first_capture_s;
+      c.closed_frames = c.frames;
+      ++c.closed_segments;
+    }
+  }
+
   void detection(const SSL_DetectionFrame& d) {
     auto [it, fresh] = s_.cameras.try_emplace(d.camera_id());
     CameraSummary& c = it->second;
-    if (fresh) {
-      c.id = d.camera_id();
+    if (fresh) c.id = d.camera_id();
+    if (c.frames == c.closed_frames) {  // its first frame in this segment
       c.first_capture_s = d.t_capture();
+      c.last_capture_s = d.t_capture();
     }
     c.first_capture_s = std::min(c.first_capture_s, d.t_capture());
     c.last_capture_s = std::max(c.last_capture_s, d.t_capture());
@@ -119,6 +133,7 @@ Result<LogSummary> summarize_log(const std::string& path,
   while (auto rec = reader->next()) {
     if (rec->segment != segment) {
       segment = rec->segment;
+      sum.new_segment();
       const SegmentStart& st = reader->segment_starts().back();
       char jump[64];
       std::snprintf(jump, sizeof jump, "%.3f", -st.jump.to_seconds());

@@ -20,6 +20,11 @@ struct CameraSummary {
   std::uint64_t frames = 0;
   double first_capture_s = 0;  // t_capture of its first and last frame
   double last_capture_s = 0;
+  // Earlier log segments: their frames and t_capture spans (a concatenated log's cameras
+  // start again; the rate is taken within segments, not across them).
+  std::uint64_t closed_frames = 0;
+  double closed_span_s = 0;
+  std::uint64_t closed_segments = 0;
   // Frames per second over its t_capture span; 0 with fewer than two frames.
   double frame_rate() const;
 };

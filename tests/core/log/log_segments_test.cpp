@@ -6,6 +6,7 @@
 #include "core/log/log_reader.h"
 #include "core/log/log_summary.h"
 #include "tests/support/log_builder.h"
+#include "tests/support/messages.h"
 #include "tests/support/temp_dir.h"
 
 namespace skillscope::log {
@@ -112,6 +113,23 @@ TEST(LogSegments, SummaryCountsSegmentsAndReportsEachStartAsAWarning) {
   for (const auto& p : s->problems) warnings += p.message.find("log segment") != std::string::npos;
   EXPECT_EQ(warnings, 2);
   EXPECT_EQ(s->records_by_type.count(1179208773), 0u);
+}
+
+TEST(LogSegments, CameraRatesAreTakenWithinSegments) {
+  TempDir dir;
+  LogBuilder b;
+  for (int i = 0; i <= 60; ++i) {
+    b.record(kT0 + i * 16'666'667LL, MessageType::kVision2014,
+             testing::make_vision(testing::make_detection_frame(0, i, 5.0 + i / 60.0)));
+  }
+  const std::string once = b.bytes();
+  const auto path = dir.file("twice.log");
+  testing::write_file(path, once + once);
+  auto s = summarize_log(path);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->segments, 2u);
+  EXPECT_EQ(s->cameras.at(0).frames, 122u);
+  EXPECT_NEAR(s->cameras.at(0).frame_rate(), 60.0, 1e-6);
 }
 
 TEST(LogSegments, ExtremeTimestampsGiveASaturatedNotANegativeDuration) {
