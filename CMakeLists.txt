@@ -15,6 +15,13 @@ set(SKILLSCOPE_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party recordings with ground truth used by some tests (skipped when absent)")
 option(SKILLSCOPE_BUILD_GUI "Build the Qt 6 GUI (ui/, skillscope-gui)" ON)
 option(SKILLSCOPE_USE_ISAL "Inflate gzip logs with ISA-L when it is found" ON)
+# scripts/fuzz.sh: coverage instrumentation (and ASan + UBSan) over the whole tree, so
+# that the libFuzzer targets in tests/fuzz see the engine's branches. Clang only.
+option(SKILLSCOPE_FUZZ_INSTRUMENT "Instrument every target for libFuzzer (clang)" OFF)
+if(SKILLSCOPE_FUZZ_INSTRUMENT AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Protobuf REQUIRED)

@@ -2,6 +2,7 @@
 # which the tests also link (app/commands/sim_table_format.h).
 skillscope_library(commands
   commands/analyze_command.cpp
+  commands/checked_config.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp
   commands/sim_table_format.cpp
@@ -13,6 +14,7 @@ skillscope_library(commands
   commands/frames_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp
+  commands/option_checks.cpp
   commands/sim_command.cpp
   commands/project_config.cpp
   commands/replay_options.cpp

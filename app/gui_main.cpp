@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "analyzers/replay/frame_view.h"
+#include "app/commands/commands.h"
+#include "app/commands/option_checks.h"
 #include "app/commands/replay_options.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
@@ -20,13 +22,12 @@ struct Args {
   std::optional<double> at;
 };
 
-constexpr int kExitOk = 0, kExitFailed = 1, kExitUsage = 2;
 
 int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
   auto session = replay::ReplaySession::open(a.log, options.replay);
   if (!session) {
     std::cerr << "skillscope-gui: " << session.error().to_string() << "\n";
-    return kExitFailed;
+    return app::kExitFailed;
   }
   auto& s = **session;
   s.start();
@@ -36,37 +37,38 @@ int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
   replay::FrameView view;
   if (!i || !replay::frame_view(s, *i, view)) {
     std::cerr << "skillscope-gui: " << a.log << ": no frame to draw\n";
-    return kExitFailed;
+    return app::kExitFailed;
   }
   QString error;
   if (!ui::save_frame(QString::fromStdString(a.screenshot), view, options.replay.skills, options.overlays, size,
                       &error)) {
     std::cerr << "skillscope-gui: " << error.toStdString() << "\n";
-    return kExitFailed;
+    return app::kExitFailed;
   }
   std::cerr << "skillscope-gui: wrote " << a.screenshot << " (frame " << view.frame.index << " at "
             << view.t << " s)\n";
-  return s.complete() ? kExitOk : kExitFailed;
+  return s.complete() ? app::kExitOk : app::kExitFailed;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"skillscope-gui: replay an SSL log with skill overlays"};
+  CLI::App cli{"skillscope-gui: replay an SSL log with skill overlays"};
   Args a;
-  app.add_option("LOG", a.log, "Log file (plain or gzip)");
-  app.add_option("--config", a.config, "Config file (.pbtxt) for the SDA, skills and analyzers");
-  app.add_option("--db", a.db, "Analysis database (skillscope analyze --db): read this log's events from it");
-  app.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
-  app.add_option("--at", a.at, "Start at this time, s after the log's first record")->check(CLI::NonNegativeNumber);
-  auto* shot = app.add_option("--screenshot", a.screenshot, "Render the frame at --at to this PNG or SVG and exit");
-  app.add_option("--size", a.size, "Screenshot size, WxH")->needs(shot);
-  app.add_option("--overlays", a.overlays, "Overlays to draw: all, none or a list such as skill,threat,path");
-  app.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
+  cli.add_option("LOG", a.log, "Log file (plain or gzip)");
+  cli.add_option("--config", a.config, "Config file (.pbtxt) for the SDA, skills and analyzers");
+  cli.add_option("--db", a.db, "Analysis database (skillscope analyze --db): read this log's events from it");
+  cli.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
+  cli.add_option("--at", a.at, "Start at this time, s after the log's first record")->check(app::non_negative_finite());
+  auto* shot = cli.add_option("--screenshot", a.screenshot, "Render the frame at --at to this PNG or SVG and exit");
+  cli.add_option("--size", a.size, "Screenshot size, WxH")->needs(shot);
+  cli.add_option("--overlays", a.overlays, "Overlays to draw: all, none or a list such as skill,threat,path");
+  cli.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
+  app::reject_non_finite_numbers(cli);
   try {
-    app.parse(argc, argv);
+    cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+    return cli.exit(e) == 0 ? app::kExitOk : app::kExitUsage;
   }
   ui::GuiOptions options;
   std::string bad;
@@ -75,18 +77,18 @@ int main(int argc, char** argv) {
     std::cerr << "skillscope-gui: unknown overlay '" << bad << "' (known:";
     for (const auto& i : ui::overlay_infos()) std::cerr << " " << i.key;
     std::cerr << ")\n";
-    return kExitUsage;
+    return app::kExitUsage;
   }
   options.overlays = *overlays;
   int w = 0, h = 0;
   if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 16384 || h > 16384) {
     std::cerr << "skillscope-gui: --size wants WxH between 64 and 16384, got '" << a.size << "'\n";
-    return kExitUsage;
+    return app::kExitUsage;
   }
   auto replay_options = app::replay_options(a.config, a.world);
   if (!replay_options) {
     std::cerr << "skillscope-gui: " << replay_options.error().to_string() << "\n";
-    return kExitUsage;
+    return app::exit_code_for(replay_options.error());
   }
   options.replay = std::move(*replay_options);
   options.replay.database = a.db;
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
   if (!a.screenshot.empty()) {
     if (a.log.empty()) {
       std::cerr << "skillscope-gui: --screenshot needs a LOG\n";
-      return kExitUsage;
+      return app::kExitUsage;
     }
     // No display is needed to render an image.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
   ui::MainWindow window(options);
   window.show();
   if (!a.log.empty()) {
-    if (!window.open_log(QString::fromStdString(a.log))) return kExitFailed;
+    if (!window.open_log(QString::fromStdString(a.log))) return app::kExitFailed;
     if (a.at) window.seek(*a.at);
   }
   return qapp.exec();

@@ -61,7 +61,7 @@ std::variant<Setup, int> load_setup(const Args& a) {
   auto cfg = load_project_config(a.config);
   if (!cfg) {
     std::cerr << "skillscope analyze: " << cfg.error().to_string() << "\n";
-    return kExitFailed;
+    return exit_code_for(cfg.error());
   }
   Setup setup{{}, {cfg->hash, SKILLSCOPE_VERSION}};
   setup.base.config = cfg->analyzers;
@@ -69,8 +69,8 @@ std::variant<Setup, int> load_setup(const Args& a) {
   setup.base.world.fusion = cfg->fusion;
   setup.base.frame_decisions = a.frames;
   if (auto s = world::parse_world_source(a.world, setup.base.world); !s) {
-    std::cerr << "skillscope analyze: " << s.error().to_string() << "\n";
-    return kExitUsage;
+    std::cerr << "skillscope analyze: --world: " << s.error().message << "\n";
+    return exit_code_for(s.error());
   }
   return setup;
 }
@@ -79,9 +79,10 @@ std::variant<Setup, int> load_setup(const Args& a) {
 // taken in input order, so what is stored does not depend on the number of jobs.
 class ParallelAnalysis {
  public:
+  // `erase` clears the progress line before a report ("" when there is none).
   ParallelAnalysis(const std::vector<std::string>& logs, const analyzers::LogAnalysisOptions& base,
-                   unsigned jobs)
-      : logs_(logs), base_(base), results_(logs.size()) {
+                   unsigned jobs, const char* erase)
+      : logs_(logs), base_(base), erase_(erase), results_(logs.size()), damaged_(logs.size(), 0) {
     for (unsigned j = 0; j < jobs; ++j) pool_.emplace_back([this] { work(); });
   }
   ~ParallelAnalysis() {
@@ -94,6 +95,11 @@ class ParallelAnalysis {
     auto r = std::move(*results_[i]);
     results_[i].reset();
     return r;
+  }
+  // True once an error (not a warning) was reported for log i, e.g. undecodable payloads.
+  bool damaged(std::size_t i) {
+    std::lock_guard lock(mu_);
+    return damaged_[i] != 0;
   }
   // Writes to standard error between the workers' problem reports.
   template <typename Fn>
@@ -112,9 +118,10 @@ class ParallelAnalysis {
         i = next_++;
       }
       auto opt = base_;
-      opt.world.on_problem = [this](const Error& e) {
+      opt.world.on_problem = [this, i](const Error& e) {
         std::lock_guard lock(mu_);
-        std::cerr << "\r\33[K" << "skillscope analyze: " << e.to_string() << "\n";
+        std::cerr << erase_ << "skillscope analyze: " << e.to_string() << "\n";
+        if (e.severity == Severity::kError) damaged_[i] = 1;
       };
       auto r = analyzers::analyze_log(logs_[i], std::move(opt));
       std::lock_guard lock(mu_);
@@ -125,31 +132,36 @@ class ParallelAnalysis {
 
   const std::vector<std::string>& logs_;
   const analyzers::LogAnalysisOptions& base_;
+  const char* erase_;
   std::vector<std::optional<Result<analyzers::LogAnalysis>>> results_;
+  std::vector<char> damaged_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::size_t next_ = 0;
   std::vector<std::thread> pool_;
 };
 
-// Stores one log's analysis as a run and prints its summary line; false on a failure.
+// Stores one log's analysis as a run and prints its summary line; false on a failure. A
+// log that ended in a fault or had undecodable payloads (`damaged`) is stored, and fails.
 bool store_analysis(analyzers::store::Database& db, const std::string& log, Result<analyzers::LogAnalysis> r,
-                    const analyzers::store::RunRecord& run_record, bool tty) {
+                    bool damaged, const analyzers::store::RunRecord& run_record, bool tty) {
+  const char* erase = tty ? "\r\33[K" : "";
   if (!r) {
-    std::cerr << "\r\33[K" << "skillscope analyze: " << r.error().to_string() << "\n";
+    std::cerr << erase << "skillscope analyze: " << r.error().to_string() << "\n";
     return false;
   }
   auto& la = r.value();
   auto id = analyzers::store::write_run(db, la.log, run_record, la.result, la.threats, la.decisions);
   if (!id) {
-    std::cerr << "\r\33[K" << "skillscope analyze: " << id.error().to_string() << "\n";
+    // Name the log whose run could not be stored (a full disk, a locked database).
+    std::cerr << erase << "skillscope analyze: " << log << ": not stored: " << id.error().to_string() << "\n";
     return false;
   }
   if (tty) std::cerr << "\r\33[K";
   std::cout << log << ": " << la.result.kicks.size() << " kicks, " << la.result.passes.size() << " passes, "
             << la.result.episodes.size() << " episodes, " << la.threats.size() << " threats (run "
             << id.value() << ", config " << run_record.config_hash << ")\n";
-  return la.complete;
+  return la.complete && !damaged;
 }
 
 int run(const Args& a) {
@@ -174,14 +186,16 @@ int run(const Args& a) {
     return kExitFailed;
   }
   const unsigned jobs = std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(logs.size())));
-  ParallelAnalysis analysis(logs, s.base, jobs);
+  // The progress line (and the codes that erase it) only on a terminal, and not with -q.
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
+  ParallelAnalysis analysis(logs, s.base, jobs, tty ? "\r\33[K" : "");
   for (std::size_t i = 0; i < logs.size(); ++i) {
     if (tty) {
       analysis.with_stderr(
           [&] { std::cerr << "\r\33[K[" << i << "/" << logs.size() << "] " << logs[i] << std::flush; });
     }
-    if (!store_analysis(*db, logs[i], analysis.take(i), s.run_record, tty)) rc = kExitFailed;
+    auto r = analysis.take(i);
+    if (!store_analysis(*db, logs[i], std::move(r), analysis.damaged(i), s.run_record, tty)) rc = kExitFailed;
   }
   return rc;
 }

@@ -30,7 +30,7 @@ void add_config_command(CLI::App& app, int& exit_code) {
     auto cfg = load_project_config(*check);
     if (!cfg) {
       std::cerr << "skillscope config: " << cfg.error().to_string() << "\n";
-      exit_code = kExitFailed;
+      exit_code = exit_code_for(cfg.error());
       return;
     }
     std::cout << *check << ": ok, config hash " << cfg->hash << "\n";

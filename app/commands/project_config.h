@@ -23,7 +23,8 @@ struct ProjectConfig {
   world::FusionConfig fusion;
 };
 
-// `path` empty: the defaults. Errors name the file and the field, as `config --check`.
+// `path` empty: the defaults. Errors name the file and the field, as `config --check`, and
+// carry their kind (load_checked_config: a missing file, a folder, an invalid field).
 Result<ProjectConfig> load_project_config(const std::string& path);
 
 }  // namespace skillscope::app

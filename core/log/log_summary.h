@@ -11,6 +11,7 @@
 #include "core/common/result.h"
 #include "core/common/time.h"
 #include "core/log/byte_source.h"
+#include "core/log/log_reader.h"
 
 namespace skillscope::log {
 
@@ -19,6 +20,11 @@ struct CameraSummary {
   std::uint64_t frames = 0;
   double first_capture_s = 0;  // t_capture of its first and last frame
   double last_capture_s = 0;
+  // Earlier log segments: their frames and t_capture spans (a concatenated log's cameras
+  // start again; the rate is taken within segments, not across them).
+  std::uint64_t closed_frames = 0;
+  double closed_span_s = 0;
+  std::uint64_t closed_segments = 0;
   // Frames per second over its t_capture span; 0 with fewer than two frames.
   double frame_rate() const;
 };
@@ -52,6 +58,10 @@ struct LogSummary {
   std::vector<TrackerSource> trackers;            // in order of first appearance
   bool has_index = false;
   std::uint64_t decode_errors = 0;
+  // 1 + the segments that start later (log::SegmentStart: a second SSL_LOG_FILE header, or
+  // the receive time jumping back); the time span covers every segment.
+  std::uint32_t segments = 1;
+  std::vector<SegmentStart> segment_starts;
   std::vector<Error> problems;  // everything reported while reading, in order
 
   Duration duration() const { return first && last ? *last - *first : Duration(); }

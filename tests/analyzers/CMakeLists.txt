@@ -9,6 +9,7 @@ add_executable(analyzers_tests
   threat_tracker_test.cpp
   report/decision_output_test.cpp
   sim_accuracy_test.cpp
+  store/store_safety_test.cpp
   store/store_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)
 target_link_libraries(analyzers_tests PRIVATE nlohmann_json::nlohmann_json)

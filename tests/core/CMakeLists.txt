@@ -11,6 +11,7 @@ endfunction()
 skillscope_test_executable(core_tests skillscope::core engine_has_no_qt_test.cpp
                            include_boundaries_test.cpp)
 target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(common)
 add_subdirectory(log)
 add_subdirectory(world)
 add_subdirectory(motion)

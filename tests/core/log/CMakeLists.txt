@@ -5,6 +5,7 @@ skillscope_test_executable(log_tests skillscope::log
   log_mutation_test.cpp
   log_reader_bad_input_test.cpp
   log_reader_test.cpp
+  log_segments_test.cpp
   log_summary_test.cpp
   log_writer_test.cpp
   message_decoder_test.cpp)

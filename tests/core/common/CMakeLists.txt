@@ -1,0 +1,1 @@
+skillscope_test_executable(common_tests skillscope::common time_test.cpp)
