@@ -13,18 +13,14 @@
 #include "analyzers/replay/frame_view.h"
 #include "app/commands/replay_options.h"
 #include "tests/bench/bench_logs.h"
+#include "tests/bench/percentile.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
 
 namespace {
 
 using namespace skillscope;
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
+using bench::percentile;
 
 void print(const char* what, const std::vector<double>& v, const char* goal) {
   std::printf("  %-38s p50 %7.2f ms  p99 %7.2f ms  max %7.2f ms  %s\n", what, percentile(v, 0.5), percentile(v, 0.99),

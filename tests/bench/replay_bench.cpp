@@ -14,20 +14,17 @@
 #include "analyzers/replay/frame_view.h"
 #include "app/commands/replay_options.h"
 #include "tests/bench/bench_logs.h"
+#include "tests/bench/percentile.h"
 #include "tests/bench/child_measure.h"
 
 namespace {
 
 using namespace skillscope;
+using bench::percentile;
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
 
 struct SessionFigures {
   double first_frame_ms = 0, frames_s = 0, lanes_s = 0, stall_max_ms = 0;
