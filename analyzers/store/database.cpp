@@ -93,39 +93,35 @@ std::string Statement::text(int col) const {
 }
 
 Status Database::prepare_schema(bool writable, bool temp_views) {
-  auto read_int = [&](const char* sql) -> Result<std::int64_t> {
-    auto q = prepare(sql);
-    if (!q) return q.error();
-    auto row = q->step();
-    if (!row) return row.error();
-    return row.value() ? q->int64(0) : 0;
-  };
-  auto app_id = read_int("PRAGMA application_id");
-  if (!app_id) return app_id.error();
-  auto version = read_int("PRAGMA user_version");
-  if (!version) return version.error();
-  auto objects = read_int("SELECT COUNT(*) FROM sqlite_master");
-  if (!objects) return objects.error();
-  auto ours = read_int("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN ('logs', 'runs', 'episodes')");
-  if (!ours) return ours.error();
+  // One statement, so one read transaction: four separate reads could straddle another
+  // process's commit of a new schema and see its tables without its application id.
+  auto q = prepare(
+      "SELECT (SELECT application_id FROM pragma_application_id), (SELECT user_version FROM pragma_user_version), "
+      "(SELECT COUNT(*) FROM sqlite_master), (SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN "
+      "('logs', 'runs', 'episodes'))");
+  if (!q) return q.error();
+  auto row = q->step();
+  if (!row) return row.error();
+  const std::int64_t app_id = q->int64(0), version = q->int64(1), objects = q->int64(2), ours = q->int64(3);
+  q = Statement();  // ends the read before any write below
 
-  const bool empty = *objects == 0 && *version == 0 && *app_id == 0;
+  const bool empty = objects == 0 && version == 0 && app_id == 0;
   // Databases written before the application id existed: versions 1 and 2, our tables.
-  const bool unmarked_ours = *app_id == 0 && *version >= 1 && *version <= kSchemaVersion && *ours == 3;
-  if (!empty && *app_id != kApplicationId && !unmarked_ours) {
+  const bool unmarked_ours = app_id == 0 && version >= 1 && version <= kSchemaVersion && ours == 3;
+  if (!empty && app_id != kApplicationId && !unmarked_ours) {
     return Error::of(ErrorCode::kForeign, path_, std::nullopt,
-                     "not a skillscope analysis database (application_id " + hex32(*app_id) + ", user_version " +
-                         std::to_string(*version) + ", " + std::to_string(*objects) +
+                     "not a skillscope analysis database (application_id " + hex32(app_id) + ", user_version " +
+                         std::to_string(version) + ", " + std::to_string(objects) +
                          " schema objects); refusing to read or change it");
   }
-  if (*version > kSchemaVersion) {
+  if (version > kSchemaVersion) {
     return Error::of(ErrorCode::kUnsupported, path_, std::nullopt,
-                     "database schema version " + std::to_string(*version) +
+                     "database schema version " + std::to_string(version) +
                          " is newer than this skillscope understands (" + std::to_string(kSchemaVersion) + ")");
   }
   if (!writable) {
     if (empty) return Error::of(ErrorCode::kNotFound, path_, std::nullopt, "empty database: nothing analysed yet");
-    if (temp_views && *version < kSchemaVersion) {
+    if (temp_views && version < kSchemaVersion) {
       // Read an older database through today's views, without migrating it.
       std::string views = kViewsSql;
       for (std::size_t at = 0; (at = views.find("CREATE VIEW", at)) != std::string::npos; at += 16) {
@@ -135,7 +131,7 @@ Status Database::prepare_schema(bool writable, bool temp_views) {
     }
     return Status::Ok();
   }
-  if (*app_id == kApplicationId && *version == kSchemaVersion) return Status::Ok();
+  if (app_id == kApplicationId && version == kSchemaVersion) return Status::Ok();
   return exec_immediate_checked();
 }
 

@@ -58,7 +58,8 @@ TEST(LaneBuilder, RefereeCommandsAreMarkedWhenTheCounterMoves) {
     f.referee.command_counter = i < 10 ? 1 : (i < 20 ? 2 : 3);
     b.add_frame(f);
   }
-  const auto& marks = b.snapshot().lane(LaneKind::kReferee).marks;
+  const auto lanes = b.snapshot();
+  const auto& marks = lanes.lane(LaneKind::kReferee).marks;
   ASSERT_EQ(marks.size(), 3u);
   EXPECT_EQ(marks[0].label, "STOP");
   EXPECT_EQ(marks[1].label, "FORCE_START");
@@ -76,7 +77,8 @@ TEST(LaneBuilder, VisionGapsAndABallLostForMoreThanAFewFramesShowInTheDataQualit
     f.ball->seen = (i < 5 || i > 8) && i != 14;  // 4 frames unseen, then a single miss
     b.add_frame(f);
   }
-  const auto& spans = b.snapshot().lane(LaneKind::kDataQuality).spans;
+  const auto lanes = b.snapshot();
+  const auto& spans = lanes.lane(LaneKind::kDataQuality).spans;
   ASSERT_EQ(spans.size(), 2u);
   EXPECT_EQ(spans[0].category, Category::kBallUnseen);
   EXPECT_EQ(spans[1].category, Category::kCameraGap);

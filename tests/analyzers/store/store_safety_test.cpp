@@ -1,5 +1,6 @@
 // The database shared safely: concurrent creators, readers that never write, foreign
 // SQLite files refused, bind errors reported.
+#include <cstdio>
 #include <sqlite3.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -49,7 +50,10 @@ void concurrent_writers(const std::string& path, int n) {
       char c;
       if (read(go[0], &c, 1) < 0) _exit(5);  // all start together when the pipe closes
       auto db = Database::open(path);
-      if (!db) _exit(3);
+      if (!db) {
+        std::fprintf(stderr, "writer %d: %s\n", i, db.error().to_string().c_str());
+        _exit(3);
+      }
       const LogRecord log{"/logs/" + std::to_string(i) + ".log", "hash" + std::to_string(i), "A", "B", 10};
       auto id = write_run(*db, log, {"cfg", "test"}, tiny_result());
       _exit(id.ok() ? 0 : 4);
