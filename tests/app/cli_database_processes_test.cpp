@@ -31,12 +31,7 @@ std::string bin() { return shell_quote(SKILLSCOPE_BIN); }
 
 std::string synthetic_log(const TempDir& dir, const std::string& name, double seconds, std::uint64_t seed) {
   const std::string path = dir.file(name);
-  auto w = log::LogWriter::create(path, log::Compression::kGzip, 1);
-  testing::SyntheticMatchOptions o;
-  o.duration_s = seconds;
-  o.seed = seed;
-  EXPECT_TRUE(testing::write_synthetic_match(*w, o).ok());
-  EXPECT_TRUE(w->close().ok());
+  EXPECT_TRUE(testing::write_synthetic_match_file(path, seconds, seed).ok());
   return path;
 }
 

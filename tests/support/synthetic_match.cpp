@@ -234,4 +234,14 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const Synth
   return stats;
 }
 
+Status write_synthetic_match_file(const std::string& path, double seconds, std::uint64_t seed) {
+  auto w = log::LogWriter::create(path, log::Compression::kGzip, 1);
+  if (!w) return w.error();
+  SyntheticMatchOptions o;
+  o.duration_s = seconds;
+  o.seed = seed;
+  if (auto st = write_synthetic_match(*w, o); !st) return st.error();
+  return w->close();
+}
+
 }  // namespace skillscope::testing

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "core/common/result.h"
 #include "core/log/log_writer.h"
@@ -28,5 +29,8 @@ struct SyntheticMatchStats {
 
 Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& writer,
                                                   const SyntheticMatchOptions& options);
+
+// A gzip log at `path` of `seconds` of synthetic match (level 1), written and closed.
+Status write_synthetic_match_file(const std::string& path, double seconds, std::uint64_t seed);
 
 }  // namespace skillscope::testing
