@@ -9,7 +9,7 @@ namespace skillscope::testing {
 namespace {
 
 using analyzers::FieldSides;
-using skills::testing::FrameBuilder;
+using testing::FrameBuilder;
 using world::TeamColor;
 
 TEST(FieldSides, RefereeHalfDecidesBothTeamsSides) {

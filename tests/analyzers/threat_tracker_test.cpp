@@ -10,8 +10,8 @@ namespace skillscope::testing {
 namespace {
 
 using analyzers::ThreatTracker;
-using skills::testing::carrier_pos;
-using skills::testing::FrameBuilder;
+using testing::carrier_pos;
+using testing::FrameBuilder;
 using world::TeamColor;
 
 // Yellow 0 holds the ball at the origin; blue 1 stands `opponent_x` from it.

@@ -9,7 +9,7 @@
 #include "core/skills/skills_config.h"
 #include "core/world/world_frame.h"
 
-namespace skillscope::skills::testing {
+namespace skillscope::testing {
 
 using world::TeamColor;
 
@@ -65,8 +65,8 @@ inline const world::RobotState& robot_of(const world::WorldFrame& f, TeamColor t
 
 // Yellow 0 at the origin side of a ball at (0.095, 0), facing +x: the ball on its dribbler.
 inline Eigen::Vector2d carrier_pos(const Eigen::Vector2d& ball, double heading,
-                                   const SkillsConfig& cfg) {
+                                   const skills::SkillsConfig& cfg) {
   return ball - Eigen::Vector2d(std::cos(heading), std::sin(heading)) * cfg.dribble_radius();
 }
 
-}  // namespace skillscope::skills::testing
+}  // namespace skillscope::testing

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace skillscope::world::test {
+namespace skillscope::testing {
 
 void add_vision(testing::LogBuilder& b, const testing::SyntheticScene& scene,
                 const testing::VisionSimOptions& options) {
@@ -11,15 +11,15 @@ void add_vision(testing::LogBuilder& b, const testing::SyntheticScene& scene,
   });
 }
 
-RunResult run_world(const std::string& path, WorldOptions options) {
+RunResult run_world(const std::string& path, world::WorldOptions options) {
   RunResult out;
   options.on_problem = [&out](const Error& e) { out.problems.push_back(e); };
-  auto stream = WorldStream::open(path, options);
+  auto stream = world::WorldStream::open(path, options);
   EXPECT_TRUE(stream.ok()) << (stream.ok() ? "" : stream.error().to_string());
   if (!stream.ok()) return out;
-  stream->for_each([&](const WorldFrame& f) { out.frames.push_back(f); });
+  stream->for_each([&](const world::WorldFrame& f) { out.frames.push_back(f); });
   out.stats = stream->stats();
   return out;
 }
 
-}  // namespace skillscope::world::test
+}  // namespace skillscope::testing

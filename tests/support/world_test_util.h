@@ -9,18 +9,18 @@
 #include "tests/support/log_builder.h"
 #include "tests/support/synthetic_vision.h"
 
-namespace skillscope::world::test {
+namespace skillscope::testing {
 
 // Appends the generated vision packets of `scene` to `b` as type 4 records.
 void add_vision(testing::LogBuilder& b, const testing::SyntheticScene& scene,
                 const testing::VisionSimOptions& options);
 
 struct RunResult {
-  std::vector<WorldFrame> frames;
+  std::vector<world::WorldFrame> frames;
   std::vector<Error> problems;
-  WorldStats stats;
+  world::WorldStats stats;
 };
 // Streams the log at `path` through WorldStream and keeps every frame.
-RunResult run_world(const std::string& path, WorldOptions options = {});
+RunResult run_world(const std::string& path, world::WorldOptions options = {});
 
-}  // namespace skillscope::world::test
+}  // namespace skillscope::testing

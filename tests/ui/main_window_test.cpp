@@ -16,11 +16,11 @@
 namespace skillscope::ui {
 namespace {
 
-using replay::test::sample_log;
+using testing::sample_log;
 
 GuiOptions options() {
   GuiOptions o;
-  o.replay = replay::test::default_options();
+  o.replay = testing::default_options();
   o.dialogs = false;
   return o;
 }
@@ -50,7 +50,7 @@ TEST_F(OpenWindow, SeekShowsTheEnginesFrameAtThatTime) {
     world::WorldFrame f;
     ASSERT_TRUE(session().frame(*expected, f));
     ASSERT_TRUE(window_->field_view()->view());
-    EXPECT_TRUE(replay::test::same_frame(window_->field_view()->view()->frame, f));
+    EXPECT_TRUE(testing::same_frame(window_->field_view()->view()->frame, f));
   }
 }
 

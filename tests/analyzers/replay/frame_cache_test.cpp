@@ -33,7 +33,7 @@ TEST(FrameCache, GivesBackEveryFrameAsAppended) {
     if (i % 3 == 0) expected.ball = world::BallState{};
     expected.referee.known = i > 10;
     expected.referee.yellow.score = static_cast<std::uint32_t>(i / 20);
-    EXPECT_TRUE(test::same_frame(c.frame(i), expected));
+    EXPECT_TRUE(testing::same_frame(c.frame(i), expected));
   }
 }
 

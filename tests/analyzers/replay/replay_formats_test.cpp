@@ -31,7 +31,7 @@ TEST(ReplayFormats, LegacyVisionLogsReplayOnThe2015Field) {
     b.record(kT0 + static_cast<std::int64_t>(t * 1e9) + 1'000'000, log::MessageType::kVision2010,
              testing::make_legacy_vision(f));
   }
-  auto s = run(b.write_gzip(dir.file("old.log.gz")), test::default_options());
+  auto s = run(b.write_gzip(dir.file("old.log.gz")), testing::default_options());
   ASSERT_TRUE(s);
   ASSERT_GT(s->frame_count(), 20u);
   world::WorldFrame f;
@@ -55,7 +55,7 @@ TEST(ReplayFormats, TrackerPacketsReplayWhenTheTrackedWorldIsChosen) {
     r->set_orientation(0.5f);
     b.record(kT0 + i * 10'000'000, log::MessageType::kVisionTracker2020, t);
   }
-  ReplayOptions o = test::default_options();
+  ReplayOptions o = testing::default_options();
   ASSERT_TRUE(world::parse_world_source("tracked", o.world));
   auto s = run(b.write(dir.file("tracked.log")), o);
   ASSERT_TRUE(s);

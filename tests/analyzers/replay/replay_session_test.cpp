@@ -18,10 +18,10 @@
 namespace skillscope::replay {
 namespace {
 
-using test::default_options;
-using test::linear_pass;
-using test::same_frame;
-using test::sample_log;
+using testing::default_options;
+using testing::linear_pass;
+using testing::same_frame;
+using testing::sample_log;
 
 std::unique_ptr<ReplaySession> open_and_run(const std::string& path, ReplayOptions o = default_options()) {
   auto s = ReplaySession::open(path, std::move(o));
@@ -213,7 +213,7 @@ std::string stored_sample(const testing::TempDir& dir, const ReplayOptions& o, a
   analyzers::LogAnalysisOptions ao;
   ao.config = o.analyzers;
   ao.skills = o.skills;
-  auto a = analyzers::analyze_log(test::sample_log(), ao);
+  auto a = analyzers::analyze_log(testing::sample_log(), ao);
   EXPECT_TRUE(a.ok());
   const std::string path = dir.file("analysis.db");
   auto db = analyzers::store::Database::open(path);
@@ -227,10 +227,10 @@ std::string stored_sample(const testing::TempDir& dir, const ReplayOptions& o, a
 
 TEST(ReplaySession, EventsComeFromTheDatabaseWhenItHoldsTheLogsRun) {
   testing::TempDir dir;
-  ReplayOptions o = test::default_options();
+  ReplayOptions o = testing::default_options();
   analyzers::LogAnalysis expected;
   o.database = stored_sample(dir, o, &expected);
-  auto s = open_and_run(test::sample_log(), o);
+  auto s = open_and_run(testing::sample_log(), o);
   ASSERT_TRUE(s);
   EXPECT_NE(s->events_source().find("analysis.db"), std::string::npos);
   const auto got = s->analysis();
@@ -258,12 +258,12 @@ TEST(ReplaySession, EventsComeFromTheDatabaseWhenItHoldsTheLogsRun) {
 
 TEST(ReplaySession, ADatabaseWithoutTheRunFallsBackToTheAnalyzersAndSaysSo) {
   testing::TempDir dir;
-  ReplayOptions stored_with = test::default_options();
+  ReplayOptions stored_with = testing::default_options();
   analyzers::LogAnalysis expected;
-  ReplayOptions o = test::default_options();
+  ReplayOptions o = testing::default_options();
   o.database = stored_sample(dir, stored_with, &expected);
   o.config_hash = "0000000000000000";  // another variant than the stored one
-  auto s = open_and_run(test::sample_log(), o);
+  auto s = open_and_run(testing::sample_log(), o);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->events_source(), "analyzers");
   EXPECT_EQ(s->analysis()->result.passes.size(), expected.result.passes.size());
@@ -273,9 +273,9 @@ TEST(ReplaySession, ADatabaseWithoutTheRunFallsBackToTheAnalyzersAndSaysSo) {
 
 TEST(ReplaySession, AMissingDatabaseIsReportedAndNotCreated) {
   testing::TempDir dir;
-  ReplayOptions o = test::default_options();
+  ReplayOptions o = testing::default_options();
   o.database = dir.file("none.db");
-  auto s = open_and_run(test::sample_log(), o);
+  auto s = open_and_run(testing::sample_log(), o);
   ASSERT_TRUE(s);
   EXPECT_FALSE(std::filesystem::exists(o.database));
   EXPECT_EQ(s->events_source(), "analyzers");

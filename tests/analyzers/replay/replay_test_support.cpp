@@ -2,7 +2,7 @@
 
 #include "core/world/world_stream.h"
 
-namespace skillscope::replay::test {
+namespace skillscope::testing {
 namespace {
 
 ::testing::AssertionResult differ(std::uint64_t frame, const std::string& what) {
@@ -50,4 +50,4 @@ ReplayOptions default_options() {
   return o.ok() ? *o : ReplayOptions{};
 }
 
-}  // namespace skillscope::replay::test
+}  // namespace skillscope::testing

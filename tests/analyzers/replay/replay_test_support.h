@@ -9,7 +9,7 @@
 #include "app/commands/replay_options.h"
 #include "core/world/world_frame.h"
 
-namespace skillscope::replay::test {
+namespace skillscope::testing {
 
 inline std::string sample_log() { return std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_seed1.log.gz"; }
 
@@ -21,4 +21,4 @@ std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* o
 
 ReplayOptions default_options();
 
-}  // namespace skillscope::replay::test
+}  // namespace skillscope::testing

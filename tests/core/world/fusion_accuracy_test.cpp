@@ -47,8 +47,8 @@ TEST(FusionAccuracy, RollingBallPositionRmsBelowSeventyPercentOfNoise) {
   o.noise_sigma = kSigma;
   testing::TempDir dir;
   testing::LogBuilder b;
-  test::add_vision(b, scene, o);
-  auto run = test::run_world(b.write(dir.file("ball.log")));
+  testing::add_vision(b, scene, o);
+  auto run = testing::run_world(b.write(dir.file("ball.log")));
   ASSERT_FALSE(run.frames.empty());
 
   const double roll_start = kick.t0 + kick.switch_time() + 0.3;  // settled after the switch
@@ -84,8 +84,8 @@ TEST(FusionAccuracy, BallVelocityWithinTolerance0p1SecondsAfterTrackingStartsAnd
   o.duration = 4.0;
   testing::TempDir dir;
   testing::LogBuilder b;
-  test::add_vision(b, scene, o);
-  auto run = test::run_world(b.write(dir.file("ball.log")));
+  testing::add_vision(b, scene, o);
+  auto run = testing::run_world(b.write(dir.file("ball.log")));
   double worst_start = 0, worst_kick = 0;
   for (const auto& f : run.frames) {
     if (f.t_capture < o.t_start + 0.1) continue;
@@ -123,8 +123,8 @@ TEST(FusionAccuracy, RobotsOnCurvesKeepPositionHeadingAndVelocity) {
   o.camera_phase_s = 0.003; // unsynchronised cameras
   testing::TempDir dir;
   testing::LogBuilder b;
-  test::add_vision(b, scene, o);
-  auto run = test::run_world(b.write(dir.file("robots.log")));
+  testing::add_vision(b, scene, o);
+  auto run = testing::run_world(b.write(dir.file("robots.log")));
   ASSERT_FALSE(run.frames.empty());
   double pos2 = 0, head2 = 0, vel_max = 0, omega_max = 0;
   int n = 0;
@@ -167,8 +167,8 @@ Steps handover_steps(const VisionSimOptions& o) {
   scene.ball = [&](double t) { return std::optional(kick.at(t)); };
   testing::TempDir dir;
   testing::LogBuilder b;
-  test::add_vision(b, scene, o);
-  auto run = test::run_world(b.write(dir.file("handover.log")));
+  testing::add_vision(b, scene, o);
+  auto run = testing::run_world(b.write(dir.file("handover.log")));
   EXPECT_GT(run.frames.size(), 100u);
   Steps worst;
   for (std::size_t i = 1; i < run.frames.size(); ++i) {

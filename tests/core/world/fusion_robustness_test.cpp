@@ -39,8 +39,8 @@ TEST(FusionRobustness, BallHiddenUnderRobotForPointThreeSecondsFollowsTheRobot) 
   o.duration = 4.0;
   testing::TempDir dir;
   testing::LogBuilder b;
-  test::add_vision(b, scene, o);
-  auto run = test::run_world(b.write(dir.file("hidden.log")));
+  testing::add_vision(b, scene, o);
+  auto run = testing::run_world(b.write(dir.file("hidden.log")));
   double worst_hidden = 0, worst_after = 0;
   int hidden_frames = 0;
   for (const auto& f : run.frames) {
@@ -75,8 +75,8 @@ double worst_ball_error(const testing::TwoPhaseKick& kick, double false_from, do
   o.ball_drop_probability = 0.05;
   testing::TempDir dir;
   testing::LogBuilder b;
-  test::add_vision(b, scene, o);
-  auto run = test::run_world(b.write(dir.file("false.log")));
+  testing::add_vision(b, scene, o);
+  auto run = testing::run_world(b.write(dir.file("false.log")));
   double worst = 0;
   for (const auto& f : run.frames) {
     if (f.t_capture < check_from) continue;
@@ -138,8 +138,8 @@ TEST(FusionRobustness, DuplicateAndReorderedPacketsGiveTheSameFrames) {
     messy.record(packets[j].first, log::MessageType::kVision2014, packets[j].second);
     if (i % 7 == 3) messy.record(packets[j].first, log::MessageType::kVision2014, packets[j].second);
   }
-  auto a = test::run_world(clean.write(dir.file("clean.log")));
-  auto b = test::run_world(messy.write(dir.file("messy.log")));
+  auto a = testing::run_world(clean.write(dir.file("clean.log")));
+  auto b = testing::run_world(messy.write(dir.file("messy.log")));
   ASSERT_EQ(a.frames.size(), b.frames.size());
   EXPECT_GT(b.stats.fusion.duplicates, 10u);
   EXPECT_FALSE(b.problems.empty());
@@ -160,7 +160,7 @@ TEST(FusionRobustness, LatePacketIsDroppedAndVisionClockRestartResetsTracks) {
   for (std::uint32_t i = 0; i < 60; ++i) b.record(ts += 16'666'667, log::MessageType::kVision2014, simple_packet(i, 1.0 + i / 60.0));
   b.record(ts += 1000, log::MessageType::kVision2014, simple_packet(30, 1.5));  // late
   for (std::uint32_t i = 0; i < 60; ++i) b.record(ts += 16'666'667, log::MessageType::kVision2014, simple_packet(i, 0.1 + i / 60.0));
-  auto run = test::run_world(b.write(dir.file("restart.log")));
+  auto run = testing::run_world(b.write(dir.file("restart.log")));
   EXPECT_EQ(run.stats.fusion.late, 1u);
   EXPECT_EQ(run.stats.fusion.resets, 1u);
   bool named = false;
@@ -186,7 +186,7 @@ TEST(FusionRobustness, RobotMissingForSomeFramesKeepsItsTrackThenIsDropped) {
     b.record(ts += 16'666'667, log::MessageType::kVision2014,
              testing::make_vision(testing::make_detection_frame(0, i, t, {}, yellow)));
   }
-  auto run = test::run_world(b.write(dir.file("gap.log")));
+  auto run = testing::run_world(b.write(dir.file("gap.log")));
   bool saw_unseen = false;
   for (const auto& f : run.frames) {
     const auto r = f.robot(TeamColor::kYellow, 4);
@@ -221,7 +221,7 @@ TEST(FusionRobustness, BallAboveTheGroundIsStillTracked) {
     f.mutable_balls(0)->set_z(200);
     b.record(ts += 16'666'667, log::MessageType::kVision2014, testing::make_vision(f));
   }
-  auto run = test::run_world(b.write(dir.file("z.log")));
+  auto run = testing::run_world(b.write(dir.file("z.log")));
   ASSERT_FALSE(run.frames.empty());
   ASSERT_TRUE(run.frames.back().ball.has_value());
   EXPECT_NEAR(run.frames.back().ball->z, 0.2, 1e-6);
@@ -239,7 +239,7 @@ TEST(FusionRobustness, RobotSeenAtTwoPlacesKeepsTheConsistentOne) {
     b.record(ts += 16'666'667, log::MessageType::kVision2014,
              testing::make_vision(testing::make_detection_frame(0, i, t, {}, {}, blue)));
   }
-  auto run = test::run_world(b.write(dir.file("twice.log")));
+  auto run = testing::run_world(b.write(dir.file("twice.log")));
   for (const auto& f : run.frames) {
     const auto r = f.robot(TeamColor::kBlue, 3);
     if (!r) continue;

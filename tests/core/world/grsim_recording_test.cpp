@@ -80,7 +80,7 @@ TEST(GrsimRecording, FusedPositionsMatchNoiselessTruth) {
   }
   const auto truth = read_truth(kTruth);
   ASSERT_GT(truth.size(), 1000u);
-  auto run = test::run_world(kLog);
+  auto run = testing::run_world(kLog);
   ASSERT_GT(run.frames.size(), 1000u);
   EXPECT_EQ(run.frames.back().field.length, 9.0);  // from the geometry packets
   EXPECT_TRUE(run.frames.back().field.from_packet);

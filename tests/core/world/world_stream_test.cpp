@@ -27,7 +27,7 @@ TEST(WorldStream, LegacyLogWithoutGeometryUsesThe2015Field) {
   for (std::uint32_t i = 0; i < 60; ++i) {
     b.record(kT0 + i * kFrameNs, log::MessageType::kVision2010, testing::make_legacy_vision(frame_at(i)));
   }
-  auto run = test::run_world(b.write(dir.file("legacy.log")));
+  auto run = testing::run_world(b.write(dir.file("legacy.log")));
   ASSERT_EQ(run.frames.size(), 60u);
   const WorldFrame& last = run.frames.back();
   EXPECT_FALSE(last.field.from_packet);
@@ -49,7 +49,7 @@ TEST(WorldStream, LegacyGeometryPacketSetsTheField) {
   for (std::uint32_t i = 0; i < 10; ++i) {
     b.record(kT0 + (i + 1) * kFrameNs, log::MessageType::kVision2010, testing::make_legacy_vision(frame_at(i)));
   }
-  auto run = test::run_world(b.write(dir.file("legacy_geo.log")));
+  auto run = testing::run_world(b.write(dir.file("legacy_geo.log")));
   ASSERT_FALSE(run.frames.empty());
   EXPECT_TRUE(run.frames[0].field.from_packet);
   EXPECT_DOUBLE_EQ(run.frames[0].field.length, 8.09);
@@ -63,10 +63,10 @@ TEST(WorldStream, CurrentLogWithoutGeometryUsesDivisionAUnlessTold) {
     b.record(kT0 + i * kFrameNs, log::MessageType::kVision2014, testing::make_vision(frame_at(i)));
   }
   const auto path = b.write(dir.file("nogeo.log"));
-  EXPECT_DOUBLE_EQ(test::run_world(path).frames.back().field.length, 12.0);
+  EXPECT_DOUBLE_EQ(testing::run_world(path).frames.back().field.length, 12.0);
   WorldOptions o;
   o.default_field = FieldGeometry::division_b();
-  EXPECT_DOUBLE_EQ(test::run_world(path, o).frames.back().field.length, 9.0);
+  EXPECT_DOUBLE_EQ(testing::run_world(path, o).frames.back().field.length, 9.0);
 }
 
 TEST(WorldStream, RefereeChangesReachTheNextFrameAndEventsAppearOnce) {
@@ -94,7 +94,7 @@ TEST(WorldStream, RefereeChangesReachTheNextFrameAndEventsAppearOnce) {
       b.record(ts + 1000, log::MessageType::kRefbox2013, r);
     }
   }
-  auto run = test::run_world(b.write(dir.file("ref.log")));
+  auto run = testing::run_world(b.write(dir.file("ref.log")));
   ASSERT_EQ(run.frames.size(), 60u);
   int events = 0;
   for (const auto& f : run.frames) {
@@ -159,7 +159,7 @@ TEST(WorldStream, TrackedModeFollowsTheFirstTrackerByDefault) {
   testing::TempDir dir;
   WorldOptions o;
   ASSERT_TRUE(parse_world_source("tracked", o).ok());
-  auto run = test::run_world(two_tracker_log(dir), o);
+  auto run = testing::run_world(two_tracker_log(dir), o);
   ASSERT_EQ(run.frames.size(), 20u);
   EXPECT_EQ(run.stats.tracker_frames_skipped, 20u);
   ASSERT_TRUE(run.frames[0].ball.has_value());
@@ -178,13 +178,13 @@ TEST(WorldStream, TrackedModeSelectsBySourceNameOrUuid) {
   for (const char* spec : {"tracked:ER-Force", "tracked:uuid-b"}) {
     WorldOptions o;
     ASSERT_TRUE(parse_world_source(spec, o).ok());
-    auto run = test::run_world(path, o);
+    auto run = testing::run_world(path, o);
     ASSERT_EQ(run.frames.size(), 20u) << spec;
     EXPECT_NEAR(run.frames[3].ball->pos.x(), 2.0, 1e-6) << spec;
   }
   WorldOptions o;
   ASSERT_TRUE(parse_world_source("tracked:nobody", o).ok());
-  auto run = test::run_world(path, o);
+  auto run = testing::run_world(path, o);
   EXPECT_TRUE(run.frames.empty());
   ASSERT_FALSE(run.problems.empty());
   EXPECT_EQ(run.problems.back().severity, Severity::kError);
@@ -207,7 +207,7 @@ TEST(WorldStream, DamagedRecordIsReportedAndTheStreamGoesOn) {
     if (i == 10) b.record(kT0 + i * kFrameNs + 1, 4, std::string("\xff\xff\xff garbage", 11));
   }
   b.record_header(kT0 + 31 * kFrameNs, 4, 5000);  // truncated at the end
-  auto run = test::run_world(b.write(dir.file("damaged.log")));
+  auto run = testing::run_world(b.write(dir.file("damaged.log")));
   EXPECT_EQ(run.frames.size(), 30u);
   EXPECT_EQ(run.stats.decode_errors, 1u);
   ASSERT_GE(run.problems.size(), 2u);
@@ -230,7 +230,7 @@ TEST(WorldStream, TimeWindowLimitsTheFrames) {
   WorldOptions o;
   o.from_s = 0.5;
   o.to_s = 1.0;
-  auto run = test::run_world(b.write(dir.file("window.log")), o);
+  auto run = testing::run_world(b.write(dir.file("window.log")), o);
   ASSERT_FALSE(run.frames.empty());
   EXPECT_GE((run.frames.front().time - Timestamp::from_ns(kT0)).to_seconds(), 0.5);
   EXPECT_LE((run.frames.back().time - Timestamp::from_ns(kT0)).to_seconds(), 1.0);
@@ -264,9 +264,9 @@ TEST(WorldStream, TwoRunsGiveBitIdenticalFrames) {
   o.false_ball_probability = 0.2;
   o.ball_drop_probability = 0.05;
   o.camera_phase_s = 0.003;
-  test::add_vision(b, testing::match_like_scene(), o);
+  testing::add_vision(b, testing::match_like_scene(), o);
   const auto path = b.write(dir.file("det.log"));
-  const auto a = test::run_world(path), c = test::run_world(path);
+  const auto a = testing::run_world(path), c = testing::run_world(path);
   ASSERT_GT(a.frames.size(), 100u);
   EXPECT_EQ(fingerprint(a.frames), fingerprint(c.frames));
 }
