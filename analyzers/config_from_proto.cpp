@@ -4,73 +4,22 @@
 #include <vector>
 
 #include "core/common/angles.h"
+#include "core/common/declared_ranges.h"
 #include "core/common/range_check.h"
 
 namespace skillscope::analyzers {
-namespace {
-using Check = RangeCheck;  // core/common/range_check.h
-}  // namespace
-
 Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::string& source) {
+  if (Status st = check_declared_ranges(c, "analyzers.", source); !st) return st;
+  // The bounds that depend on another field; the static ones are declared in the proto.
   const auto& p = c.possession();
   const auto& k = c.kick();
-  const auto& s = c.pass();
-  const auto& o = c.observed();
-  const std::vector<Check> checks = {
-      {"analyzers.possession.near_margin", p.near_margin(), 0, 1},
-      {"analyzers.possession.far_margin", p.far_margin(), p.near_margin(), 2},
-      {"analyzers.possession.hold_time", p.hold_time(), 0, 10},
-      {"analyzers.possession.release_time", p.release_time(), 0, 60},
-      {"analyzers.possession.max_ball_height", p.max_ball_height(), 0, 5},
-      {"analyzers.possession.robot_radius", p.robot_radius(), 0.01, 0.5},
-      {"analyzers.possession.ball_radius", p.ball_radius(), 0.001, 0.2},
-      {"analyzers.possession.steal_time", p.steal_time(), 0, 60},
-      {"analyzers.possession.steal_tolerance", p.steal_tolerance(), 0, 0.5},
-      {"analyzers.kick.window", k.window(), 0.01, 1},
-      {"analyzers.kick.speed_window", k.speed_window(), k.window(), 2},
-      {"analyzers.kick.start_radius", k.start_radius(), 0.05, 1},
-      {"analyzers.kick.end_radius", k.end_radius(), k.start_radius(), 2},
-      {"analyzers.kick.min_speed", k.min_speed(), 0, 20},
-      {"analyzers.kick.recede_tolerance", k.recede_tolerance(), 0, 0.1},
-      {"analyzers.kick.chip_height", k.chip_height(), 0, 1},
-      {"analyzers.kick.min_ahead", k.min_ahead(), 0, 1},
-      {"analyzers.kick.lateral", k.lateral(), 0, 1},
-      {"analyzers.kick.lateral_per_m", k.lateral_per_m(), 0, 5},
-      {"analyzers.kick.min_separation", k.min_separation(), 0, 5},
-      {"analyzers.kick.rebound_margin", k.rebound_margin(), 0, 20},
-      {"analyzers.kick.arrival_window", k.arrival_window(), 0.02, 1},
-      {"analyzers.kick.replay_margin", k.replay_margin(), 0, 5},
-      {"analyzers.pass.receive_radius", s.receive_radius(), 0.05, 1},
-      {"analyzers.pass.receive_slowdown", s.receive_slowdown(), 0, 1},
-      {"analyzers.pass.receive_turn_deg", s.receive_turn_deg(), 0, 180},
-      {"analyzers.pass.kicker_grace", s.kicker_grace(), 0, 5},
-      {"analyzers.pass.launch_distance", s.launch_distance(), 0, 2},
-      {"analyzers.pass.stop_speed", s.stop_speed(), 0, 5},
-      {"analyzers.pass.stop_time", s.stop_time(), 0, 10},
-      {"analyzers.pass.min_length", s.min_length(), 0, 5},
-      {"analyzers.pass.max_duration", s.max_duration(), 0.1, 60},
-      {"analyzers.pass.goal_event_window", s.goal_event_window(), 0, 60},
-      {"analyzers.pass.shot_margin", s.shot_margin(), 0, 2},
-      {"analyzers.pass.lane_width", s.lane_width(), 0, 3},
-      {"analyzers.pass.lane_min_ahead", s.lane_min_ahead(), 0, 5},
-      {"analyzers.pass.velocity_window", s.velocity_window(), 0, 1},
-      {"analyzers.pass.velocity_min_span", s.velocity_min_span(), 0, 1},
-      {"analyzers.pass.turn_min_speed", s.turn_min_speed(), 0, 10},
-      {"analyzers.pass.receive_slack", s.receive_slack(), 0, 1},
-      {"analyzers.observed.kick_at_once", o.kick_at_once(), 0, 10},
-      {"analyzers.observed.contact_distance", o.contact_distance(), 0.05, 0.5},
-      {"analyzers.observed.contact_angle_deg", o.contact_angle_deg(), 0, 180},
-      {"analyzers.observed.contact_fraction", o.contact_fraction(), 0, 1},
-      {"analyzers.observed.move_distance", o.move_distance(), 0, 10},
-      {"analyzers.observed.loose_ball_speed", o.loose_ball_speed(), 0, 20},
-      {"analyzers.observed.holder_gap", o.holder_gap(), 0, 10},
-      {"analyzers.observed.press_radius", o.press_radius(), 0, 2},
-      {"analyzers.observed.kick_match_slack", o.kick_match_slack(), 0, 5},
-      {"analyzers.observed.await_kick", o.await_kick(), 0, 60},
-      {"analyzers.observed.await_pass", o.await_pass(), 0, 600},
-      {"analyzers.max_frame_gap", c.max_frame_gap(), 0, 60},
-  };
-  return check_ranges(checks, source);
+  return check_ranges(
+      {
+          {"analyzers.possession.far_margin", p.far_margin(), p.near_margin(), 2},
+          {"analyzers.kick.speed_window", k.speed_window(), k.window(), 2},
+          {"analyzers.kick.end_radius", k.end_radius(), k.start_radius(), 2},
+      },
+      source);
 }
 
 AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
@@ -133,6 +82,11 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
   return a;
+}
+
+const AnalyzerConfig& default_analyzer_config() {
+  static const AnalyzerConfig defaults = analyzer_config_from(config::AnalyzersConfig{});
+  return defaults;
 }
 
 }  // namespace skillscope::analyzers

@@ -17,7 +17,7 @@
 namespace skillscope::analyzers {
 
 struct LogAnalysisOptions {
-  AnalyzerConfig config;
+  AnalyzerConfig config = default_analyzer_config();
   world::WorldOptions world;
   // With the skills engine's config: the threat and SDA replay on every episode, and
   // threat episodes of every carrier; without it those columns stay empty.

@@ -22,7 +22,7 @@ namespace skillscope::replay {
 
 struct ReplayOptions {
   world::WorldOptions world;  // its on_problem is called from the indexing thread
-  analyzers::AnalyzerConfig analyzers;
+  analyzers::AnalyzerConfig analyzers = analyzers::default_analyzer_config();
   skills::SkillsConfig skills;
   bool analysis = true;   // run the analyzers (events, episodes, threats)
   bool decisions = true;  // run the SDA on every carrier frame

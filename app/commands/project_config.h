@@ -18,9 +18,9 @@ struct ProjectConfig {
   config::Config proto;  // as read (unset fields default)
   std::string hash;      // skills::config_hash_hex(proto): what results carry
   skills::SkillsConfig skills;
-  analyzers::AnalyzerConfig analyzers;
+  analyzers::AnalyzerConfig analyzers = analyzers::default_analyzer_config();
   sim::SimSettings sim;
-  world::FusionConfig fusion;
+  world::FusionConfig fusion = world::default_fusion_config();
 };
 
 // `path` empty: the defaults. Errors name the file and the field, as `config --check`, and

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/declared_ranges.h"
 #include "core/common/range_check.h"
 
 namespace skillscope::skills {
@@ -79,73 +80,23 @@ class RangeChecker {
   std::string error_;
 };
 
-constexpr double kInf = HUGE_VAL;
-
 }  // namespace
 
 Status validate_config(const config::Config& cfg, const std::string& source) {
   const config::SkillsConfig& s = cfg.skills();
+  if (Status st = check_declared_ranges(s, "skills.", source); !st) return st;
+  // The bounds that depend on another field; the static ones are declared in the proto.
   RangeChecker c(source);
-  const auto& sda = s.sda();
-  c.check("skills.sda.delta", sda.delta(), 0, 1);
-  c.check("skills.sda.align_cos", sda.align_cos(), -1, 1);
-  c.check("skills.sda.align_distance", sda.align_distance(), 0, 10, true);
-  c.check("skills.sda.m_enter", sda.m_enter(), 0, 100);
-  c.check("skills.sda.m_exit", sda.m_exit(), 0, 10);
   const auto& r = s.robot();
-  c.check("skills.robot.robot_radius", r.robot_radius(), 0, 0.5, true);
-  c.check("skills.robot.ball_radius", r.ball_radius(), 0, 0.2, true);
-  c.check("skills.robot.dribbler_width", r.dribbler_width(), 0, 0.5, true);
   c.check("skills.robot.center_to_dribbler", r.center_to_dribbler(), 0, r.robot_radius(), true);
-  c.check("skills.robot.mu", r.mu(), 0, 10, true);
-  c.check("skills.robot.g", r.g(), 0, 100, true);
-  const auto& d = s.dribble();
-  c.check("skills.dribble.alpha_deg", d.alpha_deg(), 0, 180, true);
-  c.check("skills.dribble.gamma", d.gamma(), 0, 1, true);
-  c.check("skills.dribble.d_min", d.d_min(), 0, 5);
-  c.check("skills.dribble.rotate_omega", d.rotate_omega(), 0, 50, true);
-  c.check("skills.dribble.turn_in_place_omega", d.turn_in_place_omega(), 0, 50, true);
-  c.check("skills.dribble.turning_threat_distance", d.turning_threat_distance(), 0, 10);
-  c.check("skills.dribble.rotate_done_deg", d.rotate_done_deg(), 0, 90, true);
-  c.check("skills.dribble.rotate_speed", d.rotate_speed(), 0, 10);
   const auto& rrt = s.rrt();
-  c.check("skills.rrt.max_nodes", rrt.max_nodes(), 2, 100000);
-  c.check("skills.rrt.step", rrt.step(), 0, 5, true);
-  c.check("skills.rrt.goal_bias", rrt.goal_bias(), 0, 1);
-  c.check("skills.rrt.waypoint_bias", rrt.waypoint_bias(), 0, 1);
   c.require(rrt.goal_bias() + rrt.waypoint_bias() <= 1,
             "skills.rrt.goal_bias + skills.rrt.waypoint_bias must not exceed 1");
-  c.check("skills.rrt.waypoint_cache_size", rrt.waypoint_cache_size(), 0, 10000);
-  c.check("skills.rrt.goal_tolerance", rrt.goal_tolerance(), 0, 5, true);
-  c.check("skills.rrt.obstacle_margin", rrt.obstacle_margin(), 0, 1);
-  c.check("skills.rrt.field_margin", rrt.field_margin(), -1, 2);
   const auto& p = s.pass();
-  c.check("skills.pass.angle_mid_deg", p.angle_mid_deg(), 0, 180);
-  c.check("skills.pass.angle_scale_deg", p.angle_scale_deg(), 0, 90, true);
-  c.check("skills.pass.receive_radius", p.receive_radius(), 0, 5, true);
-  c.check("skills.pass.intercept_margin_mid", p.intercept_margin_mid(), -10, 10);
-  c.check("skills.pass.intercept_margin_scale", p.intercept_margin_scale(), 0, 10, true);
-  c.check("skills.pass.pass_short", p.pass_short(), 0, 20);
-  c.check("skills.pass.pass_long", p.pass_long(), 0, 50, true);
   c.require(p.pass_short() < p.pass_long(), "skills.pass.pass_short must be below skills.pass.pass_long");
-  c.check("skills.pass.shot_long", p.shot_long(), 0, 50, true);
-  c.check("skills.pass.distance_scale", p.distance_scale(), 0, 10, true);
-  c.check("skills.pass.max_kick_speed", p.max_kick_speed(), 0, 20, true);  // before the field it bounds
   c.check("skills.pass.receive_speed", p.receive_speed(), 0, p.max_kick_speed());
-  c.check("skills.pass.ball_acc_slide", p.ball_acc_slide(), -100, 0, false);
   c.require(p.ball_acc_slide() < 0, "skills.pass.ball_acc_slide must be negative (a deceleration)");
-  c.check("skills.pass.ball_acc_roll", p.ball_acc_roll(), -100, 0);
   c.require(p.ball_acc_roll() < 0, "skills.pass.ball_acc_roll must be negative (a deceleration)");
-  c.check("skills.pass.ball_k_switch", p.ball_k_switch(), 0, 1);
-  c.check("skills.pass.kick_delay", p.kick_delay(), 0, 5);
-  const auto& m = s.motion();
-  c.check("skills.motion.opponent_v_max", m.opponent_v_max(), 0, 20, true);
-  c.check("skills.motion.opponent_a_max", m.opponent_a_max(), 0, 50, true);
-  c.check("skills.motion.dribble_v_max", m.dribble_v_max(), 0, 20, true);
-  c.check("skills.motion.dribble_a_max", m.dribble_a_max(), 0, 50, true);
-  c.check("skills.carrier.max_distance", s.carrier().max_distance(), 0, 5, true);
-  c.check("skills.carrier.chunk_frames", s.carrier().chunk_frames(), 1, kInf);
-  c.check("skills.carrier.hindsight_horizon", s.carrier().hindsight_horizon(), 0, 600, true);
   return c.status();
 }
 

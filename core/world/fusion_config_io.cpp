@@ -2,52 +2,11 @@
 
 #include <vector>
 
-#include "core/common/range_check.h"
+#include "core/common/declared_ranges.h"
 
 namespace skillscope::world {
-namespace {
-using Check = RangeCheck;  // core/common/range_check.h
-}  // namespace
-
 Status validate_fusion_config(const config::FusionConfig& m, const std::string& source) {
-  const std::vector<Check> checks = {
-      {"fusion.cycle_max_span_s", m.cycle_max_span_s(), 0, 1000},
-      {"fusion.time_reset_backwards_s", m.time_reset_backwards_s(), 0, 1000},
-      {"fusion.vision_gap_s", m.vision_gap_s(), 0, 1000},
-      {"fusion.min_confidence", m.min_confidence(), 0, 1},
-      {"fusion.ball_meas_sigma_m", m.ball_meas_sigma_m(), 1e-9, 1000},
-      {"fusion.ball_jerk_sigma", m.ball_jerk_sigma(), 1e-9, 1000},
-      {"fusion.ball_accel_tau_s", m.ball_accel_tau_s(), 1e-9, 1000},
-      {"fusion.ball_accel_sigma", m.ball_accel_sigma(), 1e-9, 1000},
-      {"fusion.ball_max_speed", m.ball_max_speed(), 1e-9, 1000},
-      {"fusion.ball_gate_margin_m", m.ball_gate_margin_m(), 0, 1000},
-      {"fusion.ball_maneuver_nis", m.ball_maneuver_nis(), 0, 1000},
-      {"fusion.ball_maneuver_vel_sigma", m.ball_maneuver_vel_sigma(), 1e-9, 1000},
-      {"fusion.ball_confirm_updates", static_cast<double>(m.ball_confirm_updates()), 1, 1000},
-      {"fusion.ball_candidate_timeout_s", m.ball_candidate_timeout_s(), 0, 1000},
-      {"fusion.ball_lost_timeout_s", m.ball_lost_timeout_s(), 0, 1000},
-      {"fusion.ball_occluded_timeout_s", m.ball_occluded_timeout_s(), 0, 1000},
-      {"fusion.ball_occlusion_margin_m", m.ball_occlusion_margin_m(), 0, 1000},
-      {"fusion.ball_switch_after_s", m.ball_switch_after_s(), 0, 1000},
-      {"fusion.ball_new_track_min_distance_m", m.ball_new_track_min_distance_m(), 0, 1000},
-      {"fusion.ball_max_tracks", static_cast<double>(m.ball_max_tracks()), 1, 1000},
-      {"fusion.ball_moved_distance_m", m.ball_moved_distance_m(), 0, 1000},
-      {"fusion.robot_meas_sigma_m", m.robot_meas_sigma_m(), 1e-9, 1000},
-      {"fusion.robot_heading_sigma", m.robot_heading_sigma(), 1e-9, 1000},
-      {"fusion.robot_accel_sigma", m.robot_accel_sigma(), 1e-9, 1000},
-      {"fusion.robot_angular_accel_sigma", m.robot_angular_accel_sigma(), 1e-9, 1000},
-      {"fusion.robot_max_speed", m.robot_max_speed(), 1e-9, 1000},
-      {"fusion.robot_gate_margin_m", m.robot_gate_margin_m(), 0, 1000},
-      {"fusion.robot_reinit_after_s", m.robot_reinit_after_s(), 0, 1000},
-      {"fusion.robot_initial_speed_sigma", m.robot_initial_speed_sigma(), 1e-9, 1000},
-      {"fusion.robot_initial_omega_sigma", m.robot_initial_omega_sigma(), 1e-9, 1000},
-      {"fusion.robot_confirm_updates", static_cast<double>(m.robot_confirm_updates()), 1, 1000},
-      {"fusion.robot_lost_timeout_s", m.robot_lost_timeout_s(), 0, 1000},
-      {"fusion.max_extrapolation_s", m.max_extrapolation_s(), 0, 1000},
-      {"fusion.robot_radius_m", m.robot_radius_m(), 0, 1000},
-      {"fusion.ball_radius_m", m.ball_radius_m(), 0, 1000},
-  };
-  return check_ranges(checks, source);
+  return check_declared_ranges(m, "fusion.", source);  // every bound is declared in the proto
 }
 
 FusionConfig fusion_config_from(const config::FusionConfig& m) {
@@ -88,6 +47,11 @@ FusionConfig fusion_config_from(const config::FusionConfig& m) {
   c.robot_radius_m = m.robot_radius_m();
   c.ball_radius_m = m.ball_radius_m();
   return c;
+}
+
+const FusionConfig& default_fusion_config() {
+  static const FusionConfig defaults = fusion_config_from(config::FusionConfig{});
+  return defaults;
 }
 
 }  // namespace skillscope::world

@@ -1,6 +1,6 @@
 // The fusion's part of the project config (proto/skillscope_config.proto, FusionConfig):
-// range checks and translation to world::FusionConfig (whose defaults the proto repeats;
-// tests/core/world/fusion_config_io_test.cpp checks they agree).
+// range checks and translation to world::FusionConfig (the proto holds the defaults;
+// default_fusion_config() is fusion_config_from of an empty message).
 #pragma once
 
 #include <string>
@@ -14,7 +14,7 @@ namespace skillscope::world {
 // Every field in range; the error names it, e.g. "fusion.ball_max_speed".
 Status validate_fusion_config(const config::FusionConfig& m, const std::string& source);
 
-// Unset fields take the proto defaults, which equal FusionConfig's.
+// Unset fields take the proto defaults.
 FusionConfig fusion_config_from(const config::FusionConfig& m);
 
 }  // namespace skillscope::world

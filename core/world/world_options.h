@@ -19,7 +19,7 @@ struct WorldOptions {
   // kTracked: the tracker whose source_name or uuid equals this; empty takes the first
   // tracker that appears in the log.
   std::string tracker_source;
-  FusionConfig fusion;
+  FusionConfig fusion = default_fusion_config();
   // The field until a geometry packet arrives. nullopt: division_a_2015() for logs whose
   // vision is legacy (type 2), division_a() otherwise.
   std::optional<FieldGeometry> default_field;

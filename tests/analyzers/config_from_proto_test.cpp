@@ -2,14 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include "analyzers/log_analysis.h"
 #include "core/skills/config_io.h"
 
 namespace skillscope::analyzers {
 namespace {
 
-TEST(AnalyzerConfigProto, ProtoDefaultsEqualTheStructDefaults) {
+// The options every caller starts from take the proto's defaults (the struct has none).
+TEST(AnalyzerConfigProto, AnalysisOptionsStartFromTheProtoDefaults) {
   const AnalyzerConfig a = analyzer_config_from(config::AnalyzersConfig{});
-  const AnalyzerConfig b;
+  const AnalyzerConfig b = LogAnalysisOptions{}.config;
+  EXPECT_EQ(a.kick.window, 0.083);
   EXPECT_EQ(a.possession.near_margin, b.possession.near_margin);
   EXPECT_EQ(a.possession.far_margin, b.possession.far_margin);
   EXPECT_EQ(a.possession.hold_time, b.possession.hold_time);

@@ -14,7 +14,7 @@ using world::TeamColor;
 using testing::ScriptedScene;
 
 std::vector<KickEvent> detect(const std::vector<world::WorldFrame>& frames) {
-  KickDetector d{KickConfig{}};
+  KickDetector d{default_analyzer_config().kick};
   std::vector<KickEvent> out;
   for (const auto& f : frames) {
     d.update(f);
@@ -143,7 +143,7 @@ TEST(KickDetector, ReplayedTimelineFindsEveryKickWithBoundedHistory) {
   s.kick(3.0);
   s.run(1.0, once);
   // The same stretch three times, as in a log concatenated with itself: time goes back.
-  KickDetector d{KickConfig{}};
+  KickDetector d{default_analyzer_config().kick};
   std::size_t kicks = 0, most = 0;
   for (int copy = 0; copy < 3; ++copy) {
     for (const auto& f : once) {

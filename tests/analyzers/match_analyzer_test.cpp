@@ -12,7 +12,7 @@ using world::TeamColor;
 using testing::ScriptedScene;
 
 AnalysisResult analyze(const std::vector<world::WorldFrame>& frames, EpisodeEvaluator ev = {}) {
-  MatchAnalyzer m{AnalyzerConfig{}, std::move(ev)};
+  MatchAnalyzer m{default_analyzer_config(), std::move(ev)};
   for (const auto& f : frames) m.on_frame(f);
   m.finish();
   return m.result();

@@ -17,7 +17,7 @@ TEST(Possession, RobotNearTheBallForAMomentGivesItsTeamTheBall) {
   s.ball().pos = {0.12, 0};
   std::vector<world::WorldFrame> frames;
   s.run(0.5, frames);
-  PossessionTracker p{PossessionConfig{}};
+  PossessionTracker p{default_analyzer_config().possession};
   std::optional<Timestamp> granted;
   for (const auto& f : frames) {
     p.update(f, false);
@@ -42,7 +42,7 @@ TEST(Possession, BothNearIsContestedAndKeepsTheHolder) {
   s.run(0.3, frames);
   s.robot(TeamColor::kYellow, 2).pos = {0.2, 0};  // now pressing on the ball
   s.run(0.3, frames);
-  PossessionTracker p{PossessionConfig{}};
+  PossessionTracker p{default_analyzer_config().possession};
   for (const auto& f : frames) p.update(f, false);
   EXPECT_TRUE(p.contested());
   EXPECT_EQ(*p.team(), TeamColor::kBlue);
@@ -57,7 +57,7 @@ TEST(Possession, NobodyHoldsAfterBothTeamsAreFarForTheReleaseTime) {
   s.run(0.3, frames);
   s.kick(0.6);  // a slow roll away from everyone
   s.run(1.2, frames);
-  PossessionTracker p{PossessionConfig{}};
+  PossessionTracker p{default_analyzer_config().possession};
   for (const auto& f : frames) p.update(f, false);
   EXPECT_TRUE(p.team());  // not yet: 1.2 s < 1.5 s
   s.run(0.6, frames);
@@ -73,7 +73,7 @@ TEST(Possession, PassInFlightKeepsPossession) {
   s.run(0.3, frames);
   s.kick(1.0);
   s.run(2.5, frames);
-  PossessionTracker p{PossessionConfig{}};
+  PossessionTracker p{default_analyzer_config().possession};
   for (const auto& f : frames) p.update(f, true);
   EXPECT_EQ(*p.team(), TeamColor::kBlue);
 }
@@ -90,7 +90,7 @@ TEST(Possession, OpponentKeepingTheBallCloseForOneSecondIsASteal) {
   s.attach(TeamColor::kYellow, 2);
   s.robot(TeamColor::kBlue, 1).vel = {-0.5, 0};
   s.run(1.5, frames);
-  PossessionTracker p{PossessionConfig{}};
+  PossessionTracker p{default_analyzer_config().possession};
   for (const auto& f : frames) p.update(f, false);
   auto steals = p.take_steals();
   ASSERT_EQ(steals.size(), 1u);
@@ -106,7 +106,7 @@ TEST(Possession, BriefOpponentContactIsNoSteal) {
   s.attach(TeamColor::kBlue, 1);
   std::vector<world::WorldFrame> frames;
   s.run(0.5, frames);  // contested, shorter than 1 s in total
-  PossessionTracker p{PossessionConfig{}};
+  PossessionTracker p{default_analyzer_config().possession};
   for (const auto& f : frames) p.update(f, false);
   EXPECT_TRUE(p.take_steals().empty());
 }

@@ -1,6 +1,7 @@
-// The fusion's part of the config file: its defaults are FusionConfig's, values reach the
+// The fusion's part of the config file: its defaults reach WorldOptions, values reach the
 // fusion, and a value out of range is refused naming the field.
 #include "core/world/fusion_config_io.h"
+#include "core/world/world_options.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +10,11 @@
 namespace skillscope::testing {
 namespace {
 
-TEST(FusionConfigProto, ProtoDefaultsEqualTheStructDefaults) {
+// The options every caller starts from take the proto's defaults (the struct has none).
+TEST(FusionConfigProto, WorldOptionsStartFromTheProtoDefaults) {
   const world::FusionConfig c = world::fusion_config_from(config::FusionConfig());
-  const world::FusionConfig d;
+  const world::FusionConfig d = world::WorldOptions{}.fusion;
+  EXPECT_EQ(c.cycle_max_span_s, 0.010);
   EXPECT_EQ(c.cycle_max_span_s, d.cycle_max_span_s);
   EXPECT_EQ(c.time_reset_backwards_s, d.time_reset_backwards_s);
   EXPECT_EQ(c.vision_gap_s, d.vision_gap_s);
