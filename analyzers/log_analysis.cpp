@@ -56,6 +56,8 @@ void FrameAnalyzer::finish(LogAnalysis& out) {
   out.log.duration_s = s_->first ? (*s_->last - *s_->first).to_seconds() : 0.0;
 }
 
+Result<std::string> log_content_hash(const std::string& path) { return store::content_hash(path); }
+
 Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions options) {
   LogAnalysis out;
   auto hash = store::content_hash(path);

@@ -58,6 +58,10 @@ class FrameAnalyzer {
   std::unique_ptr<State> s_;
 };
 
+// The content hash a stored run names its log by (XXH3-64 of the bytes, hex): a renamed
+// log keeps it. For front ends that key their own files by it (bookmarks).
+Result<std::string> log_content_hash(const std::string& path);
+
 // Fails only when the log cannot be opened or hashed; problems met while reading are
 // kept in `problems` and the analysis covers what was read.
 Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions options);

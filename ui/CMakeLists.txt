@@ -2,6 +2,10 @@
 # value types (analyzers/replay). Nothing below core/ or analyzers/ sees Qt.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg)
 skillscope_library(ui
+  analysis_panels.cpp
+  bookmarks_panel.cpp
+  event_table_model.cpp
+  events_panel.cpp
   field_painter.cpp
   field_transform.cpp
   field_view.cpp
@@ -14,6 +18,7 @@ skillscope_library(ui
   referee_bar.cpp
   screenshot.cpp
   session_host.cpp
+  table1_panel.cpp
   timeline_view.cpp)
 set_target_properties(skillscope_ui PROPERTIES AUTOMOC ON)
 # Q_EMIT, Q_SIGNALS, Q_SLOTS: the engine has members named emit.

@@ -2,12 +2,14 @@
 
 #include <QCloseEvent>
 #include <QDragEnterEvent>
+#include <QDockWidget>
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <cmath>
@@ -58,10 +60,15 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
 
+  const QString bookmarks_dir = options_.bookmarks_dir.isEmpty()
+                                    ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/bookmarks"
+                                    : options_.bookmarks_dir;
+  panels_ = new AnalysisPanels(this, host_, playback_, timeline_, [this](double t) { seek(t); }, bookmarks_dir);
   build_actions();
   build_menus();
   build_toolbar();
   build_legend();
+  tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), panels_->docks()[1]);
 
   connect(playback_, &Playback::timeChanged, this, &MainWindow::on_time);
   connect(timeline_, &TimelineView::seekRequested, this, &MainWindow::seek);
@@ -69,8 +76,9 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent
   connect(host_, &SessionHost::finished, this, &MainWindow::on_progress);
   connect(host_, &SessionHost::lanesChanged, this, [this] { timeline_->set_lanes(host_->lanes()); });
   QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
   resize(1280, 860);
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
 }
 
 MainWindow::~MainWindow() = default;
@@ -94,6 +102,7 @@ bool MainWindow::open_log(const QString& path) {
   pending_seek_.reset();
   setWindowTitle(QString("skillscope - %1").arg(info.fileName()));
   add_recent(info.absoluteFilePath());
+  panels_->log_opened(info.absoluteFilePath());
   progress_->setVisible(true);
   host_->session()->wait_first_frame();
   on_progress();
@@ -225,6 +234,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings().setValue("window/geometry", saveGeometry());
+  QSettings().setValue("window/state", saveState());
   QMainWindow::closeEvent(e);
 }
 

@@ -11,6 +11,7 @@
 
 #include "analyzers/replay/lanes.h"
 #include "analyzers/replay/replay_session.h"
+#include "ui/analysis_panels.h"
 #include "ui/field_view.h"
 #include "ui/overlays.h"
 #include "ui/playback.h"
@@ -25,6 +26,8 @@ struct GuiOptions {
   OverlaySet overlays = OverlaySet::all();
   // False (tests, --screenshot): problems go to the status line only, never a dialog.
   bool dialogs = true;
+  // Where bookmark sidecars are kept; empty: the application data folder's "bookmarks".
+  QString bookmarks_dir;
 };
 
 class MainWindow : public QMainWindow {
@@ -50,6 +53,7 @@ class MainWindow : public QMainWindow {
   TimelineView* timeline() const { return timeline_; }
   Playback* playback() const { return playback_; }
   SessionHost* host() const { return host_; }
+  AnalysisPanels* panels() const { return panels_; }
   QString status_text() const { return status_->text(); }
   // The action of that objectName (tests press them).
   QAction* action(const QString& name) const { return actions_.value(name, nullptr); }
@@ -64,6 +68,7 @@ class MainWindow : public QMainWindow {
   void build_menus();
   void build_toolbar();
   void build_legend();
+  void build_panel_actions(QMenu* view);
   QAction* add_action(const QString& name, const QString& text, const QKeySequence& key, const QString& tip);
   void on_time(double t);
   void on_progress();
@@ -80,6 +85,7 @@ class MainWindow : public QMainWindow {
 
   GuiOptions options_;
   SessionHost* host_ = nullptr;
+  AnalysisPanels* panels_ = nullptr;
   Playback* playback_ = nullptr;
   RefereeBar* referee_ = nullptr;
   FieldView* field_ = nullptr;

@@ -143,8 +143,38 @@ void MainWindow::build_menus() {
   view->addAction(action("screenshot"));
   QMenu* overlays = view->addMenu(tr("&Overlays"));
   for (const auto& info : overlay_infos()) overlays->addAction(action(QString("overlay_%1").arg(info.key)));
+  build_panel_actions(view);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("shortcuts"));
+}
+
+void MainWindow::build_panel_actions(QMenu* view) {
+  connect(add_action("result_next", tr("Next result"), QKeySequence(tr("Ctrl+N")),
+                     tr("The next row of the events panel, or the next clip while a list plays")),
+          &QAction::triggered, this, [this] { panels_->step_result(true); });
+  connect(add_action("result_prev", tr("Previous result"), QKeySequence(tr("Ctrl+Shift+N")),
+                     tr("The previous row of the events panel, or the previous clip while a list plays")),
+          &QAction::triggered, this, [this] { panels_->step_result(false); });
+  connect(add_action("list_stop", tr("Stop list"), QKeySequence(Qt::Key_Escape), tr("Stop playing the list")),
+          &QAction::triggered, this, [this] { panels_->stop_list(); });
+  connect(add_action("bookmark_add", tr("Add bookmark..."), QKeySequence(tr("Ctrl+B")),
+                     tr("Bookmark the current time with a note, a colour and tags")),
+          &QAction::triggered, this, [this] { panels_->add_bookmark_dialog(); });
+  connect(add_action("bookmark_next", tr("Next bookmark"), QKeySequence(Qt::Key_B), tr("The next bookmark")),
+          &QAction::triggered, this, [this] { panels_->step_bookmark(true); });
+  connect(add_action("bookmark_prev", tr("Previous bookmark"), QKeySequence(Qt::SHIFT | Qt::Key_B),
+                     tr("The previous bookmark")),
+          &QAction::triggered, this, [this] { panels_->step_bookmark(false); });
+  connect(add_action("table_view_range", tr("Table 1 of the timeline's view"), QKeySequence(tr("Ctrl+T")),
+                     tr("Recompute Table 1 for the range the timeline shows")),
+          &QAction::triggered, this, [this] { panels_->table_for_timeline_view(); });
+  QMenu* panels = view->addMenu(tr("&Panels"));
+  for (QDockWidget* d : panels_->docks()) panels->addAction(d->toggleViewAction());
+  panels->addSeparator();
+  for (const char* n : {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next", "bookmark_prev",
+                        "table_view_range"}) {
+    panels->addAction(action(n));
+  }
 }
 
 void MainWindow::build_toolbar() {

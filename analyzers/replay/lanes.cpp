@@ -151,6 +151,12 @@ void LaneBuilder::add_frame(const world::WorldFrame& f) {
       last_command_ = {f.referee.command, f.referee.command_counter};
     }
   }
+  const bool running = !f.referee.known || f.referee.running;
+  if (running && !open_running_) open_running_ = t;
+  if (!running && open_running_) {
+    running_.emplace_back(*open_running_, t);
+    open_running_.reset();
+  }
   last_frame_t_ = t;
   last_t_ = std::max(last_t_, t);
 }
@@ -226,6 +232,8 @@ void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
 Lanes LaneBuilder::snapshot() const {
   Lanes out;
   out.end_s = last_t_;
+  out.running = running_;
+  if (open_running_) out.running.emplace_back(*open_running_, last_t_);
   out.lanes.resize(kLaneCount);
   for (int i = 0; i < kLaneCount; ++i) out.lanes[static_cast<std::size_t>(i)].kind = static_cast<LaneKind>(i);
   auto put = [&](LaneKind k, const Lane& from, const std::optional<Span>& open) {

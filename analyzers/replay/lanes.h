@@ -68,6 +68,9 @@ const char* event_kind_name(EventKind k);
 struct Lanes {
   std::vector<Lane> lanes;  // one per LaneKind, in enum order
   double end_s = 0;         // the last frame's time
+  // Stretches of running play (the referee says so, or it has said nothing yet), as
+  // counts_as_play takes them with only_running_play on.
+  std::vector<std::pair<double, double>> running;
   const Lane& lane(LaneKind k) const { return lanes[static_cast<std::size_t>(k)]; }
 };
 
@@ -93,6 +96,8 @@ class LaneBuilder {
   std::optional<double> last_frame_t_;
   Lane frame_lanes_[2];  // referee, data quality
   std::optional<Span> open_stage_, open_unseen_;
+  std::vector<std::pair<double, double>> running_;
+  std::optional<double> open_running_;
   std::optional<std::pair<world::Command, std::uint32_t>> last_command_;
   Lane sda_[2];          // yellow, blue
   std::optional<Span> open_sda_[2];

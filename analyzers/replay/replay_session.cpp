@@ -296,6 +296,11 @@ double ReplaySession::t_rel(std::size_t i) const {
   return (impl_->cache.time(i) - *impl_->origin).to_seconds();
 }
 
+std::optional<Timestamp> ReplaySession::origin() const {
+  std::shared_lock lock(impl_->frames_mu);
+  return impl_->origin;
+}
+
 double ReplaySession::t_rel_of(Timestamp t) const {
   std::shared_lock lock(impl_->frames_mu);
   return impl_->origin ? (t - *impl_->origin).to_seconds() : 0.0;

@@ -64,6 +64,8 @@ class ReplaySession {
   bool frame(std::size_t i, world::WorldFrame& out) const;
   // Seconds since the log's first record (the CLI's --from / --to clock).
   double t_rel(std::size_t i) const;
+  // The first record's time (t = 0), once the first frame exists.
+  std::optional<Timestamp> origin() const;
   // A receive time as seconds since the first record.
   double t_rel_of(Timestamp t) const;
   // The frame shown at t seconds since the first record: the last one at or before it.

@@ -3,6 +3,7 @@
 #include "analyzers/store/content_hash.h"
 
 #include <initializer_list>
+#include <map>
 #include <string_view>
 
 namespace skillscope::analyzers::store {
@@ -64,6 +65,7 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
   if (!*found) return std::optional<StoredRun>{};
   StoredRun run;
   run.run_id = find->int64(0);
+  std::map<std::int64_t, std::size_t> pass_index;  // passes.id -> index in result.passes
   run.config_hash = find->text(1);
   AnalysisResult& r = run.result;
   r.frames = static_cast<std::uint64_t>(find->int64(2));
@@ -127,6 +129,7 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
         p.end_position = {s.real(15), s.real(16)};
         p.length = s.real(17);
         p.goal_confirmed = s.int64(18) != 0;
+        pass_index[s.int64(0)] = r.passes.size();
         r.passes.push_back(p);
         return {};
       });
@@ -187,7 +190,7 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
       db,
       "SELECT id, team, robot, start_t_ns, end_t_ns, end_reason, observed_skill, contact_fraction, "
       "ball_displacement, heading_change, orbit_angle, set_piece, threat_at_start, sda_skill, e_at_start, d_rho, "
-      "d_t, sda_skill_planner, e_planner, sda_skill_hindsight, e_hindsight FROM episodes WHERE run_id = ?1 "
+      "d_t, sda_skill_planner, e_planner, sda_skill_hindsight, e_hindsight, pass_id FROM episodes WHERE run_id = ?1 "
       "ORDER BY start_t_ns, id",
       run.run_id, [&](const Statement& s) -> Status {
         PossessionEpisode e;
@@ -218,6 +221,12 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
         e.e_planner = opt_real(s, 18);
         e.sda_skill_hindsight = opt_text(s, 19);
         e.e_hindsight = opt_real(s, 20);
+        // The pass the episode's kick made (Table 1's threat columns read it).
+        if (!s.is_null(21)) {
+          auto it = pass_index.find(s.int64(21));
+          if (it == pass_index.end()) return bad_value(db, "episodes", s.int64(0), "pass_id " + s.text(21));
+          e.pass = r.passes[it->second];
+        }
         r.episodes.push_back(e);
         return {};
       });

@@ -1,7 +1,12 @@
 # One test executable for skillscope::replay (Qt-free).
 add_executable(replay_tests
+  bookmarks_test.cpp
+  event_query_test.cpp
   frame_cache_test.cpp
   lanes_test.cpp
+  panel_fixture.cpp
+  panels_db_test.cpp
+  playlist_test.cpp
   replay_formats_test.cpp
   replay_session_test.cpp
   replay_test_support.cpp)

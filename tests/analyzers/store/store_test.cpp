@@ -5,6 +5,7 @@
 
 #include "analyzers/report/stats_format.h"
 #include "analyzers/store/database.h"
+#include "analyzers/store/run_reader.h"
 #include "analyzers/store/run_writer.h"
 #include "analyzers/store/schema.h"
 #include "analyzers/store/stats_query.h"
@@ -239,6 +240,27 @@ TEST(StatsFormat, MarkdownShowsTheTable1LayoutAndLatexEscapes) {
   const std::string json = report::format_stats(*s, report::Format::kJson);
   EXPECT_NE(json.find("\"uses_total\": 2"), std::string::npos);
   EXPECT_FALSE(report::parse_format("xml"));
+}
+
+TEST(RunReader, EpisodesReadBackCarryThePassTheirKickMade) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok());
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+  auto run = read_run(*db, "abc123");
+  ASSERT_TRUE(run.ok() && run->has_value());
+  const auto& eps = (*run)->result.episodes;
+  ASSERT_EQ(eps.size(), 4u);
+  int with_pass = 0;
+  for (const auto& e : eps) {
+    if (!e.pass) continue;
+    ++with_pass;
+    EXPECT_EQ(e.pass->kick.kicker, e.robot);
+    EXPECT_EQ(e.pass->kick.time, e.end);
+  }
+  EXPECT_EQ(with_pass, 3);
+  EXPECT_FALSE(eps[2].pass);  // the DR episode was lost
+  EXPECT_EQ(eps[1].pass->outcome, PassOutcome::kIntercepted);
 }
 
 }  // namespace

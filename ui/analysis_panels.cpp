@@ -1,0 +1,172 @@
+#include "ui/analysis_panels.h"
+
+#include <QColorDialog>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QStatusBar>
+
+#include "analyzers/replay/event_rows.h"
+
+namespace skillscope::ui {
+namespace {
+// While the workers publish events, rebuild the rows at most this often.
+constexpr qint64 kRefreshMs = 2000;
+}  // namespace
+
+AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback* playback,
+                               TimelineView* timeline, SeekFn seek, const QString& bookmarks_dir)
+    : QObject(window),
+      window_(window),
+      host_(host),
+      playback_(playback),
+      timeline_(timeline),
+      seek_(std::move(seek)) {
+  events_ = new EventsPanel;
+  table1_ = new Table1Panel;
+  bookmarks_ = new BookmarksPanel(bookmarks_dir);
+  dock(tr("Events"), "events_dock", events_, Qt::BottomDockWidgetArea);
+  dock(tr("Table 1"), "table1_dock", table1_, Qt::RightDockWidgetArea);
+  dock(tr("Bookmarks"), "bookmarks_dock", bookmarks_, Qt::RightDockWidgetArea);
+  window->tabifyDockWidget(docks_[1], docks_[2]);
+  docks_[1]->raise();
+
+  connect(events_, &EventsPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
+  connect(table1_, &Table1Panel::seekRequested, this, &AnalysisPanels::seek_from_panel);
+  connect(bookmarks_, &BookmarksPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
+  connect(events_, &EventsPanel::playlistRequested, this, &AnalysisPanels::play_list);
+  connect(table1_, &Table1Panel::playlistRequested, this, &AnalysisPanels::play_list);
+  connect(bookmarks_, &BookmarksPanel::addRequested, this, &AnalysisPanels::add_bookmark_dialog);
+  connect(playback_, &Playback::timeChanged, this, &AnalysisPanels::on_time);
+  connect(host_, &SessionHost::lanesChanged, this, [this] { refresh(); });
+  connect(host_, &SessionHost::finished, this, [this] { refresh(true); });
+}
+
+QDockWidget* AnalysisPanels::dock(const QString& title, const QString& name, QWidget* w,
+                                  Qt::DockWidgetArea area) {
+  auto* d = new QDockWidget(title, window_);
+  d->setObjectName(name);
+  d->setWidget(w);
+  window_->addDockWidget(area, d);
+  docks_.push_back(d);
+  return d;
+}
+
+void AnalysisPanels::log_opened(const QString& path) {
+  stop_list();
+  shown_.reset();
+  if (!bookmarks_->open_log(path))
+    window_->statusBar()->showMessage(tr("Bookmarks: %1").arg(bookmarks_->error()), 5000);
+  refresh(true);
+}
+
+void AnalysisPanels::refresh(bool force) {
+  auto* s = host_->session();
+  const auto lanes = host_->lanes();
+  if (!s || !lanes) return;
+  auto analysis = s->analysis();
+  if (!force &&
+      (analysis == shown_ || (since_refresh_.isValid() && since_refresh_.elapsed() < kRefreshMs)))
+    return;
+  const auto origin = s->origin();
+  if (!origin) return;
+  since_refresh_.start();
+  shown_ = analysis;
+  events_->set_rows(replay::build_event_rows(analysis->result, analysis->threats, *lanes, *origin));
+  table1_->set_input(std::shared_ptr<const analyzers::AnalysisResult>(analysis, &analysis->result),
+                     lanes, *origin, analysis->log.yellow_team, analysis->log.blue_team);
+}
+
+void AnalysisPanels::play_list(const std::vector<std::pair<double, double>>& spans, double lead_in,
+                               double lead_out) {
+  playlist_.emplace(replay::make_clips(spans, lead_in, lead_out, playback_->end()));
+  const auto start = playlist_->start();
+  if (!start) {
+    playlist_.reset();
+    return;
+  }
+  jumping_ = true;
+  seek_(*start);
+  jumping_ = false;
+  playback_->play();
+  window_->statusBar()->showMessage(
+      tr("Playing %1 clips (Esc stops)").arg(playlist_->clips().size()), 3000);
+}
+
+void AnalysisPanels::stop_list() {
+  if (!playlist_) return;
+  playlist_.reset();
+  playback_->pause();
+}
+
+void AnalysisPanels::on_time(double t) {
+  if (!playlist_ || jumping_) return;
+  const auto step = playlist_->advance(t);
+  if (step.finished) {
+    stop_list();
+    return;
+  }
+  if (step.seek) {
+    jumping_ = true;
+    seek_(*step.seek);
+    jumping_ = false;
+  }
+}
+
+void AnalysisPanels::seek_from_panel(double t) {
+  stop_list();
+  seek_(t);
+}
+
+void AnalysisPanels::step_result(bool forward) {
+  if (playing_list()) {
+    if (auto t = forward ? playlist_->next() : playlist_->previous()) {
+      jumping_ = true;
+      seek_(*t);
+      jumping_ = false;
+    }
+    return;
+  }
+  events_->step_result(playback_->time(), forward);
+}
+
+void AnalysisPanels::step_bookmark(bool forward) {
+  if (auto t = bookmarks_->step(playback_->time(), forward)) seek_from_panel(*t);
+}
+
+void AnalysisPanels::add_bookmark_dialog() {
+  const double t = playback_->time();
+  QDialog dialog(window_);
+  dialog.setWindowTitle(tr("Bookmark at %1 s").arg(t, 0, 'f', 2));
+  auto* note = new QLineEdit;
+  auto* tags = new QLineEdit;
+  tags->setPlaceholderText(tr("comma separated"));
+  QColor colour("#ffb000");
+  auto* pick = new QPushButton(tr("Colour..."));
+  QObject::connect(pick, &QPushButton::clicked, &dialog, [&] {
+    const QColor c = QColorDialog::getColor(colour, &dialog);
+    if (c.isValid()) colour = c;
+  });
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  auto* form = new QFormLayout(&dialog);
+  form->addRow(tr("Note"), note);
+  form->addRow(tr("Tags"), tags);
+  form->addRow(tr("Colour"), pick);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  if (!bookmarks_->add(t, note->text(), colour.name(), tags->text().split(','))) {
+    window_->statusBar()->showMessage(tr("Bookmark not saved: %1").arg(bookmarks_->error()), 5000);
+  }
+}
+
+void AnalysisPanels::table_for_timeline_view() {
+  const auto [a, b] = timeline_->visible_range();
+  const double end = host_->lanes() ? host_->lanes()->end_s : 0;
+  table1_->set_range(Table1Panel::RangeChoice::kBetween, a, b > a ? b : end);
+}
+
+}  // namespace skillscope::ui

@@ -1,0 +1,70 @@
+// The analysis panels of the replay window as dock widgets (events, Table 1, bookmarks),
+// the playlist that plays filtered events as clips, and their wiring to the one clock.
+#pragma once
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "analyzers/replay/playlist.h"
+#include "ui/bookmarks_panel.h"
+#include "ui/events_panel.h"
+#include "ui/playback.h"
+#include "ui/session_host.h"
+#include "ui/table1_panel.h"
+#include "ui/timeline_view.h"
+
+namespace skillscope::ui {
+
+class AnalysisPanels : public QObject {
+  Q_OBJECT
+
+ public:
+  using SeekFn = std::function<void(double)>;
+  AnalysisPanels(QMainWindow* window, SessionHost* host, Playback* playback, TimelineView* timeline,
+                 SeekFn seek, const QString& bookmarks_dir);
+  void log_opened(const QString& path);
+  // Rebuilds the rows and the table from the session's latest events (rate-limited while
+  // the workers run unless `force`).
+  void refresh(bool force = false);
+
+  void play_list(const std::vector<std::pair<double, double>>& spans, double lead_in,
+                 double lead_out);
+  void stop_list();
+  bool playing_list() const { return playlist_ && playlist_->current().has_value(); }
+  const replay::PlaylistCursor* playlist() const { return playlist_ ? &*playlist_ : nullptr; }
+  // The next / previous clip while a list plays, else the next / previous filtered row.
+  void step_result(bool forward);
+  void step_bookmark(bool forward);
+  void add_bookmark_dialog();
+  // Table 1 over the range the timeline shows.
+  void table_for_timeline_view();
+
+  EventsPanel* events() const { return events_; }
+  Table1Panel* table1() const { return table1_; }
+  BookmarksPanel* bookmarks() const { return bookmarks_; }
+  QList<QDockWidget*> docks() const { return docks_; }
+
+ private:
+  void on_time(double t);
+  void seek_from_panel(double t);
+  QDockWidget* dock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
+  QMainWindow* window_;
+  SessionHost* host_;
+  Playback* playback_;
+  TimelineView* timeline_;
+  SeekFn seek_;
+  EventsPanel* events_ = nullptr;
+  Table1Panel* table1_ = nullptr;
+  BookmarksPanel* bookmarks_ = nullptr;
+  QList<QDockWidget*> docks_;
+  std::optional<replay::PlaylistCursor> playlist_;
+  std::shared_ptr<const analyzers::LogAnalysis> shown_;
+  QElapsedTimer since_refresh_;
+  bool jumping_ = false;
+};
+
+}  // namespace skillscope::ui
