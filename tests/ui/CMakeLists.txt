@@ -4,8 +4,10 @@ add_executable(ui_tests
   field_view_test.cpp
   main_window_test.cpp
   overlays_test.cpp
+  panels_test.cpp
   screenshot_test.cpp
   ui_test_main.cpp
+  ../analyzers/replay/panel_fixture.cpp
   ../analyzers/replay/replay_test_support.cpp)
 target_link_libraries(ui_tests PRIVATE skillscope::ui skillscope::commands skillscope::test_support Qt6::Test GTest::gtest)
 target_compile_definitions(ui_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")

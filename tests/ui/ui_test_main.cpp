@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
   skillscope::testing::TempDir config;
   setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
+  setenv("XDG_DATA_HOME", config.path().c_str(), 1);  // bookmark sidecars
   QApplication app(argc, argv);
   QApplication::setOrganizationName("skillscope-tests");
   QApplication::setApplicationName("ui_tests");

@@ -1,0 +1,246 @@
+// The analysis panels with real widgets, on a window that replays the sample log with
+// its events read from a database `analyze` wrote: what a filter, a click, a Table 1 cell,
+// a playlist, bookmarks and the layout do as a user drives them.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QFile>
+#include <QHeaderView>
+#include <QTest>
+#include <filesystem>
+
+#include "analyzers/store/database.h"
+#include "tests/analyzers/replay/panel_fixture.h"
+#include "tests/analyzers/replay/replay_test_support.h"
+#include "tests/support/temp_dir.h"
+#include "ui/main_window.h"
+
+namespace skillscope::ui {
+namespace {
+
+using replay::test::sample_log;
+using replay::test::stored_sample;
+
+GuiOptions options(const std::string& bookmarks_dir = "") {
+  GuiOptions o;
+  o.replay = replay::test::default_options();
+  o.replay.decisions = false;
+  o.replay.database = stored_sample().db_path;
+  o.dialogs = false;
+  o.bookmarks_dir = QString::fromStdString(bookmarks_dir);
+  return o;
+}
+
+std::unique_ptr<MainWindow> open_window(const std::string& log, const std::string& bookmarks_dir) {
+  auto w = std::make_unique<MainWindow>(options(bookmarks_dir));
+  w->resize(1500, 950);
+  w->show();
+  EXPECT_TRUE(w->open_log(QString::fromStdString(log)));
+  w->host()->session()->wait();
+  QTest::qWait(250);
+  QApplication::processEvents();
+  w->panels()->refresh(true);
+  return w;
+}
+
+int stored_count(const std::string& sql) {
+  auto db = analyzers::store::Database::open_read_only(stored_sample().db_path);
+  EXPECT_TRUE(db.ok());
+  auto st = db->prepare(sql);
+  EXPECT_TRUE(st.ok()) << sql;
+  st->bind(1, stored_sample().run_id);
+  EXPECT_TRUE(st->step().value());
+  return static_cast<int>(st->int64(0));
+}
+
+class PanelsWindow : public ::testing::Test {
+ protected:
+  void SetUp() override { window_ = open_window(sample_log(), dir_.path()); }
+  EventsPanel& events() { return *window_->panels()->events(); }
+  Table1Panel& table1() { return *window_->panels()->table1(); }
+  double now() const { return window_->playback()->time(); }
+  skillscope::testing::TempDir dir_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(PanelsWindow, EventsComeFromTheDatabaseAndEachFilterGivesTheRowsItHolds) {
+  EXPECT_NE(window_->host()->session()->events_source().find("sample.db"), std::string::npos);
+  ASSERT_TRUE(events().set_query("kind = pass and outcome = intercepted"));
+  EXPECT_EQ(
+      events().shown_count(),
+      stored_count("SELECT COUNT(*) FROM passes WHERE run_id = ?1 AND outcome = 'intercepted'"));
+  ASSERT_TRUE(events().set_query(""));
+  events().kind_box()->setCurrentText("episode");
+  events().team_box()->setCurrentText("blue");
+  EXPECT_EQ(events().shown_count(),
+            stored_count("SELECT COUNT(*) FROM episodes WHERE run_id = ?1 AND team = 'blue'"));
+  ASSERT_TRUE(events().set_query("threat_at_start"));
+  EXPECT_EQ(events().shown_count(), stored_count("SELECT COUNT(*) FROM episodes WHERE run_id = ?1 "
+                                                 "AND team = 'blue' AND threat_at_start = 1"));
+}
+
+TEST_F(PanelsWindow, ABadQueryShowsItsErrorAndKeepsTheLastGoodFilter) {
+  ASSERT_TRUE(events().set_query("kind = steal"));
+  const int steals = events().shown_count();
+  EXPECT_FALSE(events().set_query("kind = steal and speed > 2"));
+  EXPECT_NE(events().query_error().indexOf("speed"), -1);
+  EXPECT_EQ(events().shown_count(), steals);
+}
+
+TEST_F(PanelsWindow, ClickingARowSeeksToItsTime) {
+  ASSERT_TRUE(events().set_query("kind = kick"));
+  ASSERT_GE(events().shown_count(), 3);
+  for (int row : {2, 0, events().shown_count() - 1}) {
+    auto* table = events().table();
+    table->scrollTo(events().model()->index(row, 0));
+    const QRect rect = table->visualRect(events().model()->index(row, 1));
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, rect.center());
+    EXPECT_DOUBLE_EQ(now(), events().model()->row_at(row)->t) << "row " << row;
+    EXPECT_EQ(window_->current_index(), window_->host()->session()->index_at(now()));
+  }
+}
+
+TEST_F(PanelsWindow, SortingByAColumnKeepsTheFilteredRows) {
+  ASSERT_TRUE(events().set_query("kind = pass"));
+  const int n = events().shown_count();
+  events().table()->sortByColumn(3, Qt::DescendingOrder);
+  EXPECT_EQ(events().shown_count(), n);
+  for (int r = 1; r < n; ++r)
+    EXPECT_GE(events().model()->row_at(r - 1)->robot, events().model()->row_at(r)->robot);
+}
+
+TEST_F(PanelsWindow, ClickingATableOneCellListsItsEpisodesAndSeeksToTheFirst) {
+  auto* table = table1().table();
+  bool clicked = false;
+  for (int row = 0; row < 8 && !clicked; ++row) {
+    const int col = Table1Panel::column_of(replay::Table1Column::kUsesTotal);
+    const int count = table->item(row, col)->text().toInt();
+    if (count == 0) continue;
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
+                      table->visualItemRect(table->item(row, col)).center());
+    const auto times = table1().listed_times();
+    ASSERT_EQ(static_cast<int>(times.size()), count);
+    EXPECT_DOUBLE_EQ(now(), times.front());
+    EXPECT_EQ(table1().episodes()->count(), count);
+    // An episode of the list seeks to its start.
+    auto* list = table1().episodes();
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      list->visualItemRect(list->item(count - 1)).center());
+    EXPECT_DOUBLE_EQ(now(), times.back());
+    clicked = true;
+  }
+  EXPECT_TRUE(clicked);
+}
+
+TEST_F(PanelsWindow, TheRangeRestrictedTableCountsTheStoredEpisodesStartingInTheRange) {
+  const double end = window_->playback()->end();
+  table1().set_range(Table1Panel::RangeChoice::kBetween, end / 4, end / 2);
+  const std::int64_t o = stored_sample().origin.ns();
+  int sum = 0;
+  for (int row = 0; row < 8; ++row) sum += table1().table()->item(row, 3)->text().toInt();
+  EXPECT_EQ(sum,
+            stored_count("SELECT COUNT(*) FROM episodes WHERE run_id = ?1 AND set_piece = 0 AND "
+                         "observed_skill <> 'none' AND start_t_ns BETWEEN " +
+                         std::to_string(o + std::llround(end / 4 * 1e9)) + " AND " +
+                         std::to_string(o + std::llround(end / 2 * 1e9))));
+  table1().set_range(Table1Panel::RangeChoice::kWhole);
+  int whole = 0;
+  for (int row = 0; row < 8; ++row) whole += table1().table()->item(row, 3)->text().toInt();
+  EXPECT_EQ(whole,
+            stored_count("SELECT COUNT(*) FROM episodes WHERE run_id = ?1 AND set_piece = 0 AND "
+                         "observed_skill <> 'none'"));
+  EXPECT_GE(whole, sum);
+}
+
+TEST_F(PanelsWindow, ThePlaylistVisitsEachClipInOrderThenStops) {
+  ASSERT_TRUE(events().set_query("kind = pass"));
+  ASSERT_GE(events().shown_count(), 3);
+  events().lead_in()->setValue(3);
+  events().lead_out()->setValue(1);
+  const auto spans = events().shown_spans();
+  window_->panels()->play_list(spans, 3, 1);
+  const auto* list = window_->panels()->playlist();
+  ASSERT_TRUE(list);
+  const auto clips = list->clips();
+  ASSERT_EQ(clips.size(), spans.size());
+  EXPECT_TRUE(window_->playback()->playing());
+  for (std::size_t k = 0; k < clips.size(); ++k) {
+    EXPECT_DOUBLE_EQ(now(), clips[k].t0) << "clip " << k;
+    EXPECT_NEAR(clips[k].t0, std::max(0.0, spans[k].first - 3), 1e-9);
+    window_->playback()->seek(clips[k].t1 + 1e-3);  // the clock reaches the clip's end
+  }
+  EXPECT_FALSE(window_->panels()->playing_list());
+  EXPECT_FALSE(window_->playback()->playing());
+}
+
+TEST_F(PanelsWindow, NextResultStepsThroughTheFilteredRowsAndClipsWhileAListPlays) {
+  ASSERT_TRUE(events().set_query("kind = steal or kind = goal"));
+  const auto spans = events().shown_spans();
+  ASSERT_GE(spans.size(), 2u);
+  window_->seek(0);
+  window_->action("result_next")->trigger();
+  EXPECT_DOUBLE_EQ(now(), spans[0].first);
+  window_->action("result_next")->trigger();
+  EXPECT_DOUBLE_EQ(now(), spans[1].first);
+  window_->action("result_prev")->trigger();
+  EXPECT_DOUBLE_EQ(now(), spans[0].first);
+  window_->panels()->play_list(spans, 2, 1);
+  window_->action("result_next")->trigger();
+  EXPECT_DOUBLE_EQ(now(), window_->panels()->playlist()->clips()[1].t0);
+  window_->action("list_stop")->trigger();
+  EXPECT_FALSE(window_->panels()->playlist());
+}
+
+TEST(PanelsBookmarks, SurviveARestartAndARenamedLog) {
+  skillscope::testing::TempDir dir;
+  const std::string first = dir.file("match.log.gz"), renamed = dir.file("renamed.log.gz");
+  std::filesystem::copy_file(sample_log(), first);
+  {
+    auto w = open_window(first, dir.file("marks"));
+    auto* b = w->panels()->bookmarks();
+    ASSERT_TRUE(b->add(20.5, "press on blue 1", "#ff0000", {"threat", "DR"}))
+        << b->error().toStdString();
+    ASSERT_TRUE(b->add(7.25, "kick-off"));
+    EXPECT_TRUE(QFile::exists(b->sidecar()));
+  }
+  std::filesystem::rename(first, renamed);
+  auto w = open_window(renamed, dir.file("marks"));
+  auto* b = w->panels()->bookmarks();
+  ASSERT_EQ(b->file().bookmarks.size(), 2u) << b->error().toStdString();
+  EXPECT_EQ(b->file().bookmarks[0].note, "kick-off");
+  EXPECT_EQ(b->file().bookmarks[1].tags, (std::vector<std::string>{"threat", "DR"}));
+  EXPECT_EQ(b->list()->count(), 2);
+  w->seek(0);
+  w->action("bookmark_next")->trigger();
+  EXPECT_DOUBLE_EQ(w->playback()->time(), 7.25);
+  w->action("bookmark_next")->trigger();
+  EXPECT_DOUBLE_EQ(w->playback()->time(), 20.5);
+  w->action("bookmark_prev")->trigger();
+  EXPECT_DOUBLE_EQ(w->playback()->time(), 7.25);
+  EXPECT_TRUE(b->export_to(QString::fromStdString(dir.file("marks.csv"))));
+  QFile csv(QString::fromStdString(dir.file("marks.csv")));
+  ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
+  EXPECT_EQ(csv.readAll().count('\n'), 3);
+}
+
+TEST(PanelsLayout, DocksHiddenInOneRunStayHiddenInTheNext) {
+  skillscope::testing::TempDir dir;
+  {
+    MainWindow w(options(dir.path()));
+    w.show();
+    auto* events = w.findChild<QDockWidget*>("events_dock");
+    ASSERT_TRUE(events);
+    EXPECT_TRUE(events->isVisible());
+    events->hide();
+    w.close();
+  }
+  MainWindow w(options(dir.path()));
+  w.show();
+  EXPECT_FALSE(w.findChild<QDockWidget*>("events_dock")->isVisible());
+  w.findChild<QDockWidget*>("events_dock")->show();
+  w.close();  // leave the layout as the other tests expect it
+}
+
+}  // namespace
+}  // namespace skillscope::ui
