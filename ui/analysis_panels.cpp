@@ -30,8 +30,6 @@ AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback*
   dock(tr("Events"), "events_dock", events_, Qt::BottomDockWidgetArea);
   dock(tr("Table 1"), "table1_dock", table1_, Qt::RightDockWidgetArea);
   dock(tr("Bookmarks"), "bookmarks_dock", bookmarks_, Qt::RightDockWidgetArea);
-  window->tabifyDockWidget(docks_[1], docks_[2]);
-  docks_[1]->raise();
 
   connect(events_, &EventsPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
   connect(table1_, &Table1Panel::seekRequested, this, &AnalysisPanels::seek_from_panel);

@@ -68,7 +68,13 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent
   build_menus();
   build_toolbar();
   build_legend();
-  tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), panels_->docks()[1]);
+  // The legend, Table 1 and bookmarks share the right side as tabs; events fill the bottom.
+  const auto docks = panels_->docks();
+  tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), docks[1]);
+  tabifyDockWidget(docks[1], docks[2]);
+  docks[1]->raise();
+  resizeDocks({docks[0]}, {280}, Qt::Vertical);
+  resizeDocks({docks[1]}, {520}, Qt::Horizontal);
 
   connect(playback_, &Playback::timeChanged, this, &MainWindow::on_time);
   connect(timeline_, &TimelineView::seekRequested, this, &MainWindow::seek);
