@@ -12,13 +12,14 @@
 #include "app/commands/replay_options.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
+#include "ui/window_shot.h"
 
 namespace {
 
 using namespace skillscope;
 
 struct Args {
-  std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all";
+  std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all", panel, query;
   std::optional<double> at;
 };
 
@@ -50,6 +51,20 @@ int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
   return s.complete() ? app::kExitOk : app::kExitFailed;
 }
 
+int window_screenshot(const Args& a, ui::GuiOptions options, QSize size) {
+  options.dialogs = false;
+  ui::MainWindow window(options);
+  ui::WindowShot shot{QString::fromStdString(a.log), QString::fromStdString(a.panel), QString::fromStdString(a.query),
+                      a.at.value_or(0), size};
+  QString error;
+  if (!ui::save_window_shot(window, shot, QString::fromStdString(a.screenshot), &error)) {
+    std::cerr << "skillscope-gui: " << error.toStdString() << "\n";
+    return app::kExitFailed;
+  }
+  std::cerr << "skillscope-gui: wrote " << a.screenshot << " (the window, " << a.panel << " in front)\n";
+  return app::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,6 +78,10 @@ int main(int argc, char** argv) {
   auto* shot = cli.add_option("--screenshot", a.screenshot, "Render the frame at --at to this PNG or SVG and exit");
   cli.add_option("--size", a.size, "Screenshot size, WxH")->needs(shot);
   cli.add_option("--overlays", a.overlays, "Overlays to draw: all, none or a list such as skill,threat,path");
+  auto* panel = cli.add_option("--panel", a.panel, "With --screenshot: the whole window with this panel in front")
+                    ->check(CLI::IsMember({"window", "events", "table1", "plots", "bookmarks"}))
+                    ->needs(shot);
+  cli.add_option("--query", a.query, "With --panel: the events panel's query")->needs(panel);
   cli.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
   app::reject_non_finite_numbers(cli);
   try {
@@ -101,6 +120,7 @@ int main(int argc, char** argv) {
     // No display is needed to render an image.
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication qapp(argc, argv);
+    if (!a.panel.empty()) return window_screenshot(a, options, QSize(w, h));
     return screenshot(a, options, QSize(w, h));
   }
   QApplication qapp(argc, argv);

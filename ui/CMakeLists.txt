@@ -1,6 +1,6 @@
 # The Qt 6 Widgets front end: it only draws and handles input, over the replay engine's
 # value types (analyzers/replay). Nothing below core/ or analyzers/ sees Qt.
-find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg Charts Test)
 skillscope_library(ui
   analysis_panels.cpp
   bookmarks_panel.cpp
@@ -14,13 +14,15 @@ skillscope_library(ui
   overlay_painter.cpp
   overlays.cpp
   palette.cpp
+  plots_panel.cpp
   playback.cpp
   referee_bar.cpp
   screenshot.cpp
   session_host.cpp
   table1_panel.cpp
-  timeline_view.cpp)
+  timeline_view.cpp
+  window_shot.cpp)
 set_target_properties(skillscope_ui PROPERTIES AUTOMOC ON)
 # Q_EMIT, Q_SIGNALS, Q_SLOTS: the engine has members named emit.
 target_compile_definitions(skillscope_ui PUBLIC QT_NO_KEYWORDS)
-target_link_libraries(skillscope_ui PUBLIC skillscope::replay Qt6::Widgets Qt6::Svg)
+target_link_libraries(skillscope_ui PUBLIC skillscope::replay Qt6::Widgets Qt6::Svg Qt6::Charts PRIVATE Qt6::Test)

@@ -17,7 +17,8 @@ constexpr qint64 kRefreshMs = 2000;
 }  // namespace
 
 AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback* playback,
-                               TimelineView* timeline, SeekFn seek, const QString& bookmarks_dir)
+                               TimelineView* timeline, SeekFn seek, const QString& bookmarks_dir,
+                               double m_exit)
     : QObject(window),
       window_(window),
       host_(host),
@@ -27,9 +28,14 @@ AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback*
   events_ = new EventsPanel;
   table1_ = new Table1Panel;
   bookmarks_ = new BookmarksPanel(bookmarks_dir);
+  plots_ = new PlotsPanel(m_exit);
   dock(tr("Events"), "events_dock", events_, Qt::BottomDockWidgetArea);
   dock(tr("Table 1"), "table1_dock", table1_, Qt::RightDockWidgetArea);
   dock(tr("Bookmarks"), "bookmarks_dock", bookmarks_, Qt::RightDockWidgetArea);
+  dock(tr("Plots"), "plots_dock", plots_, Qt::BottomDockWidgetArea);
+  window->tabifyDockWidget(docks_[0], docks_[3]);
+  docks_[0]->raise();
+  connect(plots_, &PlotsPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
 
   connect(events_, &EventsPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
   connect(table1_, &Table1Panel::seekRequested, this, &AnalysisPanels::seek_from_panel);
@@ -73,6 +79,7 @@ void AnalysisPanels::refresh(bool force) {
   since_refresh_.start();
   shown_ = analysis;
   events_->set_rows(replay::build_event_rows(analysis->result, analysis->threats, *lanes, *origin));
+  refresh_plots();
   table1_->set_input(std::shared_ptr<const analyzers::AnalysisResult>(analysis, &analysis->result),
                      lanes, *origin, analysis->log.yellow_team, analysis->log.blue_team);
 }
@@ -99,7 +106,21 @@ void AnalysisPanels::stop_list() {
   playback_->pause();
 }
 
+void AnalysisPanels::refresh_plots() {
+  auto* s = host_->session();
+  const auto lanes = host_->lanes();
+  if (!s || !lanes) return;
+  const auto range = timeline_->visible_range();
+  plotted_range_ = range;
+  // About one sample per pixel column of the plots.
+  const auto samples = static_cast<std::size_t>(std::max(200, plots_->width()));
+  plots_->set_series(replay::sample_series(*s, *lanes, range.first, range.second, samples));
+  plots_->set_cursor(playback_->time());
+}
+
 void AnalysisPanels::on_time(double t) {
+  plots_->set_cursor(t);
+  if (timeline_->visible_range() != plotted_range_) refresh_plots();
   if (!playlist_ || jumping_) return;
   const auto step = playlist_->advance(t);
   if (step.finished) {

@@ -13,6 +13,7 @@
 #include "ui/bookmarks_panel.h"
 #include "ui/events_panel.h"
 #include "ui/playback.h"
+#include "ui/plots_panel.h"
 #include "ui/session_host.h"
 #include "ui/table1_panel.h"
 #include "ui/timeline_view.h"
@@ -25,7 +26,7 @@ class AnalysisPanels : public QObject {
  public:
   using SeekFn = std::function<void(double)>;
   AnalysisPanels(QMainWindow* window, SessionHost* host, Playback* playback, TimelineView* timeline,
-                 SeekFn seek, const QString& bookmarks_dir);
+                 SeekFn seek, const QString& bookmarks_dir, double m_exit);
   void log_opened(const QString& path);
   // Rebuilds the rows and the table from the session's latest events (rate-limited while
   // the workers run unless `force`).
@@ -46,6 +47,9 @@ class AnalysisPanels : public QObject {
   EventsPanel* events() const { return events_; }
   Table1Panel* table1() const { return table1_; }
   BookmarksPanel* bookmarks() const { return bookmarks_; }
+  PlotsPanel* plots() const { return plots_; }
+  // Resamples the plots over the timeline's visible range.
+  void refresh_plots();
   QList<QDockWidget*> docks() const { return docks_; }
 
  private:
@@ -60,6 +64,8 @@ class AnalysisPanels : public QObject {
   EventsPanel* events_ = nullptr;
   Table1Panel* table1_ = nullptr;
   BookmarksPanel* bookmarks_ = nullptr;
+  PlotsPanel* plots_ = nullptr;
+  std::pair<double, double> plotted_range_{-1, -1};
   QList<QDockWidget*> docks_;
   std::optional<replay::PlaylistCursor> playlist_;
   std::shared_ptr<const analyzers::LogAnalysis> shown_;

@@ -63,7 +63,8 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent
   const QString bookmarks_dir = options_.bookmarks_dir.isEmpty()
                                     ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/bookmarks"
                                     : options_.bookmarks_dir;
-  panels_ = new AnalysisPanels(this, host_, playback_, timeline_, [this](double t) { seek(t); }, bookmarks_dir);
+  panels_ = new AnalysisPanels(this, host_, playback_, timeline_, [this](double t) { seek(t); }, bookmarks_dir,
+                               options_.replay.skills.m_exit);
   build_actions();
   build_menus();
   build_toolbar();

@@ -192,6 +192,39 @@ TEST_F(PanelsWindow, NextResultStepsThroughTheFilteredRowsAndClipsWhileAListPlay
   EXPECT_FALSE(window_->panels()->playlist());
 }
 
+TEST_F(PanelsWindow, ThePlotsCursorFollowsTheReplayAndAClickOnAPlotSeeksThere) {
+  auto* dock = window_->findChild<QDockWidget*>("plots_dock");
+  ASSERT_TRUE(dock);
+  dock->show();
+  dock->raise();
+  QApplication::processEvents();
+  auto* plots = window_->panels()->plots();
+  window_->seek(30.0);
+  EXPECT_DOUBLE_EQ(plots->cursor(), now());
+  window_->playback()->step(2.5);
+  EXPECT_DOUBLE_EQ(plots->cursor(), now());
+  for (int plot = 0; plot < plots->plot_count(); ++plot) {
+    auto* view = plots->views()[static_cast<std::size_t>(plot)];
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, plots->point_of(plot, 25.0));
+    // One pixel of a plot of the whole minute.
+    EXPECT_NEAR(now(), 25.0, 60.0 / view->width() * 2) << "plot " << plot;
+    window_->seek(0);
+  }
+  ASSERT_GT(plots->series(1, 0)->count(), 0);  // the ball's speed
+}
+
+TEST_F(PanelsWindow, ThePlotsFollowTheTimelinesZoom) {
+  auto* plots = window_->panels()->plots();
+  window_->timeline()->set_visible_range(20, 30);
+  window_->seek(25);
+  const auto* speed = plots->series(1, 0);
+  ASSERT_GT(speed->count(), 0);
+  for (const QPointF& p : speed->points()) {
+    EXPECT_GE(p.x(), 20 - 0.1);
+    EXPECT_LE(p.x(), 30);
+  }
+}
+
 TEST(PanelsBookmarks, SurviveARestartAndARenamedLog) {
   skillscope::testing::TempDir dir;
   const std::string first = dir.file("match.log.gz"), renamed = dir.file("renamed.log.gz");

@@ -7,6 +7,7 @@ add_executable(replay_tests
   panel_fixture.cpp
   panels_db_test.cpp
   playlist_test.cpp
+  plot_series_test.cpp
   replay_formats_test.cpp
   replay_session_test.cpp
   replay_test_support.cpp)

@@ -1,0 +1,66 @@
+#include "ui/window_shot.h"
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QPixmap>
+#include <QTest>
+
+namespace skillscope::ui {
+namespace {
+
+// The first Table 1 cell that counts some episodes: the shot shows its drill-down.
+void click_first_cell(Table1Panel& t) {
+  for (int row = 0; row < 8; ++row) {
+    const int col = Table1Panel::column_of(replay::Table1Column::kUsesTotal);
+    if (t.table()->item(row, col) && t.table()->item(row, col)->text().toInt() > 0) {
+      t.click_cell(row, col);
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+QStringList panel_names() { return {"window", "events", "table1", "plots", "bookmarks"}; }
+
+bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString& path,
+                      QString* error) {
+  window.resize(shot.size);
+  window.show();
+  if (!window.open_log(shot.log)) {
+    *error = window.status_text();
+    return false;
+  }
+  window.host()->session()->wait();
+  for (int k = 0; k < 5; ++k) {
+    QTest::qWait(60);  // the host polls every 100 ms
+    QApplication::processEvents();
+  }
+  auto* panels = window.panels();
+  panels->refresh(true);
+  if (!shot.query.isEmpty() && !panels->events()->set_query(shot.query)) {
+    *error = panels->events()->query_error();
+    return false;
+  }
+  window.seek(shot.at);
+  const QString dock = shot.panel == "window" ? "" : shot.panel + "_dock";
+  if (!dock.isEmpty()) {
+    auto* d = window.findChild<QDockWidget*>(dock);
+    if (!d) {
+      *error = QString("unknown panel '%1' (known: %2)").arg(shot.panel, panel_names().join(", "));
+      return false;
+    }
+    d->show();
+    d->raise();
+  }
+  if (shot.panel == "table1") click_first_cell(*panels->table1());
+  window.seek(shot.at);
+  QApplication::processEvents();
+  if (!window.grab().save(path)) {
+    *error = QString("%1: cannot be written").arg(path);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace skillscope::ui
