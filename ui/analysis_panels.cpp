@@ -3,11 +3,13 @@
 #include <QColorDialog>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QStatusBar>
 
+#include "analyzers/replay/clip_export.h"
 #include "analyzers/replay/event_rows.h"
 
 namespace skillscope::ui {
@@ -87,6 +89,7 @@ void AnalysisPanels::refresh(bool force) {
 void AnalysisPanels::play_list(const std::vector<std::pair<double, double>>& spans, double lead_in,
                                double lead_out) {
   playlist_.emplace(replay::make_clips(spans, lead_in, lead_out, playback_->end()));
+  last_clips_ = playlist_->clips();
   const auto start = playlist_->start();
   if (!start) {
     playlist_.reset();
@@ -180,6 +183,27 @@ void AnalysisPanels::add_bookmark_dialog() {
   if (!bookmarks_->add(t, note->text(), colour.name(), tags->text().split(','))) {
     window_->statusBar()->showMessage(tr("Bookmark not saved: %1").arg(bookmarks_->error()), 5000);
   }
+}
+
+std::vector<replay::Clip> AnalysisPanels::export_clips() const {
+  if (!last_clips_.empty()) return last_clips_;
+  const auto [a, b] = timeline_->visible_range();
+  return {replay::Clip{a, b > a ? b : playback_->end(), a}};
+}
+
+void AnalysisPanels::export_clips_dialog() {
+  auto* s = host_->session();
+  if (!s) return;
+  const auto clips = export_clips();
+  const QString out =
+      QFileDialog::getSaveFileName(window_, tr("Export %n clip(s) as SSL logs", "", clips.size()),
+                                   "clip.log.gz", tr("SSL logs (*.log.gz *.log)"));
+  if (out.isEmpty()) return;
+  auto r = replay::export_clips(s->path(), clips, out.toStdString());
+  window_->statusBar()->showMessage(
+      r ? tr("Wrote %n clip(s)", "", clips.size())
+        : tr("Clips not written: %1").arg(QString::fromStdString(r.error().to_string())),
+      5000);
 }
 
 void AnalysisPanels::table_for_timeline_view() {

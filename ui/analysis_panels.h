@@ -41,6 +41,9 @@ class AnalysisPanels : public QObject {
   void step_result(bool forward);
   void step_bookmark(bool forward);
   void add_bookmark_dialog();
+  // The clips of the last list played (else the timeline's range) as SSL logs.
+  std::vector<replay::Clip> export_clips() const;
+  void export_clips_dialog();
   // Table 1 over the range the timeline shows.
   void table_for_timeline_view();
 
@@ -68,6 +71,7 @@ class AnalysisPanels : public QObject {
   std::pair<double, double> plotted_range_{-1, -1};
   QList<QDockWidget*> docks_;
   std::optional<replay::PlaylistCursor> playlist_;
+  std::vector<replay::Clip> last_clips_;
   std::shared_ptr<const analyzers::LogAnalysis> shown_;
   QElapsedTimer since_refresh_;
   bool jumping_ = false;

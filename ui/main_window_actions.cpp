@@ -168,11 +168,14 @@ void MainWindow::build_panel_actions(QMenu* view) {
   connect(add_action("table_view_range", tr("Table 1 of the timeline's view"), QKeySequence(tr("Ctrl+T")),
                      tr("Recompute Table 1 for the range the timeline shows")),
           &QAction::triggered, this, [this] { panels_->table_for_timeline_view(); });
+  connect(add_action("export_clips", tr("Export clips as logs..."), QKeySequence(tr("Ctrl+E")),
+                     tr("Write the last list played (else the timeline's range) as SSL logs, with their context")),
+          &QAction::triggered, this, [this] { panels_->export_clips_dialog(); });
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* d : panels_->docks()) panels->addAction(d->toggleViewAction());
   panels->addSeparator();
   for (const char* n : {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next", "bookmark_prev",
-                        "table_view_range"}) {
+                        "table_view_range", "export_clips"}) {
     panels->addAction(action(n));
   }
 }

@@ -172,6 +172,10 @@ TEST_F(PanelsWindow, ThePlaylistVisitsEachClipInOrderThenStops) {
   }
   EXPECT_FALSE(window_->panels()->playing_list());
   EXPECT_FALSE(window_->playback()->playing());
+  // Export writes the list played, clip for clip.
+  const auto exported = window_->panels()->export_clips();
+  ASSERT_EQ(exported.size(), clips.size());
+  for (std::size_t k = 0; k < clips.size(); ++k) EXPECT_DOUBLE_EQ(exported[k].t0, clips[k].t0);
 }
 
 TEST_F(PanelsWindow, NextResultStepsThroughTheFilteredRowsAndClipsWhileAListPlays) {

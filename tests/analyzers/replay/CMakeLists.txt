@@ -1,6 +1,7 @@
 # One test executable for skillscope::replay (Qt-free).
 add_executable(replay_tests
   bookmarks_test.cpp
+  clip_export_test.cpp
   event_query_test.cpp
   frame_cache_test.cpp
   lanes_test.cpp
