@@ -57,5 +57,32 @@ TEST(GuiScreenshot, AMissingLogFailsNamingIt) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
 }
 
+TEST(GuiScreenshot, APanelRendersTheWholeWindowWithThatPanelInFront) {
+  testing::TempDir dir;
+  const std::string out = dir.file("w.png");
+  const std::string env = "XDG_CONFIG_HOME=" + shell_quote(dir.path()) + " XDG_DATA_HOME=" + shell_quote(dir.path());
+  auto r = run_command("env " + env + " " + gui() + " " + sample() + " --screenshot " + shell_quote(out) +
+                       " --panel events --query 'kind = pass' --at 21.5 --size 1200x800");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("events in front"), std::string::npos) << r.err;
+  const std::string png = testing::read_file(out);
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(GuiScreenshot, ABadPanelQueryFailsNamingTheFieldAndAnUnknownPanelIsAUsageError) {
+  testing::TempDir dir;
+  const std::string env = "env XDG_CONFIG_HOME=" + shell_quote(dir.path()) + " XDG_DATA_HOME=" + shell_quote(dir.path());
+  auto r = run_command(env + " " + gui() + " " + sample() + " --screenshot " + shell_quote(dir.file("w.png")) +
+                       " --panel events --query 'speed > 3'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("speed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("w.png")));
+  r = run_command(gui() + " " + sample() + " --screenshot /tmp/x.png --panel radar");
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_command(gui() + " " + sample() + " --query 'kind = pass'");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 }  // namespace
 }  // namespace skillscope
