@@ -4,6 +4,7 @@ find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg Charts Test)
 skillscope_library(ui
   analysis_panels.cpp
   bookmarks_panel.cpp
+  clip_frames.cpp
   event_table_model.cpp
   events_panel.cpp
   field_painter.cpp

@@ -11,6 +11,7 @@
 
 #include "analyzers/replay/clip_export.h"
 #include "analyzers/replay/event_rows.h"
+#include "ui/clip_frames.h"
 
 namespace skillscope::ui {
 namespace {
@@ -204,6 +205,20 @@ void AnalysisPanels::export_clips_dialog() {
       r ? tr("Wrote %n clip(s)", "", clips.size())
         : tr("Clips not written: %1").arg(QString::fromStdString(r.error().to_string())),
       5000);
+}
+
+void AnalysisPanels::export_frames_dialog(OverlaySet overlays) {
+  auto* s = host_->session();
+  if (!s) return;
+  const QString dir = QFileDialog::getExistingDirectory(window_, tr("Folder for the PNG frames"));
+  if (dir.isEmpty()) return;
+  FrameSequence seq;
+  seq.overlays = overlays;
+  QString error;
+  const int n = export_frame_sequence(*s, export_clips(), seq, dir, &error);
+  window_->statusBar()->showMessage(n >= 0 ? tr("Wrote %1 PNG frames to %2").arg(n).arg(dir)
+                                           : tr("Frames not written: %1").arg(error),
+                                    5000);
 }
 
 void AnalysisPanels::table_for_timeline_view() {

@@ -12,6 +12,7 @@
 #include "analyzers/replay/playlist.h"
 #include "ui/bookmarks_panel.h"
 #include "ui/events_panel.h"
+#include "ui/overlays.h"
 #include "ui/playback.h"
 #include "ui/plots_panel.h"
 #include "ui/session_host.h"
@@ -44,6 +45,8 @@ class AnalysisPanels : public QObject {
   // The clips of the last list played (else the timeline's range) as SSL logs.
   std::vector<replay::Clip> export_clips() const;
   void export_clips_dialog();
+  // The same clips as a PNG sequence of the field with the overlays shown.
+  void export_frames_dialog(OverlaySet overlays);
   // Table 1 over the range the timeline shows.
   void table_for_timeline_view();
 

@@ -171,11 +171,14 @@ void MainWindow::build_panel_actions(QMenu* view) {
   connect(add_action("export_clips", tr("Export clips as logs..."), QKeySequence(tr("Ctrl+E")),
                      tr("Write the last list played (else the timeline's range) as SSL logs, with their context")),
           &QAction::triggered, this, [this] { panels_->export_clips_dialog(); });
+  connect(add_action("export_frames", tr("Export clips as PNG frames..."), QKeySequence(),
+                     tr("Render the same clips as a PNG sequence of the field with the overlays shown")),
+          &QAction::triggered, this, [this] { panels_->export_frames_dialog(field_->overlays()); });
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* d : panels_->docks()) panels->addAction(d->toggleViewAction());
   panels->addSeparator();
   for (const char* n : {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next", "bookmark_prev",
-                        "table_view_range", "export_clips"}) {
+                        "table_view_range", "export_clips", "export_frames"}) {
     panels->addAction(action(n));
   }
 }

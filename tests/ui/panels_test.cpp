@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QHeaderView>
+#include <QImage>
 #include <QTest>
 #include <filesystem>
 
@@ -14,6 +15,7 @@
 #include "tests/analyzers/replay/panel_fixture.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/temp_dir.h"
+#include "ui/clip_frames.h"
 #include "ui/main_window.h"
 
 namespace skillscope::ui {
@@ -227,6 +229,24 @@ TEST_F(PanelsWindow, ThePlotsFollowTheTimelinesZoom) {
     EXPECT_GE(p.x(), 20 - 0.1);
     EXPECT_LE(p.x(), 30);
   }
+}
+
+TEST_F(PanelsWindow, ClipsExportAsAPngSequenceOfEveryStepOfEachClip) {
+  const std::vector<replay::Clip> clips = {{10.0, 11.0, 10.5}, {30.0, 30.4, 30.0}};
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(320, 200);
+  QString error;
+  const QString out = QString::fromStdString(dir_.file("frames"));
+  EXPECT_EQ(export_frame_sequence(*window_->host()->session(), clips, seq, out, &error), 11 + 5)
+      << error.toStdString();
+  EXPECT_TRUE(QFile::exists(out + "/clip_01_00000.png"));
+  EXPECT_TRUE(QFile::exists(out + "/clip_01_00010.png"));
+  EXPECT_TRUE(QFile::exists(out + "/clip_02_00004.png"));
+  EXPECT_EQ(QImage(out + "/clip_02_00004.png").size(), QSize(320, 200));
+  seq.fps = 0;
+  EXPECT_EQ(export_frame_sequence(*window_->host()->session(), clips, seq, out, &error), -1);
+  EXPECT_NE(error.indexOf("frames per second"), -1);
 }
 
 TEST(PanelsBookmarks, SurviveARestartAndARenamedLog) {
