@@ -86,7 +86,7 @@ SeekChartView* PlotsPanel::add_plot(const QString& title,
   y_range_[k][1] = y1;
   auto* view = new SeekChartView(chart);
   view->setRenderHint(QPainter::Antialiasing);
-  view->setMinimumHeight(56);
+  view->setMinimumHeight(40);
   view->setToolTip(tr("Click to go to that time"));
   views_.push_back(view);
   cursors_.push_back(cursor);
