@@ -2,6 +2,7 @@
 
 #include <QLegendMarker>
 #include <QMouseEvent>
+#include <QFont>
 #include <QValueAxis>
 #include <QVBoxLayout>
 
@@ -64,6 +65,12 @@ SeekChartView* PlotsPanel::add_plot(const QString& title,
   auto* x = new QValueAxis;
   auto* y = new QValueAxis;
   y->setRange(y0, y1);
+  // Three short labels fit a plot a few lines high (four long ones were elided to "...").
+  y->setTickCount(3);
+  y->setLabelFormat("%.1f");
+  QFont small = y->labelsFont();
+  small.setPointSizeF(small.pointSizeF() * 0.8);
+  y->setLabelsFont(small);
   x->setLabelFormat("%.0f");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);

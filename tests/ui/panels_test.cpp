@@ -21,12 +21,12 @@
 namespace skillscope::ui {
 namespace {
 
-using replay::test::sample_log;
-using replay::test::stored_sample;
+using testing::sample_log;
+using testing::stored_sample;
 
 GuiOptions options(const std::string& bookmarks_dir = "") {
   GuiOptions o;
-  o.replay = replay::test::default_options();
+  o.replay = testing::default_options();
   o.replay.decisions = false;
   o.replay.database = stored_sample().db_path;
   o.dialogs = false;

@@ -20,7 +20,7 @@ TEST(ClipExport, PathsNumberEachClipBeforeTheExtensions) {
 TEST(ClipExport, EachClipIsALogOfItsOwnSpanStartingWithItsContext) {
   testing::TempDir dir;
   const auto clips = make_clips({{10, 12}, {30, 30}}, 3, 1, 60);
-  auto r = export_clips(test::sample_log(), clips, dir.file("clip.log.gz"));
+  auto r = export_clips(testing::sample_log(), clips, dir.file("clip.log.gz"));
   ASSERT_TRUE(r.ok()) << r.error().to_string();
   ASSERT_EQ(r->size(), 2u);
   const auto paths = clip_paths(dir.file("clip.log.gz"), 2);
@@ -28,7 +28,7 @@ TEST(ClipExport, EachClipIsALogOfItsOwnSpanStartingWithItsContext) {
     EXPECT_GT((*r)[i].records_written, 0u);
     EXPECT_GT((*r)[i].context_records, 0u);
     Timestamp origin;
-    const auto frames = test::linear_pass(paths[i], &origin);
+    const auto frames = testing::linear_pass(paths[i], &origin);
     ASSERT_FALSE(frames.empty());
     const double span = (frames.back().time - frames.front().time).to_seconds();
     EXPECT_LE(span, clips[i].t1 - clips[i].t0 + 0.05);
@@ -38,7 +38,7 @@ TEST(ClipExport, EachClipIsALogOfItsOwnSpanStartingWithItsContext) {
 
 TEST(ClipExport, NoClipsOrAMissingLogIsAnError) {
   testing::TempDir dir;
-  EXPECT_FALSE(export_clips(test::sample_log(), {}, dir.file("c.log")).ok());
+  EXPECT_FALSE(export_clips(testing::sample_log(), {}, dir.file("c.log")).ok());
   auto r = export_clips(dir.file("missing.log"), make_clips({{1, 1}}, 1, 1, 10), dir.file("c.log"));
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("clip 1"), std::string::npos);

@@ -4,7 +4,7 @@
 #include "app/commands/project_config.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 
-namespace skillscope::replay::test {
+namespace skillscope::testing {
 namespace {
 
 std::unique_ptr<StoredSample> make() {
@@ -29,7 +29,7 @@ std::unique_ptr<StoredSample> make() {
   s->yellow = la->log.yellow_team;
   s->blue = la->log.blue_team;
   const auto frames = linear_pass(sample_log(), &s->origin);
-  LaneBuilder builder(s->origin);
+  replay::LaneBuilder builder(s->origin);
   for (const auto& f : frames) builder.add_frame(f);
   builder.set_events(s->run.result, s->run.threats);
   s->lanes = builder.snapshot();
@@ -43,4 +43,4 @@ const StoredSample& stored_sample() {
   return *s;
 }
 
-}  // namespace skillscope::replay::test
+}  // namespace skillscope::testing

@@ -12,22 +12,22 @@
 #include "analyzers/store/run_reader.h"
 #include "tests/support/temp_dir.h"
 
-namespace skillscope::replay::test {
+namespace skillscope::testing {
 
 struct StoredSample {
   skillscope::testing::TempDir dir;
   std::string db_path;
   std::int64_t run_id = 0;
   analyzers::store::StoredRun run;
-  Lanes lanes;
+  replay::Lanes lanes;
   Timestamp origin;
   std::string yellow, blue;
-  RangeStatsInput input() const {
-    return RangeStatsInput{&run.result, &lanes, origin, yellow, blue};
+  replay::RangeStatsInput input() const {
+    return replay::RangeStatsInput{&run.result, &lanes, origin, yellow, blue};
   }
 };
 
 // Analysed once per test executable (the sample log, default config).
 const StoredSample& stored_sample();
 
-}  // namespace skillscope::replay::test
+}  // namespace skillscope::testing

@@ -14,7 +14,7 @@
 namespace skillscope::replay {
 namespace {
 
-using test::stored_sample;
+using testing::stored_sample;
 
 analyzers::store::Database open_db() {
   auto db = analyzers::store::Database::open_read_only(stored_sample().db_path);

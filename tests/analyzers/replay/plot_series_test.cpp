@@ -8,7 +8,7 @@ namespace skillscope::replay {
 namespace {
 
 TEST(PlotSeries, EveryPointIsTheValueOfTheFrameAndDecisionShownAtItsTime) {
-  auto session = ReplaySession::open(test::sample_log(), test::default_options());
+  auto session = ReplaySession::open(testing::sample_log(), testing::default_options());
   ASSERT_TRUE(session.ok());
   auto& s = **session;
   s.start();
@@ -40,7 +40,7 @@ TEST(PlotSeries, EveryPointIsTheValueOfTheFrameAndDecisionShownAtItsTime) {
 }
 
 TEST(PlotSeries, AnEmptyWindowMeansTheWholeLogAndTooFewSamplesGiveNothing) {
-  auto session = ReplaySession::open(test::sample_log(), test::default_options());
+  auto session = ReplaySession::open(testing::sample_log(), testing::default_options());
   ASSERT_TRUE(session.ok());
   auto& s = **session;
   s.start();

@@ -44,10 +44,10 @@ std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* o
   return ::testing::AssertionSuccess();
 }
 
-ReplayOptions default_options() {
+replay::ReplayOptions default_options() {
   auto o = app::replay_options("");
   EXPECT_TRUE(o.ok());
-  return o.ok() ? *o : ReplayOptions{};
+  return o.ok() ? *o : replay::ReplayOptions{};
 }
 
 }  // namespace skillscope::testing

@@ -19,6 +19,6 @@ std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* o
 // Field-by-field equality with the first difference named.
 ::testing::AssertionResult same_frame(const world::WorldFrame& a, const world::WorldFrame& b);
 
-ReplayOptions default_options();
+replay::ReplayOptions default_options();
 
 }  // namespace skillscope::testing
