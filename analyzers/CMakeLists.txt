@@ -14,6 +14,7 @@ skillscope_library(analyzers
   threat_tracker.cpp
   report/decision_format.cpp
   report/stats_format.cpp
+  report/table_format.cpp
   store/content_hash.cpp
   store/database.cpp
   store/run_reader.cpp
@@ -26,3 +27,4 @@ target_link_libraries(skillscope_analyzers PUBLIC skillscope::skills skillscope:
                                                   skillscope::common SQLite::SQLite3
                                            PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 add_subdirectory(replay)
+add_subdirectory(compare)

@@ -86,6 +86,7 @@ struct AnalyzerConfig {
   ObservedSkillConfig observed;
   bool only_running_play = true;  // count only while the referee says play is running
   double max_frame_gap = 1.0;     // s; longer gaps between frames are not counted as time
+  double compare_span_merge_gap = 0.1;  // s; `skillscope compare`'s divergent spans
 };
 
 }  // namespace skillscope::analyzers

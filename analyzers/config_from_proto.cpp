@@ -69,6 +69,7 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.await_kick", o.await_kick(), 0, 60},
       {"analyzers.observed.await_pass", o.await_pass(), 0, 600},
       {"analyzers.max_frame_gap", c.max_frame_gap(), 0, 60},
+      {"analyzers.compare.span_merge_gap_s", c.compare().span_merge_gap_s(), 0, 60},
   };
   return check_ranges(checks, source);
 }
@@ -132,6 +133,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.await_pass = o.await_pass();
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
+  a.compare_span_merge_gap = c.compare().span_merge_gap_s();
   return a;
 }
 

@@ -3,6 +3,8 @@
 skillscope_library(commands
   commands/analyze_command.cpp
   commands/checked_config.cpp
+  commands/compare_command.cpp
+  commands/log_inputs.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp
   commands/sim_table_format.cpp
@@ -19,7 +21,7 @@ skillscope_library(commands
   commands/project_config.cpp
   commands/replay_options.cpp
   commands/sim_run_config.cpp)
-target_link_libraries(skillscope_commands PUBLIC skillscope::analyzers skillscope::replay skillscope::sim skillscope::log
+target_link_libraries(skillscope_commands PUBLIC skillscope::analyzers skillscope::compare skillscope::replay skillscope::sim skillscope::log
                       CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(skillscope main.cpp)

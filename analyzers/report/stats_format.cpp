@@ -1,6 +1,7 @@
 #include "analyzers/report/stats_format.h"
 
 #include "analyzers/report/csv.h"
+#include "analyzers/report/table_format.h"
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -21,15 +22,6 @@ std::string pct(double part, double whole) {
 std::string threat_cell(const store::SkillStats& s) {
   if (s.uses_total > 0 && s.threat_unknown == s.uses_total) return "n/a";
   return frac(s.threat_pass_success, s.threat_pass_total);
-}
-
-std::string latex_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$') out += '\\';
-    out += c;
-  }
-  return out;
 }
 
 const char* latex_skill(const std::string& s) {

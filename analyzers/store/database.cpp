@@ -149,10 +149,11 @@ Status Database::exec_immediate_checked() {
       q = Statement();
       std::string sql;
       if (objects == 0) {
-        sql = std::string(kSchemaSql) + kViewsSql;
+        sql = std::string(kSchemaSql) + kCompareSql + kViewsSql;
       } else if (version < kSchemaVersion) {
-        // Version 1 has today's tables; only the views changed since.
-        sql = std::string(kDropViewsSql) + kViewsSql;
+        // Versions 1 and 2 have today's run tables; the views changed, the comparison
+        // tables are new.
+        sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql;
       }
       sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) + ";PRAGMA application_id=" +
              std::to_string(kApplicationId) + ";";

@@ -41,27 +41,6 @@ Status insert_rows(Database& db, const char* sql, const Rows& rows, Fn bind_and_
   return Status::Ok();
 }
 
-// The log's row (inserted, or updated when its content is known) and its id.
-Result<std::int64_t> upsert_log(Database& db, const LogRecord& log) {
-  auto upsert = db.prepare(
-      "INSERT INTO logs(path, content_hash, yellow_team, blue_team, duration_s) VALUES (?1, ?2, ?3, ?4, ?5) "
-      "ON CONFLICT(content_hash) DO UPDATE SET path = ?1, yellow_team = ?3, blue_team = ?4, duration_s = ?5");
-  if (!upsert) return upsert.error();
-  if (Status s = upsert->bind(1, log.path).bind(2, log.content_hash).bind(3, log.yellow_team)
-                     .bind(4, log.blue_team).bind(5, log.duration_s).run();
-      !s) {
-    return s.error();
-  }
-  auto find = db.prepare("SELECT id FROM logs WHERE content_hash = ?1");
-  if (!find) return find.error();
-  find->bind(1, log.content_hash);
-  auto found = find->step();
-  if (!found) return found.error();
-  const std::int64_t log_id = find->int64(0);
-  find->reset();
-  return log_id;
-}
-
 // Replaces the run of this log and configuration; returns the new run's id.
 Result<std::int64_t> replace_run(Database& db, std::int64_t log_id, const RunRecord& run,
                                  const AnalysisResult& r) {
@@ -203,6 +182,26 @@ Result<std::int64_t> insert_run(Database& db, const LogRecord& log, const RunRec
 }
 
 }  // namespace
+
+Result<std::int64_t> upsert_log(Database& db, const LogRecord& log) {
+  auto upsert = db.prepare(
+      "INSERT INTO logs(path, content_hash, yellow_team, blue_team, duration_s) VALUES (?1, ?2, ?3, ?4, ?5) "
+      "ON CONFLICT(content_hash) DO UPDATE SET path = ?1, yellow_team = ?3, blue_team = ?4, duration_s = ?5");
+  if (!upsert) return upsert.error();
+  if (Status s = upsert->bind(1, log.path).bind(2, log.content_hash).bind(3, log.yellow_team)
+                     .bind(4, log.blue_team).bind(5, log.duration_s).run();
+      !s) {
+    return s.error();
+  }
+  auto find = db.prepare("SELECT id FROM logs WHERE content_hash = ?1");
+  if (!find) return find.error();
+  find->bind(1, log.content_hash);
+  auto found = find->step();
+  if (!found) return found.error();
+  const std::int64_t log_id = find->int64(0);
+  find->reset();
+  return log_id;
+}
 
 Result<std::int64_t> write_run(Database& db, const LogRecord& log, const RunRecord& run,
                                const AnalysisResult& result, const std::vector<ThreatEpisode>& threats,

@@ -41,4 +41,8 @@ Result<std::int64_t> write_run(Database& db, const LogRecord& log, const RunReco
 
 const char* team_text(world::TeamColor t);
 
+// The log's row (inserted, or updated when its content is known) and its id; call inside
+// the writer's transaction.
+Result<std::int64_t> upsert_log(Database& db, const LogRecord& log);
+
 }  // namespace skillscope::analyzers::store

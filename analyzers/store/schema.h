@@ -4,9 +4,10 @@
 namespace skillscope::analyzers::store {
 
 // Version 2: passes may end as `own_goal`; match_figures counts an opponent's own goal
-// among a team's goals and has `own_goals`. A version-1 database is migrated in place
-// (its tables are unchanged; only the views are recreated).
-inline constexpr int kSchemaVersion = 2;
+// among a team's goals and has `own_goals`. Version 3: the tables of `skillscope compare`
+// (comparisons, divergences). Older databases are migrated in place: the views are
+// recreated and the comparison tables added (kCompareSql); no other table changed.
+inline constexpr int kSchemaVersion = 3;
 
 inline constexpr const char* kSchemaSql = R"SQL(
 CREATE TABLE logs (
@@ -112,6 +113,48 @@ CREATE INDEX kicks_run ON kicks(run_id, t_ns);
 CREATE INDEX passes_run ON passes(run_id, t_ns);
 CREATE INDEX episodes_run ON episodes(run_id, start_t_ns);
 CREATE INDEX frame_decisions_run ON frame_decisions(run_id, t_ns);
+)SQL";
+
+// Version 3: skill variants compared on a log (`skillscope compare`, docs/compare.md).
+inline constexpr const char* kCompareSql = R"SQL(
+CREATE TABLE IF NOT EXISTS comparisons (
+  id INTEGER PRIMARY KEY,
+  log_id INTEGER NOT NULL REFERENCES logs(id) ON DELETE CASCADE,
+  baseline_hash TEXT NOT NULL,
+  variant_hash TEXT NOT NULL,
+  baseline_name TEXT NOT NULL,
+  variant_name TEXT NOT NULL,
+  team TEXT NOT NULL,
+  tool_version TEXT NOT NULL,
+  compared_at TEXT NOT NULL,
+  baseline_decisions INTEGER NOT NULL,
+  variant_decisions INTEGER NOT NULL,
+  carrier_frames INTEGER NOT NULL,
+  both_frames INTEGER NOT NULL,
+  agree_frames INTEGER NOT NULL,
+  confusion TEXT NOT NULL,
+  UNIQUE (log_id, baseline_hash, variant_hash, team)
+);
+CREATE TABLE IF NOT EXISTS divergences (
+  id INTEGER PRIMARY KEY,
+  comparison_id INTEGER NOT NULL REFERENCES comparisons(id) ON DELETE CASCADE,
+  rank INTEGER NOT NULL,
+  team TEXT NOT NULL,
+  robot INTEGER NOT NULL,
+  first_frame INTEGER NOT NULL,
+  last_frame INTEGER NOT NULL,
+  frames INTEGER NOT NULL,
+  start_t_ns INTEGER NOT NULL,
+  end_t_ns INTEGER NOT NULL,
+  baseline_skill TEXT NOT NULL,
+  variant_skill TEXT NOT NULL,
+  baseline_branch TEXT, variant_branch TEXT,
+  e_baseline REAL, e_variant REAL,
+  a_baseline INTEGER, a_variant INTEGER,
+  p_baseline INTEGER, p_variant INTEGER,
+  d_rho REAL, d_t REAL
+);
+CREATE INDEX IF NOT EXISTS divergences_comparison ON divergences(comparison_id, rank);
 )SQL";
 
 // The statistics views; dropped and recreated when an older schema is migrated.

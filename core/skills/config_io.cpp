@@ -5,6 +5,7 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -169,6 +170,46 @@ Result<config::Config> load_config_file(const std::string& path) {
   std::ostringstream ss;
   ss << f.rdbuf();
   return parse_config_text(ss.str(), path);
+}
+
+namespace {
+
+std::string field_text(const pb::Message& m, const pb::FieldDescriptor* f, int index) {
+  std::string out;
+  pb::TextFormat::PrintFieldValueToString(m, f, index, &out);
+  return out;
+}
+
+void diff_messages(const pb::Message& a, const pb::Message& b, const std::string& prefix,
+                   std::vector<ConfigFieldDiff>& out) {
+  const pb::Descriptor* d = a.GetDescriptor();
+  const pb::Reflection* ra = a.GetReflection();
+  const pb::Reflection* rb = b.GetReflection();
+  for (int i = 0; i < d->field_count(); ++i) {
+    const pb::FieldDescriptor* f = d->field(i);
+    const std::string path = prefix.empty() ? f->name() : prefix + "." + f->name();
+    if (f->is_repeated()) {
+      const int na = ra->FieldSize(a, f), nb = rb->FieldSize(b, f);
+      for (int k = 0; k < std::max(na, nb); ++k) {
+        const std::string va = k < na ? field_text(a, f, k) : "(none)";
+        const std::string vb = k < nb ? field_text(b, f, k) : "(none)";
+        if (va != vb) out.push_back({path + "[" + std::to_string(k) + "]", va, vb});
+      }
+    } else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_MESSAGE) {
+      diff_messages(ra->GetMessage(a, f), rb->GetMessage(b, f), path, out);
+    } else {
+      const std::string va = field_text(a, f, -1), vb = field_text(b, f, -1);
+      if (va != vb) out.push_back({path, va, vb});
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<ConfigFieldDiff> config_diff(const config::Config& a, const config::Config& b) {
+  std::vector<ConfigFieldDiff> out;
+  diff_messages(with_defaults(a), with_defaults(b), "", out);
+  return out;
 }
 
 config::Config with_defaults(const config::Config& cfg) {

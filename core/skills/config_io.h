@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "core/common/result.h"
@@ -20,6 +21,16 @@ Status validate_config(const config::Config& cfg, const std::string& source);
 
 // A copy with every unset field set to its default, recursively: what actually runs.
 config::Config with_defaults(const config::Config& cfg);
+
+// One field whose value differs between two configs (defaults filled in), by its
+// text-format path ("skills.sda.delta") with both values as text format prints them.
+struct ConfigFieldDiff {
+  std::string field;
+  std::string a, b;
+};
+// The fields of with_defaults(a) and with_defaults(b) that differ, in field-number order:
+// `skillscope config diff`.
+std::vector<ConfigFieldDiff> config_diff(const config::Config& a, const config::Config& b);
 
 // Text format of with_defaults(cfg): `skillscope config --defaults` prints this.
 std::string config_to_text(const config::Config& cfg);

@@ -30,7 +30,16 @@ struct Decision {
   PassEvaluation evaluation;  // E(pt) and its factors
   Alignment alignment;        // A, eq. (1)
   PossessionThreat threat;    // P, d_rho, d_T, eq. (2)
+  // The skill is not Algorithm 1's: a rule of the config replaced it (kick_only, or
+  // dribble_offensive_half_only with the ball in the carrier's own half). `branch` stays
+  // the branch Algorithm 1 took.
+  bool restricted = false;
 };
+
+// The skill after the config's rules on top of Algorithm 1: K everywhere under kick_only;
+// A-not-D for D_R and D_M with the ball outside the offensive half under
+// dribble_offensive_half_only (section 4, the Table 1 games).
+Skill restrict_skill(Skill s, const world::WorldFrame& frame, world::TeamColor team, const SkillsConfig& cfg);
 
 // E(pt) for a target: a shot is scored by evaluate_shot, any other by evaluate_pass.
 PassEvaluation evaluate_target(const world::WorldFrame& frame, const world::RobotState& rho,

@@ -14,6 +14,8 @@ SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   c.align_distance = sda.align_distance();
   c.m_enter = sda.m_enter();
   c.m_exit = sda.m_exit();
+  c.dribble_offensive_half_only = sda.dribble_offensive_half_only();
+  c.kick_only = sda.kick_only();
   const auto& r = m.robot();
   c.robot_radius = r.robot_radius();
   c.ball_radius = r.ball_radius();

@@ -22,6 +22,8 @@ struct SkillsConfig {
   double align_distance = 0;   // d, m
   double m_enter = 0;           // M_enter
   double m_exit = 0;            // M_exit, m
+  bool dribble_offensive_half_only = false;  // section 4's rule of the Table 1 games
+  bool kick_only = false;                    // K on every decision (the pre-SDA baseline)
   // Robot and ball.
   double robot_radius = 0;     // r_rho
   double ball_radius = 0;    // r_b

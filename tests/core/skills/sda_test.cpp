@@ -96,5 +96,42 @@ TEST(Decide, FrameWithoutBallHasNoDecision) {
   EXPECT_FALSE(decide(f, f.robots[0], Target{}, cfg));
 }
 
+// The blocked pass of BlockedPassUnderPressureIsDribbleMove, shifted along x by `dx`.
+world::WorldFrame blocked_pass_at(double dx) {
+  return FrameBuilder({dx, 0}).yellow(0, {dx - 0.095, 0}, 0).yellow(1, {dx + 2.5, 0}).blue(3, {dx + 0.25, 0.0}).build();
+}
+
+TEST(Decide, OffensiveHalfRuleReplacesDribblingInOwnHalfByAlignNonDribbling) {
+  SkillsConfig cfg = SkillsConfig::defaults();
+  cfg.dribble_offensive_half_only = true;
+  const auto f = blocked_pass_at(-1.0);  // yellow attacks +x: its own half
+  auto d = decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{1.5, 0}, TargetKind::kPass, 1u}, cfg);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->branch, SdaBranch::kLowSuccess);
+  EXPECT_EQ(d->skill, Skill::kAlignNonDribbling);
+  EXPECT_TRUE(d->restricted);
+}
+
+TEST(Decide, OffensiveHalfRuleKeepsDribblingInOffensiveHalf) {
+  SkillsConfig cfg = SkillsConfig::defaults();
+  cfg.dribble_offensive_half_only = true;
+  const auto f = blocked_pass_at(1.0);
+  auto d = decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{3.5, 0}, TargetKind::kPass, 1u}, cfg);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->skill, Skill::kDribbleMove);
+  EXPECT_FALSE(d->restricted);
+}
+
+TEST(Decide, KickOnlyChoosesKickWhereAlgorithmOneDribbles) {
+  SkillsConfig cfg = SkillsConfig::defaults();
+  cfg.kick_only = true;
+  const auto f = blocked_pass_at(0.0);
+  auto d = decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{2.5, 0}, TargetKind::kPass, 1u}, cfg);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->branch, SdaBranch::kLowSuccess);
+  EXPECT_EQ(d->skill, Skill::kKick);
+  EXPECT_TRUE(d->restricted);
+}
+
 }  // namespace
 }  // namespace skillscope::skills

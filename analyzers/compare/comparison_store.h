@@ -1,0 +1,18 @@
+// A comparison's counts and divergent spans into the analysis database (tables
+// `comparisons` and `divergences`, docs/database.md).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "analyzers/compare/compare_report.h"
+#include "analyzers/store/database.h"
+
+namespace skillscope::analyzers {
+
+// Every variant of `log` against the baseline, in one transaction; a comparison of the
+// same log, variants and team is replaced. `team`: "yellow", "blue" or "both".
+Status write_comparisons(store::Database& db, const LogComparison& log, const std::vector<Variant>& variants,
+                         const std::string& team, const std::string& tool_version);
+
+}  // namespace skillscope::analyzers
