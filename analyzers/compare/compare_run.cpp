@@ -50,6 +50,7 @@ Result<LogComparison> compare_log(const std::string& path, const CompareOptions&
     out.pairs.push_back(compare_decisions(rows[0], rows[v], options.analyzers.compare_span_merge_gap));
   }
   out.episodes = episode_choices(analysis->result.episodes, rows);
+  if (options.keep_decisions) out.rows = std::move(rows);
   return out;
 }
 

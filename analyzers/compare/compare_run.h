@@ -22,6 +22,7 @@ struct CompareOptions {
   world::WorldOptions world;
   std::optional<world::TeamColor> team;  // nullopt: both
   unsigned jobs = 1;                     // run_decisions' threads per variant
+  bool keep_decisions = false;           // keep every variant's decisions in the result
 };
 
 struct LogComparison {
@@ -30,6 +31,7 @@ struct LogComparison {
   std::vector<std::uint64_t> decisions;     // per variant
   std::vector<DecisionComparison> pairs;    // variant v (v >= 1) against the baseline, at v - 1
   std::vector<EpisodeChoice> episodes;
+  std::vector<std::vector<VariantDecision>> rows;  // per variant, with keep_decisions
   bool complete = true;                     // false when the log ended in a fault
   std::vector<Error> problems;
 };

@@ -1,0 +1,14 @@
+# One test executable for skillscope::compare (Qt-free).
+add_executable(compare_tests
+  compare_report_test.cpp
+  compare_run_test.cpp
+  comparison_store_test.cpp
+  divergence_test.cpp
+  observational_test.cpp
+  wilson_test.cpp)
+target_link_libraries(compare_tests PRIVATE skillscope::compare skillscope::test_support GTest::gtest_main
+                                            nlohmann_json::nlohmann_json)
+target_compile_definitions(compare_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
+skillscope_warnings(compare_tests)
+include(GoogleTest)
+gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60)
