@@ -98,7 +98,42 @@ Status insert_all(store::Database& db, const LogComparison& log, const std::vect
   return Status::Ok();
 }
 
+constexpr const char* kStoredSql =
+    "SELECT l.path, c.baseline_name, c.variant_name, c.team, c.baseline_hash, c.variant_hash, c.carrier_frames, "
+    "c.agree_frames, (SELECT COUNT(*) FROM divergences d WHERE d.comparison_id = c.id), "
+    "(SELECT MAX(d.end_t_ns - d.start_t_ns) FROM divergences d WHERE d.comparison_id = c.id) "
+    "FROM comparisons c JOIN logs l ON l.id = c.log_id WHERE (?1 IS NULL OR l.path GLOB ?1) ORDER BY l.path, c.id";
+
+bool has_comparisons(store::Database& db) {
+  auto q = db.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'comparisons'");
+  if (!q) return false;
+  auto row = q->step();
+  return row && row.value() && q->int64(0) > 0;
+}
+
 }  // namespace
+
+Result<report::Table> stored_comparisons(store::Database& db, const std::optional<std::string>& log_glob) {
+  report::Table t{"comparisons", "Stored variant comparisons",
+                  {"log", "baseline", "variant", "team", "baseline_config", "variant_config", "carrier_frames",
+                   "agreement", "divergent_spans", "longest_span_s"},
+                  {},
+                  "From `skillscope compare --db`; agreement over frames where either variant decided."};
+  if (!has_comparisons(db)) return t;
+  auto q = db.prepare(kStoredSql);
+  if (!q) return q.error();
+  q->bind(1, log_glob);
+  for (;;) {
+    auto row = q->step();
+    if (!row) return row.error();
+    if (!row.value()) break;
+    const std::int64_t frames = q->int64(6), agree = q->int64(7);
+    t.rows.push_back({q->text(0), q->text(1), q->text(2), q->text(3), q->text(4), q->text(5), frames,
+                      frames ? report::Cell(static_cast<double>(agree) / static_cast<double>(frames)) : report::Cell(1.0),
+                      q->int64(8), q->is_null(9) ? report::Cell() : report::Cell(static_cast<double>(q->int64(9)) * 1e-9)});
+  }
+  return t;
+}
 
 Status write_comparisons(store::Database& db, const LogComparison& log, const std::vector<Variant>& variants,
                          const std::string& team, const std::string& tool_version) {

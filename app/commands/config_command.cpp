@@ -31,7 +31,7 @@ void add_config_diff(CLI::App& config, int& exit_code) {
     }
     const auto diffs = skills::config_diff(cfgs[0].proto, cfgs[1].proto);
     std::cout << "# " << (*files)[0] << " (" << cfgs[0].hash << ") -> " << (*files)[1] << " (" << cfgs[1].hash
-              << "): " << diffs.size() << " field" << (diffs.size() == 1 ? "" : "s") << " differ\n";
+              << "): " << diffs.size() << (diffs.size() == 1 ? " field differs\n" : " fields differ\n");
     for (const auto& d : diffs) std::cout << d.field << ": " << d.a << " -> " << d.b << "\n";
     exit_code = kExitOk;
   });

@@ -1,13 +1,30 @@
 #include "app/commands/project_config.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "analyzers/config_from_proto.h"
 #include "app/commands/checked_config.h"
 #include "core/skills/config_io.h"
 #include "core/world/fusion_config_io.h"
 
 namespace skillscope::app {
+namespace {
 
-Result<ProjectConfig> load_project_config(const std::string& path) {
+// A field's range error names the line that sets it as well ("line 3: skills.sda.delta =
+// ..."); the message starts with the field's text-format path.
+Error with_field_line(Error e, const std::string& path) {
+  if (path.empty() || e.code != ErrorCode::kInvalidConfig || e.message.rfind("line ", 0) == 0) return e;
+  const std::string field = e.message.substr(0, e.message.find_first_of(" :"));
+  if (field.find('.') == std::string::npos) return e;
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream text;
+  text << f.rdbuf();
+  if (auto line = skills::config_field_line(text.str(), field)) e.message = "line " + std::to_string(*line) + ": " + e.message;
+  return e;
+}
+
+Result<ProjectConfig> load_unlocated(const std::string& path) {
   // A regular file, parsed, its skills, analyzers and simulator parts validated.
   auto checked = load_checked_config(path);
   if (!checked) return checked.error();
@@ -25,6 +42,14 @@ Result<ProjectConfig> load_project_config(const std::string& path) {
   out.sim = std::move(sim.value());
   out.fusion = world::fusion_config_from(out.proto.fusion());
   return out;
+}
+
+}  // namespace
+
+Result<ProjectConfig> load_project_config(const std::string& path) {
+  auto r = load_unlocated(path);
+  if (!r) return with_field_line(r.error(), path);
+  return r;
 }
 
 }  // namespace skillscope::app

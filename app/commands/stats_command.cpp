@@ -3,6 +3,7 @@
 #include <iostream>
 #include <set>
 
+#include "analyzers/compare/comparison_store.h"
 #include "analyzers/report/stats_format.h"
 #include "analyzers/store/stats_query.h"
 #include "app/commands/commands.h"
@@ -14,17 +15,32 @@ void add_stats_command(CLI::App& app, int& exit_code) {
   struct Args {
     std::string db, format = "md";
     std::optional<std::string> log, team;
+    bool comparisons = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--db", a->db, "Analysis database")->required()->check(CLI::ExistingFile);
   cmd->add_option("--format", a->format, "md, csv, latex or json")->check(CLI::IsMember({"md", "csv", "latex", "json"}));
   cmd->add_option("--log", a->log, "Only logs whose path matches this glob, e.g. '*final*'");
-  cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
+  auto* team = cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
+  cmd->add_flag("--comparisons", a->comparisons, "The stored variant comparisons (skillscope compare --db) instead")
+      ->excludes(team);
   cmd->callback([a, &exit_code] {
     auto db = analyzers::store::Database::open_read_only(a->db);
     if (!db) {
       std::cerr << "skillscope stats: " << db.error().to_string() << "\n";
       exit_code = kExitFailed;
+      return;
+    }
+    const auto format = *analyzers::report::parse_format(a->format);
+    if (a->comparisons) {
+      auto t = analyzers::stored_comparisons(*db, a->log);
+      if (!t) {
+        std::cerr << "skillscope stats: " << t.error().to_string() << "\n";
+        exit_code = kExitFailed;
+        return;
+      }
+      std::cout << analyzers::report::format_tables({t.value()}, format);
+      exit_code = kExitOk;
       return;
     }
     auto stats = analyzers::store::query_stats(*db, {a->log, a->team});
@@ -51,7 +67,7 @@ void add_stats_command(CLI::App& app, int& exit_code) {
       exit_code = kExitUsage;
       return;
     }
-    std::cout << analyzers::report::format_stats(*stats, *analyzers::report::parse_format(a->format));
+    std::cout << analyzers::report::format_stats(*stats, format);
     exit_code = kExitOk;
   });
 }

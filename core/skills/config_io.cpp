@@ -206,6 +206,36 @@ void diff_messages(const pb::Message& a, const pb::Message& b, const std::string
 
 }  // namespace
 
+std::optional<int> config_field_line(std::string_view text, std::string_view field_path) {
+  config::Config cfg;
+  pb::TextFormat::Parser parser;
+  CollectFirstError errors;
+  parser.RecordErrorsTo(&errors);
+  pb::TextFormat::ParseInfoTree tree;
+  parser.WriteLocationsTo(&tree);
+  pb::io::ArrayInputStream in(text.data(), static_cast<int>(text.size()));
+  if (!parser.Parse(&in, &cfg)) return std::nullopt;
+  const pb::Descriptor* d = cfg.GetDescriptor();
+  const pb::TextFormat::ParseInfoTree* node = &tree;
+  std::string_view rest = field_path;
+  while (d && node) {
+    const auto dot = rest.find('.');
+    const std::string name(rest.substr(0, dot));
+    const pb::FieldDescriptor* f = d->FindFieldByName(name);
+    if (!f) return std::nullopt;
+    if (dot == std::string_view::npos) {
+      const auto loc = node->GetLocation(f, f->is_repeated() ? 0 : -1);
+      if (loc.line < 0) return std::nullopt;
+      return loc.line + 1;
+    }
+    if (f->cpp_type() != pb::FieldDescriptor::CPPTYPE_MESSAGE) return std::nullopt;
+    node = node->GetTreeForNested(f, f->is_repeated() ? 0 : -1);
+    d = f->message_type();
+    rest = rest.substr(dot + 1);
+  }
+  return std::nullopt;
+}
+
 std::vector<ConfigFieldDiff> config_diff(const config::Config& a, const config::Config& b) {
   std::vector<ConfigFieldDiff> out;
   diff_messages(with_defaults(a), with_defaults(b), "", out);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 #include <string_view>
@@ -31,6 +32,11 @@ struct ConfigFieldDiff {
 // The fields of with_defaults(a) and with_defaults(b) that differ, in field-number order:
 // `skillscope config diff`.
 std::vector<ConfigFieldDiff> config_diff(const config::Config& a, const config::Config& b);
+
+// The 1-based line of `text` (a config in text format) that sets the field at
+// `field_path` ("skills.sda.delta"); nullopt when the text does not parse or does not
+// set it. Lets a range error name the line as well as the field.
+std::optional<int> config_field_line(std::string_view text, std::string_view field_path);
 
 // Text format of with_defaults(cfg): `skillscope config --defaults` prints this.
 std::string config_to_text(const config::Config& cfg);
