@@ -23,16 +23,20 @@ struct CompareOptions {
   std::optional<world::TeamColor> team;  // nullopt: both
   unsigned jobs = 1;                     // run_decisions' threads per variant
   bool keep_decisions = false;           // keep every variant's decisions in the result
+  // Per variant, a group id: variants of one group share the planner's targets, computed
+  // once per frame. Only for configs equal but for the SDA's own parameters (skills.sda,
+  // which the planner does not read; `skillscope compare` groups them so). Empty: none.
+  std::vector<std::size_t> target_groups;
 };
 
 struct LogComparison {
   store::LogRecord log;
   std::uint64_t frames = 0;
-  std::vector<std::uint64_t> decisions;     // per variant
-  std::vector<DecisionComparison> pairs;    // variant v (v >= 1) against the baseline, at v - 1
+  std::vector<std::uint64_t> decisions;   // per variant
+  std::vector<DecisionComparison> pairs;  // variant v (v >= 1) against the baseline, at v - 1
   std::vector<EpisodeChoice> episodes;
   std::vector<std::vector<VariantDecision>> rows;  // per variant, with keep_decisions
-  bool complete = true;                     // false when the log ended in a fault
+  bool complete = true;                            // false when the log ended in a fault
   std::vector<Error> problems;
 };
 

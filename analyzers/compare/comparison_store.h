@@ -12,11 +12,13 @@ namespace skillscope::analyzers {
 
 // Every variant of `log` against the baseline, in one transaction; a comparison of the
 // same log, variants and team is replaced. `team`: "yellow", "blue" or "both".
-Status write_comparisons(store::Database& db, const LogComparison& log, const std::vector<Variant>& variants,
-                         const std::string& team, const std::string& tool_version);
+Status write_comparisons(store::Database& db, const LogComparison& log,
+                         const std::vector<Variant>& variants, const std::string& team,
+                         const std::string& tool_version);
 
 // The stored comparisons (of logs whose path matches `log_glob`, when given) as a report
 // table: `skillscope stats --comparisons`. A database from before schema version 3 has none.
-Result<report::Table> stored_comparisons(store::Database& db, const std::optional<std::string>& log_glob);
+Result<report::Table> stored_comparisons(store::Database& db,
+                                         const std::optional<std::string>& log_glob);
 
 }  // namespace skillscope::analyzers

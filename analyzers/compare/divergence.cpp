@@ -16,7 +16,8 @@ std::vector<const VariantDecision*> sorted(const std::vector<VariantDecision>& r
   std::vector<const VariantDecision*> out;
   out.reserve(rows.size());
   for (const auto& r : rows) out.push_back(&r);
-  std::stable_sort(out.begin(), out.end(), [](auto* a, auto* b) { return key_of(*a) < key_of(*b); });
+  std::stable_sort(out.begin(), out.end(),
+                   [](auto* a, auto* b) { return key_of(*a) < key_of(*b); });
   return out;
 }
 
@@ -108,7 +109,9 @@ const char* choice_name(std::size_t index) {
 }
 
 double DecisionComparison::agreement() const {
-  return carrier_frames == 0 ? 1.0 : static_cast<double>(agree_frames) / static_cast<double>(carrier_frames);
+  return carrier_frames == 0
+             ? 1.0
+             : static_cast<double>(agree_frames) / static_cast<double>(carrier_frames);
 }
 
 void DecisionComparison::add(const DecisionComparison& o) {
@@ -123,12 +126,14 @@ void DecisionComparison::add(const DecisionComparison& o) {
     for (std::size_t j = 0; j < 4; ++j) branches[i][j] += o.branches[i][j];
   std::vector<DivergentSpan> merged;
   merged.reserve(spans.size() + o.spans.size());
-  std::merge(spans.begin(), spans.end(), o.spans.begin(), o.spans.end(), std::back_inserter(merged), longer);
+  std::merge(spans.begin(), spans.end(), o.spans.begin(), o.spans.end(), std::back_inserter(merged),
+             longer);
   spans = std::move(merged);
 }
 
 DecisionComparison compare_decisions(const std::vector<VariantDecision>& baseline,
-                                     const std::vector<VariantDecision>& variant, double merge_gap_s) {
+                                     const std::vector<VariantDecision>& variant,
+                                     double merge_gap_s) {
   DecisionComparison c;
   SpanBuilder spans(merge_gap_s);
   const auto a = sorted(baseline), b = sorted(variant);
@@ -166,7 +171,8 @@ DecisionComparison compare_decisions(const std::vector<VariantDecision>& baselin
 }
 
 std::vector<VariantDecision> decide_frames(const std::vector<world::WorldFrame>& frames,
-                                           const skills::SkillsConfig& cfg, std::optional<world::TeamColor> team) {
+                                           const skills::SkillsConfig& cfg,
+                                           std::optional<world::TeamColor> team) {
   std::size_t next = 0;
   skills::FrameSource source = [&](world::WorldFrame& out) {
     if (next == frames.size()) return false;
@@ -175,16 +181,20 @@ std::vector<VariantDecision> decide_frames(const std::vector<world::WorldFrame>&
   };
   skills::DecisionRunOptions opt;
   opt.team = team;
+  opt.commands = false;
   std::vector<VariantDecision> rows;
-  skills::run_decisions(source, skills::PlannerTargets{}, cfg, opt,
-                        [&](const skills::DecisionRow& r) { rows.push_back(to_variant_decision(r)); });
+  skills::run_decisions(
+      source, skills::PlannerTargets{}, cfg, opt,
+      [&](const skills::DecisionRow& r) { rows.push_back(to_variant_decision(r)); });
   return rows;
 }
 
-DecisionComparison compare_frames(const std::vector<world::WorldFrame>& frames, const skills::SkillsConfig& baseline,
+DecisionComparison compare_frames(const std::vector<world::WorldFrame>& frames,
+                                  const skills::SkillsConfig& baseline,
                                   const skills::SkillsConfig& variant, double merge_gap_s,
                                   std::optional<world::TeamColor> team) {
-  return compare_decisions(decide_frames(frames, baseline, team), decide_frames(frames, variant, team), merge_gap_s);
+  return compare_decisions(decide_frames(frames, baseline, team),
+                           decide_frames(frames, variant, team), merge_gap_s);
 }
 
 }  // namespace skillscope::analyzers

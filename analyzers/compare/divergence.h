@@ -76,11 +76,13 @@ struct DecisionComparison {
 // carrier where the two agree, or when the next divergent frame is more than merge_gap_s
 // later.
 DecisionComparison compare_decisions(const std::vector<VariantDecision>& baseline,
-                                     const std::vector<VariantDecision>& variant, double merge_gap_s);
+                                     const std::vector<VariantDecision>& variant,
+                                     double merge_gap_s);
 
 // The plain entry point for a caller with frames in memory (the GUI's variant view): both
 // configs decide on `frames` through run_decisions with planner targets, then compare.
-DecisionComparison compare_frames(const std::vector<world::WorldFrame>& frames, const skills::SkillsConfig& baseline,
+DecisionComparison compare_frames(const std::vector<world::WorldFrame>& frames,
+                                  const skills::SkillsConfig& baseline,
                                   const skills::SkillsConfig& variant, double merge_gap_s,
                                   std::optional<world::TeamColor> team = std::nullopt);
 

@@ -18,11 +18,13 @@ std::map<RobotId, Timeline> by_robot(const std::vector<VariantDecision>& rows) {
   return out;
 }
 
-std::optional<skills::Skill> choice_at(const std::map<RobotId, Timeline>& rows, const PossessionEpisode& ep) {
+std::optional<skills::Skill> choice_at(const std::map<RobotId, Timeline>& rows,
+                                       const PossessionEpisode& ep) {
   auto it = rows.find(ep.robot);
   if (it == rows.end()) return std::nullopt;
   const Timeline& t = it->second;
-  auto at = std::lower_bound(t.begin(), t.end(), ep.start, [](auto* d, Timestamp s) { return d->time < s; });
+  auto at = std::lower_bound(t.begin(), t.end(), ep.start,
+                             [](auto* d, Timestamp s) { return d->time < s; });
   if (at == t.end() || (*at)->time > ep.end) return std::nullopt;
   return (*at)->skill;
 }
@@ -43,8 +45,9 @@ const char* threat_split_name(ThreatSplit s) {
   return "?";
 }
 
-std::vector<EpisodeChoice> episode_choices(const std::vector<PossessionEpisode>& episodes,
-                                           const std::vector<std::vector<VariantDecision>>& decisions) {
+std::vector<EpisodeChoice> episode_choices(
+    const std::vector<PossessionEpisode>& episodes,
+    const std::vector<std::vector<VariantDecision>>& decisions) {
   std::vector<std::map<RobotId, Timeline>> rows;
   rows.reserve(decisions.size());
   for (const auto& d : decisions) rows.push_back(by_robot(d));

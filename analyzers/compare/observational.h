@@ -27,8 +27,9 @@ struct EpisodeChoice {
 // The episodes that count for Table 1 (no set pieces, an observed skill), each with the
 // choice of every variant at the first decision of its robot inside the episode.
 // `decisions[v]` is variant v's decisions in frame order.
-std::vector<EpisodeChoice> episode_choices(const std::vector<PossessionEpisode>& episodes,
-                                           const std::vector<std::vector<VariantDecision>>& decisions);
+std::vector<EpisodeChoice> episode_choices(
+    const std::vector<PossessionEpisode>& episodes,
+    const std::vector<std::vector<VariantDecision>>& decisions);
 
 enum class ThreatSplit : std::uint8_t { kAll, kThreat, kNoThreat };
 inline constexpr std::size_t kThreatSplits = 3;
@@ -38,11 +39,13 @@ struct EstimateCell {
   std::uint64_t matched = 0;    // episodes whose observed skill was the variant's choice
   std::uint64_t successes = 0;  // of them, ended in a kick
   Interval ci;                  // 95% Wilson
-  double rate() const { return matched ? static_cast<double>(successes) / static_cast<double>(matched) : 0.0; }
+  double rate() const {
+    return matched ? static_cast<double>(successes) / static_cast<double>(matched) : 0.0;
+  }
 };
 
 struct VariantEstimate {
-  std::uint64_t episodes = 0;  // episodes with a choice of this variant
+  std::uint64_t episodes = 0;                       // episodes with a choice of this variant
   std::array<EstimateCell, kThreatSplits> cells{};  // ThreatSplit order
 };
 

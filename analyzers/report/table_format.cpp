@@ -57,9 +57,12 @@ void csv(std::ostream& o, const Table& t, bool first) {
 }
 
 void latex(std::ostream& o, const Table& t) {
-  o << "% " << t.name << "\n\\begin{tabular}{" << std::string(t.columns.size(), 'l') << "}\n\\hline\n"
-    << "\\multicolumn{" << t.columns.size() << "}{l}{" << latex_escape(t.title) << "}\\\\\n\\hline\n";
-  for (std::size_t i = 0; i < t.columns.size(); ++i) o << (i ? " & " : "") << latex_escape(t.columns[i]);
+  o << "% " << t.name << "\n\\begin{tabular}{" << std::string(t.columns.size(), 'l')
+    << "}\n\\hline\n"
+    << "\\multicolumn{" << t.columns.size() << "}{l}{" << latex_escape(t.title)
+    << "}\\\\\n\\hline\n";
+  for (std::size_t i = 0; i < t.columns.size(); ++i)
+    o << (i ? " & " : "") << latex_escape(t.columns[i]);
   o << " \\\\\n\\hline\n";
   for (const auto& r : t.rows) {
     for (std::size_t i = 0; i < r.size(); ++i) o << (i ? " & " : "") << latex_escape(text(r[i]));
@@ -76,7 +79,8 @@ std::string json(const std::vector<Table>& tables) {
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const auto& r : t.rows) {
       nlohmann::ordered_json row = nlohmann::ordered_json::object();
-      for (std::size_t i = 0; i < r.size() && i < t.columns.size(); ++i) row[t.columns[i]] = json_of(r[i]);
+      for (std::size_t i = 0; i < r.size() && i < t.columns.size(); ++i)
+        row[t.columns[i]] = json_of(r[i]);
       rows.push_back(row);
     }
     out[t.name] = {{"title", t.title}, {"note", t.note}, {"rows", rows}};

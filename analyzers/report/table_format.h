@@ -19,7 +19,7 @@ struct Table {
   std::string title;  // heading in Markdown and LaTeX
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
-  std::string note;   // printed under the table (e.g. what an estimate is and is not)
+  std::string note;  // printed under the table (e.g. what an estimate is and is not)
 };
 
 // `_`, `&`, `%`, `#`, `$` escaped for LaTeX text.

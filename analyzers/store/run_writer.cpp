@@ -185,11 +185,17 @@ Result<std::int64_t> insert_run(Database& db, const LogRecord& log, const RunRec
 
 Result<std::int64_t> upsert_log(Database& db, const LogRecord& log) {
   auto upsert = db.prepare(
-      "INSERT INTO logs(path, content_hash, yellow_team, blue_team, duration_s) VALUES (?1, ?2, ?3, ?4, ?5) "
-      "ON CONFLICT(content_hash) DO UPDATE SET path = ?1, yellow_team = ?3, blue_team = ?4, duration_s = ?5");
+      "INSERT INTO logs(path, content_hash, yellow_team, blue_team, duration_s) VALUES (?1, ?2, "
+      "?3, ?4, ?5) "
+      "ON CONFLICT(content_hash) DO UPDATE SET path = ?1, yellow_team = ?3, blue_team = ?4, "
+      "duration_s = ?5");
   if (!upsert) return upsert.error();
-  if (Status s = upsert->bind(1, log.path).bind(2, log.content_hash).bind(3, log.yellow_team)
-                     .bind(4, log.blue_team).bind(5, log.duration_s).run();
+  if (Status s = upsert->bind(1, log.path)
+                     .bind(2, log.content_hash)
+                     .bind(3, log.yellow_team)
+                     .bind(4, log.blue_team)
+                     .bind(5, log.duration_s)
+                     .run();
       !s) {
     return s.error();
   }

@@ -1,6 +1,10 @@
 // `skillscope compare LOG|DIR... --variant A --variant B [...]`: skill variants decided on
 // the same fused frames; decisions diff, divergent spans, the observational estimate
 // (docs/compare.md).
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,6 +15,7 @@
 #include "app/commands/commands.h"
 #include "app/commands/log_inputs.h"
 #include "app/commands/project_config.h"
+#include "core/skills/config_io.h"
 
 namespace skillscope::app {
 namespace {
@@ -41,7 +46,9 @@ std::string identity(const std::string& v) {
 // The exit code of a usage or config error, or 0 with `out` filled.
 int load_variants(const std::vector<std::string>& given, LoadedVariants& out) {
   if (given.size() < 2) {
-    std::cerr << kPrefix << "give at least two --variant (the first is the baseline; 'default' names the defaults)\n";
+    std::cerr << kPrefix
+              << "give at least two --variant (the first is the baseline; 'default' names the "
+                 "defaults)\n";
     return kExitUsage;
   }
   std::set<std::string> seen;
@@ -61,6 +68,28 @@ int load_variants(const std::vector<std::string>& given, LoadedVariants& out) {
   return 0;
 }
 
+// Variants whose skills parts are equal but for skills.sda (Algorithm 1 and eq. (1), (2),
+// which the planner does not read) share the planner's targets: one group id each.
+std::vector<std::size_t> target_groups(const std::vector<ProjectConfig>& configs) {
+  std::vector<std::string> keys;
+  std::vector<std::size_t> groups;
+  for (const auto& c : configs) {
+    config::SkillsConfig s = skills::with_defaults(c.proto).skills();
+    s.clear_sda();
+    std::string key;
+    {
+      google::protobuf::io::StringOutputStream os(&key);
+      google::protobuf::io::CodedOutputStream cos(&os);
+      cos.SetSerializationDeterministic(true);
+      s.SerializeToCodedStream(&cos);
+    }
+    auto it = std::find(keys.begin(), keys.end(), key);
+    groups.push_back(static_cast<std::size_t>(it - keys.begin()));
+    if (it == keys.end()) keys.push_back(std::move(key));
+  }
+  return groups;
+}
+
 std::optional<world::TeamColor> team_of(const std::string& t) {
   if (t == "both") return std::nullopt;
   return t == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow;
@@ -68,7 +97,8 @@ std::optional<world::TeamColor> team_of(const std::string& t) {
 
 // Compares every log; a log that fails is reported and left out (`failed` set).
 std::vector<analyzers::LogComparison> compare_logs(const std::vector<std::string>& logs,
-                                                   const analyzers::CompareOptions& base, bool& failed) {
+                                                   const analyzers::CompareOptions& base,
+                                                   bool& failed) {
   std::vector<analyzers::LogComparison> out;
   for (const auto& log : logs) {
     auto opt = base;
@@ -89,7 +119,8 @@ std::vector<analyzers::LogComparison> compare_logs(const std::vector<std::string
   return out;
 }
 
-bool store_all(const std::string& path, const analyzers::ComparisonReport& report, const std::string& team) {
+bool store_all(const std::string& path, const analyzers::ComparisonReport& report,
+               const std::string& team) {
   auto db = analyzers::store::Database::open(path);
   if (!db) {
     std::cerr << kPrefix << db.error().to_string() << "\n";
@@ -97,7 +128,8 @@ bool store_all(const std::string& path, const analyzers::ComparisonReport& repor
   }
   bool ok = true;
   for (const auto& l : report.logs) {
-    if (Status s = analyzers::write_comparisons(*db, l, report.variants, team, SKILLSCOPE_VERSION); !s) {
+    if (Status s = analyzers::write_comparisons(*db, l, report.variants, team, SKILLSCOPE_VERSION);
+        !s) {
       std::cerr << kPrefix << l.log.path << ": not stored: " << s.error().to_string() << "\n";
       ok = false;
     }
@@ -123,6 +155,7 @@ int run(const CompareArgs& a) {
     return exit_code_for(s.error());
   }
   opt.team = team_of(a.team);
+  opt.target_groups = target_groups(variants.configs);
   opt.jobs = a.jobs;
 
   std::vector<std::string> missing;
@@ -146,18 +179,24 @@ int run(const CompareArgs& a) {
 }  // namespace
 
 void add_compare_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("compare", "Compare skill variants (config files) on the same logs");
+  auto* cmd =
+      app.add_subcommand("compare", "Compare skill variants (config files) on the same logs");
   auto a = std::make_shared<CompareArgs>();
-  cmd->add_option("LOGS", a->inputs, "Log files, or folders of *.log, *.log.gz and *.gz files")->required();
-  cmd->add_option("--variant", a->variants,
-                  "A config file (.pbtxt), or 'default'; give two or more, the first is the baseline")
+  cmd->add_option("LOGS", a->inputs, "Log files, or folders of *.log, *.log.gz and *.gz files")
+      ->required();
+  cmd->add_option(
+         "--variant", a->variants,
+         "A config file (.pbtxt), or 'default'; give two or more, the first is the baseline")
       ->allow_extra_args(false);
-  cmd->add_option("--team", a->team, "Carriers of this team")->check(CLI::IsMember({"blue", "yellow", "both"}));
+  cmd->add_option("--team", a->team, "Carriers of this team")
+      ->check(CLI::IsMember({"blue", "yellow", "both"}));
   cmd->add_option("--db", a->db, "Also store the comparison in this analysis database");
   cmd->add_option("--format", a->format, "md, csv, latex or json");
-  cmd->add_option("--jobs,-j", a->jobs, "Worker threads per variant (output is the same for any value)")
+  cmd->add_option("--jobs,-j", a->jobs,
+                  "Worker threads per variant (output is the same for any value)")
       ->check(CLI::Range(1u, 64u));
-  cmd->add_option("--spans", a->spans, "Divergent spans listed per log and variant (all are stored)");
+  cmd->add_option("--spans", a->spans,
+                  "Divergent spans listed per log and variant (all are stored)");
   cmd->add_flag("--episodes", a->episodes, "List every episode with each variant's choice");
   cmd->add_option("--world", a->world, "fused (our fusion of raw vision) or tracked[:SOURCE]");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });

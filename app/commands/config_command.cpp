@@ -13,7 +13,8 @@ namespace {
 
 // `config diff A B`: every field whose value differs (defaults filled in), with both values.
 void add_config_diff(CLI::App& config, int& exit_code) {
-  auto* diff = config.add_subcommand("diff", "Print the fields where two config files differ, with both values");
+  auto* diff = config.add_subcommand(
+      "diff", "Print the fields where two config files differ, with both values");
   auto files = std::make_shared<std::vector<std::string>>();
   diff->add_option("FILES", *files, "Two config files (.pbtxt), or 'default' for the defaults")
       ->required()
@@ -30,8 +31,9 @@ void add_config_diff(CLI::App& config, int& exit_code) {
       cfgs.push_back(std::move(cfg.value()));
     }
     const auto diffs = skills::config_diff(cfgs[0].proto, cfgs[1].proto);
-    std::cout << "# " << (*files)[0] << " (" << cfgs[0].hash << ") -> " << (*files)[1] << " (" << cfgs[1].hash
-              << "): " << diffs.size() << (diffs.size() == 1 ? " field differs\n" : " fields differ\n");
+    std::cout << "# " << (*files)[0] << " (" << cfgs[0].hash << ") -> " << (*files)[1] << " ("
+              << cfgs[1].hash << "): " << diffs.size()
+              << (diffs.size() == 1 ? " field differs\n" : " fields differ\n");
     for (const auto& d : diffs) std::cout << d.field << ": " << d.a << " -> " << d.b << "\n";
     exit_code = kExitOk;
   });

@@ -12,10 +12,14 @@ namespace {
 
 // Event type -> table and its time column.
 const std::map<std::string, std::pair<const char*, const char*>> kTypes = {
-    {"kicks", {"kicks", "t_ns"}},          {"passes", {"passes", "t_ns"}},
-    {"possession", {"possession_changes", "t_ns"}}, {"steals", {"steals", "t_ns"}},
-    {"threats", {"threats", "start_t_ns"}}, {"episodes", {"episodes", "start_t_ns"}},
-    {"decisions", {"frame_decisions", "t_ns"}}, {"comparisons", {"comparisons", ""}},
+    {"kicks", {"kicks", "t_ns"}},
+    {"passes", {"passes", "t_ns"}},
+    {"possession", {"possession_changes", "t_ns"}},
+    {"steals", {"steals", "t_ns"}},
+    {"threats", {"threats", "start_t_ns"}},
+    {"episodes", {"episodes", "start_t_ns"}},
+    {"decisions", {"frame_decisions", "t_ns"}},
+    {"comparisons", {"comparisons", ""}},
     {"divergences", {"divergences", ""}}};
 
 // The query of one type: the run tables join their run and log; the comparison tables
@@ -23,15 +27,18 @@ const std::map<std::string, std::pair<const char*, const char*>> kTypes = {
 std::string events_sql(const std::string& type, const char* table, const char* time_col) {
   const std::string where = " WHERE (?1 IS NULL OR l.path GLOB ?1) ORDER BY l.path, ";
   if (type == "comparisons") {
-    return "SELECT l.path AS log, e.* FROM comparisons e JOIN logs l ON l.id = e.log_id" + where + "e.id";
+    return "SELECT l.path AS log, e.* FROM comparisons e JOIN logs l ON l.id = e.log_id" + where +
+           "e.id";
   }
   if (type == "divergences") {
-    return "SELECT l.path AS log, c.baseline_name, c.variant_name, e.* FROM divergences e JOIN comparisons c ON "
-           "c.id = e.comparison_id JOIN logs l ON l.id = c.log_id" + where + "e.comparison_id, e.rank";
+    return "SELECT l.path AS log, c.baseline_name, c.variant_name, e.* FROM divergences e JOIN "
+           "comparisons c ON "
+           "c.id = e.comparison_id JOIN logs l ON l.id = c.log_id" +
+           where + "e.comparison_id, e.rank";
   }
   return std::string("SELECT l.path AS log, e.* FROM ") + table +
-         " e JOIN runs r ON r.id = e.run_id JOIN logs l ON l.id = r.log_id" + where + "e.run_id, e." + time_col +
-         ", e.id";
+         " e JOIN runs r ON r.id = e.run_id JOIN logs l ON l.id = r.log_id" + where +
+         "e.run_id, e." + time_col + ", e.id";
 }
 
 // A database from before version 3, opened read-only, has no comparison tables: no rows.
@@ -46,7 +53,9 @@ bool has_table(analyzers::store::Database& db, const char* table) {
 }  // namespace
 
 void add_events_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("events", "List stored events: kicks, passes, possession, steals, threats, episodes, decisions, comparisons, divergences");
+  auto* cmd = app.add_subcommand("events",
+                                 "List stored events: kicks, passes, possession, steals, threats, "
+                                 "episodes, decisions, comparisons, divergences");
   struct Args {
     std::string db, type = "passes";
     std::optional<std::string> log;

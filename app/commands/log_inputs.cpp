@@ -8,13 +8,16 @@ namespace {
 
 bool looks_like_log_name(const std::filesystem::path& p) {
   const std::string n = p.filename().string();
-  auto ends = [&](const std::string& s) { return n.size() >= s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0; };
+  auto ends = [&](const std::string& s) {
+    return n.size() >= s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
+  };
   return ends(".log") || ends(".log.gz") || ends(".gz");
 }
 
 }  // namespace
 
-std::vector<std::string> expand_log_inputs(const std::vector<std::string>& inputs, std::vector<std::string>& missing) {
+std::vector<std::string> expand_log_inputs(const std::vector<std::string>& inputs,
+                                           std::vector<std::string>& missing) {
   std::vector<std::string> out;
   for (const auto& in : inputs) {
     std::error_code ec;

@@ -8,6 +8,7 @@ namespace skillscope::app {
 
 // Files named and the logs in named folders, sorted and unique; names that exist as
 // neither go to `missing`.
-std::vector<std::string> expand_log_inputs(const std::vector<std::string>& inputs, std::vector<std::string>& missing);
+std::vector<std::string> expand_log_inputs(const std::vector<std::string>& inputs,
+                                           std::vector<std::string>& missing);
 
 }  // namespace skillscope::app

@@ -14,13 +14,15 @@ namespace {
 // A field's range error names the line that sets it as well ("line 3: skills.sda.delta =
 // ..."); the message starts with the field's text-format path.
 Error with_field_line(Error e, const std::string& path) {
-  if (path.empty() || e.code != ErrorCode::kInvalidConfig || e.message.rfind("line ", 0) == 0) return e;
+  if (path.empty() || e.code != ErrorCode::kInvalidConfig || e.message.rfind("line ", 0) == 0)
+    return e;
   const std::string field = e.message.substr(0, e.message.find_first_of(" :"));
   if (field.find('.') == std::string::npos) return e;
   std::ifstream f(path, std::ios::binary);
   std::ostringstream text;
   text << f.rdbuf();
-  if (auto line = skills::config_field_line(text.str(), field)) e.message = "line " + std::to_string(*line) + ": " + e.message;
+  if (auto line = skills::config_field_line(text.str(), field))
+    e.message = "line " + std::to_string(*line) + ": " + e.message;
   return e;
 }
 

@@ -22,7 +22,8 @@ void add_stats_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", a->format, "md, csv, latex or json")->check(CLI::IsMember({"md", "csv", "latex", "json"}));
   cmd->add_option("--log", a->log, "Only logs whose path matches this glob, e.g. '*final*'");
   auto* team = cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
-  cmd->add_flag("--comparisons", a->comparisons, "The stored variant comparisons (skillscope compare --db) instead")
+  cmd->add_flag("--comparisons", a->comparisons,
+                "The stored variant comparisons (skillscope compare --db) instead")
       ->excludes(team);
   cmd->callback([a, &exit_code] {
     auto db = analyzers::store::Database::open_read_only(a->db);

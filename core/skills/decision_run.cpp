@@ -26,7 +26,8 @@ bool has_output(const Chunk& c) {
   return false;
 }
 
-void process(Chunk& chunk, double t0, const TargetProvider& targets, const SkillsConfig& cfg) {
+void process(Chunk& chunk, double t0, const TargetProvider& targets, const SkillsConfig& cfg,
+             bool commands) {
   std::map<RobotId, SkillState> states;  // fresh at every chunk boundary
   for (std::size_t i = 0; i < chunk.frames.size(); ++i) {
     const world::WorldFrame& f = chunk.frames[i];
@@ -35,9 +36,12 @@ void process(Chunk& chunk, double t0, const TargetProvider& targets, const Skill
     if (!target) continue;
     const auto decision = decide(f, *rho, *target, cfg);
     if (!decision) continue;
-    Rng rng = Rng::for_robot(cfg.seed, f.index, rho->team, rho->id);
-    SkillState& state = states[rho->robot_id()];
-    SkillCommand cmd = run_skill(decision->skill, f, *rho, decision->target.point, cfg, state, rng);
+    SkillCommand cmd;
+    if (commands) {
+      Rng rng = Rng::for_robot(cfg.seed, f.index, rho->team, rho->id);
+      SkillState& state = states[rho->robot_id()];
+      cmd = run_skill(decision->skill, f, *rho, decision->target.point, cfg, state, rng);
+    }
     if (!chunk.emit[i]) continue;
     DecisionRow row;
     row.frame_index = f.index;
@@ -82,11 +86,15 @@ DecisionRunStats run_decisions(const FrameSource& source, const TargetProvider& 
   std::vector<Chunk> batch;
   auto flush = [&] {
     if (batch.size() == 1) {
-      process(batch[0], *t0, targets, cfg);
+      process(batch[0], *t0, targets, cfg, options.commands);
     } else {
       std::vector<std::thread> threads;
       threads.reserve(batch.size());
-      for (Chunk& c : batch) threads.emplace_back([&c, &t0, &targets, &cfg] { process(c, *t0, targets, cfg); });
+      for (Chunk& c : batch) {
+        threads.emplace_back([&c, &t0, &targets, &cfg, &options] {
+          process(c, *t0, targets, cfg, options.commands);
+        });
+      }
       for (auto& t : threads) t.join();
     }
     for (const Chunk& c : batch) {

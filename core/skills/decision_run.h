@@ -39,6 +39,9 @@ struct DecisionRunOptions {
   std::optional<world::TeamColor> team;  // nullopt: both
   std::optional<double> from_s, to_s;    // window on t_rel, inclusive
   unsigned jobs = 1;
+  // false: decisions only, the skills are not run (DecisionRow::command stays empty): what
+  // `skillscope compare` needs.
+  bool commands = true;
   // The origin of t_rel, asked once the first frame is read (a log's first record time);
   // unset: the first frame's time.
   std::function<Timestamp(const world::WorldFrame& first)> origin;

@@ -33,7 +33,8 @@ Skill sda(double e, bool aligned, bool threat, double delta, SdaBranch* branch) 
   return s;
 }
 
-Skill restrict_skill(Skill s, const world::WorldFrame& frame, world::TeamColor team, const SkillsConfig& cfg) {
+Skill restrict_skill(Skill s, const world::WorldFrame& frame, world::TeamColor team,
+                     const SkillsConfig& cfg) {
   if (cfg.kick_only) return Skill::kKick;
   const bool dribbling = s == Skill::kDribbleRotate || s == Skill::kDribbleMove;
   if (!cfg.dribble_offensive_half_only || !dribbling || !frame.ball) return s;
@@ -59,7 +60,8 @@ std::optional<Decision> decide(const world::WorldFrame& frame, const world::Robo
   if (target.kind == TargetKind::kShot) d.target.point = d.evaluation.aim_point;
   d.alignment = alignment(rho, ball, d.target.point, cfg);
   d.threat = possession_threat(frame, rho, ball, cfg);
-  const Skill chosen = sda(d.evaluation.e, d.alignment.aligned, d.threat.threat, cfg.delta, &d.branch);
+  const Skill chosen =
+      sda(d.evaluation.e, d.alignment.aligned, d.threat.threat, cfg.delta, &d.branch);
   d.skill = restrict_skill(chosen, frame, rho.team, cfg);
   d.restricted = d.skill != chosen;
   return d;

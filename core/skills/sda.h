@@ -39,7 +39,8 @@ struct Decision {
 // The skill after the config's rules on top of Algorithm 1: K everywhere under kick_only;
 // A-not-D for D_R and D_M with the ball outside the offensive half under
 // dribble_offensive_half_only (section 4, the Table 1 games).
-Skill restrict_skill(Skill s, const world::WorldFrame& frame, world::TeamColor team, const SkillsConfig& cfg);
+Skill restrict_skill(Skill s, const world::WorldFrame& frame, world::TeamColor team,
+                     const SkillsConfig& cfg);
 
 // E(pt) for a target: a shot is scored by evaluate_shot, any other by evaluate_pass.
 PassEvaluation evaluate_target(const world::WorldFrame& frame, const world::RobotState& rho,

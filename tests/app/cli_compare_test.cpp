@@ -41,7 +41,8 @@ class CompareCli : public ::testing::Test {
 TempDir* CompareCli::dir_ = nullptr;
 
 TEST_F(CompareCli, OutputIsTheSameBytesForOneAndTwoJobs) {
-  const std::string args = "--variant default --variant " + shell_quote(variant("k.pbtxt")) + " --format json --episodes";
+  const std::string args = "--variant default --variant " + shell_quote(variant("k.pbtxt")) +
+                           " --format json --episodes";
   const auto one = run_command(compare(args + " --jobs 1"));
   const auto two = run_command(compare(args + " --jobs 2"));
   ASSERT_EQ(one.exit_code, 0) << one.err;
@@ -83,7 +84,8 @@ TEST_F(CompareCli, AVariantThatDoesNotParseNamesItsFileAndLine) {
 TEST_F(CompareCli, ALogThatFailsIsReportedAndTheOthersCompared) {
   const auto junk = write_file(*dir_, "junk.log", "this is not a log");
   const auto r = run_command(bin() + " compare " + shell_quote(junk) + " " + shell_quote(log()) +
-                             " --variant default --variant " + shell_quote(variant("k.pbtxt")) + " --format csv");
+                             " --variant default --variant " + shell_quote(variant("k.pbtxt")) +
+                             " --format csv");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(junk), std::string::npos) << r.err;
   EXPECT_NE(r.out.find(log() + ",default,"), std::string::npos) << r.out.substr(0, 400);
@@ -91,13 +93,15 @@ TEST_F(CompareCli, ALogThatFailsIsReportedAndTheOthersCompared) {
 
 TEST_F(CompareCli, StoredComparisonsShowInStatsAndEvents) {
   const std::string db = dir_->file("c.db");
-  const auto r = run_command(compare("--variant default --variant " + shell_quote(variant("k.pbtxt")) + " --db " +
-                                     shell_quote(db)));
+  const auto r = run_command(compare("--variant default --variant " +
+                                     shell_quote(variant("k.pbtxt")) + " --db " + shell_quote(db)));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto stats = run_command(bin() + " stats --db " + shell_quote(db) + " --comparisons --format csv");
+  const auto stats =
+      run_command(bin() + " stats --db " + shell_quote(db) + " --comparisons --format csv");
   ASSERT_EQ(stats.exit_code, 0) << stats.err;
   EXPECT_NE(stats.out.find(log() + ",default,"), std::string::npos) << stats.out;
-  const auto events = run_command(bin() + " events --db " + shell_quote(db) + " --type divergences --json");
+  const auto events =
+      run_command(bin() + " events --db " + shell_quote(db) + " --type divergences --json");
   ASSERT_EQ(events.exit_code, 0) << events.err;
   const auto j = nlohmann::json::parse(events.out);
   ASSERT_FALSE(j.empty());

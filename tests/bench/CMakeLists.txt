@@ -33,3 +33,7 @@ if(SKILLSCOPE_BUILD_GUI)
   target_link_libraries(gui_bench PRIVATE skillscope::ui skillscope::commands skillscope::test_support CLI11::CLI11)
   skillscope_warnings(gui_bench)
 endif()
+
+add_executable(compare_bench compare_bench.cpp)
+target_link_libraries(compare_bench PRIVATE skillscope::compare skillscope::test_support CLI11::CLI11)
+skillscope_warnings(compare_bench)

@@ -46,13 +46,15 @@ TEST(CompareReport, PoolsTheLogsIntoAnAllLogsScope) {
 TEST(CompareReport, JsonHasEveryTableWithTypedCells) {
   const auto text = report::format_tables(report_tables(two_logs(), {}), report::Format::kJson);
   const auto j = nlohmann::json::parse(text);
-  for (const char* t : {"summary", "confusion", "branches", "spans", "estimate"}) EXPECT_TRUE(j.contains(t)) << t;
+  for (const char* t : {"summary", "confusion", "branches", "spans", "estimate"})
+    EXPECT_TRUE(j.contains(t)) << t;
   const auto& rows = j["summary"]["rows"];
   ASSERT_EQ(rows.size(), 6u);  // two variants in each of two logs and all logs
   EXPECT_EQ(rows[1]["agree_frames"], 7);
   EXPECT_NEAR(rows[1]["agreement"].get<double>(), 0.7, 1e-12);
   EXPECT_TRUE(rows[0]["agreement"].is_null());  // the baseline against itself
-  EXPECT_NE(j["estimate"]["note"].get<std::string>().find("not a causal effect"), std::string::npos);
+  EXPECT_NE(j["estimate"]["note"].get<std::string>().find("not a causal effect"),
+            std::string::npos);
 }
 
 TEST(CompareReport, CsvNamesEachTableAndQuotesNothingUnneeded) {

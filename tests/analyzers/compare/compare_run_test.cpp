@@ -37,6 +37,7 @@ class CompareLog : public ::testing::Test {
     o.variants = {skills::SkillsConfig::defaults(), kick_only(), low_delta()};
     o.jobs = jobs;
     o.keep_decisions = true;
+    o.target_groups = {0, 0, 0};  // the three differ only in skills.sda: one planner for all
     return o;
   }
 
@@ -45,7 +46,8 @@ class CompareLog : public ::testing::Test {
 testing::TempDir* CompareLog::dir_ = nullptr;
 
 // What `skillscope decisions` gets for one config: run_decisions straight over the log.
-std::vector<VariantDecision> direct_decisions(const std::string& path, const skills::SkillsConfig& cfg) {
+std::vector<VariantDecision> direct_decisions(const std::string& path,
+                                              const skills::SkillsConfig& cfg) {
   auto stream = world::WorldStream::open(path, world::WorldOptions{});
   EXPECT_TRUE(stream.ok());
   skills::FrameSource source = [&](world::WorldFrame& out) {
@@ -55,8 +57,9 @@ std::vector<VariantDecision> direct_decisions(const std::string& path, const ski
     return true;
   };
   std::vector<VariantDecision> rows;
-  skills::run_decisions(source, skills::PlannerTargets{}, cfg, {},
-                        [&](const skills::DecisionRow& r) { rows.push_back(to_variant_decision(r)); });
+  skills::run_decisions(
+      source, skills::PlannerTargets{}, cfg, {},
+      [&](const skills::DecisionRow& r) { rows.push_back(to_variant_decision(r)); });
   return rows;
 }
 
@@ -77,6 +80,21 @@ TEST_F(CompareLog, EachVariantsDecisionsAreThoseOfRunDecisionsWithItsConfig) {
   }
 }
 
+TEST_F(CompareLog, SharingThePlannersTargetsChangesNoDecision) {
+  auto apart = options(1);
+  apart.target_groups.clear();
+  auto a = compare_log(log(), apart);
+  auto b = compare_log(log(), options(1));
+  ASSERT_TRUE(a.ok() && b.ok());
+  for (std::size_t v = 0; v < 3; ++v) {
+    ASSERT_EQ(a->rows[v].size(), b->rows[v].size());
+    for (std::size_t i = 0; i < a->rows[v].size(); ++i) {
+      EXPECT_EQ(a->rows[v][i].skill, b->rows[v][i].skill);
+      EXPECT_EQ(a->rows[v][i].e, b->rows[v][i].e);
+    }
+  }
+}
+
 TEST_F(CompareLog, TheReportIsTheSameBytesForOneAndTwoJobs) {
   auto one = compare_log(log(), options(1));
   auto two = compare_log(log(), options(2));
@@ -84,10 +102,10 @@ TEST_F(CompareLog, TheReportIsTheSameBytesForOneAndTwoJobs) {
   const std::vector<Variant> names = {{"default", "a"}, {"k", "b"}, {"d", "c"}};
   ReportOptions ro;
   ro.episodes = true;
-  const auto a = report::format_tables(report_tables(make_report(names, {std::move(one.value())}), ro),
-                                       report::Format::kJson);
-  const auto b = report::format_tables(report_tables(make_report(names, {std::move(two.value())}), ro),
-                                       report::Format::kJson);
+  const auto a = report::format_tables(
+      report_tables(make_report(names, {std::move(one.value())}), ro), report::Format::kJson);
+  const auto b = report::format_tables(
+      report_tables(make_report(names, {std::move(two.value())}), ro), report::Format::kJson);
   EXPECT_EQ(a, b);
 }
 

@@ -48,7 +48,10 @@ TEST(ComparisonStore, WritesTheComparisonAndItsSpans) {
   ASSERT_TRUE(db.ok());
   ASSERT_TRUE(write_comparisons(*db, one_log(), kVariants, "both", "test").ok());
   EXPECT_EQ(count(*db, "SELECT agree_frames FROM comparisons"), 6);
-  EXPECT_EQ(count(*db, "SELECT COUNT(*) FROM divergences WHERE baseline_skill = 'DM' AND variant_skill = 'K'"), 1);
+  EXPECT_EQ(
+      count(*db,
+            "SELECT COUNT(*) FROM divergences WHERE baseline_skill = 'DM' AND variant_skill = 'K'"),
+      1);
   EXPECT_EQ(count(*db, "SELECT frames FROM divergences"), 4);
 }
 
@@ -69,7 +72,8 @@ TEST(ComparisonStore, AVersionTwoDatabaseGainsTheComparisonTablesWhenOpened) {
   {
     auto db = store::Database::open(path);
     ASSERT_TRUE(db.ok());
-    ASSERT_TRUE(db->exec("DROP TABLE divergences; DROP TABLE comparisons; PRAGMA user_version = 2;").ok());
+    ASSERT_TRUE(
+        db->exec("DROP TABLE divergences; DROP TABLE comparisons; PRAGMA user_version = 2;").ok());
   }
   auto db = store::Database::open(path);
   ASSERT_TRUE(db.ok()) << db.error().to_string();

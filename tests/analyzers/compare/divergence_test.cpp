@@ -22,13 +22,15 @@ VariantDecision at(std::uint64_t index, Skill s, std::uint32_t robot = 0) {
   return d;
 }
 
-std::vector<VariantDecision> run_of(std::uint64_t from, std::uint64_t to, Skill s, std::uint32_t robot = 0) {
+std::vector<VariantDecision> run_of(std::uint64_t from, std::uint64_t to, Skill s,
+                                    std::uint32_t robot = 0) {
   std::vector<VariantDecision> out;
   for (std::uint64_t i = from; i < to; ++i) out.push_back(at(i, s, robot));
   return out;
 }
 
-std::vector<VariantDecision> operator+(std::vector<VariantDecision> a, const std::vector<VariantDecision>& b) {
+std::vector<VariantDecision> operator+(std::vector<VariantDecision> a,
+                                       const std::vector<VariantDecision>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }
@@ -45,7 +47,8 @@ TEST(CompareDecisions, IdenticalDecisionsAgreeEverywhereWithNoSpans) {
 }
 
 TEST(CompareDecisions, ConsecutiveDifferingFramesMergeIntoOneSpanWithBothSkillsAtItsStart) {
-  const auto base = run_of(0, 10, Skill::kKick) + run_of(10, 30, Skill::kDribbleMove) + run_of(30, 40, Skill::kKick);
+  const auto base = run_of(0, 10, Skill::kKick) + run_of(10, 30, Skill::kDribbleMove) +
+                    run_of(30, 40, Skill::kKick);
   const auto var = run_of(0, 40, Skill::kKick);
   const auto c = compare_decisions(base, var, 0.1);
   ASSERT_EQ(c.spans.size(), 1u);
@@ -56,12 +59,14 @@ TEST(CompareDecisions, ConsecutiveDifferingFramesMergeIntoOneSpanWithBothSkillsA
   ASSERT_TRUE(s.baseline && s.variant);
   EXPECT_EQ(s.baseline->skill, Skill::kDribbleMove);
   EXPECT_EQ(s.variant->skill, Skill::kKick);
-  EXPECT_EQ(c.confusion[static_cast<int>(Skill::kDribbleMove)][static_cast<int>(Skill::kKick)], 20u);
+  EXPECT_EQ(c.confusion[static_cast<int>(Skill::kDribbleMove)][static_cast<int>(Skill::kKick)],
+            20u);
   EXPECT_DOUBLE_EQ(c.agreement(), 20.0 / 40.0);
 }
 
 TEST(CompareDecisions, AnAgreeingFrameSplitsSpansAndTheLongestComesFirst) {
-  const auto base = run_of(0, 5, Skill::kDribbleMove) + run_of(5, 6, Skill::kKick) + run_of(6, 20, Skill::kDribbleMove);
+  const auto base = run_of(0, 5, Skill::kDribbleMove) + run_of(5, 6, Skill::kKick) +
+                    run_of(6, 20, Skill::kDribbleMove);
   const auto var = run_of(0, 20, Skill::kKick);
   const auto c = compare_decisions(base, var, 10.0);
   ASSERT_EQ(c.spans.size(), 2u);
@@ -98,7 +103,8 @@ TEST(CompareDecisions, SpansOfTwoCarriersAreKeptApart) {
 
 TEST(CompareDecisions, AddPoolsCountsAndKeepsSpansLongestFirst) {
   auto a = compare_decisions(run_of(0, 5, Skill::kDribbleMove), run_of(0, 5, Skill::kKick), 0.1);
-  const auto b = compare_decisions(run_of(0, 9, Skill::kDribbleMove), run_of(0, 9, Skill::kKick), 0.1);
+  const auto b =
+      compare_decisions(run_of(0, 9, Skill::kDribbleMove), run_of(0, 9, Skill::kKick), 0.1);
   a.add(b);
   EXPECT_EQ(a.carrier_frames, 14u);
   ASSERT_EQ(a.spans.size(), 2u);
@@ -132,9 +138,22 @@ TEST(CompareFrames, KickOnlyDivergesFromTheSdaOnABlockedPassUnderPressure) {
   EXPECT_EQ(c.spans[0].variant->skill, Skill::kKick);
 }
 
+TEST(CompareFrames, ALowerDeltaMovesTheBlockedPassOutOfTheFirstBranch) {
+  const auto frames = blocked_pass_frames(6);
+  skills::SkillsConfig low = skills::SkillsConfig::defaults();
+  low.delta = 0;  // E > 0 on the blocked pass: Algorithm 1 goes on to A and P
+  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(), low, 0.1);
+  const auto from = static_cast<std::size_t>(skills::SdaBranch::kLowSuccess);
+  std::uint64_t moved = 0;
+  for (std::size_t to = 0; to < 4; ++to) moved += to == from ? 0 : c.branches[from][to];
+  EXPECT_EQ(moved, 6u);
+  EXPECT_EQ(c.variant_restricted, 0u);
+}
+
 TEST(CompareFrames, AVariantEqualToTheBaselineHasNoDivergentSpan) {
   const auto frames = blocked_pass_frames(12);
-  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(), skills::SkillsConfig::defaults(), 0.1);
+  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(),
+                                skills::SkillsConfig::defaults(), 0.1);
   EXPECT_DOUBLE_EQ(c.agreement(), 1.0);
   EXPECT_TRUE(c.spans.empty());
 }

@@ -32,7 +32,8 @@ VariantDecision decision(std::uint32_t robot, double t, Skill s) {
 TEST(EpisodeChoices, TakeEachVariantsFirstDecisionOfTheRobotInsideTheEpisode) {
   const std::vector<PossessionEpisode> eps = {episode(1, 10, ObservedSkill::kKick, true, true)};
   const std::vector<std::vector<VariantDecision>> rows = {
-      {decision(1, 9.5, Skill::kDribbleMove), decision(1, 10.2, Skill::kKick), decision(1, 10.5, Skill::kDribbleRotate)},
+      {decision(1, 9.5, Skill::kDribbleMove), decision(1, 10.2, Skill::kKick),
+       decision(1, 10.5, Skill::kDribbleRotate)},
       {decision(2, 10.2, Skill::kKick)},  // another robot: no choice for this episode
   };
   const auto c = episode_choices(eps, rows);
@@ -45,7 +46,8 @@ TEST(EpisodeChoices, TakeEachVariantsFirstDecisionOfTheRobotInsideTheEpisode) {
 TEST(EpisodeChoices, SetPiecesAndEpisodesWithoutAnObservedSkillAreLeftOut) {
   auto set_piece = episode(1, 10, ObservedSkill::kKick, true, false);
   set_piece.set_piece = true;
-  const std::vector<PossessionEpisode> eps = {set_piece, episode(1, 20, ObservedSkill::kNone, true, false)};
+  const std::vector<PossessionEpisode> eps = {set_piece,
+                                              episode(1, 20, ObservedSkill::kNone, true, false)};
   EXPECT_TRUE(episode_choices(eps, {{decision(1, 10, Skill::kKick)}}).empty());
 }
 
@@ -75,7 +77,8 @@ TEST(ObservationalEstimate, CountsMatchedEpisodesAndTheirSuccessesPerThreatSplit
   EXPECT_EQ(b_all.matched, 2u);
   EXPECT_EQ(b_all.successes, 2u);
   EXPECT_EQ(est[1].cells[static_cast<int>(ThreatSplit::kNoThreat)].matched, 1u);
-  EXPECT_EQ(est[1].cells[static_cast<int>(ThreatSplit::kThreat)].matched, 0u);  // unknown threat only in "all"
+  EXPECT_EQ(est[1].cells[static_cast<int>(ThreatSplit::kThreat)].matched,
+            0u);  // unknown threat only in "all"
   EXPECT_NEAR(a_all.ci.lo, wilson_interval(2, 3).lo, 1e-12);
 }
 

@@ -98,14 +98,19 @@ TEST(Decide, FrameWithoutBallHasNoDecision) {
 
 // The blocked pass of BlockedPassUnderPressureIsDribbleMove, shifted along x by `dx`.
 world::WorldFrame blocked_pass_at(double dx) {
-  return FrameBuilder({dx, 0}).yellow(0, {dx - 0.095, 0}, 0).yellow(1, {dx + 2.5, 0}).blue(3, {dx + 0.25, 0.0}).build();
+  return FrameBuilder({dx, 0})
+      .yellow(0, {dx - 0.095, 0}, 0)
+      .yellow(1, {dx + 2.5, 0})
+      .blue(3, {dx + 0.25, 0.0})
+      .build();
 }
 
 TEST(Decide, OffensiveHalfRuleReplacesDribblingInOwnHalfByAlignNonDribbling) {
   SkillsConfig cfg = SkillsConfig::defaults();
   cfg.dribble_offensive_half_only = true;
   const auto f = blocked_pass_at(-1.0);  // yellow attacks +x: its own half
-  auto d = decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{1.5, 0}, TargetKind::kPass, 1u}, cfg);
+  auto d =
+      decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{1.5, 0}, TargetKind::kPass, 1u}, cfg);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->branch, SdaBranch::kLowSuccess);
   EXPECT_EQ(d->skill, Skill::kAlignNonDribbling);
@@ -116,7 +121,8 @@ TEST(Decide, OffensiveHalfRuleKeepsDribblingInOffensiveHalf) {
   SkillsConfig cfg = SkillsConfig::defaults();
   cfg.dribble_offensive_half_only = true;
   const auto f = blocked_pass_at(1.0);
-  auto d = decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{3.5, 0}, TargetKind::kPass, 1u}, cfg);
+  auto d =
+      decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{3.5, 0}, TargetKind::kPass, 1u}, cfg);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->skill, Skill::kDribbleMove);
   EXPECT_FALSE(d->restricted);
@@ -126,7 +132,8 @@ TEST(Decide, KickOnlyChoosesKickWhereAlgorithmOneDribbles) {
   SkillsConfig cfg = SkillsConfig::defaults();
   cfg.kick_only = true;
   const auto f = blocked_pass_at(0.0);
-  auto d = decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{2.5, 0}, TargetKind::kPass, 1u}, cfg);
+  auto d =
+      decide(f, robot_of(f, TeamColor::kYellow, 0), Target{{2.5, 0}, TargetKind::kPass, 1u}, cfg);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->branch, SdaBranch::kLowSuccess);
   EXPECT_EQ(d->skill, Skill::kKick);
