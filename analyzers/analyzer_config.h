@@ -88,6 +88,7 @@ struct AnalyzerConfig {
   ObservedSkillConfig observed;
   bool only_running_play = false;  // count only while the referee says play is running
   double max_frame_gap = 0;     // s; longer gaps between frames are not counted as time
+  double compare_span_merge_gap = 0;  // s; `skillscope compare`'s divergent spans
 };
 
 // The proto's defaults (analyzer_config_from of an empty message), built once.

@@ -81,6 +81,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.await_pass = o.await_pass();
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
+  a.compare_span_merge_gap = c.compare().span_merge_gap_s();
   return a;
 }
 
