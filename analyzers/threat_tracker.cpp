@@ -1,17 +1,18 @@
 #include "analyzers/threat_tracker.h"
 
 #include "core/skills/alignment.h"
-#include "core/skills/decision_run.h"
 #include "core/skills/sda.h"
 #include "core/skills/target.h"
 
 namespace skillscope::analyzers {
 
 void ThreatTracker::update(const world::WorldFrame& f) {
+  const auto carriers = carriers_.update(f);
   for (auto team : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
     auto& open = open_[static_cast<int>(team)];
-    // The team's carrier: its robot closest to the ball, within the carrier distance.
-    const world::RobotState* carrier = skills::find_ball_carrier(f, cfg_, team).value_or(nullptr);
+    // The team's carrier: the robot the SDA runs for (skills/ball_carrier.h).
+    const auto& c = carriers[static_cast<std::size_t>(team)];
+    const world::RobotState* carrier = c ? c->robot : nullptr;
     std::optional<skills::PossessionThreat> p;
     if (carrier) p = skills::possession_threat(f, *carrier, f.ball->pos, cfg_);
     const bool threat = p && p->threat;
@@ -28,8 +29,9 @@ void ThreatTracker::update(const world::WorldFrame& f) {
     if (record_ && carrier) {
       if (auto t = skills::PlannerTargets().target(f, *carrier, cfg_)) {
         if (auto d = skills::decide(f, *carrier, *t, cfg_)) {
-          rows_.push_back({f.time, who, skills::skill_name(d->skill), d->evaluation.e, d->alignment.aligned,
-                           d->threat.threat, d->threat.d_rho, d->threat.d_t.value_or(-1), t->point});
+          rows_.push_back({f.time, who, skills::skill_name(d->skill), d->evaluation.e,
+                           d->alignment.aligned, d->threat.threat, d->threat.d_rho,
+                           d->threat.d_t.value_or(-1), t->point});
         }
       }
     }

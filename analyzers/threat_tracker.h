@@ -1,4 +1,5 @@
-// The possession threat P (eq. (2)) on every frame for each team's ball carrier, gathered
+// The possession threat P (eq. (2)) on every frame for each team's carrier (the robot the
+// SDA runs for, core/skills/ball_carrier.h), gathered
 // into threat episodes; optionally the SDA decision on every such frame.
 #pragma once
 
@@ -8,6 +9,7 @@
 
 #include "analyzers/events.h"
 #include "analyzers/store/run_writer.h"
+#include "core/skills/ball_carrier.h"
 #include "core/skills/skills_config.h"
 #include "core/world/world_frame.h"
 
@@ -18,7 +20,7 @@ class ThreatTracker {
   // With `record_decisions`, every carrier frame also gets an SDA decision row (planner
   // target), for the per-frame table the GUI reads.
   ThreatTracker(const skills::SkillsConfig& cfg, bool record_decisions)
-      : cfg_(cfg), record_(record_decisions) {}
+      : cfg_(cfg), record_(record_decisions), carriers_(cfg) {}
 
   void update(const world::WorldFrame& frame);
   void finish();
@@ -32,6 +34,7 @@ class ThreatTracker {
   };
   skills::SkillsConfig cfg_;
   bool record_;
+  skills::CarrierTracker carriers_;
   std::array<std::optional<Open>, 2> open_;  // per team
   std::vector<ThreatEpisode> done_;
   std::vector<store::FrameDecisionRow> rows_;

@@ -41,7 +41,7 @@ void write_csv_row(std::ostream& out, const DecisionRow& row, const std::string&
   const char* kind = skills::target_kind_name(d.target.kind);
   std::optional<double> kick = c.kick_speed;
   out << row.frame_index << ',' << num(row.t_rel) << ',' << team << ',' << row.robot << ','
-      << kind << ',' << num(d.target.point.x()) << ',' << num(d.target.point.y()) << ','
+      << skills::carrier_claim_name(row.claim) << ',' << kind << ',' << num(d.target.point.x()) << ',' << num(d.target.point.y()) << ','
       << opt(d.target.receiver, DecisionFormat::kCsv) << ',' << num(d.evaluation.e) << ','
       << num(d.evaluation.f_angle) << ',' << num(d.evaluation.f_intercept) << ','
       << num(d.evaluation.f_distance) << ',' << (d.alignment.aligned ? 1 : 0) << ','
@@ -61,7 +61,8 @@ void write_json_row(std::ostream& out, const DecisionRow& row, const std::string
   const char* kind = skills::target_kind_name(d.target.kind);
   std::optional<double> kick = c.kick_speed;
   out << "{\"frame\":" << row.frame_index << ",\"t\":" << num(row.t_rel) << ",\"team\":"
-      << quoted(team) << ",\"robot\":" << row.robot << ",\"target\":{\"kind\":" << quoted(kind)
+      << quoted(team) << ",\"robot\":" << row.robot
+      << ",\"claim\":" << quoted(skills::carrier_claim_name(row.claim)) << ",\"target\":{\"kind\":" << quoted(kind)
       << ",\"x\":" << num(d.target.point.x()) << ",\"y\":" << num(d.target.point.y())
       << ",\"receiver\":" << opt(d.target.receiver, DecisionFormat::kJson) << "},\"E\":" << num(d.evaluation.e)
       << ",\"f_angle\":" << num(d.evaluation.f_angle)
@@ -94,9 +95,10 @@ void write_text_row(std::ostream& out, const DecisionRow& row) {
   auto z = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%7llu %9.3f %-6s %3u %-5s %7.3f %7.3f %6.3f %d %d %6.3f %6s %-5s %-10s %7.3f "
+                "%7llu %9.3f %-6s %3u %-10s %-5s %7.3f %7.3f %6.3f %d %d %6.3f %6s %-5s %-10s %7.3f "
                 "%7.3f %6.3f %4s %5s %4zu\n",
-                static_cast<unsigned long long>(row.frame_index), row.t_rel, team, row.robot, kind,
+                static_cast<unsigned long long>(row.frame_index), row.t_rel, team, row.robot,
+                skills::carrier_claim_name(row.claim), kind,
                 z(d.target.point.x()), z(d.target.point.y()), d.evaluation.e, d.alignment.aligned ? 1 : 0,
                 d.threat.threat ? 1 : 0, d.threat.d_rho, opt(d.threat.d_t, DecisionFormat::kText, 3).c_str(),
                 skill_name(d.skill), sda_branch_reason(d.branch), z(c.target_location.x()),
@@ -110,13 +112,13 @@ void write_text_row(std::ostream& out, const DecisionRow& row) {
 void write_decision_header(std::ostream& out, DecisionFormat format, const std::string& config_hash) {
   switch (format) {
     case DecisionFormat::kCsv:
-      out << "frame,t,team,robot,target,target_x,target_y,receiver,E,f_angle,f_intercept,"
+      out << "frame,t,team,robot,claim,target,target_x,target_y,receiver,E,f_angle,f_intercept,"
              "f_distance,A,cos,P,d_rho,d_T,opponent,skill,reason,cmd_x,cmd_y,cmd_angle,"
              "dribbler,kick_speed,path_points,cmd_omega,config_hash\n";
       break;
     case DecisionFormat::kText:
       out << "# config " << config_hash << "\n"
-          << "# frame       t team    id target       pt_x    pt_y      E A P  d_rho    d_T "
+          << "# frame       t team    id claim      target       pt_x    pt_y      E A P  d_rho    d_T "
              "skill reason      cmd_x   cmd_y  angle drib  kick path\n";
       break;
     case DecisionFormat::kJson:

@@ -2,6 +2,7 @@
 skillscope_library(skills
   align_skill.cpp
   alignment.cpp
+  ball_carrier.cpp
   config_io.cpp
   decision_run.cpp
   dribble_move.cpp

@@ -146,6 +146,11 @@ Status validate_config(const config::Config& cfg, const std::string& source) {
   c.check("skills.carrier.max_distance", s.carrier().max_distance(), 0, 5, true);
   c.check("skills.carrier.chunk_frames", s.carrier().chunk_frames(), 1, kInf);
   c.check("skills.carrier.hindsight_horizon", s.carrier().hindsight_horizon(), 0, 600, true);
+  c.check("skills.carrier.reach", s.carrier().reach(), 0, 5, true);
+  c.check("skills.carrier.claim_ball_speed", s.carrier().claim_ball_speed(), 0, 20, true);
+  c.check("skills.carrier.hysteresis", s.carrier().hysteresis(), 0, 2);
+  c.require(s.carrier().reach() >= s.carrier().max_distance(),
+            "skills.carrier.reach must be at least skills.carrier.max_distance");
   return c.status();
 }
 

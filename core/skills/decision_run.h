@@ -1,5 +1,5 @@
-// Replays the SDA and the chosen skill on every frame of a stream that has a ball
-// carrier: the engine behind `skillscope decisions`.
+// Replays the SDA and the chosen skill for each team's carrier (ball_carrier.h) on every
+// frame of a stream: the engine behind `skillscope decisions`.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/common/time.h"
+#include "core/skills/ball_carrier.h"
 #include "core/skills/sda.h"
 #include "core/skills/skill.h"
 #include "core/skills/skills_config.h"
@@ -18,19 +19,13 @@ namespace skillscope::skills {
 // Frames in production order; writes the next into `out` and returns false at the end.
 using FrameSource = std::function<bool(world::WorldFrame& out)>;
 
-// The ball carrier, the one rule for the whole project: the robot (of `team` only, when
-// given) whose centre is closest to the ball and within carrier_max_distance; of robots at
-// the same distance the last in (team, id) order.
-std::optional<const world::RobotState*> find_ball_carrier(
-    const world::WorldFrame& frame, const SkillsConfig& cfg,
-    std::optional<world::TeamColor> team = std::nullopt);
-
 struct DecisionRow {
   std::uint64_t frame_index = 0;
   Timestamp time;
   double t_rel = 0;  // s since the origin (DecisionRunOptions::origin)
   world::TeamColor team = world::TeamColor::kYellow;
   std::uint32_t robot = 0;
+  CarrierClaim claim = CarrierClaim::kHolds;  // holds the ball or approaches it
   Decision decision;
   SkillCommand command;
 };
@@ -45,16 +40,18 @@ struct DecisionRunOptions {
 };
 
 struct DecisionRunStats {
-  std::uint64_t frames = 0;          // frames read
-  std::uint64_t carrier_frames = 0;  // with a carrier of a selected team, in the window
-  std::uint64_t rows = 0;            // with a target as well
+  std::uint64_t frames = 0;  // frames read
+  std::uint64_t carrier_frames =
+      0;                   // (frame, team) pairs with a carrier of a selected team, in the window
+  std::uint64_t rows = 0;  // with a target as well
 };
 
-// Calls `sink` for every decision in frame order. Frames are cut into chunks of
-// chunk_frames by frame index; each chunk starts with fresh SkillStates (the D_M waypoint
-// cache), and every random draw is seeded from (seed, frame index, robot), so the output
-// is the same for any `jobs` and for any window. `targets` is called from several
-// threads when jobs > 1 and must be safe for concurrent const calls.
+// Calls `sink` for every decision in frame order (yellow before blue within a frame).
+// Frames are cut into chunks of chunk_frames by frame index; each chunk starts with fresh
+// SkillStates (the D_M waypoint cache) and a fresh CarrierTracker, and every random draw is seeded
+// from (seed, frame index, robot), so the output is the same for any `jobs` and for any window.
+// `targets` is called from several threads when jobs > 1 and must be safe for concurrent const
+// calls.
 DecisionRunStats run_decisions(const FrameSource& source, const TargetProvider& targets,
                                const SkillsConfig& cfg, const DecisionRunOptions& options,
                                const std::function<void(const DecisionRow&)>& sink);

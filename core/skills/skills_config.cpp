@@ -59,6 +59,9 @@ SkillsConfig SkillsConfig::from_proto(const config::SkillsConfig& m) {
   c.opponent_limits = {mo.opponent_v_max(), mo.opponent_a_max()};
   c.dribble_limits = {mo.dribble_v_max(), mo.dribble_a_max()};
   c.carrier_max_distance = m.carrier().max_distance();
+  c.carrier_reach = m.carrier().reach();
+  c.carrier_claim_ball_speed = m.carrier().claim_ball_speed();
+  c.carrier_hysteresis = m.carrier().hysteresis();
   c.chunk_frames = m.carrier().chunk_frames();
   c.hindsight_horizon = m.carrier().hindsight_horizon();
   return c;

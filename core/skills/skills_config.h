@@ -63,8 +63,11 @@ struct SkillsConfig {
   motion::BallModel ball_model;
   motion::Limits opponent_limits;
   motion::Limits dribble_limits;
-  // Ball carrier.
-  double carrier_max_distance = 0;
+  // The robot the SDA runs for (ball_carrier.h).
+  double carrier_max_distance = 0;  // m: holds the ball
+  double carrier_reach = 0;         // m: goes for a slow ball
+  double carrier_claim_ball_speed = 0;  // m/s
+  double carrier_hysteresis = 0;    // m
   std::uint32_t chunk_frames = 0;
   double hindsight_horizon = 0;  // s
 

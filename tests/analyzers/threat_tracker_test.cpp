@@ -23,15 +23,29 @@ world::WorldFrame scene(std::uint64_t index, double opponent_x) {
       .build();
 }
 
-TEST(ThreatTracker, CloseOpponentMakesOneEpisodeForTheCarrier) {
+std::vector<analyzers::ThreatEpisode> of_team(const std::vector<analyzers::ThreatEpisode>& all, TeamColor team) {
+  std::vector<analyzers::ThreatEpisode> out;
+  for (const auto& e : all) {
+    if (e.carrier.team == team) out.push_back(e);
+  }
+  return out;
+}
+
+TEST(ThreatTracker, CloseOpponentMakesOneEpisodeForEachTeamsCarrier) {
   ThreatTracker tracker(skills::SkillsConfig::defaults(), false);
   for (std::uint64_t i = 1; i <= 3; ++i) tracker.update(scene(i, 0.3));
   tracker.finish();
-  ASSERT_EQ(tracker.episodes().size(), 1u);
-  const auto& ep = tracker.episodes()[0];
-  EXPECT_EQ(ep.carrier, (RobotId{TeamColor::kYellow, 0}));
-  EXPECT_LT(ep.start, ep.end);
-  EXPECT_NEAR(ep.min_d_t, 0.3, 1e-9);
+  ASSERT_EQ(tracker.episodes().size(), 2u);
+  const auto yellow = of_team(tracker.episodes(), TeamColor::kYellow);
+  ASSERT_EQ(yellow.size(), 1u);
+  EXPECT_EQ(yellow[0].carrier, (RobotId{TeamColor::kYellow, 0}));
+  EXPECT_LT(yellow[0].start, yellow[0].end);
+  EXPECT_NEAR(yellow[0].min_d_t, 0.3, 1e-9);
+  // Blue 1, 0.3 m from the ball it goes for, is blue's carrier, and yellow 0 at the ball
+  // threatens it.
+  const auto blue = of_team(tracker.episodes(), TeamColor::kBlue);
+  ASSERT_EQ(blue.size(), 1u);
+  EXPECT_EQ(blue[0].carrier, (RobotId{TeamColor::kBlue, 1}));
   EXPECT_TRUE(tracker.decisions().empty());
 }
 
@@ -48,7 +62,7 @@ TEST(ThreatTracker, ThreatEndsWhenTheOpponentLeaves) {
   tracker.update(scene(2, 3.0));
   tracker.update(scene(3, 0.3));
   tracker.finish();
-  EXPECT_EQ(tracker.episodes().size(), 2u);
+  EXPECT_EQ(of_team(tracker.episodes(), TeamColor::kYellow).size(), 2u);
 }
 
 TEST(ThreatTracker, RecordingGivesADecisionRowForEveryCarrierFrame) {

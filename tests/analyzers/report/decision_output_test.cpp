@@ -75,10 +75,14 @@ TEST(DecisionRun, EveryCarrierFrameGetsADecisionInFrameOrder) {
   std::getline(in, line);
   EXPECT_EQ(line.rfind("frame,t,team,robot", 0), 0u);
   long previous = -1, rows = 0;
+  std::string previous_team;
   while (std::getline(in, line)) {
     const long frame = std::stol(line.substr(0, line.find(',')));
-    EXPECT_GT(frame, previous);
+    const std::string team = line.substr(line.find(',', line.find(',') + 1) + 1, 4);
+    // Frame order; within a frame, yellow's carrier before blue's.
+    EXPECT_TRUE(frame > previous || (frame == previous && previous_team == "yell" && team == "blue")) << line;
     previous = frame;
+    previous_team = team;
     ++rows;
   }
   EXPECT_EQ(static_cast<std::uint64_t>(rows), stats.rows);
@@ -138,6 +142,43 @@ TEST(DecisionRun, TeamFilterKeepsExactlyThatTeamsRows) {
     EXPECT_EQ(only, lines_of(full, tag));
     EXPECT_FALSE(only.empty());
   }
+}
+
+// One frame, rendered as JSON Lines.
+std::string render_one(const world::WorldFrame& frame) {
+  return render({frame}, SkillsConfig::defaults(), {}, DecisionFormat::kJson);
+}
+
+TEST(DecisionRun, ARobotApproachingAFreeBallGetsARowForAlignNotDribbling) {
+  // Yellow 3 drives at a free ball 0.25 m ahead; nobody else near.
+  const auto f = testing::FrameBuilder({1.0, 0.5}, 7).yellow(3, {0.75, 0.5}, 0.0).blue(1, {-2.0, -1.0}).build();
+  const std::string out = render_one(f);
+  EXPECT_NE(out.find("\"team\":\"yellow\",\"robot\":3,\"claim\":\"approaches\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"skill\":\"AnotD\""), std::string::npos) << out;
+  EXPECT_EQ(out.find("\"team\":\"blue\""), std::string::npos) << out;  // blue 1 is too far
+}
+
+TEST(DecisionRun, ARobotApproachingABallAnOpponentComesForGetsARowForDribblingRotate) {
+  // Yellow 3 drives at a free ball from 0.25 m, with an open teammate ahead; blue 1 comes
+  // at the ball from the side, 0.3 m away: a threat (eq. (2)) to yellow's carrier.
+  const auto f = testing::FrameBuilder({0, 0}, 7)
+                     .yellow(3, {-0.25, 0}, 0.0)
+                     .yellow(4, {2.5, 0})
+                     .blue(1, {-0.05, -0.3}, 1.5708)
+                     .build();
+  const std::string out = render_one(f);
+  const auto yellow = out.find("\"team\":\"yellow\",\"robot\":3,\"claim\":\"approaches\"");
+  ASSERT_NE(yellow, std::string::npos) << out;
+  const std::string row = out.substr(yellow, out.find('\n', yellow) - yellow);
+  EXPECT_NE(row.find("\"P\":true"), std::string::npos) << row;
+  EXPECT_NE(row.find("\"skill\":\"DR\""), std::string::npos) << row;
+  EXPECT_NE(out.find("\"team\":\"blue\",\"robot\":1,\"claim\":\"approaches\""), std::string::npos) << out;
+}
+
+TEST(DecisionRun, AFastBallWithinReachGivesNoRow) {
+  auto f = testing::FrameBuilder({1.0, 0.5}, 7).yellow(3, {0.75, 0.5}, 0.0).build();
+  f.ball->vel = {3.0, 0.0};  // a pass going past
+  EXPECT_EQ(render_one(f), "");
 }
 
 }  // namespace

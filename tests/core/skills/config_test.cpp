@@ -60,6 +60,16 @@ TEST(SkillsConfigFile, InconsistentBiasesAreRejected) {
   EXPECT_NE(cfg.error().message.find("skills.rrt.goal_bias"), std::string::npos);
 }
 
+TEST(SkillsConfigFile, CarrierReachBelowTheHoldingDistanceOrNegativeHysteresisIsRejected) {
+  auto reach = parse_config_text("skills { carrier { reach: 0.1 max_distance: 0.15 } }", "c.pbtxt");
+  ASSERT_FALSE(reach.ok());
+  EXPECT_NE(reach.error().message.find("skills.carrier.reach"), std::string::npos) << reach.error().message;
+  auto hysteresis = parse_config_text("skills { carrier { hysteresis: -0.01 } }", "c.pbtxt");
+  ASSERT_FALSE(hysteresis.ok());
+  EXPECT_NE(hysteresis.error().message.find("skills.carrier.hysteresis"), std::string::npos);
+  EXPECT_TRUE(parse_config_text("skills { carrier { hysteresis: 0 reach: 0.1515 } }", "c.pbtxt").ok());
+}
+
 TEST(SkillsConfigFile, MalformedTextIsAnErrorWithLine) {
   auto cfg = parse_config_text("skills {\n  sda { delta: }\n", "m.pbtxt");
   ASSERT_FALSE(cfg.ok());
