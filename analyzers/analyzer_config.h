@@ -77,6 +77,10 @@ struct ObservedSkillConfig {
   double kick_match_slack = 0.3;   // s around an episode its kick may be reported
   double await_kick = 0.5;         // s a closed episode waits for its kick
   double await_pass = 10.0;        // s a kicked episode waits for its pass's outcome
+  // With nobody holding the ball, a robot this close to a ball moving slower than
+  // approach_speed relative to it is going for it (A-not-D): its episode opens.
+  double approach_distance = 0.25;  // m
+  double approach_speed = 0.5;      // m/s
 };
 
 struct AnalyzerConfig {

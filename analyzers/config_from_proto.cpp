@@ -68,6 +68,8 @@ Status validate_analyzer_config(const config::AnalyzersConfig& c, const std::str
       {"analyzers.observed.kick_match_slack", o.kick_match_slack(), 0, 5},
       {"analyzers.observed.await_kick", o.await_kick(), 0, 60},
       {"analyzers.observed.await_pass", o.await_pass(), 0, 600},
+      {"analyzers.observed.approach_distance", o.approach_distance(), 0, 2},
+      {"analyzers.observed.approach_speed", o.approach_speed(), 0, 20},
       {"analyzers.max_frame_gap", c.max_frame_gap(), 0, 60},
   };
   return check_ranges(checks, source);
@@ -130,6 +132,8 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.kick_match_slack = o.kick_match_slack();
   a.observed.await_kick = o.await_kick();
   a.observed.await_pass = o.await_pass();
+  a.observed.approach_distance = o.approach_distance();
+  a.observed.approach_speed = o.approach_speed();
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
   return a;

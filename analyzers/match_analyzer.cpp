@@ -7,19 +7,21 @@ namespace {
 using world::Command;
 bool is_restart(Command c) {
   switch (c) {
-    case Command::kPrepareKickoffYellow: case Command::kPrepareKickoffBlue:
-    case Command::kPreparePenaltyYellow: case Command::kPreparePenaltyBlue:
-    case Command::kDirectFreeYellow: case Command::kDirectFreeBlue:
-    case Command::kIndirectFreeYellow: case Command::kIndirectFreeBlue:
-      return true;
-    default:
-      return false;
+    case Command::kPrepareKickoffYellow:
+    case Command::kPrepareKickoffBlue:
+    case Command::kPreparePenaltyYellow:
+    case Command::kPreparePenaltyBlue:
+    case Command::kDirectFreeYellow:
+    case Command::kDirectFreeBlue:
+    case Command::kIndirectFreeYellow:
+    case Command::kIndirectFreeBlue: return true;
+    default: return false;
   }
 }
 // The robot whose dribbler the ball is on. Should two touch it (a stalemate), the one
 // already holding it keeps it, else the closer.
 std::optional<RobotId> on_dribbler(const world::WorldFrame& f, const ObservedSkillConfig& c,
-                                    const std::optional<RobotId>& current) {
+                                   const std::optional<RobotId>& current) {
   if (!f.ball) return std::nullopt;
   std::optional<RobotId> best;
   double best_d = c.contact_distance;
@@ -28,6 +30,27 @@ std::optional<RobotId> on_dribbler(const world::WorldFrame& f, const ObservedSki
     const RobotId ref{r.team, r.id};
     if (current && *current == ref) return current;
     if (const double d = (f.ball->pos - r.pos).norm(); d <= best_d) {
+      best = ref;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+// With nobody holding the ball: the robot going for it (A-not-D's approach), closest to a
+// ball within approach_distance and slow relative to it; the one already holding an
+// episode keeps it while it still qualifies.
+std::optional<RobotId> approaching(const world::WorldFrame& f, const ObservedSkillConfig& c,
+                                   const std::optional<RobotId>& current) {
+  if (!f.ball) return std::nullopt;
+  std::optional<RobotId> best;
+  double best_d = c.approach_distance;
+  for (const auto& r : f.robots) {
+    const double d = (f.ball->pos - r.pos).norm();
+    if (d > c.approach_distance || (f.ball->vel - r.vel).norm() >= c.approach_speed) continue;
+    const RobotId ref{r.team, r.id};
+    if (current && *current == ref) return current;
+    if (d <= best_d) {
       best = ref;
       best_d = d;
     }
@@ -74,7 +97,8 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   if (f.referee.known && f.referee.command_counter != last_counter_) {
     last_counter_ = f.referee.command_counter;
     // NORMAL_START starts the prepared kick-off or penalty; anything else ends it.
-    if (f.referee.command != world::Command::kNormalStart) restart_pending_ = is_restart(f.referee.command);
+    if (f.referee.command != world::Command::kNormalStart)
+      restart_pending_ = is_restart(f.referee.command);
   }
   const bool running = counts_as_play(f, cfg_);
   const double dt = last_time_ ? (f.time - *last_time_).to_seconds() : 0.0;
@@ -91,11 +115,15 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   ++result_.running_frames;
   if (dt > 0 && dt < cfg_.max_frame_gap) {
     result_.running_s += dt;
-    if (auto t = possession_.team()) (*t == world::TeamColor::kYellow ? result_.yellow_possession_s : result_.blue_possession_s) += dt;
+    if (auto t = possession_.team())
+      (*t == world::TeamColor::kYellow ? result_.yellow_possession_s : result_.blue_possession_s) +=
+          dt;
   }
 
   recent_.push_back(f);
-  while (recent_.size() > 1 && f.time - recent_.front().time > Duration::seconds(cfg_.kick.speed_window + cfg_.kick.replay_margin)) {
+  while (recent_.size() > 1 &&
+         f.time - recent_.front().time >
+             Duration::seconds(cfg_.kick.speed_window + cfg_.kick.replay_margin)) {
     recent_.pop_front();
   }
   kicks_.update(f);
@@ -112,13 +140,16 @@ void MatchAnalyzer::on_frame(const world::WorldFrame& f) {
   if (!fed) passes_.update(f);
   possession_.update(f, passes_.in_flight());
   // The robot with the ball on its dribbler holds it, even while the teams contest it;
-  // otherwise the closest robot of the team in possession, if near enough.
+  // otherwise the closest robot of the team in possession, if near enough; otherwise the
+  // robot going for a slow ball (A-not-D).
   std::optional<RobotId> holder = on_dribbler(f, cfg_.observed, episodes_.current());
   if (auto team = possession_.team(); !holder && team && possession_.closest(*team).robot) {
     const auto& cl = possession_.closest(*team);
-    const double hold = cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;
+    const double hold =
+        cfg_.possession.robot_radius + cfg_.possession.ball_radius + cfg_.possession.far_margin;
     if (cl.distance <= hold) holder = cl.robot;
   }
+  if (!holder) holder = approaching(f, cfg_.observed, episodes_.current());
   episodes_.update(f, holder, restart_pending_);
   collect();
 }

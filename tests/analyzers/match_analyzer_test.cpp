@@ -292,6 +292,43 @@ TEST(MatchAnalyzer, CirclingTheBallWithoutContactThenKickingIsObservedAnotD) {
   EXPECT_GT(r.episodes[0].orbit_angle, 1.0);
 }
 
+TEST(MatchAnalyzer, AligningBehindAFreeBallFromAfarThenKickingIsObservedAnotD) {
+  ScriptedScene s;
+  // Blue 1 stops 0.23 m from a free ball (beyond the possession distance, so no team has
+  // it), turns to face it and the pass over 0.6 s, then drives in and kicks.
+  s.add(TeamColor::kBlue, 1, {-0.23, 0}, kPi / 2);
+  s.add(TeamColor::kBlue, 2, {2.5, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.ball().pos = {0, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(0.6, frames, [](ScriptedScene& sc, double t) {
+    sc.robot(TeamColor::kBlue, 1).heading = (kPi / 2) * (1.0 - std::min(1.0, t / 0.5));
+  });
+  s.run(0.1, frames, [](ScriptedScene& sc, double) { sc.robot(TeamColor::kBlue, 1).pos.x() += 0.014; });
+  s.robot(TeamColor::kBlue, 1).pos = {-0.09, 0};
+  s.attach(TeamColor::kBlue, 1);
+  s.run(0.03, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_EQ(r.episodes[0].robot, (RobotId{TeamColor::kBlue, 1}));
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kAlignNonDribbling);
+  EXPECT_EQ(r.episodes[0].end_reason, EpisodeEnd::kKicked);
+  EXPECT_LT(r.episodes[0].contact_fraction, 0.2);
+}
+
+TEST(MatchAnalyzer, ARobotPassingByAFastBallOpensNoEpisode) {
+  ScriptedScene s;
+  s.rolling_deceleration = 0;
+  s.add(TeamColor::kYellow, 3, {0.5, 0.2}, 0);
+  s.ball().pos = {0, 0};
+  s.ball().vel = {2.0, 0};  // rolls past yellow 3, 0.2 m away, far faster than it moves
+  std::vector<world::WorldFrame> frames;
+  s.run(0.6, frames);
+  EXPECT_TRUE(analyze(frames).episodes.empty());
+}
+
 TEST(MatchAnalyzer, ChasingALooseBallThenShootingAtOnceIsObservedK) {
   ScriptedScene s;
   s.rolling_deceleration = 0;
