@@ -17,6 +17,7 @@ skillscope_library(sim
   random.cpp
   sim_config_check.cpp
   sim_config_io.cpp
+  referee_message.cpp
   sim_recorder.cpp
   sim_world.cpp
   skill_actor.cpp

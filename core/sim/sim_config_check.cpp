@@ -157,6 +157,7 @@ Status validate_sim_config(const config::SimConfig& c, const std::string& source
       {"sim.match.rules.stall_time", mr.stall_time(), 0, 3600, true},
       {"sim.match.rules.placement_inset", mr.placement_inset(), 0, 2},
       {"sim.match.rules.call_delay", mr.call_delay(), 0, 60},
+      {"sim.match.rules.stage_duration", mr.stage_duration(), 0, 36000, true},
   };
   add_approach_checks("sim.taker.approach.", t.approach(), checks);
   add_approach_checks("sim.kick_policy.approach.", kp.approach(), checks);

@@ -158,6 +158,7 @@ MatchRules match_rules_from(const config::MatchRulesConfig& m) {
   r.stall_time = m.stall_time();
   r.placement_inset = m.placement_inset();
   r.call_delay = m.call_delay();
+  r.stage_duration = m.stage_duration();
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include "core/log/log_format.h"
 #include "core/log/log_writer.h"
 #include "core/sim/ground_truth.h"
+#include "core/sim/referee_message.h"
 #include "ssl_gc_referee_message.pb.h"
 
 namespace skillscope::sim {
@@ -20,15 +21,6 @@ struct Pending {
   std::string bytes;
 };
 
-void fill_team(Referee::TeamInfo* t, const world::TeamInfo& info) {
-  t->set_name(info.name);
-  t->set_score(info.score);
-  t->set_red_cards(info.red_cards);
-  t->set_yellow_cards(info.yellow_cards);
-  t->set_timeouts(4);
-  t->set_timeout_time(300000000);
-  t->set_goalkeeper(info.goalkeeper);
-}
 
 }  // namespace
 
@@ -40,6 +32,7 @@ struct SimRecorder::State {
   double next_geometry = 0, next_referee = 0;
   std::optional<world::RefereeState> last_referee;
   Timestamp command_time;
+  GameEventLog game_events;
   std::vector<BallEvent> events;
   std::vector<ActionRecord> actions;
   std::uint64_t seed = 0, episode = 0;
@@ -96,16 +89,9 @@ Status SimRecorder::step(const SimWorld& world, const std::vector<BallEvent>& ev
                        s.last_referee->stage != ref.stage ||
                        s.last_referee->command_counter != ref.command_counter);
   if (changed) s.command_time = at;
+  if (ref.known) s.game_events.update(ref);
   if (ref.known && (changed || now >= s.next_referee - 1e-9)) {
-    Referee r;
-    r.set_packet_timestamp(static_cast<std::uint64_t>(at.ns() / 1000));
-    r.set_stage(static_cast<Referee::Stage>(static_cast<int>(ref.stage)));
-    r.set_command(static_cast<Referee::Command>(static_cast<int>(ref.command)));
-    r.set_command_counter(ref.command_counter);
-    r.set_command_timestamp(static_cast<std::uint64_t>(s.command_time.ns() / 1000));
-    fill_team(r.mutable_yellow(), ref.yellow);
-    fill_team(r.mutable_blue(), ref.blue);
-    r.set_source_identifier("skillscope-sim");
+    const Referee r = referee_message(ref, at, s.command_time, s.game_events.events());
     queue(at, log::MessageType::kRefbox2013, r);
     s.next_referee = now + p_.referee_period;
     s.last_referee = ref;
@@ -141,15 +127,12 @@ Status SimRecorder::finish(const SimWorld& world, const EpisodeResult* result) {
   const Timestamp at = p_.start + Duration::seconds(world.time());
   // The run is over: the referee stops the game (sent at once, as on any change).
   if (s.last_referee) {
-    Referee r;
-    r.set_packet_timestamp(static_cast<std::uint64_t>(at.ns() / 1000));
-    r.set_stage(static_cast<Referee::Stage>(static_cast<int>(s.last_referee->stage)));
-    r.set_command(Referee::STOP);
-    r.set_command_counter(s.last_referee->command_counter + 1);
-    r.set_command_timestamp(static_cast<std::uint64_t>(at.ns() / 1000));
-    fill_team(r.mutable_yellow(), s.last_referee->yellow);
-    fill_team(r.mutable_blue(), s.last_referee->blue);
-    r.set_source_identifier("skillscope-sim");
+    world::RefereeState last = *s.last_referee;
+    last.command = world::Command::kStop;
+    ++last.command_counter;
+    last.next_command.reset();
+    last.new_events.clear();
+    const Referee r = referee_message(last, at, at, s.game_events.events());
     s.pending.push_back({at + Duration::microseconds(1),
                          static_cast<std::int32_t>(log::MessageType::kRefbox2013), s.seq++,
                          r.SerializeAsString()});

@@ -52,6 +52,7 @@ struct GameEventInfo {
 
 // Wire values of GameEvent.Type that the analyzers act on.
 namespace game_event {
+inline constexpr int kNoProgressInGame = 2;
 inline constexpr int kBallLeftFieldTouchLine = 6;
 inline constexpr int kBallLeftFieldGoalLine = 7;
 inline constexpr int kGoal = 8;

@@ -18,6 +18,21 @@ const char* call_name(RefereeCall::Kind k) {
   return "stall";
 }
 
+namespace {
+
+world::GameEventInfo game_event(int type, std::optional<world::TeamColor> team,
+                                const Eigen::Vector2d& where) {
+  world::GameEventInfo ev;
+  ev.type = type;
+  ev.by_team = team ? world::wire_team(*team) : 0;
+  ev.has_location = true;
+  ev.x = where.x();
+  ev.y = where.y();
+  return ev;
+}
+
+}  // namespace
+
 MatchReferee::MatchReferee(const world::FieldGeometry& field, const MatchRules& rules)
     : field_(field), rules_(rules) {
   state_.known = true;
@@ -25,9 +40,11 @@ MatchReferee::MatchReferee(const world::FieldGeometry& field, const MatchRules& 
   state_.yellow.name = "Sim Yellow";
   state_.blue.name = "Sim Blue";
   state_.blue_on_positive_half = false;
+  state_.stage_time_left_us = std::llround(rules_.stage_duration * 1e6);
   command(world::Command::kStop, 0);
   phase_end_ = rules_.first_stop;
   placement_ = Eigen::Vector2d::Zero();
+  state_.next_command = next_command();
 }
 
 void MatchReferee::command(world::Command c, double t) {
@@ -50,29 +67,49 @@ void MatchReferee::stop(double t, double duration, Next next, std::optional<worl
 }
 
 void MatchReferee::call(double t, double duration, Next next, std::optional<world::TeamColor> team,
-                        std::optional<Eigen::Vector2d> placement, std::optional<world::TeamColor> scorer,
-                        Eigen::Vector2d where) {
-  pending_ = Pending{t + rules_.call_delay, duration, next, team, placement, scorer, where};
+                        std::optional<Eigen::Vector2d> placement,
+                        std::optional<world::GameEventInfo> event) {
+  if (event) event->created = Timestamp::from_seconds(t);
+  pending_ = Pending{t + rules_.call_delay, duration, next, team, placement, event};
+}
+
+std::optional<world::Command> MatchReferee::next_command() const {
+  using world::Command;
+  const bool blue = restart_team_ == world::TeamColor::kBlue;
+  if (phase_ == MatchPhase::kPrepareKickoff) return Command::kNormalStart;
+  if (phase_ != MatchPhase::kStop) return std::nullopt;
+  switch (next_) {
+    case Next::kKickoff:
+      return blue ? Command::kPrepareKickoffBlue : Command::kPrepareKickoffYellow;
+    case Next::kFreeKick: return blue ? Command::kDirectFreeBlue : Command::kDirectFreeYellow;
+    case Next::kForceStart: return Command::kForceStart;
+  }
+  return std::nullopt;
 }
 
 std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallState& ball,
                                                     std::optional<world::TeamColor> last_touch) {
   state_.new_events.clear();
+  state_.stage_time_left_us = std::llround((rules_.stage_duration - t) * 1e6);
+  const auto place = step(t, ball, last_touch);
+  state_.next_command = next_command();
+  return place;
+}
+
+std::optional<Eigen::Vector2d> MatchReferee::step(double t, const world::BallState& ball,
+                                                  std::optional<world::TeamColor> last_touch) {
   std::optional<Eigen::Vector2d> place;
   if (pending_) {
     if (t < pending_->at) return place;  // the call is made; the STOP is on its way
-    const Pending pc = *pending_;
+    Pending pc = *pending_;
     pending_.reset();
-    if (pc.scorer) {
-      (*pc.scorer == world::TeamColor::kBlue ? state_.blue.score : state_.yellow.score) += 1;
-      world::GameEventInfo ev;
-      ev.type = world::game_event::kGoal;
-      ev.by_team = world::wire_team(*pc.scorer);
-      ev.has_location = true;
-      ev.x = pc.where.x();
-      ev.y = pc.where.y();
-      ev.received = Timestamp::from_seconds(t);
-      state_.new_events.push_back(ev);
+    if (pc.event) {
+      if (world::is_goal(*pc.event)) {
+        (pc.event->by_team == world::wire_team(world::TeamColor::kBlue) ? state_.blue.score
+                                                                        : state_.yellow.score) += 1;
+      }
+      pc.event->received = Timestamp::from_seconds(t);
+      state_.new_events.push_back(*pc.event);
     }
     stop(t, pc.duration, pc.next, pc.team, pc.placement);
     return place;
@@ -81,12 +118,14 @@ std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallS
     place = std::exchange(placement_, std::nullopt);
     if (next_ == Next::kKickoff) {
       command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kPrepareKickoffBlue
-                                                        : world::Command::kPrepareKickoffYellow, t);
+                                                        : world::Command::kPrepareKickoffYellow,
+              t);
       phase_ = MatchPhase::kPrepareKickoff;
       phase_end_ = t + rules_.kickoff_prepare;
     } else if (next_ == Next::kFreeKick) {
       command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kDirectFreeBlue
-                                                        : world::Command::kDirectFreeYellow, t);
+                                                        : world::Command::kDirectFreeYellow,
+              t);
       phase_ = MatchPhase::kRunning;
     } else {
       command(world::Command::kForceStart, t);
@@ -109,29 +148,34 @@ std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallS
   if (std::abs(p.x()) > hx + r) {
     if (std::abs(p.y()) < field_.goal_width / 2) {
       // Blue attacks +x: a ball over the +x goal line is blue's goal.
-      const world::TeamColor scorer = p.x() > 0 ? world::TeamColor::kBlue : world::TeamColor::kYellow;
+      const world::TeamColor scorer =
+          p.x() > 0 ? world::TeamColor::kBlue : world::TeamColor::kYellow;
       calls_.push_back({t, RefereeCall::Kind::kGoal, scorer, p});
-      call(t, rules_.goal_stop, Next::kKickoff, world::opponent(scorer), Eigen::Vector2d::Zero(), scorer, p);
+      call(t, rules_.goal_stop, Next::kKickoff, world::opponent(scorer), Eigen::Vector2d::Zero(),
+           game_event(world::game_event::kGoal, scorer, p));
       return place;
     }
     calls_.push_back({t, RefereeCall::Kind::kOutGoalLine, last_touch, p});
     const double y = std::clamp(p.y(), -hy + rules_.placement_inset, hy - rules_.placement_inset);
     const double x = (p.x() > 0 ? 1 : -1) * (hx - rules_.placement_inset);
-    call(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y));
+    call(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y),
+         game_event(world::game_event::kBallLeftFieldGoalLine, last_touch, p));
     return place;
   }
   if (std::abs(p.y()) > hy + r) {
     calls_.push_back({t, RefereeCall::Kind::kOutTouchLine, last_touch, p});
     const double x = std::clamp(p.x(), -hx + rules_.placement_inset, hx - rules_.placement_inset);
     const double y = (p.y() > 0 ? 1 : -1) * (hy - rules_.placement_inset);
-    call(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y));
+    call(t, rules_.stop_time, Next::kFreeKick, other(last_touch), Eigen::Vector2d(x, y),
+         game_event(world::game_event::kBallLeftFieldTouchLine, last_touch, p));
     return place;
   }
   if (ball.vel.norm() < rules_.stall_speed) {
     if (!slow_since_) slow_since_ = t;
     if (t - *slow_since_ >= rules_.stall_time) {
       calls_.push_back({t, RefereeCall::Kind::kStall, last_touch, p});
-      call(t, rules_.stop_time, Next::kForceStart, std::nullopt, std::nullopt);
+      call(t, rules_.stop_time, Next::kForceStart, std::nullopt, std::nullopt,
+           game_event(world::game_event::kNoProgressInGame, std::nullopt, p));
     }
   } else {
     slow_since_.reset();

@@ -1,6 +1,8 @@
 // The referee of a simulated match: kick-offs, stops, free kicks after the ball leaves the
 // field, goals, and a forced restart when the ball stalls. Produces the RefereeState the
-// recorder writes and where the ball must be placed.
+// recorder writes (as a game controller fills it: stage time left, the next command, the
+// side blue defends, and the game event that caused each STOP) and where the ball must be
+// placed.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +19,9 @@ namespace skillscope::sim {
 
 struct MatchRules {
   // Defaults: config::MatchRulesConfig (proto/skillscope_sim.proto), their single source.
-  static const config::MatchRulesConfig& proto_defaults() { return config::MatchRulesConfig::default_instance(); }
+  static const config::MatchRulesConfig& proto_defaults() {
+    return config::MatchRulesConfig::default_instance();
+  }
   double first_stop = proto_defaults().first_stop();  // s of STOP at the start
   // s between PREPARE_KICKOFF and NORMAL_START
   double kickoff_prepare = proto_defaults().kickoff_prepare();
@@ -32,6 +36,8 @@ struct MatchRules {
   // s from the ball leaving the field to the STOP: referees (and auto-referees) see the
   // ball over the line first, so vision shows it before the command changes.
   double call_delay = proto_defaults().call_delay();
+  // s of the stage; stage_time_left counts down from it
+  double stage_duration = proto_defaults().stage_duration();
 };
 
 enum class MatchPhase { kStop, kPrepareKickoff, kRunning };
@@ -64,6 +70,9 @@ class MatchReferee {
  private:
   enum class Next { kKickoff, kFreeKick, kForceStart };
   void command(world::Command c, double t);
+  // update() without the fields it fills on every step.
+  std::optional<Eigen::Vector2d> step(double t, const world::BallState& ball,
+                                      std::optional<world::TeamColor> last_touch);
   void stop(double t, double duration, Next next, std::optional<world::TeamColor> team,
             std::optional<Eigen::Vector2d> placement);
 
@@ -84,13 +93,13 @@ class MatchReferee {
     Next next;
     std::optional<world::TeamColor> team;
     std::optional<Eigen::Vector2d> placement;
-    std::optional<world::TeamColor> scorer;
-    Eigen::Vector2d where;
+    std::optional<world::GameEventInfo> event;  // announced with the STOP
   };
   std::optional<Pending> pending_;
   void call(double t, double duration, Next next, std::optional<world::TeamColor> team,
-            std::optional<Eigen::Vector2d> placement, std::optional<world::TeamColor> scorer = std::nullopt,
-            Eigen::Vector2d where = Eigen::Vector2d::Zero());
+            std::optional<Eigen::Vector2d> placement, std::optional<world::GameEventInfo> event);
+  // The command that follows the current STOP or PREPARE_KICKOFF.
+  std::optional<world::Command> next_command() const;
 };
 
 }  // namespace skillscope::sim

@@ -3,6 +3,7 @@ skillscope_test_executable(sim_tests skillscope::sim
   ball_physics_test.cpp
   episode_test.cpp
   match_test.cpp
+  match_referee_stream_test.cpp
   match_truth_test.cpp
   tables_test.cpp
   recorder_test.cpp
