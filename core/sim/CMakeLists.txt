@@ -13,6 +13,7 @@ skillscope_library(sim
   match/maneuver_tracker.cpp
   match/match_truth.cpp
   match/team_controller.cpp
+  match/team_play.cpp
   motion_controller.cpp
   random.cpp
   sim_config_check.cpp

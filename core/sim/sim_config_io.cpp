@@ -162,6 +162,16 @@ MatchRules match_rules_from(const config::MatchRulesConfig& m) {
   return r;
 }
 
+TeamPlay team_play_from(const config::TeamPlayConfig& m) {
+  TeamPlay t;
+  t.press_rate = m.press_rate();
+  t.block_distance = m.block_distance();
+  t.marking = m.marking();
+  t.mark_distance = m.mark_distance();
+  t.holder_distance = m.holder_distance();
+  return t;
+}
+
 MatchParams match_params_from(const config::SimConfig& cfg) {
   MatchParams p;
   p.control_dt = cfg.match().control_dt();
@@ -171,6 +181,8 @@ MatchParams match_params_from(const config::SimConfig& cfg) {
   p.team.carrier_hysteresis = cfg.match().carrier_hysteresis();
   p.team.support_clearance = cfg.match().support_clearance();
   p.team.teammate = teammate_params_from(cfg.teammate());
+  p.yellow_play = team_play_from(cfg.match().yellow_play());
+  p.blue_play = team_play_from(cfg.match().blue_play());
   const auto& t = cfg.match().truth();
   p.truth.maneuvers.reach = t.reach();
   p.truth.maneuvers.slow = t.slow();

@@ -26,7 +26,9 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
   std::vector<TeamController> teams;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
-    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, p.team);
+    TeamParams tp = p.team;
+    tp.play = c == world::TeamColor::kYellow ? p.yellow_play : p.blue_play;
+    teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, tp);
   }
   // The seed moves every robot a little from its formation spot, so that matches differ.
   Random start_rng = Random::stream(p.seed, 0, 999);

@@ -29,6 +29,7 @@ struct MatchParams {
   MatchRules rules;
   SimParams sim;
   TeamParams team;             // carrier hand-over, supporters
+  TeamPlay yellow_play, blue_play;  // each team's pressing and marking
   TruthParams truth;           // the ground truth's executed skills and outcome windows
   world::FieldGeometry field = world::FieldGeometry::division_b();
   RecorderParams recorder;     // gzip is chosen from the log name (".gz")

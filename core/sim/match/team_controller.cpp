@@ -33,7 +33,7 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
                                const skills::SkillsConfig& skills, const world::FieldGeometry& field,
                                std::uint64_t seed, const TeamParams& params)
     : team_(team), robots_(robots), side_(team == world::TeamColor::kBlue ? 1 : -1), sim_(sim), skills_(skills),
-      field_(field), params_(params) {
+      field_(field), params_(params), press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), 100)) {
   const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
   for (int i = 0; i < robots; ++i) {
     const auto id = static_cast<std::uint32_t>(i);
@@ -86,6 +86,28 @@ RobotCommand TeamController::keeper(const world::RobotState& r, const Eigen::Vec
   return c;
 }
 
+bool TeamController::defend(const world::WorldFrame& f, const world::RobotState& r,
+                            const world::RobotState* carrier,
+                            const std::vector<std::pair<std::uint32_t, Eigen::Vector2d>>& marks,
+                            RobotCommand& c) const {
+  const Eigen::Vector2d ball = f.ball->pos;
+  if (carrier && r.id == carrier->id) {
+    if (pressing_) return false;  // the SDA drives at the ball
+    c.target_pos = block_spot(ball, field_.goal_center(-side_), params_.play);
+    c.target_heading = heading_to(r.pos, ball);
+    c.label = "block";
+    return true;
+  }
+  for (const auto& [id, spot] : marks) {
+    if (id != r.id) continue;
+    c.target_pos = spot;
+    c.target_heading = heading_to(r.pos, ball);
+    c.label = "mark";
+    return true;
+  }
+  return false;
+}
+
 std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const world::WorldFrame& f,
                                                                         const MatchReferee& referee, double t) {
   std::vector<std::pair<RobotId, RobotCommand>> out;
@@ -110,6 +132,19 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
     }
   }
   last_carrier_ = carrier ? std::optional<std::uint32_t>(carrier->id) : std::nullopt;
+  // The opponents hold the ball: a new spell draws whether we press it.
+  const auto holder = phase == MatchPhase::kRunning ? opponent_holder(f, team_, params_.play) : std::nullopt;
+  const std::optional<std::uint32_t> spell = holder ? std::optional<std::uint32_t>((*holder)->id) : std::nullopt;
+  if (spell && spell != opponent_spell_) pressing_ = press_rng_.uniform(0.0, 1.0) < params_.play.press_rate;
+  opponent_spell_ = spell;
+  std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> marks;
+  if (holder && params_.play.marking) {
+    std::vector<std::uint32_t> markers;
+    for (const auto* r : mine) {
+      if (r->id != kKeeper && !(carrier && r->id == carrier->id)) markers.push_back(r->id);
+    }
+    marks = marking_spots(f, team_, markers, (*holder)->id, params_.play);
+  }
   for (const auto* r : mine) {
     const RobotId ref{team_, r->id};
     RobotCommand c;
@@ -121,6 +156,8 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
       } else {
         c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id), ball, 0.75);
       }
+    } else if (holder && defend(f, *r, carrier, marks, c)) {
+      // pressing, blocking or marking (set by defend)
     } else if (carrier && r->id == carrier->id) {
       ActorContext ctx{f, *r, field_.goal_center(side_), t, rngs_.at(r->id)};
       c = carriers_.at(r->id)->act(ctx);

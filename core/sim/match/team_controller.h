@@ -1,6 +1,8 @@
 // One team of a simulated match: its robot closest to the ball runs the SDA toward the
 // planner's target; the keeper guards the goal; the others get open in zones of the field
-// and receive passes; at stops and kick-offs everyone takes a legal position.
+// and receive passes; at stops and kick-offs everyone takes a legal position. While the
+// opponents hold the ball, the robot closest to it presses in a share of their spells of
+// possession and blocks otherwise, and the supporters mark (team_play.h).
 #pragma once
 
 #include <map>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "core/sim/match/match_referee.h"
+#include "core/sim/match/team_play.h"
 #include "core/sim/random.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_world.h"
@@ -25,6 +28,7 @@ struct TeamParams {
   double carrier_hysteresis = proto_defaults().carrier_hysteresis();
   double support_clearance = proto_defaults().support_clearance();  // m a supporter keeps from the ball
   TeammateParams teammate;  // the supporters' (each gets its zone as the area)
+  TeamPlay play;            // pressing and marking while the opponents hold the ball
 };
 
 class TeamController {
@@ -55,6 +59,13 @@ class TeamController {
   std::map<std::uint32_t, Random> rngs_;
   std::optional<std::uint32_t> last_carrier_;
   TeamParams params_;
+  // The opponents' current spell of possession: its holder and whether we press it.
+  std::optional<std::uint32_t> opponent_spell_;
+  bool pressing_ = true;
+  Random press_rng_;
+  // The commands while the opponents hold the ball; false: play as usual.
+  bool defend(const world::WorldFrame& f, const world::RobotState& r, const world::RobotState* carrier,
+              const std::vector<std::pair<std::uint32_t, Eigen::Vector2d>>& marks, RobotCommand& c) const;
 };
 
 }  // namespace skillscope::sim

@@ -4,6 +4,7 @@ skillscope_test_executable(sim_tests skillscope::sim
   episode_test.cpp
   match_test.cpp
   match_referee_stream_test.cpp
+  team_play_test.cpp
   match_truth_test.cpp
   tables_test.cpp
   recorder_test.cpp
