@@ -71,7 +71,8 @@ class ReplaySession {
   // The ball seen in frame i (the ball trail).
   std::optional<Eigen::Vector2d> ball_position(std::size_t i) const;
 
-  // The SDA decision of the frame's ball carrier, equal to `skillscope decisions`' row.
+  // The frame's first SDA decision (yellow's carrier before blue's), equal to that row of
+  // `skillscope decisions`; decision_count() counts every row.
   std::optional<skills::DecisionRow> decision(std::uint64_t frame_index) const;
   std::size_t decision_count() const;
 

@@ -241,9 +241,9 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   add(all, samples);
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
-  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.80. Today, on
-  // seeds 11-20 and the sample logs together: F1 0.984, outcome 0.946, observed 0.766
-  // (under its goal, not asserted). The floors sit under those figures, with room for
+  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85. Today, on seeds
+  // 11-20 and the sample logs together (with the simulator's team play): F1 0.965,
+  // outcome 0.936, observed 0.769 (under its goal, not asserted). The floors sit under those figures, with room for
   // other CPUs, whose libm may round differently and so play a different match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);

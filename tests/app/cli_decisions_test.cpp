@@ -74,11 +74,14 @@ TEST(CliDecisions, CsvHasAHeaderAndOneRowPerCarrierFrame) {
   std::istringstream in(r.out);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line.rfind("frame,t,team,robot,target", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("frame,t,team,robot,claim,target", 0), 0u) << line;
   int rows = 0;
   while (std::getline(in, line)) {
-    ++rows;
-    EXPECT_NE(line.find(",yellow,0,"), std::string::npos) << line;
+    // Yellow 0 dribbles the ball; blue 1 gets a row only while it is near enough to go for it.
+    const bool yellow = line.find(",yellow,0,holds,") != std::string::npos;
+    const bool blue = line.find(",blue,1,approaches,") != std::string::npos;
+    EXPECT_TRUE(yellow || blue) << line;
+    if (yellow) ++rows;
   }
   EXPECT_GT(rows, 100);
   EXPECT_NE(r.err.find("decisions"), std::string::npos);
@@ -107,7 +110,12 @@ TEST(CliDecisions, TeamAndWindowNarrowTheRows) {
   const auto log = dribble_log(dir);
   auto blue = run_command(bin() + " decisions --csv --team blue " + shell_quote(log));
   ASSERT_EQ(blue.exit_code, 0) << blue.err;
-  EXPECT_EQ(std::count(blue.out.begin(), blue.out.end(), '\n'), 1);  // header only
+  {
+    std::istringstream in(blue.out);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) EXPECT_NE(line.find(",blue,1,approaches,"), std::string::npos) << line;
+  }
   auto all = run_command(bin() + " decisions --json " + shell_quote(log));
   auto part = run_command(bin() + " decisions --json --from 1 --to 2 " + shell_quote(log));
   ASSERT_EQ(part.exit_code, 0) << part.err;

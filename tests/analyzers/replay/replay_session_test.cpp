@@ -99,7 +99,11 @@ TEST(ReplaySession, DecisionsEqualARunOfTheDecisionsEngine) {
   auto s = open_and_run(sample_log(), o);
   ASSERT_TRUE(s);
   ASSERT_EQ(s->decision_count(), expected.size());
+  std::optional<std::uint64_t> previous;
   for (const auto& e : expected) {
+    // decision() gives a frame's first row (both teams may have a carrier).
+    if (previous == e.frame_index) continue;
+    previous = e.frame_index;
     const auto got = s->decision(e.frame_index);
     ASSERT_TRUE(got) << "frame " << e.frame_index;
     EXPECT_EQ(got->time, e.time);
