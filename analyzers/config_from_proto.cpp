@@ -79,6 +79,8 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.kick_match_slack = o.kick_match_slack();
   a.observed.await_kick = o.await_kick();
   a.observed.await_pass = o.await_pass();
+  a.observed.approach_distance = o.approach_distance();
+  a.observed.approach_speed = o.approach_speed();
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
   a.compare_span_merge_gap = c.compare().span_merge_gap_s();

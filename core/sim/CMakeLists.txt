@@ -13,10 +13,12 @@ skillscope_library(sim
   match/maneuver_tracker.cpp
   match/match_truth.cpp
   match/team_controller.cpp
+  match/team_play.cpp
   motion_controller.cpp
   random.cpp
   sim_config_check.cpp
   sim_config_io.cpp
+  referee_message.cpp
   sim_recorder.cpp
   sim_world.cpp
   skill_actor.cpp

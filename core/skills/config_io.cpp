@@ -98,6 +98,8 @@ Status validate_config(const config::Config& cfg, const std::string& source) {
   c.check("skills.pass.receive_speed", p.receive_speed(), 0, p.max_kick_speed());
   c.require(p.ball_acc_slide() < 0, "skills.pass.ball_acc_slide must be negative (a deceleration)");
   c.require(p.ball_acc_roll() < 0, "skills.pass.ball_acc_roll must be negative (a deceleration)");
+  c.require(s.carrier().reach() >= s.carrier().max_distance(),
+            "skills.carrier.reach must be at least skills.carrier.max_distance");
   return c.status();
 }
 
