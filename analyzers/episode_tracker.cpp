@@ -6,10 +6,10 @@
 #include "core/common/angles.h"
 
 namespace skillscope::analyzers {
-namespace {
-}  // namespace
+namespace {}  // namespace
 
-bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball, const ObservedSkillConfig& c) {
+bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball,
+                      const ObservedSkillConfig& c) {
   const Eigen::Vector2d rel = ball - r.pos;
   if (rel.norm() > c.contact_distance) return false;
   return std::abs(wrap_angle(std::atan2(rel.y(), rel.x()) - r.heading)) <= c.contact_angle;
@@ -29,7 +29,8 @@ ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const Observe
 bool EpisodeTracker::pressed(const world::WorldFrame& f, const world::RobotState& holder) const {
   for (const auto& r : f.robots) {
     if (r.team == holder.team) continue;
-    if ((r.pos - holder.pos).norm() <= cfg_.press_radius || (r.pos - f.ball->pos).norm() <= cfg_.press_radius)
+    if ((r.pos - holder.pos).norm() <= cfg_.press_radius ||
+        (r.pos - f.ball->pos).norm() <= cfg_.press_radius)
       return true;
   }
   return false;
@@ -50,7 +51,8 @@ void EpisodeTracker::track_contacts(const world::WorldFrame& f) {
   }
 }
 
-void EpisodeTracker::open_episode(const world::WorldFrame& f, const RobotId& holder, bool set_piece) {
+void EpisodeTracker::open_episode(const world::WorldFrame& f, const RobotId& holder,
+                                  bool set_piece) {
   Open o;
   o.ep.robot = holder;
   o.ep.start = f.time;
@@ -99,8 +101,10 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
       }
       ++o.frames;
       if (contact) ++o.contact_frames;
-      o.ep.heading_change = std::max(o.ep.heading_change, std::abs(wrap_angle(rs.heading - o.heading_start)));
-      const double orbit = std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
+      o.ep.heading_change =
+          std::max(o.ep.heading_change, std::abs(wrap_angle(rs.heading - o.heading_start)));
+      const double orbit =
+          std::atan2(-rel.y(), -rel.x());  // where the robot stands around the ball
       if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap_angle(orbit - o.last_orbit));
       o.last_orbit = orbit;
       o.orbit_started = true;
@@ -109,7 +113,8 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
   o.ep.end = f.time;
 }
 
-void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotId>& holder, bool set_piece) {
+void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotId>& holder,
+                            bool set_piece) {
   now_ = f.time;
   track_contacts(f);
   // Another robot ends the episode at once; nobody, only after a gap (the ball hopping
@@ -125,7 +130,8 @@ void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<Robo
   // A kick shorter than a pass (a touch) never gets an outcome: stop waiting at some point.
   for (auto& c : closed_) {
     const double waited = (f.time - c.closed_at).to_seconds();
-    if (waited > (c.ep.end_reason == EpisodeEnd::kKicked ? cfg_.await_pass : cfg_.await_kick)) c.awaiting_pass = false;
+    if (waited > (c.ep.end_reason == EpisodeEnd::kKicked ? cfg_.await_pass : cfg_.await_kick))
+      c.awaiting_pass = false;
   }
 }
 
@@ -134,7 +140,8 @@ void EpisodeTracker::close(Timestamp now) {
   if (!o.controlled) o.ep.control_start = o.ep.end;
   o.ep.contact_fraction = o.frames > 0 ? static_cast<double>(o.contact_frames) / o.frames : 0;
   o.ep.ball_displacement = o.own_move.norm();
-  o.ep.contested_share = o.in_hand_frames > 0 ? static_cast<double>(o.pressed_frames) / o.in_hand_frames : 0;
+  o.ep.contested_share =
+      o.in_hand_frames > 0 ? static_cast<double>(o.pressed_frames) / o.in_hand_frames : 0;
   o.ep.end_reason = EpisodeEnd::kLost;
   o.ep.observed = classify(o.ep, cfg_);
   closed_.push_back({o.ep, std::move(o.start_frame), now, true});
@@ -162,7 +169,8 @@ void EpisodeTracker::on_kick(const KickEvent& k) {
 void EpisodeTracker::on_pass(const PassEvent& p) {
   for (auto& c : closed_) {
     if (c.ep.end_reason == EpisodeEnd::kKicked && !c.ep.pass && c.ep.robot == p.kick.kicker &&
-        p.kick.time <= c.ep.end + Duration::seconds(cfg_.kick_match_slack) && p.kick.time >= c.ep.start - Duration::seconds(cfg_.kick_match_slack)) {
+        p.kick.time <= c.ep.end + Duration::seconds(cfg_.kick_match_slack) &&
+        p.kick.time >= c.ep.start - Duration::seconds(cfg_.kick_match_slack)) {
       c.ep.pass = p;
       c.awaiting_pass = false;
       return;

@@ -20,7 +20,8 @@ using EpisodeEvaluator = std::function<void(const world::WorldFrame&, Possession
 
 // The ball sits on r's dribbler: centre within contact_distance and within contact_angle
 // of the heading.
-bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball, const ObservedSkillConfig& c);
+bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball,
+                      const ObservedSkillConfig& c);
 
 class EpisodeTracker {
  public:

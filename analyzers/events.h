@@ -19,13 +19,13 @@ using RobotRef = RobotId;
 
 struct KickEvent {
   RobotId kicker;
-  Timestamp time;             // contact frame (back-tracked)
+  Timestamp time;  // contact frame (back-tracked)
   double t_capture = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // ball at the kick
-  double speed = 0;           // m/s, fastest window sample
-  double direction = 0;       // rad, of the ball's travel
-  bool chip = false;          // ball seen above ground in the window
-  bool set_piece = false;     // play was not running (kick-off, free kick...)
+  double speed = 0;                                    // m/s, fastest window sample
+  double direction = 0;                                // rad, of the ball's travel
+  bool chip = false;                                   // ball seen above ground in the window
+  bool set_piece = false;  // play was not running (kick-off, free kick...)
 };
 
 using world::PassOutcome;  // core/world/pass_outcome.h, shared with the simulator's truth
@@ -33,19 +33,19 @@ using world::to_string;
 
 struct PassEvent {
   KickEvent kick;
-  bool shot = false;                  // aimed at the opponent goal mouth
+  bool shot = false;  // aimed at the opponent goal mouth
   PassOutcome outcome = PassOutcome::kOther;
-  std::optional<RobotId> receiver;   // who got the ball (teammate or opponent)
+  std::optional<RobotId> receiver;  // who got the ball (teammate or opponent)
   Timestamp end_time;
   Eigen::Vector2d end_position = Eigen::Vector2d::Zero();
-  double length = 0;                  // m, kick point to where it ended
-  bool goal_confirmed = false;        // a referee goal event (or score) agreed, own goals too
+  double length = 0;            // m, kick point to where it ended
+  bool goal_confirmed = false;  // a referee goal event (or score) agreed, own goals too
 };
 
 struct PossessionChange {
   Timestamp time;
   std::optional<world::TeamColor> from, to;  // nullopt: nobody
-  std::optional<RobotId> robot;             // the new holder
+  std::optional<RobotId> robot;              // the new holder
 };
 
 struct StealEvent {
@@ -78,7 +78,7 @@ struct PossessionEpisode {
   // Share of the controlled frames with an opponent pressing the holder or the ball
   // (within press_radius): a contested ball. Not stored.
   double contested_share = 0;
-  std::optional<PassEvent> pass; // the kick that ended it, once resolved
+  std::optional<PassEvent> pass;  // the kick that ended it, once resolved
   bool set_piece = false;
   // Filled by the skills replay when available, on the episode's first frame: the threat
   // P (eq. (2)) and the SDA's choice for the hindsight target (the episode's own kick) and

@@ -20,8 +20,8 @@ class FieldSides {
   }
 
  private:
-  std::optional<bool> blue_positive_;            // from the referee
-  std::array<double, 2> keeper_x_sum_{0, 0};     // keeper positions seen, per team
+  std::optional<bool> blue_positive_;         // from the referee
+  std::array<double, 2> keeper_x_sum_{0, 0};  // keeper positions seen, per team
   std::array<int, 2> keeper_samples_{0, 0};
 };
 

@@ -37,7 +37,8 @@ void KickDetector::update(const world::WorldFrame& f) {
     last_kick_.reset();
   }
   buf_.push_back(s);
-  while (buf_.size() > 1 && buf_.back().time - buf_.front().time > Duration::seconds(cfg_.speed_window)) {
+  while (buf_.size() > 1 &&
+         buf_.back().time - buf_.front().time > Duration::seconds(cfg_.speed_window)) {
     evaluate_front();
     pop_front();
   }

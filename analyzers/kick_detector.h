@@ -32,7 +32,7 @@ class KickDetector {
     bool has_ball = false;
     Eigen::Vector2d ball = Eigen::Vector2d::Zero();
     double ball_z = 0;
-    double ball_speed = 0;  // fused
+    double ball_speed = 0;          // fused
     std::optional<RobotRef> robot;  // closest to the ball
     Eigen::Vector2d robot_pos = Eigen::Vector2d::Zero();
     double robot_heading = 0;

@@ -20,7 +20,8 @@ struct FrameAnalyzer::State {
   std::string yellow_team, blue_team;
 };
 
-FrameAnalyzer::FrameAnalyzer(const LogAnalysisOptions& options) : s_(std::make_unique<State>(options)) {}
+FrameAnalyzer::FrameAnalyzer(const LogAnalysisOptions& options)
+    : s_(std::make_unique<State>(options)) {}
 FrameAnalyzer::~FrameAnalyzer() = default;
 FrameAnalyzer::FrameAnalyzer(FrameAnalyzer&&) noexcept = default;
 FrameAnalyzer& FrameAnalyzer::operator=(FrameAnalyzer&&) noexcept = default;

@@ -15,7 +15,8 @@ std::uint32_t score_of(const world::RefereeState& r, world::TeamColor t) {
 
 // Does the kick line from p along `dir` cross the goal line at x = side * L/2 inside the
 // mouth (widened by margin)?
-bool aims_at_goal(const Eigen::Vector2d& p, double dir, int side, const world::FieldGeometry& f, double margin) {
+bool aims_at_goal(const Eigen::Vector2d& p, double dir, int side, const world::FieldGeometry& f,
+                  double margin) {
   const Eigen::Vector2d d(std::cos(dir), std::sin(dir));
   const double gx = side * f.length / 2;
   if (d.x() * side <= 1e-6) return false;  // not heading toward that goal line
@@ -46,25 +47,29 @@ static bool teammate_on_lane(const KickEvent& k, const world::WorldFrame& f, dou
   return false;
 }
 
-void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame, const FieldSides& sides) {
+void PassTracker::start(const KickEvent& kick, const world::WorldFrame& frame,
+                        const FieldSides& sides) {
   const world::FieldGeometry& field = frame.field;
   if (active_) {
     // Another robot kicked the ball in flight: it received the pass (a one-touch pass can
     // turn the ball before its velocity shows a reception near the robot).
     const RobotId prev = active_->pass.kick.kicker;
-    const std::optional<RobotId> receiver = kick.kicker == prev ? std::nullopt : std::optional<RobotId>(kick.kicker);
+    const std::optional<RobotId> receiver =
+        kick.kicker == prev ? std::nullopt : std::optional<RobotId>(kick.kicker);
     finish(reception_outcome(kick.kicker, prev), receiver, kick.time, kick.position);
   }
   Active a;
   a.pass.kick = kick;
   a.attacked_side = sides.attacked_side(kick.kicker.team);
   if (a.attacked_side) {
-    a.pass.shot = aims_at_goal(kick.position, kick.direction, *a.attacked_side, field, cfg_.shot_margin);
+    a.pass.shot =
+        aims_at_goal(kick.position, kick.direction, *a.attacked_side, field, cfg_.shot_margin);
   } else {  // sides unknown: a kick at either goal mouth counts as a shot
     a.pass.shot = aims_at_goal(kick.position, kick.direction, 1, field, cfg_.shot_margin) ||
                   aims_at_goal(kick.position, kick.direction, -1, field, cfg_.shot_margin);
   }
-  if (a.pass.shot && teammate_on_lane(kick, frame, cfg_.lane_width, cfg_.lane_min_ahead)) a.pass.shot = false;
+  if (a.pass.shot && teammate_on_lane(kick, frame, cfg_.lane_width, cfg_.lane_min_ahead))
+    a.pass.shot = false;
   a.last_time = kick.time;
   a.last_ball = kick.position;
   active_ = a;
@@ -87,18 +92,21 @@ void PassTracker::finish(PassOutcome outcome, std::optional<RobotId> receiver, T
 }
 
 void PassTracker::emit(PassEvent p) {
-  const bool left_field = p.outcome == PassOutcome::kOutGoalLine || p.outcome == PassOutcome::kOutTouchLine ||
-                          p.outcome == PassOutcome::kGoal || p.outcome == PassOutcome::kShotMissed ||
-                          p.outcome == PassOutcome::kOwnGoal;
+  const bool left_field =
+      p.outcome == PassOutcome::kOutGoalLine || p.outcome == PassOutcome::kOutTouchLine ||
+      p.outcome == PassOutcome::kGoal || p.outcome == PassOutcome::kShotMissed ||
+      p.outcome == PassOutcome::kOwnGoal;
   if (p.length < cfg_.min_length && !left_field) return;  // a touch, not a pass
   done_.push_back(std::move(p));
 }
 
 void PassTracker::confirm_pending_goal(const world::WorldFrame& f) {
   const auto kicker_team = pending_goal_->kick.kicker.team;
-  const auto team = pending_goal_->outcome == PassOutcome::kOwnGoal ? world::opponent(kicker_team) : kicker_team;
+  const auto team =
+      pending_goal_->outcome == PassOutcome::kOwnGoal ? world::opponent(kicker_team) : kicker_team;
   bool confirmed = score_before_ && score_of(f.referee, team) > *score_before_;
-  for (const auto& e : f.referee.new_events) confirmed = confirmed || (world::is_goal(e) && world::event_team(e) == team);
+  for (const auto& e : f.referee.new_events)
+    confirmed = confirmed || (world::is_goal(e) && world::event_team(e) == team);
   const bool expired = f.time - pending_goal_->end_time > Duration::seconds(cfg_.goal_event_window);
   if (confirmed || expired) {
     pending_goal_->goal_confirmed = confirmed;
@@ -125,9 +133,11 @@ const world::RobotState* PassTracker::nearest_receiver(const world::WorldFrame& 
 Eigen::Vector2d PassTracker::trail_velocity(Active& a, const world::WorldFrame& f) const {
   const Eigen::Vector2d ball = f.ball->pos;
   a.trail.emplace_back(f.time, ball);
-  while (a.trail.size() > 2 && f.time - a.trail[1].first >= Duration::seconds(cfg_.velocity_window)) a.trail.pop_front();
+  while (a.trail.size() > 2 && f.time - a.trail[1].first >= Duration::seconds(cfg_.velocity_window))
+    a.trail.pop_front();
   Eigen::Vector2d vel = f.ball->vel;
-  if (const double span = (f.time - a.trail.front().first).to_seconds(); span >= cfg_.velocity_min_span) {
+  if (const double span = (f.time - a.trail.front().first).to_seconds();
+      span >= cfg_.velocity_min_span) {
     vel = (ball - a.trail.front().second) / span;
   }
   return vel;
@@ -165,11 +175,13 @@ bool PassTracker::try_out_of_field(const world::WorldFrame& f, const Active& a) 
       finish(own ? PassOutcome::kOwnGoal : PassOutcome::kGoal, std::nullopt, f.time, ball);
       return true;
     }
-    finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutGoalLine, std::nullopt, f.time, ball);
+    finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutGoalLine, std::nullopt, f.time,
+           ball);
     return true;
   }
   if (std::abs(ball.y()) > f.field.width / 2 + r) {
-    finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutTouchLine, std::nullopt, f.time, ball);
+    finish(a.pass.shot ? PassOutcome::kShotMissed : PassOutcome::kOutTouchLine, std::nullopt,
+           f.time, ball);
     return true;
   }
   return false;
@@ -203,7 +215,8 @@ void PassTracker::update(const world::WorldFrame& f) {
   const Eigen::Vector2d vel = trail_velocity(a, f);
   // Nobody receives a ball that has not left the kicker yet (an opponent pressing the
   // kicker is beside the still ball at the contact frame).
-  if (!a.launched && (ball - a.pass.kick.position).norm() >= cfg_.launch_distance) a.launched = true;
+  if (!a.launched && (ball - a.pass.kick.position).norm() >= cfg_.launch_distance)
+    a.launched = true;
   if (!a.launched) best = nullptr;
   if (best && (!a.candidate || !(a.candidate->robot == best->robot_id()))) {
     a.candidate = Active::Candidate{best->robot_id(), a.last_vel};

@@ -53,12 +53,14 @@ class PassTracker {
   };
   // The steps of update(); a try_ step returns true when it finished the pass.
   void confirm_pending_goal(const world::WorldFrame& f);
-  const world::RobotState* nearest_receiver(const world::WorldFrame& f, const Active& a, double since) const;
+  const world::RobotState* nearest_receiver(const world::WorldFrame& f, const Active& a,
+                                            double since) const;
   Eigen::Vector2d trail_velocity(Active& a, const world::WorldFrame& f) const;
   bool try_reception(const world::WorldFrame& f, Active& a, const Eigen::Vector2d& vel);
   bool try_out_of_field(const world::WorldFrame& f, const Active& a);
   bool try_stopped(const world::WorldFrame& f, Active& a);
-  void finish(PassOutcome outcome, std::optional<RobotId> receiver, Timestamp t, const Eigen::Vector2d& where);
+  void finish(PassOutcome outcome, std::optional<RobotId> receiver, Timestamp t,
+              const Eigen::Vector2d& where);
   void emit(PassEvent p);
 
   PassConfig cfg_;

@@ -35,7 +35,8 @@ void PossessionTracker::update_steal(world::TeamColor c, Timestamp now) {
     // a steal; catching the other team's pass in flight is an interception.
     if (team_ && *team_ != c && side(*team_).near) s.steal_victim = team_;
   }
-  if (!s.steal_reported && s.steal_victim && now - *s.steal_since >= Duration::seconds(cfg_.steal_time)) {
+  if (!s.steal_reported && s.steal_victim &&
+      now - *s.steal_since >= Duration::seconds(cfg_.steal_time)) {
     steals_.push_back({*s.steal_since, *s.closest.robot, *s.steal_victim});
     s.steal_reported = true;
   }

@@ -19,10 +19,10 @@ namespace {
 using namespace skillscope;
 
 struct Args {
-  std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all", panel, query;
+  std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all",
+                               panel, query;
   std::optional<double> at;
 };
-
 
 int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
   auto session = replay::ReplaySession::open(a.log, options.replay);
@@ -41,8 +41,8 @@ int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
     return app::kExitFailed;
   }
   QString error;
-  if (!ui::save_frame(QString::fromStdString(a.screenshot), view, options.replay.skills, options.overlays, size,
-                      &error)) {
+  if (!ui::save_frame(QString::fromStdString(a.screenshot), view, options.replay.skills,
+                      options.overlays, size, &error)) {
     std::cerr << "skillscope-gui: " << error.toStdString() << "\n";
     return app::kExitFailed;
   }
@@ -54,14 +54,15 @@ int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
 int window_screenshot(const Args& a, ui::GuiOptions options, QSize size) {
   options.dialogs = false;
   ui::MainWindow window(options);
-  ui::WindowShot shot{QString::fromStdString(a.log), QString::fromStdString(a.panel), QString::fromStdString(a.query),
-                      a.at.value_or(0), size};
+  ui::WindowShot shot{QString::fromStdString(a.log), QString::fromStdString(a.panel),
+                      QString::fromStdString(a.query), a.at.value_or(0), size};
   QString error;
   if (!ui::save_window_shot(window, shot, QString::fromStdString(a.screenshot), &error)) {
     std::cerr << "skillscope-gui: " << error.toStdString() << "\n";
     return app::kExitFailed;
   }
-  std::cerr << "skillscope-gui: wrote " << a.screenshot << " (the window, " << a.panel << " in front)\n";
+  std::cerr << "skillscope-gui: wrote " << a.screenshot << " (the window, " << a.panel
+            << " in front)\n";
   return app::kExitOk;
 }
 
@@ -72,13 +73,18 @@ int main(int argc, char** argv) {
   Args a;
   cli.add_option("LOG", a.log, "Log file (plain or gzip)");
   cli.add_option("--config", a.config, "Config file (.pbtxt) for the SDA, skills and analyzers");
-  cli.add_option("--db", a.db, "Analysis database (skillscope analyze --db): read this log's events from it");
+  cli.add_option("--db", a.db,
+                 "Analysis database (skillscope analyze --db): read this log's events from it");
   cli.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
-  cli.add_option("--at", a.at, "Start at this time, s after the log's first record")->check(app::non_negative_finite());
-  auto* shot = cli.add_option("--screenshot", a.screenshot, "Render the frame at --at to this PNG or SVG and exit");
+  cli.add_option("--at", a.at, "Start at this time, s after the log's first record")
+      ->check(app::non_negative_finite());
+  auto* shot = cli.add_option("--screenshot", a.screenshot,
+                              "Render the frame at --at to this PNG or SVG and exit");
   cli.add_option("--size", a.size, "Screenshot size, WxH")->needs(shot);
-  cli.add_option("--overlays", a.overlays, "Overlays to draw: all, none or a list such as skill,threat,path");
-  auto* panel = cli.add_option("--panel", a.panel, "With --screenshot: the whole window with this panel in front")
+  cli.add_option("--overlays", a.overlays,
+                 "Overlays to draw: all, none or a list such as skill,threat,path");
+  auto* panel = cli.add_option("--panel", a.panel,
+                               "With --screenshot: the whole window with this panel in front")
                     ->check(CLI::IsMember({"window", "events", "table1", "plots", "bookmarks"}))
                     ->needs(shot);
   cli.add_option("--query", a.query, "With --panel: the events panel's query")->needs(panel);
@@ -100,7 +106,8 @@ int main(int argc, char** argv) {
   }
   options.overlays = *overlays;
   int w = 0, h = 0;
-  if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 16384 || h > 16384) {
+  if (std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2 || w < 64 || h < 64 || w > 16384 ||
+      h > 16384) {
     std::cerr << "skillscope-gui: --size wants WxH between 64 and 16384, got '" << a.size << "'\n";
     return app::kExitUsage;
   }

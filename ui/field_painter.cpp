@@ -23,12 +23,14 @@ QPainterPath robot_outline(double radius, double front) {
   return path;
 }
 
-void goal(QPainter& p, const world::FieldGeometry& f, const FieldTransform& t, int side, const QColor& c) {
+void goal(QPainter& p, const world::FieldGeometry& f, const FieldTransform& t, int side,
+          const QColor& c) {
   const double x = side * f.length / 2;
   const double d = side * f.goal_depth;
   const double hw = f.goal_width / 2;
   QPolygonF poly;
-  poly << t.to_screen({x, hw}) << t.to_screen({x + d, hw}) << t.to_screen({x + d, -hw}) << t.to_screen({x, -hw});
+  poly << t.to_screen({x, hw}) << t.to_screen({x + d, hw}) << t.to_screen({x + d, -hw})
+       << t.to_screen({x, -hw});
   p.setPen(QPen(c, std::max(2.0, 0.02 * t.scale())));
   p.setBrush(Qt::NoBrush);
   p.drawPolyline(poly);
@@ -40,7 +42,8 @@ void defense_area(QPainter& p, const world::FieldGeometry& f, const FieldTransfo
     const double d = side * f.penalty_area_depth;
     const double hw = f.penalty_area_width / 2;
     QPolygonF poly;
-    poly << t.to_screen({x, hw}) << t.to_screen({x - d, hw}) << t.to_screen({x - d, -hw}) << t.to_screen({x, -hw});
+    poly << t.to_screen({x, hw}) << t.to_screen({x - d, hw}) << t.to_screen({x - d, -hw})
+         << t.to_screen({x, -hw});
     p.drawPolyline(poly);
     return;
   }
@@ -63,16 +66,18 @@ void defense_area(QPainter& p, const world::FieldGeometry& f, const FieldTransfo
 
 }  // namespace
 
-void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& f, const world::RefereeState& referee,
-                 const FieldTransform& t) {
+void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& f,
+                 const world::RefereeState& referee, const FieldTransform& t) {
   p.fillRect(area, kPanelDark);
   const double b = f.boundary_width;
-  const QRectF carpet(t.to_screen({-f.length / 2 - b, f.width / 2 + b}), t.to_screen({f.length / 2 + b, -f.width / 2 - b}));
+  const QRectF carpet(t.to_screen({-f.length / 2 - b, f.width / 2 + b}),
+                      t.to_screen({f.length / 2 + b, -f.width / 2 - b}));
   p.fillRect(carpet, kFieldGreen);
   const double lw = std::max(1.0, f.line_thickness * t.scale());
   p.setPen(QPen(kLineWhite, lw));
   p.setBrush(Qt::NoBrush);
-  p.drawRect(QRectF(t.to_screen({-f.length / 2, f.width / 2}), t.to_screen({f.length / 2, -f.width / 2})));
+  p.drawRect(
+      QRectF(t.to_screen({-f.length / 2, f.width / 2}), t.to_screen({f.length / 2, -f.width / 2})));
   p.drawLine(t.to_screen({0, f.width / 2}), t.to_screen({0, -f.width / 2}));
   const double r = f.center_circle_radius * t.scale();
   p.drawEllipse(t.to_screen({0, 0}), r, r);
@@ -81,8 +86,10 @@ void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& f,
   // Each goal in the colour of the team defending it, once the referee says which side.
   QColor pos_goal = kLineWhite, neg_goal = kLineWhite;
   if (referee.blue_on_positive_half) {
-    pos_goal = team_color(*referee.blue_on_positive_half ? world::TeamColor::kBlue : world::TeamColor::kYellow);
-    neg_goal = team_color(*referee.blue_on_positive_half ? world::TeamColor::kYellow : world::TeamColor::kBlue);
+    pos_goal = team_color(*referee.blue_on_positive_half ? world::TeamColor::kBlue
+                                                         : world::TeamColor::kYellow);
+    neg_goal = team_color(*referee.blue_on_positive_half ? world::TeamColor::kYellow
+                                                         : world::TeamColor::kBlue);
   }
   goal(p, f, t, +1, pos_goal);
   goal(p, f, t, -1, neg_goal);
@@ -115,14 +122,16 @@ void paint_robots(QPainter& p, const world::WorldFrame& frame, const PaintContex
     p.setFont(font);
     p.setPen(r.team == world::TeamColor::kYellow ? QColor(20, 20, 20) : QColor(250, 250, 250));
     const double rr = radius * t.scale();
-    p.drawText(QRectF(c.x() - rr, c.y() - rr, 2 * rr, 2 * rr), Qt::AlignCenter, QString::number(r.id));
+    p.drawText(QRectF(c.x() - rr, c.y() - rr, 2 * rr, 2 * rr), Qt::AlignCenter,
+               QString::number(r.id));
     if (!r.seen) {
       QFont small = font;
       small.setBold(false);
       small.setPixelSize(std::max(8, font.pixelSize() * 2 / 3));
       p.setFont(small);
       p.setPen(kLineWhite);
-      p.drawText(QPointF(c.x() + rr, c.y() - rr), QString::number(r.age.to_seconds(), 'f', 1) + " s");
+      p.drawText(QPointF(c.x() + rr, c.y() - rr),
+                 QString::number(r.age.to_seconds(), 'f', 1) + " s");
     }
     p.restore();
   }
@@ -140,17 +149,21 @@ void paint_ball(QPainter& p, const replay::FrameView& view, const PaintContext& 
   p.drawEllipse(c, r, r);
   if (!b.seen) {
     p.setPen(kLineWhite);
-    p.drawText(QPointF(c.x() + r + 2, c.y() - r), QString::number(b.age.to_seconds(), 'f', 1) + " s");
+    p.drawText(QPointF(c.x() + r + 2, c.y() - r),
+               QString::number(b.age.to_seconds(), 'f', 1) + " s");
   }
   p.restore();
 }
 
 void FieldLayer::paint(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
-                       const world::RefereeState& referee, const FieldTransform& t, qreal device_pixel_ratio) {
+                       const world::RefereeState& referee, const FieldTransform& t,
+                       qreal device_pixel_ratio) {
   const bool same = !image_.isNull() && area_ == area && transform_ == t && field_ == field &&
-                    blue_on_positive_ == referee.blue_on_positive_half && ratio_ == device_pixel_ratio;
+                    blue_on_positive_ == referee.blue_on_positive_half &&
+                    ratio_ == device_pixel_ratio;
   if (!same) {
-    image_ = QImage((area.size() * device_pixel_ratio).toSize(), QImage::Format_ARGB32_Premultiplied);
+    image_ =
+        QImage((area.size() * device_pixel_ratio).toSize(), QImage::Format_ARGB32_Premultiplied);
     image_.setDevicePixelRatio(device_pixel_ratio);
     QPainter ip(&image_);
     ip.setRenderHint(QPainter::Antialiasing, true);
@@ -165,8 +178,8 @@ void FieldLayer::paint(QPainter& p, const QRectF& area, const world::FieldGeomet
   p.drawImage(area.topLeft(), image_);
 }
 
-void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx,
-                 FieldLayer* layer, qreal device_pixel_ratio) {
+void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view,
+                 const PaintContext& ctx, FieldLayer* layer, qreal device_pixel_ratio) {
   p.setRenderHint(QPainter::Antialiasing, true);
   if (layer) {
     layer->paint(p, area, view.frame.field, view.frame.referee, ctx.transform, device_pixel_ratio);

@@ -24,8 +24,9 @@ struct PaintContext {
 // the sides stay the same: a repaint then copies them instead of drawing them.
 class FieldLayer {
  public:
-  void paint(QPainter& p, const QRectF& area, const world::FieldGeometry& field, const world::RefereeState& referee,
-             const FieldTransform& t, qreal device_pixel_ratio = 1);
+  void paint(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
+             const world::RefereeState& referee, const FieldTransform& t,
+             qreal device_pixel_ratio = 1);
 
  private:
   QImage image_;
@@ -38,8 +39,9 @@ class FieldLayer {
 
 // Everything, in order: background, field, trail, passes, overlays, robots, ball, labels.
 // With a layer, the field comes from it.
-void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view, const PaintContext& ctx,
-                 FieldLayer* layer = nullptr, qreal device_pixel_ratio = 1);
+void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view,
+                 const PaintContext& ctx, FieldLayer* layer = nullptr,
+                 qreal device_pixel_ratio = 1);
 
 void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
                  const world::RefereeState& referee, const FieldTransform& t);
@@ -58,6 +60,7 @@ using OverlayLabels = std::vector<OverlayLabel>;
 void paint_labels(QPainter& p, const OverlayLabels& labels);
 void paint_trail(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
 void paint_passes(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
-void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx, OverlayLabels& labels);
+void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx,
+                    OverlayLabels& labels);
 
 }  // namespace skillscope::ui

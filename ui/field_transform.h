@@ -22,7 +22,8 @@ class FieldTransform {
   void pan(const QPointF& delta_px);
   void home();  // zoom 1, centred
   bool operator==(const FieldTransform& o) const {
-    return viewport_ == o.viewport_ && base_scale_ == o.base_scale_ && zoom_ == o.zoom_ && center_ == o.center_;
+    return viewport_ == o.viewport_ && base_scale_ == o.base_scale_ && zoom_ == o.zoom_ &&
+           center_ == o.center_;
   }
 
  private:

@@ -45,7 +45,8 @@ void FieldView::paintEvent(QPaintEvent*) {
     p.drawText(rect(), Qt::AlignCenter, tr("Open a log (File > Open, or drop it here)"));
     return;
   }
-  paint_frame(p, QRectF(rect()), *view_, PaintContext{transform_, cfg_, overlays_}, &layer_, devicePixelRatioF());
+  paint_frame(p, QRectF(rect()), *view_, PaintContext{transform_, cfg_, overlays_}, &layer_,
+              devicePixelRatioF());
 }
 
 void FieldView::wheelEvent(QWheelEvent* e) {

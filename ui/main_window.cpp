@@ -27,7 +27,8 @@ QString clock_text(double t) {
 
 }  // namespace
 
-MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent), options_(std::move(options)) {
+MainWindow::MainWindow(GuiOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(std::move(options)) {
   setWindowTitle("skillscope");
   setAcceptDrops(true);
   host_ = new SessionHost(this);
@@ -60,11 +61,13 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
 
-  const QString bookmarks_dir = options_.bookmarks_dir.isEmpty()
-                                    ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/bookmarks"
-                                    : options_.bookmarks_dir;
-  panels_ = new AnalysisPanels(this, host_, playback_, timeline_, [this](double t) { seek(t); }, bookmarks_dir,
-                               options_.replay.skills.m_exit);
+  const QString bookmarks_dir =
+      options_.bookmarks_dir.isEmpty()
+          ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/bookmarks"
+          : options_.bookmarks_dir;
+  panels_ = new AnalysisPanels(
+      this, host_, playback_, timeline_, [this](double t) { seek(t); }, bookmarks_dir,
+      options_.replay.skills.m_exit);
   build_actions();
   build_menus();
   build_toolbar();
@@ -81,7 +84,8 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent) : QMainWindow(parent
   connect(timeline_, &TimelineView::seekRequested, this, &MainWindow::seek);
   connect(host_, &SessionHost::progressed, this, &MainWindow::on_progress);
   connect(host_, &SessionHost::finished, this, &MainWindow::on_progress);
-  connect(host_, &SessionHost::lanesChanged, this, [this] { timeline_->set_lanes(host_->lanes()); });
+  connect(host_, &SessionHost::lanesChanged, this,
+          [this] { timeline_->set_lanes(host_->lanes()); });
   QSettings settings;
   resize(1280, 860);
   restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -165,8 +169,9 @@ void MainWindow::refresh_view() {
   clock_->setText(QString("%1 / %2   frame %3   %4x")
                       .arg(clock_text(playback_->time()), clock_text(playback_->end()))
                       .arg(view.frame.index)
-                      .arg(playback_->rate() < 1 ? QString("1/%1").arg(std::lround(1 / playback_->rate()))
-                                                 : QString::number(playback_->rate())));
+                      .arg(playback_->rate() < 1
+                               ? QString("1/%1").arg(std::lround(1 / playback_->rate()))
+                               : QString::number(playback_->rate())));
   timeline_->set_cursor(playback_->time());
   field_->set_view(std::move(view));
 }
@@ -178,7 +183,8 @@ void MainWindow::on_progress() {
   if (s->frame_count() > 0) playback_->set_end(s->t_rel(s->frame_count() - 1));
   if (!index_ && s->frame_count() > 0) show_index(0);
   if (pending_seek_ && (p.frames_done || playback_->end() >= *pending_seek_)) seek(*pending_seek_);
-  progress_->setValue(static_cast<int>(1000 * (p.frames_done ? (p.all_done() ? 1.0 : 0.95) : p.fraction * 0.95)));
+  progress_->setValue(
+      static_cast<int>(1000 * (p.frames_done ? (p.all_done() ? 1.0 : 0.95) : p.fraction * 0.95)));
   progress_->setVisible(!p.all_done());
   refresh_status();
   if (p.all_done()) refresh_view();
@@ -189,15 +195,21 @@ void MainWindow::refresh_status() {
   if (!s) return;
   const auto& p = host_->progress();
   QString text = tr("%1 frames").arg(p.frames);
-  if (!p.frames_done) text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
-  else if (!p.all_done()) text += tr(", analysing (%1 decisions)").arg(s->decision_count());
-  else text += tr(", %1 decisions").arg(s->decision_count());
+  if (!p.frames_done)
+    text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
+  else if (!p.all_done())
+    text += tr(", analysing (%1 decisions)").arg(s->decision_count());
+  else
+    text += tr(", %1 decisions").arg(s->decision_count());
   text += tr(", events from %1").arg(QString::fromStdString(s->events_source()));
   const auto problems = s->problems();
   if (!s->complete() && !problems.empty()) {
-    text += tr("  |  log damaged, shown up to its fault: %1").arg(QString::fromStdString(problems.back().to_string()));
+    text += tr("  |  log damaged, shown up to its fault: %1")
+                .arg(QString::fromStdString(problems.back().to_string()));
   } else if (!problems.empty()) {
-    text += tr("  |  %1 problem(s), last: %2").arg(problems.size()).arg(QString::fromStdString(problems.back().to_string()));
+    text += tr("  |  %1 problem(s), last: %2")
+                .arg(problems.size())
+                .arg(QString::fromStdString(problems.back().to_string()));
   }
   status_->setText(text);
 }
@@ -218,8 +230,9 @@ void MainWindow::jump_event(bool forward) {
   if (auto t = replay::next_event(*lanes, kind, playback_->time(), forward)) {
     seek(*t);
   } else {
-    statusBar()->showMessage(tr("No %1 %2").arg(forward ? tr("later") : tr("earlier"), replay::event_kind_name(kind)),
-                             2000);
+    statusBar()->showMessage(
+        tr("No %1 %2").arg(forward ? tr("later") : tr("earlier"), replay::event_kind_name(kind)),
+        2000);
   }
 }
 

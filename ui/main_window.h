@@ -69,7 +69,8 @@ class MainWindow : public QMainWindow {
   void build_toolbar();
   void build_legend();
   void build_panel_actions(QMenu* view);
-  QAction* add_action(const QString& name, const QString& text, const QKeySequence& key, const QString& tip);
+  QAction* add_action(const QString& name, const QString& text, const QKeySequence& key,
+                      const QString& tip);
   void on_time(double t);
   void on_progress();
   void refresh_view();

@@ -52,11 +52,13 @@ QColor overlay_color(Overlay o) {
 
 }  // namespace
 
-QAction* MainWindow::add_action(const QString& name, const QString& text, const QKeySequence& key, const QString& tip) {
+QAction* MainWindow::add_action(const QString& name, const QString& text, const QKeySequence& key,
+                                const QString& tip) {
   auto* a = new QAction(text, this);
   a->setObjectName(name);
   if (!key.isEmpty()) a->setShortcut(key);
-  a->setToolTip(key.isEmpty() ? tip : QString("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+  a->setToolTip(
+      key.isEmpty() ? tip : QString("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
   a->setStatusTip(tip);
   addAction(a);  // shortcuts work whatever has the focus in the window
   actions_.insert(name, a);
@@ -64,59 +66,79 @@ QAction* MainWindow::add_action(const QString& name, const QString& text, const 
 }
 
 void MainWindow::build_actions() {
-  connect(add_action("open", tr("&Open log..."), QKeySequence::Open, tr("Open an SSL log, plain or gzip")),
+  connect(add_action("open", tr("&Open log..."), QKeySequence::Open,
+                     tr("Open an SSL log, plain or gzip")),
           &QAction::triggered, this, &MainWindow::open_dialog);
   connect(add_action("screenshot", tr("Save &screenshot..."), QKeySequence(tr("Ctrl+S")),
                      tr("Save the field with its overlays as PNG or SVG")),
           &QAction::triggered, this, &MainWindow::save_screenshot);
-  connect(add_action("quit", tr("&Quit"), QKeySequence::Quit, tr("Quit skillscope")), &QAction::triggered, this,
-          &QWidget::close);
+  connect(add_action("quit", tr("&Quit"), QKeySequence::Quit, tr("Quit skillscope")),
+          &QAction::triggered, this, &QWidget::close);
   connect(add_action("play", tr("Play / pause"), QKeySequence(Qt::Key_Space), tr("Play or pause")),
           &QAction::triggered, playback_, &Playback::toggle);
-  connect(add_action("frame_next", tr("Next frame"), QKeySequence(Qt::Key_Right), tr("One frame forward")),
+  connect(add_action("frame_next", tr("Next frame"), QKeySequence(Qt::Key_Right),
+                     tr("One frame forward")),
           &QAction::triggered, this, [this] { step_frame(+1); });
-  connect(add_action("frame_prev", tr("Previous frame"), QKeySequence(Qt::Key_Left), tr("One frame back")),
+  connect(add_action("frame_prev", tr("Previous frame"), QKeySequence(Qt::Key_Left),
+                     tr("One frame back")),
           &QAction::triggered, this, [this] { step_frame(-1); });
-  connect(add_action("step_fwd", tr("+0.5 s"), QKeySequence(Qt::SHIFT | Qt::Key_Right), tr("Half a second forward")),
+  connect(add_action("step_fwd", tr("+0.5 s"), QKeySequence(Qt::SHIFT | Qt::Key_Right),
+                     tr("Half a second forward")),
           &QAction::triggered, this, [this] { playback_->step(0.5); });
-  connect(add_action("step_back", tr("-0.5 s"), QKeySequence(Qt::SHIFT | Qt::Key_Left), tr("Half a second back")),
+  connect(add_action("step_back", tr("-0.5 s"), QKeySequence(Qt::SHIFT | Qt::Key_Left),
+                     tr("Half a second back")),
           &QAction::triggered, this, [this] { playback_->step(-0.5); });
-  connect(add_action("jump_fwd", tr("+5 s"), QKeySequence(Qt::CTRL | Qt::Key_Right), tr("Five seconds forward")),
+  connect(add_action("jump_fwd", tr("+5 s"), QKeySequence(Qt::CTRL | Qt::Key_Right),
+                     tr("Five seconds forward")),
           &QAction::triggered, this, [this] { playback_->step(5); });
-  connect(add_action("jump_back", tr("-5 s"), QKeySequence(Qt::CTRL | Qt::Key_Left), tr("Five seconds back")),
+  connect(add_action("jump_back", tr("-5 s"), QKeySequence(Qt::CTRL | Qt::Key_Left),
+                     tr("Five seconds back")),
           &QAction::triggered, this, [this] { playback_->step(-5); });
   connect(add_action("start", tr("Go to start"), QKeySequence(Qt::Key_Home), tr("The first frame")),
           &QAction::triggered, this, [this] { show_index(0); });
-  connect(add_action("end", tr("Go to end"), QKeySequence(Qt::Key_End), tr("The last frame indexed")),
-          &QAction::triggered, this, [this] {
-            if (auto* s = host_->session(); s && s->frame_count() > 0) show_index(s->frame_count() - 1);
-          });
-  connect(add_action("faster", tr("Faster"), QKeySequence(Qt::Key_BracketRight), tr("Double the speed (up to 16x)")),
+  connect(
+      add_action("end", tr("Go to end"), QKeySequence(Qt::Key_End), tr("The last frame indexed")),
+      &QAction::triggered, this, [this] {
+        if (auto* s = host_->session(); s && s->frame_count() > 0) show_index(s->frame_count() - 1);
+      });
+  connect(add_action("faster", tr("Faster"), QKeySequence(Qt::Key_BracketRight),
+                     tr("Double the speed (up to 16x)")),
           &QAction::triggered, playback_, &Playback::faster);
-  connect(add_action("slower", tr("Slower"), QKeySequence(Qt::Key_BracketLeft), tr("Halve the speed (down to 1/16x)")),
+  connect(add_action("slower", tr("Slower"), QKeySequence(Qt::Key_BracketLeft),
+                     tr("Halve the speed (down to 1/16x)")),
           &QAction::triggered, playback_, &Playback::slower);
-  connect(add_action("normal_speed", tr("Normal speed"), QKeySequence(Qt::Key_Equal), tr("Play at 1x")),
-          &QAction::triggered, this, [this] { playback_->set_rate(1); });
-  connect(add_action("event_next", tr("Next event"), QKeySequence(Qt::Key_N), tr("The next event of the chosen kind")),
+  connect(
+      add_action("normal_speed", tr("Normal speed"), QKeySequence(Qt::Key_Equal), tr("Play at 1x")),
+      &QAction::triggered, this, [this] { playback_->set_rate(1); });
+  connect(add_action("event_next", tr("Next event"), QKeySequence(Qt::Key_N),
+                     tr("The next event of the chosen kind")),
           &QAction::triggered, this, [this] { jump_event(true); });
   connect(add_action("event_prev", tr("Previous event"), QKeySequence(Qt::SHIFT | Qt::Key_N),
                      tr("The previous event of the chosen kind")),
           &QAction::triggered, this, [this] { jump_event(false); });
-  connect(add_action("goto", tr("Go to time..."), QKeySequence(tr("Ctrl+G")), tr("Jump to a time in seconds")),
+  connect(add_action("goto", tr("Go to time..."), QKeySequence(tr("Ctrl+G")),
+                     tr("Jump to a time in seconds")),
           &QAction::triggered, this, &MainWindow::go_to_time);
-  connect(add_action("home_view", tr("Fit field"), QKeySequence(Qt::Key_H), tr("Zoom and pan back to the whole field")),
+  connect(add_action("home_view", tr("Fit field"), QKeySequence(Qt::Key_H),
+                     tr("Zoom and pan back to the whole field")),
           &QAction::triggered, field_, &FieldView::home);
-  connect(add_action("shortcuts", tr("Keyboard shortcuts"), QKeySequence(Qt::Key_F1), tr("List every shortcut")),
+  connect(add_action("shortcuts", tr("Keyboard shortcuts"), QKeySequence(Qt::Key_F1),
+                     tr("List every shortcut")),
           &QAction::triggered, this, &MainWindow::show_shortcuts);
   const std::pair<const char*, QStyle::StandardPixmap> icons[] = {
-      {"play", QStyle::SP_MediaPlay},           {"frame_next", QStyle::SP_MediaSkipForward},
-      {"frame_prev", QStyle::SP_MediaSkipBackward}, {"step_fwd", QStyle::SP_MediaSeekForward},
-      {"step_back", QStyle::SP_MediaSeekBackward}, {"open", QStyle::SP_DialogOpenButton},
-      {"event_next", QStyle::SP_ArrowRight},     {"event_prev", QStyle::SP_ArrowLeft}};
+      {"play", QStyle::SP_MediaPlay},
+      {"frame_next", QStyle::SP_MediaSkipForward},
+      {"frame_prev", QStyle::SP_MediaSkipBackward},
+      {"step_fwd", QStyle::SP_MediaSeekForward},
+      {"step_back", QStyle::SP_MediaSeekBackward},
+      {"open", QStyle::SP_DialogOpenButton},
+      {"event_next", QStyle::SP_ArrowRight},
+      {"event_prev", QStyle::SP_ArrowLeft}};
   for (const auto& [name, pixmap] : icons) action(name)->setIcon(style()->standardIcon(pixmap));
   int key = Qt::Key_1;
   for (const auto& info : overlay_infos()) {
-    auto* a = add_action(QString("overlay_%1").arg(info.key), tr(info.label), QKeySequence(key++), tr(info.description));
+    auto* a = add_action(QString("overlay_%1").arg(info.key), tr(info.label), QKeySequence(key++),
+                         tr(info.description));
     a->setCheckable(true);
     a->setChecked(field_->overlays().has(info.overlay));
     a->setIcon(swatch(overlay_color(info.overlay)));
@@ -134,15 +156,17 @@ void MainWindow::build_menus() {
   file->addSeparator();
   file->addAction(action("quit"));
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
-  for (const char* n : {"play", "frame_next", "frame_prev", "step_fwd", "step_back", "jump_fwd", "jump_back", "start",
-                        "end", "faster", "slower", "normal_speed", "event_next", "event_prev", "goto"}) {
+  for (const char* n :
+       {"play", "frame_next", "frame_prev", "step_fwd", "step_back", "jump_fwd", "jump_back",
+        "start", "end", "faster", "slower", "normal_speed", "event_next", "event_prev", "goto"}) {
     play->addAction(action(n));
   }
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(action("home_view"));
   view->addAction(action("screenshot"));
   QMenu* overlays = view->addMenu(tr("&Overlays"));
-  for (const auto& info : overlay_infos()) overlays->addAction(action(QString("overlay_%1").arg(info.key)));
+  for (const auto& info : overlay_infos())
+    overlays->addAction(action(QString("overlay_%1").arg(info.key)));
   build_panel_actions(view);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("shortcuts"));
@@ -152,33 +176,39 @@ void MainWindow::build_panel_actions(QMenu* view) {
   connect(add_action("result_next", tr("Next result"), QKeySequence(tr("Ctrl+N")),
                      tr("The next row of the events panel, or the next clip while a list plays")),
           &QAction::triggered, this, [this] { panels_->step_result(true); });
-  connect(add_action("result_prev", tr("Previous result"), QKeySequence(tr("Ctrl+Shift+N")),
-                     tr("The previous row of the events panel, or the previous clip while a list plays")),
+  connect(add_action(
+              "result_prev", tr("Previous result"), QKeySequence(tr("Ctrl+Shift+N")),
+              tr("The previous row of the events panel, or the previous clip while a list plays")),
           &QAction::triggered, this, [this] { panels_->step_result(false); });
-  connect(add_action("list_stop", tr("Stop list"), QKeySequence(Qt::Key_Escape), tr("Stop playing the list")),
+  connect(add_action("list_stop", tr("Stop list"), QKeySequence(Qt::Key_Escape),
+                     tr("Stop playing the list")),
           &QAction::triggered, this, [this] { panels_->stop_list(); });
   connect(add_action("bookmark_add", tr("Add bookmark..."), QKeySequence(tr("Ctrl+B")),
                      tr("Bookmark the current time with a note, a colour and tags")),
           &QAction::triggered, this, [this] { panels_->add_bookmark_dialog(); });
-  connect(add_action("bookmark_next", tr("Next bookmark"), QKeySequence(Qt::Key_B), tr("The next bookmark")),
+  connect(add_action("bookmark_next", tr("Next bookmark"), QKeySequence(Qt::Key_B),
+                     tr("The next bookmark")),
           &QAction::triggered, this, [this] { panels_->step_bookmark(true); });
   connect(add_action("bookmark_prev", tr("Previous bookmark"), QKeySequence(Qt::SHIFT | Qt::Key_B),
                      tr("The previous bookmark")),
           &QAction::triggered, this, [this] { panels_->step_bookmark(false); });
-  connect(add_action("table_view_range", tr("Table 1 of the timeline's view"), QKeySequence(tr("Ctrl+T")),
+  connect(add_action("table_view_range", tr("Table 1 of the timeline's view"),
+                     QKeySequence(tr("Ctrl+T")),
                      tr("Recompute Table 1 for the range the timeline shows")),
           &QAction::triggered, this, [this] { panels_->table_for_timeline_view(); });
   connect(add_action("export_clips", tr("Export clips as logs..."), QKeySequence(tr("Ctrl+E")),
-                     tr("Write the last list played (else the timeline's range) as SSL logs, with their context")),
+                     tr("Write the last list played (else the timeline's range) as SSL logs, with "
+                        "their context")),
           &QAction::triggered, this, [this] { panels_->export_clips_dialog(); });
-  connect(add_action("export_frames", tr("Export clips as PNG frames..."), QKeySequence(),
-                     tr("Render the same clips as a PNG sequence of the field with the overlays shown")),
+  connect(add_action(
+              "export_frames", tr("Export clips as PNG frames..."), QKeySequence(),
+              tr("Render the same clips as a PNG sequence of the field with the overlays shown")),
           &QAction::triggered, this, [this] { panels_->export_frames_dialog(field_->overlays()); });
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* d : panels_->docks()) panels->addAction(d->toggleViewAction());
   panels->addSeparator();
-  for (const char* n : {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next", "bookmark_prev",
-                        "table_view_range", "export_clips", "export_frames"}) {
+  for (const char* n : {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next",
+                        "bookmark_prev", "table_view_range", "export_clips", "export_frames"}) {
     panels->addAction(action(n));
   }
 }
@@ -187,8 +217,10 @@ void MainWindow::build_toolbar() {
   QToolBar* bar = addToolBar(tr("Playback"));
   bar->setObjectName("playback_toolbar");
   bar->setMovable(false);
-  bar->setToolButtonStyle(Qt::ToolButtonIconOnly);  // the time steps have no icon and show their text
-  for (const char* n : {"jump_back", "step_back", "frame_prev", "play", "frame_next", "step_fwd", "jump_fwd"}) {
+  bar->setToolButtonStyle(
+      Qt::ToolButtonIconOnly);  // the time steps have no icon and show their text
+  for (const char* n :
+       {"jump_back", "step_back", "frame_prev", "play", "frame_next", "step_fwd", "jump_fwd"}) {
     bar->addAction(action(n));
   }
   bar->addSeparator();
@@ -201,23 +233,27 @@ void MainWindow::build_toolbar() {
   }
   speed_->setCurrentIndex(4);
   bar->addWidget(speed_);
-  connect(speed_, &QComboBox::activated, this, [this](int i) { playback_->set_rate(speed_->itemData(i).toDouble()); });
+  connect(speed_, &QComboBox::activated, this,
+          [this](int i) { playback_->set_rate(speed_->itemData(i).toDouble()); });
   connect(playback_, &Playback::rateChanged, this, [this](double r) {
     speed_->setCurrentIndex(speed_->findData(r));
     refresh_view();
   });
   connect(playback_, &Playback::playingChanged, this, [this](bool on) {
     action("play")->setText(on ? tr("Pause") : tr("Play"));
-    action("play")->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    action("play")->setIcon(
+        style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   });
   action("play")->setText(tr("Play"));
   bar->addSeparator();
   bar->addAction(action("event_prev"));
   event_kind_ = new QComboBox;
   event_kind_->setFocusPolicy(Qt::NoFocus);
-  event_kind_->setToolTip(tr("The kind of event that Next event (N) and Previous event (Shift+N) jump to"));
-  for (auto k : {replay::EventKind::kKick, replay::EventKind::kPassCompleted, replay::EventKind::kPassIntercepted,
-                 replay::EventKind::kPassFailed, replay::EventKind::kGoal, replay::EventKind::kRefereeCommand,
+  event_kind_->setToolTip(
+      tr("The kind of event that Next event (N) and Previous event (Shift+N) jump to"));
+  for (auto k : {replay::EventKind::kKick, replay::EventKind::kPassCompleted,
+                 replay::EventKind::kPassIntercepted, replay::EventKind::kPassFailed,
+                 replay::EventKind::kGoal, replay::EventKind::kRefereeCommand,
                  replay::EventKind::kSkillChange}) {
     event_kind_->addItem(replay::event_kind_name(k), static_cast<int>(k));
   }
@@ -225,7 +261,8 @@ void MainWindow::build_toolbar() {
   bar->addAction(action("event_next"));
   bar->addSeparator();
   clock_ = new QLabel;
-  clock_->setToolTip(tr("Time since the log's first record, the log's length, the frame and the speed"));
+  clock_->setToolTip(
+      tr("Time since the log's first record, the log's length, the frame and the speed"));
   clock_->setMinimumWidth(300);
   bar->addWidget(clock_);
 }
@@ -262,7 +299,8 @@ void MainWindow::build_legend() {
   };
   for (const auto& [cat, text] : entries) {
     auto* l = new QLabel;
-    l->setText(QString("<span style='color:%1'>&#9632;</span> %2").arg(category_color(cat).name(), tr(text)));
+    l->setText(QString("<span style='color:%1'>&#9632;</span> %2")
+                   .arg(category_color(cat).name(), tr(text)));
     layout->addWidget(l);
   }
   layout->addStretch(1);
@@ -271,8 +309,8 @@ void MainWindow::build_legend() {
 }
 
 void MainWindow::open_dialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open SSL log"), QString(),
-                                                    tr("SSL logs (*.log *.log.gz *.gz);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open SSL log"), QString(), tr("SSL logs (*.log *.log.gz *.gz);;All files (*)"));
   if (!path.isEmpty()) open_log(path);
 }
 
@@ -287,8 +325,9 @@ void MainWindow::rebuild_recent() {
 
 void MainWindow::go_to_time() {
   bool ok = false;
-  const double t = QInputDialog::getDouble(this, tr("Go to time"), tr("Seconds since the log's first record:"),
-                                           playback_->time(), 0, std::max(0.0, playback_->end()), 3, &ok);
+  const double t =
+      QInputDialog::getDouble(this, tr("Go to time"), tr("Seconds since the log's first record:"),
+                              playback_->time(), 0, std::max(0.0, playback_->end()), 3, &ok);
   if (ok) seek(t);
 }
 
@@ -299,7 +338,8 @@ void MainWindow::save_screenshot() {
                                                     tr("PNG image (*.png);;SVG drawing (*.svg)"));
   if (path.isEmpty()) return;
   QString error;
-  if (!save_frame(path, *view, options_.replay.skills, field_->overlays(), field_->size(), &error)) {
+  if (!save_frame(path, *view, options_.replay.skills, field_->overlays(), field_->size(),
+                  &error)) {
     show_problem(tr("Screenshot not saved"), error);
   } else {
     statusBar()->showMessage(tr("Saved %1").arg(path), 3000);
@@ -314,8 +354,9 @@ void MainWindow::show_shortcuts() {
                 .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
                      a->statusTip().toHtmlEscaped());
   }
-  text += "</table><p>Timeline: click or drag to seek, wheel to zoom, Shift+wheel to pan.<br>"
-          "Field: wheel to zoom, drag to pan, double click to fit.</p>";
+  text +=
+      "</table><p>Timeline: click or drag to seek, wheel to zoom, Shift+wheel to pan.<br>"
+      "Field: wheel to zoom, drag to pan, double click to fit.</p>";
   QMessageBox::information(this, tr("Keyboard shortcuts"), text);
 }
 

@@ -32,7 +32,8 @@ void arrow(QPainter& p, const QPointF& from, const QPointF& to, double head) {
   p.setBrush(Qt::NoBrush);
 }
 
-const world::RobotState* find_robot(const world::WorldFrame& f, world::TeamColor team, std::uint32_t id) {
+const world::RobotState* find_robot(const world::WorldFrame& f, world::TeamColor team,
+                                    std::uint32_t id) {
   for (const auto& r : f.robots) {
     if (r.team == team && r.id == id) return &r;
   }
@@ -40,8 +41,8 @@ const world::RobotState* find_robot(const world::WorldFrame& f, world::TeamColor
 }
 
 // P of eq. (2): the carrier's and the closest opponent's distances to the ball.
-void paint_threat(QPainter& p, OverlayLabels& labels, const world::RobotState& rho, const world::WorldFrame& f,
-                  const skills::Decision& d, const PaintContext& ctx) {
+void paint_threat(QPainter& p, OverlayLabels& labels, const world::RobotState& rho,
+                  const world::WorldFrame& f, const skills::Decision& d, const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const QPointF ball = t.to_screen(f.ball->pos);
   const QColor threat = d.threat.threat ? QColor(235, 50, 80) : QColor(200, 200, 200);
@@ -63,14 +64,16 @@ void paint_threat(QPainter& p, OverlayLabels& labels, const world::RobotState& r
 }
 
 // The cone of eq. (1): headings within acos(a) of the target count as aligned.
-void paint_alignment(QPainter& p, const world::RobotState& rho, const skills::Decision& d, const PaintContext& ctx) {
+void paint_alignment(QPainter& p, const world::RobotState& rho, const skills::Decision& d,
+                     const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const double half = std::acos(std::clamp(ctx.cfg.align_cos, -1.0, 1.0));
   const double reach = std::clamp((d.target.point - rho.pos).norm(), 0.5, 3.0) * t.scale();
   const QPointF c = t.to_screen(rho.pos);
   QPainterPath cone;
   cone.moveTo(c);
-  cone.arcTo(QRectF(c.x() - reach, c.y() - reach, 2 * reach, 2 * reach), (rho.heading - half) * kDeg, 2 * half * kDeg);
+  cone.arcTo(QRectF(c.x() - reach, c.y() - reach, 2 * reach, 2 * reach),
+             (rho.heading - half) * kDeg, 2 * half * kDeg);
   cone.closeSubpath();
   const QColor col = d.alignment.aligned ? QColor(90, 220, 120) : QColor(220, 220, 220);
   p.setPen(QPen(col, 1));
@@ -79,7 +82,8 @@ void paint_alignment(QPainter& p, const world::RobotState& rho, const skills::De
   p.setBrush(Qt::NoBrush);
 }
 
-void paint_target(QPainter& p, OverlayLabels& labels, const world::WorldFrame& f, const skills::Decision& d, const PaintContext& ctx) {
+void paint_target(QPainter& p, OverlayLabels& labels, const world::WorldFrame& f,
+                  const skills::Decision& d, const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const QPointF pt = t.to_screen(d.target.point);
   const QPointF ball = t.to_screen(f.ball->pos);
@@ -102,7 +106,8 @@ void paint_target(QPainter& p, OverlayLabels& labels, const world::WorldFrame& f
 
 // D_R's circle: the robot turns round the ball at R = centre-to-dribbler + r_b, its heading
 // offset by phi of eq. (5).
-void paint_rotate(QPainter& p, OverlayLabels& labels, const world::RobotState& rho, const world::WorldFrame& f, const skills::DecisionRow& row,
+void paint_rotate(QPainter& p, OverlayLabels& labels, const world::RobotState& rho,
+                  const world::WorldFrame& f, const skills::DecisionRow& row,
                   const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const double R = ctx.cfg.dribble_radius();
@@ -110,12 +115,14 @@ void paint_rotate(QPainter& p, OverlayLabels& labels, const world::RobotState& r
   const QColor col = skill_color(skills::Skill::kDribbleRotate);
   p.setPen(QPen(col, 1.5, Qt::DashLine));
   p.drawEllipse(ball, R * t.scale(), R * t.scale());
-  const double omega = row.command.angular_velocity ? std::abs(*row.command.angular_velocity) : ctx.cfg.rotate_omega;
+  const double omega =
+      row.command.angular_velocity ? std::abs(*row.command.angular_velocity) : ctx.cfg.rotate_omega;
   const double phi = skills::dribble_heading_offset(omega, R, ctx.cfg.mu, ctx.cfg.g);
   label(labels, t.to_screen(rho.pos) + QPointF(14, 14), "phi " + num(phi * kDeg, 1) + " deg", col);
 }
 
-void paint_path(QPainter& p, const skills::DecisionRow& row, const world::RobotState& rho, const PaintContext& ctx) {
+void paint_path(QPainter& p, const skills::DecisionRow& row, const world::RobotState& rho,
+                const PaintContext& ctx) {
   const auto& path = row.command.path;
   if (path.empty()) return;
   const FieldTransform& t = ctx.transform;
@@ -130,7 +137,8 @@ void paint_path(QPainter& p, const skills::DecisionRow& row, const world::RobotS
   p.setBrush(Qt::NoBrush);
 }
 
-void paint_command(QPainter& p, OverlayLabels& labels, const skills::DecisionRow& row, const world::WorldFrame& f, const PaintContext& ctx) {
+void paint_command(QPainter& p, OverlayLabels& labels, const skills::DecisionRow& row,
+                   const world::WorldFrame& f, const PaintContext& ctx) {
   const FieldTransform& t = ctx.transform;
   const auto& c = row.command;
   const QColor col(230, 230, 255);
@@ -144,7 +152,8 @@ void paint_command(QPainter& p, OverlayLabels& labels, const skills::DecisionRow
     const double len = *c.kick_speed * 0.15 * t.scale();
     p.setPen(QPen(skill_color(skills::Skill::kKick), 2.5));
     arrow(p, ball, ball + QPointF(std::cos(c.target_angle), -std::sin(c.target_angle)) * len, 9);
-    label(labels, ball + QPointF(8, 8), "kick " + num(*c.kick_speed, 1) + " m/s", skill_color(skills::Skill::kKick));
+    label(labels, ball + QPointF(8, 8), "kick " + num(*c.kick_speed, 1) + " m/s",
+          skill_color(skills::Skill::kKick));
   }
 }
 
@@ -169,7 +178,8 @@ void paint_trail(QPainter& p, const replay::FrameView& view, const PaintContext&
   for (std::size_t i = 1; i < view.trail.size(); ++i) {
     const double fade = 1.0 - std::min(1.0, view.trail[i].age);
     p.setPen(QPen(QColor(255, 140, 30, static_cast<int>(40 + 200 * fade)), 2));
-    p.drawLine(ctx.transform.to_screen(view.trail[i - 1].pos), ctx.transform.to_screen(view.trail[i].pos));
+    p.drawLine(ctx.transform.to_screen(view.trail[i - 1].pos),
+               ctx.transform.to_screen(view.trail[i].pos));
   }
 }
 
@@ -178,11 +188,13 @@ void paint_passes(QPainter& p, const replay::FrameView& view, const PaintContext
     QColor col = category_color(replay::pass_category(rp.pass));
     col.setAlphaF(std::clamp(1.0 - rp.age / 5.0, 0.3, 1.0));
     p.setPen(QPen(col, 2.5));
-    arrow(p, ctx.transform.to_screen(rp.pass.kick.position), ctx.transform.to_screen(rp.pass.end_position), 10);
+    arrow(p, ctx.transform.to_screen(rp.pass.kick.position),
+          ctx.transform.to_screen(rp.pass.end_position), 10);
   }
 }
 
-void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx, OverlayLabels& labels) {
+void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx,
+                    OverlayLabels& labels) {
   if (!view.decision || !view.frame.ball) return;
   const auto& row = *view.decision;
   const auto* rho = find_robot(view.frame, row.team, row.robot);
@@ -192,7 +204,8 @@ void paint_decision(QPainter& p, const replay::FrameView& view, const PaintConte
   p.save();
   if (o.has(Overlay::kAlignment)) paint_alignment(p, *rho, d, ctx);
   if (o.has(Overlay::kThreat)) paint_threat(p, labels, *rho, view.frame, d, ctx);
-  if (o.has(Overlay::kRotate) && d.skill == skills::Skill::kDribbleRotate) paint_rotate(p, labels, *rho, view.frame, row, ctx);
+  if (o.has(Overlay::kRotate) && d.skill == skills::Skill::kDribbleRotate)
+    paint_rotate(p, labels, *rho, view.frame, row, ctx);
   if (o.has(Overlay::kPath)) paint_path(p, row, *rho, ctx);
   if (o.has(Overlay::kCommand)) paint_command(p, labels, row, view.frame, ctx);
   if (o.has(Overlay::kTarget)) paint_target(p, labels, view.frame, d, ctx);
@@ -202,8 +215,10 @@ void paint_decision(QPainter& p, const replay::FrameView& view, const PaintConte
     const double r = 0.13 * ctx.transform.scale();
     p.setPen(QPen(col, 3));
     p.drawEllipse(c, r, r);
-    label(labels, c + QPointF(-r, -r - 22),
-          QString("%1  %2").arg(skills::skill_name(d.skill)).arg(skills::sda_branch_reason(d.branch)), col);
+    label(
+        labels, c + QPointF(-r, -r - 22),
+        QString("%1  %2").arg(skills::skill_name(d.skill)).arg(skills::sda_branch_reason(d.branch)),
+        col);
   }
   p.restore();
 }

@@ -4,14 +4,19 @@ namespace skillscope::ui {
 
 const std::vector<OverlayInfo>& overlay_infos() {
   static const std::vector<OverlayInfo> kInfos = {
-      {Overlay::kSkill, "skill", "SDA skill", "The skill Algorithm 1 picks for each carrier, and its branch"},
-      {Overlay::kThreat, "threat", "Threat P", "d_rho and d_T of eq. (2) and the M_exit circle; red under threat"},
-      {Overlay::kAlignment, "alignment", "Alignment A", "The cone of eq. (1): heading within acos(a) of pt"},
-      {Overlay::kTarget, "target", "Target and E(pt)", "The target pt, the pass line and E(pt) with its factors"},
+      {Overlay::kSkill, "skill", "SDA skill",
+       "The skill Algorithm 1 picks for each carrier, and its branch"},
+      {Overlay::kThreat, "threat", "Threat P",
+       "d_rho and d_T of eq. (2) and the M_exit circle; red under threat"},
+      {Overlay::kAlignment, "alignment", "Alignment A",
+       "The cone of eq. (1): heading within acos(a) of pt"},
+      {Overlay::kTarget, "target", "Target and E(pt)",
+       "The target pt, the pass line and E(pt) with its factors"},
       {Overlay::kRotate, "rotate", "D_R circle", "D_R's circle round the ball and phi of eq. (5)"},
       {Overlay::kPath, "path", "Skill path", "D_M's ERRT path and waypoints, D_R's arc"},
       {Overlay::kCommand, "command", "Command", "The skill's target pose and kick vector"},
-      {Overlay::kPasses, "passes", "Recent passes", "Passes of the last seconds, coloured by outcome"},
+      {Overlay::kPasses, "passes", "Recent passes",
+       "Passes of the last seconds, coloured by outcome"},
       {Overlay::kTrail, "trail", "Ball trail", "The ball's last second, fading"},
   };
   return kInfos;

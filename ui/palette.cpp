@@ -12,10 +12,10 @@ QColor category_color(replay::Category c) {
     case Category::kYellow: return team_color(world::TeamColor::kYellow);
     case Category::kBlue: return team_color(world::TeamColor::kBlue);
     case Category::kNobody: return QColor(110, 110, 110);
-    case Category::kSkillKick: return QColor(230, 70, 60);      // K
-    case Category::kSkillAlign: return QColor(80, 190, 120);    // A-not-D
-    case Category::kSkillRotate: return QColor(160, 90, 220);   // D_R
-    case Category::kSkillMove: return QColor(250, 150, 30);     // D_M
+    case Category::kSkillKick: return QColor(230, 70, 60);     // K
+    case Category::kSkillAlign: return QColor(80, 190, 120);   // A-not-D
+    case Category::kSkillRotate: return QColor(160, 90, 220);  // D_R
+    case Category::kSkillMove: return QColor(250, 150, 30);    // D_M
     case Category::kObservedNone: return QColor(140, 140, 140);
     case Category::kThreat: return QColor(220, 40, 90);
     case Category::kPassCompleted: return QColor(70, 200, 90);

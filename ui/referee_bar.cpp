@@ -38,21 +38,26 @@ void paint_referee_bar(QPainter& p, const QRectF& area, const world::RefereeStat
     text(QObject::tr("no referee messages yet"), QColor(150, 150, 150));
     return;
   }
-  text(team(r.yellow, "Yellow") + "  " + QString::number(r.yellow.score), team_color(world::TeamColor::kYellow));
+  text(team(r.yellow, "Yellow") + "  " + QString::number(r.yellow.score),
+       team_color(world::TeamColor::kYellow));
   text(":", QColor(200, 200, 200));
-  text(QString::number(r.blue.score) + "  " + team(r.blue, "Blue"), team_color(world::TeamColor::kBlue));
+  text(QString::number(r.blue.score) + "  " + team(r.blue, "Blue"),
+       team_color(world::TeamColor::kBlue));
   text(world::stage_name(r.stage), QColor(200, 200, 200));
   text(world::command_name(r.command), r.running ? QColor(90, 220, 120) : QColor(240, 170, 60));
-  if (r.stage_time_left_us) text(QObject::tr("%1 left").arg(clock(*r.stage_time_left_us * 1e-6)), QColor(200, 200, 200));
+  if (r.stage_time_left_us)
+    text(QObject::tr("%1 left").arg(clock(*r.stage_time_left_us * 1e-6)), QColor(200, 200, 200));
   if (r.blue_on_positive_half) {
-    text(*r.blue_on_positive_half ? QObject::tr("blue defends +x") : QObject::tr("yellow defends +x"),
+    text(*r.blue_on_positive_half ? QObject::tr("blue defends +x")
+                                  : QObject::tr("yellow defends +x"),
          QColor(170, 170, 170));
   }
 }
 
 RefereeBar::RefereeBar(QWidget* parent) : QWidget(parent) {
   setFixedHeight(26);
-  setToolTip(tr("Referee: score, stage, command (green while the ball is in play), stage time left, sides"));
+  setToolTip(tr(
+      "Referee: score, stage, command (green while the ball is in play), stage time left, sides"));
 }
 
 void RefereeBar::set_state(const world::RefereeState& referee, double t) {

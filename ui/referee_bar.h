@@ -10,7 +10,8 @@
 namespace skillscope::ui {
 
 // Shared by the widget and --screenshot.
-void paint_referee_bar(QPainter& p, const QRectF& area, const world::RefereeState& referee, double t);
+void paint_referee_bar(QPainter& p, const QRectF& area, const world::RefereeState& referee,
+                       double t);
 
 class RefereeBar : public QWidget {
   Q_OBJECT

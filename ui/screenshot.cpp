@@ -11,8 +11,8 @@ namespace {
 
 constexpr int kBar = 28;
 
-void render(QPainter& p, const replay::FrameView& view, const skills::SkillsConfig& cfg, OverlaySet overlays,
-            QSize size) {
+void render(QPainter& p, const replay::FrameView& view, const skills::SkillsConfig& cfg,
+            OverlaySet overlays, QSize size) {
   paint_referee_bar(p, QRectF(0, 0, size.width(), kBar), view.frame.referee, view.t);
   const QRectF field(0, kBar, size.width(), size.height() - kBar);
   FieldTransform t;
@@ -25,7 +25,8 @@ void render(QPainter& p, const replay::FrameView& view, const skills::SkillsConf
 
 }  // namespace
 
-QImage render_frame(const replay::FrameView& view, const skills::SkillsConfig& cfg, OverlaySet overlays, QSize size) {
+QImage render_frame(const replay::FrameView& view, const skills::SkillsConfig& cfg,
+                    OverlaySet overlays, QSize size) {
   QImage img(size, QImage::Format_ARGB32_Premultiplied);
   img.fill(Qt::black);
   QPainter p(&img);
@@ -50,7 +51,8 @@ bool save_frame(const QString& path, const replay::FrameView& view, const skills
     return p.end();
   }
   if (!render_frame(view, cfg, overlays, size).save(path)) {
-    if (error) *error = QObject::tr("cannot write %1 (unknown image format or unwritable folder)").arg(path);
+    if (error)
+      *error = QObject::tr("cannot write %1 (unknown image format or unwritable folder)").arg(path);
     return false;
   }
   return true;

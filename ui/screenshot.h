@@ -12,7 +12,8 @@
 
 namespace skillscope::ui {
 
-QImage render_frame(const replay::FrameView& view, const skills::SkillsConfig& cfg, OverlaySet overlays, QSize size);
+QImage render_frame(const replay::FrameView& view, const skills::SkillsConfig& cfg,
+                    OverlaySet overlays, QSize size);
 // By the name's suffix: .svg writes SVG, anything else a raster image. False on failure.
 bool save_frame(const QString& path, const replay::FrameView& view, const skills::SkillsConfig& cfg,
                 OverlaySet overlays, QSize size, QString* error = nullptr);

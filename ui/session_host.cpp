@@ -9,7 +9,8 @@ SessionHost::SessionHost(QObject* parent) : QObject(parent) {
 
 SessionHost::~SessionHost() = default;
 
-std::optional<QString> SessionHost::open(const QString& path, const replay::ReplayOptions& options) {
+std::optional<QString> SessionHost::open(const QString& path,
+                                         const replay::ReplayOptions& options) {
   auto s = replay::ReplaySession::open(path.toStdString(), options);
   if (!s) return QString::fromStdString(s.error().to_string());
   timer_.stop();
@@ -26,7 +27,8 @@ void SessionHost::poll() {
   if (!session_) return;
   const auto p = session_->progress();
   const bool changed = p.frames != progress_.frames || p.frames_done != progress_.frames_done ||
-                       p.analysis_done != progress_.analysis_done || p.decisions_done != progress_.decisions_done;
+                       p.analysis_done != progress_.analysis_done ||
+                       p.decisions_done != progress_.decisions_done;
   progress_ = p;
   if (auto l = session_->lanes(); l != lanes_) {
     lanes_ = std::move(l);

@@ -26,7 +26,7 @@ class SessionHost : public QObject {
 
  Q_SIGNALS:
   void opened();
-  void progressed();     // more frames, or a worker finished
+  void progressed();  // more frames, or a worker finished
   void lanesChanged();
   void finished();
 

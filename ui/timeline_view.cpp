@@ -13,8 +13,8 @@
 namespace skillscope::ui {
 namespace {
 
-constexpr int kHeader = 112;   // lane names
-constexpr int kRuler = 18;     // time ticks
+constexpr int kHeader = 112;  // lane names
+constexpr int kRuler = 18;    // time ticks
 constexpr int kRow = 17;
 constexpr double kMarkHalfWidth = 3;
 
@@ -28,7 +28,8 @@ QString clock(double t) {
 TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
   setMouseTracking(true);
   setMinimumHeight(kRuler + replay::kLaneCount * kRow + 4);
-  setToolTip(tr("Timeline: click or drag to seek, hover for details, wheel to zoom, Shift+wheel to pan"));
+  setToolTip(
+      tr("Timeline: click or drag to seek, hover for details, wheel to zoom, Shift+wheel to pan"));
 }
 
 QSize TimelineView::sizeHint() const { return {800, kRuler + replay::kLaneCount * kRow + 6}; }
@@ -67,7 +68,9 @@ double TimelineView::t_of(double x) const {
   return std::clamp(view0_ + (x - kHeader) / (width() - kHeader - 4) * (v1 - view0_), 0.0, end());
 }
 
-int TimelineView::lane_y(replay::LaneKind k) const { return kRuler + static_cast<int>(k) * kRow + kRow / 2; }
+int TimelineView::lane_y(replay::LaneKind k) const {
+  return kRuler + static_cast<int>(k) * kRow + kRow / 2;
+}
 
 void TimelineView::paint_lane(QPainter& p, const replay::Lane& lane, int y) const {
   const int top = y - kRow / 2 + 2, h = kRow - 4;
@@ -90,7 +93,8 @@ void TimelineView::paint_lane(QPainter& p, const replay::Lane& lane, int y) cons
     p.fillRect(r, category_color(s.category));
     if (r.width() > 40 && !s.label.empty()) {
       p.setPen(QColor(15, 15, 15));
-      p.drawText(r.adjusted(3, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft, QString::fromStdString(s.label));
+      p.drawText(r.adjusted(3, 0, 0, 0), Qt::AlignVCenter | Qt::AlignLeft,
+                 QString::fromStdString(s.label));
     }
   }
   last_px = -1;
@@ -126,10 +130,13 @@ void TimelineView::paintEvent(QPaintEvent*) {
   for (int i = 0; i < replay::kLaneCount; ++i) {
     const auto kind = static_cast<replay::LaneKind>(i);
     const int y = lane_y(kind);
-    p.fillRect(QRectF(0, y - kRow / 2, width(), kRow), i % 2 ? QColor(32, 34, 39) : QColor(36, 38, 44));
+    p.fillRect(QRectF(0, y - kRow / 2, width(), kRow),
+               i % 2 ? QColor(32, 34, 39) : QColor(36, 38, 44));
     p.setPen(QColor(200, 200, 200));
-    p.drawText(QRectF(4, y - kRow / 2, kHeader - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft, replay::lane_name(kind));
-    if (lanes_ && static_cast<std::size_t>(i) < lanes_->lanes.size()) paint_lane(p, lanes_->lanes[i], y);
+    p.drawText(QRectF(4, y - kRow / 2, kHeader - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft,
+               replay::lane_name(kind));
+    if (lanes_ && static_cast<std::size_t>(i) < lanes_->lanes.size())
+      paint_lane(p, lanes_->lanes[i], y);
   }
   const double cx = x_of(cursor_);
   p.setPen(QPen(QColor(255, 255, 255), 1.5));
@@ -139,7 +146,8 @@ void TimelineView::paintEvent(QPaintEvent*) {
 std::optional<QString> TimelineView::detail_at(const QPointF& pos) const {
   if (!lanes_ || pos.x() < kHeader) return std::nullopt;
   const int row = static_cast<int>((pos.y() - kRuler) / kRow);
-  if (pos.y() < kRuler || row < 0 || row >= static_cast<int>(lanes_->lanes.size())) return std::nullopt;
+  if (pos.y() < kRuler || row < 0 || row >= static_cast<int>(lanes_->lanes.size()))
+    return std::nullopt;
   const replay::Lane& lane = lanes_->lanes[static_cast<std::size_t>(row)];
   const double t = t_of(pos.x());
   const double tol = kMarkHalfWidth * (t_of(pos.x() + 1) - t);
@@ -174,7 +182,8 @@ void TimelineView::mousePressEvent(QMouseEvent* e) {
 }
 
 void TimelineView::mouseMoveEvent(QMouseEvent* e) {
-  if ((e->buttons() & Qt::LeftButton) && e->position().x() >= kHeader) Q_EMIT seekRequested(t_of(e->position().x()));
+  if ((e->buttons() & Qt::LeftButton) && e->position().x() >= kHeader)
+    Q_EMIT seekRequested(t_of(e->position().x()));
 }
 
 void TimelineView::wheelEvent(QWheelEvent* e) {

@@ -40,13 +40,13 @@ class ChunkedStore {
   struct Free {
     void operator()(T* p) const {
       for (std::size_t i = 0; i < kChunk; ++i) p[i].~T();
-      ::operator delete(static_cast<void*>(p), std::align_val_t{kAlign});
+      ::operator delete (static_cast<void*>(p), std::align_val_t{kAlign});
     }
   };
   using Chunk = std::unique_ptr<T, Free>;
   static Chunk new_chunk() {
     const std::size_t bytes = kChunk * sizeof(T);
-    void* raw = ::operator new(bytes, std::align_val_t{kAlign});
+    void* raw = ::operator new (bytes, std::align_val_t{kAlign});
     madvise(raw, bytes, MADV_HUGEPAGE);  // advice only: failure costs speed, not correctness
     T* p = static_cast<T*>(raw);
     for (std::size_t i = 0; i < kChunk; ++i) new (p + i) T();

@@ -60,7 +60,10 @@ std::optional<std::size_t> FrameCache::index_at(Timestamp t) const {
   std::size_t lo = 0, hi = slots_.size();
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (t < slots_[mid].time_max) hi = mid; else lo = mid + 1;
+    if (t < slots_[mid].time_max)
+      hi = mid;
+    else
+      lo = mid + 1;
   }
   return lo == 0 ? 0 : lo - 1;
 }
@@ -70,7 +73,8 @@ std::size_t FrameCache::bytes() const {
   n += referees_.bytes();
   for (std::size_t i = 0; i < referees_.size(); ++i) {
     const auto& r = referees_[i];
-    n += r.yellow.name.capacity() + r.blue.name.capacity() + r.new_events.capacity() * sizeof(world::GameEventInfo);
+    n += r.yellow.name.capacity() + r.blue.name.capacity() +
+         r.new_events.capacity() * sizeof(world::GameEventInfo);
   }
   return n;
 }

@@ -28,7 +28,9 @@ class FrameCache {
   world::WorldFrame frame(std::size_t i) const;
   Timestamp time(std::size_t i) const { return slots_[i].time; }
   bool ball_seen(std::size_t i) const { return slots_[i].ball && slots_[i].ball->seen; }
-  Eigen::Vector2d ball(std::size_t i) const { return slots_[i].ball ? slots_[i].ball->pos : Eigen::Vector2d::Zero(); }
+  Eigen::Vector2d ball(std::size_t i) const {
+    return slots_[i].ball ? slots_[i].ball->pos : Eigen::Vector2d::Zero();
+  }
   const world::RefereeState& referee(std::size_t i) const { return referees_[slots_[i].referee]; }
 
   // The last frame whose receive time is at or before t: receive times may step back

@@ -4,7 +4,8 @@
 
 namespace skillscope::replay {
 
-bool frame_view(const ReplaySession& session, std::size_t i, FrameView& out, const FrameViewOptions& options) {
+bool frame_view(const ReplaySession& session, std::size_t i, FrameView& out,
+                const FrameViewOptions& options) {
   if (!session.frame(i, out.frame)) return false;
   out.index = i;
   out.t = session.t_rel(i);

@@ -29,8 +29,8 @@ struct FrameView {
   double t = 0;  // s since the log's first record
   world::WorldFrame frame;
   std::optional<skills::DecisionRow> decision;
-  std::vector<TrailPoint> trail;     // oldest first
-  std::vector<RecentPass> passes;    // kicked within the pass window, ended by now
+  std::vector<TrailPoint> trail;   // oldest first
+  std::vector<RecentPass> passes;  // kicked within the pass window, ended by now
 };
 
 struct FrameViewOptions {

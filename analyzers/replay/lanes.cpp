@@ -33,8 +33,9 @@ Category observed_category(analyzers::ObservedSkill s) {
 
 bool is_half(world::Stage s) {
   using world::Stage;
-  return s == Stage::kNormalFirstHalf || s == Stage::kNormalSecondHalf || s == Stage::kExtraFirstHalf ||
-         s == Stage::kExtraSecondHalf || s == Stage::kPenaltyShootout;
+  return s == Stage::kNormalFirstHalf || s == Stage::kNormalSecondHalf ||
+         s == Stage::kExtraFirstHalf || s == Stage::kExtraSecondHalf ||
+         s == Stage::kPenaltyShootout;
 }
 
 // Frames further apart than this are a gap in the vision stream.
@@ -51,13 +52,12 @@ void close_into(std::optional<Span>& open, Lane& lane, double t1) {
 
 bool matches(EventKind kind, Category c) {
   switch (kind) {
-    case EventKind::kKick:
-      return c >= Category::kPassCompleted && c <= Category::kKick;
+    case EventKind::kKick: return c >= Category::kPassCompleted && c <= Category::kKick;
     case EventKind::kPassCompleted: return c == Category::kPassCompleted;
     case EventKind::kPassIntercepted: return c == Category::kPassIntercepted;
     case EventKind::kPassFailed:
-      return c == Category::kPassIntercepted || c == Category::kPassOut || c == Category::kShotMissed ||
-             c == Category::kPassOther;
+      return c == Category::kPassIntercepted || c == Category::kPassOut ||
+             c == Category::kShotMissed || c == Category::kPassOther;
     case EventKind::kGoal: return c == Category::kGoal;
     case EventKind::kRefereeCommand: return c == Category::kCommand;
     case EventKind::kSkillChange: return false;
@@ -128,7 +128,8 @@ void LaneBuilder::add_frame(const world::WorldFrame& f) {
                                  "no vision for " + fixed(t - *last_frame_t_) + " s"});
   }
   const bool unseen = !f.ball || !f.ball->seen;
-  if (unseen && !open_unseen_) open_unseen_ = Span{t, t, Category::kBallUnseen, "", "ball not seen"};
+  if (unseen && !open_unseen_)
+    open_unseen_ = Span{t, t, Category::kBallUnseen, "", "ball not seen"};
   if (!unseen && open_unseen_) {
     if (t - open_unseen_->t0 >= kBallUnseenMinS) {
       open_unseen_->detail = "ball not seen for " + fixed(t - open_unseen_->t0) + " s";
@@ -140,14 +141,16 @@ void LaneBuilder::add_frame(const world::WorldFrame& f) {
     const std::string stage = world::stage_name(f.referee.stage);
     if (open_stage_ && open_stage_->label != stage) close_into(open_stage_, referee, t);
     if (!open_stage_) {
-      open_stage_ = Span{t, t, is_half(f.referee.stage) ? Category::kStageRunning : Category::kStageBreak, stage,
-                         "stage " + stage};
+      open_stage_ =
+          Span{t, t, is_half(f.referee.stage) ? Category::kStageRunning : Category::kStageBreak,
+               stage, "stage " + stage};
     }
     // A new command, or the same one given again (the counter moves on).
-    if (!last_command_ || last_command_->first != f.referee.command || last_command_->second != f.referee.command_counter) {
+    if (!last_command_ || last_command_->first != f.referee.command ||
+        last_command_->second != f.referee.command_counter) {
       const std::string cmd = world::command_name(f.referee.command);
-      referee.marks.push_back(
-          Mark{t, Category::kCommand, cmd, cmd + (f.referee.running ? " (ball in play)" : " (stopped)")});
+      referee.marks.push_back(Mark{t, Category::kCommand, cmd,
+                                   cmd + (f.referee.running ? " (ball in play)" : " (stopped)")});
       last_command_ = {f.referee.command, f.referee.command_counter};
     }
   }
@@ -166,13 +169,17 @@ void LaneBuilder::add_decision(const skills::DecisionRow& row) {
   const Category c = skill_category(row.decision.skill);
   const double t = rel(row.time);
   auto& open = open_sda_[team];
-  const bool consecutive = last_decision_frame_[team] && *last_decision_frame_[team] + 1 == row.frame_index;
-  const std::string label = std::string(skills::skill_name(row.decision.skill)) + " " + std::to_string(row.robot);
-  if (open && (!consecutive || open->label != label)) close_into(open, sda_[team], consecutive ? t : open->t1);
+  const bool consecutive =
+      last_decision_frame_[team] && *last_decision_frame_[team] + 1 == row.frame_index;
+  const std::string label =
+      std::string(skills::skill_name(row.decision.skill)) + " " + std::to_string(row.robot);
+  if (open && (!consecutive || open->label != label))
+    close_into(open, sda_[team], consecutive ? t : open->t1);
   if (!open) {
     open = Span{t, t, c, label,
                 std::string(world::team_name(row.team)) + " " + std::to_string(row.robot) + ": " +
-                    skills::skill_name(row.decision.skill) + ", " + skills::sda_branch_reason(row.decision.branch)};
+                    skills::skill_name(row.decision.skill) + ", " +
+                    skills::sda_branch_reason(row.decision.branch)};
   }
   open->t1 = t;
   last_decision_frame_[team] = row.frame_index;
@@ -184,39 +191,44 @@ void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
   for (std::size_t i = 0; i < r.possession_changes.size(); ++i) {
     const auto& c = r.possession_changes[i];
     const double t0 = rel(c.time);
-    const double t1 = i + 1 < r.possession_changes.size() ? rel(r.possession_changes[i + 1].time) : last_t_;
+    const double t1 =
+        i + 1 < r.possession_changes.size() ? rel(r.possession_changes[i + 1].time) : last_t_;
     if (!c.to) continue;
-    possession.spans.push_back(Span{t0, t1, team_category(*c.to), world::team_name(*c.to),
-                                    std::string(world::team_name(*c.to)) + " in possession" +
-                                        (c.robot ? " (robot " + std::to_string(c.robot->id) + ")" : "")});
+    possession.spans.push_back(
+        Span{t0, t1, team_category(*c.to), world::team_name(*c.to),
+             std::string(world::team_name(*c.to)) + " in possession" +
+                 (c.robot ? " (robot " + std::to_string(c.robot->id) + ")" : "")});
   }
   for (const auto& e : r.episodes) {
-    std::string detail = robot_text(e.robot) + ": observed " + analyzers::to_string(e.observed) + ", ended " +
-                         analyzers::to_string(e.end_reason);
+    std::string detail = robot_text(e.robot) + ": observed " + analyzers::to_string(e.observed) +
+                         ", ended " + analyzers::to_string(e.end_reason);
     if (e.sda_skill) detail += "; SDA chose " + *e.sda_skill;
-    if (e.threat_at_start) detail += *e.threat_at_start ? "; threat at start" : "; no threat at start";
-    episodes.spans.push_back(Span{rel(e.start), rel(e.end), observed_category(e.observed),
-                                  std::string(analyzers::to_string(e.observed)) + " " + std::to_string(e.robot.id),
-                                  detail});
+    if (e.threat_at_start)
+      detail += *e.threat_at_start ? "; threat at start" : "; no threat at start";
+    episodes.spans.push_back(Span{
+        rel(e.start), rel(e.end), observed_category(e.observed),
+        std::string(analyzers::to_string(e.observed)) + " " + std::to_string(e.robot.id), detail});
   }
   for (const auto& th : threats) {
-    threat_lane.spans.push_back(Span{rel(th.start), rel(th.end), Category::kThreat, std::to_string(th.carrier.id),
-                                     "threat on " + robot_text(th.carrier) + ", closest opponent " +
-                                         fixed(th.min_d_t) + " m"});
+    threat_lane.spans.push_back(Span{
+        rel(th.start), rel(th.end), Category::kThreat, std::to_string(th.carrier.id),
+        "threat on " + robot_text(th.carrier) + ", closest opponent " + fixed(th.min_d_t) + " m"});
   }
   std::vector<Timestamp> pass_kicks;
   for (const auto& p : r.passes) {
     pass_kicks.push_back(p.kick.time);
-    std::string detail = std::string(p.shot ? "shot" : "pass") + " by " + robot_text(p.kick.kicker) + ", " +
-                         analyzers::to_string(p.outcome) + ", " + fixed(p.length) + " m at " +
-                         fixed(p.kick.speed) + " m/s";
+    std::string detail = std::string(p.shot ? "shot" : "pass") + " by " +
+                         robot_text(p.kick.kicker) + ", " + analyzers::to_string(p.outcome) + ", " +
+                         fixed(p.length) + " m at " + fixed(p.kick.speed) + " m/s";
     if (p.receiver) detail += ", to " + robot_text(*p.receiver);
-    kicks.marks.push_back(Mark{rel(p.kick.time), pass_category(p), analyzers::to_string(p.outcome), detail});
+    kicks.marks.push_back(
+        Mark{rel(p.kick.time), pass_category(p), analyzers::to_string(p.outcome), detail});
   }
   for (const auto& k : r.kicks) {
     if (std::find(pass_kicks.begin(), pass_kicks.end(), k.time) != pass_kicks.end()) continue;
-    kicks.marks.push_back(Mark{rel(k.time), Category::kKick, "kick",
-                               "kick by " + robot_text(k.kicker) + " at " + fixed(k.speed) + " m/s"});
+    kicks.marks.push_back(
+        Mark{rel(k.time), Category::kKick, "kick",
+             "kick by " + robot_text(k.kicker) + " at " + fixed(k.speed) + " m/s"});
   }
   auto by_t0 = [](const Span& a, const Span& b) { return a.t0 < b.t0; };
   auto by_t = [](const Mark& a, const Mark& b) { return a.t < b.t; };
@@ -235,7 +247,8 @@ Lanes LaneBuilder::snapshot() const {
   out.running = running_;
   if (open_running_) out.running.emplace_back(*open_running_, last_t_);
   out.lanes.resize(kLaneCount);
-  for (int i = 0; i < kLaneCount; ++i) out.lanes[static_cast<std::size_t>(i)].kind = static_cast<LaneKind>(i);
+  for (int i = 0; i < kLaneCount; ++i)
+    out.lanes[static_cast<std::size_t>(i)].kind = static_cast<LaneKind>(i);
   auto put = [&](LaneKind k, const Lane& from, const std::optional<Span>& open) {
     Lane& l = out.lanes[static_cast<std::size_t>(k)];
     l.spans = from.spans;

@@ -16,27 +16,41 @@
 namespace skillscope::replay {
 
 enum class LaneKind : std::uint8_t {
-  kPossession,    // which team holds the ball
-  kSdaYellow,     // the SDA's skill for yellow's ball carrier, per frame
+  kPossession,  // which team holds the ball
+  kSdaYellow,   // the SDA's skill for yellow's ball carrier, per frame
   kSdaBlue,
-  kEpisodes,      // observed-skill episodes
-  kThreats,       // possession threats, eq. (2)
-  kKicks,         // kicks and passes by outcome
-  kReferee,       // stages (spans) and commands (marks)
-  kDataQuality,   // ball not seen, camera gaps
+  kEpisodes,     // observed-skill episodes
+  kThreats,      // possession threats, eq. (2)
+  kKicks,        // kicks and passes by outcome
+  kReferee,      // stages (spans) and commands (marks)
+  kDataQuality,  // ball not seen, camera gaps
 };
 inline constexpr int kLaneCount = 8;
 const char* lane_name(LaneKind k);
 
 // What a colour stands for; the GUI maps each to one fixed colour.
 enum class Category : std::uint8_t {
-  kYellow, kBlue, kNobody,
-  kSkillKick, kSkillAlign, kSkillRotate, kSkillMove,  // K, A-not-D, D_R, D_M
+  kYellow,
+  kBlue,
+  kNobody,
+  kSkillKick,
+  kSkillAlign,
+  kSkillRotate,
+  kSkillMove,  // K, A-not-D, D_R, D_M
   kObservedNone,
   kThreat,
-  kPassCompleted, kPassIntercepted, kPassOut, kGoal, kShotMissed, kPassOther, kKick,
-  kStageRunning, kStageBreak, kCommand,
-  kBallUnseen, kCameraGap,
+  kPassCompleted,
+  kPassIntercepted,
+  kPassOut,
+  kGoal,
+  kShotMissed,
+  kPassOther,
+  kKick,
+  kStageRunning,
+  kStageBreak,
+  kCommand,
+  kBallUnseen,
+  kCameraGap,
 };
 
 struct Span {
@@ -61,7 +75,13 @@ struct Lane {
 
 // The kinds of event that next/previous jump between.
 enum class EventKind : std::uint8_t {
-  kKick, kPassCompleted, kPassIntercepted, kPassFailed, kGoal, kRefereeCommand, kSkillChange,
+  kKick,
+  kPassCompleted,
+  kPassIntercepted,
+  kPassFailed,
+  kGoal,
+  kRefereeCommand,
+  kSkillChange,
 };
 const char* event_kind_name(EventKind k);
 
@@ -99,10 +119,10 @@ class LaneBuilder {
   std::vector<std::pair<double, double>> running_;
   std::optional<double> open_running_;
   std::optional<std::pair<world::Command, std::uint32_t>> last_command_;
-  Lane sda_[2];          // yellow, blue
+  Lane sda_[2];  // yellow, blue
   std::optional<Span> open_sda_[2];
   std::optional<std::uint64_t> last_decision_frame_[2];
-  Lane events_[4];       // possession, episodes, threats, kicks
+  Lane events_[4];  // possession, episodes, threats, kicks
 };
 
 // The time of the next (forward) or previous event of `kind` strictly after / before t.

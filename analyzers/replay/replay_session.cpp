@@ -54,7 +54,8 @@ struct ReplaySession::Impl {
   std::optional<LaneBuilder> builder;
   mutable std::mutex publish_mu;  // the published pointers
   std::shared_ptr<const Lanes> lanes = std::make_shared<Lanes>();
-  std::shared_ptr<const analyzers::LogAnalysis> analysis = std::make_shared<analyzers::LogAnalysis>();
+  std::shared_ptr<const analyzers::LogAnalysis> analysis =
+      std::make_shared<analyzers::LogAnalysis>();
 
   mutable std::mutex problems_mu;
   std::vector<Error> problems;
@@ -68,13 +69,15 @@ struct ReplaySession::Impl {
   void publish_lanes() {
     auto snap = [&] {
       std::lock_guard lock(lanes_mu);
-      return builder ? std::make_shared<const Lanes>(builder->snapshot()) : std::make_shared<const Lanes>();
+      return builder ? std::make_shared<const Lanes>(builder->snapshot())
+                     : std::make_shared<const Lanes>();
     }();
     std::lock_guard lock(publish_mu);
     lanes = std::move(snap);
   }
 
-  void publish_events(const analyzers::AnalysisResult& result, const std::vector<analyzers::ThreatEpisode>& threats,
+  void publish_events(const analyzers::AnalysisResult& result,
+                      const std::vector<analyzers::ThreatEpisode>& threats,
                       std::shared_ptr<const analyzers::LogAnalysis> full) {
     {
       std::lock_guard lock(lanes_mu);
@@ -112,7 +115,8 @@ std::optional<analyzers::store::StoredRun> ReplaySession::Impl::stored_events() 
     return std::nullopt;
   }
   if (!*run) {
-    problem("holds no run of this log with config " + options.config_hash + "; running the analyzers");
+    problem("holds no run of this log with config " + options.config_hash +
+            "; running the analyzers");
     return std::nullopt;
   }
   return std::move(**run);
@@ -227,7 +231,8 @@ void ReplaySession::Impl::decide() {
   publish_lanes();
 }
 
-Result<std::unique_ptr<ReplaySession>> ReplaySession::open(const std::string& path, ReplayOptions options) {
+Result<std::unique_ptr<ReplaySession>> ReplaySession::open(const std::string& path,
+                                                           ReplayOptions options) {
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   Impl* raw = impl.get();
@@ -324,7 +329,10 @@ std::optional<skills::DecisionRow> ReplaySession::decision(std::uint64_t frame_i
   std::size_t lo = 0, hi = rows.size();
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (rows[mid].frame_index < frame_index) lo = mid + 1; else hi = mid;
+    if (rows[mid].frame_index < frame_index)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   if (lo == rows.size() || rows[lo].frame_index != frame_index) return std::nullopt;
   return rows[lo];
@@ -347,7 +355,8 @@ std::shared_ptr<const analyzers::LogAnalysis> ReplaySession::analysis() const {
 
 ReplayProgress ReplaySession::progress() const {
   ReplayProgress p;
-  p.fraction = std::min(1.0, static_cast<double>(impl_->bytes_read.load()) / static_cast<double>(impl_->file_size));
+  p.fraction = std::min(
+      1.0, static_cast<double>(impl_->bytes_read.load()) / static_cast<double>(impl_->file_size));
   p.frames = frame_count();
   p.frames_done = impl_->frames_done;
   p.analysis_done = impl_->analysis_done;
@@ -377,7 +386,8 @@ std::size_t ReplaySession::memory_bytes() const {
   }
   std::lock_guard lock(impl_->rows_mu);
   n += impl_->rows.bytes();
-  for (std::size_t i = 0; i < impl_->rows.size(); ++i) n += impl_->rows[i].command.path.capacity() * sizeof(skills::Vec2);
+  for (std::size_t i = 0; i < impl_->rows.size(); ++i)
+    n += impl_->rows[i].command.path.capacity() * sizeof(skills::Vec2);
   return n;
 }
 

@@ -47,7 +47,8 @@ class ReplaySession {
  public:
   // Opens the log and checks its header; fails on a missing, empty or foreign file.
   // Nothing runs until start().
-  static Result<std::unique_ptr<ReplaySession>> open(const std::string& path, ReplayOptions options);
+  static Result<std::unique_ptr<ReplaySession>> open(const std::string& path,
+                                                     ReplayOptions options);
   ~ReplaySession();  // stops the workers and waits for them
   ReplaySession(const ReplaySession&) = delete;
   ReplaySession& operator=(const ReplaySession&) = delete;

@@ -9,9 +9,9 @@ namespace {
 
 using skills::Decision;
 using skills::DecisionRow;
-using skills::SkillCommand;
 using skills::sda_branch_reason;
 using skills::skill_name;
+using skills::SkillCommand;
 
 std::string num(double v, int decimals = 4) {
   char buf[64];
@@ -41,16 +41,17 @@ void write_csv_row(std::ostream& out, const DecisionRow& row, const std::string&
   const char* kind = skills::target_kind_name(d.target.kind);
   std::optional<double> kick = c.kick_speed;
   out << row.frame_index << ',' << num(row.t_rel) << ',' << team << ',' << row.robot << ','
-      << skills::carrier_claim_name(row.claim) << ',' << kind << ',' << num(d.target.point.x()) << ',' << num(d.target.point.y()) << ','
-      << opt(d.target.receiver, DecisionFormat::kCsv) << ',' << num(d.evaluation.e) << ','
-      << num(d.evaluation.f_angle) << ',' << num(d.evaluation.f_intercept) << ','
-      << num(d.evaluation.f_distance) << ',' << (d.alignment.aligned ? 1 : 0) << ','
-      << num(d.alignment.cosine) << ',' << (d.threat.threat ? 1 : 0) << ','
-      << num(d.threat.d_rho) << ',' << opt(d.threat.d_t, DecisionFormat::kCsv) << ','
+      << skills::carrier_claim_name(row.claim) << ',' << kind << ',' << num(d.target.point.x())
+      << ',' << num(d.target.point.y()) << ',' << opt(d.target.receiver, DecisionFormat::kCsv)
+      << ',' << num(d.evaluation.e) << ',' << num(d.evaluation.f_angle) << ','
+      << num(d.evaluation.f_intercept) << ',' << num(d.evaluation.f_distance) << ','
+      << (d.alignment.aligned ? 1 : 0) << ',' << num(d.alignment.cosine) << ','
+      << (d.threat.threat ? 1 : 0) << ',' << num(d.threat.d_rho) << ','
+      << opt(d.threat.d_t, DecisionFormat::kCsv) << ','
       << opt(d.threat.opponent, DecisionFormat::kCsv) << ',' << skill_name(d.skill) << ','
       << sda_branch_reason(d.branch) << ',' << num(c.target_location.x()) << ','
-      << num(c.target_location.y()) << ',' << num(c.target_angle) << ','
-      << (c.dribbler ? 1 : 0) << ',' << opt(kick, DecisionFormat::kCsv, 3) << ',' << c.path.size() << ','
+      << num(c.target_location.y()) << ',' << num(c.target_angle) << ',' << (c.dribbler ? 1 : 0)
+      << ',' << opt(kick, DecisionFormat::kCsv, 3) << ',' << c.path.size() << ','
       << opt(c.angular_velocity, DecisionFormat::kCsv, 3) << ',' << config_hash << '\n';
 }
 
@@ -60,26 +61,29 @@ void write_json_row(std::ostream& out, const DecisionRow& row, const std::string
   const char* team = world::team_name(row.team);
   const char* kind = skills::target_kind_name(d.target.kind);
   std::optional<double> kick = c.kick_speed;
-  out << "{\"frame\":" << row.frame_index << ",\"t\":" << num(row.t_rel) << ",\"team\":"
-      << quoted(team) << ",\"robot\":" << row.robot
-      << ",\"claim\":" << quoted(skills::carrier_claim_name(row.claim)) << ",\"target\":{\"kind\":" << quoted(kind)
-      << ",\"x\":" << num(d.target.point.x()) << ",\"y\":" << num(d.target.point.y())
-      << ",\"receiver\":" << opt(d.target.receiver, DecisionFormat::kJson) << "},\"E\":" << num(d.evaluation.e)
-      << ",\"f_angle\":" << num(d.evaluation.f_angle)
+  out << "{\"frame\":" << row.frame_index << ",\"t\":" << num(row.t_rel)
+      << ",\"team\":" << quoted(team) << ",\"robot\":" << row.robot
+      << ",\"claim\":" << quoted(skills::carrier_claim_name(row.claim))
+      << ",\"target\":{\"kind\":" << quoted(kind) << ",\"x\":" << num(d.target.point.x())
+      << ",\"y\":" << num(d.target.point.y())
+      << ",\"receiver\":" << opt(d.target.receiver, DecisionFormat::kJson)
+      << "},\"E\":" << num(d.evaluation.e) << ",\"f_angle\":" << num(d.evaluation.f_angle)
       << ",\"f_intercept\":" << num(d.evaluation.f_intercept)
       << ",\"f_distance\":" << num(d.evaluation.f_distance)
       << ",\"open_angle\":" << num(d.evaluation.open_angle)
       << ",\"intercept_margin\":" << opt(d.evaluation.intercept_margin, DecisionFormat::kJson)
       << ",\"A\":" << (d.alignment.aligned ? "true" : "false")
       << ",\"cos\":" << num(d.alignment.cosine) << ",\"P\":" << (d.threat.threat ? "true" : "false")
-      << ",\"d_rho\":" << num(d.threat.d_rho) << ",\"d_T\":" << opt(d.threat.d_t, DecisionFormat::kJson)
-      << ",\"opponent\":" << opt(d.threat.opponent, DecisionFormat::kJson) << ",\"skill\":"
-      << quoted(skill_name(d.skill)) << ",\"reason\":" << quoted(sda_branch_reason(d.branch))
-      << ",\"command\":{\"x\":" << num(c.target_location.x()) << ",\"y\":"
-      << num(c.target_location.y()) << ",\"angle\":" << num(c.target_angle)
-      << ",\"dribbler\":" << (c.dribbler ? "true" : "false") << ",\"kick_speed\":"
-      << opt(kick, DecisionFormat::kJson, 3) << ",\"omega\":" << opt(c.angular_velocity, DecisionFormat::kJson, 3)
-      << ",\"path\":[";
+      << ",\"d_rho\":" << num(d.threat.d_rho)
+      << ",\"d_T\":" << opt(d.threat.d_t, DecisionFormat::kJson)
+      << ",\"opponent\":" << opt(d.threat.opponent, DecisionFormat::kJson)
+      << ",\"skill\":" << quoted(skill_name(d.skill))
+      << ",\"reason\":" << quoted(sda_branch_reason(d.branch))
+      << ",\"command\":{\"x\":" << num(c.target_location.x())
+      << ",\"y\":" << num(c.target_location.y()) << ",\"angle\":" << num(c.target_angle)
+      << ",\"dribbler\":" << (c.dribbler ? "true" : "false")
+      << ",\"kick_speed\":" << opt(kick, DecisionFormat::kJson, 3)
+      << ",\"omega\":" << opt(c.angular_velocity, DecisionFormat::kJson, 3) << ",\"path\":[";
   for (std::size_t i = 0; i < c.path.size(); ++i) {
     out << (i ? "," : "") << '[' << num(c.path[i].x()) << ',' << num(c.path[i].y()) << ']';
   }
@@ -94,22 +98,24 @@ void write_text_row(std::ostream& out, const DecisionRow& row) {
   std::optional<double> kick = c.kick_speed;
   auto z = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };  // no "-0.000"
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%7llu %9.3f %-6s %3u %-10s %-5s %7.3f %7.3f %6.3f %d %d %6.3f %6s %-5s %-10s %7.3f "
-                "%7.3f %6.3f %4s %5s %4zu\n",
-                static_cast<unsigned long long>(row.frame_index), row.t_rel, team, row.robot,
-                skills::carrier_claim_name(row.claim), kind,
-                z(d.target.point.x()), z(d.target.point.y()), d.evaluation.e, d.alignment.aligned ? 1 : 0,
-                d.threat.threat ? 1 : 0, d.threat.d_rho, opt(d.threat.d_t, DecisionFormat::kText, 3).c_str(),
-                skill_name(d.skill), sda_branch_reason(d.branch), z(c.target_location.x()),
-                z(c.target_location.y()), z(c.target_angle), c.dribbler ? "on" : "off",
-                opt(kick, DecisionFormat::kText, 2).c_str(), c.path.size());
+  std::snprintf(
+      buf, sizeof buf,
+      "%7llu %9.3f %-6s %3u %-10s %-5s %7.3f %7.3f %6.3f %d %d %6.3f %6s %-5s %-10s %7.3f "
+      "%7.3f %6.3f %4s %5s %4zu\n",
+      static_cast<unsigned long long>(row.frame_index), row.t_rel, team, row.robot,
+      skills::carrier_claim_name(row.claim), kind, z(d.target.point.x()), z(d.target.point.y()),
+      d.evaluation.e, d.alignment.aligned ? 1 : 0, d.threat.threat ? 1 : 0, d.threat.d_rho,
+      opt(d.threat.d_t, DecisionFormat::kText, 3).c_str(), skill_name(d.skill),
+      sda_branch_reason(d.branch), z(c.target_location.x()), z(c.target_location.y()),
+      z(c.target_angle), c.dribbler ? "on" : "off", opt(kick, DecisionFormat::kText, 2).c_str(),
+      c.path.size());
   out << buf;
 }
 
 }  // namespace
 
-void write_decision_header(std::ostream& out, DecisionFormat format, const std::string& config_hash) {
+void write_decision_header(std::ostream& out, DecisionFormat format,
+                           const std::string& config_hash) {
   switch (format) {
     case DecisionFormat::kCsv:
       out << "frame,t,team,robot,claim,target,target_x,target_y,receiver,E,f_angle,f_intercept,"
@@ -118,11 +124,11 @@ void write_decision_header(std::ostream& out, DecisionFormat format, const std::
       break;
     case DecisionFormat::kText:
       out << "# config " << config_hash << "\n"
-          << "# frame       t team    id claim      target       pt_x    pt_y      E A P  d_rho    d_T "
+          << "# frame       t team    id claim      target       pt_x    pt_y      E A P  d_rho    "
+             "d_T "
              "skill reason      cmd_x   cmd_y  angle drib  kick path\n";
       break;
-    case DecisionFormat::kJson:
-      break;
+    case DecisionFormat::kJson: break;
   }
 }
 

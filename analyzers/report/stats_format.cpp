@@ -37,17 +37,23 @@ std::string markdown(const std::vector<store::MatchStats>& all) {
     o << "## " << m.log_path << "\n\n";
     for (const auto& t : m.teams) {
       o << "### " << (t.name.empty() ? t.color : t.name) << " (" << t.color << ")\n\n";
-      o << "| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) |\n|---|---|---|\n";
-      for (const auto& s : t.skills) o << "| " << s.skill << " | " << frac(s.uses_success, s.uses_total) << " | " << threat_cell(s) << " |\n";
+      o << "| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) "
+           "|\n|---|---|---|\n";
+      for (const auto& s : t.skills)
+        o << "| " << s.skill << " | " << frac(s.uses_success, s.uses_total) << " | "
+          << threat_cell(s) << " |\n";
       o << "\n";
       if (t.agreement) {
         o << "SDA agreement: agrees " << frac(t.agreement->agree_success, t.agreement->agree_total)
-          << " successful, differs " << frac(t.agreement->differ_success, t.agreement->differ_total) << " successful\n\n";
+          << " successful, differs " << frac(t.agreement->differ_success, t.agreement->differ_total)
+          << " successful\n\n";
       }
       const auto& f = t.figures;
-      o << "| possession | passes (completed) | interceptions | steals | shots | goals |\n|---|---|---|---|---|---|\n";
-      o << "| " << pct(f.possession_s, f.running_s) << " | " << f.passes << " (" << f.passes_completed << ") | "
-        << f.interceptions << " | " << f.steals << " | " << f.shots << " | " << f.goals << " |\n\n";
+      o << "| possession | passes (completed) | interceptions | steals | shots | goals "
+           "|\n|---|---|---|---|---|---|\n";
+      o << "| " << pct(f.possession_s, f.running_s) << " | " << f.passes << " ("
+        << f.passes_completed << ") | " << f.interceptions << " | " << f.steals << " | " << f.shots
+        << " | " << f.goals << " |\n\n";
     }
   }
   return o.str();
@@ -55,21 +61,24 @@ std::string markdown(const std::vector<store::MatchStats>& all) {
 
 std::string csv(const std::vector<store::MatchStats>& all) {
   std::ostringstream o;
-  o << "log,team_color,team_name,skill,uses_success,uses_total,threat_pass_success,threat_pass_total,threat_evaluated\n";
+  o << "log,team_color,team_name,skill,uses_success,uses_total,threat_pass_success,threat_pass_"
+       "total,threat_evaluated\n";
   for (const auto& m : all)
     for (const auto& t : m.teams)
       for (const auto& s : t.skills)
-        o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << s.skill << ","
-          << s.uses_success << "," << s.uses_total << "," << s.threat_pass_success << "," << s.threat_pass_total
-          << "," << (s.threat_unknown == 0 ? 1 : 0) << "\n";
-  o << "\nlog,team_color,team_name,possession_s,running_s,passes,passes_completed,interceptions,steals,shots,goals\n";
+        o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << s.skill
+          << "," << s.uses_success << "," << s.uses_total << "," << s.threat_pass_success << ","
+          << s.threat_pass_total << "," << (s.threat_unknown == 0 ? 1 : 0) << "\n";
+  o << "\nlog,team_color,team_name,possession_s,running_s,passes,passes_completed,interceptions,"
+       "steals,shots,goals\n";
   for (const auto& m : all)
     for (const auto& t : m.teams) {
       const auto& f = t.figures;
       char num[64];
       std::snprintf(num, sizeof num, "%.3f,%.3f", f.possession_s, f.running_s);
-      o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << num << "," << f.passes << ","
-        << f.passes_completed << "," << f.interceptions << "," << f.steals << "," << f.shots << "," << f.goals << "\n";
+      o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << num << ","
+        << f.passes << "," << f.passes_completed << "," << f.interceptions << "," << f.steals << ","
+        << f.shots << "," << f.goals << "\n";
     }
   return o.str();
 }
@@ -78,10 +87,14 @@ std::string latex(const std::vector<store::MatchStats>& all) {
   std::ostringstream o;
   for (const auto& m : all)
     for (const auto& t : m.teams) {
-      o << "\\begin{tabular}{lcc}\n\\hline\n\\multicolumn{3}{c}{" << latex_escape(t.name.empty() ? t.color : t.name)
-        << " --- " << latex_escape(m.log_path) << "}\\\\\n\\hline\n"
-        << "Skill & Total \\# of Uses & P + Pass \\\\\n & (Success/Total) & (Success/Total) \\\\\n\\hline\n";
-      for (const auto& s : t.skills) o << latex_skill(s.skill) << " & " << frac(s.uses_success, s.uses_total) << " & " << threat_cell(s) << " \\\\\n";
+      o << "\\begin{tabular}{lcc}\n\\hline\n\\multicolumn{3}{c}{"
+        << latex_escape(t.name.empty() ? t.color : t.name) << " --- " << latex_escape(m.log_path)
+        << "}\\\\\n\\hline\n"
+        << "Skill & Total \\# of Uses & P + Pass \\\\\n & (Success/Total) & (Success/Total) "
+           "\\\\\n\\hline\n";
+      for (const auto& s : t.skills)
+        o << latex_skill(s.skill) << " & " << frac(s.uses_success, s.uses_total) << " & "
+          << threat_cell(s) << " \\\\\n";
       o << "\\hline\n\\end{tabular}\n\n";
     }
   return o.str();
@@ -90,28 +103,41 @@ std::string latex(const std::vector<store::MatchStats>& all) {
 std::string json(const std::vector<store::MatchStats>& all) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const auto& m : all) {
-    nlohmann::ordered_json jm{{"log", m.log_path}, {"run_id", m.run_id}, {"config_hash", m.config_hash},
-                              {"tool_version", m.tool_version}, {"duration_s", m.duration_s}};
+    nlohmann::ordered_json jm{{"log", m.log_path},
+                              {"run_id", m.run_id},
+                              {"config_hash", m.config_hash},
+                              {"tool_version", m.tool_version},
+                              {"duration_s", m.duration_s}};
     nlohmann::ordered_json teams = nlohmann::ordered_json::array();
     for (const auto& t : m.teams) {
       nlohmann::ordered_json jt{{"color", t.color}, {"name", t.name}};
       nlohmann::ordered_json rows = nlohmann::ordered_json::array();
       for (const auto& s : t.skills) {
-        rows.push_back({{"skill", s.skill}, {"uses_success", s.uses_success}, {"uses_total", s.uses_total},
-                        {"threat_pass_success", s.threat_pass_success}, {"threat_pass_total", s.threat_pass_total},
+        rows.push_back({{"skill", s.skill},
+                        {"uses_success", s.uses_success},
+                        {"uses_total", s.uses_total},
+                        {"threat_pass_success", s.threat_pass_success},
+                        {"threat_pass_total", s.threat_pass_total},
                         {"threat_evaluated", s.threat_unknown == 0}});
       }
       jt["table1"] = rows;
       if (t.agreement) {
-        jt["sda_agreement"] = {{"agree_total", t.agreement->agree_total}, {"agree_success", t.agreement->agree_success},
-                               {"differ_total", t.agreement->differ_total}, {"differ_success", t.agreement->differ_success}};
+        jt["sda_agreement"] = {{"agree_total", t.agreement->agree_total},
+                               {"agree_success", t.agreement->agree_success},
+                               {"differ_total", t.agreement->differ_total},
+                               {"differ_success", t.agreement->differ_success}};
       } else {
         jt["sda_agreement"] = nullptr;
       }
       const auto& f = t.figures;
-      jt["figures"] = {{"possession_s", f.possession_s}, {"running_s", f.running_s}, {"passes", f.passes},
-                       {"passes_completed", f.passes_completed}, {"interceptions", f.interceptions},
-                       {"steals", f.steals}, {"shots", f.shots}, {"goals", f.goals}};
+      jt["figures"] = {{"possession_s", f.possession_s},
+                       {"running_s", f.running_s},
+                       {"passes", f.passes},
+                       {"passes_completed", f.passes_completed},
+                       {"interceptions", f.interceptions},
+                       {"steals", f.steals},
+                       {"shots", f.shots},
+                       {"goals", f.goals}};
       teams.push_back(jt);
     }
     jm["teams"] = teams;

@@ -50,16 +50,19 @@ std::string file_uri(const std::string& path) {
   return out + "?immutable=1";
 }
 
-void backoff(int attempt) { std::this_thread::sleep_for(std::chrono::milliseconds(50 * (attempt + 1))); }
+void backoff(int attempt) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(50 * (attempt + 1)));
+}
 
 }  // namespace
 
 Statement& Statement::checked(int i, int rc) {
   if (rc != SQLITE_OK && !bind_error_) {
     sqlite3* db = sqlite3_db_handle(s_.get());
-    bind_error_ = Error::of(code_of(rc), path_, std::nullopt,
-                            "SQL bind of parameter " + std::to_string(i) + " failed: " + sqlite3_errstr(rc) +
-                                " in: " + (db ? sqlite3_sql(s_.get()) : "?"));
+    bind_error_ =
+        Error::of(code_of(rc), path_, std::nullopt,
+                  "SQL bind of parameter " + std::to_string(i) + " failed: " + sqlite3_errstr(rc) +
+                      " in: " + (db ? sqlite3_sql(s_.get()) : "?"));
   }
   return *this;
 }
@@ -70,8 +73,9 @@ Result<bool> Statement::step() {
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
   sqlite3* db = sqlite3_db_handle(s_.get());
-  return Error::of(code_of(sqlite3_extended_errcode(db)), path_, std::nullopt,
-                   std::string("SQL failed: ") + sqlite3_errmsg(db) + " in: " + sqlite3_sql(s_.get()));
+  return Error::of(
+      code_of(sqlite3_extended_errcode(db)), path_, std::nullopt,
+      std::string("SQL failed: ") + sqlite3_errmsg(db) + " in: " + sqlite3_sql(s_.get()));
 }
 
 Status Statement::run() {
@@ -96,13 +100,16 @@ Status Database::prepare_schema(bool writable, bool temp_views) {
   // One statement, so one read transaction: four separate reads could straddle another
   // process's commit of a new schema and see its tables without its application id.
   auto q = prepare(
-      "SELECT (SELECT application_id FROM pragma_application_id), (SELECT user_version FROM pragma_user_version), "
-      "(SELECT COUNT(*) FROM sqlite_master), (SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name IN "
+      "SELECT (SELECT application_id FROM pragma_application_id), (SELECT user_version FROM "
+      "pragma_user_version), "
+      "(SELECT COUNT(*) FROM sqlite_master), (SELECT COUNT(*) FROM sqlite_master WHERE type = "
+      "'table' AND name IN "
       "('logs', 'runs', 'episodes'))");
   if (!q) return q.error();
   auto row = q->step();
   if (!row) return row.error();
-  const std::int64_t app_id = q->int64(0), version = q->int64(1), objects = q->int64(2), ours = q->int64(3);
+  const std::int64_t app_id = q->int64(0), version = q->int64(1), objects = q->int64(2),
+                     ours = q->int64(3);
   q = Statement();  // ends the read before any write below
 
   const bool empty = objects == 0 && version == 0 && app_id == 0;
@@ -110,21 +117,26 @@ Status Database::prepare_schema(bool writable, bool temp_views) {
   const bool unmarked_ours = app_id == 0 && version >= 1 && version <= kSchemaVersion && ours == 3;
   if (!empty && app_id != kApplicationId && !unmarked_ours) {
     return Error::of(ErrorCode::kForeign, path_, std::nullopt,
-                     "not a skillscope analysis database (application_id " + hex32(app_id) + ", user_version " +
-                         std::to_string(version) + ", " + std::to_string(objects) +
+                     "not a skillscope analysis database (application_id " + hex32(app_id) +
+                         ", user_version " + std::to_string(version) + ", " +
+                         std::to_string(objects) +
                          " schema objects); refusing to read or change it");
   }
   if (version > kSchemaVersion) {
     return Error::of(ErrorCode::kUnsupported, path_, std::nullopt,
                      "database schema version " + std::to_string(version) +
-                         " is newer than this skillscope understands (" + std::to_string(kSchemaVersion) + ")");
+                         " is newer than this skillscope understands (" +
+                         std::to_string(kSchemaVersion) + ")");
   }
   if (!writable) {
-    if (empty) return Error::of(ErrorCode::kNotFound, path_, std::nullopt, "empty database: nothing analysed yet");
+    if (empty)
+      return Error::of(ErrorCode::kNotFound, path_, std::nullopt,
+                       "empty database: nothing analysed yet");
     if (temp_views && version < kSchemaVersion) {
       // Read an older database through today's views, without migrating it.
       std::string views = kViewsSql;
-      for (std::size_t at = 0; (at = views.find("CREATE VIEW", at)) != std::string::npos; at += 16) {
+      for (std::size_t at = 0; (at = views.find("CREATE VIEW", at)) != std::string::npos;
+           at += 16) {
         views.replace(at, 11, "CREATE TEMP VIEW");
       }
       if (auto s = exec(views); !s) return s;
@@ -141,7 +153,9 @@ Status Database::exec_immediate_checked() {
   for (int attempt = 0;; ++attempt) {
     Status s = [&]() -> Status {
       if (auto b = exec("BEGIN IMMEDIATE"); !b) return b;
-      auto q = prepare("SELECT (SELECT COUNT(*) FROM sqlite_master), (SELECT user_version FROM pragma_user_version)");
+      auto q = prepare(
+          "SELECT (SELECT COUNT(*) FROM sqlite_master), (SELECT user_version FROM "
+          "pragma_user_version)");
       if (!q) return q.error();
       auto row = q->step();
       if (!row) return row.error();
@@ -155,8 +169,8 @@ Status Database::exec_immediate_checked() {
         // tables are new.
         sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql;
       }
-      sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) + ";PRAGMA application_id=" +
-             std::to_string(kApplicationId) + ";";
+      sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) +
+             ";PRAGMA application_id=" + std::to_string(kApplicationId) + ";";
       if (auto e = exec(sql); !e) return e;
       return exec("COMMIT");
     }();
@@ -173,17 +187,20 @@ Status Database::exec_immediate_checked() {
 
 Result<Database> Database::open(const std::string& path) {
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   Database db;
   db.db_.reset(raw);
   db.path_ = path;
   if (rc != SQLITE_OK) {
-    return Error::of(code_of(rc), path, std::nullopt,
-                     std::string("cannot open the database: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
+    return Error::of(
+        code_of(rc), path, std::nullopt,
+        std::string("cannot open the database: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
   }
   (void)sqlite3_extended_result_codes(raw, 1);
   if (const int b = sqlite3_busy_timeout(raw, kBusyTimeoutMs); b != SQLITE_OK) {
-    return Error::of(code_of(b), path, std::nullopt, std::string("cannot set the busy timeout: ") + sqlite3_errstr(b));
+    return Error::of(code_of(b), path, std::nullopt,
+                     std::string("cannot set the busy timeout: ") + sqlite3_errstr(b));
   }
   // Check what the file is before changing anything in it.
   if (auto s = db.prepare_schema_check_only(); !s) return s.error();
@@ -200,7 +217,9 @@ Result<Database> Database::open(const std::string& path) {
 
 Status Database::prepare_schema_check_only() {
   // The same checks as prepare_schema(false) but an empty (new) file is fine.
-  auto q = prepare("SELECT (SELECT COUNT(*) FROM sqlite_master), (SELECT application_id FROM pragma_application_id)");
+  auto q = prepare(
+      "SELECT (SELECT COUNT(*) FROM sqlite_master), (SELECT application_id FROM "
+      "pragma_application_id)");
   if (!q) return q.error();
   auto row = q->step();
   if (!row) return row.error();
@@ -216,8 +235,9 @@ Result<Database> Database::open_read_only(const std::string& path) {
   db.db_.reset(raw);
   db.path_ = path;
   if (rc != SQLITE_OK) {
-    return Error::of(rc == SQLITE_CANTOPEN ? ErrorCode::kNotFound : code_of(rc), path, std::nullopt,
-                     std::string("cannot open the database: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
+    return Error::of(
+        rc == SQLITE_CANTOPEN ? ErrorCode::kNotFound : code_of(rc), path, std::nullopt,
+        std::string("cannot open the database: ") + (raw ? sqlite3_errmsg(raw) : "out of memory"));
   }
   (void)sqlite3_extended_result_codes(raw, 1);
   (void)sqlite3_busy_timeout(raw, kBusyTimeoutMs);
@@ -227,7 +247,8 @@ Result<Database> Database::open_read_only(const std::string& path) {
     // read it as an immutable file; a clean shutdown left nothing in its -wal.
     db.db_.reset();
     raw = nullptr;
-    rc = sqlite3_open_v2(file_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+    rc = sqlite3_open_v2(file_uri(path).c_str(), &raw, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI,
+                         nullptr);
     db.db_.reset(raw);
     if (rc != SQLITE_OK) return s.error();
     s = db.prepare_schema(false);
@@ -238,10 +259,12 @@ Result<Database> Database::open_read_only(const std::string& path) {
 
 Status Database::exec(const std::string& sql) {
   char* err = nullptr;
-  if (const int rc = sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, &err); rc != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, &err);
+      rc != SQLITE_OK) {
     std::string msg = err ? err : sqlite3_errstr(rc);
     sqlite3_free(err);
-    return Error::of(code_of(sqlite3_extended_errcode(db_.get())), path_, std::nullopt, "SQL failed: " + msg);
+    return Error::of(code_of(sqlite3_extended_errcode(db_.get())), path_, std::nullopt,
+                     "SQL failed: " + msg);
   }
   return Status::Ok();
 }

@@ -15,7 +15,8 @@ namespace skillscope::analyzers::store {
 class Statement {
  public:
   Statement() = default;
-  Statement(sqlite3_stmt* s, std::string db_path) : s_(s, &sqlite3_finalize), path_(std::move(db_path)) {}
+  Statement(sqlite3_stmt* s, std::string db_path)
+      : s_(s, &sqlite3_finalize), path_(std::move(db_path)) {}
 
   // A failed bind (a wrong index, out of memory) is kept and returned by the next step()
   // or run(), so that chained binds need no check each.
@@ -25,7 +26,8 @@ class Statement {
   Statement& bind(int i, bool v) { return checked(i, sqlite3_bind_int64(s_.get(), i, v ? 1 : 0)); }
   Statement& bind(int i, double v) { return checked(i, sqlite3_bind_double(s_.get(), i, v)); }
   Statement& bind(int i, const std::string& v) {
-    return checked(i, sqlite3_bind_text(s_.get(), i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
+    return checked(
+        i, sqlite3_bind_text(s_.get(), i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
   }
   Statement& bind(int i, const char* v) { return bind(i, std::string(v)); }
   template <typename T>

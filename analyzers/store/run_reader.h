@@ -23,12 +23,14 @@ struct StoredRun {
 // The newest run of the log with `content_hash`, of `config_hash` when one is given;
 // nullopt when the database holds none. A stored value that names no known team, outcome
 // or skill is an error naming its table and row.
-Result<std::optional<StoredRun>> read_run(Database& db, const std::string& content_hash,
-                                          const std::optional<std::string>& config_hash = std::nullopt);
+Result<std::optional<StoredRun>> read_run(
+    Database& db, const std::string& content_hash,
+    const std::optional<std::string>& config_hash = std::nullopt);
 
 // The same for the log file at `log_path`, found by its content hash (a renamed log still
 // matches).
-Result<std::optional<StoredRun>> read_run_of_log(Database& db, const std::string& log_path,
-                                                 const std::optional<std::string>& config_hash = std::nullopt);
+Result<std::optional<StoredRun>> read_run_of_log(
+    Database& db, const std::string& log_path,
+    const std::optional<std::string>& config_hash = std::nullopt);
 
 }  // namespace skillscope::analyzers::store

@@ -199,6 +199,7 @@ FROM runs r CROSS JOIN (SELECT 'yellow' AS team UNION ALL SELECT 'blue') t;
 )SQL";
 
 inline constexpr const char* kDropViewsSql =
-    "DROP VIEW IF EXISTS table1; DROP VIEW IF EXISTS sda_agreement; DROP VIEW IF EXISTS match_figures;";
+    "DROP VIEW IF EXISTS table1; DROP VIEW IF EXISTS sda_agreement; DROP VIEW IF EXISTS "
+    "match_figures;";
 
 }  // namespace skillscope::analyzers::store

@@ -9,17 +9,21 @@ constexpr std::array<const char*, 4> kSkills = {"K", "AnotD", "DR", "DM"};
 
 Result<std::vector<MatchStats>> query_stats(Database& db, const StatsFilter& filter) {
   auto runs = db.prepare(
-      "SELECT r.id, l.path, r.config_hash, r.tool_version, l.duration_s, l.yellow_team, l.blue_team "
-      "FROM runs r JOIN logs l ON l.id = r.log_id WHERE (?1 IS NULL OR l.path GLOB ?1) ORDER BY l.path, r.id");
+      "SELECT r.id, l.path, r.config_hash, r.tool_version, l.duration_s, l.yellow_team, "
+      "l.blue_team "
+      "FROM runs r JOIN logs l ON l.id = r.log_id WHERE (?1 IS NULL OR l.path GLOB ?1) ORDER BY "
+      "l.path, r.id");
   if (!runs) return runs.error();
   runs->bind(1, filter.log_pattern);
   auto skills = db.prepare(
       "SELECT uses_success, uses_total, threat_pass_success, threat_pass_total, threat_unknown "
       "FROM table1 WHERE run_id = ?1 AND team = ?2 AND observed_skill = ?3");
   auto agree = db.prepare(
-      "SELECT agree_total, agree_success, differ_total, differ_success FROM sda_agreement WHERE run_id = ?1 AND team = ?2");
+      "SELECT agree_total, agree_success, differ_total, differ_success FROM sda_agreement WHERE "
+      "run_id = ?1 AND team = ?2");
   auto figs = db.prepare(
-      "SELECT possession_s, running_s, passes, passes_completed, interceptions, steals, shots, goals "
+      "SELECT possession_s, running_s, passes, passes_completed, interceptions, steals, shots, "
+      "goals "
       "FROM match_figures WHERE run_id = ?1 AND team = ?2");
   if (!skills) return skills.error();
   if (!agree) return agree.error();
@@ -62,17 +66,22 @@ Result<std::vector<MatchStats>> query_stats(Database& db, const StatsFilter& fil
       auto a = agree->step();
       if (!a) return a.error();
       if (a.value()) {
-        ts.agreement = Agreement{static_cast<int>(agree->int64(0)), static_cast<int>(agree->int64(1)),
-                                 static_cast<int>(agree->int64(2)), static_cast<int>(agree->int64(3))};
+        ts.agreement =
+            Agreement{static_cast<int>(agree->int64(0)), static_cast<int>(agree->int64(1)),
+                      static_cast<int>(agree->int64(2)), static_cast<int>(agree->int64(3))};
       }
       agree->reset();
       figs->bind(1, m.run_id).bind(2, ts.color);
       auto f = figs->step();
       if (!f) return f.error();
       if (f.value()) {
-        ts.figures = MatchFigures{figs->real(0), figs->real(1), static_cast<int>(figs->int64(2)),
-                                  static_cast<int>(figs->int64(3)), static_cast<int>(figs->int64(4)),
-                                  static_cast<int>(figs->int64(5)), static_cast<int>(figs->int64(6)),
+        ts.figures = MatchFigures{figs->real(0),
+                                  figs->real(1),
+                                  static_cast<int>(figs->int64(2)),
+                                  static_cast<int>(figs->int64(3)),
+                                  static_cast<int>(figs->int64(4)),
+                                  static_cast<int>(figs->int64(5)),
+                                  static_cast<int>(figs->int64(6)),
                                   static_cast<int>(figs->int64(7))};
       }
       figs->reset();

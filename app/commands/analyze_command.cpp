@@ -119,24 +119,27 @@ class ParallelAnalysis {
 
 // Stores one log's analysis as a run and prints its summary line; false on a failure. A
 // log that ended in a fault or had undecodable payloads (`damaged`) is stored, and fails.
-bool store_analysis(analyzers::store::Database& db, const std::string& log, Result<analyzers::LogAnalysis> r,
-                    bool damaged, const analyzers::store::RunRecord& run_record, bool tty) {
+bool store_analysis(analyzers::store::Database& db, const std::string& log,
+                    Result<analyzers::LogAnalysis> r, bool damaged,
+                    const analyzers::store::RunRecord& run_record, bool tty) {
   const char* erase = tty ? "\r\33[K" : "";
   if (!r) {
     std::cerr << erase << "skillscope analyze: " << r.error().to_string() << "\n";
     return false;
   }
   auto& la = r.value();
-  auto id = analyzers::store::write_run(db, la.log, run_record, la.result, la.threats, la.decisions);
+  auto id =
+      analyzers::store::write_run(db, la.log, run_record, la.result, la.threats, la.decisions);
   if (!id) {
     // Name the log whose run could not be stored (a full disk, a locked database).
-    std::cerr << erase << "skillscope analyze: " << log << ": not stored: " << id.error().to_string() << "\n";
+    std::cerr << erase << "skillscope analyze: " << log
+              << ": not stored: " << id.error().to_string() << "\n";
     return false;
   }
   if (tty) std::cerr << "\r\33[K";
-  std::cout << log << ": " << la.result.kicks.size() << " kicks, " << la.result.passes.size() << " passes, "
-            << la.result.episodes.size() << " episodes, " << la.threats.size() << " threats (run "
-            << id.value() << ", config " << run_record.config_hash << ")\n";
+  std::cout << log << ": " << la.result.kicks.size() << " kicks, " << la.result.passes.size()
+            << " passes, " << la.result.episodes.size() << " episodes, " << la.threats.size()
+            << " threats (run " << id.value() << ", config " << run_record.config_hash << ")\n";
   return la.complete && !damaged;
 }
 
@@ -161,17 +164,20 @@ int run(const Args& a) {
     std::cerr << "skillscope analyze: " << db.error().to_string() << "\n";
     return kExitFailed;
   }
-  const unsigned jobs = std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(logs.size())));
+  const unsigned jobs =
+      std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(logs.size())));
   // The progress line (and the codes that erase it) only on a terminal, and not with -q.
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   ParallelAnalysis analysis(logs, s.base, jobs, tty ? "\r\33[K" : "");
   for (std::size_t i = 0; i < logs.size(); ++i) {
     if (tty) {
-      analysis.with_stderr(
-          [&] { std::cerr << "\r\33[K[" << i << "/" << logs.size() << "] " << logs[i] << std::flush; });
+      analysis.with_stderr([&] {
+        std::cerr << "\r\33[K[" << i << "/" << logs.size() << "] " << logs[i] << std::flush;
+      });
     }
     auto r = analysis.take(i);
-    if (!store_analysis(*db, logs[i], std::move(r), analysis.damaged(i), s.run_record, tty)) rc = kExitFailed;
+    if (!store_analysis(*db, logs[i], std::move(r), analysis.damaged(i), s.run_record, tty))
+      rc = kExitFailed;
   }
   return rc;
 }
@@ -179,11 +185,15 @@ int run(const Args& a) {
 }  // namespace
 
 void add_analyze_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("analyze", "Analyse logs (files or folders of logs) into an SQLite database");
+  auto* cmd = app.add_subcommand("analyze",
+                                 "Analyse logs (files or folders of logs) into an SQLite database");
   auto a = std::make_shared<Args>();
-  cmd->add_option("LOGS", a->inputs, "Log files, or folders whose *.log, *.log.gz and *.gz files are analysed")->required();
+  cmd->add_option("LOGS", a->inputs,
+                  "Log files, or folders whose *.log, *.log.gz and *.gz files are analysed")
+      ->required();
   cmd->add_option("--db", a->db, "SQLite database to write (created if missing)")->required();
-  cmd->add_option("--config", a->config, "Configuration in protobuf text format (default: built-in defaults)");
+  cmd->add_option("--config", a->config,
+                  "Configuration in protobuf text format (default: built-in defaults)");
   cmd->add_option("--jobs,-j", a->jobs, "Logs analysed in parallel")->check(CLI::Range(1u, 64u));
   cmd->add_flag("--frames", a->frames, "Also store the SDA decision of every carrier frame");
   cmd->add_option("--world", a->world, "fused (our fusion of raw vision) or tracked[:SOURCE]");

@@ -19,14 +19,16 @@ Result<config::Config> load_checked_config(const std::string& path) {
     }
     if (!std::filesystem::is_regular_file(st)) {
       return Error::of(ErrorCode::kInvalidConfig, path, std::nullopt,
-                       std::filesystem::is_directory(st) ? "is a directory, not a config file"
-                                                         : "is not a regular file, not a config file");
+                       std::filesystem::is_directory(st)
+                           ? "is a directory, not a config file"
+                           : "is not a regular file, not a config file");
     }
     auto loaded = skills::load_config_file(path);
     if (!loaded) return std::move(Error(loaded.error())).with_code(ErrorCode::kInvalidConfig);
     cfg = std::move(loaded.value());
   }
-  if (Status s = skills::validate_config(cfg, source); !s) return Error(s.error()).with_code(ErrorCode::kInvalidConfig);
+  if (Status s = skills::validate_config(cfg, source); !s)
+    return Error(s.error()).with_code(ErrorCode::kInvalidConfig);
   if (Status s = analyzers::validate_analyzer_config(cfg.analyzers(), source); !s) {
     return Error(s.error()).with_code(ErrorCode::kInvalidConfig);
   }

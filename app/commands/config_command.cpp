@@ -42,10 +42,12 @@ void add_config_diff(CLI::App& config, int& exit_code) {
 }  // namespace
 
 void add_config_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("config", "Print the default configuration or check a config file");
+  auto* cmd =
+      app.add_subcommand("config", "Print the default configuration or check a config file");
   auto defaults = std::make_shared<bool>(false);
   auto check = std::make_shared<std::string>();
-  auto* d = cmd->add_flag("--defaults", *defaults, "Print every parameter with its default (text format)");
+  auto* d = cmd->add_flag("--defaults", *defaults,
+                          "Print every parameter with its default (text format)");
   auto* c = cmd->add_option("--check", *check, "Parse and validate a config file (.pbtxt)");
   d->excludes(c);
   add_config_diff(*cmd, exit_code);

@@ -42,7 +42,8 @@ void add_cut_command(CLI::App& app, int& exit_code) {
     if (r->input_problem) std::cerr << "skillscope cut: " << r->input_problem->to_string() << "\n";
     std::cout << "wrote " << r->records_written << " records (+" << r->context_records
               << " context) to " << a->out << "\n";
-    exit_code = r->input_problem && r->input_problem->severity == Severity::kError ? kExitFailed : kExitOk;
+    exit_code =
+        r->input_problem && r->input_problem->severity == Severity::kError ? kExitFailed : kExitOk;
   });
 }
 

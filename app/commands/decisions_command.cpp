@@ -48,7 +48,8 @@ Result<world::WorldOptions> world_options(const DecisionsArgs& a, const world::F
 
 // Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
 // completed pass: at its receiver).
-Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a, const ProjectConfig& cfg,
+Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
+                                                        const ProjectConfig& cfg,
                                                         ProblemCount& warnings) {
   auto o = world_options(a, cfg.fusion, warnings);
   if (!o) return o.error();
@@ -105,24 +106,28 @@ int run(const DecisionsArgs& a) {
     return kExitFailed;
   }
   skills::DecisionRunOptions opt;
-  if (a.team != "both") opt.team = a.team == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow;
+  if (a.team != "both")
+    opt.team = a.team == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow;
   opt.from_s = a.from;
   opt.to_s = a.to;
   opt.jobs = a.jobs;
   world::WorldStream& s = *stream;
-  opt.origin = [&s](const world::WorldFrame& first) { return s.first_record_time().value_or(first.time); };
+  opt.origin = [&s](const world::WorldFrame& first) {
+    return s.first_record_time().value_or(first.time);
+  };
   skills::FrameSource source = [&s](world::WorldFrame& out) {
     auto f = s.next();
     if (!f) return false;
     out = std::move(*f);
     return true;
   };
-  const auto format = a.json ? analyzers::DecisionFormat::kJson
-                             : (a.csv ? analyzers::DecisionFormat::kCsv : analyzers::DecisionFormat::kText);
+  const auto format =
+      a.json ? analyzers::DecisionFormat::kJson
+             : (a.csv ? analyzers::DecisionFormat::kCsv : analyzers::DecisionFormat::kText);
   analyzers::write_decision_header(std::cout, format, hash);
-  const auto stats = skills::run_decisions(source, *targets, cfg, opt, [&](const skills::DecisionRow& r) {
-    analyzers::write_decision(std::cout, format, r, hash);
-  });
+  const auto stats = skills::run_decisions(
+      source, *targets, cfg, opt,
+      [&](const skills::DecisionRow& r) { analyzers::write_decision(std::cout, format, r, hash); });
   std::cerr << "skillscope decisions: " << stats.frames << " frames, " << stats.carrier_frames
             << " with a ball carrier, " << stats.rows << " decisions (config " << hash << ")\n";
   return s.complete() && warnings.errors == 0 ? kExitOk : kExitFailed;
@@ -136,11 +141,14 @@ void add_decisions_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<DecisionsArgs>();
   cmd->add_option("LOG", a->log, "Log file (plain or gzip)")->required();
   cmd->add_option("--config", a->config, "Config file (.pbtxt); defaults when omitted");
-  cmd->add_option("--team", a->team, "Carriers of this team")->check(CLI::IsMember({"blue", "yellow", "both"}));
+  cmd->add_option("--team", a->team, "Carriers of this team")
+      ->check(CLI::IsMember({"blue", "yellow", "both"}));
   cmd->add_option("--target", a->target, "pt from the planner or the next kick in the log")
       ->check(CLI::IsMember({"planner", "hindsight"}));
-  cmd->add_option("--from", a->from, "Start, s after the log's first record")->check(non_negative_finite());
-  cmd->add_option("--to", a->to, "End, s after the log's first record")->check(non_negative_finite());
+  cmd->add_option("--from", a->from, "Start, s after the log's first record")
+      ->check(non_negative_finite());
+  cmd->add_option("--to", a->to, "End, s after the log's first record")
+      ->check(non_negative_finite());
   auto* csv = cmd->add_flag("--csv", a->csv, "Print CSV");
   cmd->add_flag("--json", a->json, "Print JSON Lines")->excludes(csv);
   cmd->add_option("--jobs", a->jobs, "Worker threads (output is the same for any value)")

@@ -108,16 +108,23 @@ void add_events_command(CLI::App& app, int& exit_code) {
       nlohmann::ordered_json row;
       for (int c = 0; c < n; ++c) {
         if (a->json) {
-          if (st->is_null(c)) row[st->column_name(c)] = nullptr;
-          else if (st->is_integer(c)) row[st->column_name(c)] = st->int64(c);
-          else if (st->is_real(c)) row[st->column_name(c)] = st->real(c);
-          else row[st->column_name(c)] = st->text(c);
+          if (st->is_null(c))
+            row[st->column_name(c)] = nullptr;
+          else if (st->is_integer(c))
+            row[st->column_name(c)] = st->int64(c);
+          else if (st->is_real(c))
+            row[st->column_name(c)] = st->real(c);
+          else
+            row[st->column_name(c)] = st->text(c);
         } else {
-          std::cout << (c ? "," : "") << (st->is_null(c) ? "" : analyzers::report::csv_cell(st->text(c)));
+          std::cout << (c ? "," : "")
+                    << (st->is_null(c) ? "" : analyzers::report::csv_cell(st->text(c)));
         }
       }
-      if (a->json) rows.push_back(row);
-      else std::cout << "\n";
+      if (a->json)
+        rows.push_back(row);
+      else
+        std::cout << "\n";
     }
     if (a->json) std::cout << rows.dump(2) << "\n";
     exit_code = kExitOk;

@@ -48,32 +48,37 @@ constexpr const char* kCsvHeader =
     "seen,age_s,stage,command,running\n";
 
 void print_csv(const WorldFrame& f, std::ostream& o) {
-  const std::string head = std::to_string(f.index) + "," + std::to_string(f.time.ns()) + "," + num(f.t_capture);
+  const std::string head =
+      std::to_string(f.index) + "," + std::to_string(f.time.ns()) + "," + num(f.t_capture);
   const std::string ref = f.referee.known ? std::string(world::stage_name(f.referee.stage)) + "," +
-                                                world::command_name(f.referee.command) + "," + tf(f.referee.running)
+                                                world::command_name(f.referee.command) + "," +
+                                                tf(f.referee.running)
                                           : std::string(",,");
   if (f.ball) {
     const auto& b = *f.ball;
     o << head << ",ball,,," << num(b.pos.x()) << "," << num(b.pos.y()) << "," << num(b.z) << ",,"
-      << num(b.vel.x()) << "," << num(b.vel.y()) << ",," << tf(b.seen) << "," << num(b.age.to_seconds()) << ","
-      << ref << "\n";
+      << num(b.vel.x()) << "," << num(b.vel.y()) << ",," << tf(b.seen) << ","
+      << num(b.age.to_seconds()) << "," << ref << "\n";
   }
   for (const auto& r : f.robots) {
-    o << head << ",robot," << world::team_name(r.team) << "," << r.id << "," << num(r.pos.x()) << ","
-      << num(r.pos.y()) << ",," << num(r.heading) << "," << num(r.vel.x()) << "," << num(r.vel.y()) << ","
-      << num(r.omega) << "," << tf(r.seen) << "," << num(r.age.to_seconds()) << "," << ref << "\n";
+    o << head << ",robot," << world::team_name(r.team) << "," << r.id << "," << num(r.pos.x())
+      << "," << num(r.pos.y()) << ",," << num(r.heading) << "," << num(r.vel.x()) << ","
+      << num(r.vel.y()) << "," << num(r.omega) << "," << tf(r.seen) << ","
+      << num(r.age.to_seconds()) << "," << ref << "\n";
   }
   if (!f.ball && f.robots.empty()) o << head << ",none,,,,,,,,,,,," << ref << "\n";
 }
 
 std::string team_json(const world::TeamInfo& t) {
   return "{\"name\":" + json_string(t.name) + ",\"score\":" + std::to_string(t.score) +
-         ",\"goalkeeper\":" + std::to_string(t.goalkeeper) + ",\"yellow_cards\":" +
-         std::to_string(t.yellow_cards) + ",\"red_cards\":" + std::to_string(t.red_cards) + "}";
+         ",\"goalkeeper\":" + std::to_string(t.goalkeeper) +
+         ",\"yellow_cards\":" + std::to_string(t.yellow_cards) +
+         ",\"red_cards\":" + std::to_string(t.red_cards) + "}";
 }
 
 std::string event_json(const world::GameEventInfo& e) {
-  std::string s = "{\"type\":" + std::to_string(e.type) + ",\"by_team\":" + std::to_string(e.by_team);
+  std::string s =
+      "{\"type\":" + std::to_string(e.type) + ",\"by_team\":" + std::to_string(e.by_team);
   if (e.by_bot) s += ",\"by_bot\":" + std::to_string(*e.by_bot);
   if (e.has_location) s += ",\"x\":" + num(e.x) + ",\"y\":" + num(e.y);
   if (!e.id.empty()) s += ",\"id\":" + json_string(e.id);
@@ -81,12 +86,14 @@ std::string event_json(const world::GameEventInfo& e) {
 }
 
 std::string field_json(const world::FieldGeometry& g) {
-  return "{\"length\":" + num(g.length, 4) + ",\"width\":" + num(g.width, 4) + ",\"goal_width\":" +
-         num(g.goal_width, 4) + ",\"goal_depth\":" + num(g.goal_depth, 4) + ",\"boundary_width\":" +
-         num(g.boundary_width, 4) + ",\"defense\":\"" +
-         (g.defense_shape == world::FieldGeometry::DefenseShape::kRectangle ? "rectangle" : "quarter_circles") +
-         "\",\"penalty_area_depth\":" + num(g.penalty_area_depth, 4) + ",\"penalty_area_width\":" +
-         num(g.penalty_area_width, 4) + ",\"from_packet\":" + tf(g.from_packet) + "}";
+  return "{\"length\":" + num(g.length, 4) + ",\"width\":" + num(g.width, 4) +
+         ",\"goal_width\":" + num(g.goal_width, 4) + ",\"goal_depth\":" + num(g.goal_depth, 4) +
+         ",\"boundary_width\":" + num(g.boundary_width, 4) + ",\"defense\":\"" +
+         (g.defense_shape == world::FieldGeometry::DefenseShape::kRectangle ? "rectangle"
+                                                                            : "quarter_circles") +
+         "\",\"penalty_area_depth\":" + num(g.penalty_area_depth, 4) +
+         ",\"penalty_area_width\":" + num(g.penalty_area_width, 4) +
+         ",\"from_packet\":" + tf(g.from_packet) + "}";
 }
 
 bool same_field(const world::FieldGeometry& a, const world::FieldGeometry& b) {
@@ -97,12 +104,13 @@ bool same_field(const world::FieldGeometry& a, const world::FieldGeometry& b) {
 
 // One line per frame; "field" only on the first frame and when it changes.
 void print_json(const WorldFrame& f, bool with_field, std::ostream& o) {
-  o << "{\"frame\":" << f.index << ",\"time_ns\":" << f.time.ns() << ",\"t_capture\":" << num(f.t_capture);
+  o << "{\"frame\":" << f.index << ",\"time_ns\":" << f.time.ns()
+    << ",\"t_capture\":" << num(f.t_capture);
   if (f.ball) {
     const auto& b = *f.ball;
-    o << ",\"ball\":{\"x\":" << num(b.pos.x()) << ",\"y\":" << num(b.pos.y()) << ",\"z\":" << num(b.z)
-      << ",\"vx\":" << num(b.vel.x()) << ",\"vy\":" << num(b.vel.y()) << ",\"seen\":" << tf(b.seen)
-      << ",\"age\":" << num(b.age.to_seconds()) << "}";
+    o << ",\"ball\":{\"x\":" << num(b.pos.x()) << ",\"y\":" << num(b.pos.y())
+      << ",\"z\":" << num(b.z) << ",\"vx\":" << num(b.vel.x()) << ",\"vy\":" << num(b.vel.y())
+      << ",\"seen\":" << tf(b.seen) << ",\"age\":" << num(b.age.to_seconds()) << "}";
   } else {
     o << ",\"ball\":null";
   }
@@ -110,9 +118,10 @@ void print_json(const WorldFrame& f, bool with_field, std::ostream& o) {
   for (std::size_t i = 0; i < f.robots.size(); ++i) {
     const auto& r = f.robots[i];
     o << (i ? "," : "") << "{\"team\":\"" << world::team_name(r.team) << "\",\"id\":" << r.id
-      << ",\"x\":" << num(r.pos.x()) << ",\"y\":" << num(r.pos.y()) << ",\"heading\":" << num(r.heading)
-      << ",\"vx\":" << num(r.vel.x()) << ",\"vy\":" << num(r.vel.y()) << ",\"omega\":" << num(r.omega)
-      << ",\"seen\":" << tf(r.seen) << ",\"age\":" << num(r.age.to_seconds()) << "}";
+      << ",\"x\":" << num(r.pos.x()) << ",\"y\":" << num(r.pos.y())
+      << ",\"heading\":" << num(r.heading) << ",\"vx\":" << num(r.vel.x())
+      << ",\"vy\":" << num(r.vel.y()) << ",\"omega\":" << num(r.omega) << ",\"seen\":" << tf(r.seen)
+      << ",\"age\":" << num(r.age.to_seconds()) << "}";
   }
   o << "]";
   const auto& ref = f.referee;
@@ -121,8 +130,10 @@ void print_json(const WorldFrame& f, bool with_field, std::ostream& o) {
       << world::command_name(ref.command) << "\",\"command_counter\":" << ref.command_counter
       << ",\"running\":" << tf(ref.running) << ",\"yellow\":" << team_json(ref.yellow)
       << ",\"blue\":" << team_json(ref.blue) << ",\"blue_on_positive_half\":"
-      << (ref.blue_on_positive_half ? tf(*ref.blue_on_positive_half) : "null") << ",\"new_events\":[";
-    for (std::size_t i = 0; i < ref.new_events.size(); ++i) o << (i ? "," : "") << event_json(ref.new_events[i]);
+      << (ref.blue_on_positive_half ? tf(*ref.blue_on_positive_half) : "null")
+      << ",\"new_events\":[";
+    for (std::size_t i = 0; i < ref.new_events.size(); ++i)
+      o << (i ? "," : "") << event_json(ref.new_events[i]);
     o << "]}";
   } else {
     o << ",\"referee\":null";
@@ -133,16 +144,18 @@ void print_json(const WorldFrame& f, bool with_field, std::ostream& o) {
 
 void print_text(const WorldFrame& f, std::ostream& o) {
   o << "#" << f.index << " t=" << num(f.t_capture, 4);
-  if (f.referee.known) o << " " << world::command_name(f.referee.command) << (f.referee.running ? " running" : "");
+  if (f.referee.known)
+    o << " " << world::command_name(f.referee.command) << (f.referee.running ? " running" : "");
   if (f.ball) {
     o << " ball (" << num(f.ball->pos.x(), 3) << ", " << num(f.ball->pos.y(), 3) << ") v ("
-      << num(f.ball->vel.x(), 2) << ", " << num(f.ball->vel.y(), 2) << ")" << (f.ball->seen ? "" : " unseen");
+      << num(f.ball->vel.x(), 2) << ", " << num(f.ball->vel.y(), 2) << ")"
+      << (f.ball->seen ? "" : " unseen");
   } else {
     o << " no ball";
   }
   for (const auto& r : f.robots) {
-    o << " " << (r.team == world::TeamColor::kYellow ? 'Y' : 'B') << r.id << "(" << num(r.pos.x(), 3) << ","
-      << num(r.pos.y(), 3) << "," << num(r.heading, 2) << ")";
+    o << " " << (r.team == world::TeamColor::kYellow ? 'Y' : 'B') << r.id << "("
+      << num(r.pos.x(), 3) << "," << num(r.pos.y(), 3) << "," << num(r.heading, 2) << ")";
   }
   for (const auto& e : f.referee.new_events) o << " event " << e.type;
   o << "\n";
@@ -151,7 +164,8 @@ void print_text(const WorldFrame& f, std::ostream& o) {
 }  // namespace
 
 void add_frames_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("frames", "Dump the world frames of a log (fused vision or tracker)");
+  auto* cmd =
+      app.add_subcommand("frames", "Dump the world frames of a log (fused vision or tracker)");
   struct Args {
     std::string path, world = "fused";
     double from = 0;
@@ -160,12 +174,14 @@ void add_frames_command(CLI::App& app, int& exit_code) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("LOG", a->path, "Log file (plain or gzip)")->required();
-  cmd->add_option("--from", a->from, "First frame, seconds after the first record")->check(non_negative_finite());
+  cmd->add_option("--from", a->from, "First frame, seconds after the first record")
+      ->check(non_negative_finite());
   cmd->add_option("--to", a->to, "Last frame (inclusive), seconds after the first record")
       ->check(non_negative_finite());
   auto* csv = cmd->add_flag("--csv", a->csv, "CSV, one row per ball or robot and frame");
   cmd->add_flag("--json", a->json, "JSON Lines, one object per frame")->excludes(csv);
-  cmd->add_option("--world", a->world, "fused (our fusion of raw vision, default), tracked or tracked:SOURCE");
+  cmd->add_option("--world", a->world,
+                  "fused (our fusion of raw vision, default), tracked or tracked:SOURCE");
   cmd->callback([a, &exit_code] {
     world::WorldOptions options;
     if (auto st = world::parse_world_source(a->world, options); !st.ok()) {

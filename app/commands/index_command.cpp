@@ -7,7 +7,8 @@
 namespace skillscope::app {
 
 void add_index_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("index", "Write an uncompressed copy of a log with an index trailer");
+  auto* cmd =
+      app.add_subcommand("index", "Write an uncompressed copy of a log with an index trailer");
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("LOG", *in, "Input log (plain or gzip)")->required();
@@ -19,9 +20,11 @@ void add_index_command(CLI::App& app, int& exit_code) {
       exit_code = kExitFailed;
       return;
     }
-    if (r->input_problem) std::cerr << "skillscope index: " << r->input_problem->to_string() << "\n";
+    if (r->input_problem)
+      std::cerr << "skillscope index: " << r->input_problem->to_string() << "\n";
     std::cout << "indexed " << r->records << " records into " << *out << "\n";
-    exit_code = r->input_problem && r->input_problem->severity == Severity::kError ? kExitFailed : kExitOk;
+    exit_code =
+        r->input_problem && r->input_problem->severity == Severity::kError ? kExitFailed : kExitOk;
   });
 }
 

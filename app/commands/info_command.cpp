@@ -26,7 +26,8 @@ nlohmann::ordered_json to_json(const log::LogSummary& s) {
   j["decompressed_bytes_read"] = s.bytes_read;
   j["records"] = s.records;
   ordered_json by_type = ordered_json::object();
-  for (const auto& [type, n] : s.records_by_type) by_type[std::string(log::message_type_name(type))] = n;
+  for (const auto& [type, n] : s.records_by_type)
+    by_type[std::string(log::message_type_name(type))] = n;
   j["records_by_type"] = by_type;
   j["first_timestamp_ns"] = s.first ? ordered_json(s.first->ns()) : ordered_json();
   j["last_timestamp_ns"] = s.last ? ordered_json(s.last->ns()) : ordered_json();
@@ -37,8 +38,10 @@ nlohmann::ordered_json to_json(const log::LogSummary& s) {
   }
   j["cameras"] = cams;
   if (s.field) {
-    j["field"] = {{"length_m", s.field->length_m}, {"width_m", s.field->width_m},
-                  {"goal_width_m", s.field->goal_width_m}, {"goal_depth_m", s.field->goal_depth_m},
+    j["field"] = {{"length_m", s.field->length_m},
+                  {"width_m", s.field->width_m},
+                  {"goal_width_m", s.field->goal_width_m},
+                  {"goal_depth_m", s.field->goal_depth_m},
                   {"boundary_width_m", s.field->boundary_width_m},
                   {"legacy_geometry", s.field->legacy}};
   } else {
@@ -59,7 +62,8 @@ nlohmann::ordered_json to_json(const log::LogSummary& s) {
   j["segments"] = s.segments;
   ordered_json segs = ordered_json::array();
   for (const auto& st : s.segment_starts) {
-    segs.push_back({{"segment", st.segment + 1}, {"offset", st.offset},
+    segs.push_back({{"segment", st.segment + 1},
+                    {"offset", st.offset},
                     {"cause", st.repeated_header ? "repeated_header" : "time_jump_back"},
                     {"jump_s", st.jump.to_seconds()}});
   }
@@ -79,8 +83,8 @@ nlohmann::ordered_json to_json(const log::LogSummary& s) {
 void print_text(const log::LogSummary& s, std::ostream& o) {
   o << "file:        " << s.path << "\n";
   o << "format:      SSL_LOG_FILE version " << s.version << ", "
-    << (s.compression == log::Compression::kGzip ? "gzip" : "uncompressed") << ", "
-    << s.file_size << " bytes" << (s.has_index ? ", indexed" : "") << "\n";
+    << (s.compression == log::Compression::kGzip ? "gzip" : "uncompressed") << ", " << s.file_size
+    << " bytes" << (s.has_index ? ", indexed" : "") << "\n";
   o << "records:     " << s.records << "\n";
   for (const auto& [type, n] : s.records_by_type) {
     o << "  " << log::message_type_name(type) << ": " << n << "\n";
@@ -91,7 +95,8 @@ void print_text(const log::LogSummary& s, std::ostream& o) {
   }
   o << "cameras:     " << s.cameras.size() << "\n";
   for (const auto& [id, c] : s.cameras) {
-    o << "  camera " << id << ": " << c.frames << " frames, " << fmt("%.2f", c.frame_rate()) << " Hz\n";
+    o << "  camera " << id << ": " << c.frames << " frames, " << fmt("%.2f", c.frame_rate())
+      << " Hz\n";
   }
   if (s.field) {
     o << "field:       " << fmt("%.3f", s.field->length_m) << " x " << fmt("%.3f", s.field->width_m)
@@ -121,8 +126,9 @@ void print_text(const log::LogSummary& s, std::ostream& o) {
     o << "segments:    " << s.segments << " (analysed apart: trackers restart at each)\n";
     for (const auto& st : s.segment_starts) {
       o << "  segment " << st.segment + 1 << " at byte " << st.offset << ": "
-        << (st.repeated_header ? std::string("second SSL_LOG_FILE header")
-                               : "receive time jumps back " + fmt("%.3f", -st.jump.to_seconds()) + " s")
+        << (st.repeated_header
+                ? std::string("second SSL_LOG_FILE header")
+                : "receive time jumps back " + fmt("%.3f", -st.jump.to_seconds()) + " s")
         << "\n";
     }
   }
@@ -132,15 +138,15 @@ void print_text(const log::LogSummary& s, std::ostream& o) {
 }  // namespace
 
 void add_info_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("info", "Summarise a log: records, time span, cameras, field, teams, score");
+  auto* cmd = app.add_subcommand(
+      "info", "Summarise a log: records, time span, cameras, field, teams, score");
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("LOG", *path, "Log file (plain or gzip)")->required();
   cmd->add_flag("--json", *json, "Print JSON instead of text");
   cmd->callback([path, json, &exit_code] {
-    auto s = log::summarize_log(*path, [](const Error& e) {
-      std::cerr << "skillscope info: " << e.to_string() << "\n";
-    });
+    auto s = log::summarize_log(
+        *path, [](const Error& e) { std::cerr << "skillscope info: " << e.to_string() << "\n"; });
     if (!s) {
       std::cerr << "skillscope info: " << s.error().to_string() << "\n";
       exit_code = kExitFailed;

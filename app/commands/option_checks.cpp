@@ -14,7 +14,8 @@ std::string g(double v) {
 }
 
 // Empty when `input` is a finite number in [lo, hi], else the reason.
-std::string check_number(const std::string& input, double lo, double hi, const std::string& range_text) {
+std::string check_number(const std::string& input, double lo, double hi,
+                         const std::string& range_text) {
   double v = 0;
   if (!CLI::detail::lexical_cast(input, v)) return "\"" + input + "\" is not a number";
   if (!std::isfinite(v)) return "\"" + input + "\" is not a finite number";
@@ -32,17 +33,20 @@ CLI::Validator non_negative_finite() {
 
 CLI::Validator finite_range(double lo, double hi) {
   const std::string text = "in [" + g(lo) + ", " + g(hi) + "]";
-  return CLI::Validator([lo, hi, text](std::string& input) { return check_number(input, lo, hi, text); },
-                        "NUMBER " + text, "FINITE_RANGE");
+  return CLI::Validator(
+      [lo, hi, text](std::string& input) { return check_number(input, lo, hi, text); },
+      "NUMBER " + text, "FINITE_RANGE");
 }
 
 void reject_non_finite_numbers(CLI::App& app) {
   const CLI::Validator finite(
-      [](std::string& input) { return check_number(input, -HUGE_VAL, HUGE_VAL, "finite"); }, "", "FINITE");
+      [](std::string& input) { return check_number(input, -HUGE_VAL, HUGE_VAL, "finite"); }, "",
+      "FINITE");
   for (CLI::Option* opt : app.get_options()) {
     if (opt->get_type_name() == "FLOAT") opt->check(finite);
   }
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) reject_non_finite_numbers(*sub);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    reject_non_finite_numbers(*sub);
 }
 
 }  // namespace skillscope::app

@@ -4,7 +4,8 @@
 
 namespace skillscope::app {
 
-Result<replay::ReplayOptions> replay_options(const std::string& config_path, const std::string& world) {
+Result<replay::ReplayOptions> replay_options(const std::string& config_path,
+                                             const std::string& world) {
   auto cfg = load_project_config(config_path);
   if (!cfg) return cfg.error();
   replay::ReplayOptions o;

@@ -10,6 +10,7 @@
 namespace skillscope::app {
 
 // Empty path: the defaults. `world` is parsed as the CLI's --world.
-Result<replay::ReplayOptions> replay_options(const std::string& config_path, const std::string& world = "fused");
+Result<replay::ReplayOptions> replay_options(const std::string& config_path,
+                                             const std::string& world = "fused");
 
 }  // namespace skillscope::app

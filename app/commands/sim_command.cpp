@@ -74,25 +74,30 @@ int run_sim(const SimArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (a.json) {
-    nlohmann::ordered_json j = {{"experiment", a.experiment}, {"opponent", a.opponent},
-                                {"d_T_mm", a.d_t_mm},         {"approach", a.approach},
-                                {"seed", a.seed},             {"episodes", cell.episodes},
-                                {"successes", cell.successes}, {"steals", cell.steals},
+    nlohmann::ordered_json j = {{"experiment", a.experiment},
+                                {"opponent", a.opponent},
+                                {"d_T_mm", a.d_t_mm},
+                                {"approach", a.approach},
+                                {"seed", a.seed},
+                                {"episodes", cell.episodes},
+                                {"successes", cell.successes},
+                                {"steals", cell.steals},
                                 {"out_of_bounds", cell.out_of_bounds},
-                                {"timeouts", cell.timeouts},  {"wall_time_s", wall}};
+                                {"timeouts", cell.timeouts},
+                                {"wall_time_s", wall}};
     nlohmann::ordered_json eps = nlohmann::ordered_json::array();
     for (const auto& r : cell.results) {
-      eps.push_back({{"episode", r.spec.episode}, {"outcome", outcome_name(r.outcome)},
+      eps.push_back({{"episode", r.spec.episode},
+                     {"outcome", outcome_name(r.outcome)},
                      {"duration_s", r.duration}});
     }
     j["results"] = eps;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << a.experiment << " opponent=" << a.opponent << " dT=" << a.d_t_mm
-              << "mm approach=" << a.approach << " seed=" << a.seed << ": " << cell.successes
-              << "/" << cell.episodes << " successes (steals " << cell.steals
-              << ", out of bounds " << cell.out_of_bounds << ", timeouts " << cell.timeouts
-              << ")\n";
+              << "mm approach=" << a.approach << " seed=" << a.seed << ": " << cell.successes << "/"
+              << cell.episodes << " successes (steals " << cell.steals << ", out of bounds "
+              << cell.out_of_bounds << ", timeouts " << cell.timeouts << ")\n";
     if (!a.record_dir.empty()) {
       std::cout << "recorded " << cell.episodes << " logs with ground truth in " << a.record_dir
                 << "\n";
@@ -108,25 +113,29 @@ void add_sim_command(CLI::App& app, int& exit_code) {
       "sim", "Simulation: the paper's passing-with-marking experiments (section 4.2), matches");
   sim->require_subcommand(1);
   for (const char* name : {"exp1", "exp2"}) {
-    auto* cmd = sim->add_subcommand(name, std::string(name) == "exp1"
-                                              ? "EXP1: rho faces the ball and T, which blocks the first pass"
-                                              : "EXP2: rho faces away from T with the ball near its dribbler");
+    auto* cmd = sim->add_subcommand(
+        name, std::string(name) == "exp1"
+                  ? "EXP1: rho faces the ball and T, which blocks the first pass"
+                  : "EXP2: rho faces away from T with the ball near its dribbler");
     auto a = std::make_shared<SimArgs>();
     a->experiment = name;
     cmd->add_option("--opponent", a->opponent, "Taker behaviour: drive (to ball) or clear (ball)")
         ->check(CLI::IsMember({"drive", "clear"}));
-    cmd->add_option("--dT", a->d_t_mm, "Taker's start distance to the ball, mm (paper: "
-                                       "260, 360, 460, 860 in exp1; 590, 690 in exp2)")
+    cmd->add_option("--dT", a->d_t_mm,
+                    "Taker's start distance to the ball, mm (paper: "
+                    "260, 360, 460, 860 in exp1; 590, 690 in exp2)")
         ->required()
         ->check(finite_range(120.0, 4000.0));
     cmd->add_option("--approach", a->approach, "Passer approach: and, dr, dm, sda or kick")
         ->check(CLI::IsMember({"and", "dr", "dm", "sda", "kick"}));
-    cmd->add_option("--episodes", a->episodes, "Episodes in the cell")->check(CLI::Range(1, 100000));
+    cmd->add_option("--episodes", a->episodes, "Episodes in the cell")
+        ->check(CLI::Range(1, 100000));
     cmd->add_option("--seed", a->seed, "Seed of the start perturbations and all noise");
     cmd->add_option("--record", a->record_dir,
                     "Write every episode as an SSL log plus ground-truth JSON into this folder");
     cmd->add_flag("--json", a->json, "Print the cell's results as JSON");
-    cmd->add_option("--config", a->config, "Configuration (.pbtxt): its skills part tunes the approach (a skill variant), "
+    cmd->add_option("--config", a->config,
+                    "Configuration (.pbtxt): its skills part tunes the approach (a skill variant), "
                     "its sim part the simulator");
     cmd->callback([a, &exit_code] { exit_code = run_sim(*a); });
   }

@@ -10,7 +10,8 @@
 namespace skillscope::app {
 
 void add_sim_match_command(CLI::App& sim, int& exit_code) {
-  auto* cmd = sim.add_subcommand("match", "Simulate a match (both teams on the SDA) and record it with ground truth");
+  auto* cmd = sim.add_subcommand(
+      "match", "Simulate a match (both teams on the SDA) and record it with ground truth");
   struct Args {
     double duration = 60;
     std::uint64_t seed = 1;
@@ -20,10 +21,13 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--duration", a->duration, "Simulated seconds")->check(finite_range(1.0, 7200.0));
   cmd->add_option("--seed", a->seed, "Seed of every random draw");
-  cmd->add_option("--robots", a->robots, "Robots per team, robot 0 keeps goal")->check(CLI::Range(1, 6));
+  cmd->add_option("--robots", a->robots, "Robots per team, robot 0 keeps goal")
+      ->check(CLI::Range(1, 6));
   cmd->add_option("-o,--output", a->out, "Log to write (gzip when it ends in .gz)")->required();
   cmd->add_option("--truth", a->truth, "Ground-truth JSON to write")->required();
-  cmd->add_option("--config", a->config, "Configuration (.pbtxt): its skills part drives the robots, its sim part the simulator");
+  cmd->add_option(
+      "--config", a->config,
+      "Configuration (.pbtxt): its skills part drives the robots, its sim part the simulator");
   cmd->callback([a, &exit_code] {
     const auto cfg = load_sim_run_config(a->config, "skillscope sim match");
     if (!cfg) {
@@ -40,9 +44,10 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
       exit_code = kExitFailed;
       return;
     }
-    std::cout << a->out << ": " << a->duration << " s, score yellow " << r->yellow_goals << " - " << r->blue_goals
-              << " blue; " << r->kicks << " kicks (" << r->completed << " completed, " << r->intercepted
-              << " intercepted, " << r->outs << " out), " << r->steals << " steals\n";
+    std::cout << a->out << ": " << a->duration << " s, score yellow " << r->yellow_goals << " - "
+              << r->blue_goals << " blue; " << r->kicks << " kicks (" << r->completed
+              << " completed, " << r->intercepted << " intercepted, " << r->outs << " out), "
+              << r->steals << " steals\n";
     exit_code = kExitOk;
   });
 }

@@ -6,7 +6,8 @@
 
 namespace skillscope::app {
 
-std::optional<SimRunConfig> load_sim_run_config(const std::string& path, const std::string& command) {
+std::optional<SimRunConfig> load_sim_run_config(const std::string& path,
+                                                const std::string& command) {
   auto cfg = load_project_config(path);
   if (!cfg) {
     std::cerr << command << ": " << cfg.error().to_string() << "\n";

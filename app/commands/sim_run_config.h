@@ -19,6 +19,7 @@ struct SimRunConfig {
 
 // Reads and validates `path` (the defaults when empty); on an error prints it after
 // `command` ("skillscope sim table2: ...") and returns nullopt.
-std::optional<SimRunConfig> load_sim_run_config(const std::string& path, const std::string& command);
+std::optional<SimRunConfig> load_sim_run_config(const std::string& path,
+                                                const std::string& command);
 
 }  // namespace skillscope::app

@@ -1,5 +1,6 @@
-// `skillscope sim table2|table3 [--episodes N] [--seed S] [--causes] [--config F]`: the paper's Tables 2 and 3 in
-// simulation, every approach plus the SDA, beside the paper's figures, as Markdown.
+// `skillscope sim table2|table3 [--episodes N] [--seed S] [--causes] [--config F]`: the paper's
+// Tables 2 and 3 in simulation, every approach plus the SDA, beside the paper's figures, as
+// Markdown.
 #include <iostream>
 
 #include "app/commands/commands.h"
@@ -10,9 +11,10 @@ namespace skillscope::app {
 
 void add_sim_table_commands(CLI::App& sim, int& exit_code) {
   for (int number : {2, 3}) {
-    auto* cmd = sim.add_subcommand("table" + std::to_string(number),
-                                   number == 2 ? "The paper's Table 2 (EXP1) for every approach and the SDA"
-                                               : "The paper's Table 3 (EXP2) for every approach and the SDA");
+    auto* cmd = sim.add_subcommand(
+        "table" + std::to_string(number),
+        number == 2 ? "The paper's Table 2 (EXP1) for every approach and the SDA"
+                    : "The paper's Table 3 (EXP2) for every approach and the SDA");
     auto episodes = std::make_shared<int>(100);
     auto seed = std::make_shared<std::uint64_t>(1);
     auto causes = std::make_shared<bool>(false);
@@ -21,10 +23,13 @@ void add_sim_table_commands(CLI::App& sim, int& exit_code) {
     cmd->add_option("--seed", *seed, "Seed of the start perturbations and all noise");
     cmd->add_flag("--causes", *causes,
                   "Also print every cell's failures by cause (steals, out of bounds, timeouts)");
-    cmd->add_option("--config", *config, "Configuration (.pbtxt): its skills part tunes the approaches (a skill variant), "
-                    "its sim part the simulator");
+    cmd->add_option(
+        "--config", *config,
+        "Configuration (.pbtxt): its skills part tunes the approaches (a skill variant), "
+        "its sim part the simulator");
     cmd->callback([number, episodes, seed, causes, config, &exit_code] {
-      const auto cfg = load_sim_run_config(*config, "skillscope sim table" + std::to_string(number));
+      const auto cfg =
+          load_sim_run_config(*config, "skillscope sim table" + std::to_string(number));
       if (!cfg) {
         exit_code = kExitFailed;
         return;

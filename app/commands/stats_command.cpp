@@ -11,7 +11,8 @@
 namespace skillscope::app {
 
 void add_stats_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("stats", "Print the paper's Table 1 and the match figures from an analysis database");
+  auto* cmd = app.add_subcommand(
+      "stats", "Print the paper's Table 1 and the match figures from an analysis database");
   struct Args {
     std::string db, format = "md";
     std::optional<std::string> log, team;
@@ -19,7 +20,8 @@ void add_stats_command(CLI::App& app, int& exit_code) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--db", a->db, "Analysis database")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--format", a->format, "md, csv, latex or json")->check(CLI::IsMember({"md", "csv", "latex", "json"}));
+  cmd->add_option("--format", a->format, "md, csv, latex or json")
+      ->check(CLI::IsMember({"md", "csv", "latex", "json"}));
   cmd->add_option("--log", a->log, "Only logs whose path matches this glob, e.g. '*final*'");
   auto* team = cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
   cmd->add_flag("--comparisons", a->comparisons,
@@ -50,7 +52,8 @@ void add_stats_command(CLI::App& app, int& exit_code) {
       exit_code = kExitFailed;
       return;
     }
-    const bool any_team = std::any_of(stats->begin(), stats->end(), [](const auto& m) { return !m.teams.empty(); });
+    const bool any_team =
+        std::any_of(stats->begin(), stats->end(), [](const auto& m) { return !m.teams.empty(); });
     if (a->team && !any_team) {
       // An unknown team is a usage error naming the teams there are.
       auto all = analyzers::store::query_stats(*db, {a->log, std::nullopt});
@@ -63,8 +66,8 @@ void add_stats_command(CLI::App& app, int& exit_code) {
       std::string list;
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
       std::cerr << "skillscope stats: --team: no team \"" << *a->team << "\" in " << a->db
-                << (a->log ? " (among logs matching " + *a->log + ")" : std::string()) << "; known teams: " << list
-                << "\n";
+                << (a->log ? " (among logs matching " + *a->log + ")" : std::string())
+                << "; known teams: " << list << "\n";
       exit_code = kExitUsage;
       return;
     }

@@ -6,11 +6,12 @@
 namespace skillscope {
 
 std::optional<std::string> range_error(const RangeCheck& c) {
-  const bool ok = std::isfinite(c.value) && (c.lo_open ? c.value > c.lo : c.value >= c.lo) && c.value <= c.hi;
+  const bool ok =
+      std::isfinite(c.value) && (c.lo_open ? c.value > c.lo : c.value >= c.lo) && c.value <= c.hi;
   if (ok) return std::nullopt;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s = %g is out of range: expected %s%g, %g]", c.field.c_str(), c.value,
-                c.lo_open ? "(" : "[", c.lo, c.hi);
+  std::snprintf(buf, sizeof buf, "%s = %g is out of range: expected %s%g, %g]", c.field.c_str(),
+                c.value, c.lo_open ? "(" : "[", c.lo, c.hi);
   return std::string(buf);
 }
 

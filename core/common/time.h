@@ -41,17 +41,27 @@ class Duration {
  public:
   constexpr Duration() = default;
   static constexpr Duration nanoseconds(std::int64_t ns) { return Duration(ns); }
-  static constexpr Duration microseconds(std::int64_t us) { return Duration(time_detail::sat_mul(us, 1000)); }
-  static constexpr Duration milliseconds(std::int64_t ms) { return Duration(time_detail::sat_mul(ms, 1000000)); }
+  static constexpr Duration microseconds(std::int64_t us) {
+    return Duration(time_detail::sat_mul(us, 1000));
+  }
+  static constexpr Duration milliseconds(std::int64_t ms) {
+    return Duration(time_detail::sat_mul(ms, 1000000));
+  }
   // Rounds to the nearest nanosecond; saturates beyond about +-292 years, NaN gives 0.
-  static constexpr Duration seconds(double s) { return Duration(time_detail::sat_from_double(s * 1e9)); }
+  static constexpr Duration seconds(double s) {
+    return Duration(time_detail::sat_from_double(s * 1e9));
+  }
 
   constexpr std::int64_t ns() const { return ns_; }
   constexpr double to_seconds() const { return static_cast<double>(ns_) * 1e-9; }
 
   constexpr auto operator<=>(const Duration&) const = default;
-  constexpr Duration operator+(Duration o) const { return Duration(time_detail::sat_add(ns_, o.ns_)); }
-  constexpr Duration operator-(Duration o) const { return Duration(time_detail::sat_sub(ns_, o.ns_)); }
+  constexpr Duration operator+(Duration o) const {
+    return Duration(time_detail::sat_add(ns_, o.ns_));
+  }
+  constexpr Duration operator-(Duration o) const {
+    return Duration(time_detail::sat_sub(ns_, o.ns_));
+  }
   constexpr Duration operator-() const { return Duration(time_detail::sat_sub(0, ns_)); }
   constexpr Duration& operator+=(Duration o) { return *this = *this + o; }
   constexpr Duration& operator-=(Duration o) { return *this = *this - o; }
@@ -66,18 +76,22 @@ class Timestamp {
  public:
   constexpr Timestamp() = default;
   static constexpr Timestamp from_ns(std::int64_t ns) { return Timestamp(ns); }
-  static constexpr Timestamp from_seconds(double s) {
-    return Timestamp(Duration::seconds(s).ns());
-  }
+  static constexpr Timestamp from_seconds(double s) { return Timestamp(Duration::seconds(s).ns()); }
 
   constexpr std::int64_t ns() const { return ns_; }
   constexpr double to_seconds() const { return static_cast<double>(ns_) * 1e-9; }
 
   constexpr auto operator<=>(const Timestamp&) const = default;
   // All saturate at the int64 bounds (see time_detail).
-  constexpr Timestamp operator+(Duration d) const { return Timestamp(time_detail::sat_add(ns_, d.ns())); }
-  constexpr Timestamp operator-(Duration d) const { return Timestamp(time_detail::sat_sub(ns_, d.ns())); }
-  constexpr Duration operator-(Timestamp o) const { return Duration::nanoseconds(time_detail::sat_sub(ns_, o.ns_)); }
+  constexpr Timestamp operator+(Duration d) const {
+    return Timestamp(time_detail::sat_add(ns_, d.ns()));
+  }
+  constexpr Timestamp operator-(Duration d) const {
+    return Timestamp(time_detail::sat_sub(ns_, d.ns()));
+  }
+  constexpr Duration operator-(Timestamp o) const {
+    return Duration::nanoseconds(time_detail::sat_sub(ns_, o.ns_));
+  }
   constexpr Timestamp& operator+=(Duration d) { return *this = *this + d; }
 
  private:

@@ -173,7 +173,8 @@ class GzipSource final : public ByteSource {
       in_len -= in_pos;
       in_pos = 0;
       const std::size_t before = in_len;
-      while (prefix_pos < prefix_.size() && in_len < in.size()) in[in_len++] = prefix_[prefix_pos++];
+      while (prefix_pos < prefix_.size() && in_len < in.size())
+        in[in_len++] = prefix_[prefix_pos++];
       if (in_len < in.size() && !file_eof) {
         const long r = file_->read_full(in.data() + in_len, in.size() - in_len);
         if (r < 0) return -1;
@@ -217,8 +218,8 @@ class GzipSource final : public ByteSource {
       }
       const std::size_t old = block.size();
       block.resize(kBlockSize);
-      const InflateStep s = inflater->step(in.data() + in_pos, in_len - in_pos, block.data() + old,
-                                           kBlockSize - old);
+      const InflateStep s =
+          inflater->step(in.data() + in_pos, in_len - in_pos, block.data() + old, kBlockSize - old);
       block.resize(old + s.produced);
       in_pos += s.consumed;
       file_pos += s.consumed;
@@ -266,9 +267,12 @@ Result<std::unique_ptr<ByteSource>> open_byte_source(const std::string& path) {
     return Error::of(errno == ENOENT ? ErrorCode::kNotFound : ErrorCode::kIo, path, std::nullopt,
                      std::string("cannot open: ") + std::strerror(errno));
   }
-  if (S_ISDIR(st.st_mode)) return Error::of(ErrorCode::kNotFound, path, std::nullopt, "is a directory, not a log file");
+  if (S_ISDIR(st.st_mode))
+    return Error::of(ErrorCode::kNotFound, path, std::nullopt, "is a directory, not a log file");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error::of(ErrorCode::kIo, path, std::nullopt, std::string("cannot open: ") + std::strerror(errno));
+  if (fd < 0)
+    return Error::of(ErrorCode::kIo, path, std::nullopt,
+                     std::string("cannot open: ") + std::strerror(errno));
   auto file = std::make_unique<PosixFile>(fd);
 #ifdef POSIX_FADV_SEQUENTIAL
   ::posix_fadvise(fd, 0, 0, POSIX_FADV_SEQUENTIAL);

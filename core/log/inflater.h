@@ -9,11 +9,11 @@
 namespace skillscope::log {
 
 struct InflateStep {
-  std::size_t consumed = 0;   // input bytes used
-  std::size_t produced = 0;   // output bytes written
-  bool member_end = false;    // a gzip member (with its trailer) ended inside this step
+  std::size_t consumed = 0;  // input bytes used
+  std::size_t produced = 0;  // output bytes written
+  bool member_end = false;   // a gzip member (with its trailer) ended inside this step
   bool failed = false;
-  std::string what;           // reason when failed
+  std::string what;  // reason when failed
 };
 
 class Inflater {

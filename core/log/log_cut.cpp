@@ -36,10 +36,12 @@ bool carries_geometry(const RecordView& r, MessageDecoder& dec) {
 
 Result<CutReport> cut_log(const std::string& in, const std::string& out, const CutOptions& opt) {
   if (!std::isfinite(opt.from_s) || (opt.to_s && !std::isfinite(*opt.to_s))) {
-    return Error::of(ErrorCode::kInvalidArgument, "window", std::nullopt, "the window's bounds must be finite numbers");
+    return Error::of(ErrorCode::kInvalidArgument, "window", std::nullopt,
+                     "the window's bounds must be finite numbers");
   }
   if (opt.to_s && *opt.to_s < opt.from_s) {
-    return Error::of(ErrorCode::kInvalidArgument, "window", std::nullopt, "the window ends before it starts");
+    return Error::of(ErrorCode::kInvalidArgument, "window", std::nullopt,
+                     "the window ends before it starts");
   }
   auto reader = LogReader::open(in);
   if (!reader) return reader.error();
@@ -69,7 +71,8 @@ Result<CutReport> cut_log(const std::string& in, const std::string& out, const C
       in_window = true;
       for (const auto* ctx : {&geometry, &referee}) {
         if (!*ctx) continue;
-        if (auto s = writer->write(rec->timestamp, (*ctx)->type, (*ctx)->payload); !s) return s.error();
+        if (auto s = writer->write(rec->timestamp, (*ctx)->type, (*ctx)->payload); !s)
+          return s.error();
         ++report.context_records;
       }
     }

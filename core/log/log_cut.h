@@ -11,8 +11,8 @@
 namespace skillscope::log {
 
 struct CutOptions {
-  double from_s = 0;  // seconds after the log's first record
-  std::optional<double> to_s;  // inclusive; open-ended when absent
+  double from_s = 0;                       // seconds after the log's first record
+  std::optional<double> to_s;              // inclusive; open-ended when absent
   std::optional<Compression> compression;  // default: as the input
   // Start the sub-log with the latest geometry packet and referee message from before
   // the window (timestamped at the window's start), so that it stands on its own.

@@ -6,7 +6,7 @@
 namespace skillscope::log {
 namespace {
 constexpr std::array<std::string_view, kMessageTypeCount> kNames = {
-    "blank", "unknown", "vision_2010", "refbox_2013", "vision_2014", "vision_tracker_2020",
+    "blank",     "unknown", "vision_2010", "refbox_2013", "vision_2014", "vision_tracker_2020",
     "index_2021"};
 }
 

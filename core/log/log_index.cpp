@@ -15,7 +15,8 @@
 namespace skillscope::log {
 Result<std::optional<LogIndex>> read_index(const std::string& path) {
   PosixFile fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (fd.fd() < 0) return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
+  if (fd.fd() < 0)
+    return Error{path, std::nullopt, std::string("cannot open: ") + std::strerror(errno)};
   struct stat st {};
   if (::fstat(fd.fd(), &st) != 0 || S_ISDIR(st.st_mode)) {
     return Error{path, std::nullopt, "not a regular file"};
@@ -30,7 +31,8 @@ Result<std::optional<LogIndex>> read_index(const std::string& path) {
   }
   const std::uint64_t back = load_be64(tail);
   if (back > size - kFileHeaderSize || back < kRecordHeaderSize + kTail) {
-    return Error{path, size - kTail, "index trailer has an impossible length " + std::to_string(back)};
+    return Error{path, size - kTail,
+                 "index trailer has an impossible length " + std::to_string(back)};
   }
   const std::uint64_t start = size - back;
   std::uint8_t h[kRecordHeaderSize];
@@ -39,8 +41,9 @@ Result<std::optional<LogIndex>> read_index(const std::string& path) {
   const auto psize = static_cast<std::int64_t>(static_cast<std::int32_t>(load_be32(h + 12)));
   if (type != static_cast<std::int32_t>(MessageType::kIndex2021) ||
       psize != static_cast<std::int64_t>(back - kRecordHeaderSize) || (psize - 15) % 8 != 0) {
-    return Error{path, start, "index trailer does not match its record header (type " +
-                                  std::to_string(type) + ", size " + std::to_string(psize) + ")"};
+    return Error{path, start,
+                 "index trailer does not match its record header (type " + std::to_string(type) +
+                     ", size " + std::to_string(psize) + ")"};
   }
   const std::size_t n = static_cast<std::size_t>((psize - 15) / 8);
   std::vector<std::uint8_t> raw(n * 8);

@@ -28,16 +28,21 @@ Result<LogReader> LogReader::open(const std::string& path) {
   if (!r.fill(kFileHeaderSize)) {
     if (r.src_->error()) return *r.src_->error();
     const std::size_t have = r.tail_ - r.head_;
-    if (have == 0) return Error::of(ErrorCode::kDamaged, path, 0, "empty file: expected the SSL_LOG_FILE header");
+    if (have == 0)
+      return Error::of(ErrorCode::kDamaged, path, 0,
+                       "empty file: expected the SSL_LOG_FILE header");
     if (std::memcmp(r.buf_.data(), kMagic.data(), std::min(have, kMagic.size())) != 0) {
-      return Error::of(ErrorCode::kForeign, path, 0, "not an SSL log: expected the magic \"SSL_LOG_FILE\"");
+      return Error::of(ErrorCode::kForeign, path, 0,
+                       "not an SSL log: expected the magic \"SSL_LOG_FILE\"");
     }
-    return Error::of(ErrorCode::kDamaged, path, have, "truncated file header: " + std::to_string(have) + " of " +
-                                 std::to_string(kFileHeaderSize) + " bytes");
+    return Error::of(ErrorCode::kDamaged, path, have,
+                     "truncated file header: " + std::to_string(have) + " of " +
+                         std::to_string(kFileHeaderSize) + " bytes");
   }
   if (std::memcmp(r.buf_.data(), kMagic.data(), kMagic.size()) != 0) {
     std::string msg = "not an SSL log: expected the magic \"SSL_LOG_FILE\"";
-    if (looks_like_legacy_logtools(r.buf_.data(), 4)) msg += " (is it a version 0 ssl-logtools log? those are not supported)";
+    if (looks_like_legacy_logtools(r.buf_.data(), 4))
+      msg += " (is it a version 0 ssl-logtools log? those are not supported)";
     return Error::of(ErrorCode::kForeign, path, 0, msg);
   }
   r.header_.version = static_cast<std::int32_t>(load_be32(r.buf_.data() + kMagic.size()));
@@ -89,15 +94,18 @@ bool LogReader::skip_repeated_header() {
   const std::uint64_t at = pos_;
   if (!fill(kFileHeaderSize)) {
     ended_ = true;
-    problem_ = src_->error() ? *src_->error()
-                             : stream_error(at, "truncated SSL_LOG_FILE header of a concatenated log", Severity::kWarning);
+    problem_ = src_->error()
+                   ? *src_->error()
+                   : stream_error(at, "truncated SSL_LOG_FILE header of a concatenated log",
+                                  Severity::kWarning);
     return false;
   }
   const auto version = static_cast<std::int32_t>(load_be32(buf_.data() + head_ + kMagic.size()));
   if (version != kSupportedVersion) {
     ended_ = true;
-    problem_ = stream_error(at, "a second SSL_LOG_FILE header (a concatenated log) has unsupported version " +
-                                    std::to_string(version) + "; reading stops here");
+    problem_ = stream_error(
+        at, "a second SSL_LOG_FILE header (a concatenated log) has unsupported version " +
+                std::to_string(version) + "; reading stops here");
     problem_->code = ErrorCode::kUnsupported;
     return false;
   }
@@ -111,7 +119,8 @@ std::optional<RecordView> LogReader::next() {
   if (ended_) return std::nullopt;
   // Two logs concatenated (plain, or as gzip members): the second one's file header lies
   // where a record header is expected. Read as a record it would have type 1179208773.
-  while (fill(kMagic.size()) && std::memcmp(buf_.data() + head_, kMagic.data(), kMagic.size()) == 0) {
+  while (fill(kMagic.size()) &&
+         std::memcmp(buf_.data() + head_, kMagic.data(), kMagic.size()) == 0) {
     if (!skip_repeated_header()) return std::nullopt;
   }
   if (!fill(kRecordHeaderSize)) {
@@ -120,9 +129,10 @@ std::optional<RecordView> LogReader::next() {
     if (src_->error()) {
       problem_ = *src_->error();
     } else if (have > 0) {
-      problem_ = stream_error(pos_, "truncated last record: " + std::to_string(have) + " of " +
-                                        std::to_string(kRecordHeaderSize) +
-                                        " header bytes (the recorder was probably stopped)",
+      problem_ = stream_error(pos_,
+                              "truncated last record: " + std::to_string(have) + " of " +
+                                  std::to_string(kRecordHeaderSize) +
+                                  " header bytes (the recorder was probably stopped)",
                               Severity::kWarning);
     }
     return std::nullopt;
@@ -147,10 +157,11 @@ std::optional<RecordView> LogReader::next() {
     if (src_->error()) {
       problem_ = *src_->error();
     } else {
-      problem_ = stream_error(pos_, "truncated last record: payload has " + std::to_string(have) +
-                                        " of " + std::to_string(size) +
-                                        " bytes (the recorder was probably stopped)",
-                              Severity::kWarning);
+      problem_ =
+          stream_error(pos_,
+                       "truncated last record: payload has " + std::to_string(have) + " of " +
+                           std::to_string(size) + " bytes (the recorder was probably stopped)",
+                       Severity::kWarning);
     }
     return std::nullopt;
   }

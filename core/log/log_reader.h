@@ -31,7 +31,7 @@ struct RecordView {
 // Where a segment after the first starts, and why.
 struct SegmentStart {
   std::uint32_t segment = 0;
-  std::uint64_t offset = 0;  // of its first record (after the repeated header, if any)
+  std::uint64_t offset = 0;      // of its first record (after the repeated header, if any)
   bool repeated_header = false;  // a second SSL_LOG_FILE header; else a jump back in time
   Duration jump;                 // receive time minus the latest before it (<= 0)
 };
@@ -86,8 +86,8 @@ class LogReader {
   std::unique_ptr<ByteSource> src_;
   LogHeader header_;
   std::vector<std::uint8_t> buf_;
-  std::size_t head_ = 0;  // first unread byte in buf_
-  std::size_t tail_ = 0;  // one past the last valid byte in buf_
+  std::size_t head_ = 0;   // first unread byte in buf_
+  std::size_t tail_ = 0;   // one past the last valid byte in buf_
   std::uint64_t pos_ = 0;  // stream offset of buf_[head_]
   // A second file header at head_: checks it and starts a new segment; false (problem_
   // set) when it is not a readable header.

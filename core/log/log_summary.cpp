@@ -62,8 +62,8 @@ class Summarizer {
     if (w.has_detection()) detection(w.detection());
     if (w.has_geometry()) {
       const auto& f = w.geometry().field();
-      s_.field = FieldSummary{f.field_length() / 1000.0, f.field_width() / 1000.0,
-                              f.goal_width() / 1000.0, f.goal_depth() / 1000.0,
+      s_.field = FieldSummary{f.field_length() / 1000.0,   f.field_width() / 1000.0,
+                              f.goal_width() / 1000.0,     f.goal_depth() / 1000.0,
                               f.boundary_width() / 1000.0, false};
     }
   }
@@ -72,8 +72,8 @@ class Summarizer {
     if (w.has_detection()) detection(w.detection());
     if (w.has_geometry()) {
       const auto& f = w.geometry().field();
-      s_.field = FieldSummary{f.field_length() / 1000.0, f.field_width() / 1000.0,
-                              f.goal_width() / 1000.0, f.goal_depth() / 1000.0,
+      s_.field = FieldSummary{f.field_length() / 1000.0,   f.field_width() / 1000.0,
+                              f.goal_width() / 1000.0,     f.goal_depth() / 1000.0,
                               f.boundary_width() / 1000.0, true};
     }
   }
@@ -137,11 +137,12 @@ Result<LogSummary> summarize_log(const std::string& path,
       const SegmentStart& st = reader->segment_starts().back();
       char jump[64];
       std::snprintf(jump, sizeof jump, "%.3f", -st.jump.to_seconds());
-      Error e{path, st.offset,
-              "log segment " + std::to_string(segment + 1) + " starts here: " +
-                  (st.repeated_header ? std::string("a second SSL_LOG_FILE header (a concatenated log)")
-                                      : "the receive time jumps back " + std::string(jump) + " s"),
-              Severity::kWarning};
+      Error e{
+          path, st.offset,
+          "log segment " + std::to_string(segment + 1) + " starts here: " +
+              (st.repeated_header ? std::string("a second SSL_LOG_FILE header (a concatenated log)")
+                                  : "the receive time jumps back " + std::string(jump) + " s"),
+          Severity::kWarning};
       report(std::move(e));
     }
     ++s.records;
@@ -157,12 +158,12 @@ Result<LogSummary> summarize_log(const std::string& path,
       if (++s.decode_errors <= kMaxReportedDecodeErrors) report(msg.error());
       continue;
     }
-    std::visit(Overloaded{[](std::monostate) {},
-                          [&](const SSL_WrapperPacket* m) { sum.vision(*m); },
-                          [&](const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket* m) { sum.legacy(*m); },
-                          [&](const Referee* m) { sum.referee(*m); },
-                          [&](const TrackerWrapperPacket* m) { sum.tracker(*m); }},
-               msg.value());
+    std::visit(
+        Overloaded{[](std::monostate) {}, [&](const SSL_WrapperPacket* m) { sum.vision(*m); },
+                   [&](const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket* m) { sum.legacy(*m); },
+                   [&](const Referee* m) { sum.referee(*m); },
+                   [&](const TrackerWrapperPacket* m) { sum.tracker(*m); }},
+        msg.value());
   }
   if (s.decode_errors > kMaxReportedDecodeErrors) {
     report(Error{path, std::nullopt,

@@ -53,9 +53,9 @@ struct LogSummary {
   std::optional<FieldSummary> field;  // from the last geometry packet
   std::optional<std::string> yellow_name, blue_name;
   std::optional<std::uint32_t> yellow_score, blue_score;  // from the last referee message
-  std::vector<std::string> stages;                // in order of first appearance
-  std::map<std::string, std::uint64_t> commands;  // command name -> times it was issued
-  std::vector<TrackerSource> trackers;            // in order of first appearance
+  std::vector<std::string> stages;                        // in order of first appearance
+  std::map<std::string, std::uint64_t> commands;          // command name -> times it was issued
+  std::vector<TrackerSource> trackers;                    // in order of first appearance
   bool has_index = false;
   std::uint64_t decode_errors = 0;
   // 1 + the segments that start later (log::SegmentStart: a second SSL_LOG_FILE header, or

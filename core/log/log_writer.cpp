@@ -32,11 +32,15 @@ Result<LogWriter> LogWriter::create(const std::string& path, Compression compres
   if (compression == Compression::kGzip) {
     const std::string mode = "wb" + std::to_string(std::clamp(gzip_level, 1, 9));
     w.sink_->gz = gzopen(path.c_str(), mode.c_str());
-    if (!w.sink_->gz) return Error::of(ErrorCode::kIo, path, std::nullopt, std::string("cannot create: ") + std::strerror(errno));
+    if (!w.sink_->gz)
+      return Error::of(ErrorCode::kIo, path, std::nullopt,
+                       std::string("cannot create: ") + std::strerror(errno));
     gzbuffer(w.sink_->gz, 1 << 18);
   } else {
     w.sink_->plain = std::fopen(path.c_str(), "wb");
-    if (!w.sink_->plain) return Error::of(ErrorCode::kIo, path, std::nullopt, std::string("cannot create: ") + std::strerror(errno));
+    if (!w.sink_->plain)
+      return Error::of(ErrorCode::kIo, path, std::nullopt,
+                       std::string("cannot create: ") + std::strerror(errno));
     std::setvbuf(w.sink_->plain, nullptr, _IOFBF, 1 << 18);
   }
   std::uint8_t header[kFileHeaderSize];
@@ -54,7 +58,9 @@ Status LogWriter::put(const void* data, std::size_t n) {
   } else {
     ok = std::fwrite(data, 1, n, sink_->plain) == n;
   }
-  if (!ok) return Error::of(ErrorCode::kIo, path_, pos_, std::string("write failed: ") + std::strerror(errno));
+  if (!ok)
+    return Error::of(ErrorCode::kIo, path_, pos_,
+                     std::string("write failed: ") + std::strerror(errno));
   pos_ += n;
   return Status::Ok();
 }
@@ -62,8 +68,9 @@ Status LogWriter::put(const void* data, std::size_t n) {
 Status LogWriter::write(Timestamp timestamp, std::int32_t type,
                         std::span<const std::uint8_t> payload) {
   if (payload.size() > static_cast<std::size_t>(kMaxRecordSize)) {
-    return Error{path_, pos_, "record payload of " + std::to_string(payload.size()) +
-                                  " bytes is over the 16 MiB bound"};
+    return Error{
+        path_, pos_,
+        "record payload of " + std::to_string(payload.size()) + " bytes is over the 16 MiB bound"};
   }
   std::uint8_t h[kRecordHeaderSize];
   store_be64(h, static_cast<std::uint64_t>(timestamp.ns()));
@@ -85,7 +92,9 @@ Status LogWriter::close() {
     sink_->plain = nullptr;
   }
   sink_.reset();
-  if (!ok) return Error::of(ErrorCode::kIo, path_, pos_, std::string("close failed: ") + std::strerror(errno));
+  if (!ok)
+    return Error::of(ErrorCode::kIo, path_, pos_,
+                     std::string("close failed: ") + std::strerror(errno));
   return Status::Ok();
 }
 

@@ -24,12 +24,13 @@ Result<DecodedMessage> parse(M& msg, const RecordView& r, const std::string& sou
   const int size = static_cast<int>(r.payload.size());
   if (!msg.ParsePartialFromArray(data, size)) {
     return Error::of(ErrorCode::kDamaged, source, r.offset,
-                 "payload of " + std::to_string(size) + " bytes does not parse as " +
-                     msg.GetTypeName() + " (record type " + std::to_string(r.type) + ")");
+                     "payload of " + std::to_string(size) + " bytes does not parse as " +
+                         msg.GetTypeName() + " (record type " + std::to_string(r.type) + ")");
   }
   if (!msg.IsInitialized()) {
-    return Error::of(ErrorCode::kDamaged, source, r.offset,
-                 msg.GetTypeName() + " lacks required fields: " + msg.InitializationErrorString());
+    return Error::of(
+        ErrorCode::kDamaged, source, r.offset,
+        msg.GetTypeName() + " lacks required fields: " + msg.InitializationErrorString());
   }
   return DecodedMessage(static_cast<const M*>(&msg));
 }

@@ -18,10 +18,9 @@ namespace skillscope::log {
 
 // A decoded payload. Pointers refer to the decoder's messages and stay valid until the
 // next decode(). std::monostate for types that carry nothing to decode (0, 1, 6, unknown).
-using DecodedMessage =
-    std::variant<std::monostate, const SSL_WrapperPacket*,
-                 const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket*, const Referee*,
-                 const TrackerWrapperPacket*>;
+using DecodedMessage = std::variant<std::monostate, const SSL_WrapperPacket*,
+                                    const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket*,
+                                    const Referee*, const TrackerWrapperPacket*>;
 
 class MessageDecoder {
  public:

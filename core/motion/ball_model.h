@@ -7,9 +7,9 @@
 namespace skillscope::motion {
 
 struct BallModel {
-  double acc_slide = -3.0;   // m/s^2 (negative: deceleration)
-  double acc_roll = -0.26;   // m/s^2
-  double k_switch = 0.64;    // fraction of the kick speed at which rolling starts
+  double acc_slide = -3.0;  // m/s^2 (negative: deceleration)
+  double acc_roll = -0.26;  // m/s^2
+  double k_switch = 0.64;   // fraction of the kick speed at which rolling starts
 
   // Distance travelled t seconds after a kick at speed v0 (stops at rest).
   double distance(double v0, double t) const;

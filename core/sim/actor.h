@@ -25,11 +25,11 @@ struct RobotCommand {
   // A prescribed motion instead of a pose (e.g. D_R's s = omega R and omega, D_M's turn in
   // place): when set, the robot tracks this velocity / angular velocity within its
   // acceleration limits instead of planning to target_pos / target_heading.
-  std::optional<Eigen::Vector2d> velocity;   // m/s, world frame
-  std::optional<double> angular_velocity;    // rad/s, counter-clockwise positive
+  std::optional<Eigen::Vector2d> velocity;  // m/s, world frame
+  std::optional<double> angular_velocity;   // rad/s, counter-clockwise positive
   // Tighter limits for this command (e.g. while dribbling); nullopt keeps the robot's.
-  std::optional<double> max_speed;   // m/s
-  std::optional<double> max_omega;   // rad/s
+  std::optional<double> max_speed;  // m/s
+  std::optional<double> max_omega;  // rad/s
   // What the actor is doing ("kick", "drive_to_ball", a skill's name): ground truth only.
   std::string label;
 };
@@ -38,9 +38,9 @@ struct RobotCommand {
 struct ActorContext {
   const world::WorldFrame& frame;  // true state, SI units
   const world::RobotState& self;
-  Eigen::Vector2d pass_target;     // pt: where the team wants the ball (the teammate)
-  double time = 0;                 // s since the episode started
-  Random& rng;                     // the actor's own deterministic stream
+  Eigen::Vector2d pass_target;  // pt: where the team wants the ball (the teammate)
+  double time = 0;              // s since the episode started
+  Random& rng;                  // the actor's own deterministic stream
 };
 
 class Actor {

@@ -21,7 +21,7 @@ std::optional<Approach> approach_from_name(std::string_view name);
 // The policy for an approach: the baseline kick, or a SkillActor running the skills
 // engine (one maneuvering skill plus K, or the full SDA) toward rho2 each control step.
 // `skills` configures the skills engine's approaches (a skill variant is a config).
-Result<PolicyFactory> policy_for(Approach a,
-                                 const skills::SkillsConfig& skills = skills::SkillsConfig::defaults());
+Result<PolicyFactory> policy_for(
+    Approach a, const skills::SkillsConfig& skills = skills::SkillsConfig::defaults());
 
 }  // namespace skillscope::sim

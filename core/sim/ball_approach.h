@@ -25,7 +25,9 @@ Eigen::Vector2d detour(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
 
 struct ApproachParams {
   // Defaults: config::ApproachConfig (proto/skillscope_sim.proto), their single source.
-  static const config::ApproachConfig& proto_defaults() { return config::ApproachConfig::default_instance(); }
+  static const config::ApproachConfig& proto_defaults() {
+    return config::ApproachConfig::default_instance();
+  }
   // m, gap between the face and the ball while lining up
   double standoff = proto_defaults().standoff();
   // m, centre distance from the ball while going around it
@@ -49,7 +51,7 @@ struct ApproachParams {
 struct Pose {
   Eigen::Vector2d pos = Eigen::Vector2d::Zero();
   double heading = 0;
-  bool aligned = false;  // on the line behind the ball, facing `dir`: push or kick now
+  bool aligned = false;     // on the line behind the ball, facing `dir`: push or kick now
   bool kick_ready = false;  // aligned, facing `dir` and on its line: kick now
 };
 

@@ -48,8 +48,8 @@ DribblerForce dribbler_force(const RobotKinematics& k, const Eigen::Vector2d& ba
   const DribblerParams& d = p.dribbler;
   const double xc = contact_distance(p.robot, p.ball);
   const Eigen::Vector2d h(std::cos(k.heading), std::sin(k.heading));  // face normal
-  const Eigen::Vector2d b = perp(h);                                    // along the bar
-  const Eigen::Vector2d r = xc * h;  // centre -> contact point
+  const Eigen::Vector2d b = perp(h);                                  // along the bar
+  const Eigen::Vector2d r = xc * h;                                   // centre -> contact point
   const Eigen::Vector2d pc = k.pos + r;
   const Eigen::Vector2d vc = k.vel + k.omega * perp(r);
   const Eigen::Vector2d ac = k.accel + k.alpha * perp(r) - k.omega * k.omega * r;

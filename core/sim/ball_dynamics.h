@@ -28,7 +28,7 @@ double decelerate(double speed, double dt, BallPhase& phase, const BallParams& p
 struct RobotKinematics {
   Eigen::Vector2d pos = Eigen::Vector2d::Zero();
   double heading = 0;
-  Eigen::Vector2d vel = Eigen::Vector2d::Zero();    // velocity for the coming step
+  Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // velocity for the coming step
   double omega = 0;
   Eigen::Vector2d accel = Eigen::Vector2d::Zero();  // over the coming step
   double alpha = 0;

@@ -55,7 +55,7 @@ b2Body* create_ball(b2World& world, const Eigen::Vector2d& pos, const BallParams
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = to_b2(pos);
-  def.bullet = true;  // continuous collision against the thin robot faces
+  def.bullet = true;         // continuous collision against the thin robot faces
   def.fixedRotation = true;  // spin is modelled by the ball phase, not by Box2D
   b2Body* body = world.CreateBody(&def);
   b2CircleShape circle;
@@ -70,8 +70,8 @@ b2Body* create_ball(b2World& world, const Eigen::Vector2d& pos, const BallParams
   return body;
 }
 
-b2Body* create_robot(b2World& world, std::size_t index, const Eigen::Vector2d& pos,
-                     double heading, const RobotParams& p) {
+b2Body* create_robot(b2World& world, std::size_t index, const Eigen::Vector2d& pos, double heading,
+                     const RobotParams& p) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = to_b2(pos);
@@ -119,8 +119,8 @@ void ContactRules::PreSolve(b2Contact* contact, const b2Manifold*) {
     const std::size_t index = robot - static_cast<std::uintptr_t>(BodyKind::kRobotBase);
     const bool front = is_front(robot_a ? contact->GetFixtureA() : contact->GetFixtureB());
     const bool damped = front && index < dribbler_on_.size() && dribbler_on_[index];
-    contact->SetRestitution(static_cast<float>(damped ? p_.dribbler.restitution
-                                                      : p_.ball.restitution_robot));
+    contact->SetRestitution(
+        static_cast<float>(damped ? p_.dribbler.restitution : p_.ball.restitution_robot));
     contact->SetFriction(0.0f);  // sideways grip on the ball is the dribbler model's
   } else if (robot_a && robot_b) {
     contact->SetRestitution(0.0f);

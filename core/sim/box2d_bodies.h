@@ -33,8 +33,8 @@ inline std::uintptr_t robot_tag(std::size_t index) {
 b2Body* create_walls(b2World& world, const world::FieldGeometry& field);
 b2Body* create_ball(b2World& world, const Eigen::Vector2d& pos, const BallParams& p);
 // A disc with a flat front: two convex polygons (front half with the face, back half).
-b2Body* create_robot(b2World& world, std::size_t index, const Eigen::Vector2d& pos,
-                     double heading, const RobotParams& p);
+b2Body* create_robot(b2World& world, std::size_t index, const Eigen::Vector2d& pos, double heading,
+                     const RobotParams& p);
 
 // Sets restitution and friction per pair of body kinds and reports ball-robot touches.
 class ContactRules : public b2ContactListener {

@@ -57,17 +57,15 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Actor& rho_policy, const Expe
 
   TakerActor taker(spec.opponent, p.sim, p.taker);
   TeammateActor teammate(p.sim, p.teammate);
-  std::vector<Participant> cast = {
-      {kRho, &rho_policy, Random::stream(spec.seed, spec.episode, 1)},
-      {kRho2, &teammate, Random::stream(spec.seed, spec.episode, 2)},
-      {kTaker, &taker, Random::stream(spec.seed, spec.episode, 3)}};
+  std::vector<Participant> cast = {{kRho, &rho_policy, Random::stream(spec.seed, spec.episode, 1)},
+                                   {kRho2, &teammate, Random::stream(spec.seed, spec.episode, 2)},
+                                   {kTaker, &taker, Random::stream(spec.seed, spec.episode, 3)}};
 
   EpisodeResult result;
   result.spec = spec;
   EpisodeJudge judge(p);
   if (observer) observer->on_start(world, spec);
-  const auto steps_per_control = std::max<long>(
-      1, std::lround(p.control_dt / p.sim.physics_dt));
+  const auto steps_per_control = std::max<long>(1, std::lround(p.control_dt / p.sim.physics_dt));
   std::optional<Outcome> outcome;
   std::vector<std::pair<RobotId, RobotCommand>> commands;
   while (!outcome) {

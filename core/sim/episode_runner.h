@@ -17,10 +17,10 @@ namespace skillscope::sim {
 struct EpisodeResult {
   EpisodeSpec spec;
   Outcome outcome = Outcome::kTimeout;
-  double duration = 0;                 // s of simulated time
-  std::optional<double> pass_time;     // rho's last kick
-  std::optional<double> steal_start;   // when T's last continuous contact began
-  std::vector<BallEvent> events;       // every touch, kick and dribble change
+  double duration = 0;                // s of simulated time
+  std::optional<double> pass_time;    // rho's last kick
+  std::optional<double> steal_start;  // when T's last continuous contact began
+  std::vector<BallEvent> events;      // every touch, kick and dribble change
   std::uint64_t physics_steps = 0;
 };
 

@@ -7,8 +7,7 @@
 #include "core/sim/random.h"
 
 namespace skillscope::sim {
-namespace {
-}
+namespace {}
 
 const char* experiment_name(Experiment e) { return e == Experiment::kExp1 ? "exp1" : "exp2"; }
 
@@ -57,8 +56,8 @@ std::optional<Outcome> EpisodeJudge::update(const SimWorld& world,
   const auto rho2 = world.robot(kRho2);
   for (const BallEvent& e : events) {
     if (e.kind == BallEventKind::kKick) {
-      pass_in_flight_ = e.robot == kRho && rho2 &&
-                        (rho2->pos - ball.pos).norm() >= p_.min_pass_distance;
+      pass_in_flight_ =
+          e.robot == kRho && rho2 && (rho2->pos - ball.pos).norm() >= p_.min_pass_distance;
       if (pass_in_flight_) pass_time_ = e.time;
     }
     if (e.kind == BallEventKind::kTouch && e.robot == kRho2 && pass_in_flight_ && rho2) {

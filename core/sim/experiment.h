@@ -33,7 +33,9 @@ inline constexpr RobotId kTaker{world::TeamColor::kYellow, 0};
 
 struct ExperimentParams {
   // Defaults: config::ExperimentConfig (proto/skillscope_sim.proto), their single source.
-  static const config::ExperimentConfig& proto_defaults() { return config::ExperimentConfig::default_instance(); }
+  static const config::ExperimentConfig& proto_defaults() {
+    return config::ExperimentConfig::default_instance();
+  }
   SimParams sim;
   world::FieldGeometry field;  // 9 x 6 m; the ball is out once it crosses the field lines
   // m
@@ -42,11 +44,11 @@ struct ExperimentParams {
   double rho_distance_exp1 = proto_defaults().rho_distance_exp1();
   double rho_gap_exp2 = proto_defaults().rho_gap_exp2();  // m, ball to rho's face (EXP2)
   // Random start perturbations, uniform in [-x, x] per coordinate.
-  double position_jitter = proto_defaults().position_jitter();  // m, rho, T and the ball
+  double position_jitter = proto_defaults().position_jitter();    // m, rho, T and the ball
   double heading_jitter = proto_defaults().heading_jitter_rad();  // rad (2 deg), rho and T
-  double teammate_jitter = proto_defaults().teammate_jitter();  // m, rho2 inside its area
-  double control_dt = proto_defaults().control_dt();  // s: actors run at 100 Hz
-  double timeout = proto_defaults().timeout();  // s without a result: a failure
+  double teammate_jitter = proto_defaults().teammate_jitter();    // m, rho2 inside its area
+  double control_dt = proto_defaults().control_dt();              // s: actors run at 100 Hz
+  double timeout = proto_defaults().timeout();                    // s without a result: a failure
   double steal_time = proto_defaults().steal_time();  // s, paper: T holds the ball this long
   // m beyond robot radius + ball radius
   double steal_tolerance = proto_defaults().steal_tolerance();
@@ -60,14 +62,14 @@ struct ExperimentParams {
   // receive_speed): pt is rho2's position plus its velocity times that pass's travel time.
   double pass_arrival_speed = proto_defaults().pass_arrival_speed();  // m/s
   TakerParams taker;
-  KickPolicyParams kick_policy;             // the baseline passer "kick"
-  TeammateParams teammate;                  // rho2 starts at the centre of its area's near edge
+  KickPolicyParams kick_policy;  // the baseline passer "kick"
+  TeammateParams teammate;       // rho2 starts at the centre of its area's near edge
 };
 
 struct EpisodeSpec {
   Experiment experiment = Experiment::kExp1;
   TakerMode opponent = TakerMode::kDriveToBall;
-  double d_T = 0.26;        // m, T's centre to the ball at the start
+  double d_T = 0.26;  // m, T's centre to the ball at the start
   std::uint64_t seed = 1;
   std::uint64_t episode = 0;
 };

@@ -40,8 +40,8 @@ ordered_json ground_truth_json(const std::vector<BallEvent>& events,
     j["experiment"] = nullptr;
     j["outcome"] = nullptr;
   }
-  j["roles"] = {{"rho", robot_json(kRho)}, {"rho2", robot_json(kRho2)},
-                {"taker", robot_json(kTaker)}};
+  j["roles"] = {
+      {"rho", robot_json(kRho)}, {"rho2", robot_json(kRho2)}, {"taker", robot_json(kTaker)}};
 
   ordered_json all = ordered_json::array(), kicks = ordered_json::array(),
                touches = ordered_json::array();
@@ -65,16 +65,16 @@ ordered_json ground_truth_json(const std::vector<BallEvent>& events,
   // Reception (success), steal and the ball leaving the field, as the judge saw them.
   ordered_json reception = nullptr, steal = nullptr, out = nullptr;
   if (result && result->outcome == Outcome::kSuccess) {
-    reception = {{"t_s", result->duration},
-                 {"timestamp_ns", ns_at(start, result->duration)},
-                 {"receiver", robot_json(kRho2)},
-                 {"pass_kick_t_s", result->pass_time ? ordered_json(*result->pass_time)
-                                                     : ordered_json()}};
+    reception = {
+        {"t_s", result->duration},
+        {"timestamp_ns", ns_at(start, result->duration)},
+        {"receiver", robot_json(kRho2)},
+        {"pass_kick_t_s", result->pass_time ? ordered_json(*result->pass_time) : ordered_json()}};
   }
   if (result && result->outcome == Outcome::kSteal) {
     steal = {{"by", robot_json(kTaker)},
-             {"contact_start_t_s", result->steal_start ? ordered_json(*result->steal_start)
-                                                       : ordered_json()},
+             {"contact_start_t_s",
+              result->steal_start ? ordered_json(*result->steal_start) : ordered_json()},
              {"t_s", result->duration},
              {"timestamp_ns", ns_at(start, result->duration)}};
   }

@@ -18,9 +18,8 @@ RobotCommand KickPolicy::act(const ActorContext& ctx) {
   const Eigen::Vector2d to_target = ctx.pass_target - ball;
   const double d = to_target.norm();
   if (d < 1e-6) return c;
-  const Pose pose = approach_ball(ctx.self.pos, ctx.self.heading, ctx.self.vel, ball,
-                                  to_target / d, sim_,
-                                  p_.approach);
+  const Pose pose = approach_ball(ctx.self.pos, ctx.self.heading, ctx.self.vel, ball, to_target / d,
+                                  sim_, p_.approach);
   std::vector<Eigen::Vector2d> others;
   for (const auto& r : ctx.frame.robots) {
     if (!(r.team == ctx.self.team && r.id == ctx.self.id)) others.push_back(r.pos);

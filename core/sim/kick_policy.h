@@ -13,7 +13,9 @@ namespace skillscope::sim {
 
 struct KickPolicyParams {
   // Defaults: config::KickPolicyConfig (proto/skillscope_sim.proto), their single source.
-  static const config::KickPolicyConfig& proto_defaults() { return config::KickPolicyConfig::default_instance(); }
+  static const config::KickPolicyConfig& proto_defaults() {
+    return config::KickPolicyConfig::default_instance();
+  }
   // m/s the ball should still have at the target
   double arrival_speed = proto_defaults().arrival_speed();
   ApproachParams approach;

@@ -14,9 +14,7 @@ std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std
   return splitmix64(h ^ c);
 }
 
-double Random::uniform() {
-  return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-}
+double Random::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
 
 double Random::gaussian() {
   if (has_spare_) {

@@ -20,9 +20,9 @@ class Random {
   }
 
   std::uint64_t bits() { return engine_(); }
-  double uniform();                            // [0, 1), 53 random bits
+  double uniform();  // [0, 1), 53 random bits
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  double gaussian();                           // standard normal, Box-Muller
+  double gaussian();  // standard normal, Box-Muller
   double gaussian(double sigma) { return sigma * gaussian(); }
   bool chance(double p) { return uniform() < p; }
 

@@ -12,9 +12,11 @@ namespace skillscope::sim {
 // Two-phase ball deceleration (field notes; SSL_BallModelStraightTwoPhase).
 struct BallParams {
   // Defaults: config::SimBallConfig (proto/skillscope_sim.proto), their single source.
-  static const config::SimBallConfig& proto_defaults() { return config::SimBallConfig::default_instance(); }
+  static const config::SimBallConfig& proto_defaults() {
+    return config::SimBallConfig::default_instance();
+  }
   double radius = proto_defaults().radius();  // m, SSL rules (43 mm diameter)
-  double mass = proto_defaults().mass();  // kg, SSL rules
+  double mass = proto_defaults().mass();      // kg, SSL rules
   // m/s^2 while sliding (TIGERs division A measurement)
   double acc_slide = proto_defaults().acc_slide();
   double acc_roll = proto_defaults().acc_roll();  // m/s^2 while rolling
@@ -30,18 +32,20 @@ struct BallParams {
 // A robot: a disc with a flat front (dribbler and kicker on the face).
 struct RobotParams {
   // Defaults: config::SimRobotConfig (proto/skillscope_sim.proto), their single source.
-  static const config::SimRobotConfig& proto_defaults() { return config::SimRobotConfig::default_instance(); }
+  static const config::SimRobotConfig& proto_defaults() {
+    return config::SimRobotConfig::default_instance();
+  }
   double radius = proto_defaults().radius();  // m, SSL rules: at most 180 mm diameter
   // m, centre to the flat face (teams: 71.5-80 mm)
   double face_distance = proto_defaults().face_distance();
-  double mass = proto_defaults().mass();  // kg, typical SSL robot
-  double v_max = proto_defaults().v_max();  // m/s
-  double a_max = proto_defaults().a_max();  // m/s^2
+  double mass = proto_defaults().mass();            // kg, typical SSL robot
+  double v_max = proto_defaults().v_max();          // m/s
+  double a_max = proto_defaults().a_max();          // m/s^2
   double omega_max = proto_defaults().omega_max();  // rad/s
   double alpha_max = proto_defaults().alpha_max();  // rad/s^2
   // Firmware limits while carrying the ball on the running dribbler (field notes: robots
   // drive slower while dribbling, ~1 m/s); commands may lower them further.
-  double dribbling_v_max = proto_defaults().dribbling_v_max();  // m/s
+  double dribbling_v_max = proto_defaults().dribbling_v_max();          // m/s
   double dribbling_omega_max = proto_defaults().dribbling_omega_max();  // rad/s
   double dribbling_alpha_max = proto_defaults().dribbling_alpha_max();  // rad/s^2
   // robot against robot (bodies sliding past)
@@ -51,7 +55,9 @@ struct RobotParams {
 // Ball retention on the dribbler (docs/sim.md, "Dribbler"); paper eq. (5).
 struct DribblerParams {
   // Defaults: config::SimDribblerConfig (proto/skillscope_sim.proto), their single source.
-  static const config::SimDribblerConfig& proto_defaults() { return config::SimDribblerConfig::default_instance(); }
+  static const config::SimDribblerConfig& proto_defaults() {
+    return config::SimDribblerConfig::default_instance();
+  }
   double width = proto_defaults().width();  // m, dribbler bar width (grSim, ER-Force)
   // Capture zone around the contact point (face + ball radius), in the robot frame.
   // m, ball centre closer to the face than the contact point
@@ -84,9 +90,11 @@ struct DribblerParams {
 
 struct KickerParams {
   // Defaults: config::SimKickerConfig (proto/skillscope_sim.proto), their single source.
-  static const config::SimKickerConfig& proto_defaults() { return config::SimKickerConfig::default_instance(); }
+  static const config::SimKickerConfig& proto_defaults() {
+    return config::SimKickerConfig::default_instance();
+  }
   double max_speed = proto_defaults().max_speed();  // m/s, rules since 2018
-  double width = proto_defaults().width();  // m, kicker plate width
+  double width = proto_defaults().width();          // m, kicker plate width
   // m, ball centre beyond the contact point still kickable
   double zone_ahead = proto_defaults().zone_ahead();
   double recharge = proto_defaults().recharge();  // s between two kicks
@@ -94,7 +102,9 @@ struct KickerParams {
 
 struct SimParams {
   // Defaults: config::SimPhysicsConfig (proto/skillscope_sim.proto), their single source.
-  static const config::SimPhysicsConfig& proto_defaults() { return config::SimPhysicsConfig::default_instance(); }
+  static const config::SimPhysicsConfig& proto_defaults() {
+    return config::SimPhysicsConfig::default_instance();
+  }
   double physics_dt = proto_defaults().dt();  // s, fixed Box2D step
   int velocity_iterations = proto_defaults().velocity_iterations();
   int position_iterations = proto_defaults().position_iterations();

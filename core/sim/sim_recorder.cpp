@@ -21,7 +21,6 @@ struct Pending {
   std::string bytes;
 };
 
-
 }  // namespace
 
 struct SimRecorder::State {
@@ -44,8 +43,8 @@ SimRecorder::SimRecorder(std::string log_path, const RecorderParams& p)
 SimRecorder::~SimRecorder() = default;
 
 Status SimRecorder::begin(const SimWorld& world, std::uint64_t seed, std::uint64_t episode) {
-  auto w = log::LogWriter::create(log_path_, p_.gzip ? log::Compression::kGzip
-                                                     : log::Compression::kNone);
+  auto w = log::LogWriter::create(log_path_,
+                                  p_.gzip ? log::Compression::kGzip : log::Compression::kNone);
   if (!w.ok()) return w.error();
   s_ = std::make_unique<State>();
   s_->writer.emplace(std::move(w).value());
@@ -86,8 +85,8 @@ Status SimRecorder::step(const SimWorld& world, const std::vector<BallEvent>& ev
   // Referee messages only for runs that have a referee state (episodes set one).
   const world::RefereeState& ref = truth.referee;
   const bool changed = ref.known && (!s.last_referee || s.last_referee->command != ref.command ||
-                       s.last_referee->stage != ref.stage ||
-                       s.last_referee->command_counter != ref.command_counter);
+                                     s.last_referee->stage != ref.stage ||
+                                     s.last_referee->command_counter != ref.command_counter);
   if (changed) s.command_time = at;
   if (ref.known) s.game_events.update(ref);
   if (ref.known && (changed || now >= s.next_referee - 1e-9)) {
@@ -150,8 +149,8 @@ Status SimRecorder::finish(const SimWorld& world, const EpisodeResult* result) {
   s.writer.reset();
   if (!p_.write_ground_truth) return Status::Ok();
 
-  const auto truth = ground_truth_json(s.events, s.actions, result, p_.start, world.time(),
-                                       s.seed, s.episode);
+  const auto truth =
+      ground_truth_json(s.events, s.actions, result, p_.start, world.time(), s.seed, s.episode);
   std::ofstream out(truth_path());
   out << truth.dump(2) << "\n";
   if (!out) return Error{truth_path(), std::nullopt, "cannot write the ground truth"};

@@ -17,7 +17,9 @@ namespace skillscope::sim {
 
 struct RecorderParams {
   // Defaults: config::RecorderConfig (proto/skillscope_sim.proto), their single source.
-  static const config::RecorderConfig& proto_defaults() { return config::RecorderConfig::default_instance(); }
+  static const config::RecorderConfig& proto_defaults() {
+    return config::RecorderConfig::default_instance();
+  }
   CameraParams cameras;
   // s between geometry packets (and one at the start)
   double geometry_period = proto_defaults().geometry_period();

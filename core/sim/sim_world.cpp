@@ -29,7 +29,8 @@ struct SimRobot {
   RobotCommand cmd;
   double last_kick = -1e9;
   bool dribbling = false;  // ball in the zone of the running dribbler during the last step
-  double face_pressed = 0;  // m/s^2: the face's normal force on the ball in the last step, per unit ball mass
+  double face_pressed =
+      0;  // m/s^2: the face's normal force on the ball in the last step, per unit ball mass
 };
 
 Eigen::Vector2d scaled_down(const b2Vec2& v) { return from_b2(v); }
@@ -190,8 +191,8 @@ SimWorld& SimWorld::operator=(SimWorld&&) noexcept = default;
 void SimWorld::add_robot(RobotId robot, const Eigen::Vector2d& pos, double heading) {
   SimRobot r;
   r.ref = robot;
-  r.body = detail::create_robot(impl_->world, impl_->robots.size(), pos, heading,
-                                impl_->params.robot);
+  r.body =
+      detail::create_robot(impl_->world, impl_->robots.size(), pos, heading, impl_->params.robot);
   r.cmd.target_pos = pos;
   r.cmd.target_heading = heading;
   impl_->robots.push_back(std::move(r));

@@ -45,10 +45,10 @@ class SimWorld {
   // Receiver time of simulated t = 0 in frames (default: 0).
   void set_start_time(Timestamp t0);
 
-  void step();              // one physics step of params().physics_dt
-  void step(Duration dt);   // as many whole physics steps as fit in dt (at least one)
+  void step();             // one physics step of params().physics_dt
+  void step(Duration dt);  // as many whole physics steps as fit in dt (at least one)
 
-  double time() const;      // s since construction
+  double time() const;  // s since construction
   std::uint64_t steps() const;
   const SimParams& params() const;
   const world::FieldGeometry& field() const;

@@ -10,8 +10,12 @@
 
 namespace skillscope::sim {
 
-SkillActor::SkillActor(std::optional<skills::Skill> fixed, const skills::SkillsConfig& cfg, TargetSource targets)
-    : fixed_(fixed), cfg_(cfg), targets_(targets), name_(fixed ? skills::skill_name(*fixed) : "SDA") {}
+SkillActor::SkillActor(std::optional<skills::Skill> fixed, const skills::SkillsConfig& cfg,
+                       TargetSource targets)
+    : fixed_(fixed),
+      cfg_(cfg),
+      targets_(targets),
+      name_(fixed ? skills::skill_name(*fixed) : "SDA") {}
 
 RobotCommand SkillActor::act(const ActorContext& ctx) {
   const auto& f = ctx.frame;
@@ -49,7 +53,8 @@ RobotCommand SkillActor::act(const ActorContext& ctx) {
   }
   // Every draw is seeded from (config seed, step, robot): the run is reproducible.
   auto rng = skills::Rng::for_robot(cfg_.seed, steps_++, self.team, self.id);
-  const skills::SkillCommand c = skills::run_skill(skill, f, self, target->point, cfg_, state_, rng);
+  const skills::SkillCommand c =
+      skills::run_skill(skill, f, self, target->point, cfg_, state_, rng);
   // Follow the skill's path (around the ball, or D_M's ERRT path): head for its first
   // waypoint not yet reached; the pose controller drives straight.
   out.target_pos = c.target_location;

@@ -1,6 +1,5 @@
 #include "core/sim/tables.h"
 
-
 namespace skillscope::sim {
 
 Result<Table> run_table(int number, int episodes, std::uint64_t seed, const ExperimentParams& p,
@@ -10,7 +9,8 @@ Result<Table> run_table(int number, int episodes, std::uint64_t seed, const Expe
   std::vector<std::vector<int>> paper;
   if (number == 2) {
     t.title = "Physics-based Simulation EXP1 (Success/" + std::to_string(episodes) + ")";
-    for (double d : {0.26, 0.36, 0.46, 0.86}) t.cells.push_back({Experiment::kExp1, TakerMode::kDriveToBall, d});
+    for (double d : {0.26, 0.36, 0.46, 0.86})
+      t.cells.push_back({Experiment::kExp1, TakerMode::kDriveToBall, d});
     t.cells.push_back({Experiment::kExp1, TakerMode::kClearBall, 0.26});
     paper = {{15, 11, 2, 1, 3}, {4, 2, 0, 14, 89}, {35, 48, 53, 97, 84}};  // the paper's Table 2
   } else if (number == 3) {
@@ -38,6 +38,5 @@ Result<Table> run_table(int number, int episodes, std::uint64_t seed, const Expe
   }
   return t;
 }
-
 
 }  // namespace skillscope::sim

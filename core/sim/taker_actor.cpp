@@ -15,8 +15,8 @@ double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 // the first robot whose body lies on the straight way: a point beside it, `clear` from
 // its centre, on the side nearer the way. A robot with the ball in front of it, facing
 // the taker, is not in the way: the taker reaches the ball before it.
-Eigen::Vector2d way_round(const ActorContext& ctx, const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
-                          double clear, double margin) {
+Eigen::Vector2d way_round(const ActorContext& ctx, const Eigen::Vector2d& ball,
+                          const Eigen::Vector2d& target, double clear, double margin) {
   const Eigen::Vector2d from = ctx.self.pos;
   const Eigen::Vector2d seg = target - from;
   const double len2 = seg.squaredNorm();
@@ -45,16 +45,16 @@ const char* taker_mode_name(TakerMode m) {
 }
 
 ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
-                     std::span<const Eigen::Vector2d> others, const SimParams& sim,
-                     double glance, double shove) {
+                     std::span<const Eigen::Vector2d> others, const SimParams& sim, double glance,
+                     double shove) {
   ClearView v;
   const Eigen::Vector2d to_ball = ball - self;
   if (to_ball.norm() > 1e-9) v.dir = to_ball.normalized();
   v.strike = ball - v.dir * contact_distance(sim.robot, sim.ball);
   v.reachable = true;
   v.clears = true;
-  const double bodies = 2 * sim.robot.radius - shove;         // centre to centre, touching
-  const double meets = sim.robot.radius + sim.ball.radius;     // robot centre to ball centre
+  const double bodies = 2 * sim.robot.radius - shove;       // centre to centre, touching
+  const double meets = sim.robot.radius + sim.ball.radius;  // robot centre to ball centre
   const double head_on = std::cos(glance);
   for (const Eigen::Vector2d& o : others) {
     // The drive to the ball comes closer to `o` than touching it, and closer than now (a
@@ -111,7 +111,8 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
   // the contact from rest at its acceleration limit, the ball rolling on at its velocity.
   Eigen::Vector2d ball = ball_now;
   if (p_.clear_lead_ball) {
-    const double way = std::max(0.0, (ball_now - ctx.self.pos).norm() - contact_distance(sim_.robot, sim_.ball));
+    const double way =
+        std::max(0.0, (ball_now - ctx.self.pos).norm() - contact_distance(sim_.robot, sim_.ball));
     ball += ctx.frame.ball->vel * std::sqrt(2 * way / sim_.robot.a_max);
   }
   // section 4.2: "T would stay on facing direction until rho rotated to a side and then T
@@ -149,10 +150,12 @@ RobotCommand TakerActor::clear_ball(const ActorContext& ctx, const Eigen::Vector
   for (const Eigen::Vector2d& o : others) {
     if ((wait - o).norm() >= keep) continue;
     const Eigen::Vector2d away = ctx.self.pos - o;
-    wait = o + (away.norm() > 1e-9 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d(-v.dir)) * keep;
+    wait = o + (away.norm() > 1e-9 ? Eigen::Vector2d(away.normalized()) : Eigen::Vector2d(-v.dir)) *
+                   keep;
   }
   // On the way, pass beside any robot whose body the straight drive would touch.
-  c.target_pos = detour(ctx.self.pos, wait, others, 2 * sim_.robot.radius, p_.approach.avoid_margin);
+  c.target_pos =
+      detour(ctx.self.pos, wait, others, 2 * sim_.robot.radius, p_.approach.avoid_margin);
   return c;
 }
 

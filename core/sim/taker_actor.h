@@ -18,7 +18,9 @@ const char* taker_mode_name(TakerMode m);
 
 struct TakerParams {
   // Defaults: config::TakerConfig (proto/skillscope_sim.proto), their single source.
-  static const config::TakerConfig& proto_defaults() { return config::TakerConfig::default_instance(); }
+  static const config::TakerConfig& proto_defaults() {
+    return config::TakerConfig::default_instance();
+  }
   // m, centre-to-ball distance below which the dribbler runs
   double dribbler_range = proto_defaults().dribbler_range();
   // m/s, the rules' maximum: the ball should leave the field
@@ -41,7 +43,7 @@ struct TakerParams {
 // How the ball looks to a clear-ball taker at `self`: can its face reach the ball on the
 // straight line it stands on, and would a kick along that line clear the ball?
 struct ClearView {
-  Eigen::Vector2d dir = Eigen::Vector2d(1, 0);      // unit, self to the ball: the kick
+  Eigen::Vector2d dir = Eigen::Vector2d(1, 0);       // unit, self to the ball: the kick
   Eigen::Vector2d strike = Eigen::Vector2d::Zero();  // self's centre with its face on the ball
   // The straight drive to `strike` keeps two robot radii from every other robot: the
   // ball is not behind another robot's body.
@@ -53,8 +55,8 @@ struct ClearView {
   bool exposed() const { return reachable && clears; }
 };
 ClearView clear_view(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
-                     std::span<const Eigen::Vector2d> others, const SimParams& sim,
-                     double glance, double shove = 0);
+                     std::span<const Eigen::Vector2d> others, const SimParams& sim, double glance,
+                     double shove = 0);
 
 class TakerActor : public Actor {
  public:

@@ -13,11 +13,13 @@ namespace skillscope::sim {
 
 struct TeammateParams {
   // Defaults: config::TeammateConfig (proto/skillscope_sim.proto), their single source.
-  static const config::TeammateConfig& proto_defaults() { return config::TeammateConfig::default_instance(); }
+  static const config::TeammateConfig& proto_defaults() {
+    return config::TeammateConfig::default_instance();
+  }
   // m, the bounded area rho2 moves in
   Eigen::Vector2d area_min{proto_defaults().area_min_x(), proto_defaults().area_min_y()};
   Eigen::Vector2d area_max{proto_defaults().area_max_x(), proto_defaults().area_max_y()};
-  double grid_step = proto_defaults().grid_step();  // m, candidate points of the area
+  double grid_step = proto_defaults().grid_step();    // m, candidate points of the area
   double reevaluate = proto_defaults().reevaluate();  // s between two choices of the open point
   // rad: keep the current point unless another is this much wider
   double keep_margin = proto_defaults().keep_margin_rad();
@@ -25,7 +27,7 @@ struct TeammateParams {
   double distance_penalty = proto_defaults().distance_penalty_rad();
   // A ball is a pass to receive when it moves faster than this toward rho2 on a line
   // passing within `receive_radius` of it.
-  double receive_speed = proto_defaults().receive_speed();  // m/s
+  double receive_speed = proto_defaults().receive_speed();    // m/s
   double receive_radius = proto_defaults().receive_radius();  // m
   // m: a loose ball this near gets the dribbler running
   double catch_range = proto_defaults().catch_range();

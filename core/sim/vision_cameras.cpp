@@ -14,8 +14,8 @@ bool inside(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Ve
 float confidence(Random& rng) { return static_cast<float>(0.85 + 0.14 * rng.uniform()); }
 }  // namespace
 
-CameraRig::CameraRig(const world::FieldGeometry& field, const CameraParams& p,
-                     std::uint64_t seed, std::uint64_t episode)
+CameraRig::CameraRig(const world::FieldGeometry& field, const CameraParams& p, std::uint64_t seed,
+                     std::uint64_t episode)
     : field_(field), p_(p) {
   const double hx = field.length / 2 + field.boundary_width;
   const double hy = field.width / 2 + field.boundary_width;

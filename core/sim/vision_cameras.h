@@ -18,7 +18,9 @@ namespace skillscope::sim {
 
 struct CameraParams {
   // Defaults: config::CameraConfig (proto/skillscope_sim.proto), their single source.
-  static const config::CameraConfig& proto_defaults() { return config::CameraConfig::default_instance(); }
+  static const config::CameraConfig& proto_defaults() {
+    return config::CameraConfig::default_instance();
+  }
   // Four cameras, one per quadrant, each reaching `overlap` past the centre lines.
   double overlap = proto_defaults().overlap();  // m
   std::array<double, 4> rates = {proto_defaults().rate_0(), proto_defaults().rate_1(),
@@ -26,11 +28,11 @@ struct CameraParams {
   std::array<double, 4> phases = {proto_defaults().phase_0(), proto_defaults().phase_1(),
                                   // s, first capture
                                   proto_defaults().phase_2(), proto_defaults().phase_3()};
-  double latency = proto_defaults().latency();  // s, capture to t_sent (processing)
+  double latency = proto_defaults().latency();              // s, capture to t_sent (processing)
   double network_delay = proto_defaults().network_delay();  // s, t_sent to the receiver's timestamp
-  double sigma_position = proto_defaults().sigma_position();  // m, per coordinate
+  double sigma_position = proto_defaults().sigma_position();            // m, per coordinate
   double sigma_orientation = proto_defaults().sigma_orientation_rad();  // rad (1 deg)
-  double miss_probability = proto_defaults().miss_probability();  // per object and frame
+  double miss_probability = proto_defaults().miss_probability();        // per object and frame
   double height = proto_defaults().height();  // m, camera above the field (calibration, pixels)
   double focal_length = proto_defaults().focal_length();  // px
 };

@@ -45,14 +45,28 @@ void fill_defaults(pb::Message& msg) {
     }
     if (r->HasField(msg, f)) continue;
     switch (f->cpp_type()) {
-      case pb::FieldDescriptor::CPPTYPE_DOUBLE: r->SetDouble(&msg, f, f->default_value_double()); break;
-      case pb::FieldDescriptor::CPPTYPE_FLOAT: r->SetFloat(&msg, f, f->default_value_float()); break;
-      case pb::FieldDescriptor::CPPTYPE_UINT32: r->SetUInt32(&msg, f, f->default_value_uint32()); break;
-      case pb::FieldDescriptor::CPPTYPE_UINT64: r->SetUInt64(&msg, f, f->default_value_uint64()); break;
-      case pb::FieldDescriptor::CPPTYPE_INT32: r->SetInt32(&msg, f, f->default_value_int32()); break;
-      case pb::FieldDescriptor::CPPTYPE_INT64: r->SetInt64(&msg, f, f->default_value_int64()); break;
+      case pb::FieldDescriptor::CPPTYPE_DOUBLE:
+        r->SetDouble(&msg, f, f->default_value_double());
+        break;
+      case pb::FieldDescriptor::CPPTYPE_FLOAT:
+        r->SetFloat(&msg, f, f->default_value_float());
+        break;
+      case pb::FieldDescriptor::CPPTYPE_UINT32:
+        r->SetUInt32(&msg, f, f->default_value_uint32());
+        break;
+      case pb::FieldDescriptor::CPPTYPE_UINT64:
+        r->SetUInt64(&msg, f, f->default_value_uint64());
+        break;
+      case pb::FieldDescriptor::CPPTYPE_INT32:
+        r->SetInt32(&msg, f, f->default_value_int32());
+        break;
+      case pb::FieldDescriptor::CPPTYPE_INT64:
+        r->SetInt64(&msg, f, f->default_value_int64());
+        break;
       case pb::FieldDescriptor::CPPTYPE_BOOL: r->SetBool(&msg, f, f->default_value_bool()); break;
-      case pb::FieldDescriptor::CPPTYPE_STRING: r->SetString(&msg, f, f->default_value_string()); break;
+      case pb::FieldDescriptor::CPPTYPE_STRING:
+        r->SetString(&msg, f, f->default_value_string());
+        break;
       case pb::FieldDescriptor::CPPTYPE_ENUM: r->SetEnum(&msg, f, f->default_value_enum()); break;
       case pb::FieldDescriptor::CPPTYPE_MESSAGE: break;
     }
@@ -94,7 +108,8 @@ Status validate_config(const config::Config& cfg, const std::string& source) {
   c.require(rrt.goal_bias() + rrt.waypoint_bias() <= 1,
             "skills.rrt.goal_bias + skills.rrt.waypoint_bias must not exceed 1");
   const auto& p = s.pass();
-  c.require(p.pass_short() < p.pass_long(), "skills.pass.pass_short must be below skills.pass.pass_long");
+  c.require(p.pass_short() < p.pass_long(),
+            "skills.pass.pass_short must be below skills.pass.pass_long");
   c.check("skills.pass.receive_speed", p.receive_speed(), 0, p.max_kick_speed());
   c.require(p.ball_acc_slide() < 0, "skills.pass.ball_acc_slide must be negative (a deceleration)");
   c.require(p.ball_acc_roll() < 0, "skills.pass.ball_acc_roll must be negative (a deceleration)");

@@ -32,7 +32,8 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
   const Vec2 ball = frame.ball->pos;
   if (ball_contact(rho, ball, cfg).lost()) {
     // Regain the ball: an ERRT path to the contact point on the robot's side of it.
-    const Vec2 contact = ball + unit_or(rho.pos - ball, -unit_vector(rho.heading)) * cfg.dribble_radius();
+    const Vec2 contact =
+        ball + unit_or(rho.pos - ball, -unit_vector(rho.heading)) * cfg.dribble_radius();
     const RrtProblem pr = make_rrt_problem(frame, rho, contact, cfg);
     c.path = plan_rrt(pr, cfg, state.waypoint_cache, rng).path;
     if (!c.path.empty()) c.target_location = c.path.front();
@@ -61,7 +62,8 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
     int dir = state.turn_direction;
     if (dir == 0) {
       dir = error >= 0 ? 1 : -1;
-      if (turning_threat(frame, rho, dir, cfg) && !turning_threat(frame, rho, -dir, cfg)) dir = -dir;
+      if (turning_threat(frame, rho, dir, cfg) && !turning_threat(frame, rho, -dir, cfg))
+        dir = -dir;
       state.turn_direction = dir;
     }
     c.target_location = rho.pos;
@@ -78,7 +80,8 @@ SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotStat
   c.target_angle = wrap_angle(rho.heading + error * cfg.gamma);
   // Toward P1 within the dribbling limits, slow enough to stop there: the bang-bang
   // braking curve v = sqrt(2 a d), capped at the dribbling speed.
-  const double speed = std::min(cfg.dribble_limits.v_max, std::sqrt(2 * cfg.dribble_limits.a_max * dist));
+  const double speed =
+      std::min(cfg.dribble_limits.v_max, std::sqrt(2 * cfg.dribble_limits.a_max * dist));
   c.velocity = (p1 - rho.pos) / dist * speed;
   return c;
 }

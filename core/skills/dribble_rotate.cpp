@@ -50,7 +50,7 @@ SkillCommand circle_forward(const world::WorldFrame& frame, const world::RobotSt
   }
   return c;
 }
-}
+}  // namespace
 
 SkillCommand dribble_rotate(const world::WorldFrame& frame, const world::RobotState& rho,
                             const Vec2& target, const SkillsConfig& cfg) {

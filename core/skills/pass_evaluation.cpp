@@ -44,9 +44,9 @@ void score_interception(const world::WorldFrame& frame, world::TeamColor team, c
     const Vec2 q = closest_on_segment(ball, ev.aim_point, r.pos);
     const Vec2 off = r.pos - q;
     const double gap = off.norm();
-    const double t_opp =
-        gap <= reach ? 0.0
-                     : interception_time(r.pos, r.vel, q + off * (reach / gap), cfg.opponent_limits);
+    const double t_opp = gap <= reach ? 0.0
+                                      : interception_time(r.pos, r.vel, q + off * (reach / gap),
+                                                          cfg.opponent_limits);
     const double s = (q - ball).norm();
     const auto t_travel = cfg.ball_model.time_to_distance(ev.kick_speed, s);
     const double t_ball =
@@ -57,10 +57,10 @@ void score_interception(const world::WorldFrame& frame, world::TeamColor team, c
       ev.interceptor = r.id;
     }
   }
-  ev.f_intercept = ev.intercept_margin
-                       ? sigmoid((*ev.intercept_margin - cfg.intercept_margin_mid) /
-                                 cfg.intercept_margin_scale)
-                       : 1.0;
+  ev.f_intercept =
+      ev.intercept_margin
+          ? sigmoid((*ev.intercept_margin - cfg.intercept_margin_mid) / cfg.intercept_margin_scale)
+          : 1.0;
 }
 
 }  // namespace
@@ -81,7 +81,9 @@ OpenAngle widest_open_angle(const Vec2& from, double center, double half_window,
                             double max_distance, const std::vector<Vec2>& blockers,
                             double blocker_radius) {
   // Intervals relative to `center`, clipped to the window.
-  struct Interval { double lo, hi; };
+  struct Interval {
+    double lo, hi;
+  };
   std::vector<Interval> blocked;
   blocked.reserve(blockers.size());
   for (const Vec2& b : blockers) {
@@ -94,8 +96,9 @@ OpenAngle widest_open_angle(const Vec2& from, double center, double half_window,
     const double lo = std::max(mid - half, -half_window), hi = std::min(mid + half, half_window);
     if (lo < hi) blocked.push_back({lo, hi});
   }
-  std::sort(blocked.begin(), blocked.end(),
-            [](const Interval& a, const Interval& b) { return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi); });
+  std::sort(blocked.begin(), blocked.end(), [](const Interval& a, const Interval& b) {
+    return a.lo < b.lo || (a.lo == b.lo && a.hi < b.hi);
+  });
   OpenAngle best{0.0, center};
   double free_from = -half_window;
   auto consider = [&](double lo, double hi) {

@@ -14,8 +14,8 @@ class Rng {
   explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
   // Seeded from the configuration seed, the frame index and the robot (team and id).
-  static Rng for_robot(std::uint64_t config_seed, std::uint64_t frame_index,
-                       world::TeamColor team, std::uint32_t robot_id);
+  static Rng for_robot(std::uint64_t config_seed, std::uint64_t frame_index, world::TeamColor team,
+                       std::uint32_t robot_id);
 
   std::uint64_t bits() { return engine_(); }
   // Uniform in [0, 1): the top 53 bits as the mantissa.

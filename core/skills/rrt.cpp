@@ -105,7 +105,8 @@ RrtResult plan_rrt(const RrtProblem& pr, const SkillsConfig& cfg, std::vector<Ve
     const Vec2 from = tree[near].p;
     const double dist = std::sqrt(best);
     if (dist < 1e-9) continue;
-    const Vec2 next = dist <= cfg.rrt_step ? aim : Vec2(from + (aim - from) * (cfg.rrt_step / dist));
+    const Vec2 next =
+        dist <= cfg.rrt_step ? aim : Vec2(from + (aim - from) * (cfg.rrt_step / dist));
     if (!pr.in_bounds(next) || !pr.segment_free(from, next)) continue;
     tree.push_back({next, static_cast<std::int32_t>(near)});
     // Done when the goal is within tolerance or in a free straight line: the final

@@ -24,11 +24,11 @@ struct SkillCommand {
   Vec2 target_location = Vec2::Zero();  // m
   double target_angle = 0;              // rad, (-pi, pi]
   bool dribbler = false;
-  std::optional<double> kick_speed;     // m/s; nullopt: do not kick
-  std::vector<Vec2> path;               // waypoints ending at the skill's goal (may be empty)
+  std::optional<double> kick_speed;  // m/s; nullopt: do not kick
+  std::vector<Vec2> path;            // waypoints ending at the skill's goal (may be empty)
   // Set by the skills that prescribe a motion, not only a pose: D_R's s = omega R and
   // omega, D_M's turn in place.
-  std::optional<Vec2> velocity;         // m/s
+  std::optional<Vec2> velocity;            // m/s
   std::optional<double> angular_velocity;  // rad/s, signed (CCW positive)
 };
 

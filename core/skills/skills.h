@@ -46,8 +46,7 @@ SkillCommand dribble_rotate(const world::WorldFrame& frame, const world::RobotSt
 // gamma of the heading error, at most at the dribbling speed. `state` carries the ERRT
 // waypoint cache.
 SkillCommand dribble_move(const world::WorldFrame& frame, const world::RobotState& rho,
-                          const Vec2& target, const SkillsConfig& cfg, SkillState& state,
-                          Rng& rng);
+                          const Vec2& target, const SkillsConfig& cfg, SkillState& state, Rng& rng);
 
 // TurningThreat of Algorithm 2: an opponent within turning_threat_distance of rho on the
 // side rho turns toward (direction +1 CCW, -1 CW).

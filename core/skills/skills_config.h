@@ -18,15 +18,15 @@ struct SkillsConfig {
   std::uint64_t seed = 0;
   // Algorithm 1, eq. (1), (2).
   double delta = 0;
-  double align_cos = 0;       // a
-  double align_distance = 0;   // d, m
-  double m_enter = 0;           // M_enter
-  double m_exit = 0;            // M_exit, m
+  double align_cos = 0;                      // a
+  double align_distance = 0;                 // d, m
+  double m_enter = 0;                        // M_enter
+  double m_exit = 0;                         // M_exit, m
   bool dribble_offensive_half_only = false;  // section 4's rule of the Table 1 games
   bool kick_only = false;                    // K on every decision (the pre-SDA baseline)
   // Robot and ball.
-  double robot_radius = 0;     // r_rho
-  double ball_radius = 0;    // r_b
+  double robot_radius = 0;  // r_rho
+  double ball_radius = 0;   // r_b
   double dribbler_width = 0;
   double center_to_dribbler = 0;
   double mu = 0;
@@ -38,7 +38,7 @@ struct SkillsConfig {
   double rotate_omega = 0;
   double turn_in_place_omega = 0;
   double turning_threat_distance = 0;
-  double rotate_done = 0;  // rad
+  double rotate_done = 0;   // rad
   double rotate_speed = 0;  // m/s; 0: D_R orbits the ball
   // ERRT.
   std::uint32_t rrt_max_nodes = 0;
@@ -66,10 +66,10 @@ struct SkillsConfig {
   motion::Limits opponent_limits;
   motion::Limits dribble_limits;
   // The robot the SDA runs for (ball_carrier.h).
-  double carrier_max_distance = 0;  // m: holds the ball
-  double carrier_reach = 0;         // m: goes for a slow ball
+  double carrier_max_distance = 0;      // m: holds the ball
+  double carrier_reach = 0;             // m: goes for a slow ball
   double carrier_claim_ball_speed = 0;  // m/s
-  double carrier_hysteresis = 0;    // m
+  double carrier_hysteresis = 0;        // m
   std::uint32_t chunk_frames = 0;
   double hindsight_horizon = 0;  // s
 

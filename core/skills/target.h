@@ -26,8 +26,7 @@ struct Target {
 class TargetProvider {
  public:
   virtual ~TargetProvider() = default;
-  virtual std::optional<Target> target(const world::WorldFrame& frame,
-                                       const world::RobotState& rho,
+  virtual std::optional<Target> target(const world::WorldFrame& frame, const world::RobotState& rho,
                                        const SkillsConfig& cfg) const = 0;
 };
 

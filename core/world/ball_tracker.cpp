@@ -71,12 +71,14 @@ void BallTracker::update(const CameraFrame& frame) {
     predict(tr, t);
     if (tr.kf.nis(d.pos, cfg_.ball_meas_sigma_m) > cfg_.ball_maneuver_nis) {
       // Kicked, bounced or released since the previous detection.
-      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma, t - tr.last_update, cfg_.ball_accel_sigma);
+      tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma, t - tr.last_update,
+                             cfg_.ball_accel_sigma);
     }
     tr.kf.update(d.pos, cfg_.ball_meas_sigma_m);
     tr.last_update = t;
     ++tr.updates;
-    if (!tr.moved && (tr.kf.pos() - tr.birth_pos).norm() > cfg_.ball_moved_distance_m) tr.moved = true;
+    if (!tr.moved && (tr.kf.pos() - tr.birth_pos).norm() > cfg_.ball_moved_distance_m)
+      tr.moved = true;
     tr.z = d.z.value_or(0.0);
     tr.hidden.reset();
     predicted_[p.track] = tr.kf.pos();  // predicted_pos(t) of an updated track
@@ -89,14 +91,16 @@ void BallTracker::update(const CameraFrame& frame) {
     const double min_d = cfg_.ball_new_track_min_distance_m;
     bool near_track = false;
     for (std::size_t i = 0; i < tracks_.size() && !near_track; ++i) {
-      const Eigen::Vector2d p = i < predicted_.size() ? predicted_[i] : tracks_[i].kf.predicted_pos(t);
+      const Eigen::Vector2d p =
+          i < predicted_.size() ? predicted_[i] : tracks_[i].kf.predicted_pos(t);
       const double d2 = (p - d.pos).squaredNorm();
       near_track = d2 < 4 * min_d * min_d && std::sqrt(d2) < min_d;
     }
     if (near_track || static_cast<int>(tracks_.size()) >= cfg_.ball_max_tracks) continue;
     Track& tr = tracks_.emplace_back();  // filled in place, not copied in
     tr.id = next_id_++;
-    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma, cfg_.ball_accel_sigma);
+    tr.kf.reset(t, d.pos, cfg_.ball_meas_sigma_m, cfg_.ball_maneuver_vel_sigma,
+                cfg_.ball_accel_sigma);
     tr.born = t;
     tr.birth_pos = d.pos;
     tr.last_update = t;
@@ -112,7 +116,9 @@ const BallTracker::Track* BallTracker::choose(double t, double cycle_start) {
   }
   // Among candidates: moved beats still, then the most recent detection, then the most
   // detections; creation order breaks ties.
-  const auto rank = [](const Track& tr) { return std::tuple{tr.moved, tr.last_update, tr.updates}; };
+  const auto rank = [](const Track& tr) {
+    return std::tuple{tr.moved, tr.last_update, tr.updates};
+  };
   const Track* pick = nullptr;
   if (current != nullptr) {
     // Keep the chosen ball while it lives. A confirmed track seen now replaces it when the
@@ -169,7 +175,8 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
       }
     }
     if (under != nullptr) {
-      tr.hidden = Occlusion{under->team, under->id, rotate(tr.kf.pos() - under->pos, -under->heading)};
+      tr.hidden =
+          Occlusion{under->team, under->id, rotate(tr.kf.pos() - under->pos, -under->heading)};
       tr.kf.set_velocity(under->vel);
     }
   }

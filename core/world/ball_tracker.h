@@ -20,7 +20,8 @@ class BallTracker {
   void update(const CameraFrame& frame);
   // Closes a fused step at t: hides unseen balls under a robot that covers them, drops
   // dead tracks and chooses the ball (docs/world.md). `robots` are the fused robots at t.
-  std::optional<BallState> step(double t, double cycle_start, const std::vector<RobotState>& robots);
+  std::optional<BallState> step(double t, double cycle_start,
+                                const std::vector<RobotState>& robots);
   // Drops tracks unseen for longer than their timeout before t (step() does it too).
   void prune(double t);
   void clear();

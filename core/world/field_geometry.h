@@ -11,16 +11,16 @@ struct FieldGeometry {
   // (type 2) geometry packet.
   enum class Origin { kDefault, kPacket, kLegacyPacket };
 
-  double length = 9.0;          // goal line to goal line, m
-  double width = 6.0;           // touch line to touch line, m
+  double length = 9.0;  // goal line to goal line, m
+  double width = 6.0;   // touch line to touch line, m
   double goal_width = 1.0;
   double goal_depth = 0.18;
   double boundary_width = 0.3;  // outside the lines
   DefenseShape defense_shape = DefenseShape::kRectangle;
-  double penalty_area_depth = 1.0;   // kRectangle (for kQuarterCircles: radius)
-  double penalty_area_width = 2.0;   // kRectangle (for kQuarterCircles: 2 r + stretch)
-  double defense_radius = 1.0;       // kQuarterCircles
-  double defense_stretch = 0.5;      // kQuarterCircles
+  double penalty_area_depth = 1.0;  // kRectangle (for kQuarterCircles: radius)
+  double penalty_area_width = 2.0;  // kRectangle (for kQuarterCircles: 2 r + stretch)
+  double defense_radius = 1.0;      // kQuarterCircles
+  double defense_stretch = 0.5;     // kQuarterCircles
   double center_circle_radius = 0.5;
   double line_thickness = 0.01;
   double ball_radius = 0.0215;

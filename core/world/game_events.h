@@ -18,7 +18,9 @@ inline std::optional<TeamColor> team_from_wire(int by_team) {
 }
 inline int wire_team(TeamColor t) { return t == TeamColor::kYellow ? 1 : 2; }
 
-inline std::optional<TeamColor> event_team(const GameEventInfo& e) { return team_from_wire(e.by_team); }
+inline std::optional<TeamColor> event_team(const GameEventInfo& e) {
+  return team_from_wire(e.by_team);
+}
 inline bool is_goal(const GameEventInfo& e) { return e.type == game_event::kGoal; }
 
 }  // namespace skillscope::world

@@ -49,7 +49,8 @@ class PlanarVelocityFilter {
 // covariance as in PlanarVelocityFilter.
 class PlanarAccelFilter {
  public:
-  void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma, double acc_sigma);
+  void reset(double t, const Eigen::Vector2d& pos, double pos_sigma, double vel_sigma,
+             double acc_sigma);
   void predict(double t, double jerk_sigma, double accel_tau);
   // Mean position at t without touching the state (gating; decay ignored over short gaps).
   Eigen::Vector2d predicted_pos(double t) const;

@@ -81,7 +81,8 @@ GameEventInfo to_game_event(const GameEvent& g) {
       e.by_bot = b.kicking_bot();
     }
     set_location(b, e);
-    if (b.has_kick_location()) e.kick_location = Eigen::Vector2d(b.kick_location().x(), b.kick_location().y());
+    if (b.has_kick_location())
+      e.kick_location = Eigen::Vector2d(b.kick_location().x(), b.kick_location().y());
   };
   switch (g.event_case()) {
     case GameEvent::kBallLeftFieldTouchLine:
@@ -114,7 +115,8 @@ std::optional<RobotState> tracked_robot(const TrackedRobot& r) {
 }  // namespace
 
 Timestamp timestamp_from_us(std::uint64_t us) {
-  constexpr std::uint64_t kMaxUs = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max() / 1000);
+  constexpr std::uint64_t kMaxUs =
+      static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max() / 1000);
   if (us > kMaxUs) return Timestamp::from_ns(std::numeric_limits<std::int64_t>::max());
   return Timestamp::from_ns(static_cast<std::int64_t>(us) * 1000);
 }
@@ -160,11 +162,13 @@ FieldGeometry translate_geometry(const SSL_GeometryFieldSize& in) {
     // the rectangle's side lines (2018 on).
     std::optional<double> arc_radius, stretch, rect_depth, rect_half_width;
     for (const auto& a : in.field_arcs()) {
-      if (is_named(a.name(), "PenaltyArc") || is_named(a.name(), "DefenseArc")) arc_radius = mm(a.radius());
+      if (is_named(a.name(), "PenaltyArc") || is_named(a.name(), "DefenseArc"))
+        arc_radius = mm(a.radius());
     }
     for (const auto& l : in.field_lines()) {
       const std::string& n = l.name();
-      const bool side_line = l.type() == LeftFieldLeftPenaltyStretch || n == "LeftFieldLeftPenaltyStretch";
+      const bool side_line =
+          l.type() == LeftFieldLeftPenaltyStretch || n == "LeftFieldLeftPenaltyStretch";
       if (l.type() == LeftPenaltyStretch || n == "LeftPenaltyStretch") {
         stretch = std::abs(mm(l.p1().y()) - mm(l.p2().y()));
       } else if (side_line) {
@@ -189,7 +193,8 @@ FieldGeometry translate_geometry(const SSL_GeometryFieldSize& in) {
   return f;
 }
 
-FieldGeometry translate_legacy_geometry(const RoboCup2014Legacy::Geometry::SSL_GeometryFieldSize& in) {
+FieldGeometry translate_legacy_geometry(
+    const RoboCup2014Legacy::Geometry::SSL_GeometryFieldSize& in) {
   FieldGeometry f = FieldGeometry::division_a_2015();
   f.length = mm(in.field_length());
   f.width = mm(in.field_width());
@@ -219,9 +224,11 @@ RefereeMessage translate_referee(const Referee& in) {
   if (in.has_next_command()) m.next_command = static_cast<Command>(in.next_command());
   m.yellow = team_info(in.yellow());
   m.blue = team_info(in.blue());
-  if (in.has_blue_team_on_positive_half()) m.blue_on_positive_half = in.blue_team_on_positive_half();
+  if (in.has_blue_team_on_positive_half())
+    m.blue_on_positive_half = in.blue_team_on_positive_half();
   if (in.has_designated_position()) {
-    m.designated_position = Eigen::Vector2d(mm(in.designated_position().x()), mm(in.designated_position().y()));
+    m.designated_position =
+        Eigen::Vector2d(mm(in.designated_position().x()), mm(in.designated_position().y()));
   }
   m.events.reserve(static_cast<std::size_t>(in.game_events_size()));
   for (const auto& g : in.game_events()) m.events.push_back(to_game_event(g));
@@ -254,9 +261,10 @@ TrackedSnapshot translate_tracked(const TrackerWrapperPacket& in) {
   std::stable_sort(s.robots.begin(), s.robots.end(),
                    [&](const RobotState& a, const RobotState& b) { return key(a) < key(b); });
   // A robot listed twice keeps its first entry.
-  s.robots.erase(std::unique(s.robots.begin(), s.robots.end(),
-                             [&](const RobotState& a, const RobotState& b) { return key(a) == key(b); }),
-                 s.robots.end());
+  s.robots.erase(
+      std::unique(s.robots.begin(), s.robots.end(),
+                  [&](const RobotState& a, const RobotState& b) { return key(a) == key(b); }),
+      s.robots.end());
   return s;
 }
 

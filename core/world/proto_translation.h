@@ -25,7 +25,8 @@ void translate_detection(const SSL_DetectionFrame& in, double min_confidence, Ca
 // (penalty stretches, quarter-circle arcs), else the defaults of the matching division.
 FieldGeometry translate_geometry(const SSL_GeometryFieldSize& in);
 // Legacy (type 2) geometry: quarter-circle defence areas from defense_radius/_stretch.
-FieldGeometry translate_legacy_geometry(const RoboCup2014Legacy::Geometry::SSL_GeometryFieldSize& in);
+FieldGeometry translate_legacy_geometry(
+    const RoboCup2014Legacy::Geometry::SSL_GeometryFieldSize& in);
 
 // A referee message as plain values; game events in it are all listed (new or not).
 struct RefereeMessage {

@@ -4,21 +4,34 @@ namespace skillscope::world {
 
 const char* stage_name(Stage s) {
   static constexpr const char* kNames[] = {
-      "NORMAL_FIRST_HALF_PRE", "NORMAL_FIRST_HALF", "NORMAL_HALF_TIME", "NORMAL_SECOND_HALF_PRE",
-      "NORMAL_SECOND_HALF", "EXTRA_TIME_BREAK", "EXTRA_FIRST_HALF_PRE", "EXTRA_FIRST_HALF",
-      "EXTRA_HALF_TIME", "EXTRA_SECOND_HALF_PRE", "EXTRA_SECOND_HALF", "PENALTY_SHOOTOUT_BREAK",
-      "PENALTY_SHOOTOUT", "POST_GAME"};
+      "NORMAL_FIRST_HALF_PRE",  "NORMAL_FIRST_HALF",  "NORMAL_HALF_TIME",
+      "NORMAL_SECOND_HALF_PRE", "NORMAL_SECOND_HALF", "EXTRA_TIME_BREAK",
+      "EXTRA_FIRST_HALF_PRE",   "EXTRA_FIRST_HALF",   "EXTRA_HALF_TIME",
+      "EXTRA_SECOND_HALF_PRE",  "EXTRA_SECOND_HALF",  "PENALTY_SHOOTOUT_BREAK",
+      "PENALTY_SHOOTOUT",       "POST_GAME"};
   const int i = static_cast<int>(s);
   return i >= 0 && i < static_cast<int>(std::size(kNames)) ? kNames[i] : "UNKNOWN_STAGE";
 }
 
 const char* command_name(Command c) {
-  static constexpr const char* kNames[] = {
-      "HALT", "STOP", "NORMAL_START", "FORCE_START", "PREPARE_KICKOFF_YELLOW",
-      "PREPARE_KICKOFF_BLUE", "PREPARE_PENALTY_YELLOW", "PREPARE_PENALTY_BLUE",
-      "DIRECT_FREE_YELLOW", "DIRECT_FREE_BLUE", "INDIRECT_FREE_YELLOW", "INDIRECT_FREE_BLUE",
-      "TIMEOUT_YELLOW", "TIMEOUT_BLUE", "GOAL_YELLOW", "GOAL_BLUE", "BALL_PLACEMENT_YELLOW",
-      "BALL_PLACEMENT_BLUE"};
+  static constexpr const char* kNames[] = {"HALT",
+                                           "STOP",
+                                           "NORMAL_START",
+                                           "FORCE_START",
+                                           "PREPARE_KICKOFF_YELLOW",
+                                           "PREPARE_KICKOFF_BLUE",
+                                           "PREPARE_PENALTY_YELLOW",
+                                           "PREPARE_PENALTY_BLUE",
+                                           "DIRECT_FREE_YELLOW",
+                                           "DIRECT_FREE_BLUE",
+                                           "INDIRECT_FREE_YELLOW",
+                                           "INDIRECT_FREE_BLUE",
+                                           "TIMEOUT_YELLOW",
+                                           "TIMEOUT_BLUE",
+                                           "GOAL_YELLOW",
+                                           "GOAL_BLUE",
+                                           "BALL_PLACEMENT_YELLOW",
+                                           "BALL_PLACEMENT_BLUE"};
   const int i = static_cast<int>(c);
   return i >= 0 && i < static_cast<int>(std::size(kNames)) ? kNames[i] : "UNKNOWN_COMMAND";
 }

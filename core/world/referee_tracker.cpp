@@ -60,7 +60,8 @@ void RefereeTracker::apply(const RefereeMessage& m, Timestamp received) {
   keys_.clear();
   for (const auto& e : m.events) {
     std::string key = event_key(e);
-    const bool seen_before = std::find(previous_keys_.begin(), previous_keys_.end(), key) != previous_keys_.end();
+    const bool seen_before =
+        std::find(previous_keys_.begin(), previous_keys_.end(), key) != previous_keys_.end();
     const bool twice_here = std::find(keys_.begin(), keys_.end(), key) != keys_.end();
     if (!seen_before && !twice_here) {
       GameEventInfo copy = e;

@@ -7,7 +7,8 @@ namespace skillscope::world {
 void RobotTracker::start(Track& track, const RobotDetection& d, double t) const {
   track.pos.reset(t, d.pos, cfg_.robot_meas_sigma_m, cfg_.robot_initial_speed_sigma);
   track.has_heading = d.heading.has_value();
-  if (d.heading) track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, cfg_.robot_initial_omega_sigma);
+  if (d.heading)
+    track.heading.reset(t, *d.heading, cfg_.robot_heading_sigma, cfg_.robot_initial_omega_sigma);
   track.last_update = t;
   track.updates = 1;
   track.outlier_pos.reset();
@@ -59,7 +60,8 @@ RobotTracker::Track& RobotTracker::find_or_add(TeamColor team, std::uint32_t id,
   return find_or_add_other(team, id, added);
 }
 
-RobotTracker::Track& RobotTracker::find_or_add_other(TeamColor team, std::uint32_t id, bool& added) {
+RobotTracker::Track& RobotTracker::find_or_add_other(TeamColor team, std::uint32_t id,
+                                                     bool& added) {
   const auto [it, inserted] = others_.try_emplace(Key{static_cast<int>(team), id});
   added = inserted;
   return it->second;
@@ -180,7 +182,9 @@ void RobotTracker::prune(double t) {
     const int slot = std::countr_zero(bits);
     if (t - table_[slot].last_update > cfg_.robot_lost_timeout_s) live_ &= ~(1U << slot);
   }
-  std::erase_if(others_, [&](const auto& kv) { return t - kv.second.last_update > cfg_.robot_lost_timeout_s; });
+  std::erase_if(others_, [&](const auto& kv) {
+    return t - kv.second.last_update > cfg_.robot_lost_timeout_s;
+  });
 }
 
 void RobotTracker::push_state(TeamColor team, std::uint32_t id, const Track& track, double t,
@@ -214,7 +218,8 @@ void RobotTracker::states(double t, double cycle_start, std::vector<RobotState>&
     const std::uint32_t team_bits = live_ >> (team * kTableIds) & ((1U << kTableIds) - 1);
     for (std::uint32_t bits = team_bits; bits != 0; bits &= bits - 1) {
       const auto id = static_cast<std::uint32_t>(std::countr_zero(bits));
-      push_state(color, id, table_[static_cast<std::size_t>(team) * kTableIds + id], t, cycle_start, out);
+      push_state(color, id, table_[static_cast<std::size_t>(team) * kTableIds + id], t, cycle_start,
+                 out);
     }
     // Map entries are sorted by (team, id), and their ids all come after the table's.
     for (; other != others_.end() && other->first.first == team; ++other) {

@@ -26,7 +26,9 @@ class RobotTracker {
   // or after cycle_start. Replaces the contents of `out`.
   void states(double t, double cycle_start, std::vector<RobotState>& out) const;
   void clear();
-  std::size_t size() const { return static_cast<std::size_t>(std::popcount(live_)) + others_.size(); }
+  std::size_t size() const {
+    return static_cast<std::size_t>(std::popcount(live_)) + others_.size();
+  }
 
  private:
   // SSL-Vision robot ids are 0-15: those tracks live in a table indexed by (team, id),
@@ -57,8 +59,8 @@ class RobotTracker {
   // The track of (team, id), opened (not yet started) when there is none.
   Track& find_or_add(TeamColor team, std::uint32_t id, bool& added);
   [[gnu::noinline]] Track& find_or_add_other(TeamColor team, std::uint32_t id, bool& added);
-  void push_state(TeamColor team, std::uint32_t id, const Track& track, double t, double cycle_start,
-                  std::vector<RobotState>& out) const;
+  void push_state(TeamColor team, std::uint32_t id, const Track& track, double t,
+                  double cycle_start, std::vector<RobotState>& out) const;
 
   const FusionConfig& cfg_;
   Track table_[2 * kTableIds];
@@ -67,7 +69,7 @@ class RobotTracker {
   std::uint32_t live_ = 0;
   static_assert(2 * kTableIds <= 32);
   std::map<Key, Track> others_;
-  std::uint64_t serial_ = 0;  // packets applied
+  std::uint64_t serial_ = 0;   // packets applied
   std::vector<Track*> slots_;  // per detection of the packet being applied
 };
 

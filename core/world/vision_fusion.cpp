@@ -53,7 +53,8 @@ bool VisionFusion::add_staged(FusedStep& out) {
     warn_(*frame, buf);
     return false;
   }
-  if ((last_fused_t_ && t < newest) || (cam != last_by_camera_.end() && t < cam->second.t_capture)) {
+  if ((last_fused_t_ && t < newest) ||
+      (cam != last_by_camera_.end() && t < cam->second.t_capture)) {
     ++counters_.late;
     std::snprintf(buf, sizeof buf, "camera %u: frame %u arrived after newer frames; dropped",
                   frame->camera_id, frame->frame_number);
@@ -96,11 +97,13 @@ void VisionFusion::fuse(FusedStep& step) {
   // Apply in capture order; camera id, then arrival, break ties so results never depend on
   // network reordering inside a cycle.
   const auto before = [&](std::size_t a, std::size_t b) {
-    if (cycle_[a].t_capture != cycle_[b].t_capture) return cycle_[a].t_capture < cycle_[b].t_capture;
+    if (cycle_[a].t_capture != cycle_[b].t_capture)
+      return cycle_[a].t_capture < cycle_[b].t_capture;
     return cycle_[a].camera_id < cycle_[b].camera_id;
   };
   for (std::size_t i = 1; i < order_.size(); ++i) {  // stable insertion sort: a few cameras
-    for (std::size_t j = i; j > 0 && before(order_[j], order_[j - 1]); --j) std::swap(order_[j], order_[j - 1]);
+    for (std::size_t j = i; j > 0 && before(order_[j], order_[j - 1]); --j)
+      std::swap(order_[j], order_[j - 1]);
   }
   step.t_capture = cycle_[order_.front()].t_capture;
   const double cycle_start = step.t_capture;

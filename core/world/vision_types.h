@@ -33,7 +33,7 @@ struct CameraFrame {
   std::uint32_t frame_number = 0;
   double t_capture = 0;  // s, the camera's clock (filter time)
   double t_sent = 0;
-  Timestamp received;    // log record time
+  Timestamp received;        // log record time
   std::uint64_t offset = 0;  // byte offset of the log record, for error messages
   std::vector<BallDetection> balls;
   std::vector<RobotDetection> robots;  // both teams

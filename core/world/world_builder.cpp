@@ -63,7 +63,8 @@ void WorldBuilder::start_segment(const log::RecordView& record) {
   tracker_uuid_.reset();
   problem(record.offset,
           "log segment " + std::to_string(segment_ + 1) +
-              " starts here (a concatenated log or a clock set back): filters and referee state restart",
+              " starts here (a concatenated log or a clock set back): filters and referee state "
+              "restart",
           Severity::kWarning);
 }
 
@@ -71,8 +72,10 @@ WorldBuilder::~WorldBuilder() = default;
 WorldBuilder::WorldBuilder(WorldBuilder&&) noexcept = default;
 WorldBuilder& WorldBuilder::operator=(WorldBuilder&&) noexcept = default;
 
-void WorldBuilder::problem(std::optional<std::uint64_t> offset, std::string message, Severity severity) {
-  if (options_.on_problem) options_.on_problem(Error{source_, offset, std::move(message), severity});
+void WorldBuilder::problem(std::optional<std::uint64_t> offset, std::string message,
+                           Severity severity) {
+  if (options_.on_problem)
+    options_.on_problem(Error{source_, offset, std::move(message), severity});
 }
 
 void WorldBuilder::add(const log::RecordView& record) {
@@ -83,7 +86,8 @@ void WorldBuilder::add(const log::RecordView& record) {
   if (!decoded) {
     if (++stats_.decode_errors <= kMaxReportedDecodeErrors && options_.on_problem) {
       Error e = decoded.error();
-      if (stats_.decode_errors == kMaxReportedDecodeErrors) e.message += " (further undecodable payloads are only counted)";
+      if (stats_.decode_errors == kMaxReportedDecodeErrors)
+        e.message += " (further undecodable payloads are only counted)";
       options_.on_problem(e);
     }
     return;
@@ -154,11 +158,13 @@ void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::Rec
   if (!matches) {
     ++stats_.tracker_frames_skipped;
     if (std::find(ignored_trackers_.begin(), ignored_trackers_.end(), packet.uuid()) ==
-            ignored_trackers_.end() && ignored_trackers_.size() < 16) {
+            ignored_trackers_.end() &&
+        ignored_trackers_.size() < 16) {
       ignored_trackers_.push_back(packet.uuid());
       problem(record.offset,
               "tracker \"" + packet.source_name() + "\" (uuid " + packet.uuid() +
-                  ") ignored: following " + (want.empty() ? "the first tracker" : "\"" + want + "\""),
+                  ") ignored: following " +
+                  (want.empty() ? "the first tracker" : "\"" + want + "\""),
               Severity::kWarning);
     }
     return;
@@ -177,7 +183,8 @@ void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::Rec
 void WorldBuilder::emit(FusedStep& step) {
   if (ready_count_ == ready_.size()) {
     // Full: grow, after rotating the oldest frame to the front so the ring stays in order.
-    std::rotate(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(ready_head_), ready_.end());
+    std::rotate(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(ready_head_),
+                ready_.end());
     ready_head_ = 0;
     ready_.emplace_back();
   }
@@ -199,9 +206,10 @@ void WorldBuilder::finish() {
   apply_pending_referee();
   stats_.fusion = plus(fusion_->counters(), carried_counters_);
   if (stats_.decode_errors > kMaxReportedDecodeErrors) {
-    Error e = Error::of(ErrorCode::kDamaged, source_, std::nullopt,
-                        std::to_string(stats_.decode_errors) + " payloads in all failed to decode (" +
-                            std::to_string(stats_.decode_errors - kMaxReportedDecodeErrors) + " not shown)");
+    Error e = Error::of(
+        ErrorCode::kDamaged, source_, std::nullopt,
+        std::to_string(stats_.decode_errors) + " payloads in all failed to decode (" +
+            std::to_string(stats_.decode_errors - kMaxReportedDecodeErrors) + " not shown)");
     if (options_.on_problem) options_.on_problem(e);
   }
   if (options_.source == WorldSource::kTracked && stats_.tracker_frames_used == 0) {

@@ -15,8 +15,9 @@ std::vector<const RobotState*> WorldFrame::team(TeamColor c) const {
 std::optional<const RobotState*> WorldFrame::robot(TeamColor c, std::uint32_t id) const {
   // robots is sorted by (team, id): binary search.
   const RobotId want{c, id};
-  auto it = std::lower_bound(robots.begin(), robots.end(), want,
-                             [](const RobotState& r, const RobotId& w) { return r.robot_id() < w; });
+  auto it =
+      std::lower_bound(robots.begin(), robots.end(), want,
+                       [](const RobotState& r, const RobotId& w) { return r.robot_id() < w; });
   if (it == robots.end() || it->robot_id() != want) return std::nullopt;
   return &*it;
 }

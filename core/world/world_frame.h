@@ -27,8 +27,8 @@ struct RobotState {
   double heading = 0;                             // rad, in (-pi, pi]
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // m/s
   double omega = 0;                               // rad/s
-  bool seen = true;    // detected in this frame's camera cycle
-  Duration age;        // time since it was last detected
+  bool seen = true;                               // detected in this frame's camera cycle
+  Duration age;                                   // time since it was last detected
   RobotId robot_id() const { return {team, id}; }
 };
 
@@ -45,8 +45,8 @@ struct WorldFrame {
   // The log segment the frame belongs to (log::RecordView::segment): a new segment starts
   // with fresh filters, and analyzers reset their time-based state where it changes.
   std::uint32_t segment = 0;
-  Timestamp time;           // receiver clock: the latest packet of the frame's camera cycle
-  double t_capture = 0;     // vision capture time of the fused estimate, s
+  Timestamp time;                  // receiver clock: the latest packet of the frame's camera cycle
+  double t_capture = 0;            // vision capture time of the fused estimate, s
   std::optional<BallState> ball;   // nullopt while no ball track exists
   std::vector<RobotState> robots;  // both teams, sorted by (team, id)
   RefereeState referee;

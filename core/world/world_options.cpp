@@ -12,7 +12,8 @@ Status parse_world_source(std::string_view text, WorldOptions& options) {
   if (text.substr(0, kTracked.size()) == kTracked &&
       (text.size() == kTracked.size() || text[kTracked.size()] == ':')) {
     options.source = WorldSource::kTracked;
-    options.tracker_source = std::string(text.size() > kTracked.size() ? text.substr(kTracked.size() + 1) : "");
+    options.tracker_source =
+        std::string(text.size() > kTracked.size() ? text.substr(kTracked.size() + 1) : "");
     return Status::Ok();
   }
   return Error::of(ErrorCode::kInvalidArgument, "world source", std::nullopt,

@@ -47,7 +47,8 @@ TEST(AnalyzerConfigProto, AnalysisOptionsStartFromTheProtoDefaults) {
 }
 
 TEST(AnalyzerConfigProto, TextOverridesReachTheAnalyzers) {
-  auto cfg = skills::parse_config_text("analyzers { kick { min_speed: 1.5 } observed { contact_angle_deg: 30 } }", "v.pbtxt");
+  auto cfg = skills::parse_config_text(
+      "analyzers { kick { min_speed: 1.5 } observed { contact_angle_deg: 30 } }", "v.pbtxt");
   ASSERT_TRUE(cfg.ok()) << cfg.error().to_string();
   ASSERT_TRUE(validate_analyzer_config(cfg->analyzers(), "v.pbtxt").ok());
   const AnalyzerConfig a = analyzer_config_from(cfg->analyzers());

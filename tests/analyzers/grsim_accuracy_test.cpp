@@ -16,7 +16,8 @@ const std::string kDir = SKILLSCOPE_SHARED_DATA;
 
 std::optional<RobotId> robot_of(const nlohmann::json& j) {
   if (!j.is_object()) return std::nullopt;
-  return RobotId{j["team"] == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow, j["id"].get<std::uint32_t>()};
+  return RobotId{j["team"] == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow,
+                 j["id"].get<std::uint32_t>()};
 }
 
 // The label's result in our vocabulary.
@@ -29,7 +30,8 @@ PassOutcome expected_outcome(const nlohmann::json& kick) {
   if (r == "goal") return PassOutcome::kGoal;
   if (r == "out_of_field") {
     if (shot) return PassOutcome::kShotMissed;
-    return o.value("line", "") == "touch_line" ? PassOutcome::kOutTouchLine : PassOutcome::kOutGoalLine;
+    return o.value("line", "") == "touch_line" ? PassOutcome::kOutTouchLine
+                                               : PassOutcome::kOutGoalLine;
   }
   return PassOutcome::kOther;
 }
@@ -71,7 +73,8 @@ TEST(GrSimAccuracy, KicksPassesAndObservedSkillsMeetTheGoals) {
   int matched = 0, outcome_ok = 0, outcome_n = 0;
   for (const auto* k : truth_kicks) {
     const auto kicker = robot_of((*k)["kicker"]);
-    const std::int64_t t = (*k)["outcome"].value("ball_first_moved_t_ns", (*k)["t_ns"].get<std::int64_t>());
+    const std::int64_t t =
+        (*k)["outcome"].value("ball_first_moved_t_ns", (*k)["t_ns"].get<std::int64_t>());
     for (std::size_t i = 0; i < res.kicks.size(); ++i) {
       if (used[i] || !(res.kicks[i].kicker == *kicker)) continue;
       if (std::abs(res.kicks[i].time.ns() - t) > 300'000'000) continue;
@@ -91,8 +94,11 @@ TEST(GrSimAccuracy, KicksPassesAndObservedSkillsMeetTheGoals) {
     }
   }
   for (std::size_t i = 0; i < res.kicks.size(); ++i)
-    if (!used[i]) std::printf("unmatched detection: %s%u at %.2f s\n", res.kicks[i].kicker.team == world::TeamColor::kBlue ? "b" : "y",
-                              res.kicks[i].kicker.id, (res.kicks[i].time.ns() - fx->truth["log_first_ns"].get<std::int64_t>()) * 1e-9);
+    if (!used[i])
+      std::printf("unmatched detection: %s%u at %.2f s\n",
+                  res.kicks[i].kicker.team == world::TeamColor::kBlue ? "b" : "y",
+                  res.kicks[i].kicker.id,
+                  (res.kicks[i].time.ns() - fx->truth["log_first_ns"].get<std::int64_t>()) * 1e-9);
   const double precision = res.kicks.empty() ? 0 : static_cast<double>(matched) / res.kicks.size();
   const double recall = truth_kicks.empty() ? 0 : static_cast<double>(matched) / truth_kicks.size();
   const double f1 = precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0;
@@ -106,8 +112,9 @@ TEST(GrSimAccuracy, KicksPassesAndObservedSkillsMeetTheGoals) {
     const std::int64_t s = d["start_ns"], e = d["end_ns"];
     for (const auto& ep : res.episodes) {
       if (!(ep.robot == *who) || ep.end.ns() < s || ep.start.ns() > e) continue;
-      std::printf("dribble %s%u: observed %s (%.2f m)\n", who->team == world::TeamColor::kBlue ? "b" : "y", who->id,
-                  to_string(ep.observed), ep.ball_displacement);
+      std::printf("dribble %s%u: observed %s (%.2f m)\n",
+                  who->team == world::TeamColor::kBlue ? "b" : "y", who->id, to_string(ep.observed),
+                  ep.ball_displacement);
       if (ep.observed == ObservedSkill::kDribblingMove) {
         ++dribbles_ok;
         break;
@@ -115,10 +122,13 @@ TEST(GrSimAccuracy, KicksPassesAndObservedSkillsMeetTheGoals) {
     }
   }
   const double observed_acc = dribbles ? static_cast<double>(dribbles_ok) / dribbles : 0;
-  std::printf("grSim s1: kicks detected %zu, labelled %zu, matched %d: precision %.3f recall %.3f F1 %.3f\n",
-              res.kicks.size(), truth_kicks.size(), matched, precision, recall, f1);
-  std::printf("grSim s1: pass outcome accuracy %.3f (%d/%d); labelled dribbles seen as D_M %.3f (%d/%d)\n", outcome_acc,
-              outcome_ok, outcome_n, observed_acc, dribbles_ok, dribbles);
+  std::printf(
+      "grSim s1: kicks detected %zu, labelled %zu, matched %d: precision %.3f recall %.3f F1 "
+      "%.3f\n",
+      res.kicks.size(), truth_kicks.size(), matched, precision, recall, f1);
+  std::printf(
+      "grSim s1: pass outcome accuracy %.3f (%d/%d); labelled dribbles seen as D_M %.3f (%d/%d)\n",
+      outcome_acc, outcome_ok, outcome_n, observed_acc, dribbles_ok, dribbles);
   EXPECT_GE(f1, 0.95);
   EXPECT_GE(outcome_acc, 0.90);
   EXPECT_GE(observed_acc, 0.80);

@@ -10,8 +10,8 @@
 namespace skillscope::analyzers {
 namespace {
 
-using world::TeamColor;
 using testing::ScriptedScene;
+using world::TeamColor;
 
 std::vector<KickEvent> detect(const std::vector<world::WorldFrame>& frames) {
   KickDetector d{default_analyzer_config().kick};
@@ -82,7 +82,8 @@ TEST(KickDetector, BallBouncingOffTheFrontSlowerThanItCameIsNoKick) {
   s.ball().vel = {-2.0, 0};
   std::vector<world::WorldFrame> frames;
   s.run(1.2, frames, [](ScriptedScene& sc, double) {
-    if (sc.ball().pos.x() < 0.11 && sc.ball().vel.x() < 0) sc.ball().vel = {0.9, 0};  // restitution about 0.45
+    if (sc.ball().pos.x() < 0.11 && sc.ball().vel.x() < 0)
+      sc.ball().vel = {0.9, 0};  // restitution about 0.45
   });
   EXPECT_TRUE(detect(frames).empty());
 }
@@ -96,7 +97,8 @@ TEST(KickDetector, BallBouncingOffARobotDrivingIntoItIsNoKick) {
   std::vector<world::WorldFrame> frames;
   s.run(1.2, frames, [](ScriptedScene& sc, double) {
     const auto& me = sc.robot(TeamColor::kBlue, 1);
-    if ((sc.ball().pos - me.pos).norm() < 0.105 && sc.ball().vel.x() < 0) sc.ball().vel = {1.3, 0.1};
+    if ((sc.ball().pos - me.pos).norm() < 0.105 && sc.ball().vel.x() < 0)
+      sc.ball().vel = {1.3, 0.1};
   });
   EXPECT_TRUE(detect(frames).empty());
 }

@@ -8,8 +8,8 @@
 namespace skillscope::analyzers {
 namespace {
 
-using world::TeamColor;
 using testing::ScriptedScene;
+using world::TeamColor;
 
 AnalysisResult analyze(const std::vector<world::WorldFrame>& frames, EpisodeEvaluator ev = {}) {
   MatchAnalyzer m{default_analyzer_config(), std::move(ev)};
@@ -17,7 +17,6 @@ AnalysisResult analyze(const std::vector<world::WorldFrame>& frames, EpisodeEval
   m.finish();
   return m.result();
 }
-
 
 TEST(MatchAnalyzer, PassToATeammateIsCompletedAndNamesTheReceiver) {
   ScriptedScene s;
@@ -304,7 +303,8 @@ TEST(MatchAnalyzer, AligningBehindAFreeBallFromAfarThenKickingIsObservedAnotD) {
   s.run(0.6, frames, [](ScriptedScene& sc, double t) {
     sc.robot(TeamColor::kBlue, 1).heading = (kPi / 2) * (1.0 - std::min(1.0, t / 0.5));
   });
-  s.run(0.1, frames, [](ScriptedScene& sc, double) { sc.robot(TeamColor::kBlue, 1).pos.x() += 0.014; });
+  s.run(0.1, frames,
+        [](ScriptedScene& sc, double) { sc.robot(TeamColor::kBlue, 1).pos.x() += 0.014; });
   s.robot(TeamColor::kBlue, 1).pos = {-0.09, 0};
   s.attach(TeamColor::kBlue, 1);
   s.run(0.03, frames);
@@ -385,7 +385,8 @@ TEST(SkillReplay, OpponentPressingAtTheStartIsAThreatAndTheSdaChoiceIsRecorded) 
   s.attach(world::TeamColor::kBlue, 1);
   std::vector<world::WorldFrame> frames;
   s.run(0.5, frames);
-  auto r = analyze(frames, make_skill_evaluator(skills::SkillsConfig::from_proto(config::SkillsConfig{})));
+  auto r = analyze(frames,
+                   make_skill_evaluator(skills::SkillsConfig::from_proto(config::SkillsConfig{})));
   ASSERT_FALSE(r.episodes.empty());
   const auto& e = r.episodes[0];
   ASSERT_TRUE(e.threat_at_start);
@@ -403,7 +404,8 @@ TEST(SkillReplay, FreeCarrierIsNoThreat) {
   s.attach(world::TeamColor::kBlue, 1);
   std::vector<world::WorldFrame> frames;
   s.run(0.5, frames);
-  auto r = analyze(frames, make_skill_evaluator(skills::SkillsConfig::from_proto(config::SkillsConfig{})));
+  auto r = analyze(frames,
+                   make_skill_evaluator(skills::SkillsConfig::from_proto(config::SkillsConfig{})));
   ASSERT_FALSE(r.episodes.empty());
   EXPECT_FALSE(*r.episodes[0].threat_at_start);
 }

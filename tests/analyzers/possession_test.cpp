@@ -7,8 +7,8 @@
 namespace skillscope::analyzers {
 namespace {
 
-using world::TeamColor;
 using testing::ScriptedScene;
+using world::TeamColor;
 
 TEST(Possession, RobotNearTheBallForAMomentGivesItsTeamTheBall) {
   ScriptedScene s;

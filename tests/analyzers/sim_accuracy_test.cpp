@@ -26,13 +26,13 @@ struct Figures {
   int matched_observable = 0, unobservable = 0;
   int outcome_ok = 0, outcome_n = 0;
   int skill_ok = 0, skill_n = 0;
-  int free_ok = 0, free_n = 0;  // episodes mostly uncontested (no opponent pressing)
+  int free_ok = 0, free_n = 0;           // episodes mostly uncontested (no opponent pressing)
   std::map<std::string, int> confusion;  // "executed->observed"
 };
 
 std::string our_outcome_name(const std::string& truth) {
-  if (truth == "out_touch_line" || truth == "out_goal_line" || truth == "goal" || truth == "own_goal" ||
-      truth == "completed" || truth == "intercepted")
+  if (truth == "out_touch_line" || truth == "out_goal_line" || truth == "goal" ||
+      truth == "own_goal" || truth == "completed" || truth == "intercepted")
     return truth;
   return "other";
 }
@@ -55,7 +55,8 @@ world::TeamColor team_of(const nlohmann::json& r) {
 
 // Scores the analysis of one simulated log against its ground truth; `name` labels the
 // printed disagreements.
-void score_log(const std::string& name, const std::string& log, const std::string& truth_path, Figures& fig) {
+void score_log(const std::string& name, const std::string& log, const std::string& truth_path,
+               Figures& fig) {
   std::ifstream in(truth_path);
   ASSERT_TRUE(in) << truth_path;
   const auto truth = nlohmann::json::parse(in);
@@ -68,8 +69,8 @@ void score_log(const std::string& name, const std::string& log, const std::strin
   // another robot moves nothing (printed, but not counted).
   auto observable = [](const nlohmann::json& k) {
     const std::string o = k["outcome"];
-    return k["length_m"].get<double>() >= 0.2 || o == "goal" || o == "own_goal" || o == "out_touch_line" ||
-           o == "out_goal_line";
+    return k["length_m"].get<double>() >= 0.2 || o == "goal" || o == "own_goal" ||
+           o == "out_touch_line" || o == "out_goal_line";
   };
   for (const auto& k : truth["kicks"]) fig.truth_kicks += observable(k) ? 1 : 0;
   for (const auto& k : truth["kicks"]) fig.unobservable += observable(k) ? 0 : 1;
@@ -80,7 +81,9 @@ void score_log(const std::string& name, const std::string& log, const std::strin
     const std::int64_t t = k["t_ns"];
     bool found = false;
     for (std::size_t i = 0; i < res.kicks.size(); ++i) {
-      if (used[i] || !(res.kicks[i].kicker == who) || std::abs(res.kicks[i].time.ns() - t) > 300'000'000) continue;
+      if (used[i] || !(res.kicks[i].kicker == who) ||
+          std::abs(res.kicks[i].time.ns() - t) > 300'000'000)
+        continue;
       used[i] = true;
       found = true;
       ++fig.matched;
@@ -114,7 +117,8 @@ void score_log(const std::string& name, const std::string& log, const std::strin
     if (used[i]) continue;
     const auto& k = res.kicks[i];
     std::printf("  %s: detected kick %s%u at %.2f s (%.1f m/s) has no label\n", name.c_str(),
-                k.kicker.team == world::TeamColor::kBlue ? "b" : "y", k.kicker.id, (k.time.ns() - kT0) * 1e-9, k.speed);
+                k.kicker.team == world::TeamColor::kBlue ? "b" : "y", k.kicker.id,
+                (k.time.ns() - kT0) * 1e-9, k.speed);
   }
   // Observed skill of each episode that ended in a kick against what the simulator's
   // kicker did with the ball before that kick (the truth's executed_skill).
@@ -122,18 +126,21 @@ void score_log(const std::string& name, const std::string& log, const std::strin
     if (ep.end_reason != EpisodeEnd::kKicked || ep.set_piece) continue;
     const nlohmann::json* kick = nullptr;
     for (const auto& k : truth["kicks"]) {
-      if (team_of(k["kicker"]) == ep.robot.team && k["kicker"]["id"].get<std::uint32_t>() == ep.robot.id &&
+      if (team_of(k["kicker"]) == ep.robot.team &&
+          k["kicker"]["id"].get<std::uint32_t>() == ep.robot.id &&
           std::abs(k["t_ns"].get<std::int64_t>() - ep.end.ns()) <= 300'000'000)
         kick = &k;
     }
-    if (!kick || (*kick)["executed_skill"].is_null()) continue;  // no ball skill ran (a keeper's clearance)
+    if (!kick || (*kick)["executed_skill"].is_null())
+      continue;  // no ball skill ran (a keeper's clearance)
     const std::string executed = (*kick)["executed_skill"];
     ++fig.skill_n;
     fig.skill_ok += executed == to_string(ep.observed);
     if (executed != to_string(ep.observed)) {
       std::printf("  %s: episode %s%u %.2f-%.2f s executed %s, observed %s\n", name.c_str(),
-                  ep.robot.team == world::TeamColor::kBlue ? "b" : "y", ep.robot.id, (ep.start.ns() - kT0) * 1e-9,
-                  (ep.end.ns() - kT0) * 1e-9, executed.c_str(), to_string(ep.observed));
+                  ep.robot.team == world::TeamColor::kBlue ? "b" : "y", ep.robot.id,
+                  (ep.start.ns() - kT0) * 1e-9, (ep.end.ns() - kT0) * 1e-9, executed.c_str(),
+                  to_string(ep.observed));
     }
     ++fig.confusion[executed + "->" + to_string(ep.observed)];
     if (ep.contested_share < 0.5) {
@@ -145,12 +152,16 @@ void score_log(const std::string& name, const std::string& log, const std::strin
     if (const char* dump = std::getenv("SKILLSCOPE_SIM_DUMP")) {
       std::ofstream out(dump, std::ios::app);
       out << name << ',' << ep.robot.id << ',' << executed << ',' << to_string(ep.observed) << ','
-          << (ep.end - ep.control_start).to_seconds() << ',' << ep.contact_fraction << ',' << ep.ball_displacement
-          << ',' << ep.heading_change << ',' << ep.orbit_angle << ',' << ep.contested_share << ',';
+          << (ep.end - ep.control_start).to_seconds() << ',' << ep.contact_fraction << ','
+          << ep.ball_displacement << ',' << ep.heading_change << ',' << ep.orbit_angle << ','
+          << ep.contested_share << ',';
       std::map<std::string, double> mix;
       for (const auto& seg : truth["executed"]) {
-        if (team_of(seg["robot"]) != ep.robot.team || seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id) continue;
-        const double a = std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
+        if (team_of(seg["robot"]) != ep.robot.team ||
+            seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id)
+          continue;
+        const double a =
+            std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
         const double b = std::min<double>(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
         if (b > a) mix[seg["label"]] += (b - a) * 1e-9;
       }
@@ -166,7 +177,8 @@ void score_seed(std::uint64_t seed, Figures& fig) {
   sim::MatchParams p;
   p.duration = 60;
   p.seed = seed;
-  const auto skills = skills::SkillsConfig::from_proto(skills::with_defaults(config::Config()).skills());
+  const auto skills =
+      skills::SkillsConfig::from_proto(skills::with_defaults(config::Config()).skills());
   auto run = sim::run_match(p, skills, log, truth_path);
   ASSERT_TRUE(run.ok()) << run.error().to_string();
   score_log("seed " + std::to_string(seed), log, truth_path, fig);
@@ -183,19 +195,28 @@ Rates report(const char* what, const Figures& fig) {
   r.f1 = r.precision + r.recall > 0 ? 2 * r.precision * r.recall / (r.precision + r.recall) : 0;
   r.outcome = fig.outcome_n ? static_cast<double>(fig.outcome_ok) / fig.outcome_n : 0;
   r.skill = fig.skill_n ? static_cast<double>(fig.skill_ok) / fig.skill_n : 0;
-  std::printf("%s: kicks %d labelled and seen (%d more moved no ball), %d detected, %d matched: precision %.3f "
-              "recall %.3f F1 %.3f\n",
-              what, fig.truth_kicks, fig.unobservable, fig.detected, fig.matched, r.precision, r.recall, r.f1);
-  std::printf("%s: pass outcome accuracy %.3f (%d/%d); observed skill accuracy %.3f (%d/%d)\n", what, r.outcome,
-              fig.outcome_ok, fig.outcome_n, r.skill, fig.skill_ok, fig.skill_n);
+  std::printf(
+      "%s: kicks %d labelled and seen (%d more moved no ball), %d detected, %d matched: precision "
+      "%.3f "
+      "recall %.3f F1 %.3f\n",
+      what, fig.truth_kicks, fig.unobservable, fig.detected, fig.matched, r.precision, r.recall,
+      r.f1);
+  std::printf("%s: pass outcome accuracy %.3f (%d/%d); observed skill accuracy %.3f (%d/%d)\n",
+              what, r.outcome, fig.outcome_ok, fig.outcome_n, r.skill, fig.skill_ok, fig.skill_n);
   const int fired = fig.truth_kicks + fig.unobservable;
   std::printf("%s: recall over every kick fired, seen or not, %.3f (%d/%d)\n", what,
               fired ? static_cast<double>(fig.matched) / fired : 0.0, fig.matched, fired);
-  std::printf("%s: observed skill accuracy on uncontested episodes %.3f (%d/%d), on contested ones %.3f (%d/%d)\n",
-              what, fig.free_n ? static_cast<double>(fig.free_ok) / fig.free_n : 0.0, fig.free_ok, fig.free_n,
-              fig.skill_n > fig.free_n ? static_cast<double>(fig.skill_ok - fig.free_ok) / (fig.skill_n - fig.free_n) : 0.0,
-              fig.skill_ok - fig.free_ok, fig.skill_n - fig.free_n);
-  for (const auto& [k, n] : fig.confusion) std::printf("  executed->observed %s: %d\n", k.c_str(), n);
+  std::printf(
+      "%s: observed skill accuracy on uncontested episodes %.3f (%d/%d), on contested ones %.3f "
+      "(%d/%d)\n",
+      what, fig.free_n ? static_cast<double>(fig.free_ok) / fig.free_n : 0.0, fig.free_ok,
+      fig.free_n,
+      fig.skill_n > fig.free_n
+          ? static_cast<double>(fig.skill_ok - fig.free_ok) / (fig.skill_n - fig.free_n)
+          : 0.0,
+      fig.skill_ok - fig.free_ok, fig.skill_n - fig.free_n);
+  for (const auto& [k, n] : fig.confusion)
+    std::printf("  executed->observed %s: %d\n", k.c_str(), n);
   return r;
 }
 
@@ -243,8 +264,9 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   EXPECT_GT(all.truth_kicks, 10);
   // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85. Today, on seeds
   // 11-20 and the sample logs together (with the simulator's team play): F1 0.965,
-  // outcome 0.936, observed 0.769 (under its goal, not asserted). The floors sit under those figures, with room for
-  // other CPUs, whose libm may round differently and so play a different match.
+  // outcome 0.936, observed 0.769 (under its goal, not asserted). The floors sit under those
+  // figures, with room for other CPUs, whose libm may round differently and so play a different
+  // match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);
     EXPECT_GE(r.outcome, kFloorOutcome);

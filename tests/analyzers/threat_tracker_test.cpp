@@ -23,7 +23,8 @@ world::WorldFrame scene(std::uint64_t index, double opponent_x) {
       .build();
 }
 
-std::vector<analyzers::ThreatEpisode> of_team(const std::vector<analyzers::ThreatEpisode>& all, TeamColor team) {
+std::vector<analyzers::ThreatEpisode> of_team(const std::vector<analyzers::ThreatEpisode>& all,
+                                              TeamColor team) {
   std::vector<analyzers::ThreatEpisode> out;
   for (const auto& e : all) {
     if (e.carrier.team == team) out.push_back(e);

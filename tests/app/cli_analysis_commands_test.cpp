@@ -27,7 +27,8 @@ using testing::TempDir;
 std::string bin() { return shell_quote(SKILLSCOPE_BIN); }
 const std::string kGrSim = std::string(SKILLSCOPE_SHARED_DATA) + "/grsim_divB_s1_seed11.log.gz";
 
-std::string synthetic_log(const TempDir& dir, const std::string& name, double seconds, std::uint64_t seed) {
+std::string synthetic_log(const TempDir& dir, const std::string& name, double seconds,
+                          std::uint64_t seed) {
   const std::string path = dir.file(name);
   EXPECT_TRUE(testing::write_synthetic_match_file(path, seconds, seed).ok());
   return path;
@@ -57,7 +58,9 @@ TEST(CliAnalyze, GrSimRecordingGivesTable1AndEvents) {
   for (const auto& p : passes) goals += p["outcome"] == "goal" && p["goal_confirmed"] == 1;
   EXPECT_EQ(goals, 1);  // confirmed by the referee's goal event
   // Again with the same configuration: the rows are replaced, not added.
-  ASSERT_EQ(run_command(bin() + " analyze " + shell_quote(kGrSim) + " --db " + shell_quote(db)).exit_code, 0);
+  ASSERT_EQ(
+      run_command(bin() + " analyze " + shell_quote(kGrSim) + " --db " + shell_quote(db)).exit_code,
+      0);
   auto again = run_command(bin() + " events --db " + shell_quote(db) + " --type kicks");
   EXPECT_EQ(again.out, e.out);
 }
@@ -68,12 +71,16 @@ TEST(CliAnalyze, ParallelJobsGiveTheSameDatabaseAsOne) {
   synthetic_log(dir, "b.log.gz", 15, 2);
   synthetic_log(dir, "c.log.gz", 10, 3);
   for (const char* jobs : {"1", "2"}) {
-    auto r = run_command(bin() + " analyze " + shell_quote(dir.path()) + " --db " + shell_quote(dir.file(std::string("j") + jobs + ".db")) + " --jobs " + jobs);
+    auto r =
+        run_command(bin() + " analyze " + shell_quote(dir.path()) + " --db " +
+                    shell_quote(dir.file(std::string("j") + jobs + ".db")) + " --jobs " + jobs);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   for (const char* type : {"kicks", "passes", "episodes", "threats", "possession"}) {
-    auto one = run_command(bin() + " events --db " + shell_quote(dir.file("j1.db")) + " --type " + type);
-    auto two = run_command(bin() + " events --db " + shell_quote(dir.file("j2.db")) + " --type " + type);
+    auto one =
+        run_command(bin() + " events --db " + shell_quote(dir.file("j1.db")) + " --type " + type);
+    auto two =
+        run_command(bin() + " events --db " + shell_quote(dir.file("j2.db")) + " --type " + type);
     EXPECT_EQ(one.out, two.out) << type;
   }
   auto s1 = run_command(bin() + " stats --db " + shell_quote(dir.file("j1.db")) + " --format json");
@@ -85,8 +92,8 @@ TEST(CliAnalyze, ParallelJobsGiveTheSameDatabaseAsOne) {
 TEST(CliAnalyze, MissingInputFailsButTheOthersAreStored) {
   TempDir dir;
   const std::string good = synthetic_log(dir, "good.log.gz", 5, 1);
-  auto r = run_command(bin() + " analyze " + shell_quote(dir.file("nope.log")) + " " + shell_quote(good) + " --db " +
-                       shell_quote(dir.file("a.db")));
+  auto r = run_command(bin() + " analyze " + shell_quote(dir.file("nope.log")) + " " +
+                       shell_quote(good) + " --db " + shell_quote(dir.file("a.db")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("nope.log"), std::string::npos);
   auto s = run_command(bin() + " stats --db " + shell_quote(dir.file("a.db")) + " --format json");
@@ -97,8 +104,9 @@ TEST(CliAnalyze, BadConfigNamesTheFieldAndWritesNothing) {
   TempDir dir;
   const std::string good = synthetic_log(dir, "good.log.gz", 2, 1);
   std::ofstream(dir.file("bad.pbtxt")) << "analyzers { kick { min_speed: -3 } }\n";
-  auto r = run_command(bin() + " analyze " + shell_quote(good) + " --db " + shell_quote(dir.file("a.db")) +
-                       " --config " + shell_quote(dir.file("bad.pbtxt")));
+  auto r = run_command(bin() + " analyze " + shell_quote(good) + " --db " +
+                       shell_quote(dir.file("a.db")) + " --config " +
+                       shell_quote(dir.file("bad.pbtxt")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("analyzers.kick.min_speed"), std::string::npos) << r.err;
   EXPECT_FALSE(std::ifstream(dir.file("a.db")));
@@ -110,7 +118,10 @@ TEST(CliAnalyze, AnotherConfigIsAnotherRun) {
   std::ofstream(dir.file("v.pbtxt")) << "skills { sda { delta: 0.3 } }\n";
   const std::string db = shell_quote(dir.file("a.db"));
   ASSERT_EQ(run_command(bin() + " analyze " + shell_quote(good) + " --db " + db).exit_code, 0);
-  ASSERT_EQ(run_command(bin() + " analyze " + shell_quote(good) + " --db " + db + " --config " + shell_quote(dir.file("v.pbtxt"))).exit_code, 0);
+  ASSERT_EQ(run_command(bin() + " analyze " + shell_quote(good) + " --db " + db + " --config " +
+                        shell_quote(dir.file("v.pbtxt")))
+                .exit_code,
+            0);
   auto j = nlohmann::json::parse(run_command(bin() + " stats --db " + db + " --format json").out);
   ASSERT_EQ(j.size(), 2u);
   EXPECT_NE(j[0]["config_hash"], j[1]["config_hash"]);
@@ -131,14 +142,15 @@ std::map<std::string, std::int64_t> frames_per_log(const std::string& db_path) {
 
 TEST(CliAnalyze, KilledMidRunLeavesAConsistentDatabase) {
   TempDir dir;
-  for (int i = 0; i < 4; ++i) synthetic_log(dir, "m" + std::to_string(i) + ".log.gz", 300, static_cast<std::uint64_t>(i + 1));
+  for (int i = 0; i < 4; ++i)
+    synthetic_log(dir, "m" + std::to_string(i) + ".log.gz", 300, static_cast<std::uint64_t>(i + 1));
   const std::string db = dir.file("k.db");
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string bin_path = SKILLSCOPE_BIN;
-    execl(bin_path.c_str(), bin_path.c_str(), "analyze", dir.path().c_str(), "--db", db.c_str(), "-q",
-          static_cast<char*>(nullptr));
+    execl(bin_path.c_str(), bin_path.c_str(), "analyze", dir.path().c_str(), "--db", db.c_str(),
+          "-q", static_cast<char*>(nullptr));
     _exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
@@ -147,11 +159,13 @@ TEST(CliAnalyze, KilledMidRunLeavesAConsistentDatabase) {
   waitpid(pid, &status, 0);
   const auto before = frames_per_log(db);  // what had been committed when it died
   std::printf("killed after %zu of 4 logs were stored\n", before.size());
-  auto r = run_command(bin() + " analyze " + shell_quote(dir.path()) + " --db " + shell_quote(db) + " -q");
+  auto r = run_command(bin() + " analyze " + shell_quote(dir.path()) + " --db " + shell_quote(db) +
+                       " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto after = frames_per_log(db);
   EXPECT_EQ(after.size(), 4u);
-  for (const auto& [path, frames] : before) EXPECT_EQ(after.at(path), frames) << path << " was stored half";
+  for (const auto& [path, frames] : before)
+    EXPECT_EQ(after.at(path), frames) << path << " was stored half";
 }
 
 }  // namespace

@@ -55,9 +55,12 @@ TEST(CliChecks, NanAndInfinityAreUsageErrorsForEveryNumericOption) {
   const std::string log = shell_quote(small_log(dir));
   const std::string out = shell_quote(dir.file("o.log"));
   const std::vector<std::string> cases = {
-      " cut " + log + " --from nan -o " + out,        " cut " + log + " --to inf -o " + out,
-      " frames " + log + " --from nan",               " frames " + log + " --to -inf",
-      " decisions " + log + " --from nan",            " decisions " + log + " --to inf",
+      " cut " + log + " --from nan -o " + out,
+      " cut " + log + " --to inf -o " + out,
+      " frames " + log + " --from nan",
+      " frames " + log + " --to -inf",
+      " decisions " + log + " --from nan",
+      " decisions " + log + " --to inf",
       " sim exp1 --opponent drive --dT nan --approach kick --episodes 1",
       " sim match --duration nan -o " + out + " --truth " + shell_quote(dir.file("t.json")),
   };
@@ -82,7 +85,9 @@ TEST(CliChecks, RangeErrorsPrintTheirBoundsReadably) {
 TEST(CliChecks, AWindowEndingBeforeItStartsIsAUsageErrorInEveryCommand) {
   TempDir dir;
   const std::string log = shell_quote(small_log(dir));
-  for (const std::string& c : std::vector<std::string>{" decisions " + log, " frames " + log, " cut " + log + " -o " + shell_quote(dir.file("o.log"))}) {
+  for (const std::string& c :
+       std::vector<std::string>{" decisions " + log, " frames " + log,
+                                " cut " + log + " -o " + shell_quote(dir.file("o.log"))}) {
     auto r = run_command(bin() + c + " --from 10 --to 5");
     EXPECT_EQ(r.exit_code, 2) << c << "\n" << r.err;
   }
@@ -92,8 +97,9 @@ TEST(CliChecks, ABadWorldSourceIsAUsageErrorInEveryCommandAndPath) {
   TempDir dir;
   const std::string log = shell_quote(small_log(dir));
   const std::string db = shell_quote(dir.file("a.db"));
-  for (const std::string& c : std::vector<std::string>{" frames " + log, " decisions " + log, " decisions " + log + " --target hindsight",
-                              " analyze -q " + log + " --db " + db}) {
+  for (const std::string& c : std::vector<std::string>{" frames " + log, " decisions " + log,
+                                                       " decisions " + log + " --target hindsight",
+                                                       " analyze -q " + log + " --db " + db}) {
     auto r = run_command(bin() + c + " --world bogus");
     EXPECT_EQ(r.exit_code, 2) << c << "\n" << r.err;
     EXPECT_NE(r.err.find("--world"), std::string::npos) << r.err;
@@ -106,19 +112,22 @@ TEST(CliChecks, AFolderIsNotAConfigFile) {
   auto r = run_command(bin() + " config --check " + folder);
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
-  r = run_command(bin() + " analyze -q " + shell_quote(small_log(dir)) + " --db " + shell_quote(dir.file("a.db")) +
-                  " --config " + folder);
+  r = run_command(bin() + " analyze -q " + shell_quote(small_log(dir)) + " --db " +
+                  shell_quote(dir.file("a.db")) + " --config " + folder);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
 }
 
 TEST(CliChecks, AConfigThatCheckRejectsIsRejectedByEveryCommand) {
   TempDir dir;
-  const std::string cfg = shell_quote(write_text(dir, "bad.pbtxt", "sim { dribbler { width: -1 } }\n"));
+  const std::string cfg =
+      shell_quote(write_text(dir, "bad.pbtxt", "sim { dribbler { width: -1 } }\n"));
   const std::string log = shell_quote(small_log(dir));
-  for (const std::string& c : std::vector<std::string>{" config --check " + cfg, " analyze -q " + log + " --db " + shell_quote(dir.file("a.db")) + " --config " + cfg,
-                              " decisions " + log + " --config " + cfg,
-                              " sim exp1 --opponent drive --dT 500 --approach kick --episodes 1 --config " + cfg}) {
+  for (const std::string& c : std::vector<std::string>{
+           " config --check " + cfg,
+           " analyze -q " + log + " --db " + shell_quote(dir.file("a.db")) + " --config " + cfg,
+           " decisions " + log + " --config " + cfg,
+           " sim exp1 --opponent drive --dT 500 --approach kick --episodes 1 --config " + cfg}) {
     auto r = run_command(bin() + c);
     EXPECT_EQ(r.exit_code, 1) << c;
     EXPECT_NE(r.err.find("sim.dribbler.width"), std::string::npos) << c << "\n" << r.err;
@@ -130,13 +139,16 @@ TEST(CliChecks, EveryConfigFieldRejectsNan) {
   TempDir dir;
   namespace pb = google::protobuf;
   std::vector<std::pair<std::string, std::string>> fields;  // path, text
-  std::function<void(const pb::Descriptor*, const std::string&, const std::string&, const std::string&)> walk =
-      [&](const pb::Descriptor* d, const std::string& prefix, const std::string& open, const std::string& close) {
+  std::function<void(const pb::Descriptor*, const std::string&, const std::string&,
+                     const std::string&)>
+      walk = [&](const pb::Descriptor* d, const std::string& prefix, const std::string& open,
+                 const std::string& close) {
         for (int i = 0; i < d->field_count(); ++i) {
           const pb::FieldDescriptor* f = d->field(i);
           if (f->is_repeated()) continue;
           if (f->type() == pb::FieldDescriptor::TYPE_MESSAGE) {
-            walk(f->message_type(), prefix + f->name() + ".", open + f->name() + " { ", " }" + close);
+            walk(f->message_type(), prefix + f->name() + ".", open + f->name() + " { ",
+                 " }" + close);
           } else if (f->cpp_type() == pb::FieldDescriptor::CPPTYPE_DOUBLE ||
                      f->cpp_type() == pb::FieldDescriptor::CPPTYPE_FLOAT) {
             fields.emplace_back(prefix + f->name(), open + f->name() + ": nan" + close);
@@ -157,8 +169,9 @@ TEST(CliChecks, EveryConfigFieldRejectsNan) {
 TEST(CliChecks, UndecodablePayloadsFailEveryCommandThatReadsThem) {
   TempDir dir;
   const std::string log = shell_quote(garbage_log(dir, 300));
-  for (const std::string& c : std::vector<std::string>{" info " + log, " frames " + log, " decisions " + log,
-                              " analyze -q " + log + " --db " + shell_quote(dir.file("a.db"))}) {
+  for (const std::string& c :
+       std::vector<std::string>{" info " + log, " frames " + log, " decisions " + log,
+                                " analyze -q " + log + " --db " + shell_quote(dir.file("a.db"))}) {
     auto r = run_command(bin() + c);
     EXPECT_EQ(r.exit_code, 1) << c << "\n" << r.err.substr(0, 500);
     const auto lines = std::count(r.err.begin(), r.err.end(), '\n');
@@ -168,7 +181,8 @@ TEST(CliChecks, UndecodablePayloadsFailEveryCommandThatReadsThem) {
 
 TEST(CliChecks, AnalyzeErrorsCarryNoTerminalCodesWhenStderrIsNotATerminal) {
   TempDir dir;
-  auto r = run_command(bin() + " analyze " + shell_quote(garbage_log(dir, 30)) + " --db " + shell_quote(dir.file("a.db")));
+  auto r = run_command(bin() + " analyze " + shell_quote(garbage_log(dir, 30)) + " --db " +
+                       shell_quote(dir.file("a.db")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("does not parse"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\033'), std::string::npos);
@@ -192,13 +206,17 @@ TEST(CliChecks, StatsForAnUnknownTeamNamesTheKnownOnesAndExits2) {
   LogBuilder b;
   b.record(kT0, log::MessageType::kVision2014, testing::make_geometry());
   b.record(kT0 + 1000, log::MessageType::kRefbox2013,
-           testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 3, "Alpha", "Beta", 0, 0));
+           testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 3, "Alpha",
+                                 "Beta", 0, 0));
   for (int i = 0; i < 60; ++i) {
     b.record(kT0 + 2000 + i * 16'666'667LL, log::MessageType::kVision2014,
              testing::make_vision(testing::make_detection_frame(0, i, i / 60.0, {{0, 0}})));
   }
   const std::string db = shell_quote(dir.file("a.db"));
-  ASSERT_EQ(run_command(bin() + " analyze -q " + shell_quote(b.write(dir.file("m.log"))) + " --db " + db).exit_code, 0);
+  ASSERT_EQ(
+      run_command(bin() + " analyze -q " + shell_quote(b.write(dir.file("m.log"))) + " --db " + db)
+          .exit_code,
+      0);
   auto r = run_command(bin() + " stats --db " + db + " --team purple");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("purple"), std::string::npos) << r.err;

@@ -29,7 +29,8 @@ using testing::TempDir;
 
 std::string bin() { return shell_quote(SKILLSCOPE_BIN); }
 
-std::string synthetic_log(const TempDir& dir, const std::string& name, double seconds, std::uint64_t seed) {
+std::string synthetic_log(const TempDir& dir, const std::string& name, double seconds,
+                          std::uint64_t seed) {
   const std::string path = dir.file(name);
   EXPECT_TRUE(testing::write_synthetic_match_file(path, seconds, seed).ok());
   return path;
@@ -44,7 +45,8 @@ pid_t spawn_analyze(const std::vector<std::string>& args) {
     argv.push_back(const_cast<char*>("analyze"));
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    if (FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), STDOUT_FILENO);  // keep the test's output readable
+    if (FILE* null = std::fopen("/dev/null", "w"))
+      dup2(fileno(null), STDOUT_FILENO);  // keep the test's output readable
     execv(b.c_str(), argv.data());
     _exit(127);
   }
@@ -69,8 +71,10 @@ DbState inspect(const std::string& path) {
   if (!db) return s;  // nothing committed yet: the schema itself is one transaction
   auto check = db->prepare("PRAGMA integrity_check");
   s.integrity_ok = check && check->step().value() && check->text(0) == "ok";
-  auto q = db->prepare("SELECT l.path, r.frames, (SELECT COUNT(*) FROM frame_decisions d WHERE d.run_id = r.id), "
-                       "(SELECT COUNT(*) FROM episodes e WHERE e.run_id = r.id) FROM runs r JOIN logs l ON l.id = r.log_id");
+  auto q = db->prepare(
+      "SELECT l.path, r.frames, (SELECT COUNT(*) FROM frame_decisions d WHERE d.run_id = r.id), "
+      "(SELECT COUNT(*) FROM episodes e WHERE e.run_id = r.id) FROM runs r JOIN logs l ON l.id = "
+      "r.log_id");
   while (q && q->step().value()) {
     ++s.runs;
     // A run without its frames or episodes would be a half-written one.
@@ -94,7 +98,9 @@ TEST(DatabaseProcesses, KillNineAtRandomPointsDuringAnalyzeFramesLeavesNoHalfRun
   const std::string base_db = dir.file("base.db");
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(wait_exit(spawn_analyze({log, "--db", base_db, "--frames", "-q"})), 0);
-  const auto full_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count();
+  const auto full_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
   const DbState base = inspect(base_db);
   ASSERT_EQ(base.runs, 1);
   const std::string expected = stats_json(base_db);
@@ -102,7 +108,8 @@ TEST(DatabaseProcesses, KillNineAtRandomPointsDuringAnalyzeFramesLeavesNoHalfRun
   int killed_before_commit = 0, killed_after_commit = 0;
   for (int trial = 0; trial < 8; ++trial) {
     const std::string db = dir.file("k" + std::to_string(trial) + ".db");
-    const auto delay = std::chrono::milliseconds(static_cast<long>(rng() % static_cast<std::uint64_t>(full_ms + 50)));
+    const auto delay = std::chrono::milliseconds(
+        static_cast<long>(rng() % static_cast<std::uint64_t>(full_ms + 50)));
     const pid_t pid = spawn_analyze({log, "--db", db, "--frames", "-q"});
     std::this_thread::sleep_for(delay);
     kill(pid, SIGKILL);
@@ -116,17 +123,20 @@ TEST(DatabaseProcesses, KillNineAtRandomPointsDuringAnalyzeFramesLeavesNoHalfRun
       EXPECT_EQ(s.half_runs, 0) << "trial " << trial;
       EXPECT_EQ(s.decisions_per_log, base.decisions_per_log) << "trial " << trial;
     }
-    ASSERT_EQ(wait_exit(spawn_analyze({log, "--db", db, "--frames", "-q"})), 0) << "re-run, trial " << trial;
+    ASSERT_EQ(wait_exit(spawn_analyze({log, "--db", db, "--frames", "-q"})), 0)
+        << "re-run, trial " << trial;
     EXPECT_EQ(stats_json(db), expected) << "trial " << trial;
     EXPECT_TRUE(inspect(db).integrity_ok);
   }
-  std::printf("killed before the commit %d times, after it %d times (full run %lld ms)\n", killed_before_commit,
-              killed_after_commit, static_cast<long long>(full_ms));
+  std::printf("killed before the commit %d times, after it %d times (full run %lld ms)\n",
+              killed_before_commit, killed_after_commit, static_cast<long long>(full_ms));
 }
 
-void concurrent_analyze(const TempDir& dir, const std::string& db, int n, const std::vector<std::string>& logs) {
+void concurrent_analyze(const TempDir& dir, const std::string& db, int n,
+                        const std::vector<std::string>& logs) {
   std::vector<pid_t> pids;
-  for (int i = 0; i < n; ++i) pids.push_back(spawn_analyze({logs[static_cast<std::size_t>(i)], "--db", db, "-q"}));
+  for (int i = 0; i < n; ++i)
+    pids.push_back(spawn_analyze({logs[static_cast<std::size_t>(i)], "--db", db, "-q"}));
   for (pid_t p : pids) EXPECT_EQ(wait_exit(p), 0) << "a concurrent analyze failed";
   (void)dir;
 }
@@ -134,10 +144,12 @@ void concurrent_analyze(const TempDir& dir, const std::string& db, int n, const 
 TEST(DatabaseProcesses, TwoAndFourConcurrentAnalyzeRunsOnANewDatabaseAllLand) {
   TempDir dir;
   std::vector<std::string> logs;
-  for (int i = 0; i < 4; ++i) logs.push_back(synthetic_log(dir, "c" + std::to_string(i) + ".log.gz", 8, 20 + i));
+  for (int i = 0; i < 4; ++i)
+    logs.push_back(synthetic_log(dir, "c" + std::to_string(i) + ".log.gz", 8, 20 + i));
   for (int n : {2, 4}) {
     for (int trial = 0; trial < 5; ++trial) {
-      const std::string db = dir.file("new" + std::to_string(n) + "_" + std::to_string(trial) + ".db");
+      const std::string db =
+          dir.file("new" + std::to_string(n) + "_" + std::to_string(trial) + ".db");
       concurrent_analyze(dir, db, n, logs);
       EXPECT_EQ(inspect(db).runs, n) << n << " writers, trial " << trial;
     }
@@ -147,7 +159,8 @@ TEST(DatabaseProcesses, TwoAndFourConcurrentAnalyzeRunsOnANewDatabaseAllLand) {
 TEST(DatabaseProcesses, TwoAndFourConcurrentAnalyzeRunsOnAnExistingDatabaseAllLand) {
   TempDir dir;
   std::vector<std::string> logs;
-  for (int i = 0; i < 5; ++i) logs.push_back(synthetic_log(dir, "e" + std::to_string(i) + ".log.gz", 8, 40 + i));
+  for (int i = 0; i < 5; ++i)
+    logs.push_back(synthetic_log(dir, "e" + std::to_string(i) + ".log.gz", 8, 40 + i));
   const std::string db = dir.file("old.db");
   ASSERT_EQ(wait_exit(spawn_analyze({logs[4], "--db", db, "-q"})), 0);
   for (int n : {2, 4}) {
@@ -169,9 +182,11 @@ TEST(DatabaseProcesses, AFullDiskNamesTheLogAndKeepsTheDatabaseConsistent) {
   const DbState before = inspect(db);
   ASSERT_EQ(before.runs, 1);
   // Room for a little growth only: the big run's frame decisions do not fit.
-  const long blocks = 1 + static_cast<long>(std::ifstream(db, std::ios::ate | std::ios::binary).tellg() / 512) + 8;
-  auto r = run_command("sh -c " + shell_quote("trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " + bin() +
-                                              " analyze -q --frames " + shell_quote(big) + " --db " + shell_quote(db)));
+  const long blocks =
+      1 + static_cast<long>(std::ifstream(db, std::ios::ate | std::ios::binary).tellg() / 512) + 8;
+  auto r = run_command("sh -c " + shell_quote("trap '' XFSZ; ulimit -f " + std::to_string(blocks) +
+                                              "; exec " + bin() + " analyze -q --frames " +
+                                              shell_quote(big) + " --db " + shell_quote(db)));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(big), std::string::npos) << "the error names the log: " << r.err;
   const DbState after = inspect(db);

@@ -34,9 +34,9 @@ std::string dribble_log(const TempDir& dir) {
     const double x = -1500 + 500 * t, heading = 0.5 * std::sin(1.3 * t);
     const double bx = x + 95 * std::cos(heading), by = 95 * std::sin(heading);
     const double ox = 1200 - 450 * t, oy = 250 * std::cos(t);
-    auto frame = testing::make_detection_frame(
-        0, i, t, {{bx, by}}, {{0, x, 0, heading}, {1, 1500, 1800, 0}},
-        {{0, -4300, 0, 0}, {1, ox, oy, kPi}});
+    auto frame =
+        testing::make_detection_frame(0, i, t, {{bx, by}}, {{0, x, 0, heading}, {1, 1500, 1800, 0}},
+                                      {{0, -4300, 0, 0}, {1, ox, oy, kPi}});
     b.record(kT0 + 2'000'000 + static_cast<std::int64_t>(t * 1e9), log::MessageType::kVision2014,
              testing::make_vision(frame));
   }
@@ -58,8 +58,9 @@ std::string pass_log(const TempDir& dir) {
       bx += v / 60.0;
       v = std::max(1000.0, v - 500.0 / 60.0);
     }
-    auto frame = testing::make_detection_frame(0, i, t, {{bx, by}}, {{0, -500, 0, 0}, {1, 2500, 0, kPi}},
-                                               {{0, -4300, 0, 0}, {1, 0, 1500, 0}});
+    auto frame =
+        testing::make_detection_frame(0, i, t, {{bx, by}}, {{0, -500, 0, 0}, {1, 2500, 0, kPi}},
+                                      {{0, -4300, 0, 0}, {1, 0, 1500, 0}});
     b.record(kT0 + 2'000'000 + static_cast<std::int64_t>(t * 1e9), log::MessageType::kVision2014,
              testing::make_vision(frame));
   }
@@ -114,7 +115,8 @@ TEST(CliDecisions, TeamAndWindowNarrowTheRows) {
     std::istringstream in(blue.out);
     std::string line;
     std::getline(in, line);  // header
-    while (std::getline(in, line)) EXPECT_NE(line.find(",blue,1,approaches,"), std::string::npos) << line;
+    while (std::getline(in, line))
+      EXPECT_NE(line.find(",blue,1,approaches,"), std::string::npos) << line;
   }
   auto all = run_command(bin() + " decisions --json " + shell_quote(log));
   auto part = run_command(bin() + " decisions --json --from 1 --to 2 " + shell_quote(log));
@@ -130,7 +132,8 @@ TEST(CliDecisions, ConfigChangesTheHashAndBadConfigFails) {
   const auto good = dir.file("v.pbtxt");
   std::ofstream(good) << "skills { sda { delta: 0.9 } }\n";
   auto d = run_command(bin() + " decisions --json " + shell_quote(log));
-  auto v = run_command(bin() + " decisions --json --config " + shell_quote(good) + " " + shell_quote(log));
+  auto v = run_command(bin() + " decisions --json --config " + shell_quote(good) + " " +
+                       shell_quote(log));
   ASSERT_EQ(v.exit_code, 0) << v.err;
   EXPECT_NE(d.out, v.out);
   const auto bad = dir.file("bad.pbtxt");

@@ -27,14 +27,16 @@ std::string match_log(const testing::TempDir& dir) {
   o.receive_t0_ns = kT0;
   o.false_ball_probability = 0.1;
   bool refereed = false;
-  testing::generate_vision(testing::match_like_scene(), o, [&](std::int64_t ns, const SSL_WrapperPacket& p) {
-    if (!refereed && ns > kT0 + 500'000'000) {
-      b.record(ns - 1, log::MessageType::kRefbox2013,
-               testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::FORCE_START, 2, "Yel", "Blu", 1, 0));
-      refereed = true;
-    }
-    b.record(ns, log::MessageType::kVision2014, p);
-  });
+  testing::generate_vision(
+      testing::match_like_scene(), o, [&](std::int64_t ns, const SSL_WrapperPacket& p) {
+        if (!refereed && ns > kT0 + 500'000'000) {
+          b.record(ns - 1, log::MessageType::kRefbox2013,
+                   testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::FORCE_START, 2,
+                                         "Yel", "Blu", 1, 0));
+          refereed = true;
+        }
+        b.record(ns, log::MessageType::kVision2014, p);
+      });
   for (int i = 0; i < 10; ++i) {
     auto t = testing::make_tracker("u1", "autoref", static_cast<std::uint32_t>(i), 1.0 + i * 0.01);
     auto* r = t.mutable_tracked_frame()->add_robots();
@@ -138,7 +140,8 @@ TEST(CliFrames, DamagedLogKeepsFramesAndFails) {
   testing::LogBuilder b;
   for (int i = 0; i < 30; ++i) {
     b.record(kT0 + i * 16'666'667LL, log::MessageType::kVision2014,
-             testing::make_vision(testing::make_detection_frame(0, static_cast<std::uint32_t>(i), i / 60.0, {{0, 0}})));
+             testing::make_vision(testing::make_detection_frame(0, static_cast<std::uint32_t>(i),
+                                                                i / 60.0, {{0, 0}})));
   }
   b.record_header(kT0 + 31 * 16'666'667LL, 4, 1 << 30);  // absurd size: corruption
   auto r = run_command(bin() + " frames --csv " + shell_quote(b.write(dir.file("bad.log"))));

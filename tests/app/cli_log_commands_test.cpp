@@ -28,7 +28,8 @@ LogBuilder small_match() {
              testing::make_vision(testing::make_detection_frame(0, i, i / 60.0, {{0, 0}})));
   }
   b.record(kT0 + 900'000'000, log::MessageType::kRefbox2013,
-           testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 3, "A", "B", 2, 1));
+           testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 3, "A", "B",
+                                 2, 1));
   return b;
 }
 
@@ -98,7 +99,8 @@ TEST(CliInfo, UsageErrorsExitTwo) {
 TEST(CliIndex, WritesAnIndexedLogThatInfoRecognises) {
   TempDir dir;
   const auto in = small_match().write_gzip(dir.file("m.log.gz"));
-  auto r = run_command(bin() + " index " + shell_quote(in) + " -o " + shell_quote(dir.file("i.log")));
+  auto r =
+      run_command(bin() + " index " + shell_quote(in) + " -o " + shell_quote(dir.file("i.log")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto info = run_command(bin() + " info --json " + shell_quote(dir.file("i.log")));
   ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -113,7 +115,8 @@ TEST(CliCut, WritesTheWindowAsAValidLog) {
   auto r = run_command(bin() + " cut " + shell_quote(in) + " --from 0.5 --to 0.75 -o " +
                        shell_quote(dir.file("c.log")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto j = nlohmann::json::parse(run_command(bin() + " info --json " + shell_quote(dir.file("c.log"))).out);
+  auto j = nlohmann::json::parse(
+      run_command(bin() + " info --json " + shell_quote(dir.file("c.log"))).out);
   EXPECT_EQ(j["records_by_type"]["vision_2014"], 1 + 15);  // geometry context + frames 30..44
   EXPECT_EQ(j["field"]["width_m"], 6.0);
 }
@@ -121,7 +124,8 @@ TEST(CliCut, WritesTheWindowAsAValidLog) {
 TEST(CliCut, BackwardsWindowIsAUsageError) {
   TempDir dir;
   const auto in = small_match().write(dir.file("m.log"));
-  auto r = run_command(bin() + " cut " + shell_quote(in) + " --from 5 --to 1 -o " + shell_quote(dir.file("c.log")));
+  auto r = run_command(bin() + " cut " + shell_quote(in) + " --from 5 --to 1 -o " +
+                       shell_quote(dir.file("c.log")));
   EXPECT_EQ(r.exit_code, 2);
 }
 
@@ -135,7 +139,8 @@ namespace {
 TEST(CliInfo, ThirdPartyGrSimRecordingIsSummarised) {
   const std::string path = std::string(SKILLSCOPE_SHARED_DATA) + "/grsim_divB_s1_seed11.log.gz";
   if (!std::ifstream(path)) GTEST_SKIP() << "no " << path;
-  auto r = testing::run_command(testing::shell_quote(SKILLSCOPE_BIN) + " info --json " + testing::shell_quote(path));
+  auto r = testing::run_command(testing::shell_quote(SKILLSCOPE_BIN) + " info --json " +
+                                testing::shell_quote(path));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["compression"], "gzip");

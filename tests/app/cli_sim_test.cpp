@@ -16,12 +16,16 @@ using testing::shell_quote;
 std::string bin() { return shell_quote(SKILLSCOPE_BIN); }
 
 TEST(CliSim, ExperimentCellWithTheSdaReportsItsCounts) {
-  auto r = run_command(bin() + " sim exp1 --opponent drive --dT 260 --approach sda --episodes 3 --seed 4 --json");
+  auto r = run_command(
+      bin() + " sim exp1 --opponent drive --dT 260 --approach sda --episodes 3 --seed 4 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["episodes"], 3);
-  EXPECT_EQ(j["successes"].get<int>() + j["steals"].get<int>() + j["out_of_bounds"].get<int>() + j["timeouts"].get<int>(), 3);
-  auto again = run_command(bin() + " sim exp1 --opponent drive --dT 260 --approach sda --episodes 3 --seed 4 --json");
+  EXPECT_EQ(j["successes"].get<int>() + j["steals"].get<int>() + j["out_of_bounds"].get<int>() +
+                j["timeouts"].get<int>(),
+            3);
+  auto again = run_command(
+      bin() + " sim exp1 --opponent drive --dT 260 --approach sda --episodes 3 --seed 4 --json");
   auto k = nlohmann::json::parse(again.out);
   j.erase("wall_time_s");
   k.erase("wall_time_s");
@@ -61,12 +65,14 @@ TEST(CliSim, SimFieldInTheConfigChangesTheCell) {
 
 TEST(CliSim, MatchWritesALogThatAnalyzeReads) {
   testing::TempDir dir;
-  auto r = run_command(bin() + " sim match --duration 8 --seed 3 -o " + shell_quote(dir.file("m.log.gz")) + " --truth " +
+  auto r = run_command(bin() + " sim match --duration 8 --seed 3 -o " +
+                       shell_quote(dir.file("m.log.gz")) + " --truth " +
                        shell_quote(dir.file("m.json")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(dir.file("m.json"));
   EXPECT_EQ(nlohmann::json::parse(in)["seed"], 3);
-  auto a = run_command(bin() + " analyze " + shell_quote(dir.file("m.log.gz")) + " --db " + shell_quote(dir.file("a.db")) + " -q");
+  auto a = run_command(bin() + " analyze " + shell_quote(dir.file("m.log.gz")) + " --db " +
+                       shell_quote(dir.file("a.db")) + " -q");
   EXPECT_EQ(a.exit_code, 0) << a.err;
 }
 

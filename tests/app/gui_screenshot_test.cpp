@@ -14,7 +14,9 @@ using testing::run_command;
 using testing::shell_quote;
 
 std::string gui() { return "env -u DISPLAY -u QT_QPA_PLATFORM " + shell_quote(SKILLSCOPE_GUI_BIN); }
-std::string sample() { return shell_quote(std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_seed1.log.gz"); }
+std::string sample() {
+  return shell_quote(std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_seed1.log.gz");
+}
 
 TEST(GuiScreenshot, RendersTheFrameAtATimeWithoutADisplay) {
   testing::TempDir dir;
@@ -51,7 +53,8 @@ TEST(GuiScreenshot, ABadSizeIsAUsageError) {
 
 TEST(GuiScreenshot, AMissingLogFailsNamingIt) {
   testing::TempDir dir;
-  auto r = run_command(gui() + " /nonexistent/m.log.gz --screenshot " + shell_quote(dir.file("x.png")));
+  auto r =
+      run_command(gui() + " /nonexistent/m.log.gz --screenshot " + shell_quote(dir.file("x.png")));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("/nonexistent/m.log.gz"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.png")));
@@ -60,8 +63,10 @@ TEST(GuiScreenshot, AMissingLogFailsNamingIt) {
 TEST(GuiScreenshot, APanelRendersTheWholeWindowWithThatPanelInFront) {
   testing::TempDir dir;
   const std::string out = dir.file("w.png");
-  const std::string env = "XDG_CONFIG_HOME=" + shell_quote(dir.path()) + " XDG_DATA_HOME=" + shell_quote(dir.path());
-  auto r = run_command("env " + env + " " + gui() + " " + sample() + " --screenshot " + shell_quote(out) +
+  const std::string env =
+      "XDG_CONFIG_HOME=" + shell_quote(dir.path()) + " XDG_DATA_HOME=" + shell_quote(dir.path());
+  auto r = run_command("env " + env + " " + gui() + " " + sample() + " --screenshot " +
+                       shell_quote(out) +
                        " --panel events --query 'kind = pass' --at 21.5 --size 1200x800");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("events in front"), std::string::npos) << r.err;
@@ -72,9 +77,10 @@ TEST(GuiScreenshot, APanelRendersTheWholeWindowWithThatPanelInFront) {
 
 TEST(GuiScreenshot, ABadPanelQueryFailsNamingTheFieldAndAnUnknownPanelIsAUsageError) {
   testing::TempDir dir;
-  const std::string env = "env XDG_CONFIG_HOME=" + shell_quote(dir.path()) + " XDG_DATA_HOME=" + shell_quote(dir.path());
-  auto r = run_command(env + " " + gui() + " " + sample() + " --screenshot " + shell_quote(dir.file("w.png")) +
-                       " --panel events --query 'speed > 3'");
+  const std::string env = "env XDG_CONFIG_HOME=" + shell_quote(dir.path()) +
+                          " XDG_DATA_HOME=" + shell_quote(dir.path());
+  auto r = run_command(env + " " + gui() + " " + sample() + " --screenshot " +
+                       shell_quote(dir.file("w.png")) + " --panel events --query 'speed > 3'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("speed"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("w.png")));

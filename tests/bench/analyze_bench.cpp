@@ -46,13 +46,15 @@ int main(int argc, char** argv) {
     auto a = analyzers::analyze_log(path, opt);
     return a ? a->result.frames : 0;
   });
-  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu records)\n", "read + parse", read.seconds, read.peak_mb,
-              static_cast<unsigned long long>(read.count));
-  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu frames)\n", "world frames (fusion)", frames.seconds, frames.peak_mb,
-              static_cast<unsigned long long>(frames.count));
-  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu frames)\n", "analyze (all analyzers + skills)", full.seconds,
-              full.peak_mb, static_cast<unsigned long long>(full.count));
-  std::printf("\nfusion / read: %.2f (goal <= 1.5)\nanalyze / read: %.2f (goal <= 1.5)\nanalyze peak memory: %.1f MB (goal < 300)\n",
-              frames.seconds / read.seconds, full.seconds / read.seconds, full.peak_mb);
+  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu records)\n", "read + parse", read.seconds,
+              read.peak_mb, static_cast<unsigned long long>(read.count));
+  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu frames)\n", "world frames (fusion)",
+              frames.seconds, frames.peak_mb, static_cast<unsigned long long>(frames.count));
+  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu frames)\n", "analyze (all analyzers + skills)",
+              full.seconds, full.peak_mb, static_cast<unsigned long long>(full.count));
+  std::printf(
+      "\nfusion / read: %.2f (goal <= 1.5)\nanalyze / read: %.2f (goal <= 1.5)\nanalyze peak "
+      "memory: %.1f MB (goal < 300)\n",
+      frames.seconds / read.seconds, full.seconds / read.seconds, full.peak_mb);
   return 0;
 }

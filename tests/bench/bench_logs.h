@@ -14,7 +14,8 @@ namespace skillscope::bench {
 // `dir`/synthetic-<minutes>min.log.gz, written when missing; empty on failure.
 inline std::string synthetic_log(const std::string& dir, double minutes) {
   std::filesystem::create_directories(dir);
-  const std::string path = dir + "/synthetic-" + std::to_string(static_cast<int>(minutes)) + "min.log.gz";
+  const std::string path =
+      dir + "/synthetic-" + std::to_string(static_cast<int>(minutes)) + "min.log.gz";
   if (std::filesystem::exists(path)) return path;
   std::cout << "generating " << path << " ...\n";
   auto w = log::LogWriter::create(path, log::Compression::kGzip);

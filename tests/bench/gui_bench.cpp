@@ -23,8 +23,8 @@ using namespace skillscope;
 using bench::percentile;
 
 void print(const char* what, const std::vector<double>& v, const char* goal) {
-  std::printf("  %-38s p50 %7.2f ms  p99 %7.2f ms  max %7.2f ms  %s\n", what, percentile(v, 0.5), percentile(v, 0.99),
-              v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()), goal);
+  std::printf("  %-38s p50 %7.2f ms  p99 %7.2f ms  max %7.2f ms  %s\n", what, percentile(v, 0.5),
+              percentile(v, 0.99), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()), goal);
 }
 
 }  // namespace
@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
     if (!replay::frame_view(s, i, view) || !view.decision) continue;
     QElapsedTimer t;
     t.start();
-    const QImage img = ui::render_frame(view, options.replay.skills, ui::OverlaySet::all(), QSize(1920, 1080));
+    const QImage img =
+        ui::render_frame(view, options.replay.skills, ui::OverlaySet::all(), QSize(1920, 1080));
     draws.push_back(t.nsecsElapsed() / 1e6);
     ++drawn;
   }
@@ -124,7 +125,8 @@ int main(int argc, char** argv) {
     window.field_view()->repaint();
     widget_draws.push_back(t.nsecsElapsed() / 1e6);
   }
-  std::printf("[gui] %s (%zu frames, %zu decisions)\n", log.c_str(), s.frame_count(), s.decision_count());
+  std::printf("[gui] %s (%zu frames, %zu decisions)\n", log.c_str(), s.frame_count(),
+              s.decision_count());
   std::printf("  first frame on screen %8.1f ms (goal < 500)\n", first_ms);
   std::printf("  every lane complete   %8.2f s\n", done_s);
   std::printf("  longest event-loop stall while indexing %6.2f ms (goal < 20)\n", stall_ms);

@@ -109,8 +109,8 @@ int main(int argc, char** argv) {
     if (std::system(cmd.c_str()) != 0) return 1;
   }
   std::cout << "plain " << std::filesystem::file_size(plain) / 1e6 << " MB, gzip "
-            << std::filesystem::file_size(gz) / 1e6 << " MB; inflate backend: "
-            << (log::gzip_uses_isal() ? "ISA-L" : "zlib") << "\n";
+            << std::filesystem::file_size(gz) / 1e6
+            << " MB; inflate backend: " << (log::gzip_uses_isal() ? "ISA-L" : "zlib") << "\n";
   // Warm the page cache so that every pass reads from memory.
   read_log(plain, false);
   time_command("cat '" + gz + "' > /dev/null");
@@ -129,10 +129,13 @@ int main(int argc, char** argv) {
   row("gzip, iterate + parse", gz_parse);
   std::printf("%-28s %8.3f s\n", "gzip -dc", gzip_dc);
   if (igzip_dc > 0) std::printf("%-28s %8.3f s\n", "igzip -dc", igzip_dc);
-  std::printf("%-28s %10.2f M records/s (reused message, payloads in memory)\n", "parse only", parse_rate / 1e6);
+  std::printf("%-28s %10.2f M records/s (reused message, payloads in memory)\n", "parse only",
+              parse_rate / 1e6);
   std::printf("\nratios (lower is better):\n");
   std::printf("  gzip iterate+parse / gzip -dc : %.2f\n", gz_parse.seconds / gzip_dc);
-  if (igzip_dc > 0) std::printf("  gzip iterate+parse / igzip -dc: %.2f   (goal <= 1.2)\n", gz_parse.seconds / igzip_dc);
+  if (igzip_dc > 0)
+    std::printf("  gzip iterate+parse / igzip -dc: %.2f   (goal <= 1.2)\n",
+                gz_parse.seconds / igzip_dc);
   std::printf("  plain iterate+parse rate / parse-only rate: %.2f\n",
               plain_parse.records / plain_parse.seconds / parse_rate);
   std::printf("  plain iterate+parse: %.2f M records/s   (goal >= 5)\n",

@@ -23,8 +23,9 @@ using namespace skillscope;
 using bench::percentile;
 using Clock = std::chrono::steady_clock;
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 struct SessionFigures {
   double first_frame_ms = 0, frames_s = 0, lanes_s = 0, stall_max_ms = 0;
@@ -60,7 +61,8 @@ SessionFigures run_session(const std::string& path, double log_s) {
     const auto p = (*s)->progress();
     const auto lanes = (*s)->lanes();
     const double indexed = (*s)->t_rel((*s)->frame_count() - 1);
-    f.seeks_indexing.push_back(timed_seek(**s, static_cast<double>(rng() % 1000) / 1000.0 * indexed, view));
+    f.seeks_indexing.push_back(
+        timed_seek(**s, static_cast<double>(rng() % 1000) / 1000.0 * indexed, view));
     f.stall_max_ms = std::max(f.stall_max_ms, ms_since(c0));
     if (p.frames_done && f.frames_s == 0) f.frames_s = ms_since(t0) / 1000;
     std::this_thread::sleep_for(std::chrono::milliseconds(16));
@@ -68,7 +70,8 @@ SessionFigures run_session(const std::string& path, double log_s) {
   f.lanes_s = ms_since(t0) / 1000;
   if (f.frames_s == 0) f.frames_s = f.lanes_s;
   for (int k = 0; k < 2000; ++k) {
-    f.seeks_after.push_back(timed_seek(**s, static_cast<double>(rng() % 100000) / 100000.0 * log_s, view));
+    f.seeks_after.push_back(
+        timed_seek(**s, static_cast<double>(rng() % 100000) / 100000.0 * log_s, view));
   }
   f.cache_mb = static_cast<double>((*s)->memory_bytes()) / 1e6;
   return f;
@@ -80,17 +83,18 @@ void report(const char* name, const std::string& path, double analyze_s) {
   const auto m = bench::in_child([&] {
     const SessionFigures f = run_session(path, 3600);
     FILE* fp = std::fopen(out.c_str(), "w");
-    std::fprintf(fp, "%f %f %f %f %f %f %f %f %f %f\n", f.first_frame_ms, f.frames_s, f.lanes_s, f.stall_max_ms,
-                 percentile(f.seeks_indexing, 0.5), percentile(f.seeks_indexing, 0.99), percentile(f.seeks_after, 0.5),
-                 percentile(f.seeks_after, 0.99), *std::max_element(f.seeks_after.begin(), f.seeks_after.end()),
-                 f.cache_mb);
+    std::fprintf(fp, "%f %f %f %f %f %f %f %f %f %f\n", f.first_frame_ms, f.frames_s, f.lanes_s,
+                 f.stall_max_ms, percentile(f.seeks_indexing, 0.5),
+                 percentile(f.seeks_indexing, 0.99), percentile(f.seeks_after, 0.5),
+                 percentile(f.seeks_after, 0.99),
+                 *std::max_element(f.seeks_after.begin(), f.seeks_after.end()), f.cache_mb);
     std::fclose(fp);
     return std::uint64_t{1};
   });
   double v[10] = {};
   FILE* fp = std::fopen(out.c_str(), "r");
-  if (!fp || std::fscanf(fp, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
-                         &v[7], &v[8], &v[9]) != 10) {
+  if (!fp || std::fscanf(fp, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3],
+                         &v[4], &v[5], &v[6], &v[7], &v[8], &v[9]) != 10) {
     std::printf("%s: the replay child failed\n", name);
     return;
   }
@@ -98,11 +102,14 @@ void report(const char* name, const std::string& path, double analyze_s) {
   std::printf("\n[%s] %s\n", name, path.c_str());
   std::printf("  first frame            %8.1f ms   (goal < 500)\n", v[0]);
   std::printf("  frames indexed         %8.2f s\n", v[1]);
-  std::printf("  every lane complete    %8.2f s    = %.2f x analyze (goal <= 1.5)\n", v[2], v[2] / analyze_s);
+  std::printf("  every lane complete    %8.2f s    = %.2f x analyze (goal <= 1.5)\n", v[2],
+              v[2] / analyze_s);
   std::printf("  longest GUI-thread call while indexing %6.2f ms (goal < 20)\n", v[3]);
   std::printf("  seek while indexing    p50 %6.3f ms  p99 %6.3f ms\n", v[4], v[5]);
-  std::printf("  seek after             p50 %6.3f ms  p99 %6.3f ms  max %6.3f ms (goal p99 < 50)\n", v[6], v[7], v[8]);
-  std::printf("  frame cache + decisions %7.1f MB;  process peak %7.1f MB (goal < 1024)\n", v[9], m.peak_mb);
+  std::printf("  seek after             p50 %6.3f ms  p99 %6.3f ms  max %6.3f ms (goal p99 < 50)\n",
+              v[6], v[7], v[8]);
+  std::printf("  frame cache + decisions %7.1f MB;  process peak %7.1f MB (goal < 1024)\n", v[9],
+              m.peak_mb);
 }
 
 }  // namespace
@@ -131,8 +138,8 @@ int main(int argc, char** argv) {
     auto a = analyzers::analyze_log(gz, o);
     return a ? a->result.frames : 0;
   });
-  std::printf("analyze (baseline, same log)  %8.2f s  peak %7.1f MB  (%llu frames)\n", analyze.seconds, analyze.peak_mb,
-              static_cast<unsigned long long>(analyze.count));
+  std::printf("analyze (baseline, same log)  %8.2f s  peak %7.1f MB  (%llu frames)\n",
+              analyze.seconds, analyze.peak_mb, static_cast<unsigned long long>(analyze.count));
   report("gzip", gz, analyze.seconds);
   if (!gzip_only) report("plain", plain, analyze.seconds);
   return 0;

@@ -84,10 +84,11 @@ void bench_cells() {
       simulated += e.duration;
     }
     worst = std::max(worst, s);
-    std::printf("cell %s %-13s dT=%3.0fmm kick: %3d/100 in %.3f s (%.1f s simulated, %.0f steps/s "
-                "with actors)\n",
-                experiment_name(c.e), taker_mode_name(c.m), c.d * 1000, r.successes, s, simulated,
-                static_cast<double>(steps) / s);
+    std::printf(
+        "cell %s %-13s dT=%3.0fmm kick: %3d/100 in %.3f s (%.1f s simulated, %.0f steps/s "
+        "with actors)\n",
+        experiment_name(c.e), taker_mode_name(c.m), c.d * 1000, r.successes, s, simulated,
+        static_cast<double>(steps) / s);
   }
   std::printf("slowest 100-episode cell: %.3f s (goal: under 10 s)\n", worst);
   // The worst case: every episode runs to the 15 s timeout (a passer that never moves,
@@ -97,8 +98,8 @@ void bench_cells() {
   };
   const auto t0 = Clock::now();
   const CellResult r = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, -4.0, 100, 1, idle, p);
-  std::printf("worst case, 100 episodes to the timeout (%d of 100 timed out): %.3f s\n",
-              r.timeouts, seconds_since(t0));
+  std::printf("worst case, 100 episodes to the timeout (%d of 100 timed out): %.3f s\n", r.timeouts,
+              seconds_since(t0));
 }
 
 }  // namespace

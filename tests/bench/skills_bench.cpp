@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
   const Figures all = figures(samples);
   std::printf("skills decision benchmark: %d frames x %d rounds\n", frames, rounds);
   std::printf("per skill (best of the rounds per frame, to show the spread between skills):\n");
-  std::printf("%-6s %7s %9s %9s %9s %9s\n", "skill", "frames", "mean_us", "p50_us", "p99_us", "max_us");
+  std::printf("%-6s %7s %9s %9s %9s %9s\n", "skill", "frames", "mean_us", "p50_us", "p99_us",
+              "max_us");
   for (const auto& [skill, idx] : by_skill) {
     std::vector<double> us;
     for (std::size_t i : idx) us.push_back(best[i]);

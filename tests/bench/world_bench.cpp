@@ -49,7 +49,8 @@ double cpu_seconds() {
 
 // The project's synthetic match: 4 cameras at 75 Hz, 6 + 6 robots, referee at 10 Hz.
 void write_log(const std::string& path, double minutes, bool gzip) {
-  auto writer = log::LogWriter::create(path, gzip ? log::Compression::kGzip : log::Compression::kNone);
+  auto writer =
+      log::LogWriter::create(path, gzip ? log::Compression::kGzip : log::Compression::kNone);
   if (!writer) fail(writer.error().to_string());
   testing::SyntheticMatchOptions o;
   o.duration_s = minutes * 60;
@@ -83,7 +84,8 @@ struct Timing {
   auto stream = world::WorldStream::open(path, {});
   if (!stream) fail(stream.error().to_string());
   std::uint64_t sink = 0;  // keep the frames observable
-  const std::uint64_t n = stream->for_each([&](const world::WorldFrame& f) { sink += f.robots.size(); });
+  const std::uint64_t n =
+      stream->for_each([&](const world::WorldFrame& f) { sink += f.robots.size(); });
   if (sink == 0 && n > 0) std::puts("(no robots)");
   return n;
 }
@@ -123,7 +125,8 @@ class Digest {
       add(std::uint64_t{r.seen});
       add(static_cast<std::uint64_t>(r.age.ns()));
     }
-    add((static_cast<std::uint64_t>(f.referee.command) << 32) | static_cast<std::uint64_t>(f.referee.stage));
+    add((static_cast<std::uint64_t>(f.referee.command) << 32) |
+        static_cast<std::uint64_t>(f.referee.stage));
     add(std::uint64_t{f.referee.command_counter});
     add(std::uint64_t{f.referee.new_events.size()});
   }
@@ -155,13 +158,16 @@ void bench(const std::string& label, const std::string& path, int reps) {
   }
   const std::uint64_t digest = digest_of(path), again = digest_of(path);
   std::printf("\n%s log, %.1f MB, %llu records, %llu WorldFrames, best of %d\n", label.c_str(), mb,
-              static_cast<unsigned long long>(base.count), static_cast<unsigned long long>(full.count), reps);
+              static_cast<unsigned long long>(base.count),
+              static_cast<unsigned long long>(full.count), reps);
   std::printf("                    CPU s    wall s    WorldFrames/s (CPU)  WorldFrames/s (wall)\n");
   std::printf("  read+parse      %8.3f  %8.3f\n", base.cpu, base.wall);
   std::printf("  read+parse+fuse %8.3f  %8.3f  %19.0f  %20.0f\n", full.cpu, full.wall,
-              static_cast<double>(full.count) / full.cpu, static_cast<double>(full.count) / full.wall);
+              static_cast<double>(full.count) / full.cpu,
+              static_cast<double>(full.count) / full.wall);
   std::printf("  fusion adds     %7.1f%%  %7.1f%%  (goal: at most 50%%)\n",
-              100.0 * (full.cpu - base.cpu) / base.cpu, 100.0 * (full.wall - base.wall) / base.wall);
+              100.0 * (full.cpu - base.cpu) / base.cpu,
+              100.0 * (full.wall - base.wall) / base.wall);
   std::printf("  fusion alone    %8.1f ns CPU per record\n",
               1e9 * (full.cpu - base.cpu) / static_cast<double>(base.count));
   std::printf("  frames digest   %016llx%s\n", static_cast<unsigned long long>(digest),
@@ -192,18 +198,22 @@ int main(int argc, char** argv) {
     } else if (!a.empty() && a[0] != '-') {
       minutes = std::atof(a.c_str());
     } else {
-      std::fprintf(stderr, "usage: world_bench [MINUTES] [--plain|--gzip] [--reps N] [--keep DIR] [--log PATH]\n");
+      std::fprintf(
+          stderr,
+          "usage: world_bench [MINUTES] [--plain|--gzip] [--reps N] [--keep DIR] [--log PATH]\n");
       return 2;
     }
   }
-  std::printf("world_bench: CPU time is the process's (all threads); wall time suffers from other load\n");
+  std::printf(
+      "world_bench: CPU time is the process's (all threads); wall time suffers from other load\n");
   if (!log_path.empty()) {
     bench(log_path, log_path, reps);
     return 0;
   }
   const std::filesystem::path dir =
       keep_dir.empty() ? std::filesystem::temp_directory_path() : std::filesystem::path(keep_dir);
-  const std::string stem = keep_dir.empty() ? "world_bench_" + std::to_string(::getpid()) + "_" : "world_bench_";
+  const std::string stem =
+      keep_dir.empty() ? "world_bench_" + std::to_string(::getpid()) + "_" : "world_bench_";
   const std::string minutes_tag = std::to_string(static_cast<long>(minutes * 60)) + "s";
   for (const bool gz : {false, true}) {
     if ((gz && !gzip) || (!gz && !plain)) continue;
@@ -211,8 +221,9 @@ int main(int argc, char** argv) {
     const double w0 = wall_seconds();
     const bool reuse = !keep_dir.empty() && std::filesystem::exists(path);
     if (!reuse) write_log(path, minutes, gz);
-    std::printf("%s: %.1f min of synthetic match (4 cameras at 75 Hz, 6 + 6 robots), %s in %.1f s\n",
-                path.c_str(), minutes, reuse ? "reused" : "written", wall_seconds() - w0);
+    std::printf(
+        "%s: %.1f min of synthetic match (4 cameras at 75 Hz, 6 + 6 robots), %s in %.1f s\n",
+        path.c_str(), minutes, reuse ? "reused" : "written", wall_seconds() - w0);
     bench(gz ? "gzip" : "plain", path, reps);
     if (keep_dir.empty()) std::filesystem::remove(path);
   }

@@ -12,7 +12,8 @@ TEST(HouseRules, EngineAndAnalyzersIncludeNoQtHeader) {
   const std::regex qt_include(R"re(^\s*#\s*include\s*[<"]Q[A-Za-z])re");
   int files = 0;
   for (const char* dir : {"core", "analyzers"}) {
-    for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(SKILLSCOPE_SOURCE_DIR) + "/" + dir)) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(
+             std::string(SKILLSCOPE_SOURCE_DIR) + "/" + dir)) {
       const auto ext = e.path().extension().string();
       if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
       ++files;

@@ -47,10 +47,8 @@ const std::map<std::string, std::set<std::string>>& allowed() {
 // headers (Box2D stays inside core/sim; zlib and ISA-L inside core/log).
 const std::map<std::string, std::string>& private_headers() {
   static const std::map<std::string, std::string> m = {
-      {"core/log/inflater.h", "core/log"},
-      {"core/log/posix_file.h", "core/log"},
-      {"core/sim/box2d_bodies.h", "core/sim"},
-      {"analyzers/store/content_hash.h", "analyzers"},
+      {"core/log/inflater.h", "core/log"},       {"core/log/posix_file.h", "core/log"},
+      {"core/sim/box2d_bodies.h", "core/sim"},   {"analyzers/store/content_hash.h", "analyzers"},
       {"analyzers/store/schema.h", "analyzers"},
   };
   return m;

@@ -20,6 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string printed = skillscope::skills::config_to_text(*cfg);
   auto again = skillscope::skills::parse_config_text(printed, "printed.pbtxt");
   if (!again) std::abort();  // what we print must parse and validate
-  if (skillscope::skills::config_hash(*again) != skillscope::skills::config_hash(*cfg)) std::abort();
+  if (skillscope::skills::config_hash(*again) != skillscope::skills::config_hash(*cfg))
+    std::abort();
   return 0;
 }

@@ -12,7 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using skillscope::analyzers::store::Database;
   {
     const std::string path = skillscope::fuzz::write_input("read.db", data, size);
-    if (auto db = Database::open_read_only(path)) (void)skillscope::analyzers::store::query_stats(*db, {});
+    if (auto db = Database::open_read_only(path))
+      (void)skillscope::analyzers::store::query_stats(*db, {});
   }
   {
     const std::string path = skillscope::fuzz::write_input("write.db", data, size);

@@ -27,7 +27,8 @@ void read_every_record(const std::string& path) {
     last_segment = rec->segment;
     (void)decoder.decode(*rec, path);
   }
-  if (reader->problem() && !reader->problem()->offset && reader->problem()->message.empty()) std::abort();
+  if (reader->problem() && !reader->problem()->offset && reader->problem()->message.empty())
+    std::abort();
 }
 
 }  // namespace
@@ -38,7 +39,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   read_every_record(skillscope::fuzz::write_input("one.log.gz", skillscope::fuzz::gzip(bytes)));
   const std::size_t half = size / 2;
   read_every_record(skillscope::fuzz::write_input(
-      "two.log.gz", skillscope::fuzz::gzip(bytes.substr(0, half)) + skillscope::fuzz::gzip(bytes.substr(half))));
+      "two.log.gz",
+      skillscope::fuzz::gzip(bytes.substr(0, half)) + skillscope::fuzz::gzip(bytes.substr(half))));
   // The summary (`info`) over the raw bytes, which may themselves be gzip.
   (void)skillscope::log::summarize_log(skillscope::fuzz::write_input("summary.log", bytes));
   return 0;

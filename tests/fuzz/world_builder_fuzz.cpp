@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t mode = data[0];
   const std::string path = skillscope::fuzz::write_input("world.log", data + 1, size - 1);
   skillscope::world::WorldOptions o;
-  o.source = (mode & 1) ? skillscope::world::WorldSource::kTracked : skillscope::world::WorldSource::kFused;
+  o.source = (mode & 1) ? skillscope::world::WorldSource::kTracked
+                        : skillscope::world::WorldSource::kFused;
   if (mode & 2) o.from_s = 0.5;
   if (mode & 4) o.to_s = 2.0;
   std::uint64_t problems = 0;

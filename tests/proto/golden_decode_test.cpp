@@ -13,7 +13,8 @@ namespace {
 std::string hex(const std::string& h) {
   std::string out;
   std::string digits;
-  for (char c : h) if (c != ' ') digits += c;
+  for (char c : h)
+    if (c != ' ') digits += c;
   for (std::size_t i = 0; i + 1 < digits.size(); i += 2) {
     out += static_cast<char>(std::stoi(digits.substr(i, 2), nullptr, 16));
   }
@@ -97,8 +98,8 @@ TEST(GoldenDecode, GameEventGoalDecodesInsideReferee) {
   const std::string ev = "c0 02 08 42 04 08 02 10 04";
   Referee r;
   const std::string team = "0a 00 10 00 18 00 28 00 30 00 38 00 40 00";
-  ASSERT_TRUE(r.ParsePartialFromString(hex("08 01 10 01 20 01 28 01 30 01 3a 0e " + team + " 42 0e " +
-                                           team + " 82 01 09 " + ev)));
+  ASSERT_TRUE(r.ParsePartialFromString(
+      hex("08 01 10 01 20 01 28 01 30 01 3a 0e " + team + " 42 0e " + team + " 82 01 09 " + ev)));
   ASSERT_EQ(r.game_events_size(), 1);
   EXPECT_EQ(r.game_events(0).type(), GameEvent::GOAL);
   ASSERT_TRUE(r.game_events(0).has_goal());

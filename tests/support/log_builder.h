@@ -18,7 +18,8 @@ class LogBuilder {
 
   LogBuilder& header(std::string_view magic = log::kMagic, std::int32_t version = 1);
   LogBuilder& record(std::int64_t ts_ns, std::int32_t type, std::string_view payload);
-  LogBuilder& record(std::int64_t ts_ns, log::MessageType type, const google::protobuf::MessageLite& m);
+  LogBuilder& record(std::int64_t ts_ns, log::MessageType type,
+                     const google::protobuf::MessageLite& m);
   // A record header claiming `size` bytes, without the payload.
   LogBuilder& record_header(std::int64_t ts_ns, std::int32_t type, std::int32_t size);
   LogBuilder& raw(std::string_view bytes);

@@ -28,7 +28,8 @@ SSL_DetectionFrame make_detection_frame(std::uint32_t camera, std::uint32_t fram
                                         const std::vector<RobotDet>& blue = {});
 SSL_WrapperPacket make_vision(const SSL_DetectionFrame& frame);
 // A geometry-only packet for a field of the given size (mm).
-SSL_WrapperPacket make_geometry(int length_mm = 9000, int width_mm = 6000, int goal_width_mm = 1000);
+SSL_WrapperPacket make_geometry(int length_mm = 9000, int width_mm = 6000,
+                                int goal_width_mm = 1000);
 RoboCup2014Legacy::Wrapper::SSL_WrapperPacket make_legacy_vision(const SSL_DetectionFrame& frame);
 RoboCup2014Legacy::Wrapper::SSL_WrapperPacket make_legacy_geometry(int length_mm = 9000,
                                                                    int width_mm = 6000);

@@ -17,7 +17,8 @@ inline world::WorldFrame random_match_frame(std::uint64_t seed, const skills::Sk
   skills::Rng rng(seed);
   const double heading = rng.uniform(-kPi, kPi);
   const skills::Vec2 carrier(rng.uniform(-3.8, 3.8), rng.uniform(-2.6, 2.6));
-  const skills::Vec2 ball = carrier + skills::Vec2(std::cos(heading), std::sin(heading)) * cfg.dribble_radius();
+  const skills::Vec2 ball =
+      carrier + skills::Vec2(std::cos(heading), std::sin(heading)) * cfg.dribble_radius();
   FrameBuilder fb(ball, index);
   fb.yellow(0, carrier, heading);
   auto free_spot = [&](double x_lo, double x_hi) {
@@ -26,7 +27,8 @@ inline world::WorldFrame random_match_frame(std::uint64_t seed, const skills::Sk
       if ((p - carrier).norm() > 0.4) return p;
     }
   };
-  for (std::uint32_t id = 1; id < 6; ++id) fb.yellow(id, free_spot(-4.2, 4.2), rng.uniform(-kPi, kPi));
+  for (std::uint32_t id = 1; id < 6; ++id)
+    fb.yellow(id, free_spot(-4.2, 4.2), rng.uniform(-kPi, kPi));
   fb.blue(0, {4.35, rng.uniform(-0.3, 0.3)}, kPi);  // keeper
   const std::uint32_t pressing = 1 + rng.below(3);
   for (std::uint32_t id = 1; id < 6; ++id) {

@@ -18,7 +18,8 @@ ScriptedScene::ScriptedScene(double rate_hz) : dt_(1.0 / rate_hz) {
   frame_.referee.blue_on_positive_half = false;
 }
 
-world::RobotState& ScriptedScene::add(world::TeamColor team, std::uint32_t id, Eigen::Vector2d pos, double heading) {
+world::RobotState& ScriptedScene::add(world::TeamColor team, std::uint32_t id, Eigen::Vector2d pos,
+                                      double heading) {
   world::RobotState r;
   r.team = team;
   r.id = id;
@@ -88,7 +89,8 @@ void ScriptedScene::step() {
   for (const auto& key : catchers_) {
     if (last_kicker_ && key == *last_kicker_ && since_kick_ < 0.5) continue;
     const auto& r = robot(key.first, key.second);
-    const Eigen::Vector2d front = r.pos + dribbler_offset * Eigen::Vector2d(std::cos(r.heading), std::sin(r.heading));
+    const Eigen::Vector2d front =
+        r.pos + dribbler_offset * Eigen::Vector2d(std::cos(r.heading), std::sin(r.heading));
     if ((front - b.pos).norm() < 0.06) {
       holder_ = key;
       place_held_ball();

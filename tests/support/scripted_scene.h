@@ -14,7 +14,8 @@ class ScriptedScene {
  public:
   explicit ScriptedScene(double rate_hz = 60);
 
-  world::RobotState& add(world::TeamColor team, std::uint32_t id, Eigen::Vector2d pos, double heading);
+  world::RobotState& add(world::TeamColor team, std::uint32_t id, Eigen::Vector2d pos,
+                         double heading);
   world::RobotState& robot(world::TeamColor team, std::uint32_t id);
   world::BallState& ball() { return *frame_.ball; }
   world::WorldFrame& frame() { return frame_; }

@@ -39,7 +39,8 @@ struct Pose {
 Pose object_pose(int k, double t) {
   const double fx = 0.031 + 0.007 * k, fy = 0.023 + 0.005 * k, ph = 0.7 * k;
   return {0.45 * kLength * std::sin(2 * kPi * fx * t + ph),
-          0.45 * kWidth * std::sin(2 * kPi * fy * t + 2 * ph), std::fmod(0.5 * t + ph, 2 * kPi) - kPi};
+          0.45 * kWidth * std::sin(2 * kPi * fy * t + 2 * ph),
+          std::fmod(0.5 * t + ph, 2 * kPi) - kPi};
 }
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
@@ -52,12 +53,14 @@ class BallScript {
  public:
   BallScript(int robots_per_team, double duration) {
     const int n = 2 * robots_per_team;
-    auto robot_k = [robots_per_team](int i) { return (i / robots_per_team) * 16 + i % robots_per_team; };
+    auto robot_k = [robots_per_team](int i) {
+      return (i / robots_per_team) * 16 + i % robots_per_team;
+    };
     double t = 0;
     int holder = 0;
     double heading_in = object_pose(robot_k(0), 0).theta;
     for (int i = 0; t < duration + 10; ++i) {
-      const double hold = 1.0 + 0.5 * (i % 4);  // 1 to 2.5 s on the dribbler
+      const double hold = 1.0 + 0.5 * (i % 4);          // 1 to 2.5 s on the dribbler
       const int next = (holder + 1 + 4 * (i % 3)) % n;  // teammates and opponents alike
       const double speed = 2.5 + 0.5 * (i % 5);         // 2.5 to 4.5 m/s
       const int k = robot_k(holder), r = robot_k(next);
@@ -66,7 +69,8 @@ class BallScript {
       for (int it = 0; it < 6; ++it) {  // release point, heading and travel time agree
         p.from = ball_on(h, h.t1);
         const Pose rp = object_pose(r, p.t1);
-        const double dx = p.from.x - rp.x, dy = p.from.y - rp.y, d = std::max(1e-9, std::hypot(dx, dy));
+        const double dx = p.from.x - rp.x, dy = p.from.y - rp.y,
+                     d = std::max(1e-9, std::hypot(dx, dy));
         p.to = {rp.x + kReach * dx / d, rp.y + kReach * dy / d, std::atan2(dy, dx)};
         h.heading_out = std::atan2(p.to.y - p.from.y, p.to.x - p.from.x);
         p.t1 = p.t0 + std::max(0.05, std::hypot(p.to.x - p.from.x, p.to.y - p.from.y) / speed);
@@ -143,7 +147,8 @@ bool camera_sees(int cam, int cameras, double x, double y) {
 
 }  // namespace
 
-Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const SyntheticMatchOptions& o) {
+Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w,
+                                                  const SyntheticMatchOptions& o) {
   Noise noise(o.seed);
   const BallScript ball_script(o.robots_per_team, o.duration_s);
   SyntheticMatchStats stats;
@@ -168,11 +173,12 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const Synth
           command = want;
           ++counter;
         }
-        const auto r = make_referee(static_cast<std::uint64_t>(o.start_ns / 1000) +
-                                        static_cast<std::uint64_t>(next_ref * 1e6),
-                                    next_ref < o.duration_s / 2 ? Referee::NORMAL_FIRST_HALF : Referee::NORMAL_SECOND_HALF,
-                                    command, counter, "Synthetic Yellow", "Synthetic Blue",
-                                    static_cast<std::uint32_t>(next_ref / 600), static_cast<std::uint32_t>(next_ref / 900));
+        const auto r = make_referee(
+            static_cast<std::uint64_t>(o.start_ns / 1000) +
+                static_cast<std::uint64_t>(next_ref * 1e6),
+            next_ref < o.duration_s / 2 ? Referee::NORMAL_FIRST_HALF : Referee::NORMAL_SECOND_HALF,
+            command, counter, "Synthetic Yellow", "Synthetic Blue",
+            static_cast<std::uint32_t>(next_ref / 600), static_cast<std::uint32_t>(next_ref / 900));
         r.SerializeToString(&buf);
         if (auto s = w.write(Timestamp::from_ns(o.start_ns) + Duration::seconds(next_ref + 0.001),
                              static_cast<std::int32_t>(log::MessageType::kRefbox2013),
@@ -218,13 +224,18 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w, const Synth
       }
       packet.SerializeToString(&buf);
       const auto type = static_cast<std::int32_t>(log::MessageType::kVision2014);
-      if (auto s = w.write(ts, type, {reinterpret_cast<const std::uint8_t*>(buf.data()), buf.size()}); !s) {
+      if (auto s =
+              w.write(ts, type, {reinterpret_cast<const std::uint8_t*>(buf.data()), buf.size()});
+          !s) {
         return s.error();
       }
       ++stats.vision_records;
       // SSL-Vision sends geometry every few seconds from each camera.
       if (f % static_cast<std::uint64_t>(3 * o.camera_rate_hz) == 0) {
-        if (auto s = w.write(ts, type, {reinterpret_cast<const std::uint8_t*>(geometry.data()), geometry.size()}); !s) {
+        if (auto s =
+                w.write(ts, type,
+                        {reinterpret_cast<const std::uint8_t*>(geometry.data()), geometry.size()});
+            !s) {
           return s.error();
         }
         ++stats.vision_records;

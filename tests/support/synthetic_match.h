@@ -14,7 +14,7 @@ namespace skillscope::testing {
 
 struct SyntheticMatchOptions {
   double duration_s = 3600;
-  int cameras = 4;              // quadrants of a 12 x 9 m field, overlapping by 0.3 m
+  int cameras = 4;  // quadrants of a 12 x 9 m field, overlapping by 0.3 m
   double camera_rate_hz = 75;
   int robots_per_team = 6;
   double referee_rate_hz = 10;

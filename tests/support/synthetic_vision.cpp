@@ -81,8 +81,8 @@ void generate_vision(const SyntheticScene& scene, const VisionSimOptions& o,
   };
   if (o.geometry_first) {
     sink(receive_ns(o.t_start) - 1'000'000,
-         make_geometry(static_cast<int>(o.field_length * 1000), static_cast<int>(o.field_width * 1000),
-                       o.field_length > 10 ? 1800 : 1000));
+         make_geometry(static_cast<int>(o.field_length * 1000),
+                       static_cast<int>(o.field_width * 1000), o.field_length > 10 ? 1800 : 1000));
   }
   const auto steps = static_cast<std::int64_t>(std::floor(o.duration * o.rate_hz));
   std::uint32_t frame_number[4] = {0, 0, 0, 0};
@@ -119,7 +119,8 @@ void generate_vision(const SyntheticScene& scene, const VisionSimOptions& o,
         if (t >= scene.static_false_from && covers(k, p, half)) add_ball(p);
       }
       if (rng.uniform() < o.false_ball_probability) {
-        const Eigen::Vector2d p((rng.uniform() - 0.5) * o.field_length, (rng.uniform() - 0.5) * o.field_width);
+        const Eigen::Vector2d p((rng.uniform() - 0.5) * o.field_length,
+                                (rng.uniform() - 0.5) * o.field_width);
         if (covers(k, p, half)) add_ball(p);
       }
       for (std::size_t i = 0; i < scene.robots.size(); ++i) robots[i] = scene.robots[i](t);
@@ -128,9 +129,12 @@ void generate_vision(const SyntheticScene& scene, const VisionSimOptions& o,
         auto* d = r.team == world::TeamColor::kYellow ? f.add_robots_yellow() : f.add_robots_blue();
         d->set_confidence(0.95f);
         d->set_robot_id(r.id);
-        d->set_x(static_cast<float>((r.pos.x() + bias.x() + o.noise_sigma * rng.gaussian()) * 1000));
-        d->set_y(static_cast<float>((r.pos.y() + bias.y() + o.noise_sigma * rng.gaussian()) * 1000));
-        d->set_orientation(static_cast<float>(std::remainder(r.heading + o.heading_sigma * rng.gaussian(), 2 * kPi)));
+        d->set_x(
+            static_cast<float>((r.pos.x() + bias.x() + o.noise_sigma * rng.gaussian()) * 1000));
+        d->set_y(
+            static_cast<float>((r.pos.y() + bias.y() + o.noise_sigma * rng.gaussian()) * 1000));
+        d->set_orientation(static_cast<float>(
+            std::remainder(r.heading + o.heading_sigma * rng.gaussian(), 2 * kPi)));
         d->set_pixel_x(0);
         d->set_pixel_y(0);
         d->set_height(150);
@@ -147,7 +151,8 @@ SyntheticScene match_like_scene() {
       const double side = team == world::TeamColor::kYellow ? 1.0 : -1.0;
       const Eigen::Vector2d c(side * (0.8 + 0.6 * id), -2.0 + 0.8 * id);
       const double w = (0.6 + 0.15 * id) * (id % 2 == 0 ? 1 : -1);
-      s.robots.push_back([=](double t) { return circle_robot(team, id, c, 0.5 + 0.1 * id, w, id, 0.0, t); });
+      s.robots.push_back(
+          [=](double t) { return circle_robot(team, id, c, 0.5 + 0.1 * id, w, id, 0.0, t); });
     }
   }
   s.ball = [](double t) -> std::optional<BallTruth> {

@@ -19,6 +19,7 @@ class Rng {
   explicit Rng(std::uint64_t seed) : gen_(seed) {}
   double uniform();  // [0, 1) from the top 53 bits
   double gaussian();
+
  private:
   std::mt19937_64 gen_;
 };
@@ -62,19 +63,19 @@ RobotTruth circle_robot(world::TeamColor team, std::uint32_t id, const Eigen::Ve
 struct VisionSimOptions {
   std::uint64_t seed = 1;
   double rate_hz = 60;
-  double t_start = 1.0, duration = 5.0;       // capture clock, s
+  double t_start = 1.0, duration = 5.0;  // capture clock, s
   std::int64_t receive_t0_ns = 1'700'000'000'000'000'000;
-  double receive_clock_ratio = 1.0;           // receive seconds per capture second
+  double receive_clock_ratio = 1.0;  // receive seconds per capture second
   double field_length = 9.0, field_width = 6.0, boundary = 0.3;
-  double overlap = 0.4;                       // quadrant cameras overlap this much, m
-  double camera_phase_s = 0.0;                // camera k captures k * phase later
-  bool shared_frame_number = false;           // all cameras count together (grSim)
-  double noise_sigma = 0.003;                 // m
-  double camera_bias = 0;                     // camera k is off by this much (calibration), m
-  double heading_sigma = 0.01;                // rad
-  double ball_drop_probability = 0;           // per camera packet
-  double false_ball_probability = 0;          // per packet: one random ball candidate
-  bool geometry_first = true;                 // one geometry packet before the vision
+  double overlap = 0.4;               // quadrant cameras overlap this much, m
+  double camera_phase_s = 0.0;        // camera k captures k * phase later
+  bool shared_frame_number = false;   // all cameras count together (grSim)
+  double noise_sigma = 0.003;         // m
+  double camera_bias = 0;             // camera k is off by this much (calibration), m
+  double heading_sigma = 0.01;        // rad
+  double ball_drop_probability = 0;   // per camera packet
+  double false_ball_probability = 0;  // per packet: one random ball candidate
+  bool geometry_first = true;         // one geometry packet before the vision
 };
 
 // Calls sink(receive_ns, packet) for every packet in receive order (capture order, cameras

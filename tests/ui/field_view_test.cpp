@@ -26,7 +26,8 @@ replay::FrameView known_frame() {
     r.heading = 0;
     return r;
   };
-  v.frame.robots = {robot(world::TeamColor::kYellow, 1, -2.0, 1.0), robot(world::TeamColor::kYellow, 2, 3.0, -2.0),
+  v.frame.robots = {robot(world::TeamColor::kYellow, 1, -2.0, 1.0),
+                    robot(world::TeamColor::kYellow, 2, 3.0, -2.0),
                     robot(world::TeamColor::kBlue, 4, 1.5, 0.5)};
   v.frame.ball = world::BallState{};
   v.frame.ball->pos = {0.5, -1.0};
@@ -43,7 +44,8 @@ TEST(FieldView, RobotsAndBallAreDrawnAtTheirPositionsInTeamColours) {
     // Behind the centre (heading 0 faces +x), clear of the id drawn in the middle.
     const QPointF p = t.to_screen(r.pos - Eigen::Vector2d(0.065, 0));
     EXPECT_TRUE(close_to(img.pixelColor(p.toPoint()), team_color(r.team)))
-        << "robot " << r.id << " at " << p.x() << "," << p.y() << " is " << img.pixelColor(p.toPoint()).name().toStdString();
+        << "robot " << r.id << " at " << p.x() << "," << p.y() << " is "
+        << img.pixelColor(p.toPoint()).name().toStdString();
   }
   const QPointF ball = t.to_screen(known_frame().frame.ball->pos);
   EXPECT_TRUE(close_to(img.pixelColor(ball.toPoint()), QColor(255, 120, 0)));

@@ -118,9 +118,11 @@ TEST_F(OpenWindow, ClickingTheTimelineSeeksThereAndAMarkSnapsToItsTime) {
   EXPECT_EQ(*window_->current_index(), *session().index_at(window_->playback()->time()));
   const auto& kick = window_->host()->lanes()->lane(replay::LaneKind::kKicks).marks.at(1);
   QTest::mouseClick(tl, Qt::LeftButton, {},
-                    QPoint(static_cast<int>(std::lround(tl->x_of(kick.t))), tl->lane_y(replay::LaneKind::kKicks)));
+                    QPoint(static_cast<int>(std::lround(tl->x_of(kick.t))),
+                           tl->lane_y(replay::LaneKind::kKicks)));
   EXPECT_DOUBLE_EQ(window_->playback()->time(), kick.t);
-  EXPECT_TRUE(tl->detail_at(QPointF(tl->x_of(kick.t), tl->lane_y(replay::LaneKind::kKicks))).has_value());
+  EXPECT_TRUE(
+      tl->detail_at(QPointF(tl->x_of(kick.t), tl->lane_y(replay::LaneKind::kKicks))).has_value());
 }
 
 TEST_F(OpenWindow, EachOverlayToggleChangesTheFieldWhereItApplies) {
@@ -130,7 +132,8 @@ TEST_F(OpenWindow, EachOverlayToggleChangesTheFieldWhereItApplies) {
     world::WorldFrame f;
     session().frame(i, f);
     const auto d = session().decision(f.index);
-    if (d && d->decision.skill == skills::Skill::kDribbleRotate && !d->command.path.empty()) chosen = i;
+    if (d && d->decision.skill == skills::Skill::kDribbleRotate && !d->command.path.empty())
+      chosen = i;
   }
   ASSERT_TRUE(chosen) << "no D_R frame in the sample log";
   window_->show_index(*chosen);
@@ -138,7 +141,8 @@ TEST_F(OpenWindow, EachOverlayToggleChangesTheFieldWhereItApplies) {
   const QImage all = fv->grab().toImage();
   for (const auto& info : overlay_infos()) {
     if (info.overlay == Overlay::kPasses && fv->view()->passes.empty()) continue;
-    if (info.overlay == Overlay::kTrail) continue;  // a dribbled ball's trail hides under the robot: below
+    if (info.overlay == Overlay::kTrail)
+      continue;  // a dribbled ball's trail hides under the robot: below
     QAction* a = window_->action(QString("overlay_%1").arg(info.key));
     ASSERT_TRUE(a);
     a->setChecked(false);

@@ -22,7 +22,8 @@ replay::FrameView frame() {
 TEST(Screenshot, WritesAPngOfTheRequestedSize) {
   testing::TempDir dir;
   const QString path = QString::fromStdString(dir.file("f.png"));
-  ASSERT_TRUE(save_frame(path, frame(), skills::SkillsConfig{}, OverlaySet::all(), QSize(640, 400)));
+  ASSERT_TRUE(
+      save_frame(path, frame(), skills::SkillsConfig{}, OverlaySet::all(), QSize(640, 400)));
   QImage img(path);
   EXPECT_EQ(img.size(), QSize(640, 400));
 }
@@ -30,7 +31,8 @@ TEST(Screenshot, WritesAPngOfTheRequestedSize) {
 TEST(Screenshot, WritesAnSvgDrawing) {
   testing::TempDir dir;
   const QString path = QString::fromStdString(dir.file("f.svg"));
-  ASSERT_TRUE(save_frame(path, frame(), skills::SkillsConfig{}, OverlaySet::all(), QSize(640, 400)));
+  ASSERT_TRUE(
+      save_frame(path, frame(), skills::SkillsConfig{}, OverlaySet::all(), QSize(640, 400)));
   QFile f(path);
   ASSERT_TRUE(f.open(QIODevice::ReadOnly));
   EXPECT_TRUE(f.readAll().contains("<svg"));
@@ -38,8 +40,8 @@ TEST(Screenshot, WritesAnSvgDrawing) {
 
 TEST(Screenshot, AnUnwritablePathIsAnErrorWithAMessage) {
   QString error;
-  EXPECT_FALSE(save_frame("/nonexistent/dir/f.png", frame(), skills::SkillsConfig{}, OverlaySet::all(),
-                          QSize(64, 64), &error));
+  EXPECT_FALSE(save_frame("/nonexistent/dir/f.png", frame(), skills::SkillsConfig{},
+                          OverlaySet::all(), QSize(64, 64), &error));
   EXPECT_FALSE(error.isEmpty());
 }
 

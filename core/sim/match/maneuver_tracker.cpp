@@ -8,8 +8,10 @@ bool is_ball_skill(const std::string& label) {
   return label == "K" || label == "AnotD" || label == "DR" || label == "DM";
 }
 
-void ManeuverTracker::on_step(double t, double dt, const std::vector<std::pair<RobotId, RobotCommand>>& commands,
-                              const world::WorldFrame& frame, const std::vector<RobotId>& on_dribbler) {
+void ManeuverTracker::on_step(double t, double dt,
+                              const std::vector<std::pair<RobotId, RobotCommand>>& commands,
+                              const world::WorldFrame& frame,
+                              const std::vector<RobotId>& on_dribbler) {
   if (!frame.ball) return;
   for (const auto& [ref, cmd] : commands) {
     const auto r = frame.robot(ref.team, ref.id);
@@ -25,7 +27,8 @@ void ManeuverTracker::on_step(double t, double dt, const std::vector<std::pair<R
   }
 }
 
-std::optional<std::string> ManeuverTracker::executed_before_kick(const RobotId& robot, double t) const {
+std::optional<std::string> ManeuverTracker::executed_before_kick(const RobotId& robot,
+                                                                 double t) const {
   const auto it = stretches_.find(robot);
   if (it == stretches_.end() || t - it->second.last > p_.gap + 1e-9) return std::nullopt;
   const Stretch& s = it->second;

@@ -22,7 +22,9 @@ struct ManeuverParams {
   // one running A-not-D, which works the ball without touching it, while the ball lies
   // within `reach` of its centre and moves slower than `slow` relative to it.
   // Defaults: config::MatchTruthConfig (proto/skillscope_sim.proto), their single source.
-  static const config::MatchTruthConfig& proto_defaults() { return config::MatchTruthConfig::default_instance(); }
+  static const config::MatchTruthConfig& proto_defaults() {
+    return config::MatchTruthConfig::default_instance();
+  }
   double reach = proto_defaults().reach();  // m
   double slow = proto_defaults().slow();    // m/s
   double gap = proto_defaults().gap();      // s without handling that ends a stretch

@@ -10,16 +10,20 @@
 namespace skillscope::sim {
 namespace {
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }  // namespace
 
-Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& skills, const std::string& log_path,
-                               const std::string& truth_path) {
+Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& skills,
+                               const std::string& log_path, const std::string& truth_path) {
   if (p.robots_per_team < 1 || p.robots_per_team > 6) {
-    return Error::of(ErrorCode::kInvalidArgument, "robots per team", std::nullopt, "a team has 1 to 6 robots");
+    return Error::of(ErrorCode::kInvalidArgument, "robots per team", std::nullopt,
+                     "a team has 1 to 6 robots");
   }
-  if (!(p.duration > 0) || !std::isfinite(p.duration)) return Error::of(ErrorCode::kInvalidArgument, "match duration", std::nullopt, "the match needs a positive, finite duration");
+  if (!(p.duration > 0) || !std::isfinite(p.duration))
+    return Error::of(ErrorCode::kInvalidArgument, "match duration", std::nullopt,
+                     "the match needs a positive, finite duration");
   SimWorld world(p.sim, p.field);
   MatchReferee referee(p.field, p.rules);
   skills::SkillsConfig sk = skills;
@@ -75,15 +79,16 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   truth.finish(t);
   if (auto s = recorder.finish(world, nullptr); !s) return s.error();
 
-  nlohmann::ordered_json j = {{"format", "skillscope-sim-match-truth/1"},
-                              {"log", log_path},
-                              {"seed", p.seed},
-                              {"duration_s", p.duration},
-                              {"robots_per_team", p.robots_per_team},
-                              {"field", {{"length_m", p.field.length}, {"width_m", p.field.width}}},
-                              {"teams", {{"yellow", referee.state().yellow.name}, {"blue", referee.state().blue.name}}},
-                              {"blue_defends", "negative_x"},
-                              {"score", {{"yellow", referee.state().yellow.score}, {"blue", referee.state().blue.score}}}};
+  nlohmann::ordered_json j = {
+      {"format", "skillscope-sim-match-truth/1"},
+      {"log", log_path},
+      {"seed", p.seed},
+      {"duration_s", p.duration},
+      {"robots_per_team", p.robots_per_team},
+      {"field", {{"length_m", p.field.length}, {"width_m", p.field.width}}},
+      {"teams", {{"yellow", referee.state().yellow.name}, {"blue", referee.state().blue.name}}},
+      {"blue_defends", "negative_x"},
+      {"score", {{"yellow", referee.state().yellow.score}, {"blue", referee.state().blue.score}}}};
   const auto body = truth.to_json(rp.start);
   for (const auto& [k, v] : body.items()) j[k] = v;
   std::ofstream out(truth_path);

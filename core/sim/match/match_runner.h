@@ -18,9 +18,11 @@ namespace skillscope::sim {
 
 struct MatchParams {
   // Defaults: config::MatchConfig (proto/skillscope_sim.proto), their single source.
-  static const config::MatchConfig& proto_defaults() { return config::MatchConfig::default_instance(); }
-  double duration = 60;        // s of simulated time
-  int robots_per_team = 6;     // 1..6; robot 0 keeps goal
+  static const config::MatchConfig& proto_defaults() {
+    return config::MatchConfig::default_instance();
+  }
+  double duration = 60;     // s of simulated time
+  int robots_per_team = 6;  // 1..6; robot 0 keeps goal
   std::uint64_t seed = 1;
   double control_dt = proto_defaults().control_dt();  // s between two commands to the robots
   // m each robot starts off its formation spot, per axis
@@ -28,11 +30,11 @@ struct MatchParams {
   double start_heading_jitter = proto_defaults().start_heading_jitter_rad();  // rad, either way
   MatchRules rules;
   SimParams sim;
-  TeamParams team;             // carrier hand-over, supporters
+  TeamParams team;                  // carrier hand-over, supporters
   TeamPlay yellow_play, blue_play;  // each team's pressing and marking
-  TruthParams truth;           // the ground truth's executed skills and outcome windows
+  TruthParams truth;                // the ground truth's executed skills and outcome windows
   world::FieldGeometry field = world::FieldGeometry::division_b();
-  RecorderParams recorder;     // gzip is chosen from the log name (".gz")
+  RecorderParams recorder;  // gzip is chosen from the log name (".gz")
 };
 
 struct MatchSummary {

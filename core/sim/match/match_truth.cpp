@@ -35,7 +35,8 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
   for (const auto& e : events) {
     last_touch_ = e.robot.team;
     if (e.kind == BallEventKind::kKick) {
-      resolve(world::PassOutcome::kOther, std::nullopt, e.time);  // kicked again before anyone got it
+      resolve(world::PassOutcome::kOther, std::nullopt,
+              e.time);  // kicked again before anyone got it
       TruthKick k;
       k.time = e.time;
       k.kicker = e.robot;
@@ -57,9 +58,11 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
                 e.robot, e.time);
       }
     }
-    if (e.kind == BallEventKind::kDribbleStart || e.kind == BallEventKind::kKick) deflected_.reset();
+    if (e.kind == BallEventKind::kDribbleStart || e.kind == BallEventKind::kKick)
+      deflected_.reset();
     if (e.kind == BallEventKind::kDribbleStart) {
-      if (dribbling_ && dribbling_->team != e.robot.team && e.time - dribble_end_ < p_.steal_window) {
+      if (dribbling_ && dribbling_->team != e.robot.team &&
+          e.time - dribble_end_ < p_.steal_window) {
         steals_.push_back({e.time, e.robot, dribbling_->team});
       }
       dribbling_ = e.robot;
@@ -73,10 +76,12 @@ void MatchTruth::on_events(const std::vector<BallEvent>& events, const Eigen::Ve
 void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   for (const auto& c : calls) {
     calls_.push_back(c);
-    if (c.kind == RefereeCall::Kind::kGoal && !open_ && deflected_ && c.time - kicks_[*deflected_].end_time <= p_.deflect_window) {
+    if (c.kind == RefereeCall::Kind::kGoal && !open_ && deflected_ &&
+        c.time - kicks_[*deflected_].end_time <= p_.deflect_window) {
       // The shot was only deflected (a keeper's touch) and went in: a goal for the kick.
       TruthKick& k = kicks_[*deflected_];
-      k.outcome = c.team && *c.team != k.kicker.team ? world::PassOutcome::kOwnGoal : world::PassOutcome::kGoal;
+      k.outcome = c.team && *c.team != k.kicker.team ? world::PassOutcome::kOwnGoal
+                                                     : world::PassOutcome::kGoal;
       k.receiver.reset();
       k.end_time = c.time;
       k.end_pos = c.where;
@@ -84,7 +89,8 @@ void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
     deflected_.reset();
     if (c.kind == RefereeCall::Kind::kStall) {
       resolve(world::PassOutcome::kOther, std::nullopt, c.time);
-    } else if (c.kind == RefereeCall::Kind::kGoal && open_ && c.team && *c.team != kicks_[*open_].kicker.team) {
+    } else if (c.kind == RefereeCall::Kind::kGoal && open_ && c.team &&
+               *c.team != kicks_[*open_].kicker.team) {
       resolve(world::PassOutcome::kOwnGoal, std::nullopt, c.time);  // into the kicker's own goal
     } else {
       resolve(call_outcome(c.kind), std::nullopt, c.time);
@@ -93,8 +99,10 @@ void MatchTruth::on_calls(const std::vector<RefereeCall>& calls) {
   }
 }
 
-void MatchTruth::on_commands(double t, double dt, const std::vector<std::pair<RobotId, RobotCommand>>& commands,
-                             const world::WorldFrame& frame, const std::vector<RobotId>& on_dribbler) {
+void MatchTruth::on_commands(double t, double dt,
+                             const std::vector<std::pair<RobotId, RobotCommand>>& commands,
+                             const world::WorldFrame& frame,
+                             const std::vector<RobotId>& on_dribbler) {
   maneuvers_.on_step(t, dt, commands, frame, on_dribbler);
   for (const auto& [ref, cmd] : commands) {
     auto it = open_segments_.find(ref);
@@ -133,22 +141,34 @@ nlohmann::ordered_json MatchTruth::to_json(Timestamp start) const {
   auto robot = [](const RobotId& r) { return J{{"team", world::team_name(r.team)}, {"id", r.id}}; };
   J kicks = J::array();
   for (const auto& k : kicks_) {
-    kicks.push_back({{"t_ns", ns(k.time)}, {"kicker", robot(k.kicker)}, {"speed_mps", k.speed},
-                     {"outcome", k.outcome ? world::to_string(*k.outcome) : "pending"}, {"receiver", k.receiver ? robot(*k.receiver) : J()},
+    kicks.push_back({{"t_ns", ns(k.time)},
+                     {"kicker", robot(k.kicker)},
+                     {"speed_mps", k.speed},
+                     {"outcome", k.outcome ? world::to_string(*k.outcome) : "pending"},
+                     {"receiver", k.receiver ? robot(*k.receiver) : J()},
                      {"executed_skill", k.executed_skill ? J(*k.executed_skill) : J()},
-                     {"end_t_ns", ns(k.end_time)}, {"length_m", (k.end_pos - k.start_pos).norm()}});
+                     {"end_t_ns", ns(k.end_time)},
+                     {"length_m", (k.end_pos - k.start_pos).norm()}});
   }
   J calls = J::array();
   for (const auto& c : calls_) {
-    calls.push_back({{"t_ns", ns(c.time)}, {"call", call_name(c.kind)},
-                     {"team", c.team ? J(world::team_name(*c.team)) : J()}, {"x_m", c.where.x()}, {"y_m", c.where.y()}});
+    calls.push_back({{"t_ns", ns(c.time)},
+                     {"call", call_name(c.kind)},
+                     {"team", c.team ? J(world::team_name(*c.team)) : J()},
+                     {"x_m", c.where.x()},
+                     {"y_m", c.where.y()}});
   }
   J steals = J::array();
-  for (const auto& s : steals_) steals.push_back({{"t_ns", ns(s.time)}, {"by", robot(s.by)}, {"from", world::team_name(s.from)}});
+  for (const auto& s : steals_)
+    steals.push_back(
+        {{"t_ns", ns(s.time)}, {"by", robot(s.by)}, {"from", world::team_name(s.from)}});
   // The skill (or role) each robot executed, as segments of constant label.
   J skills = J::array();
   for (const auto& seg : segments_) {
-    skills.push_back({{"robot", robot(seg.robot)}, {"label", seg.label}, {"start_ns", ns(seg.start)}, {"end_ns", ns(seg.end)}});
+    skills.push_back({{"robot", robot(seg.robot)},
+                      {"label", seg.label},
+                      {"start_ns", ns(seg.start)},
+                      {"end_ns", ns(seg.end)}});
   }
   return J{{"kicks", kicks}, {"referee_calls", calls}, {"steals", steals}, {"executed", skills}};
 }

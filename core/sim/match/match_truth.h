@@ -22,7 +22,8 @@ struct TruthKick {
   double speed = 0;
   std::optional<world::PassOutcome> outcome;  // nullopt while pending; never kShotMissed
   std::optional<RobotId> receiver;
-  std::optional<std::string> executed_skill;  // what the kicker did with the ball first (ManeuverTracker)
+  std::optional<std::string>
+      executed_skill;  // what the kicker did with the ball first (ManeuverTracker)
   double end_time = 0;
   Eigen::Vector2d start_pos = Eigen::Vector2d::Zero(), end_pos = Eigen::Vector2d::Zero();  // ball
 };
@@ -35,7 +36,8 @@ class MatchTruth {
   void on_calls(const std::vector<RefereeCall>& calls);
   // What each robot's actor did in the control step of `dt` from `t` (its label: a skill
   // name, "keeper"...), with the true world and who holds the ball on a dribbler.
-  void on_commands(double t, double dt, const std::vector<std::pair<RobotId, RobotCommand>>& commands,
+  void on_commands(double t, double dt,
+                   const std::vector<std::pair<RobotId, RobotCommand>>& commands,
                    const world::WorldFrame& frame, const std::vector<RobotId>& on_dribbler);
   void finish(double t);
   std::optional<world::TeamColor> last_touch() const { return last_touch_; }
@@ -50,7 +52,7 @@ class MatchTruth {
   Eigen::Vector2d ball_ = Eigen::Vector2d::Zero();
 
   std::vector<TruthKick> kicks_;
-  std::optional<std::size_t> open_;  // the kick still in flight
+  std::optional<std::size_t> open_;       // the kick still in flight
   std::optional<std::size_t> deflected_;  // a kick just ended by a touch, the ball still free
   std::vector<RefereeCall> calls_;
   struct Steal {
@@ -67,8 +69,8 @@ class MatchTruth {
     std::string label;
     double start = 0, end = 0;
   };
-  std::vector<Segment> segments_;                // finished, in start order
-  std::map<RobotId, Segment> open_segments_;    // per robot
+  std::vector<Segment> segments_;             // finished, in start order
+  std::map<RobotId, Segment> open_segments_;  // per robot
   TruthParams p_;
   ManeuverTracker maneuvers_;
 };

@@ -8,7 +8,9 @@ namespace skillscope::sim {
 
 struct TruthParams {
   // Defaults: config::MatchTruthConfig (proto/skillscope_sim.proto), their single source.
-  static const config::MatchTruthConfig& proto_defaults() { return config::MatchTruthConfig::default_instance(); }
+  static const config::MatchTruthConfig& proto_defaults() {
+    return config::MatchTruthConfig::default_instance();
+  }
   double kicker_grace = proto_defaults().kicker_grace();  // s the kicker's own touches do not count
   // s: taking the ball this soon after the other team dribbled it
   double steal_window = proto_defaults().steal_window();

@@ -13,14 +13,15 @@ struct Zone {
   double x0, y0, x1, y1;
 };
 constexpr Zone kZones[] = {
-    {0.5, 0.4, 3.2, 2.6},    // forward, left
-    {0.5, -2.6, 3.2, -0.4},  // forward, right
-    {-1.5, -1.2, 1.0, 1.2},  // middle
-    {-3.0, 0.5, -0.8, 2.6},  // back, left
-    {-3.0, -2.6, -0.8, -0.5} // back, right
+    {0.5, 0.4, 3.2, 2.6},     // forward, left
+    {0.5, -2.6, 3.2, -0.4},   // forward, right
+    {-1.5, -1.2, 1.0, 1.2},   // middle
+    {-3.0, 0.5, -0.8, 2.6},   // back, left
+    {-3.0, -2.6, -0.8, -0.5}  // back, right
 };
 // Kick-off formation (attacking +x): own half, outside the centre circle.
-constexpr double kHome[][2] = {{-4.2, 0.0}, {-0.9, 0.0}, {-1.2, 1.6}, {-1.2, -1.6}, {-2.6, 0.9}, {-2.6, -0.9}};
+constexpr double kHome[][2] = {{-4.2, 0.0},  {-0.9, 0.0}, {-1.2, 1.6},
+                               {-1.2, -1.6}, {-2.6, 0.9}, {-2.6, -0.9}};
 
 double heading_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
   const Eigen::Vector2d d = to - from;
@@ -30,14 +31,22 @@ double heading_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
 }  // namespace
 
 TeamController::TeamController(world::TeamColor team, int robots, const SimParams& sim,
-                               const skills::SkillsConfig& skills, const world::FieldGeometry& field,
-                               std::uint64_t seed, const TeamParams& params)
-    : team_(team), robots_(robots), side_(team == world::TeamColor::kBlue ? 1 : -1), sim_(sim), skills_(skills),
-      field_(field), params_(params), press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), 100)) {
+                               const skills::SkillsConfig& skills,
+                               const world::FieldGeometry& field, std::uint64_t seed,
+                               const TeamParams& params)
+    : team_(team),
+      robots_(robots),
+      side_(team == world::TeamColor::kBlue ? 1 : -1),
+      sim_(sim),
+      skills_(skills),
+      field_(field),
+      params_(params),
+      press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), 100)) {
   const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
   for (int i = 0; i < robots; ++i) {
     const auto id = static_cast<std::uint32_t>(i);
-    carriers_[id] = std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
+    carriers_[id] =
+        std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
     if (id != kKeeper) {
       const Zone& z = kZones[(id - 1) % 5];
       TeammateParams tp = params.teammate;
@@ -69,7 +78,9 @@ RobotCommand TeamController::keep_clear(const world::RobotState& r, const Eigen:
   RobotCommand c;
   Eigen::Vector2d target = spot;
   const Eigen::Vector2d away = target - ball;
-  if (away.norm() < clearance) target = ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * clearance;
+  if (away.norm() < clearance)
+    target =
+        ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * clearance;
   c.target_pos = target;
   c.target_heading = heading_to(r.pos, ball);
   c.label = "position";
@@ -79,7 +90,8 @@ RobotCommand TeamController::keep_clear(const world::RobotState& r, const Eigen:
 RobotCommand TeamController::keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const {
   RobotCommand c;
   const double gx = -side_ * (field_.length / 2 - 0.15);
-  c.target_pos = {gx, std::clamp(ball.y() * 0.5, -field_.goal_width * 0.4, field_.goal_width * 0.4)};
+  c.target_pos = {gx,
+                  std::clamp(ball.y() * 0.5, -field_.goal_width * 0.4, field_.goal_width * 0.4)};
   c.target_heading = heading_to(r.pos, ball);
   c.label = "keeper";
   (void)r;
@@ -109,7 +121,8 @@ bool TeamController::defend(const world::WorldFrame& f, const world::RobotState&
 }
 
 std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const world::WorldFrame& f,
-                                                                        const MatchReferee& referee, double t) {
+                                                                      const MatchReferee& referee,
+                                                                      double t) {
   std::vector<std::pair<RobotId, RobotCommand>> out;
   if (!f.ball) return out;
   const Eigen::Vector2d ball = f.ball->pos;
@@ -122,10 +135,12 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   // unless another is clearly closer, so two teammates at the ball do not take turns.
   const world::RobotState* carrier = nullptr;
   double best = 1e9;
-  const bool keeper_zone = std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
+  const bool keeper_zone =
+      std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
   for (const auto* r : mine) {
     if (r->id == kKeeper && !keeper_zone) continue;
-    const double d = (r->pos - ball).norm() - (last_carrier_ && *last_carrier_ == r->id ? params_.carrier_hysteresis : 0.0);
+    const double d = (r->pos - ball).norm() -
+                     (last_carrier_ && *last_carrier_ == r->id ? params_.carrier_hysteresis : 0.0);
     if (d < best) {
       best = d;
       carrier = r;
@@ -133,9 +148,12 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   }
   last_carrier_ = carrier ? std::optional<std::uint32_t>(carrier->id) : std::nullopt;
   // The opponents hold the ball: a new spell draws whether we press it.
-  const auto holder = phase == MatchPhase::kRunning ? opponent_holder(f, team_, params_.play) : std::nullopt;
-  const std::optional<std::uint32_t> spell = holder ? std::optional<std::uint32_t>((*holder)->id) : std::nullopt;
-  if (spell && spell != opponent_spell_) pressing_ = press_rng_.uniform(0.0, 1.0) < params_.play.press_rate;
+  const auto holder =
+      phase == MatchPhase::kRunning ? opponent_holder(f, team_, params_.play) : std::nullopt;
+  const std::optional<std::uint32_t> spell =
+      holder ? std::optional<std::uint32_t>((*holder)->id) : std::nullopt;
+  if (spell && spell != opponent_spell_)
+    pressing_ = press_rng_.uniform(0.0, 1.0) < params_.play.press_rate;
   opponent_spell_ = spell;
   std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> marks;
   if (holder && params_.play.marking) {
@@ -170,7 +188,9 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
       // Getting open leaves the ball to the carrier (receiving a pass goes to it).
       if (c.label == "get_open" && (c.target_pos - ball).norm() < params_.support_clearance) {
         const Eigen::Vector2d away = c.target_pos - ball;
-        c.target_pos = ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) * params_.support_clearance;
+        c.target_pos =
+            ball + (away.norm() > 1e-6 ? away.normalized() : Eigen::Vector2d(-side_, 0)) *
+                       params_.support_clearance;
       }
     }
     out.emplace_back(ref, c);

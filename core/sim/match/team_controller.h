@@ -23,24 +23,28 @@ namespace skillscope::sim {
 // How a team shares the ball among its robots.
 struct TeamParams {
   // Defaults: config::MatchConfig (proto/skillscope_sim.proto), their single source.
-  static const config::MatchConfig& proto_defaults() { return config::MatchConfig::default_instance(); }
+  static const config::MatchConfig& proto_defaults() {
+    return config::MatchConfig::default_instance();
+  }
   // m closer another robot must be to take over as the carrier
   double carrier_hysteresis = proto_defaults().carrier_hysteresis();
-  double support_clearance = proto_defaults().support_clearance();  // m a supporter keeps from the ball
-  TeammateParams teammate;  // the supporters' (each gets its zone as the area)
-  TeamPlay play;            // pressing and marking while the opponents hold the ball
+  double support_clearance =
+      proto_defaults().support_clearance();  // m a supporter keeps from the ball
+  TeammateParams teammate;                   // the supporters' (each gets its zone as the area)
+  TeamPlay play;  // pressing and marking while the opponents hold the ball
 };
 
 class TeamController {
  public:
-  TeamController(world::TeamColor team, int robots, const SimParams& sim, const skills::SkillsConfig& skills,
-                 const world::FieldGeometry& field, std::uint64_t seed, const TeamParams& params = {});
+  TeamController(world::TeamColor team, int robots, const SimParams& sim,
+                 const skills::SkillsConfig& skills, const world::FieldGeometry& field,
+                 std::uint64_t seed, const TeamParams& params = {});
 
   // Where each robot starts (kick-off formation in its own half).
   std::vector<std::pair<RobotId, Eigen::Vector2d>> start_positions() const;
   // Commands for every robot of the team this control step.
   std::vector<std::pair<RobotId, RobotCommand>> control(const world::WorldFrame& frame,
-                                                         const MatchReferee& referee, double t);
+                                                        const MatchReferee& referee, double t);
 
  private:
   Eigen::Vector2d home(std::uint32_t id) const;  // formation spot in the own half
@@ -64,8 +68,10 @@ class TeamController {
   bool pressing_ = true;
   Random press_rng_;
   // The commands while the opponents hold the ball; false: play as usual.
-  bool defend(const world::WorldFrame& f, const world::RobotState& r, const world::RobotState* carrier,
-              const std::vector<std::pair<std::uint32_t, Eigen::Vector2d>>& marks, RobotCommand& c) const;
+  bool defend(const world::WorldFrame& f, const world::RobotState& r,
+              const world::RobotState* carrier,
+              const std::vector<std::pair<std::uint32_t, Eigen::Vector2d>>& marks,
+              RobotCommand& c) const;
 };
 
 }  // namespace skillscope::sim

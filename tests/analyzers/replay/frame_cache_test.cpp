@@ -39,9 +39,10 @@ TEST(FrameCache, GivesBackEveryFrameAsAppended) {
 
 TEST(FrameCache, IndexAtIsTheLastFrameAtOrBeforeTheTime) {
   FrameCache c;
-  for (std::uint64_t i = 0; i < 10; ++i) c.append(frame_at(i, 100 + static_cast<std::int64_t>(i) * 10));
+  for (std::uint64_t i = 0; i < 10; ++i)
+    c.append(frame_at(i, 100 + static_cast<std::int64_t>(i) * 10));
   auto ms = [](std::int64_t v) { return Timestamp::from_ns(v * 1'000'000); };
-  EXPECT_EQ(*c.index_at(ms(0)), 0u);    // before the first frame
+  EXPECT_EQ(*c.index_at(ms(0)), 0u);  // before the first frame
   EXPECT_EQ(*c.index_at(ms(100)), 0u);
   EXPECT_EQ(*c.index_at(ms(109)), 0u);
   EXPECT_EQ(*c.index_at(ms(110)), 1u);
@@ -59,7 +60,9 @@ TEST(FrameCache, ATimeThatStepsBackDoesNotMakeTheSearchGoBackwards) {
   EXPECT_EQ(*c.index_at(ms(125)), 2u);
 }
 
-TEST(FrameCache, EmptyCacheHasNoIndex) { EXPECT_FALSE(FrameCache{}.index_at(Timestamp::from_ns(0))); }
+TEST(FrameCache, EmptyCacheHasNoIndex) {
+  EXPECT_FALSE(FrameCache{}.index_at(Timestamp::from_ns(0)));
+}
 
 }  // namespace
 }  // namespace skillscope::replay

@@ -22,7 +22,8 @@ skills::DecisionRow row(std::uint64_t frame, double t, skills::Skill skill, std:
 
 TEST(LaneBuilder, ConsecutiveFramesWithOneSkillMakeOneSpan) {
   LaneBuilder b(at(0));
-  for (std::uint64_t i = 0; i < 10; ++i) b.add_decision(row(i, 0.1 * static_cast<double>(i), skills::Skill::kDribbleRotate));
+  for (std::uint64_t i = 0; i < 10; ++i)
+    b.add_decision(row(i, 0.1 * static_cast<double>(i), skills::Skill::kDribbleRotate));
   const auto lanes = b.snapshot();
   const auto& spans = lanes.lane(LaneKind::kSdaBlue).spans;
   ASSERT_EQ(spans.size(), 1u);

@@ -27,7 +27,8 @@ TEST(ReplayFormats, LegacyVisionLogsReplayOnThe2015Field) {
   b.record(kT0, log::MessageType::kVision2010, testing::make_legacy_geometry(9000, 6000));
   for (std::uint32_t i = 0; i < 30; ++i) {
     const double t = 0.0166 * i;
-    auto f = testing::make_detection_frame(0, i, t, {{100.0 + 10 * i, 50.0}}, {{3, -500.0, 200.0, 0.3}});
+    auto f =
+        testing::make_detection_frame(0, i, t, {{100.0 + 10 * i, 50.0}}, {{3, -500.0, 200.0, 0.3}});
     b.record(kT0 + static_cast<std::int64_t>(t * 1e9) + 1'000'000, log::MessageType::kVision2010,
              testing::make_legacy_vision(f));
   }

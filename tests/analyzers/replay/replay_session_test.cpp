@@ -23,7 +23,8 @@ using testing::linear_pass;
 using testing::same_frame;
 using testing::sample_log;
 
-std::unique_ptr<ReplaySession> open_and_run(const std::string& path, ReplayOptions o = default_options()) {
+std::unique_ptr<ReplaySession> open_and_run(const std::string& path,
+                                            ReplayOptions o = default_options()) {
   auto s = ReplaySession::open(path, std::move(o));
   EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().to_string());
   if (!s) return nullptr;
@@ -90,11 +91,13 @@ TEST(ReplaySession, DecisionsEqualARunOfTheDecisionsEngine) {
   ASSERT_TRUE(stream.ok());
   world::WorldStream& ws = *stream;
   skills::DecisionRunOptions opt;  // what `skillscope decisions` passes, one job
-  opt.origin = [&ws](const world::WorldFrame& first) { return ws.first_record_time().value_or(first.time); };
+  opt.origin = [&ws](const world::WorldFrame& first) {
+    return ws.first_record_time().value_or(first.time);
+  };
   std::vector<skills::DecisionRow> expected;
   const skills::PlannerTargets targets;
-  skills::run_decisions([&ws](world::WorldFrame& out) { return ws.next(out); }, targets, o.skills, opt,
-                        [&](const skills::DecisionRow& r) { expected.push_back(r); });
+  skills::run_decisions([&ws](world::WorldFrame& out) { return ws.next(out); }, targets, o.skills,
+                        opt, [&](const skills::DecisionRow& r) { expected.push_back(r); });
   ASSERT_GT(expected.size(), 100u);
   auto s = open_and_run(sample_log(), o);
   ASSERT_TRUE(s);
@@ -119,7 +122,8 @@ TEST(ReplaySession, DecisionsEqualARunOfTheDecisionsEngine) {
     EXPECT_EQ(got->command.target_angle, e.command.target_angle);
     EXPECT_EQ(got->command.kick_speed, e.command.kick_speed);
     ASSERT_EQ(got->command.path.size(), e.command.path.size()) << "frame " << e.frame_index;
-    for (std::size_t k = 0; k < e.command.path.size(); ++k) EXPECT_EQ(got->command.path[k], e.command.path[k]);
+    for (std::size_t k = 0; k < e.command.path.size(); ++k)
+      EXPECT_EQ(got->command.path[k], e.command.path[k]);
   }
 }
 
@@ -149,8 +153,8 @@ TEST(ReplaySession, EventsEqualThoseOfAnalyzeLog) {
   }
   // Every lane has something to show on a match.
   const auto lanes = s->lanes();
-  for (auto k : {LaneKind::kPossession, LaneKind::kSdaYellow, LaneKind::kSdaBlue, LaneKind::kEpisodes,
-                 LaneKind::kKicks, LaneKind::kReferee}) {
+  for (auto k : {LaneKind::kPossession, LaneKind::kSdaYellow, LaneKind::kSdaBlue,
+                 LaneKind::kEpisodes, LaneKind::kKicks, LaneKind::kReferee}) {
     const auto& lane = lanes->lane(k);
     EXPECT_FALSE(lane.spans.empty() && lane.marks.empty()) << lane_name(k);
   }
@@ -213,7 +217,8 @@ namespace skillscope::replay {
 namespace {
 
 // The sample log analysed and stored as `analyze --db` stores it.
-std::string stored_sample(const testing::TempDir& dir, const ReplayOptions& o, analyzers::LogAnalysis* out) {
+std::string stored_sample(const testing::TempDir& dir, const ReplayOptions& o,
+                          analyzers::LogAnalysis* out) {
   analyzers::LogAnalysisOptions ao;
   ao.config = o.analyzers;
   ao.skills = o.skills;
@@ -222,8 +227,9 @@ std::string stored_sample(const testing::TempDir& dir, const ReplayOptions& o, a
   const std::string path = dir.file("analysis.db");
   auto db = analyzers::store::Database::open(path);
   EXPECT_TRUE(db.ok());
-  EXPECT_TRUE(analyzers::store::write_run(*db, a->log, analyzers::store::RunRecord{o.config_hash, "test"}, a->result,
-                                          a->threats)
+  EXPECT_TRUE(analyzers::store::write_run(*db, a->log,
+                                          analyzers::store::RunRecord{o.config_hash, "test"},
+                                          a->result, a->threats)
                   .ok());
   *out = std::move(*a);
   return path;

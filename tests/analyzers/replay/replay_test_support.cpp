@@ -29,13 +29,14 @@ std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* o
   if (a.ball.has_value() != b.ball.has_value()) return differ(n, "ball presence");
   if (a.ball) {
     const auto &x = *a.ball, &y = *b.ball;
-    if (x.pos != y.pos || x.vel != y.vel || x.z != y.z || x.seen != y.seen || x.age != y.age) return differ(n, "ball");
+    if (x.pos != y.pos || x.vel != y.vel || x.z != y.z || x.seen != y.seen || x.age != y.age)
+      return differ(n, "ball");
   }
   if (a.robots.size() != b.robots.size()) return differ(n, "robot count");
   for (std::size_t i = 0; i < a.robots.size(); ++i) {
     const auto &x = a.robots[i], &y = b.robots[i];
-    if (x.team != y.team || x.id != y.id || x.pos != y.pos || x.heading != y.heading || x.vel != y.vel ||
-        x.omega != y.omega || x.seen != y.seen || x.age != y.age) {
+    if (x.team != y.team || x.id != y.id || x.pos != y.pos || x.heading != y.heading ||
+        x.vel != y.vel || x.omega != y.omega || x.seen != y.seen || x.age != y.age) {
       return differ(n, "robot " + std::to_string(i));
     }
   }

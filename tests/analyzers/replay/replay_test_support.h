@@ -11,7 +11,9 @@
 
 namespace skillscope::testing {
 
-inline std::string sample_log() { return std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_seed1.log.gz"; }
+inline std::string sample_log() {
+  return std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_seed1.log.gz";
+}
 
 // Every frame of `path` as the CLI's `frames` reads it, and the first record's time.
 std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* origin = nullptr);

@@ -51,8 +51,9 @@ std::string render(const std::vector<world::WorldFrame>& frames, const SkillsCon
   };
   std::ostringstream os;
   write_decision_header(os, format, "h");
-  const auto stats = run_decisions(source, PlannerTargets(), cfg, opt,
-                                   [&](const DecisionRow& r) { write_decision(os, format, r, "h"); });
+  const auto stats = run_decisions(source, PlannerTargets(), cfg, opt, [&](const DecisionRow& r) {
+    write_decision(os, format, r, "h");
+  });
   if (stats_out) *stats_out = stats;
   return os.str();
 }
@@ -80,7 +81,9 @@ TEST(DecisionRun, EveryCarrierFrameGetsADecisionInFrameOrder) {
     const long frame = std::stol(line.substr(0, line.find(',')));
     const std::string team = line.substr(line.find(',', line.find(',') + 1) + 1, 4);
     // Frame order; within a frame, yellow's carrier before blue's.
-    EXPECT_TRUE(frame > previous || (frame == previous && previous_team == "yell" && team == "blue")) << line;
+    EXPECT_TRUE(frame > previous ||
+                (frame == previous && previous_team == "yell" && team == "blue"))
+        << line;
     previous = frame;
     previous_team = team;
     ++rows;
@@ -151,9 +154,13 @@ std::string render_one(const world::WorldFrame& frame) {
 
 TEST(DecisionRun, ARobotApproachingAFreeBallGetsARowForAlignNotDribbling) {
   // Yellow 3 drives at a free ball 0.25 m ahead; nobody else near.
-  const auto f = testing::FrameBuilder({1.0, 0.5}, 7).yellow(3, {0.75, 0.5}, 0.0).blue(1, {-2.0, -1.0}).build();
+  const auto f = testing::FrameBuilder({1.0, 0.5}, 7)
+                     .yellow(3, {0.75, 0.5}, 0.0)
+                     .blue(1, {-2.0, -1.0})
+                     .build();
   const std::string out = render_one(f);
-  EXPECT_NE(out.find("\"team\":\"yellow\",\"robot\":3,\"claim\":\"approaches\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"team\":\"yellow\",\"robot\":3,\"claim\":\"approaches\""), std::string::npos)
+      << out;
   EXPECT_NE(out.find("\"skill\":\"AnotD\""), std::string::npos) << out;
   EXPECT_EQ(out.find("\"team\":\"blue\""), std::string::npos) << out;  // blue 1 is too far
 }
@@ -172,7 +179,8 @@ TEST(DecisionRun, ARobotApproachingABallAnOpponentComesForGetsARowForDribblingRo
   const std::string row = out.substr(yellow, out.find('\n', yellow) - yellow);
   EXPECT_NE(row.find("\"P\":true"), std::string::npos) << row;
   EXPECT_NE(row.find("\"skill\":\"DR\""), std::string::npos) << row;
-  EXPECT_NE(out.find("\"team\":\"blue\",\"robot\":1,\"claim\":\"approaches\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"team\":\"blue\",\"robot\":1,\"claim\":\"approaches\""), std::string::npos)
+      << out;
 }
 
 TEST(DecisionRun, AFastBallWithinReachGivesNoRow) {

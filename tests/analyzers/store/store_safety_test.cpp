@@ -54,7 +54,8 @@ void concurrent_writers(const std::string& path, int n) {
         std::fprintf(stderr, "writer %d: %s\n", i, db.error().to_string().c_str());
         _exit(3);
       }
-      const LogRecord log{"/logs/" + std::to_string(i) + ".log", "hash" + std::to_string(i), "A", "B", 10};
+      const LogRecord log{"/logs/" + std::to_string(i) + ".log", "hash" + std::to_string(i), "A",
+                          "B", 10};
       auto id = write_run(*db, log, {"cfg", "test"}, tiny_result());
       _exit(id.ok() ? 0 : 4);
     }
@@ -65,7 +66,8 @@ void concurrent_writers(const std::string& path, int n) {
   for (pid_t pid : kids) {
     int status = 0;
     waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a writer failed, status " << status;
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << "a writer failed, status " << status;
   }
 }
 
@@ -105,7 +107,8 @@ TEST(StoreSafety, ForeignSqliteFileIsRefusedAndLeftUnchanged) {
   {
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
-    ASSERT_EQ(sqlite3_exec(raw, "CREATE TABLE notes(x); INSERT INTO notes VALUES (1);", nullptr, nullptr, nullptr),
+    ASSERT_EQ(sqlite3_exec(raw, "CREATE TABLE notes(x); INSERT INTO notes VALUES (1);", nullptr,
+                           nullptr, nullptr),
               SQLITE_OK);
     sqlite3_close(raw);
   }
@@ -119,7 +122,8 @@ TEST(StoreSafety, ForeignSqliteFileIsRefusedAndLeftUnchanged) {
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
   sqlite3_stmt* q = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(raw, "SELECT COUNT(*) FROM sqlite_master", -1, &q, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_prepare_v2(raw, "SELECT COUNT(*) FROM sqlite_master", -1, &q, nullptr),
+            SQLITE_OK);
   ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
   EXPECT_EQ(sqlite3_column_int(q, 0), 1);  // no tables of ours were added
   sqlite3_finalize(q);
@@ -191,9 +195,11 @@ TEST(StoreSafety, ReadOnlyOpenOfAVersionOneDatabaseReadsTodaysViewsWithoutMigrat
     auto db = Database::open(path);
     ASSERT_TRUE(db.ok());
     ASSERT_TRUE(write_run(*db, {"/l.log", "h", "A", "B", 1}, {"cfg", "t"}, tiny_result()).ok());
-    ASSERT_TRUE(db->exec("DROP VIEW match_figures; CREATE VIEW match_figures AS SELECT r.id AS run_id, 'blue' AS team, "
-                         "0 AS goals FROM runs r; PRAGMA user_version = 1; PRAGMA application_id = 0;")
-                    .ok());
+    ASSERT_TRUE(
+        db->exec("DROP VIEW match_figures; CREATE VIEW match_figures AS SELECT r.id AS run_id, "
+                 "'blue' AS team, "
+                 "0 AS goals FROM runs r; PRAGMA user_version = 1; PRAGMA application_id = 0;")
+            .ok());
   }
   {
     auto db = Database::open_read_only(path);
@@ -232,7 +238,8 @@ TEST(StoreSafety, AFullDatabaseFailsTheWriteAndKeepsEarlierRuns) {
   {
     auto db = Database::open(path);
     ASSERT_TRUE(db.ok());
-    ASSERT_TRUE(write_run(*db, {"/first.log", "h1", "A", "B", 1}, {"cfg", "t"}, tiny_result()).ok());
+    ASSERT_TRUE(
+        write_run(*db, {"/first.log", "h1", "A", "B", 1}, {"cfg", "t"}, tiny_result()).ok());
   }
   auto db = Database::open(path);
   ASSERT_TRUE(db.ok());

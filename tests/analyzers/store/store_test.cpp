@@ -16,8 +16,8 @@ namespace {
 
 using world::TeamColor;
 
-PossessionEpisode episode(TeamColor team, std::uint32_t id, ObservedSkill skill, bool kicked, std::optional<bool> threat,
-                          double t0) {
+PossessionEpisode episode(TeamColor team, std::uint32_t id, ObservedSkill skill, bool kicked,
+                          std::optional<bool> threat, double t0) {
   PossessionEpisode e;
   e.robot = {team, id};
   e.start = Timestamp::from_seconds(t0);
@@ -28,7 +28,8 @@ PossessionEpisode episode(TeamColor team, std::uint32_t id, ObservedSkill skill,
   return e;
 }
 
-PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome, std::optional<RobotId> receiver) {
+PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome,
+                  std::optional<RobotId> receiver) {
   PassEvent p;
   p.kick.kicker = e.robot;
   p.kick.time = e.end;
@@ -39,7 +40,8 @@ PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome, std::optional
   return p;
 }
 
-// Blue: DM under threat twice (one pass completed), DR once lost; yellow: one AnotD pass intercepted.
+// Blue: DM under threat twice (one pass completed), DR once lost; yellow: one AnotD pass
+// intercepted.
 AnalysisResult sample_result() {
   AnalysisResult r;
   r.frames = 1000;
@@ -64,7 +66,9 @@ AnalysisResult sample_result() {
   return r;
 }
 
-LogRecord log_record(const std::string& hash = "abc123") { return {"/logs/final.log.gz", hash, "MRL", "CMDragons", 600}; }
+LogRecord log_record(const std::string& hash = "abc123") {
+  return {"/logs/final.log.gz", hash, "MRL", "CMDragons", 600};
+}
 
 TEST(Store, Table1CountsUsesAndThreatenedPassesPerObservedSkill) {
   testing::TempDir dir;
@@ -104,11 +108,13 @@ TEST(Store, AnalysingTheSameLogWithTheSameConfigReplacesItsRows) {
   ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
   ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
   ASSERT_TRUE(write_run(*db, log_record(), {"cfg2", "0.1.0"}, sample_result()).ok());
-  auto n = db->prepare("SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM episodes), (SELECT COUNT(*) FROM logs)");
+  auto n = db->prepare(
+      "SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM episodes), (SELECT COUNT(*) FROM "
+      "logs)");
   ASSERT_TRUE(n.ok());
   ASSERT_TRUE(n->step().value());
-  EXPECT_EQ(n->int64(0), 2);   // cfg1 once, cfg2 once
-  EXPECT_EQ(n->int64(1), 8);   // 4 episodes per run
+  EXPECT_EQ(n->int64(0), 2);  // cfg1 once, cfg2 once
+  EXPECT_EQ(n->int64(1), 8);  // 4 episodes per run
   EXPECT_EQ(n->int64(2), 1);
 }
 
@@ -154,7 +160,9 @@ TEST(Store, ProcessKilledMidTransactionLeavesTheDatabaseConsistent) {
   auto check = db->prepare("PRAGMA integrity_check");
   ASSERT_TRUE(check->step().value());
   EXPECT_EQ(check->text(0), "ok");
-  auto n = db->prepare("SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM logs), (SELECT COUNT(*) FROM episodes)");
+  auto n = db->prepare(
+      "SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM logs), (SELECT COUNT(*) FROM "
+      "episodes)");
   ASSERT_TRUE(n->step().value());
   EXPECT_EQ(n->int64(0), 1);
   EXPECT_EQ(n->int64(1), 1);
@@ -203,7 +211,8 @@ TEST(Store, VersionOneDatabaseIsMigratedKeepingItsRows) {
     ASSERT_TRUE(db.ok());
     ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
     // What version 1 had: the same tables, a match_figures view without own_goals.
-    ASSERT_TRUE(db->exec("DROP VIEW match_figures; CREATE VIEW match_figures AS SELECT r.id AS run_id, 'blue' AS team, "
+    ASSERT_TRUE(db->exec("DROP VIEW match_figures; CREATE VIEW match_figures AS SELECT r.id AS "
+                         "run_id, 'blue' AS team, "
                          "0 AS goals FROM runs r; PRAGMA user_version = 1;")
                     .ok());
   }
@@ -231,7 +240,9 @@ TEST(StatsFormat, MarkdownShowsTheTable1LayoutAndLatexEscapes) {
   ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
   auto s = query_stats(*db, {});
   const std::string md = report::format_stats(*s, report::Format::kMarkdown);
-  EXPECT_NE(md.find("| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| DM | 2/2 | 1/2 |"), std::string::npos) << md;
   const std::string tex = report::format_stats(*s, report::Format::kLatex);
   EXPECT_NE(tex.find("$D_M$ & 2/2 & 1/2"), std::string::npos) << tex;

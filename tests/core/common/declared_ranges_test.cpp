@@ -39,12 +39,14 @@ TEST(DeclaredRanges, EveryDefaultIsInItsRange) {
 TEST(DeclaredRanges, AValueAboveTheMaximumIsNamedByItsPath) {
   const std::string e = error_of("skills { sda { delta: 1.5 } }");
   EXPECT_NE(e.find("v.pbtxt"), std::string::npos) << e;
-  EXPECT_NE(e.find("skills.sda.delta = 1.5 is out of range: expected [0, 1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("skills.sda.delta = 1.5 is out of range: expected [0, 1]"), std::string::npos)
+      << e;
 }
 
 TEST(DeclaredRanges, AnOpenMinimumRefusesTheBoundItself) {
   const std::string e = error_of("skills { robot { robot_radius: 0 } }");
-  EXPECT_NE(e.find("skills.robot.robot_radius = 0 is out of range: expected (0, 0.5]"), std::string::npos)
+  EXPECT_NE(e.find("skills.robot.robot_radius = 0 is out of range: expected (0, 0.5]"),
+            std::string::npos)
       << e;
   EXPECT_EQ(error_of("skills { robot { robot_radius: 0.5 } }"), "");
 }
@@ -55,8 +57,10 @@ TEST(DeclaredRanges, AClosedMinimumAcceptsTheBound) {
 }
 
 TEST(DeclaredRanges, NonFiniteValuesAreRefused) {
-  EXPECT_NE(error_of("analyzers { kick { window: nan } }").find("analyzers.kick.window"), std::string::npos);
-  EXPECT_NE(error_of("fusion { ball_max_speed: inf }").find("fusion.ball_max_speed"), std::string::npos);
+  EXPECT_NE(error_of("analyzers { kick { window: nan } }").find("analyzers.kick.window"),
+            std::string::npos);
+  EXPECT_NE(error_of("fusion { ball_max_speed: inf }").find("fusion.ball_max_speed"),
+            std::string::npos);
 }
 
 TEST(DeclaredRanges, AMissingMaximumIsUnbounded) {
@@ -66,7 +70,8 @@ TEST(DeclaredRanges, AMissingMaximumIsUnbounded) {
 }
 
 TEST(DeclaredRanges, IntegerFieldsAreChecked) {
-  EXPECT_NE(error_of("sim { physics { velocity_iterations: 0 } }").find("sim.physics.velocity_iterations"),
+  EXPECT_NE(error_of("sim { physics { velocity_iterations: 0 } }")
+                .find("sim.physics.velocity_iterations"),
             std::string::npos);
 }
 

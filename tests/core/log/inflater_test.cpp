@@ -13,7 +13,8 @@ std::string inflate_all(Inflater& inf, const std::string& gz, std::size_t chunk)
   std::size_t pos = 0;
   for (int guard = 0; guard < 1000000; ++guard) {
     const std::size_t n = std::min(chunk, gz.size() - pos);
-    const auto s = inf.step(reinterpret_cast<const std::uint8_t*>(gz.data()) + pos, n, buf.data(), buf.size());
+    const auto s =
+        inf.step(reinterpret_cast<const std::uint8_t*>(gz.data()) + pos, n, buf.data(), buf.size());
     EXPECT_FALSE(s.failed) << s.what;
     out.append(reinterpret_cast<const char*>(buf.data()), s.produced);
     pos += s.consumed;
@@ -58,7 +59,8 @@ TEST(Inflater, CorruptHeaderFails) {
     std::string gz = testing::gzip_bytes("hello");
     gz[2] = 9;  // compression method other than deflate
     std::vector<std::uint8_t> buf(64);
-    const auto s = inf->step(reinterpret_cast<const std::uint8_t*>(gz.data()), gz.size(), buf.data(), buf.size());
+    const auto s = inf->step(reinterpret_cast<const std::uint8_t*>(gz.data()), gz.size(),
+                             buf.data(), buf.size());
     EXPECT_TRUE(s.failed);
     EXPECT_FALSE(s.what.empty());
   }

@@ -23,12 +23,14 @@ LogBuilder ten_seconds() {
   for (int i = 0; i <= 100; ++i) {
     const std::int64_t t = kT0 + i * kSec / 10;
     if (i % 10 == 0) {
-      b.record(t, MessageType::kRefbox2013,
-               testing::make_referee(static_cast<std::uint64_t>(t / 1000), Referee::NORMAL_FIRST_HALF,
-                                     Referee::FORCE_START, static_cast<std::uint32_t>(i / 10)));
+      b.record(
+          t, MessageType::kRefbox2013,
+          testing::make_referee(static_cast<std::uint64_t>(t / 1000), Referee::NORMAL_FIRST_HALF,
+                                Referee::FORCE_START, static_cast<std::uint32_t>(i / 10)));
     }
     b.record(t, MessageType::kVision2014,
-             testing::make_vision(testing::make_detection_frame(0, static_cast<std::uint32_t>(i), i * 0.1)));
+             testing::make_vision(
+                 testing::make_detection_frame(0, static_cast<std::uint32_t>(i), i * 0.1)));
   }
   return b;
 }

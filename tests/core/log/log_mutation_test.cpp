@@ -17,9 +17,10 @@ LogBuilder base_log() {
   LogBuilder b;
   b.record(1, MessageType::kVision2014, testing::make_geometry());
   for (int i = 0; i < 300; ++i) {
-    b.record(10 + i, MessageType::kVision2014,
-             testing::make_vision(testing::make_detection_frame(i % 4, i, i / 60.0, {{1.0 * i, 2.0}},
-                                                                {{1, 100, 200, 0.5}}, {{2, -100, -200, 1.0}})));
+    b.record(
+        10 + i, MessageType::kVision2014,
+        testing::make_vision(testing::make_detection_frame(
+            i % 4, i, i / 60.0, {{1.0 * i, 2.0}}, {{1, 100, 200, 0.5}}, {{2, -100, -200, 1.0}})));
     if (i % 6 == 0) {
       b.record(10 + i, MessageType::kRefbox2013,
                testing::make_referee(i, Referee::NORMAL_FIRST_HALF, Referee::STOP, i / 6));
@@ -38,9 +39,9 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
         s[k] = static_cast<char>(s[k] ^ static_cast<char>(1 + rng() % 255));
       }
       return s;
-    case 1: return s.substr(0, at);                           // cut
+    case 1: return s.substr(0, at);                                   // cut
     case 2: return s.insert(at, std::string(1 + rng() % 9, '\xee'));  // insert junk
-    default: return s.erase(at, 1 + rng() % 40);              // drop bytes
+    default: return s.erase(at, 1 + rng() % 40);                      // drop bytes
   }
 }
 

@@ -29,7 +29,9 @@ std::pair<int, std::optional<Error>> drain(const std::string& path) {
   return {n, r->problem()};
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 TEST(LogReaderBadInput, MissingFileNamesThePath) {
   TempDir dir;
@@ -75,7 +77,8 @@ TEST(LogReaderBadInput, UnknownVersionIsRefused) {
   TempDir dir;
   LogBuilder b(false);
   b.header(kMagic, 7);
-  EXPECT_TRUE(contains(open_error(b.write(dir.file("v7.log"))).message, "unsupported log format version 7"));
+  EXPECT_TRUE(contains(open_error(b.write(dir.file("v7.log"))).message,
+                       "unsupported log format version 7"));
 }
 
 TEST(LogReaderBadInput, TruncatedFileHeaderReportsHowMuchWasThere) {
@@ -162,7 +165,8 @@ TEST(LogReaderBadInput, CutGzipStreamIsAnErrorAfterTheRecordsItHeld) {
 TEST(LogReaderBadInput, CorruptDeflateDataStopsReadingWithAnError) {
   TempDir dir;
   std::string gz = testing::gzip_bytes(many_records().bytes());
-  for (std::size_t i = gz.size() / 2; i < gz.size() / 2 + 64; ++i) gz[i] = static_cast<char>(gz[i] ^ 0x5a);
+  for (std::size_t i = gz.size() / 2; i < gz.size() / 2 + 64; ++i)
+    gz[i] = static_cast<char>(gz[i] ^ 0x5a);
   testing::write_file(dir.file("bad.log.gz"), gz);
   auto [n, problem] = drain(dir.file("bad.log.gz"));
   // Damaged deflate data may inflate to wrong bytes before the inflater notices; either
@@ -198,7 +202,8 @@ TEST(LogReaderBadInput, GzipHeaderWithUnknownMethodIsAGzipError) {
 
 TEST(LogReaderBadInput, GzipWithGarbageAfterTheStreamWarnsAndKeepsAllRecords) {
   TempDir dir;
-  testing::write_file(dir.file("g.log.gz"), testing::gzip_bytes(many_records().bytes()) + "garbage!");
+  testing::write_file(dir.file("g.log.gz"),
+                      testing::gzip_bytes(many_records().bytes()) + "garbage!");
   auto [n, problem] = drain(dir.file("g.log.gz"));
   EXPECT_EQ(n, 20000);
   ASSERT_TRUE(problem);

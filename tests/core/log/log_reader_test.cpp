@@ -67,7 +67,8 @@ TEST(LogReader, DetectsGzipFromTheFirstBytesNotTheName) {
 TEST(LogReader, ReadsConcatenatedGzipMembersAsOneStream) {
   TempDir dir;
   const std::string bytes = three_records().bytes();
-  const std::string split = testing::gzip_bytes(bytes.substr(0, 25)) + testing::gzip_bytes(bytes.substr(25));
+  const std::string split =
+      testing::gzip_bytes(bytes.substr(0, 25)) + testing::gzip_bytes(bytes.substr(25));
   testing::write_file(dir.file("multi.log.gz"), split);
   EXPECT_EQ(read_all(dir.file("multi.log.gz")), read_all(three_records().write(dir.file("p.log"))));
 }

@@ -19,7 +19,9 @@ constexpr std::int64_t kT0 = 1'700'000'000'000'000'000;
 
 LogBuilder one_log() {
   LogBuilder b;
-  b.record(kT0, 1, "abc").record(kT0 + 1'000'000, 0, "").record(kT0 + 2'000'000, 1, std::string(100, 'x'));
+  b.record(kT0, 1, "abc")
+      .record(kT0 + 1'000'000, 0, "")
+      .record(kT0 + 2'000'000, 1, std::string(100, 'x'));
   return b;
 }
 
@@ -103,7 +105,8 @@ TEST(LogSegments, SummaryCountsSegmentsAndReportsEachStartAsAWarning) {
   TempDir dir;
   const std::string a = one_log().bytes();
   const auto path = dir.file("thrice.log.gz");
-  testing::write_file(path, testing::gzip_bytes(a) + testing::gzip_bytes(a) + testing::gzip_bytes(a));
+  testing::write_file(path,
+                      testing::gzip_bytes(a) + testing::gzip_bytes(a) + testing::gzip_bytes(a));
   auto s = summarize_log(path);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->records, 9u);
@@ -135,7 +138,8 @@ TEST(LogSegments, CameraRatesAreTakenWithinSegments) {
 TEST(LogSegments, ExtremeTimestampsGiveASaturatedNotANegativeDuration) {
   TempDir dir;
   LogBuilder b;
-  b.record(std::numeric_limits<std::int64_t>::min() + 1, 4, "").record(std::numeric_limits<std::int64_t>::max(), 4, "");
+  b.record(std::numeric_limits<std::int64_t>::min() + 1, 4, "")
+      .record(std::numeric_limits<std::int64_t>::max(), 4, "");
   auto s = summarize_log(b.write(dir.file("extreme.log")));
   ASSERT_TRUE(s.ok());
   EXPECT_GT(s->duration().to_seconds(), 9.2e9);

@@ -18,7 +18,8 @@ LogBuilder match() {
   LogBuilder b;
   b.record(kT0, MessageType::kVision2014, testing::make_geometry(12000, 9000, 1800));
   b.record(kT0, MessageType::kRefbox2013,
-           testing::make_referee(1, Referee::NORMAL_FIRST_HALF_PRE, Referee::HALT, 0, "TIGERs", "ER-Force"));
+           testing::make_referee(1, Referee::NORMAL_FIRST_HALF_PRE, Referee::HALT, 0, "TIGERs",
+                                 "ER-Force"));
   // Two cameras, 60 Hz and 75 Hz, for 2 s.
   for (int i = 0; i <= 120; ++i)
     b.record(kT0 + i * 16'666'667, MessageType::kVision2014,
@@ -27,14 +28,20 @@ LogBuilder match() {
     b.record(kT0 + i * 13'333'333, MessageType::kVision2014,
              testing::make_vision(testing::make_detection_frame(3, i, 10.0 + i / 75.0)));
   b.record(kT0 + 500'000'000, MessageType::kRefbox2013,
-           testing::make_referee(2, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 1, "TIGERs", "ER-Force"));
+           testing::make_referee(2, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 1, "TIGERs",
+                                 "ER-Force"));
   b.record(kT0 + 600'000'000, MessageType::kRefbox2013,
-           testing::make_referee(3, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 1, "TIGERs", "ER-Force"));
+           testing::make_referee(3, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 1, "TIGERs",
+                                 "ER-Force"));
   b.record(kT0 + 1'000'000'000, MessageType::kRefbox2013,
-           testing::make_referee(4, Referee::NORMAL_FIRST_HALF, Referee::STOP, 2, "TIGERs", "ER-Force", 1, 0));
-  b.record(kT0 + 1'100'000'000, MessageType::kVisionTracker2020, testing::make_tracker("abc", "TIGERs AutoRef", 1, 1.0));
-  b.record(kT0 + 1'200'000'000, MessageType::kVisionTracker2020, testing::make_tracker("abc", "TIGERs AutoRef", 2, 1.1));
-  b.record(kT0 + 1'300'000'000, MessageType::kVisionTracker2020, testing::make_tracker("def", "ER-Force AutoRef", 1, 1.2));
+           testing::make_referee(4, Referee::NORMAL_FIRST_HALF, Referee::STOP, 2, "TIGERs",
+                                 "ER-Force", 1, 0));
+  b.record(kT0 + 1'100'000'000, MessageType::kVisionTracker2020,
+           testing::make_tracker("abc", "TIGERs AutoRef", 1, 1.0));
+  b.record(kT0 + 1'200'000'000, MessageType::kVisionTracker2020,
+           testing::make_tracker("abc", "TIGERs AutoRef", 2, 1.1));
+  b.record(kT0 + 1'300'000'000, MessageType::kVisionTracker2020,
+           testing::make_tracker("def", "ER-Force AutoRef", 1, 1.2));
   b.record(kT0 + 2'000'000'000, MessageType::kVision2014, testing::make_geometry(9000, 6000, 1000));
   return b;
 }

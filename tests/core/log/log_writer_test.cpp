@@ -28,8 +28,9 @@ LogBuilder realistic() {
   LogBuilder b;
   b.record(1000, MessageType::kVision2014, testing::make_geometry());
   for (int i = 0; i < 200; ++i) {
-    b.record(2000 + i, MessageType::kVision2014,
-             testing::make_vision(testing::make_detection_frame(i % 4, i, i * 0.016, {{i * 1.0, 2.0}})));
+    b.record(
+        2000 + i, MessageType::kVision2014,
+        testing::make_vision(testing::make_detection_frame(i % 4, i, i * 0.016, {{i * 1.0, 2.0}})));
     if (i % 10 == 0) {
       b.record(2000 + i, MessageType::kRefbox2013,
                testing::make_referee(i, Referee::NORMAL_FIRST_HALF, Referee::NORMAL_START, 1));

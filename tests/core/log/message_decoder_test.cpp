@@ -11,13 +11,15 @@ RecordView view(std::int32_t type, const std::string& bytes, std::uint64_t offse
   RecordView r;
   r.type = type;
   r.offset = offset;
-  r.payload = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  r.payload = std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                            bytes.size());
   return r;
 }
 
 TEST(MessageDecoder, DecodesEachPayloadTypeToItsMessage) {
   MessageDecoder dec;
-  const std::string vision = testing::make_vision(testing::make_detection_frame(1, 2, 3.0)).SerializeAsString();
+  const std::string vision =
+      testing::make_vision(testing::make_detection_frame(1, 2, 3.0)).SerializeAsString();
   auto v = dec.decode(view(4, vision), "f");
   ASSERT_TRUE(v.ok());
   ASSERT_TRUE(std::holds_alternative<const SSL_WrapperPacket*>(v.value()));
@@ -26,9 +28,11 @@ TEST(MessageDecoder, DecodesEachPayloadTypeToItsMessage) {
   const std::string legacy = testing::make_legacy_geometry().SerializeAsString();
   auto l = dec.decode(view(2, legacy), "f");
   ASSERT_TRUE(l.ok());
-  EXPECT_TRUE(std::holds_alternative<const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket*>(l.value()));
+  EXPECT_TRUE(
+      std::holds_alternative<const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket*>(l.value()));
 
-  const std::string ref = testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::HALT, 0).SerializeAsString();
+  const std::string ref =
+      testing::make_referee(1, Referee::NORMAL_FIRST_HALF, Referee::HALT, 0).SerializeAsString();
   auto r = dec.decode(view(3, ref), "f");
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(std::get<const Referee*>(r.value())->command(), Referee::HALT);

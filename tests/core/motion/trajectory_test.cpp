@@ -37,7 +37,9 @@ TEST(Profile1D, OvershootingTargetBrakesAndComesBack) {
 
 TEST(Profile1D, RandomStartsEndAtRestOnTargetWithinLimits) {
   std::mt19937_64 rng(7);
-  auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  auto u = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
   for (int i = 0; i < 2000; ++i) {
     const double p0 = u(-5, 5), v0 = u(-4, 4), p1 = u(-5, 5), vmax = u(0.5, 3), amax = u(1, 5);
     const auto p = plan_1d(p0, v0, p1, vmax, amax);
@@ -54,7 +56,9 @@ TEST(Trajectory2D, AxesArriveTogetherAtTheTarget) {
   const auto t = plan_2d({0, 0}, {1, -0.5}, {2, 1}, lim);
   EXPECT_NEAR((t.position(t.duration()) - Eigen::Vector2d(2, 1)).norm(), 0, 1e-9);
   EXPECT_NEAR(t.velocity(t.duration()).norm(), 0, 1e-9);
-  for (double s = 0; s < t.duration(); s += 0.01) EXPECT_LE(t.velocity(s).norm(), std::sqrt(9.0 + 1.25) + 1e-9);  // per-axis limits from the split
+  for (double s = 0; s < t.duration(); s += 0.01)
+    EXPECT_LE(t.velocity(s).norm(),
+              std::sqrt(9.0 + 1.25) + 1e-9);  // per-axis limits from the split
 }
 
 TEST(Trajectory2D, StraightMoveFromRestTakesTheOneAxisTime) {

@@ -33,7 +33,7 @@ TEST(ApproachBall, RobotInFrontOfTheBallGoesAroundIt) {
   const SimParams sim;
   const Pose p = approach_ball({0.2, 0.0}, kPi, {0, 0}, {0, 0}, {1, 0}, sim, {});
   EXPECT_FALSE(p.aligned);
-  EXPECT_GT(p.pos.norm(), 0.2);    // stays off the ball
+  EXPECT_GT(p.pos.norm(), 0.2);         // stays off the ball
   EXPECT_GT(std::abs(p.pos.y()), 0.1);  // moves around, not through
 }
 
@@ -152,7 +152,7 @@ TEST(TeammateActor, ReceivesAPassThatWouldMissIt) {
 
 TEST(TeammateActor, TakesAPassCrossingJustBeyondTheEdgeOfItsArea) {
   Scene s;
-  s.world.add_robot(kBlue0, {1.5, 1.4}, kPi);  // near the area's edge at y = 1.5
+  s.world.add_robot(kBlue0, {1.5, 1.4}, kPi);    // near the area's edge at y = 1.5
   s.world.place_ball({-1.0, 1.2}, {3.0, 0.17});  // crosses x = 1.5 at y = 1.7
   TeammateActor mate(s.world.params());
   s.cast = {{kBlue0, &mate}};

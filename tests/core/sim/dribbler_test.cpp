@@ -245,7 +245,7 @@ TEST(Dribbler, BallPinchedBetweenTwoRunningDribblersStallsInsteadOfSquirtingOut)
 
 TEST(DribblerForce, PressedFaceRaisesTheSidewaysGrip) {
   const SimParams p;
-  RobotKinematics k;  // at rest, facing +x
+  RobotKinematics k;                             // at rest, facing +x
   const Eigen::Vector2d ball(contact(p), 0.01);  // 1 cm off the bar's centre
   const DribblerForce free = dribbler_force(k, ball, {0, 0}, p);
   const DribblerForce pressed = dribbler_force(k, ball, {0, 0}, p, 40.0);

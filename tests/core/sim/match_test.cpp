@@ -62,7 +62,9 @@ TEST(MatchRunner, SameSeedGivesTheSameLogAndTruthOtherSeedsDiffer) {
   MatchParams p;
   p.duration = 12;
   for (const char* name : {"a", "b"}) {
-    ASSERT_TRUE(run_match(p, skills_defaults(), dir.file(std::string(name) + ".log"), dir.file(std::string(name) + ".json")).ok());
+    ASSERT_TRUE(run_match(p, skills_defaults(), dir.file(std::string(name) + ".log"),
+                          dir.file(std::string(name) + ".json"))
+                    .ok());
   }
   p.seed = 2;
   ASSERT_TRUE(run_match(p, skills_defaults(), dir.file("c.log"), dir.file("c.json")).ok());
@@ -93,7 +95,9 @@ TEST(MatchRunner, RecordsAValidLogWithTeamsScoreAndExecutedSkills) {
   EXPECT_EQ(truth["format"], "skillscope-sim-match-truth/1");
   EXPECT_EQ(truth["kicks"].size(), static_cast<std::size_t>(r->kicks));
   bool saw_skill = false;
-  for (const auto& seg : truth["executed"]) saw_skill = saw_skill || seg["label"] == "DR" || seg["label"] == "AnotD" || seg["label"] == "DM";
+  for (const auto& seg : truth["executed"])
+    saw_skill =
+        saw_skill || seg["label"] == "DR" || seg["label"] == "AnotD" || seg["label"] == "DM";
   EXPECT_TRUE(saw_skill);
   EXPECT_EQ(*s->yellow_score, truth["score"]["yellow"].get<std::uint32_t>());
 }

@@ -12,7 +12,9 @@ using world::TeamColor;
 const RobotId kBlue3{TeamColor::kBlue, 3};
 const RobotId kYellowKeeper{TeamColor::kYellow, 0};
 
-BallEvent event(double t, BallEventKind kind, RobotId who, double speed = 0) { return {t, kind, who, speed}; }
+BallEvent event(double t, BallEventKind kind, RobotId who, double speed = 0) {
+  return {t, kind, who, speed};
+}
 
 TEST(MatchTruth, ShotOnlyDeflectedByTheKeeperIntoTheGoalIsAGoal) {
   MatchTruth truth;
@@ -39,7 +41,8 @@ TEST(MatchTruth, KickIntoTheKickersOwnGoalIsAnOwnGoal) {
   EXPECT_EQ(truth.kicks()[0].outcome, world::PassOutcome::kOwnGoal);
 }
 
-world::WorldFrame frame_with(Eigen::Vector2d robot, Eigen::Vector2d ball, Eigen::Vector2d ball_vel) {
+world::WorldFrame frame_with(Eigen::Vector2d robot, Eigen::Vector2d ball,
+                             Eigen::Vector2d ball_vel) {
   world::WorldFrame f;
   world::RobotState r;
   r.team = kBlue3.team;
@@ -53,12 +56,15 @@ world::WorldFrame frame_with(Eigen::Vector2d robot, Eigen::Vector2d ball, Eigen:
 }
 
 // Steps of 10 ms from t0 to t1 with the robot labelled `label`, holding the ball or not.
-void steps(ManeuverTracker& m, double t0, double t1, const std::string& label, bool held, bool ball_near = true) {
+void steps(ManeuverTracker& m, double t0, double t1, const std::string& label, bool held,
+           bool ball_near = true) {
   RobotCommand c;
   c.label = label;
   for (double t = t0; t < t1 - 1e-9; t += 0.01) {
-    const auto f = frame_with({0, 0}, ball_near ? Eigen::Vector2d(0.11, 0) : Eigen::Vector2d(1.0, 0), {0, 0});
-    m.on_step(t, 0.01, {{kBlue3, c}}, f, held ? std::vector<RobotId>{kBlue3} : std::vector<RobotId>{});
+    const auto f =
+        frame_with({0, 0}, ball_near ? Eigen::Vector2d(0.11, 0) : Eigen::Vector2d(1.0, 0), {0, 0});
+    m.on_step(t, 0.01, {{kBlue3, c}}, f,
+              held ? std::vector<RobotId>{kBlue3} : std::vector<RobotId>{});
   }
 }
 

@@ -213,7 +213,8 @@ TEST(SimConfig, DependentBoundsAreChecked) {
   ASSERT_TRUE(cfg.ok());
   auto s = sim_settings_from(cfg->sim(), "bad.pbtxt");
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error().message.find("sim.robot.face_distance"), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("sim.robot.face_distance"), std::string::npos)
+      << s.error().message;
 }
 
 TEST(SimConfig, DefaultsTextHasTheSimSection) {

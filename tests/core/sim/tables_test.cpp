@@ -35,11 +35,13 @@ TEST(SimTables, EveryEpisodeOfACellIsASuccessOrAFailureWithItsCause) {
   }
 }
 
-TEST(SimTables, OnlyTablesTwoAndThreeExist) { EXPECT_FALSE(run_table(4, 1, 1, ExperimentParams{}).ok()); }
+TEST(SimTables, OnlyTablesTwoAndThreeExist) {
+  EXPECT_FALSE(run_table(4, 1, 1, ExperimentParams{}).ok());
+}
 
 TEST(SimApproaches, EverySkillApproachHasAPolicy) {
-  for (auto a : {Approach::kAlignNonDribbling, Approach::kDribblingRotate, Approach::kDribblingMove, Approach::kSda,
-                 Approach::kKick}) {
+  for (auto a : {Approach::kAlignNonDribbling, Approach::kDribblingRotate, Approach::kDribblingMove,
+                 Approach::kSda, Approach::kKick}) {
     auto p = policy_for(a);
     ASSERT_TRUE(p.ok()) << approach_name(a);
     EXPECT_TRUE((*p)(ExperimentParams{}) != nullptr);
@@ -96,7 +98,8 @@ TEST(SkillApproaches, DribblingRotateStallsAgainstADriveToBallTakerWhereDribblin
   auto dr = policy_for(Approach::kDribblingRotate);
   auto dm = policy_for(Approach::kDribblingMove);
   ASSERT_TRUE(dr.ok() && dm.ok());
-  const CellResult stall = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 10, 1, *dr, p);
+  const CellResult stall =
+      run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 10, 1, *dr, p);
   EXPECT_GE(stall.steals, 9);
   const CellResult away = run_cell(Experiment::kExp1, TakerMode::kDriveToBall, 0.26, 10, 1, *dm, p);
   EXPECT_GT(away.successes, stall.successes + 1);
@@ -117,8 +120,10 @@ TEST(SkillApproaches, ForwardCircleDribblingRotateCarriesTheBallAwayFromATakerPu
   auto orbit = policy_for(Approach::kDribblingRotate);
   auto forward = policy_for(Approach::kDribblingRotate, circle);
   ASSERT_TRUE(orbit.ok() && forward.ok());
-  const CellResult stuck = run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *orbit, p);
-  const CellResult away = run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *forward, p);
+  const CellResult stuck =
+      run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *orbit, p);
+  const CellResult away =
+      run_cell(Experiment::kExp2, TakerMode::kDriveToBall, 0.59, 10, 1, *forward, p);
   EXPECT_GE(stuck.steals, 8);
   EXPECT_GE(away.successes, 7);
 }

@@ -60,7 +60,8 @@ TEST(ClearView, AFreeBallBesideARobotIsReachableOnlyForATakerThatShoves) {
   const SimParams p;
   const Eigen::Vector2d ball(0, 0), rho(0.05, 0.14), taker(0.3, 0);
   const std::vector<Eigen::Vector2d> others = {rho};
-  const double overlap = 2 * p.robot.radius - (rho - (ball + Eigen::Vector2d(contact(p), 0))).norm();
+  const double overlap =
+      2 * p.robot.radius - (rho - (ball + Eigen::Vector2d(contact(p), 0))).norm();
   ASSERT_GT(overlap, 0.0);
   ASSERT_LT(overlap, 0.04);
   EXPECT_FALSE(clear_view(taker, ball, others, p, 0.48).reachable);
@@ -126,12 +127,13 @@ TEST(TakerActor, ClearBallWaitsFacingTheBallWhileTheRobotShieldsIt) {
   const auto t = *s.world.robot(kYellow0);
   const auto rho = *s.world.robot(kBlue0);
   const Eigen::Vector2d rel = t.pos - rho.pos;
-  const double keep = 2 * s.world.params().robot.radius;  // bodies touching
-  EXPECT_GE(rel.norm(), keep - 1e-3);  // beside rho, not pushing through it
-  EXPECT_LT(rel.norm(), 0.3);          // pressing: it closed in from 0.59 m
+  const double keep = 2 * s.world.params().robot.radius;   // bodies touching
+  EXPECT_GE(rel.norm(), keep - 1e-3);                      // beside rho, not pushing through it
+  EXPECT_LT(rel.norm(), 0.3);                              // pressing: it closed in from 0.59 m
   EXPECT_LT(std::abs(std::atan2(rel.y(), rel.x())), 0.3);  // on the side it came from
   const Eigen::Vector2d to_ball = s.world.ball().pos - t.pos;
-  EXPECT_LT(std::abs(std::remainder(t.heading - std::atan2(to_ball.y(), to_ball.x()), 2 * kPi)), 0.1);
+  EXPECT_LT(std::abs(std::remainder(t.heading - std::atan2(to_ball.y(), to_ball.x()), 2 * kPi)),
+            0.1);
   EXPECT_LT((s.world.ball().pos - on_dribbler(s.world.params(), {0, 0}, kPi)).norm(), 0.02);
 }
 
@@ -141,7 +143,8 @@ TEST(TakerActor, ClearBallKicksTheBallAwayOnceTheRobotTurnsAndExposesIt) {
   for (int i = 0; i < 40 && !out; ++i) {
     s.run(0.1);
     const Eigen::Vector2d b = s.world.ball().pos;
-    out = std::abs(b.x()) > s.world.field().length / 2 || std::abs(b.y()) > s.world.field().width / 2;
+    out =
+        std::abs(b.x()) > s.world.field().length / 2 || std::abs(b.y()) > s.world.field().width / 2;
   }
   ASSERT_TRUE(s.taker_kicked());
   EXPECT_TRUE(out);

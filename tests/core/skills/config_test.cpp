@@ -21,8 +21,8 @@ TEST(SkillsConfigFile, EmptyTextGivesThePaperDefaults) {
 }
 
 TEST(SkillsConfigFile, GivenValuesOverrideDefaults) {
-  auto cfg = parse_config_text("skills { sda { delta: 0.25 m_exit: 0.4 } dribble { alpha_deg: 30 } }",
-                               "f.pbtxt");
+  auto cfg = parse_config_text(
+      "skills { sda { delta: 0.25 m_exit: 0.4 } dribble { alpha_deg: 30 } }", "f.pbtxt");
   ASSERT_TRUE(cfg.ok()) << cfg.error().to_string();
   const SkillsConfig c = SkillsConfig::from_proto(cfg->skills());
   EXPECT_DOUBLE_EQ(c.delta, 0.25);
@@ -63,11 +63,13 @@ TEST(SkillsConfigFile, InconsistentBiasesAreRejected) {
 TEST(SkillsConfigFile, CarrierReachBelowTheHoldingDistanceOrNegativeHysteresisIsRejected) {
   auto reach = parse_config_text("skills { carrier { reach: 0.1 max_distance: 0.15 } }", "c.pbtxt");
   ASSERT_FALSE(reach.ok());
-  EXPECT_NE(reach.error().message.find("skills.carrier.reach"), std::string::npos) << reach.error().message;
+  EXPECT_NE(reach.error().message.find("skills.carrier.reach"), std::string::npos)
+      << reach.error().message;
   auto hysteresis = parse_config_text("skills { carrier { hysteresis: -0.01 } }", "c.pbtxt");
   ASSERT_FALSE(hysteresis.ok());
   EXPECT_NE(hysteresis.error().message.find("skills.carrier.hysteresis"), std::string::npos);
-  EXPECT_TRUE(parse_config_text("skills { carrier { hysteresis: 0 reach: 0.1515 } }", "c.pbtxt").ok());
+  EXPECT_TRUE(
+      parse_config_text("skills { carrier { hysteresis: 0 reach: 0.1515 } }", "c.pbtxt").ok());
 }
 
 TEST(SkillsConfigFile, MalformedTextIsAnErrorWithLine) {

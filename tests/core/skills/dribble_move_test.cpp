@@ -97,7 +97,8 @@ TEST(DribbleMove, AnInPlaceTurnGoesOnInsideAlphaUntilTheHeadingReachesP1) {
 
 TEST(DribbleMove, ThreatsOnBothSidesKeepTheShortWay) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.15, 0.3}).blue(6, {0.15, -0.3}));
+  auto [f, rho] =
+      carrier_facing(0, FrameBuilder({0, 0}).blue(5, {0.15, 0.3}).blue(6, {0.15, -0.3}));
   SkillState st;
   Rng rng(1);
   const auto c = dribble_move(f, rho, {0, 2.5}, cfg, st, rng);
@@ -121,7 +122,8 @@ TEST(DribbleMove, SmallTurnStepsToP1TurningByGamma) {
   const auto c = dribble_move(f, rho, target, cfg, st, rng);
   ASSERT_FALSE(c.path.empty());
   EXPECT_NEAR((c.target_location - c.path.front()).norm(), 0, 1e-12);
-  const double p1_angle = std::atan2(c.path.front().y() - rho.pos.y(), c.path.front().x() - rho.pos.x());
+  const double p1_angle =
+      std::atan2(c.path.front().y() - rho.pos.y(), c.path.front().x() - rho.pos.x());
   EXPECT_LT(std::abs(p1_angle), cfg.alpha);
   EXPECT_NEAR(c.target_angle, p1_angle * cfg.gamma, 1e-9);  // turns toward P1, by gamma
   EXPECT_GT(c.target_angle, 0);
@@ -151,7 +153,8 @@ TEST(DribbleMove, LostBallMeansAPathToTheBall) {
   Rng rng(3);
   const auto c = dribble_move(f, rho, {3, 0}, cfg, st, rng);
   ASSERT_FALSE(c.path.empty());
-  EXPECT_LT((c.path.back() - Vec2(-1, 0)).norm(), cfg.dribble_radius() + cfg.rrt_goal_tolerance + 1e-9);
+  EXPECT_LT((c.path.back() - Vec2(-1, 0)).norm(),
+            cfg.dribble_radius() + cfg.rrt_goal_tolerance + 1e-9);
   const RrtProblem pr = make_rrt_problem(f, rho, c.path.back(), cfg);
   Vec2 from = rho.pos;
   for (const Vec2& p : c.path) {
@@ -164,7 +167,8 @@ TEST(DribbleMove, LostBallMeansAPathToTheBall) {
 
 TEST(DribbleMove, PathAvoidsOpponentsBetweenBallAndTarget) {
   const SkillsConfig cfg = SkillsConfig::defaults();
-  auto [f, rho] = carrier_facing(0, FrameBuilder({0, 0}).blue(1, {1.0, 0.0}).blue(2, {1.0, 0.4}).blue(3, {1.0, -0.4}));
+  auto [f, rho] = carrier_facing(
+      0, FrameBuilder({0, 0}).blue(1, {1.0, 0.0}).blue(2, {1.0, 0.4}).blue(3, {1.0, -0.4}));
   SkillState st;
   Rng rng(11);
   const auto c = dribble_move(f, rho, {2.5, 0}, cfg, st, rng);

@@ -38,7 +38,8 @@ TEST(PassEvaluation, EFallsAsAnOpponentMovesIntoThePassLane) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   double previous = 2.0;
   for (double y : {1.5, 0.8, 0.5, 0.3, 0.15, 0.0}) {
-    const auto f = FrameBuilder({0, 0}).yellow(0, {-0.095, 0}).yellow(1, {3, 0}).blue(2, {1.5, y}).build();
+    const auto f =
+        FrameBuilder({0, 0}).yellow(0, {-0.095, 0}).yellow(1, {3, 0}).blue(2, {1.5, y}).build();
     const double e = evaluate_pass(f, TeamColor::kYellow, {0, 0}, {3, 0}, cfg).e;
     EXPECT_LT(e, previous) << "opponent at y = " << y;
     previous = e;
@@ -69,7 +70,8 @@ TEST(PassEvaluation, VeryLongAndVeryShortPassesArePenalised) {
 TEST(PassEvaluation, FastOpponentHeadingForTheLaneLowersE) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto still = FrameBuilder({0, 0}).blue(2, {2.0, 0.8}).build();
-  const auto running = FrameBuilder({0, 0}).robot(TeamColor::kBlue, 2, {2.0, 0.8}, 0, {0, -2.5}).build();
+  const auto running =
+      FrameBuilder({0, 0}).robot(TeamColor::kBlue, 2, {2.0, 0.8}, 0, {0, -2.5}).build();
   const double e_still = evaluate_pass(still, TeamColor::kYellow, {0, 0}, {3, 0}, cfg).e;
   const double e_run = evaluate_pass(running, TeamColor::kYellow, {0, 0}, {3, 0}, cfg).e;
   EXPECT_LT(e_run, e_still);
@@ -138,11 +140,13 @@ TEST(InterceptionTime, NeverExceedsTheBangBangTimeToRest) {
   Rng rng(5);
   int strictly_faster = 0;
   for (int i = 0; i < 2000; ++i) {
-    const Vec2 p0(rng.uniform(-3, 3), rng.uniform(-3, 3)), target(rng.uniform(-3, 3), rng.uniform(-3, 3));
+    const Vec2 p0(rng.uniform(-3, 3), rng.uniform(-3, 3)),
+        target(rng.uniform(-3, 3), rng.uniform(-3, 3));
     const Vec2 v0(rng.uniform(-2, 2), rng.uniform(-2, 2));
     const double t = interception_time(p0, v0, target, lim);
     const double rest = motion::time_to_reach(p0, v0, target, lim);
-    EXPECT_LE(t, rest + 1e-6) << p0.transpose() << " v " << v0.transpose() << " -> " << target.transpose();
+    EXPECT_LE(t, rest + 1e-6) << p0.transpose() << " v " << v0.transpose() << " -> "
+                              << target.transpose();
     if (t < rest - 0.05) ++strictly_faster;
   }
   EXPECT_GT(strictly_faster, 1000);  // not stopping saves time in most cases

@@ -31,7 +31,8 @@ world::WorldFrame cluttered_field(std::uint64_t seed, Vec2& start, Vec2& goal) {
 void expect_valid_path(const RrtProblem& pr, const RrtResult& r) {
   Vec2 from = pr.start;
   for (const Vec2& p : r.path) {
-    EXPECT_TRUE(pr.segment_free(from, p)) << "segment " << from.transpose() << " -> " << p.transpose();
+    EXPECT_TRUE(pr.segment_free(from, p))
+        << "segment " << from.transpose() << " -> " << p.transpose();
     EXPECT_TRUE(pr.in_bounds(p)) << p.transpose();
     from = p;
   }

@@ -14,8 +14,8 @@ TEST(PlannerTargets, PicksTheOpenTeammateOverTheMarkedOne) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto f = FrameBuilder({-2, 0})
                      .yellow(0, {-2.095, 0})
-                     .yellow(1, {0, 2})     // open
-                     .yellow(2, {0, -2})    // marked: an opponent in the lane
+                     .yellow(1, {0, 2})   // open
+                     .yellow(2, {0, -2})  // marked: an opponent in the lane
                      .blue(7, {-1, -1})
                      .build();
   const auto t = PlannerTargets().target(f, robot_of(f, TeamColor::kYellow, 0), cfg);
@@ -64,7 +64,8 @@ TEST(HindsightTargets, GivesTheTargetOfTheCarriersNextKick) {
 TEST(HindsightTargets, KickIntoTheGoalMouthIsAShot) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto f = FrameBuilder({0, 0}, 60).yellow(0, {-0.1, 0}).build();
-  HindsightTargets h({{f.time, TeamColor::kYellow, 0, {4.6, 0.1}, std::nullopt}}, Duration::seconds(3));
+  HindsightTargets h({{f.time, TeamColor::kYellow, 0, {4.6, 0.1}, std::nullopt}},
+                     Duration::seconds(3));
   const auto t = h.target(f, f.robots[0], cfg);
   ASSERT_TRUE(t);
   EXPECT_EQ(t->kind, TargetKind::kShot);
@@ -78,12 +79,14 @@ TEST(HindsightTargets, KickIntoTheGoalMouthIsAShot) {
 TEST(HindsightTargets, SomeoneElseKickingFirstOrTooLateMeansNoTarget) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto f = FrameBuilder({0, 0}, 60).yellow(0, {-0.1, 0}).blue(1, {0.2, 0}).build();
-  HindsightTargets other({{f.time + Duration::milliseconds(100), TeamColor::kBlue, 1, {-3, 0}, std::nullopt},
-                          {f.time + Duration::milliseconds(900), TeamColor::kYellow, 0, {2, 1}, std::nullopt}},
-                         Duration::seconds(3));
+  HindsightTargets other(
+      {{f.time + Duration::milliseconds(100), TeamColor::kBlue, 1, {-3, 0}, std::nullopt},
+       {f.time + Duration::milliseconds(900), TeamColor::kYellow, 0, {2, 1}, std::nullopt}},
+      Duration::seconds(3));
   EXPECT_FALSE(other.target(f, robot_of(f, TeamColor::kYellow, 0), cfg));
-  HindsightTargets late({{f.time + Duration::seconds(5), TeamColor::kYellow, 0, {2, 1}, std::nullopt}},
-                        Duration::seconds(3));
+  HindsightTargets late(
+      {{f.time + Duration::seconds(5), TeamColor::kYellow, 0, {2, 1}, std::nullopt}},
+      Duration::seconds(3));
   EXPECT_FALSE(late.target(f, robot_of(f, TeamColor::kYellow, 0), cfg));
 }
 

@@ -12,7 +12,6 @@
 namespace skillscope::world {
 namespace {
 
-
 using testing::SyntheticScene;
 using testing::TwoPhaseKick;
 using testing::VisionSimOptions;
@@ -69,8 +68,9 @@ TEST(FusionAccuracy, RollingBallPositionRmsBelowSeventyPercentOfNoise) {
   }
   ASSERT_GT(n, 100);
   const double rms = std::sqrt(sum2 / n);
-  std::printf("rolling ball: per-axis position RMS %.2f mm (noise %.1f mm), max velocity error %.3f m/s\n",
-              rms * 1000, kSigma * 1000, vel_max);
+  std::printf(
+      "rolling ball: per-axis position RMS %.2f mm (noise %.1f mm), max velocity error %.3f m/s\n",
+      rms * 1000, kSigma * 1000, vel_max);
   EXPECT_LE(rms, 0.7 * kSigma);
   EXPECT_LE(vel_max, 0.15);
 }
@@ -91,7 +91,8 @@ TEST(FusionAccuracy, BallVelocityWithinTolerance0p1SecondsAfterTrackingStartsAnd
     if (f.t_capture < o.t_start + 0.1) continue;
     ASSERT_TRUE(f.ball.has_value());
     const double err = (f.ball->vel - kick.at(f.t_capture).vel).norm();
-    if (f.t_capture >= o.t_start + 0.1 && f.t_capture < kick.t0) worst_start = std::max(worst_start, err);
+    if (f.t_capture >= o.t_start + 0.1 && f.t_capture < kick.t0)
+      worst_start = std::max(worst_start, err);
     if (f.t_capture >= kick.t0 + 0.1) worst_kick = std::max(worst_kick, err);
   }
   std::printf("ball velocity: max error %.3f m/s after start, %.3f m/s from 0.1 s after the kick\n",
@@ -119,8 +120,8 @@ TEST(FusionAccuracy, RobotsOnCurvesKeepPositionHeadingAndVelocity) {
   VisionSimOptions o;
   o.seed = 9;
   o.duration = 6.0;
-  o.heading_sigma = 0.035;  // 2 deg
-  o.camera_phase_s = 0.003; // unsynchronised cameras
+  o.heading_sigma = 0.035;   // 2 deg
+  o.camera_phase_s = 0.003;  // unsynchronised cameras
   testing::TempDir dir;
   testing::LogBuilder b;
   testing::add_vision(b, scene, o);
@@ -145,8 +146,10 @@ TEST(FusionAccuracy, RobotsOnCurvesKeepPositionHeadingAndVelocity) {
     }
   }
   const double pos_rms = std::sqrt(pos2 / n), head_rms = std::sqrt(head2 / n);
-  std::printf("robots on curves: position RMS %.2f mm, heading RMS %.2f deg, max velocity error %.3f m/s, "
-              "max omega error %.2f rad/s\n", pos_rms * 1000, head_rms * 180 / kPi, vel_max, omega_max);
+  std::printf(
+      "robots on curves: position RMS %.2f mm, heading RMS %.2f deg, max velocity error %.3f m/s, "
+      "max omega error %.2f rad/s\n",
+      pos_rms * 1000, head_rms * 180 / kPi, vel_max, omega_max);
   EXPECT_LE(pos_rms, kSigma);
   EXPECT_LE(head_rms, 0.02);  // noise is 0.035 rad
   EXPECT_LE(vel_max, 0.3);
@@ -200,8 +203,10 @@ TEST(FusionAccuracy, NoJumpAtCameraHandoverDespiteCalibrationOffsets) {
   o.heading_sigma = 0;
   o.camera_bias = 0.004;
   const Steps s = handover_steps(o);
-  std::printf("handover, 4 mm calibration offsets, no noise: largest step beyond true motion: "
-              "robot %.2f mm, ball %.2f mm\n", s.robot * 1000, s.ball * 1000);
+  std::printf(
+      "handover, 4 mm calibration offsets, no noise: largest step beyond true motion: "
+      "robot %.2f mm, ball %.2f mm\n",
+      s.robot * 1000, s.ball * 1000);
   EXPECT_LE(s.robot, o.camera_bias);
   EXPECT_LE(s.ball, o.camera_bias);
 }
@@ -212,8 +217,9 @@ TEST(FusionAccuracy, NoisyHandoverStepsStayWithinNoiseLevel) {
   o.duration = 5.0;
   o.camera_phase_s = 0.002;
   const Steps s = handover_steps(o);
-  std::printf("handover, 3 mm noise: largest step beyond true motion: robot %.2f mm, ball %.2f mm\n",
-              s.robot * 1000, s.ball * 1000);
+  std::printf(
+      "handover, 3 mm noise: largest step beyond true motion: robot %.2f mm, ball %.2f mm\n",
+      s.robot * 1000, s.ball * 1000);
   // A duplicated or restarted track would jump by centimetres.
   EXPECT_LE(s.robot, 3 * kSigma);
   EXPECT_LE(s.ball, 3 * kSigma);

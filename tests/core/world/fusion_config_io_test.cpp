@@ -55,7 +55,8 @@ TEST(FusionConfigProto, WorldOptionsStartFromTheProtoDefaults) {
 
 TEST(FusionConfigProto, TextOverridesReachTheFusion) {
   config::FusionConfig m;
-  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString("ball_max_speed: 6.5 robot_confirm_updates: 4", &m));
+  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(
+      "ball_max_speed: 6.5 robot_confirm_updates: 4", &m));
   const world::FusionConfig c = world::fusion_config_from(m);
   EXPECT_EQ(c.ball_max_speed, 6.5);
   EXPECT_EQ(c.robot_confirm_updates, 4);

@@ -106,8 +106,9 @@ TEST(FusionRobustness, StaticFalseBallsPresentFromTheStartLoseToTheBallOnceItMov
   // one of them rolls away, it is the ball.
   const auto kick = kick_at_two_seconds();
   const double worst = worst_ball_error(kick, 0.0, kick.t0 + 0.2);
-  std::printf("false candidates from the start: largest ball error %.1f mm from 0.2 s after the kick\n",
-              worst * 1000);
+  std::printf(
+      "false candidates from the start: largest ball error %.1f mm from 0.2 s after the kick\n",
+      worst * 1000);
   EXPECT_LE(worst, 0.02);
 }
 
@@ -117,8 +118,8 @@ struct SimpleVision {
   std::uint32_t frame = 0;
 };
 SSL_WrapperPacket simple_packet(std::uint32_t frame, double t, std::uint32_t camera = 0) {
-  return testing::make_vision(testing::make_detection_frame(
-      camera, frame, t, {{1000.0 * t, 0}}, {{2, 500, -500, 0.5}}));
+  return testing::make_vision(
+      testing::make_detection_frame(camera, frame, t, {{1000.0 * t, 0}}, {{2, 500, -500, 0.5}}));
 }
 
 TEST(FusionRobustness, DuplicateAndReorderedPacketsGiveTheSameFrames) {
@@ -128,7 +129,8 @@ TEST(FusionRobustness, DuplicateAndReorderedPacketsGiveTheSameFrames) {
   for (std::uint32_t i = 0; i < 120; ++i) {
     const double t = 1.0 + i / 60.0;
     for (std::uint32_t cam = 0; cam < 2; ++cam) {
-      packets.emplace_back(kT0 + static_cast<std::int64_t>(i) * 16'666'667 + cam * 1000, simple_packet(i, t, cam));
+      packets.emplace_back(kT0 + static_cast<std::int64_t>(i) * 16'666'667 + cam * 1000,
+                           simple_packet(i, t, cam));
     }
   }
   for (const auto& [ts, p] : packets) clean.record(ts, log::MessageType::kVision2014, p);
@@ -136,7 +138,8 @@ TEST(FusionRobustness, DuplicateAndReorderedPacketsGiveTheSameFrames) {
     // Swap the two cameras of every 5th cycle and repeat every 7th packet.
     const std::size_t j = (i / 2) % 5 == 0 ? (i % 2 == 0 ? i + 1 : i - 1) : i;
     messy.record(packets[j].first, log::MessageType::kVision2014, packets[j].second);
-    if (i % 7 == 3) messy.record(packets[j].first, log::MessageType::kVision2014, packets[j].second);
+    if (i % 7 == 3)
+      messy.record(packets[j].first, log::MessageType::kVision2014, packets[j].second);
   }
   auto a = testing::run_world(clean.write(dir.file("clean.log")));
   auto b = testing::run_world(messy.write(dir.file("messy.log")));
@@ -157,14 +160,17 @@ TEST(FusionRobustness, LatePacketIsDroppedAndVisionClockRestartResetsTracks) {
   testing::TempDir dir;
   testing::LogBuilder b;
   std::int64_t ts = kT0;
-  for (std::uint32_t i = 0; i < 60; ++i) b.record(ts += 16'666'667, log::MessageType::kVision2014, simple_packet(i, 1.0 + i / 60.0));
+  for (std::uint32_t i = 0; i < 60; ++i)
+    b.record(ts += 16'666'667, log::MessageType::kVision2014, simple_packet(i, 1.0 + i / 60.0));
   b.record(ts += 1000, log::MessageType::kVision2014, simple_packet(30, 1.5));  // late
-  for (std::uint32_t i = 0; i < 60; ++i) b.record(ts += 16'666'667, log::MessageType::kVision2014, simple_packet(i, 0.1 + i / 60.0));
+  for (std::uint32_t i = 0; i < 60; ++i)
+    b.record(ts += 16'666'667, log::MessageType::kVision2014, simple_packet(i, 0.1 + i / 60.0));
   auto run = testing::run_world(b.write(dir.file("restart.log")));
   EXPECT_EQ(run.stats.fusion.late, 1u);
   EXPECT_EQ(run.stats.fusion.resets, 1u);
   bool named = false;
-  for (const auto& p : run.problems) named = named || p.message.find("went back") != std::string::npos;
+  for (const auto& p : run.problems)
+    named = named || p.message.find("went back") != std::string::npos;
   EXPECT_TRUE(named);
   // After the reset the ball track restarts at the new position instead of jumping.
   const auto& last = run.frames.back();

@@ -106,18 +106,20 @@ TEST(GrsimRecording, FusedPositionsMatchNoiselessTruth) {
       }
     }
     for (const auto& [key, pos] : row.robots) {
-      const auto r = f.robot(static_cast<TeamColor>(key.first), static_cast<std::uint32_t>(key.second));
+      const auto r =
+          f.robot(static_cast<TeamColor>(key.first), static_cast<std::uint32_t>(key.second));
       if (r) robot_err.push_back(((*r)->pos - pos).norm());
     }
   }
-  std::printf("grSim: %zu frames matched to truth; ball error RMS %.2f mm, median %.2f, p99 %.1f mm "
-              "(%zu frames without a ball, %zu teleport frames left out); robot error RMS %.2f mm, "
-              "median %.2f, p99 %.1f mm\n",
-              matched, rms(ball_err) * 1000, percentile(ball_err, 0.5) * 1000,
-              percentile(ball_err, 0.99) * 1000, ball_missing, ball_teleport_frames, rms(robot_err) * 1000,
-              percentile(robot_err, 0.5) * 1000, percentile(robot_err, 0.99) * 1000);
+  std::printf(
+      "grSim: %zu frames matched to truth; ball error RMS %.2f mm, median %.2f, p99 %.1f mm "
+      "(%zu frames without a ball, %zu teleport frames left out); robot error RMS %.2f mm, "
+      "median %.2f, p99 %.1f mm\n",
+      matched, rms(ball_err) * 1000, percentile(ball_err, 0.5) * 1000,
+      percentile(ball_err, 0.99) * 1000, ball_missing, ball_teleport_frames, rms(robot_err) * 1000,
+      percentile(robot_err, 0.5) * 1000, percentile(robot_err, 0.99) * 1000);
   EXPECT_GT(matched, truth.size() * 9 / 10);
-  EXPECT_LT(percentile(ball_err, 0.5), 0.003);    // grSim noise is 3 mm
+  EXPECT_LT(percentile(ball_err, 0.5), 0.003);  // grSim noise is 3 mm
   EXPECT_LT(percentile(robot_err, 0.5), 0.003);
   EXPECT_LT(rms(robot_err), 0.006);
   EXPECT_LT(ball_missing, matched / 100);

@@ -16,8 +16,9 @@ namespace skillscope::world {
 namespace {
 
 TEST(ProtoTranslation, DetectionBecomesMetresAndDropsLowConfidence) {
-  auto f = testing::make_detection_frame(2, 77, 12.5, {{1500, -250, 0.9f}, {10, 10, 0.05f}},
-                                         {{4, 1000, 2000, 3.0, 0.8f}}, {{7, -3000, 0, -1.0, 0.02f}});
+  auto f =
+      testing::make_detection_frame(2, 77, 12.5, {{1500, -250, 0.9f}, {10, 10, 0.05f}},
+                                    {{4, 1000, 2000, 3.0, 0.8f}}, {{7, -3000, 0, -1.0, 0.02f}});
   f.mutable_balls(0)->set_z(120);
   f.mutable_balls(0)->set_pixel_x(999);  // never read
   CameraFrame out;
@@ -140,8 +141,8 @@ TEST(FieldGeometryDefaults, DivisionsHaveTheRuleBookSizes) {
 }
 
 TEST(ProtoTranslation, RefereeMessageUnitsTeamsAndEvents) {
-  Referee r = testing::make_referee(5'000'000, Referee::NORMAL_SECOND_HALF, Referee::DIRECT_FREE_BLUE,
-                                    9, "Y", "B", 1, 2);
+  Referee r = testing::make_referee(5'000'000, Referee::NORMAL_SECOND_HALF,
+                                    Referee::DIRECT_FREE_BLUE, 9, "Y", "B", 1, 2);
   r.set_blue_team_on_positive_half(true);
   r.mutable_designated_position()->set_x(1000);
   r.mutable_designated_position()->set_y(-500);
@@ -172,7 +173,7 @@ TEST(ProtoTranslation, RefereeMessageUnitsTeamsAndEvents) {
   EXPECT_EQ(m.events[0].by_team, 1);
   EXPECT_EQ(m.events[0].by_bot, 5u);
   EXPECT_TRUE(m.events[0].has_location);
-  EXPECT_NEAR(m.events[0].y, -3.0, 1e-6);  // metres on the wire
+  EXPECT_NEAR(m.events[0].y, -3.0, 1e-6);          // metres on the wire
   EXPECT_EQ(m.events[1].type, game_event::kGoal);  // from the oneof when type is unset
   EXPECT_EQ(m.events[1].by_team, 2);
   EXPECT_EQ(m.events[1].kicking_bot, 2u);

@@ -26,13 +26,20 @@ TEST(RefereeRunning, SetByStartsAndFreeKicksClearedByStoppages) {
     Command c;
     bool running;
   };
-  const Step steps[] = {{Command::kHalt, false},          {Command::kStop, false},
-                        {Command::kPrepareKickoffBlue, false}, {Command::kNormalStart, true},
-                        {Command::kStop, false},          {Command::kDirectFreeYellow, true},
-                        {Command::kBallPlacementBlue, false}, {Command::kIndirectFreeBlue, true},
-                        {Command::kTimeoutYellow, false}, {Command::kForceStart, true},
-                        {Command::kGoalBlue, false},      {Command::kPreparePenaltyYellow, false},
-                        {Command::kNormalStart, true},    {Command::kHalt, false}};
+  const Step steps[] = {{Command::kHalt, false},
+                        {Command::kStop, false},
+                        {Command::kPrepareKickoffBlue, false},
+                        {Command::kNormalStart, true},
+                        {Command::kStop, false},
+                        {Command::kDirectFreeYellow, true},
+                        {Command::kBallPlacementBlue, false},
+                        {Command::kIndirectFreeBlue, true},
+                        {Command::kTimeoutYellow, false},
+                        {Command::kForceStart, true},
+                        {Command::kGoalBlue, false},
+                        {Command::kPreparePenaltyYellow, false},
+                        {Command::kNormalStart, true},
+                        {Command::kHalt, false}};
   RefereeTracker t;
   std::uint32_t counter = 0;
   for (const auto& s : steps) {

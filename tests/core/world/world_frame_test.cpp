@@ -7,7 +7,8 @@ namespace {
 
 TEST(WorldFrame, LooksUpRobotsByTeamAndId) {
   WorldFrame f;
-  for (auto [team, id] : {std::pair{TeamColor::kYellow, 0u}, {TeamColor::kYellow, 3u}, {TeamColor::kBlue, 3u}}) {
+  for (auto [team, id] :
+       {std::pair{TeamColor::kYellow, 0u}, {TeamColor::kYellow, 3u}, {TeamColor::kBlue, 3u}}) {
     RobotState r;
     r.team = team;
     r.id = id;
@@ -22,7 +23,8 @@ TEST(WorldFrame, LooksUpRobotsByTeamAndId) {
 TEST(FieldGeometry, DefaultsFollowTheRulesOfEachEra) {
   EXPECT_DOUBLE_EQ(FieldGeometry::division_a().length, 12.0);
   EXPECT_DOUBLE_EQ(FieldGeometry::division_b().width, 6.0);
-  EXPECT_EQ(FieldGeometry::division_a_2015().defense_shape, FieldGeometry::DefenseShape::kQuarterCircles);
+  EXPECT_EQ(FieldGeometry::division_a_2015().defense_shape,
+            FieldGeometry::DefenseShape::kQuarterCircles);
 }
 
 }  // namespace

@@ -59,7 +59,8 @@ TEST(WorldSegments, WellFramedGarbageIsReportedFewTimesThenSummarised) {
   EXPECT_EQ(s->stats().decode_errors, 500u);
   ASSERT_LE(problems.size(), 12u);
   ASSERT_GE(problems.size(), 2u);
-  EXPECT_NE(problems.back().message.find("500 payloads"), std::string::npos) << problems.back().message;
+  EXPECT_NE(problems.back().message.find("500 payloads"), std::string::npos)
+      << problems.back().message;
   EXPECT_EQ(problems.back().severity, Severity::kError);
   EXPECT_EQ(problems.back().code, ErrorCode::kDamaged);
 }

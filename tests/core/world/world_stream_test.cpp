@@ -25,7 +25,8 @@ TEST(WorldStream, LegacyLogWithoutGeometryUsesThe2015Field) {
   testing::TempDir dir;
   testing::LogBuilder b;
   for (std::uint32_t i = 0; i < 60; ++i) {
-    b.record(kT0 + i * kFrameNs, log::MessageType::kVision2010, testing::make_legacy_vision(frame_at(i)));
+    b.record(kT0 + i * kFrameNs, log::MessageType::kVision2010,
+             testing::make_legacy_vision(frame_at(i)));
   }
   auto run = testing::run_world(b.write(dir.file("legacy.log")));
   ASSERT_EQ(run.frames.size(), 60u);
@@ -47,7 +48,8 @@ TEST(WorldStream, LegacyGeometryPacketSetsTheField) {
   testing::LogBuilder b;
   b.record(kT0, log::MessageType::kVision2010, testing::make_legacy_geometry(8090, 6050));
   for (std::uint32_t i = 0; i < 10; ++i) {
-    b.record(kT0 + (i + 1) * kFrameNs, log::MessageType::kVision2010, testing::make_legacy_vision(frame_at(i)));
+    b.record(kT0 + (i + 1) * kFrameNs, log::MessageType::kVision2010,
+             testing::make_legacy_vision(frame_at(i)));
   }
   auto run = testing::run_world(b.write(dir.file("legacy_geo.log")));
   ASSERT_FALSE(run.frames.empty());
@@ -125,7 +127,8 @@ TEST(WorldStream, RefereeChangesReachTheNextFrameAndEventsAppearOnce) {
   EXPECT_EQ(events, 1);
 }
 
-TrackerWrapperPacket tracked(const std::string& uuid, const std::string& name, std::uint32_t n, double x) {
+TrackerWrapperPacket tracked(const std::string& uuid, const std::string& name, std::uint32_t n,
+                             double x) {
   TrackerWrapperPacket t = testing::make_tracker(uuid, name, n, 10.0 + n / 100.0);
   auto* b = t.mutable_tracked_frame()->add_balls();
   b->mutable_pos()->set_x(static_cast<float>(x));
@@ -149,7 +152,8 @@ std::string two_tracker_log(const testing::TempDir& dir) {
   for (std::uint32_t i = 0; i < 20; ++i) {
     const std::int64_t ts = kT0 + i * 10'000'000;
     b.record(ts, log::MessageType::kVision2014, testing::make_vision(frame_at(i)));
-    b.record(ts + 1, log::MessageType::kVisionTracker2020, tracked("uuid-a", "TIGERs AutoRef", i, 1.0));
+    b.record(ts + 1, log::MessageType::kVisionTracker2020,
+             tracked("uuid-a", "TIGERs AutoRef", i, 1.0));
     b.record(ts + 2, log::MessageType::kVisionTracker2020, tracked("uuid-b", "ER-Force", i, 2.0));
   }
   return b.write(dir.file("tracked.log"));
@@ -246,10 +250,18 @@ std::string fingerprint(const std::vector<WorldFrame>& frames) {
     put(f.t_capture);
     put(static_cast<double>(f.time.ns()));
     if (f.ball) {
-      put(f.ball->pos.x()); put(f.ball->pos.y()); put(f.ball->vel.x()); put(f.ball->vel.y());
+      put(f.ball->pos.x());
+      put(f.ball->pos.y());
+      put(f.ball->vel.x());
+      put(f.ball->vel.y());
     }
     for (const auto& r : f.robots) {
-      put(r.id); put(r.pos.x()); put(r.pos.y()); put(r.heading); put(r.vel.x()); put(r.omega);
+      put(r.id);
+      put(r.pos.x());
+      put(r.pos.y());
+      put(r.heading);
+      put(r.vel.x());
+      put(r.omega);
     }
   }
   return out;
