@@ -111,11 +111,14 @@ TEST(CompareDecisions, AddPoolsCountsAndKeepsSpansLongestFirst) {
   EXPECT_EQ(a.spans[0].frames, 9u);
 }
 
-// A blocked pass under pressure: Algorithm 1 picks D_M; kick_only must pick K.
+// A blocked pass under pressure: Algorithm 1 picks D_M for yellow's carrier; kick_only must
+// pick K. (The blue robot at the ball is blue's carrier, approaching; the tests follow yellow.)
+constexpr auto kYellow = world::TeamColor::kYellow;
+
 std::vector<world::WorldFrame> blocked_pass_frames(int n) {
   std::vector<world::WorldFrame> out;
   for (int i = 0; i < n; ++i) {
-    out.push_back(skills::testing::FrameBuilder({0, 0}, static_cast<std::uint64_t>(i + 1))
+    out.push_back(testing::FrameBuilder({0, 0}, static_cast<std::uint64_t>(i + 1))
                       .yellow(0, {-0.095, 0}, 0)
                       .yellow(1, {2.5, 0})
                       .blue(3, {0.25, 0.0})
@@ -128,7 +131,7 @@ TEST(CompareFrames, KickOnlyDivergesFromTheSdaOnABlockedPassUnderPressure) {
   const auto frames = blocked_pass_frames(12);
   skills::SkillsConfig k = skills::SkillsConfig::defaults();
   k.kick_only = true;
-  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(), k, 0.1);
+  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(), k, 0.1, kYellow);
   EXPECT_EQ(c.carrier_frames, 12u);
   EXPECT_EQ(c.agree_frames, 0u);
   EXPECT_EQ(c.variant_restricted, 12u);
@@ -142,7 +145,7 @@ TEST(CompareFrames, ALowerDeltaMovesTheBlockedPassOutOfTheFirstBranch) {
   const auto frames = blocked_pass_frames(6);
   skills::SkillsConfig low = skills::SkillsConfig::defaults();
   low.delta = 0;  // E > 0 on the blocked pass: Algorithm 1 goes on to A and P
-  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(), low, 0.1);
+  const auto c = compare_frames(frames, skills::SkillsConfig::defaults(), low, 0.1, kYellow);
   const auto from = static_cast<std::size_t>(skills::SdaBranch::kLowSuccess);
   std::uint64_t moved = 0;
   for (std::size_t to = 0; to < 4; ++to) moved += to == from ? 0 : c.branches[from][to];

@@ -16,7 +16,7 @@
 namespace skillscope::sim {
 namespace {
 
-using skills::testing::FrameBuilder;
+using testing::FrameBuilder;
 using world::TeamColor;
 
 TEST(TeamPlay, AnOpponentNearerTheBallThanTheTeamHoldsIt) {

@@ -31,6 +31,7 @@ std::vector<DecisionRow> run(const std::vector<world::WorldFrame>& frames, bool 
   };
   DecisionRunOptions opt;
   opt.commands = commands;
+  opt.team = world::TeamColor::kYellow;  // the carrier of the blocked pass (blue's approaches)
   std::vector<DecisionRow> rows;
   run_decisions(source, PlannerTargets{}, SkillsConfig::defaults(), opt,
                 [&](const DecisionRow& r) { rows.push_back(r); });
