@@ -13,7 +13,7 @@ std::vector<std::string> clip_paths(const std::string& out, std::size_t clips) {
   const std::string ext = dot == std::string::npos ? "" : out.substr(dot);
   std::vector<std::string> paths;
   for (std::size_t i = 0; i < clips; ++i) {
-    char n[16];
+    char n[32];
     std::snprintf(n, sizeof n, "_%02zu", i + 1);
     paths.push_back(stem + n + ext);
   }

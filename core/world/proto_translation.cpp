@@ -94,6 +94,10 @@ GameEventInfo to_game_event(const GameEvent& g) {
     case GameEvent::kGoal: goal(g.goal(), game_event::kGoal); break;
     case GameEvent::kPossibleGoal: goal(g.possible_goal(), game_event::kPossibleGoal); break;
     case GameEvent::kInvalidGoal: goal(g.invalid_goal(), game_event::kInvalidGoal); break;
+    case GameEvent::kNoProgressInGame:
+      if (e.type == 0) e.type = game_event::kNoProgressInGame;
+      set_location(g.no_progress_in_game(), e);
+      break;
     case GameEvent::EVENT_NOT_SET: break;
   }
   return e;

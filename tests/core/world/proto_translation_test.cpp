@@ -179,6 +179,20 @@ TEST(ProtoTranslation, RefereeMessageUnitsTeamsAndEvents) {
   EXPECT_EQ(m.events[1].kicking_bot, 2u);
 }
 
+TEST(ProtoTranslation, NoProgressEventKeepsItsTypeAndLocation) {
+  Referee r = testing::make_referee(1'000'000, Referee::NORMAL_FIRST_HALF, Referee::STOP, 1, "Y",
+                                    "B", 0, 0);
+  auto* g = r.add_game_events();  // type unset: taken from the oneof
+  g->mutable_no_progress_in_game()->mutable_location()->set_x(0.5f);
+  g->mutable_no_progress_in_game()->mutable_location()->set_y(-1.25f);
+  const RefereeMessage m = translate_referee(r);
+  ASSERT_EQ(m.events.size(), 1u);
+  EXPECT_EQ(m.events[0].type, game_event::kNoProgressInGame);
+  EXPECT_TRUE(m.events[0].has_location);
+  EXPECT_NEAR(m.events[0].x, 0.5, 1e-6);
+  EXPECT_NEAR(m.events[0].y, -1.25, 1e-6);
+}
+
 TEST(ProtoTranslation, TrackedFrameIsAlreadyInMetres) {
   TrackerWrapperPacket t = testing::make_tracker("u-1", "TIGERs", 3, 42.0);
   auto* f = t.mutable_tracked_frame();
