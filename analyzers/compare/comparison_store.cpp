@@ -10,15 +10,6 @@
 namespace skillscope::analyzers {
 namespace {
 
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // {"K": {"K": n, ...}, ...}: baseline rows, variant columns.
 std::string confusion_json(const DecisionComparison& c) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -94,7 +85,7 @@ Status insert_all(store::Database& db, const LogComparison& log,
       "confusion) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
   if (!drop) return drop.error();
   if (!add) return add.error();
-  const std::string at = now_utc();
+  const std::string at = store::now_utc();
   for (std::size_t v = 1; v < variants.size() && v - 1 < log.pairs.size(); ++v) {
     const auto& c = log.pairs[v - 1];
     if (Status s = drop->bind(1, *log_id)

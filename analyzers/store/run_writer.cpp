@@ -9,8 +9,6 @@ namespace skillscope::analyzers::store {
 
 const char* team_text(world::TeamColor t) { return world::team_name(t); }
 
-namespace {
-
 std::string now_utc() {
   const std::time_t t = std::time(nullptr);
   std::tm tm{};
@@ -19,6 +17,8 @@ std::string now_utc() {
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return buf;
 }
+
+namespace {
 
 std::optional<std::string> team_opt(const std::optional<world::TeamColor>& t) {
   return t ? std::optional<std::string>(team_text(*t)) : std::nullopt;

@@ -40,6 +40,8 @@ Result<std::int64_t> write_run(Database& db, const LogRecord& log, const RunReco
                                const std::vector<FrameDecisionRow>& frames = {});
 
 const char* team_text(world::TeamColor t);
+// The current UTC time as stored in the runs and comparisons tables ("2026-12-17T08:00:00Z").
+std::string now_utc();
 
 // The log's row (inserted, or updated when its content is known) and its id; call inside
 // the writer's transaction.
