@@ -7,18 +7,20 @@ std::optional<skills::Target> SharedTargets::target(const world::WorldFrame& fra
                                                     const skills::SkillsConfig& cfg) const {
   if (users_ <= 1) return inner_.target(frame, rho, cfg);
   const Key key{frame.index, rho.team, rho.id};
-  {
-    std::lock_guard lock(mu_);
-    if (auto it = entries_.find(key); it != entries_.end()) {
-      auto t = it->second.target;
-      if (++it->second.uses == users_) entries_.erase(it);
-      return t;
-    }
+  std::unique_lock lock(mu_);
+  auto [it, first] = entries_.try_emplace(key);
+  if (first) {
+    // Computed outside the lock; std::map keeps `it` valid while others insert.
+    lock.unlock();
+    auto t = inner_.target(frame, rho, cfg);
+    lock.lock();
+    it->second.target = std::move(t);
+    it->second.ready = true;
+    ready_.notify_all();
+  } else {
+    ready_.wait(lock, [&] { return it->second.ready; });
   }
-  // Computed outside the lock: two variants asking at once both compute the same value.
-  auto t = inner_.target(frame, rho, cfg);
-  std::lock_guard lock(mu_);
-  auto [it, inserted] = entries_.try_emplace(key, Entry{t, 0});
+  auto t = it->second.target;
   if (++it->second.uses == users_) entries_.erase(it);
   return t;
 }

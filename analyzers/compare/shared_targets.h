@@ -1,8 +1,10 @@
 // One planner target per (frame, carrier) for several variants whose targets must be the
 // same (their configs differ only in Algorithm 1's and eq. (1), (2)'s parameters, which
-// the planner does not read): the first variant to ask computes it, the others reuse it.
+// the planner does not read): the first variant to ask computes it, the others wait for it and
+// reuse it (the variants run in step, so they would otherwise compute it at the same moment).
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -27,11 +29,13 @@ class SharedTargets final : public skills::TargetProvider {
   using Key = std::tuple<std::uint64_t, world::TeamColor, std::uint32_t>;
   struct Entry {
     std::optional<skills::Target> target;
+    bool ready = false;  // false while the first variant to ask computes it
     std::size_t uses = 0;
   };
   const skills::TargetProvider& inner_;
   std::size_t users_;
   mutable std::mutex mu_;
+  mutable std::condition_variable ready_;
   mutable std::map<Key, Entry> entries_;
 };
 

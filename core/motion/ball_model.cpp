@@ -56,20 +56,22 @@ std::optional<double> BallModel::time_to_distance(double v0, double d) const {
 }
 
 double BallModel::kick_speed_for(double d, double v_end, double v_max) const {
-  // Speed left after distance d rises with v0, so bisect on v0.
+  // Both phases decelerate at a constant rate, so the speed left after d inverts in
+  // closed form: still sliding at d when v_end >= k_switch * v0, rolling otherwise.
+  const double as = std::abs(acc_slide), ar = std::abs(acc_roll), k = k_switch;
+  d = std::max(0.0, d);
+  v_end = std::max(0.0, v_end);
   auto left = [&](double v0) {
     const Phases p = phases(*this, v0);
-    if (d <= p.d_slide) return std::sqrt(std::max(0.0, v0 * v0 - 2 * std::abs(acc_slide) * d));
-    const double rest = d - p.d_slide;
-    return std::sqrt(std::max(0.0, p.v_switch * p.v_switch - 2 * std::abs(acc_roll) * rest));
+    if (d <= p.d_slide) return std::sqrt(std::max(0.0, v0 * v0 - 2 * as * d));
+    return std::sqrt(std::max(0.0, p.v_switch * p.v_switch - 2 * ar * (d - p.d_slide)));
   };
   if (left(v_max) <= v_end) return v_max;
-  double lo = 0, hi = v_max;
-  for (int i = 0; i < 50; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (left(mid) < v_end ? lo : hi) = mid;
-  }
-  return hi;
+  const double sliding = std::sqrt(v_end * v_end + 2 * as * d);
+  if (v_end >= k * sliding) return sliding;
+  // Rolling at d: v_end^2 = (k v0)^2 - 2 ar (d - v0^2 (1 - k^2) / (2 as)), solved for v0.
+  // (as > 0 here: with as = 0 the ball would still slide at d.)
+  return std::sqrt((v_end * v_end + 2 * ar * d) / (k * k + ar * (1 - k * k) / as));
 }
 
 }  // namespace skillscope::motion

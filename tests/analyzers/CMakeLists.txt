@@ -17,6 +17,6 @@ target_compile_definitions(analyzers_tests PRIVATE SKILLSCOPE_SHARED_DATA="${SKI
                                                   SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(analyzers_tests)
 include(GoogleTest)
-gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analyzers_tests)
 add_subdirectory(replay)
 add_subdirectory(compare)

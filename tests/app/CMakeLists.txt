@@ -7,7 +7,7 @@ target_compile_definitions(app_tests PRIVATE SKILLSCOPE_BIN="$<TARGET_FILE:skill
 add_dependencies(app_tests skillscope)
 skillscope_warnings(app_tests)
 include(GoogleTest)
-gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app_tests)
 
 if(SKILLSCOPE_BUILD_GUI)
   add_executable(gui_app_tests gui_screenshot_test.cpp)
@@ -16,11 +16,11 @@ if(SKILLSCOPE_BUILD_GUI)
     SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
   add_dependencies(gui_app_tests skillscope-gui)
   skillscope_warnings(gui_app_tests)
-  gtest_discover_tests(gui_app_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(gui_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui_app_tests)
 endif()
 
 # Unit tests of the commands library (renderings next to the commands).
 add_executable(commands_tests sim_table_format_test.cpp)
 target_link_libraries(commands_tests PRIVATE skillscope::commands GTest::gtest_main)
 skillscope_warnings(commands_tests)
-gtest_discover_tests(commands_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(commands_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS commands_tests)

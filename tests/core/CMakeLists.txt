@@ -5,7 +5,7 @@ function(skillscope_test_executable name library)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${library} skillscope::test_support GTest::gtest_main)
   skillscope_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 skillscope_test_executable(core_tests skillscope::core engine_has_no_qt_test.cpp

@@ -13,6 +13,7 @@ foreach(name IN LISTS SKILLSCOPE_FUZZ_TARGETS)
   add_test(NAME fuzz_replay_${name}
            COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/reproducers/${name})
+  set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz_replay)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     add_executable(fuzz_${name} ${name}_fuzz.cpp)
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)

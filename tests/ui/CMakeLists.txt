@@ -13,4 +13,4 @@ target_link_libraries(ui_tests PRIVATE skillscope::ui skillscope::commands skill
 target_compile_definitions(ui_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(ui_tests)
 include(GoogleTest)
-gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS ui_tests)

@@ -12,4 +12,4 @@ target_link_libraries(compare_tests PRIVATE skillscope::compare skillscope::test
 target_compile_definitions(compare_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(compare_tests)
 include(GoogleTest)
-gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS compare_tests)

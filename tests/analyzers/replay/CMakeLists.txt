@@ -16,4 +16,4 @@ target_link_libraries(replay_tests PRIVATE skillscope::replay skillscope::comman
 target_compile_definitions(replay_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(replay_tests)
 include(GoogleTest)
-gtest_discover_tests(replay_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(replay_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS replay_tests)
