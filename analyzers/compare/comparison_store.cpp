@@ -1,9 +1,7 @@
 #include "analyzers/compare/comparison_store.h"
 
-#include <chrono>
 #include <ctime>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "analyzers/store/run_writer.h"
 
@@ -161,18 +159,7 @@ Result<report::Table> stored_comparisons(store::Database& db,
 Status write_comparisons(store::Database& db, const LogComparison& log,
                          const std::vector<Variant>& variants, const std::string& team,
                          const std::string& tool_version) {
-  constexpr int kAttempts = 6;
-  for (int attempt = 1;; ++attempt) {
-    Status s = [&]() -> Status {
-      if (auto b = db.exec("BEGIN IMMEDIATE"); !b) return b;
-      if (Status r = insert_all(db, log, variants, team, tool_version); !r) return r;
-      return db.exec("COMMIT");
-    }();
-    if (s) return s;
-    (void)db.exec("ROLLBACK");
-    if (s.error().code != ErrorCode::kBusy || attempt == kAttempts) return s;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100 * attempt));
-  }
+  return db.write_transaction([&] { return insert_all(db, log, variants, team, tool_version); });
 }
 
 }  // namespace skillscope::analyzers

@@ -150,39 +150,31 @@ Status Database::prepare_schema(bool writable, bool temp_views) {
 Status Database::exec_immediate_checked() {
   // Another process may have created or migrated the database since it was read above:
   // decide again inside the write lock.
-  for (int attempt = 0;; ++attempt) {
-    Status s = [&]() -> Status {
-      if (auto b = exec("BEGIN IMMEDIATE"); !b) return b;
-      auto q = prepare(
-          "SELECT (SELECT COUNT(*) FROM sqlite_master), (SELECT user_version FROM "
-          "pragma_user_version)");
-      if (!q) return q.error();
-      auto row = q->step();
-      if (!row) return row.error();
-      const std::int64_t objects = q->int64(0), version = q->int64(1);
-      q = Statement();
-      std::string sql;
-      if (objects == 0) {
-        sql = std::string(kSchemaSql) + kCompareSql + kViewsSql;
-      } else if (version < kSchemaVersion) {
-        // Versions 1 and 2 have today's run tables; the views changed, the comparison
-        // tables are new.
-        sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql;
-      }
-      sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) +
-             ";PRAGMA application_id=" + std::to_string(kApplicationId) + ";";
-      if (auto e = exec(sql); !e) return e;
-      return exec("COMMIT");
-    }();
-    if (s) return s;
-    (void)exec("ROLLBACK");
-    if (s.error().code != ErrorCode::kBusy || attempt + 1 >= kBusyRetries) {
-      Error e = s.error();
-      e.message = "cannot create or migrate the database schema: " + e.message;
-      return e;
+  Status s = write_transaction([&]() -> Status {
+    auto q = prepare(
+        "SELECT (SELECT COUNT(*) FROM sqlite_master), (SELECT user_version FROM "
+        "pragma_user_version)");
+    if (!q) return q.error();
+    auto row = q->step();
+    if (!row) return row.error();
+    const std::int64_t objects = q->int64(0), version = q->int64(1);
+    q = Statement();
+    std::string sql;
+    if (objects == 0) {
+      sql = std::string(kSchemaSql) + kCompareSql + kViewsSql;
+    } else if (version < kSchemaVersion) {
+      // Versions 1 and 2 have today's run tables; the views changed, the comparison
+      // tables are new.
+      sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql;
     }
-    backoff(attempt);
-  }
+    sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) +
+           ";PRAGMA application_id=" + std::to_string(kApplicationId) + ";";
+    return exec(sql);
+  });
+  if (s) return s;
+  Error e = s.error();
+  e.message = "cannot create or migrate the database schema: " + e.message;
+  return e;
 }
 
 Result<Database> Database::open(const std::string& path) {
@@ -269,16 +261,20 @@ Status Database::exec(const std::string& sql) {
   return Status::Ok();
 }
 
-Status Database::exec_immediate(const std::string& sql) {
+Status Database::write_transaction(const std::function<Status()>& body) {
   for (int attempt = 0;; ++attempt) {
     Status s = exec("BEGIN IMMEDIATE");
-    if (s) s = exec(sql);
+    if (s) s = body();
     if (s) s = exec("COMMIT");
     if (s) return s;
     (void)exec("ROLLBACK");
     if (s.error().code != ErrorCode::kBusy || attempt + 1 >= kBusyRetries) return s;
     backoff(attempt);
   }
+}
+
+Status Database::exec_immediate(const std::string& sql) {
+  return write_transaction([&] { return exec(sql); });
 }
 
 Result<Statement> Database::prepare(const std::string& sql) {

@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -81,8 +82,12 @@ class Database {
   static Result<Database> open_read_only(const std::string& path);
 
   Status exec(const std::string& sql);
-  // exec(sql) inside BEGIN IMMEDIATE ... COMMIT, the whole transaction retried while the
-  // database stays busy (other writers) for up to about a minute.
+  // body() inside BEGIN IMMEDIATE ... COMMIT; on failure rolled back, so nothing of it
+  // stays. While the database stays busy (other writers, each wait bounded by the busy
+  // timeout) the whole transaction is started again, up to 6 times with a growing pause.
+  // The one write path: every writer of the store goes through it.
+  Status write_transaction(const std::function<Status()>& body);
+  // write_transaction of one SQL text.
   Status exec_immediate(const std::string& sql);
   Result<Statement> prepare(const std::string& sql);
   std::int64_t last_insert_id() const { return sqlite3_last_insert_rowid(db_.get()); }

@@ -1,9 +1,7 @@
 #include "analyzers/store/run_writer.h"
 
-#include <chrono>
 #include <ctime>
 #include <map>
-#include <thread>
 
 namespace skillscope::analyzers::store {
 
@@ -281,22 +279,16 @@ Result<std::int64_t> write_run(Database& db, const LogRecord& log, const RunReco
                                const AnalysisResult& result,
                                const std::vector<ThreatEpisode>& threats,
                                const std::vector<FrameDecisionRow>& frames) {
-  // Other runs may hold the write lock: SQLite's busy timeout waits for them, and a
-  // transaction that still finds the database busy is started again (nothing of it stays).
-  constexpr int kAttempts = 6;
-  for (int attempt = 1;; ++attempt) {
-    Result<std::int64_t> id = [&]() -> Result<std::int64_t> {
-      if (auto s = db.exec("BEGIN IMMEDIATE"); !s) return s.error();
-      auto r = insert_run(db, log, run, result, threats, frames);
-      if (!r) return r.error();
-      if (auto s = db.exec("COMMIT"); !s) return s.error();
-      return r;
-    }();
-    if (id) return id;
-    (void)db.exec("ROLLBACK");
-    if (id.error().code != ErrorCode::kBusy || attempt == kAttempts) return id.error();
-    std::this_thread::sleep_for(std::chrono::milliseconds(100 * attempt));
-  }
+  // Other runs may hold the write lock: the store's one write path waits for them.
+  std::int64_t id = 0;
+  Status s = db.write_transaction([&]() -> Status {
+    auto r = insert_run(db, log, run, result, threats, frames);
+    if (!r) return r.error();
+    id = *r;
+    return Status::Ok();
+  });
+  if (!s) return s.error();
+  return id;
 }
 
 }  // namespace skillscope::analyzers::store
