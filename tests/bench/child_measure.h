@@ -15,6 +15,7 @@ namespace skillscope::bench {
 struct Measure {
   double seconds = 0;
   double peak_mb = 0;
+  double cpu_seconds = 0;   // user + system time of the child, all its threads
   std::uint64_t count = 0;  // what the work returned
 };
 
@@ -39,6 +40,10 @@ Measure in_child(F work) {
   wait4(pid, &status, 0, &ru);
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   m.peak_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;
+  auto secs = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  m.cpu_seconds = secs(ru.ru_utime) + secs(ru.ru_stime);
   return m;
 }
 

@@ -42,11 +42,13 @@ int main(int argc, char** argv) {
     auto c = analyzers::compare_log(path, opt);
     return c ? c->decisions[0] + c->decisions[1] : 0;
   });
-  std::printf("%-36s %8.2f s  peak %7.1f MB  (%llu frames)\n", "analyze (all analyzers + skills)",
-              analyze.seconds, analyze.peak_mb, static_cast<unsigned long long>(analyze.count));
-  std::printf("%-36s %8.2f s  peak %7.1f MB  (%llu decisions)\n",
-              "compare (2 variants, no rollouts)", compare.seconds, compare.peak_mb,
-              static_cast<unsigned long long>(compare.count));
-  std::printf("\ncompare / analyze: %.2f (goal < 2)\n", compare.seconds / analyze.seconds);
+  std::printf("%-36s %8.2f s  cpu %7.2f s  peak %7.1f MB  (%llu frames)\n",
+              "analyze (all analyzers + skills)", analyze.seconds, analyze.cpu_seconds,
+              analyze.peak_mb, static_cast<unsigned long long>(analyze.count));
+  std::printf("%-36s %8.2f s  cpu %7.2f s  peak %7.1f MB  (%llu decisions)\n",
+              "compare (2 variants, no rollouts)", compare.seconds, compare.cpu_seconds,
+              compare.peak_mb, static_cast<unsigned long long>(compare.count));
+  std::printf("\ncompare / analyze: %.2f wall (goal < 2), %.2f cpu\n",
+              compare.seconds / analyze.seconds, compare.cpu_seconds / analyze.cpu_seconds);
   return 0;
 }
