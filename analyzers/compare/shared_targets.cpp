@@ -20,9 +20,10 @@ std::optional<skills::Target> SharedTargets::target(const world::WorldFrame& fra
   } else {
     ready_.wait(lock, [&] { return it->second.ready; });
   }
-  auto t = it->second.target;
-  if (++it->second.uses == users_) entries_.erase(it);
-  return t;
+  if (++it->second.uses < users_) return it->second.target;
+  std::optional<skills::Target> last = std::move(it->second.target);
+  entries_.erase(it);
+  return last;
 }
 
 }  // namespace skillscope::analyzers

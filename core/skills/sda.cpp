@@ -55,7 +55,10 @@ std::optional<Decision> decide(const world::WorldFrame& frame, const world::Robo
   const Vec2 ball = frame.ball->pos;
   Decision d;
   d.target = target;
-  d.evaluation = evaluate_target(frame, rho, target, cfg);
+  const bool scored_here = target.scored && target.scored->frame_index == frame.index &&
+                           target.scored->frame_time == frame.time;
+  d.evaluation = scored_here ? target.scored->evaluation : evaluate_target(frame, rho, target, cfg);
+  d.target.scored.reset();  // the decision carries its evaluation itself
   // A shot's pt is where E aims it.
   if (target.kind == TargetKind::kShot) d.target.point = d.evaluation.aim_point;
   d.alignment = alignment(rho, ball, d.target.point, cfg);

@@ -20,21 +20,23 @@ std::optional<Target> PlannerTargets::target(const world::WorldFrame& frame,
                                              const SkillsConfig& cfg) const {
   if (!frame.ball) return std::nullopt;
   const Vec2 ball = frame.ball->pos;
-  const PassEvaluation shot = evaluate_shot(frame, rho.team, ball, cfg);
-  Target best{shot.aim_point, TargetKind::kShot, std::nullopt};
-  double best_e = shot.e;
+  PassEvaluation best_ev = evaluate_shot(frame, rho.team, ball, cfg);
+  Target best{best_ev.aim_point, TargetKind::kShot, std::nullopt};
+  double best_e = best_ev.e;
   // No pass into the own defence area: its receiver is the keeper, and a pass it misses
   // rolls toward the own goal.
   const int own_side = -attacked_goal_side(frame, rho.team);
   for (const auto& r : frame.robots) {
     if (r.team != rho.team || r.id == rho.id) continue;
     if (frame.field.in_defense_area(r.pos, own_side, cfg.robot_radius)) continue;
-    const double e = evaluate_pass(frame, rho.team, ball, r.pos, cfg).e;
-    if (e > best_e) {
-      best_e = e;
+    PassEvaluation ev = evaluate_pass(frame, rho.team, ball, r.pos, cfg);
+    if (ev.e > best_e) {
+      best_e = ev.e;
       best = {r.pos, TargetKind::kPass, r.id};
+      best_ev = std::move(ev);
     }
   }
+  best.scored = ScoredOn{std::move(best_ev), frame.index, frame.time};
   return best;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/common/time.h"
 #include "core/skills/geometry.h"
+#include "core/skills/pass_evaluation.h"
 #include "core/skills/skills_config.h"
 #include "core/world/world_frame.h"
 
@@ -16,10 +17,20 @@ namespace skillscope::skills {
 enum class TargetKind : std::uint8_t { kPass, kShot, kPoint };
 const char* target_kind_name(TargetKind k);
 
+// E(pt) as the planner scored it, kept with the frame it was scored on: decide() takes it
+// rather than scoring pt again when it decides on that same frame (the pass and robot
+// parts of the config, which E reads, are the planner's).
+struct ScoredOn {
+  PassEvaluation evaluation;
+  std::uint64_t frame_index = 0;
+  Timestamp frame_time;
+};
+
 struct Target {
   Vec2 point = Vec2::Zero();
   TargetKind kind = TargetKind::kPoint;
-  std::optional<std::uint32_t> receiver;  // the teammate of a pass
+  std::optional<std::uint32_t> receiver;          // the teammate of a pass
+  std::optional<ScoredOn> scored = std::nullopt;  // set by the planner
 };
 
 // Where the ball carrier rho should move the ball in this frame; nullopt when unknown.

@@ -77,7 +77,9 @@ TEST(CompareReport, MaxSpansLimitsTheListedSpans) {
   ReportOptions o;
   o.max_spans = 0;
   for (const auto& t : report_tables(two_logs(), o)) {
-    if (t.name == "spans") EXPECT_TRUE(t.rows.empty());
+    if (t.name == "spans") {
+      EXPECT_TRUE(t.rows.empty());
+    }
   }
 }
 
