@@ -20,7 +20,7 @@ using namespace skillscope;
 
 struct Args {
   std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all",
-                               panel, query;
+                               panel, query, variant;
   std::optional<double> at;
 };
 
@@ -54,8 +54,12 @@ int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
 int window_screenshot(const Args& a, ui::GuiOptions options, QSize size) {
   options.dialogs = false;
   ui::MainWindow window(options);
-  ui::WindowShot shot{QString::fromStdString(a.log), QString::fromStdString(a.panel),
-                      QString::fromStdString(a.query), a.at.value_or(0), size};
+  ui::WindowShot shot{QString::fromStdString(a.log),
+                      QString::fromStdString(a.panel),
+                      QString::fromStdString(a.query),
+                      QString::fromStdString(a.variant),
+                      a.at.value_or(0),
+                      size};
   QString error;
   if (!ui::save_window_shot(window, shot, QString::fromStdString(a.screenshot), &error)) {
     std::cerr << "skillscope-gui: " << error.toStdString() << "\n";
@@ -73,6 +77,8 @@ int main(int argc, char** argv) {
   Args a;
   cli.add_option("LOG", a.log, "Log file (plain or gzip)");
   cli.add_option("--config", a.config, "Config file (.pbtxt) for the SDA, skills and analyzers");
+  cli.add_option("--variant", a.variant,
+                 "A second config (.pbtxt), B, for the variant view: lanes, ghost, divergences");
   cli.add_option("--db", a.db,
                  "Analysis database (skillscope analyze --db): read this log's events from it");
   cli.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
@@ -83,10 +89,11 @@ int main(int argc, char** argv) {
   cli.add_option("--size", a.size, "Screenshot size, WxH")->needs(shot);
   cli.add_option("--overlays", a.overlays,
                  "Overlays to draw: all, none or a list such as skill,threat,path");
-  auto* panel = cli.add_option("--panel", a.panel,
-                               "With --screenshot: the whole window with this panel in front")
-                    ->check(CLI::IsMember({"window", "events", "table1", "plots", "bookmarks"}))
-                    ->needs(shot);
+  auto* panel =
+      cli.add_option("--panel", a.panel,
+                     "With --screenshot: the whole window with this panel in front")
+          ->check(CLI::IsMember({"window", "events", "table1", "plots", "bookmarks", "variant"}))
+          ->needs(shot);
   cli.add_option("--query", a.query, "With --panel: the events panel's query")->needs(panel);
   cli.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
   app::reject_non_finite_numbers(cli);
@@ -119,7 +126,20 @@ int main(int argc, char** argv) {
   options.replay = std::move(*replay_options);
   options.replay.database = a.db;
   options.replay.worker_nice = 5;  // the window stays responsive while the workers run
+  options.load_variant = app::variant_options;
+  if (!a.variant.empty()) {
+    // A bad file is a usage error before any window opens, named as every command names it.
+    if (auto v = app::variant_options(a.variant); !v) {
+      std::cerr << "skillscope-gui: --variant " << a.variant << ": " << v.error().to_string()
+                << "\n";
+      return app::exit_code_for(v.error());
+    }
+  }
   if (!a.screenshot.empty()) {
+    if (!a.variant.empty() && a.panel.empty()) {
+      std::cerr << "skillscope-gui: --variant with --screenshot needs --panel (the window)\n";
+      return app::kExitUsage;
+    }
     if (a.log.empty()) {
       std::cerr << "skillscope-gui: --screenshot needs a LOG\n";
       return app::kExitUsage;
@@ -137,6 +157,7 @@ int main(int argc, char** argv) {
   window.show();
   if (!a.log.empty()) {
     if (!window.open_log(QString::fromStdString(a.log))) return app::kExitFailed;
+    if (!a.variant.empty()) window.open_variant(QString::fromStdString(a.variant));
     if (a.at) window.seek(*a.at);
   }
   return qapp.exec();

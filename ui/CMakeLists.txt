@@ -22,6 +22,7 @@ skillscope_library(ui
   session_host.cpp
   table1_panel.cpp
   timeline_view.cpp
+  variant_panel.cpp
   window_shot.cpp)
 set_target_properties(skillscope_ui PROPERTIES AUTOMOC ON)
 # Q_EMIT, Q_SIGNALS, Q_SLOTS: the engine has members named emit.

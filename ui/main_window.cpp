@@ -68,6 +68,11 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   panels_ = new AnalysisPanels(
       this, host_, playback_, timeline_, [this](double t) { seek(t); }, bookmarks_dir,
       options_.replay.skills.m_exit);
+  variant_ = new VariantPanel([this](double t) { seek(t); }, [this] { return playback_->time(); });
+  auto* variant_dock = new QDockWidget(tr("Variant"), this);
+  variant_dock->setObjectName("variant_dock");
+  variant_dock->setWidget(variant_);
+  addDockWidget(Qt::BottomDockWidgetArea, variant_dock);
   build_actions();
   build_menus();
   build_toolbar();
@@ -76,7 +81,9 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   const auto docks = panels_->docks();
   tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), docks[1]);
   tabifyDockWidget(docks[1], docks[2]);
+  tabifyDockWidget(docks[0], variant_dock);
   docks[1]->raise();
+  docks[0]->raise();
   resizeDocks({docks[0]}, {280}, Qt::Vertical);
   resizeDocks({docks[1]}, {520}, Qt::Horizontal);
 
@@ -86,6 +93,8 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   connect(host_, &SessionHost::finished, this, &MainWindow::on_progress);
   connect(host_, &SessionHost::lanesChanged, this,
           [this] { timeline_->set_lanes(host_->lanes()); });
+  connect(variant_, &VariantPanel::changed, this, &MainWindow::on_variant_changed);
+  connect(variant_, &VariantPanel::progressed, this, &MainWindow::refresh_status);
   QSettings settings;
   resize(1280, 860);
   restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -105,8 +114,11 @@ bool MainWindow::open_log(const QString& path) {
     return false;
   }
   playback_->pause();
+  // B's worker reads the session's frames: it stops before the session is replaced.
+  variant_->close();
   if (auto error = host_->open(path, options_.replay)) {
     show_problem(tr("Cannot open log"), tr("%1 is not a readable SSL log:\n%2").arg(path, *error));
+    start_variant();
     return false;
   }
   index_.reset();
@@ -116,8 +128,54 @@ bool MainWindow::open_log(const QString& path) {
   panels_->log_opened(info.absoluteFilePath());
   progress_->setVisible(true);
   host_->session()->wait_first_frame();
+  start_variant();
   on_progress();
   return true;
+}
+
+bool MainWindow::open_variant(const QString& path) {
+  if (!options_.load_variant) {
+    show_problem(tr("Cannot open variant"), tr("This window cannot read config files."));
+    return false;
+  }
+  auto v = options_.load_variant(path.toStdString());
+  if (!v) {
+    show_problem(tr("Cannot open variant"), QString::fromStdString(v.error().to_string()));
+    return false;
+  }
+  v->name = path.toStdString();
+  v->baseline_hash = options_.replay.config_hash;
+  v->database = options_.replay.database;
+  v->merge_gap_s = options_.replay.analyzers.compare_span_merge_gap;
+  v->jobs = options_.replay.decision_jobs;
+  v->worker_nice = options_.replay.worker_nice;
+  variant_options_ = std::move(*v);
+  start_variant();
+  if (auto* d = findChild<QDockWidget*>("variant_dock")) {
+    d->show();
+    d->raise();
+  }
+  return true;
+}
+
+void MainWindow::close_variant() {
+  variant_options_.reset();
+  variant_->close();
+}
+
+void MainWindow::start_variant() {
+  if (!variant_options_ || !host_->session()) return;
+  variant_->open(*host_->session(), *variant_options_);
+}
+
+void MainWindow::on_variant_changed() {
+  if (auto r = variant_->result()) {
+    timeline_->set_variant_lanes({r->a, r->b, r->divergence});
+  } else {
+    timeline_->set_variant_lanes({});
+  }
+  refresh_view();
+  refresh_status();
 }
 
 void MainWindow::seek(double t) {
@@ -165,6 +223,7 @@ void MainWindow::refresh_view() {
   if (!s || !index_) return;
   replay::FrameView view;
   if (!replay::frame_view(*s, *index_, view)) return;
+  if (const auto* run = variant_->run()) view.variant_decision = run->decision(view.frame.index);
   referee_->set_state(view.frame.referee, view.t);
   clock_->setText(QString("%1 / %2   frame %3   %4x")
                       .arg(clock_text(playback_->time()), clock_text(playback_->end()))
@@ -202,6 +261,9 @@ void MainWindow::refresh_status() {
   else
     text += tr(", %1 decisions").arg(s->decision_count());
   text += tr(", events from %1").arg(QString::fromStdString(s->events_source()));
+  if (const QString v = variant_->status(); !v.isEmpty()) text += ", " + v;
+  if (const auto* run = variant_->run(); run && !run->problems().empty())
+    text += tr("  |  variant: %1").arg(QString::fromStdString(run->problems().back().to_string()));
   const auto problems = s->problems();
   if (!s->complete() && !problems.empty()) {
     text += tr("  |  log damaged, shown up to its fault: %1")

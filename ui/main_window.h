@@ -7,6 +7,7 @@
 #include <QMainWindow>
 #include <QMap>
 #include <QProgressBar>
+#include <functional>
 #include <optional>
 
 #include "analyzers/replay/lanes.h"
@@ -18,6 +19,7 @@
 #include "ui/referee_bar.h"
 #include "ui/session_host.h"
 #include "ui/timeline_view.h"
+#include "ui/variant_panel.h"
 
 namespace skillscope::ui {
 
@@ -28,6 +30,9 @@ struct GuiOptions {
   bool dialogs = true;
   // Where bookmark sidecars are kept; empty: the application data folder's "bookmarks".
   QString bookmarks_dir;
+  // Reads a variant config (B) for the variant view through the project's loader; an error
+  // names the file, line and field. Unset: the variant view cannot open one.
+  std::function<Result<replay::VariantOptions>(const std::string& path)> load_variant;
 };
 
 class MainWindow : public QMainWindow {
@@ -48,6 +53,11 @@ class MainWindow : public QMainWindow {
   void jump_event(bool forward);
   void set_event_kind(replay::EventKind kind);
   void step_frame(int delta);
+  // Opens config B for the variant view over the open log (and every log opened after);
+  // false, with the loader's message, when it cannot be read.
+  bool open_variant(const QString& path);
+  void close_variant();
+  VariantPanel* variant_panel() const { return variant_; }
 
   FieldView* field_view() const { return field_; }
   TimelineView* timeline() const { return timeline_; }
@@ -83,10 +93,15 @@ class MainWindow : public QMainWindow {
   void add_recent(const QString& path);
   void rebuild_recent();
   void set_overlay(Overlay o, bool on);
+  void start_variant();
+  void open_variant_dialog();
+  void on_variant_changed();
 
   GuiOptions options_;
   SessionHost* host_ = nullptr;
   AnalysisPanels* panels_ = nullptr;
+  VariantPanel* variant_ = nullptr;
+  std::optional<replay::VariantOptions> variant_options_;  // B, while a variant is open
   Playback* playback_ = nullptr;
   RefereeBar* referee_ = nullptr;
   FieldView* field_ = nullptr;

@@ -46,6 +46,7 @@ QColor overlay_color(Overlay o) {
     case Overlay::kCommand: return QColor(230, 230, 255);
     case Overlay::kPasses: return category_color(replay::Category::kPassCompleted);
     case Overlay::kTrail: return QColor(255, 140, 30);
+    case Overlay::kVariant: return variant_ghost_color();
   }
   return Qt::gray;
 }
@@ -72,6 +73,25 @@ void MainWindow::build_actions() {
   connect(add_action("screenshot", tr("Save &screenshot..."), QKeySequence(tr("Ctrl+S")),
                      tr("Save the field with its overlays as PNG or SVG")),
           &QAction::triggered, this, &MainWindow::save_screenshot);
+  connect(
+      add_action("variant_open", tr("Open &variant config..."), QKeySequence(tr("Ctrl+Shift+O")),
+                 tr("Compare a second config (B) with this one: lanes, ghost and divergences")),
+      &QAction::triggered, this, &MainWindow::open_variant_dialog);
+  connect(add_action("variant_close", tr("Close variant"), QKeySequence(),
+                     tr("Close the variant view")),
+          &QAction::triggered, this, &MainWindow::close_variant);
+  connect(add_action("divergence_next", tr("Next divergence"), QKeySequence(tr("Ctrl+D")),
+                     tr("The next span where configs A and B chose differently")),
+          &QAction::triggered, this, [this] {
+            if (!variant_->step(playback_->time(), true))
+              statusBar()->showMessage(tr("No later divergence"), 2000);
+          });
+  connect(add_action("divergence_prev", tr("Previous divergence"), QKeySequence(tr("Ctrl+Shift+D")),
+                     tr("The previous span where configs A and B chose differently")),
+          &QAction::triggered, this, [this] {
+            if (!variant_->step(playback_->time(), false))
+              statusBar()->showMessage(tr("No earlier divergence"), 2000);
+          });
   connect(add_action("quit", tr("&Quit"), QKeySequence::Quit, tr("Quit skillscope")),
           &QAction::triggered, this, &QWidget::close);
   connect(add_action("play", tr("Play / pause"), QKeySequence(Qt::Key_Space), tr("Play or pause")),
@@ -137,8 +157,11 @@ void MainWindow::build_actions() {
   for (const auto& [name, pixmap] : icons) action(name)->setIcon(style()->standardIcon(pixmap));
   int key = Qt::Key_1;
   for (const auto& info : overlay_infos()) {
-    auto* a = add_action(QString("overlay_%1").arg(info.key), tr(info.label), QKeySequence(key++),
-                         tr(info.description));
+    // 1 ... 9, then 0 for the tenth.
+    const int shortcut = key > Qt::Key_9 ? Qt::Key_0 : key;
+    ++key;
+    auto* a = add_action(QString("overlay_%1").arg(info.key), tr(info.label),
+                         QKeySequence(shortcut), tr(info.description));
     a->setCheckable(true);
     a->setChecked(field_->overlays().has(info.overlay));
     a->setIcon(swatch(overlay_color(info.overlay)));
@@ -152,13 +175,15 @@ void MainWindow::build_menus() {
   file->addAction(action("open"));
   recent_menu_ = file->addMenu(tr("Open &recent"));
   rebuild_recent();
+  file->addAction(action("variant_open"));
+  file->addAction(action("variant_close"));
   file->addAction(action("screenshot"));
   file->addSeparator();
   file->addAction(action("quit"));
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
-  for (const char* n :
-       {"play", "frame_next", "frame_prev", "step_fwd", "step_back", "jump_fwd", "jump_back",
-        "start", "end", "faster", "slower", "normal_speed", "event_next", "event_prev", "goto"}) {
+  for (const char* n : {"play", "frame_next", "frame_prev", "step_fwd", "step_back", "jump_fwd",
+                        "jump_back", "start", "end", "faster", "slower", "normal_speed",
+                        "event_next", "event_prev", "goto", "divergence_next", "divergence_prev"}) {
     play->addAction(action(n));
   }
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -296,6 +321,7 @@ void MainWindow::build_legend() {
       {replay::Category::kGoal, "goal"},
       {replay::Category::kBallUnseen, "ball not seen"},
       {replay::Category::kCameraGap, "camera gap"},
+      {replay::Category::kDivergence, "variant view: A and B differ"},
   };
   for (const auto& [cat, text] : entries) {
     auto* l = new QLabel;
@@ -303,6 +329,10 @@ void MainWindow::build_legend() {
                    .arg(category_color(cat).name(), tr(text)));
     layout->addWidget(l);
   }
+  auto* ghost = new QLabel(tr("<span style='color:%1'>- - &#9675;</span> variant B's target, "
+                              "pass line and path (dashed)")
+                               .arg(variant_ghost_color().name()));
+  layout->addWidget(ghost);
   layout->addStretch(1);
   dock->setWidget(box);
   addDockWidget(Qt::RightDockWidgetArea, dock);
@@ -312,6 +342,12 @@ void MainWindow::open_dialog() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open SSL log"), QString(), tr("SSL logs (*.log *.log.gz *.gz);;All files (*)"));
   if (!path.isEmpty()) open_log(path);
+}
+
+void MainWindow::open_variant_dialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open variant config (B)"), QString(),
+                                                    tr("Config files (*.pbtxt);;All files (*)"));
+  if (!path.isEmpty()) open_variant(path);
 }
 
 void MainWindow::rebuild_recent() {

@@ -157,6 +157,44 @@ void paint_command(QPainter& p, OverlayLabels& labels, const skills::DecisionRow
   }
 }
 
+// Config B's decision as a ghost beside A's: its target, the pass or shot line and the
+// skill's path, dashed and translucent in one colour, with its skill and E.
+void paint_variant_ghost(QPainter& p, OverlayLabels& labels, const replay::FrameView& view,
+                         const PaintContext& ctx) {
+  const auto& row = *view.variant_decision;
+  const auto* rho = find_robot(view.frame, row.team, row.robot);
+  if (!rho || !view.frame.ball) return;
+  const FieldTransform& t = ctx.transform;
+  QColor col = variant_ghost_color();
+  QColor faint = col;
+  faint.setAlpha(150);
+  const QPointF pt = t.to_screen(row.decision.target.point);
+  const QPointF ball = t.to_screen(view.frame.ball->pos);
+  p.setPen(QPen(faint, 2, Qt::DashDotLine));
+  p.drawLine(ball, pt);
+  p.drawEllipse(pt, 8, 8);
+  p.drawLine(pt + QPointF(-5, 0), pt + QPointF(5, 0));
+  p.drawLine(pt + QPointF(0, -5), pt + QPointF(0, 5));
+  if (!row.command.path.empty()) {
+    QPolygonF line;
+    line << t.to_screen(rho->pos);
+    for (const auto& w : row.command.path) line << t.to_screen(w);
+    p.setPen(QPen(faint, 2, Qt::DashLine));
+    p.drawPolyline(line);
+    for (const auto& w : row.command.path) p.drawEllipse(t.to_screen(w), 3, 3);
+  }
+  const double r = 0.17 * t.scale();
+  const QPointF c = t.to_screen(rho->pos);
+  p.setPen(QPen(faint, 2, Qt::DashLine));
+  p.drawEllipse(c, r, r);
+  label(labels, pt + QPointF(10, 8),
+        QString("B: %1  %2  E %3")
+            .arg(skills::skill_name(row.decision.skill))
+            .arg(skills::sda_branch_reason(row.decision.branch))
+            .arg(num(row.decision.evaluation.e)),
+        col);
+}
+
 }  // namespace
 
 void paint_labels(QPainter& p, const OverlayLabels& labels) {
@@ -195,6 +233,11 @@ void paint_passes(QPainter& p, const replay::FrameView& view, const PaintContext
 
 void paint_decision(QPainter& p, const replay::FrameView& view, const PaintContext& ctx,
                     OverlayLabels& labels) {
+  if (ctx.overlays.has(Overlay::kVariant) && view.variant_decision) {
+    p.save();
+    paint_variant_ghost(p, labels, view, ctx);
+    p.restore();
+  }
   if (!view.decision || !view.frame.ball) return;
   const auto& row = *view.decision;
   const auto* rho = find_robot(view.frame, row.team, row.robot);

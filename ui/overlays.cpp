@@ -18,6 +18,8 @@ const std::vector<OverlayInfo>& overlay_infos() {
       {Overlay::kPasses, "passes", "Recent passes",
        "Passes of the last seconds, coloured by outcome"},
       {Overlay::kTrail, "trail", "Ball trail", "The ball's last second, fading"},
+      {Overlay::kVariant, "variant", "Variant B ghost",
+       "With a variant open: config B's skill, target, pass line and path, dashed"},
   };
   return kInfos;
 }

@@ -20,8 +20,9 @@ enum class Overlay : std::uint8_t {
   kCommand,    // target pose and kick vector
   kPasses,     // recent passes, coloured by outcome
   kTrail,      // the ball's fading trail
+  kVariant,    // the variant view's ghost: config B's target, pass line and path
 };
-inline constexpr int kOverlayCount = 9;
+inline constexpr int kOverlayCount = 10;
 
 struct OverlayInfo {
   Overlay overlay;

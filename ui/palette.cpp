@@ -30,9 +30,12 @@ QColor category_color(replay::Category c) {
     case Category::kCommand: return QColor(230, 230, 230);
     case Category::kBallUnseen: return QColor(200, 80, 80);
     case Category::kCameraGap: return QColor(255, 60, 60);
+    case Category::kDivergence: return QColor(240, 70, 200);
   }
   return Qt::gray;
 }
+
+QColor variant_ghost_color() { return QColor(90, 225, 255); }
 
 QColor skill_color(skills::Skill s) { return category_color(replay::skill_category(s)); }
 

@@ -32,7 +32,25 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
       tr("Timeline: click or drag to seek, hover for details, wheel to zoom, Shift+wheel to pan"));
 }
 
-QSize TimelineView::sizeHint() const { return {800, kRuler + replay::kLaneCount * kRow + 6}; }
+QSize TimelineView::sizeHint() const { return {800, kRuler + row_count() * kRow + 6}; }
+
+void TimelineView::set_variant_lanes(std::vector<replay::Lane> lanes) {
+  variant_ = std::move(lanes);
+  setMinimumHeight(kRuler + row_count() * kRow + 4);
+  updateGeometry();
+  update();
+}
+
+const replay::Lane* TimelineView::lane_at_row(int row) const {
+  if (row < 0) return nullptr;
+  if (row < replay::kLaneCount) {
+    return lanes_ && static_cast<std::size_t>(row) < lanes_->lanes.size()
+               ? &lanes_->lanes[static_cast<std::size_t>(row)]
+               : nullptr;
+  }
+  const auto v = static_cast<std::size_t>(row - replay::kLaneCount);
+  return v < variant_.size() ? &variant_[v] : nullptr;
+}
 
 void TimelineView::set_lanes(std::shared_ptr<const replay::Lanes> lanes) {
   lanes_ = std::move(lanes);
@@ -69,7 +87,15 @@ double TimelineView::t_of(double x) const {
 }
 
 int TimelineView::lane_y(replay::LaneKind k) const {
-  return kRuler + static_cast<int>(k) * kRow + kRow / 2;
+  int row = static_cast<int>(k);
+  if (row >= replay::kLaneCount) {
+    row = replay::kLaneCount;
+    for (const auto& l : variant_) {
+      if (l.kind == k) break;
+      ++row;
+    }
+  }
+  return kRuler + row * kRow + kRow / 2;
 }
 
 void TimelineView::paint_lane(QPainter& p, const replay::Lane& lane, int y) const {
@@ -127,16 +153,20 @@ void TimelineView::paintEvent(QPaintEvent*) {
     p.drawLine(QPointF(x, kRuler - 5), QPointF(x, kRuler));
     p.drawText(QPointF(x + 2, kRuler - 6), clock(t));
   }
-  for (int i = 0; i < replay::kLaneCount; ++i) {
-    const auto kind = static_cast<replay::LaneKind>(i);
-    const int y = lane_y(kind);
+  for (int i = 0; i < row_count(); ++i) {
+    const auto* lane = lane_at_row(i);
+    const auto kind = i < replay::kLaneCount
+                          ? static_cast<replay::LaneKind>(i)
+                          : variant_[static_cast<std::size_t>(i - replay::kLaneCount)].kind;
+    const int y = kRuler + i * kRow + kRow / 2;
+    const bool variant = i >= replay::kLaneCount;
     p.fillRect(QRectF(0, y - kRow / 2, width(), kRow),
-               i % 2 ? QColor(32, 34, 39) : QColor(36, 38, 44));
+               variant ? (i % 2 ? QColor(30, 36, 44) : QColor(34, 40, 50))
+                       : (i % 2 ? QColor(32, 34, 39) : QColor(36, 38, 44)));
     p.setPen(QColor(200, 200, 200));
     p.drawText(QRectF(4, y - kRow / 2, kHeader - 8, kRow), Qt::AlignVCenter | Qt::AlignLeft,
                replay::lane_name(kind));
-    if (lanes_ && static_cast<std::size_t>(i) < lanes_->lanes.size())
-      paint_lane(p, lanes_->lanes[i], y);
+    if (lane) paint_lane(p, *lane, y);
   }
   const double cx = x_of(cursor_);
   p.setPen(QPen(QColor(255, 255, 255), 1.5));
@@ -144,11 +174,10 @@ void TimelineView::paintEvent(QPaintEvent*) {
 }
 
 std::optional<QString> TimelineView::detail_at(const QPointF& pos) const {
-  if (!lanes_ || pos.x() < kHeader) return std::nullopt;
-  const int row = static_cast<int>((pos.y() - kRuler) / kRow);
-  if (pos.y() < kRuler || row < 0 || row >= static_cast<int>(lanes_->lanes.size()))
-    return std::nullopt;
-  const replay::Lane& lane = lanes_->lanes[static_cast<std::size_t>(row)];
+  if (pos.x() < kHeader || pos.y() < kRuler) return std::nullopt;
+  const auto* found = lane_at_row(static_cast<int>((pos.y() - kRuler) / kRow));
+  if (!found) return std::nullopt;
+  const replay::Lane& lane = *found;
   const double t = t_of(pos.x());
   const double tol = kMarkHalfWidth * (t_of(pos.x() + 1) - t);
   const replay::Mark* best = nullptr;
@@ -169,9 +198,9 @@ void TimelineView::mousePressEvent(QMouseEvent* e) {
   // A click on a mark lands on the mark itself, not a pixel beside it.
   double t = t_of(e->position().x());
   const int row = static_cast<int>((e->position().y() - kRuler) / kRow);
-  if (lanes_ && row >= 0 && row < static_cast<int>(lanes_->lanes.size())) {
+  if (const auto* lane = e->position().y() >= kRuler ? lane_at_row(row) : nullptr) {
     const double tol = kMarkHalfWidth * (t_of(e->position().x() + 1) - t);
-    for (const auto& m : lanes_->lanes[static_cast<std::size_t>(row)].marks) {
+    for (const auto& m : lane->marks) {
       if (std::abs(m.t - t) <= tol) {
         t = m.t;
         break;

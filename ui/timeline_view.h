@@ -18,6 +18,9 @@ class TimelineView : public QWidget {
  public:
   explicit TimelineView(QWidget* parent = nullptr);
   void set_lanes(std::shared_ptr<const replay::Lanes> lanes);
+  // The variant view's lanes (A, B, divergence), drawn below the others; empty: none.
+  void set_variant_lanes(std::vector<replay::Lane> lanes);
+  const std::vector<replay::Lane>& variant_lanes() const { return variant_; }
   void set_cursor(double t);
   void set_visible_range(double t0, double t1);
   std::pair<double, double> visible_range() const { return {view0_, view1_}; }
@@ -26,7 +29,7 @@ class TimelineView : public QWidget {
   // Geometry, public for tests: the x of a time and the y centre of a lane's row.
   double x_of(double t) const;
   double t_of(double x) const;
-  int lane_y(replay::LaneKind k) const;
+  int lane_y(replay::LaneKind k) const;  // also of a variant lane that is shown
   // The detail text under a point, if a span or mark lies there.
   std::optional<QString> detail_at(const QPointF& pos) const;
   QSize sizeHint() const override;
@@ -44,6 +47,10 @@ class TimelineView : public QWidget {
  private:
   double end() const { return lanes_ ? std::max(lanes_->end_s, 1.0) : 1.0; }
   void paint_lane(QPainter& p, const replay::Lane& lane, int y) const;
+  int row_count() const { return replay::kLaneCount + static_cast<int>(variant_.size()); }
+  // The lane drawn in row `row` (the base lanes, then the variant's); null if none.
+  const replay::Lane* lane_at_row(int row) const;
+  std::vector<replay::Lane> variant_;
   std::shared_ptr<const replay::Lanes> lanes_;
   double cursor_ = 0;
   double view0_ = 0, view1_ = 0;  // 0, 0: the whole log

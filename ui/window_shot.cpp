@@ -21,7 +21,9 @@ void click_first_cell(Table1Panel& t) {
 
 }  // namespace
 
-QStringList panel_names() { return {"window", "events", "table1", "plots", "bookmarks"}; }
+QStringList panel_names() {
+  return {"window", "events", "table1", "plots", "bookmarks", "variant"};
+}
 
 bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString& path,
                       QString* error) {
@@ -31,7 +33,15 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
     *error = window.status_text();
     return false;
   }
+  if (!shot.variant.isEmpty() && !window.open_variant(shot.variant)) {
+    *error = window.status_text();
+    return false;
+  }
   window.host()->session()->wait();
+  if (auto* run = window.variant_panel()->run()) {
+    run->wait();
+    window.variant_panel()->poll();
+  }
   for (int k = 0; k < 5; ++k) {
     QTest::qWait(60);  // the host polls every 100 ms
     QApplication::processEvents();
@@ -54,6 +64,8 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
     d->raise();
   }
   if (shot.panel == "table1") click_first_cell(*panels->table1());
+  // The variant view: the first divergence at or after `at` is selected in the table.
+  if (shot.panel == "variant") window.variant_panel()->step(shot.at - 1e-6, true);
   window.seek(shot.at);
   QApplication::processEvents();
   if (!window.grab().save(path)) {

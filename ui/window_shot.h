@@ -10,11 +10,12 @@
 
 namespace skillscope::ui {
 
-// "window", "events", "table1", "plots", "bookmarks".
+// "window", "events", "table1", "plots", "bookmarks", "variant".
 QStringList panel_names();
 
 struct WindowShot {
   QString log, panel = "window", query;  // query: the events panel's filter
+  QString variant;                       // config B for the variant view; empty: none
   double at = 0;
   QSize size{1600, 1000};
 };

@@ -1,6 +1,6 @@
 # Skill variants compared on the same frames (docs/compare.md): decisions diff, divergent
 # spans, the observational estimate. Qt-free; the command and a GUI call it alike.
-skillscope_library(compare compare_report.cpp comparison_store.cpp compare_run.cpp divergence.cpp frame_fanout.cpp
+skillscope_library(compare compare_report.cpp comparison_reader.cpp comparison_store.cpp compare_run.cpp divergence.cpp frame_fanout.cpp
   observational.cpp shared_targets.cpp wilson.cpp)
 target_link_libraries(skillscope_compare PUBLIC skillscope::analyzers skillscope::skills skillscope::world
                                          skillscope::common Threads::Threads)

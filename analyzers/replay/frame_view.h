@@ -29,6 +29,8 @@ struct FrameView {
   double t = 0;  // s since the log's first record
   world::WorldFrame frame;
   std::optional<skills::DecisionRow> decision;
+  // The variant view's config B on this frame (VariantRun::decision); the GUI fills it.
+  std::optional<skills::DecisionRow> variant_decision;
   std::vector<TrailPoint> trail;   // oldest first
   std::vector<RecentPass> passes;  // kicked within the pass window, ended by now
 };

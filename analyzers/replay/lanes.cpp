@@ -77,6 +77,9 @@ const char* lane_name(LaneKind k) {
     case LaneKind::kKicks: return "Kicks, passes";
     case LaneKind::kReferee: return "Referee";
     case LaneKind::kDataQuality: return "Data quality";
+    case LaneKind::kVariantA: return "Variant A";
+    case LaneKind::kVariantB: return "Variant B";
+    case LaneKind::kDivergence: return "A != B";
   }
   return "?";
 }

@@ -24,6 +24,11 @@ enum class LaneKind : std::uint8_t {
   kKicks,        // kicks and passes by outcome
   kReferee,      // stages (spans) and commands (marks)
   kDataQuality,  // ball not seen, camera gaps
+  // The variant view's lanes (variant_lanes.h), drawn below the others only while a second
+  // configuration is open; not part of Lanes::lanes, so not counted in kLaneCount.
+  kVariantA,    // config A's skill per carrier frame (the session's own decisions)
+  kVariantB,    // config B's
+  kDivergence,  // spans where A and B chose differently
 };
 inline constexpr int kLaneCount = 8;
 const char* lane_name(LaneKind k);
@@ -51,6 +56,7 @@ enum class Category : std::uint8_t {
   kCommand,
   kBallUnseen,
   kCameraGap,
+  kDivergence,  // A and B of the variant view chose differently
 };
 
 struct Span {

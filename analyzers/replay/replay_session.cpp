@@ -45,7 +45,7 @@ struct ReplaySession::Impl {
   mutable std::shared_mutex frames_mu;  // cache, origin
   FrameCache cache;
   std::optional<Timestamp> origin;
-  std::condition_variable_any frames_cv;
+  mutable std::condition_variable_any frames_cv;
 
   mutable std::mutex rows_mu;
   ChunkedStore<skills::DecisionRow, std::size_t{1} << 13> rows;  // in frame order
@@ -275,7 +275,7 @@ void ReplaySession::wait() {
   if (impl_->decider.joinable()) impl_->decider.join();
 }
 
-bool ReplaySession::wait_first_frame() {
+bool ReplaySession::wait_first_frame() const {
   std::shared_lock lock(impl_->frames_mu);
   impl_->frames_cv.wait(lock, [&] { return !impl_->cache.empty() || impl_->frames_done; });
   return !impl_->cache.empty();
@@ -341,6 +341,12 @@ std::optional<skills::DecisionRow> ReplaySession::decision(std::uint64_t frame_i
 std::size_t ReplaySession::decision_count() const {
   std::lock_guard lock(impl_->rows_mu);
   return impl_->rows.size();
+}
+
+void ReplaySession::for_each_decision(
+    const std::function<void(const skills::DecisionRow&)>& f) const {
+  std::lock_guard lock(impl_->rows_mu);
+  for (std::size_t i = 0; i < impl_->rows.size(); ++i) f(impl_->rows[i]);
 }
 
 std::shared_ptr<const Lanes> ReplaySession::lanes() const {

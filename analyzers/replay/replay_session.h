@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,7 +58,7 @@ class ReplaySession {
   // Blocks until every worker has finished (tests, benchmarks, --screenshot).
   void wait();
   // Blocks until frame 0 exists or indexing ended; false when the log has no frame.
-  bool wait_first_frame();
+  bool wait_first_frame() const;
 
   const std::string& path() const;
   std::size_t frame_count() const;
@@ -78,6 +79,8 @@ class ReplaySession {
   // `skillscope decisions`; decision_count() counts every row.
   std::optional<skills::DecisionRow> decision(std::uint64_t frame_index) const;
   std::size_t decision_count() const;
+  // Calls f with every decision row so far, in frame order (the decider waits meanwhile).
+  void for_each_decision(const std::function<void(const skills::DecisionRow&)>& f) const;
 
   // The latest lanes (rebuilt as work progresses); never null after start().
   std::shared_ptr<const Lanes> lanes() const;

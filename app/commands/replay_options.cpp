@@ -17,4 +17,14 @@ Result<replay::ReplayOptions> replay_options(const std::string& config_path,
   return o;
 }
 
+Result<replay::VariantOptions> variant_options(const std::string& config_path) {
+  auto cfg = load_project_config(config_path);
+  if (!cfg) return cfg.error();
+  replay::VariantOptions v;
+  v.skills = cfg->skills;
+  v.config_hash = cfg->hash;
+  v.name = config_path;
+  return v;
+}
+
 }  // namespace skillscope::app

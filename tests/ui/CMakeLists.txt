@@ -7,6 +7,7 @@ add_executable(ui_tests
   panels_test.cpp
   screenshot_test.cpp
   ui_test_main.cpp
+  variant_view_test.cpp
   ../analyzers/replay/panel_fixture.cpp
   ../analyzers/replay/replay_test_support.cpp)
 target_link_libraries(ui_tests PRIVATE skillscope::ui skillscope::commands skillscope::test_support Qt6::Test GTest::gtest)

@@ -2,6 +2,7 @@
 add_executable(compare_tests
   compare_report_test.cpp
   compare_run_test.cpp
+  comparison_reader_test.cpp
   comparison_store_test.cpp
   divergence_test.cpp
   observational_test.cpp

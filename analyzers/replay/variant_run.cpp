@@ -1,0 +1,237 @@
+#include "analyzers/replay/variant_run.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "analyzers/compare/comparison_reader.h"
+#include "analyzers/replay/chunked_store.h"
+#include "analyzers/replay/variant_lanes.h"
+#include "analyzers/store/content_hash.h"
+
+namespace skillscope::replay {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kPublishEvery = std::chrono::milliseconds(200);
+constexpr auto kPollEvery = std::chrono::milliseconds(20);
+
+void lower_priority(int nice) {
+  if (nice <= 0) return;
+  const int tid = static_cast<int>(gettid());
+  errno = 0;
+  const int current = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+  if (errno == 0) setpriority(PRIO_PROCESS, static_cast<id_t>(tid), std::min(19, current + nice));
+}
+
+}  // namespace
+
+double VariantResult::agreement() const {
+  return carrier_frames == 0
+             ? 1.0
+             : static_cast<double>(agree_frames) / static_cast<double>(carrier_frames);
+}
+
+struct VariantRun::Impl {
+  const ReplaySession& session;
+  VariantOptions options;
+  mutable std::mutex rows_mu;
+  ChunkedStore<skills::DecisionRow, std::size_t{1} << 13> rows;  // B's, in frame order
+  std::vector<analyzers::VariantDecision> decided;               // the same, compact
+  mutable std::mutex publish_mu;
+  std::shared_ptr<const VariantResult> result = std::make_shared<VariantResult>();
+  std::vector<Error> problems;
+  std::atomic<std::uint64_t> frames{0};
+  std::atomic<bool> decided_all{false}, done{false}, cancel{false};
+  std::optional<analyzers::StoredComparison> stored;
+  std::thread worker;
+
+  Impl(const ReplaySession& s, VariantOptions o) : session(s), options(std::move(o)) {}
+
+  void publish(std::shared_ptr<const VariantResult> r) {
+    std::lock_guard lock(publish_mu);
+    result = std::move(r);
+  }
+  void problem(std::string message) {
+    std::lock_guard lock(publish_mu);
+    problems.push_back(
+        Error{options.database, std::nullopt, std::move(message), Severity::kWarning});
+  }
+  // The partial result: the stored spans (if any) and B's lane so far.
+  void publish_partial() {
+    auto r = std::make_shared<VariantResult>();
+    if (stored) {
+      r->source = options.database + " (comparison " + std::to_string(stored->id) + ")";
+      r->stored = true;
+      r->carrier_frames = stored->carrier_frames;
+      r->agree_frames = stored->agree_frames;
+      r->spans = by_start(stored->spans, origin());
+      r->divergence = divergence_lane(r->spans);
+    }
+    r->b = decision_lane(decided, LaneKind::kVariantB, origin());
+    publish(std::move(r));
+  }
+  Timestamp origin() const { return session.origin().value_or(Timestamp{}); }
+  void read_stored();
+  void run();
+};
+
+void VariantRun::Impl::read_stored() {
+  if (options.database.empty()) return;
+  if (!std::filesystem::is_regular_file(options.database)) {
+    problem("no such database; computing the comparison");
+    return;
+  }
+  auto db = analyzers::store::Database::open_read_only(options.database);
+  if (!db) {
+    problem(db.error().message + "; computing the comparison");
+    return;
+  }
+  auto hash = analyzers::store::content_hash(session.path());
+  if (!hash) {
+    problem(hash.error().to_string() + "; computing the comparison");
+    return;
+  }
+  auto c = analyzers::read_comparison(*db, *hash, options.baseline_hash, options.config_hash,
+                                      "both", session.origin().value_or(Timestamp{}));
+  if (!c) {
+    problem(c.error().to_string() + "; computing the comparison");
+    return;
+  }
+  if (!*c) {
+    problem("holds no comparison of this log with configs " + options.baseline_hash + " and " +
+            options.config_hash + "; computing it");
+    return;
+  }
+  stored = std::move(**c);
+}
+
+void VariantRun::Impl::run() {
+  lower_priority(options.worker_nice);
+  session.wait_first_frame();
+  read_stored();
+  publish_partial();
+  std::size_t next = 0;
+  skills::FrameSource source = [&](world::WorldFrame& out) {
+    for (;;) {
+      if (cancel) return false;
+      const bool all = session.progress().frames_done;  // before the read: no frame is missed
+      if (session.frame(next, out)) {
+        ++next;
+        frames = next;
+        return true;
+      }
+      if (all) return false;
+      std::this_thread::sleep_for(kPollEvery);
+    }
+  };
+  skills::DecisionRunOptions opt;
+  opt.jobs = options.jobs;
+  opt.origin = [&](const world::WorldFrame& first) {
+    return session.origin().value_or(first.time);
+  };
+  const skills::PlannerTargets targets;
+  auto last = Clock::now();
+  skills::run_decisions(source, targets, options.skills, opt, [&](const skills::DecisionRow& row) {
+    rows.prepare(1);  // the worker is the rows' one writer
+    {
+      std::lock_guard lock(rows_mu);
+      rows.push_back(row);
+    }
+    decided.push_back(analyzers::to_variant_decision(row));
+    if (Clock::now() - last > kPublishEvery) {
+      publish_partial();
+      last = Clock::now();
+    }
+  });
+  if (cancel) return;
+  decided_all = true;
+  publish_partial();
+  // A's decisions are the session's: wait for its decider to finish.
+  while (!cancel && !session.progress().decisions_done) std::this_thread::sleep_for(kPollEvery);
+  if (cancel) return;
+  std::vector<analyzers::VariantDecision> a;
+  a.reserve(session.decision_count());
+  session.for_each_decision(
+      [&](const skills::DecisionRow& r) { a.push_back(analyzers::to_variant_decision(r)); });
+  auto r = std::make_shared<VariantResult>();
+  r->a = decision_lane(a, LaneKind::kVariantA, origin());
+  r->b = decision_lane(decided, LaneKind::kVariantB, origin());
+  r->final = true;
+  if (stored) {
+    r->source = options.database + " (comparison " + std::to_string(stored->id) + ")";
+    r->stored = true;
+    r->carrier_frames = stored->carrier_frames;
+    r->agree_frames = stored->agree_frames;
+    r->spans = by_start(stored->spans, origin());
+  } else {
+    const auto c = analyzers::compare_decisions(a, decided, options.merge_gap_s);
+    r->source = "computed";
+    r->carrier_frames = c.carrier_frames;
+    r->agree_frames = c.agree_frames;
+    r->spans = by_start(c.spans, origin());
+  }
+  r->divergence = divergence_lane(r->spans);
+  publish(std::move(r));
+  done = true;
+}
+
+VariantRun::VariantRun(const ReplaySession& session, VariantOptions options)
+    : impl_(std::make_unique<Impl>(session, std::move(options))) {
+  impl_->worker = std::thread([this] { impl_->run(); });
+}
+
+VariantRun::~VariantRun() {
+  impl_->cancel = true;
+  if (impl_->worker.joinable()) impl_->worker.join();
+}
+
+const VariantOptions& VariantRun::options() const { return impl_->options; }
+
+VariantProgress VariantRun::progress() const {
+  VariantProgress p;
+  p.frames = impl_->frames;
+  {
+    std::lock_guard lock(impl_->rows_mu);
+    p.decisions = impl_->rows.size();
+  }
+  p.decided = impl_->decided_all;
+  p.done = impl_->done;
+  return p;
+}
+
+std::optional<skills::DecisionRow> VariantRun::decision(std::uint64_t frame_index) const {
+  std::lock_guard lock(impl_->rows_mu);
+  const auto& rows = impl_->rows;
+  std::size_t lo = 0, hi = rows.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (rows[mid].frame_index < frame_index)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  if (lo == rows.size() || rows[lo].frame_index != frame_index) return std::nullopt;
+  return rows[lo];
+}
+
+std::shared_ptr<const VariantResult> VariantRun::result() const {
+  std::lock_guard lock(impl_->publish_mu);
+  return impl_->result;
+}
+
+std::vector<Error> VariantRun::problems() const {
+  std::lock_guard lock(impl_->publish_mu);
+  return impl_->problems;
+}
+
+void VariantRun::wait() {
+  if (impl_->worker.joinable()) impl_->worker.join();
+}
+
+}  // namespace skillscope::replay
