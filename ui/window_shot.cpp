@@ -64,9 +64,13 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
     d->raise();
   }
   if (shot.panel == "table1") click_first_cell(*panels->table1());
-  // The variant view: the first divergence at or after `at` is selected in the table.
-  if (shot.panel == "variant") window.variant_panel()->step(shot.at - 1e-6, true);
   window.seek(shot.at);
+  if (shot.panel == "variant") {
+    // The first divergence from `at` on, selected in the table and shown on the field with
+    // B's ghost; the legend (which names the ghost) in front on the right.
+    window.variant_panel()->step(shot.at - 1e-6, true);
+    if (auto* legend = window.findChild<QDockWidget*>("legend_dock")) legend->raise();
+  }
   QApplication::processEvents();
   if (!window.grab().save(path)) {
     *error = QString("%1: cannot be written").arg(path);

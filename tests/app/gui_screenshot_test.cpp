@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "tests/support/log_builder.h"
 #include "tests/support/run_command.h"
@@ -88,6 +89,33 @@ TEST(GuiScreenshot, ABadPanelQueryFailsNamingTheFieldAndAnUnknownPanelIsAUsageEr
   EXPECT_EQ(r.exit_code, 2);
   r = run_command(gui() + " " + sample() + " --query 'kind = pass'");
   EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(GuiScreenshot, TheVariantPanelRendersWithConfigBAndABadVariantFileIsAUsageError) {
+  testing::TempDir dir;
+  const std::string env = "env XDG_CONFIG_HOME=" + shell_quote(dir.path()) +
+                          " XDG_DATA_HOME=" + shell_quote(dir.path());
+  const std::string variant =
+      std::string(SKILLSCOPE_SAMPLE_LOGS) + "/../docs/variants/kick_only.pbtxt";
+  const std::string out = dir.file("v.png");
+  auto r = run_command(env + " " + gui() + " " + sample() + " --variant " + shell_quote(variant) +
+                       " --screenshot " + shell_quote(out) +
+                       " --panel variant --at 21.5 --size 1200x800");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("variant in front"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::read_file(out).substr(1, 3), "PNG");
+
+  const std::string bad = dir.file("bad.pbtxt");
+  {
+    std::ofstream f(bad);
+    f << "skills {\n  sda { delta: 7 }\n}\n";
+  }
+  r = run_command(gui() + " " + sample() + " --variant " + shell_quote(bad) + " --screenshot " +
+                  shell_quote(dir.file("b.png")) + " --panel variant");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.pbtxt"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("delta"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("b.png")));
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ TEST(VariantLanes, ConsecutiveFramesOfOneCarrierAndSkillMakeOneSpan) {
       decision_lane({row(0, Skill::kKick), row(1, Skill::kKick), row(2, Skill::kDribbleRotate),
                      row(5, Skill::kDribbleRotate), row(6, Skill::kDribbleRotate, 2)},
                     LaneKind::kVariantB, kOrigin);
-  EXPECT_EQ(lane.kind, LaneKind::kVariantB, kOrigin);
+  EXPECT_EQ(lane.kind, LaneKind::kVariantB);
   ASSERT_EQ(lane.spans.size(), 4u);
   EXPECT_DOUBLE_EQ(lane.spans[0].t0, 0.0);
   EXPECT_DOUBLE_EQ(lane.spans[0].t1, 0.2);  // ends where the next skill starts
