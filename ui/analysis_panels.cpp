@@ -186,10 +186,17 @@ void AnalysisPanels::add_bookmark_dialog() {
   }
 }
 
-std::vector<replay::Clip> AnalysisPanels::export_clips() const {
-  if (!last_clips_.empty()) return last_clips_;
+std::pair<double, double> AnalysisPanels::timeline_range() const {
+  if (const auto sel = timeline_->selection()) return *sel;
   const auto [a, b] = timeline_->visible_range();
-  return {replay::Clip{a, b > a ? b : playback_->end(), a}};
+  const double end = host_->lanes() ? host_->lanes()->end_s : playback_->end();
+  return {a, b > a ? b : end};
+}
+
+std::vector<replay::Clip> AnalysisPanels::export_clips() const {
+  if (!timeline_->selection() && !last_clips_.empty()) return last_clips_;
+  const auto [a, b] = timeline_range();
+  return {replay::Clip{a, b, a}};
 }
 
 void AnalysisPanels::export_clips_dialog() {
@@ -222,9 +229,8 @@ void AnalysisPanels::export_frames_dialog(OverlaySet overlays) {
 }
 
 void AnalysisPanels::table_for_timeline_view() {
-  const auto [a, b] = timeline_->visible_range();
-  const double end = host_->lanes() ? host_->lanes()->end_s : 0;
-  table1_->set_range(Table1Panel::RangeChoice::kBetween, a, b > a ? b : end);
+  const auto [a, b] = timeline_range();
+  table1_->set_range(Table1Panel::RangeChoice::kBetween, a, b);
 }
 
 }  // namespace skillscope::ui

@@ -42,12 +42,15 @@ class AnalysisPanels : public QObject {
   void step_result(bool forward);
   void step_bookmark(bool forward);
   void add_bookmark_dialog();
-  // The clips of the last list played (else the timeline's range) as SSL logs.
+  // The range selected on the timeline (Shift+drag), else the range it shows.
+  std::pair<double, double> timeline_range() const;
+  // The clips to export: the range selected on the timeline, else the last list played,
+  // else the range the timeline shows.
   std::vector<replay::Clip> export_clips() const;
   void export_clips_dialog();
   // The same clips as a PNG sequence of the field with the overlays shown.
   void export_frames_dialog(OverlaySet overlays);
-  // Table 1 over the range the timeline shows.
+  // Table 1 over the range selected on the timeline, else the range it shows.
   void table_for_timeline_view();
 
   EventsPanel* events() const { return events_; }

@@ -100,12 +100,17 @@ QWidget* EventsPanel::build_filters() {
     Q_EMIT playlistRequested(shown_spans(), lead_in_->value(), lead_out_->value());
   });
 
+  restore_filters();
   for (QComboBox* c : {kind_, team_, skill_, half_, outcome_}) {
     connect(c, &QComboBox::currentIndexChanged, this, &EventsPanel::apply);
+    connect(c, &QComboBox::currentIndexChanged, this, &EventsPanel::save_filters);
   }
   connect(robot_, &QSpinBox::valueChanged, this, &EventsPanel::apply);
   connect(from_, &QDoubleSpinBox::valueChanged, this, &EventsPanel::apply);
   connect(to_, &QDoubleSpinBox::valueChanged, this, &EventsPanel::apply);
+  connect(robot_, &QSpinBox::valueChanged, this, &EventsPanel::save_filters);
+  connect(from_, &QDoubleSpinBox::valueChanged, this, &EventsPanel::save_filters);
+  connect(to_, &QDoubleSpinBox::valueChanged, this, &EventsPanel::save_filters);
   connect(query_, &QLineEdit::returnPressed, this, [this] { set_query(query_->text()); });
   connect(lead_in_, &QDoubleSpinBox::valueChanged, this,
           [](double v) { QSettings().setValue("playlist/lead_in", v); });
@@ -136,6 +141,40 @@ QWidget* EventsPanel::build_filters() {
   return box;
 }
 
+namespace {
+
+// Settings keys of the filter boxes; a box stores its item's text (not its index, so that
+// an item added later does not shift what was chosen).
+const char* const kComboKeys[] = {"events/kind", "events/team", "events/skill", "events/half",
+                                  "events/outcome"};
+
+}  // namespace
+
+void EventsPanel::restore_filters() {
+  QSettings s;
+  QComboBox* boxes[] = {kind_, team_, skill_, half_, outcome_};
+  for (std::size_t i = 0; i < std::size(boxes); ++i) {
+    const int at = boxes[i]->findText(s.value(kComboKeys[i]).toString());
+    boxes[i]->setCurrentIndex(at > 0 ? at : 0);
+  }
+  robot_->setValue(s.value("events/robot", -1).toInt());
+  from_->setValue(s.value("events/from", 0.0).toDouble());
+  to_->setValue(s.value("events/to", 0.0).toDouble());
+  // A stored query that no longer parses stays in the box with its error, unapplied.
+  if (const QString q = s.value("events/query").toString(); !q.isEmpty()) set_query(q);
+}
+
+void EventsPanel::save_filters() const {
+  QSettings s;
+  const QComboBox* boxes[] = {kind_, team_, skill_, half_, outcome_};
+  for (std::size_t i = 0; i < std::size(boxes); ++i)
+    s.setValue(kComboKeys[i], boxes[i]->currentIndex() > 0 ? boxes[i]->currentText() : QString());
+  s.setValue("events/robot", robot_->value());
+  s.setValue("events/from", from_->value());
+  s.setValue("events/to", to_->value());
+  s.setValue("events/query", QString::fromStdString(parsed_text_));
+}
+
 void EventsPanel::set_rows(std::vector<replay::EventRow> rows) {
   rows_ = std::make_shared<const std::vector<replay::EventRow>>(std::move(rows));
   apply();
@@ -152,7 +191,9 @@ bool EventsPanel::set_query(const QString& text) {
   error_->clear();
   error_->setVisible(false);
   parsed_ = *q;
+  parsed_text_ = text.toStdString();
   apply();
+  save_filters();
   return true;
 }
 

@@ -54,6 +54,10 @@ class EventsPanel : public QWidget {
 
  private:
   QWidget* build_filters();
+  // The filter controls and the query as the last run left them (QSettings "events/..."),
+  // and saving them as they change.
+  void restore_filters();
+  void save_filters() const;
   std::shared_ptr<const std::vector<replay::EventRow>> rows_;
   EventTableModel* model_ = nullptr;
   QTableView* table_ = nullptr;
@@ -65,6 +69,7 @@ class EventsPanel : public QWidget {
   QLabel* error_ = nullptr;
   QLabel* count_ = nullptr;
   replay::EventQuery parsed_;
+  std::string parsed_text_;  // the query parsed_ was read from
 };
 
 }  // namespace skillscope::ui

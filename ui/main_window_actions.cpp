@@ -217,13 +217,14 @@ void MainWindow::build_panel_actions(QMenu* view) {
   connect(add_action("bookmark_prev", tr("Previous bookmark"), QKeySequence(Qt::SHIFT | Qt::Key_B),
                      tr("The previous bookmark")),
           &QAction::triggered, this, [this] { panels_->step_bookmark(false); });
-  connect(add_action("table_view_range", tr("Table 1 of the timeline's view"),
+  connect(add_action("table_view_range", tr("Table 1 of the timeline's range"),
                      QKeySequence(tr("Ctrl+T")),
-                     tr("Recompute Table 1 for the range the timeline shows")),
+                     tr("Recompute Table 1 for the range selected on the timeline (Shift+drag), "
+                        "else the range it shows")),
           &QAction::triggered, this, [this] { panels_->table_for_timeline_view(); });
   connect(add_action("export_clips", tr("Export clips as logs..."), QKeySequence(tr("Ctrl+E")),
-                     tr("Write the last list played (else the timeline's range) as SSL logs, with "
-                        "their context")),
+                     tr("Write the range selected on the timeline, else the last list played, "
+                        "else the timeline's range, as SSL logs with their context")),
           &QAction::triggered, this, [this] { panels_->export_clips_dialog(); });
   connect(add_action(
               "export_frames", tr("Export clips as PNG frames..."), QKeySequence(),
@@ -391,7 +392,8 @@ void MainWindow::show_shortcuts() {
                      a->statusTip().toHtmlEscaped());
   }
   text +=
-      "</table><p>Timeline: click or drag to seek, wheel to zoom, Shift+wheel to pan.<br>"
+      "</table><p>Timeline: click or drag to seek, Shift+drag to select a range (Shift+click "
+      "clears it), wheel to zoom, Shift+wheel to pan.<br>"
       "Field: wheel to zoom, drag to pan, double click to fit.</p>";
   QMessageBox::information(this, tr("Keyboard shortcuts"), text);
 }

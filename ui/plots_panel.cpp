@@ -116,6 +116,18 @@ void PlotsPanel::set_series(const replay::PlotSeries& s) {
         ->setRange(s.t0, std::max(s.t1, s.t0 + 1e-3));
   }
   series(2, 2)->replace(QList<QPointF>{{s.t0, m_exit_}, {s.t1, m_exit_}});
+  // The y axes fit what the window shows (possession keeps its fixed -1 .. +1).
+  const replay::Points m_exit{{s.t0, m_exit_}};
+  const std::pair<double, double> fits[3] = {
+      replay::fit_y_range({&s.e_yellow, &s.e_blue}, 0, 1, 0.1, 0),
+      replay::fit_y_range({&s.ball_speed}, 0, 6, 0.5, 0),
+      replay::fit_y_range({&s.d_rho, &s.d_t, &m_exit}, 0, 1.5, 0.2, 0)};
+  for (int p = 0; p < 3; ++p) {
+    y_range_[p][0] = fits[p].first;
+    y_range_[p][1] = fits[p].second;
+    axis(views_[static_cast<std::size_t>(p)]->chart(), Qt::AlignLeft)
+        ->setRange(fits[p].first, fits[p].second);
+  }
   set_cursor(cursor_);
 }
 

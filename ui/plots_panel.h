@@ -33,6 +33,10 @@ class PlotsPanel : public QWidget {
   explicit PlotsPanel(double m_exit, QWidget* parent = nullptr);
   void set_series(const replay::PlotSeries& series);
   void set_cursor(double t);
+  // The y axis' range of a plot (0 E, 1 ball speed, 2 d_rho and d_T, 3 possession).
+  std::pair<double, double> y_range(int plot) const {
+    return {y_range_[plot][0], y_range_[plot][1]};
+  }
   double cursor() const { return cursor_; }
   const std::vector<SeekChartView*>& views() const { return views_; }
   // The x of time t in a plot's view coordinates (tests click there).

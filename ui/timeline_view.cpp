@@ -29,7 +29,8 @@ TimelineView::TimelineView(QWidget* parent) : QWidget(parent) {
   setMouseTracking(true);
   setMinimumHeight(kRuler + replay::kLaneCount * kRow + 4);
   setToolTip(
-      tr("Timeline: click or drag to seek, hover for details, wheel to zoom, Shift+wheel to pan"));
+      tr("Timeline: click or drag to seek, Shift+drag to select a range (Shift+click clears it), "
+         "hover for details, wheel to zoom, Shift+wheel to pan"));
 }
 
 QSize TimelineView::sizeHint() const { return {800, kRuler + row_count() * kRow + 6}; }
@@ -56,6 +57,13 @@ void TimelineView::set_lanes(std::shared_ptr<const replay::Lanes> lanes) {
   lanes_ = std::move(lanes);
   if (follow_end_) view1_ = end();
   update();
+}
+
+void TimelineView::set_selection(std::optional<std::pair<double, double>> range) {
+  if (range && range->first > range->second) std::swap(range->first, range->second);
+  selection_ = range;
+  update();
+  Q_EMIT selectionChanged();
 }
 
 void TimelineView::set_cursor(double t) {
@@ -168,6 +176,17 @@ void TimelineView::paintEvent(QPaintEvent*) {
                replay::lane_name(kind));
     if (lane) paint_lane(p, *lane, y);
   }
+  if (selection_) {
+    const double x0 = std::max<double>(kHeader, x_of(selection_->first));
+    const double x1 = std::min<double>(width() - 4, x_of(selection_->second));
+    if (x1 >= x0) {
+      const QRectF r(x0, 0, std::max(1.0, x1 - x0), height());
+      p.fillRect(r, QColor(120, 170, 255, 55));
+      p.setPen(QPen(QColor(140, 190, 255), 1));
+      p.drawLine(r.topLeft(), r.bottomLeft());
+      p.drawLine(r.topRight(), r.bottomRight());
+    }
+  }
   const double cx = x_of(cursor_);
   p.setPen(QPen(QColor(255, 255, 255), 1.5));
   p.drawLine(QPointF(cx, 0), QPointF(cx, height()));
@@ -195,6 +214,10 @@ std::optional<QString> TimelineView::detail_at(const QPointF& pos) const {
 
 void TimelineView::mousePressEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton || e->position().x() < kHeader) return;
+  if (e->modifiers() & Qt::ShiftModifier) {
+    anchor_ = t_of(e->position().x());
+    return;
+  }
   // A click on a mark lands on the mark itself, not a pixel beside it.
   double t = t_of(e->position().x());
   const int row = static_cast<int>((e->position().y() - kRuler) / kRow);
@@ -211,8 +234,27 @@ void TimelineView::mousePressEvent(QMouseEvent* e) {
 }
 
 void TimelineView::mouseMoveEvent(QMouseEvent* e) {
-  if ((e->buttons() & Qt::LeftButton) && e->position().x() >= kHeader)
-    Q_EMIT seekRequested(t_of(e->position().x()));
+  if (!(e->buttons() & Qt::LeftButton)) return;
+  if (anchor_) {
+    const double t = t_of(e->position().x());
+    selection_ = std::pair{std::min(*anchor_, t), std::max(*anchor_, t)};
+    update();
+    return;
+  }
+  if (e->position().x() >= kHeader) Q_EMIT seekRequested(t_of(e->position().x()));
+}
+
+void TimelineView::mouseReleaseEvent(QMouseEvent* e) {
+  if (e->button() != Qt::LeftButton || !anchor_) return;
+  const double t = t_of(e->position().x());
+  const double a = *anchor_;
+  anchor_.reset();
+  // A Shift+click without a drag (under 3 px) clears the selection.
+  if (std::abs(x_of(t) - x_of(a)) < 3) {
+    set_selection(std::nullopt);
+  } else {
+    set_selection(std::pair{std::min(a, t), std::max(a, t)});
+  }
 }
 
 void TimelineView::wheelEvent(QWheelEvent* e) {

@@ -1,6 +1,7 @@
 // The timeline under the field: one row per lane (possession, the SDA's skill per team,
 // observed skills, threats, kicks and passes, referee, data quality) with the cursor.
-// Clicking or dragging seeks; hovering shows the span's or mark's details; the wheel
+// Clicking or dragging seeks; Shift+drag selects a time range (for Table 1 and clip
+// export; a Shift+click clears it); hovering shows the span's or mark's details; the wheel
 // zooms about the pointer and Shift+wheel pans.
 #pragma once
 
@@ -25,6 +26,9 @@ class TimelineView : public QWidget {
   void set_visible_range(double t0, double t1);
   std::pair<double, double> visible_range() const { return {view0_, view1_}; }
   double cursor() const { return cursor_; }
+  // The range selected with Shift+drag, t0 < t1; nullopt: none.
+  std::optional<std::pair<double, double>> selection() const { return selection_; }
+  void set_selection(std::optional<std::pair<double, double>> range);
 
   // Geometry, public for tests: the x of a time and the y centre of a lane's row.
   double x_of(double t) const;
@@ -36,11 +40,13 @@ class TimelineView : public QWidget {
 
  Q_SIGNALS:
   void seekRequested(double t);
+  void selectionChanged();  // a Shift+drag ended, or the selection was cleared
 
  protected:
   void paintEvent(QPaintEvent*) override;
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
   void wheelEvent(QWheelEvent*) override;
   bool event(QEvent*) override;
 
@@ -55,6 +61,8 @@ class TimelineView : public QWidget {
   double cursor_ = 0;
   double view0_ = 0, view1_ = 0;  // 0, 0: the whole log
   bool follow_end_ = true;        // the range grows with the log while indexing
+  std::optional<std::pair<double, double>> selection_;
+  std::optional<double> anchor_;  // while a Shift+drag selects
 };
 
 }  // namespace skillscope::ui

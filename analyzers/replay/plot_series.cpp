@@ -1,5 +1,9 @@
 #include "analyzers/replay/plot_series.h"
 
+#include <limits>
+
+#include <cmath>
+
 #include <algorithm>
 #include <optional>
 
@@ -49,6 +53,29 @@ PlotSeries sample_series(const ReplaySession& session, const Lanes& lanes, doubl
     if (d->decision.threat.d_t) out.d_t.emplace_back(ft, *d->decision.threat.d_t);
   }
   return out;
+}
+
+std::pair<double, double> fit_y_range(const std::vector<const Points*>& series, double lo,
+                                      double hi, double min_span, double floor) {
+  double a = std::numeric_limits<double>::infinity(), b = -a;
+  for (const Points* s : series) {
+    if (!s) continue;
+    for (const auto& [t, v] : *s) {
+      if (!std::isfinite(v)) continue;
+      a = std::min(a, v);
+      b = std::max(b, v);
+    }
+  }
+  if (!(a <= b)) return {lo, hi};
+  if (b - a < min_span) {
+    const double c = (a + b) / 2;
+    a = c - min_span / 2;
+    b = c + min_span / 2;
+  }
+  const double pad = 0.08 * (b - a);
+  a = std::max(floor, a - pad);
+  b = b + pad;
+  return {a, b};
 }
 
 }  // namespace skillscope::replay

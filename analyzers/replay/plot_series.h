@@ -27,4 +27,10 @@ struct PlotSeries {
 PlotSeries sample_series(const ReplaySession& session, const Lanes& lanes, double t0, double t1,
                          std::size_t samples);
 
+// A y range that fits the values of `series` (the visible window's), padded by 8% of the
+// span each side; a span under min_span is widened to it about its centre; a lower end
+// is not taken below `floor` (a quantity that cannot be negative). No value: [lo, hi].
+std::pair<double, double> fit_y_range(const std::vector<const Points*>& series, double lo,
+                                      double hi, double min_span, double floor);
+
 }  // namespace skillscope::replay

@@ -1,11 +1,13 @@
 # One test executable for skillscope::ui: real widgets on Qt's offscreen platform.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(ui_tests
+  events_filters_test.cpp
   field_view_test.cpp
   main_window_test.cpp
   overlays_test.cpp
   panels_test.cpp
   screenshot_test.cpp
+  timeline_range_test.cpp
   ui_test_main.cpp
   variant_view_test.cpp
   ../analyzers/replay/panel_fixture.cpp

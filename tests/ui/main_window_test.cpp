@@ -143,6 +143,7 @@ TEST_F(OpenWindow, EachOverlayToggleChangesTheFieldWhereItApplies) {
     if (info.overlay == Overlay::kPasses && fv->view()->passes.empty()) continue;
     if (info.overlay == Overlay::kTrail)
       continue;  // a dribbled ball's trail hides under the robot: below
+    if (info.overlay == Overlay::kVariant) continue;  // no variant open: variant_view_test
     QAction* a = window_->action(QString("overlay_%1").arg(info.key));
     ASSERT_TRUE(a);
     a->setChecked(false);

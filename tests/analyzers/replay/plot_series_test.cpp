@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <tuple>
+
 #include "tests/analyzers/replay/replay_test_support.h"
 
 namespace skillscope::replay {
@@ -50,6 +53,31 @@ TEST(PlotSeries, AnEmptyWindowMeansTheWholeLogAndTooFewSamplesGiveNothing) {
   EXPECT_DOUBLE_EQ(p.t1, s.t_rel(s.frame_count() - 1));
   EXPECT_LE(p.ball_speed.size(), 100u);
   EXPECT_TRUE(sample_series(s, *s.lanes(), 0, 10, 1).ball_speed.empty());
+}
+
+TEST(PlotSeries, TheYRangeFitsTheValuesWithAMarginAndAFloor) {
+  const Points speed = {{0, 0.5}, {1, 2.5}, {2, 1.0}};
+  const Points more = {{0, 3.5}};
+  auto [a, b] = fit_y_range({&speed}, 0, 6, 0.5, 0);
+  EXPECT_NEAR(a, 0.5 - 0.08 * 2.0, 1e-12);
+  EXPECT_NEAR(b, 2.5 + 0.08 * 2.0, 1e-12);
+  std::tie(a, b) = fit_y_range({&speed, &more, nullptr}, 0, 6, 0.5, 0);
+  EXPECT_NEAR(b, 3.5 + 0.08 * 3.0, 1e-12);
+  EXPECT_NEAR(a, 0.5 - 0.08 * 3.0, 1e-12);
+  // Values near 0 do not take the axis below the floor.
+  const Points low = {{0, 0.01}, {1, 1.0}};
+  EXPECT_DOUBLE_EQ(fit_y_range({&low}, 0, 6, 0.5, 0).first, 0);
+}
+
+TEST(PlotSeries, AFlatOrEmptyWindowGetsTheMinimumSpanOrTheDefaultRange) {
+  const Points flat = {{0, 2.0}, {1, 2.0}};
+  const auto [a, b] = fit_y_range({&flat}, 0, 6, 0.5, 0);
+  EXPECT_NEAR(b - a, 0.5 * 1.16, 1e-12);
+  EXPECT_NEAR((a + b) / 2, 2.0, 1e-12);
+  const Points none;
+  EXPECT_EQ(fit_y_range({&none}, 0, 6, 0.5, 0), std::make_pair(0.0, 6.0));
+  const Points bad = {{0, std::nan("")}};
+  EXPECT_EQ(fit_y_range({&bad}, -1, 1, 0.5, -5), std::make_pair(-1.0, 1.0));
 }
 
 }  // namespace
