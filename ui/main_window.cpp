@@ -101,7 +101,12 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // B's worker reads the session's frames: stop it before the host (an earlier child,
+  // deleted first by QObject) takes the session away.
+  variant_->blockSignals(true);
+  variant_->close();
+}
 
 bool MainWindow::open_log(const QString& path) {
   const QFileInfo info(path);

@@ -161,5 +161,13 @@ TEST_F(VariantWindow, ClosingTheVariantRemovesItsLanesAndOpeningAnotherLogKeepsI
   EXPECT_NE(w_->variant_panel()->run(), nullptr);  // restarted over the new session
 }
 
+TEST_F(VariantWindow, ClosingTheWindowWhileBIsComputedStopsItsWorkerFirst) {
+  ASSERT_TRUE(w_->open_variant(QString::fromStdString(variant_file())));
+  ASSERT_NE(w_->variant_panel()->run(), nullptr);
+  EXPECT_FALSE(w_->variant_panel()->run()->progress().done);
+  w_.reset();  // must neither hang nor touch the session after it is gone
+  SUCCEED();
+}
+
 }  // namespace
 }  // namespace skillscope::ui
