@@ -91,7 +91,7 @@ TEST(GuiScreenshot, ABadPanelQueryFailsNamingTheFieldAndAnUnknownPanelIsAUsageEr
   EXPECT_EQ(r.exit_code, 2);
 }
 
-TEST(GuiScreenshot, TheVariantPanelRendersWithConfigBAndABadVariantFileIsAUsageError) {
+TEST(GuiScreenshot, TheVariantPanelRendersWithConfigBAndABadVariantFileFailsBeforeAnyWindow) {
   testing::TempDir dir;
   const std::string env = "env XDG_CONFIG_HOME=" + shell_quote(dir.path()) +
                           " XDG_DATA_HOME=" + shell_quote(dir.path());
@@ -112,8 +112,8 @@ TEST(GuiScreenshot, TheVariantPanelRendersWithConfigBAndABadVariantFileIsAUsageE
   }
   r = run_command(gui() + " " + sample() + " --variant " + shell_quote(bad) + " --screenshot " +
                   shell_quote(dir.file("b.png")) + " --panel variant");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("bad.pbtxt"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // as every command exits on a bad config
+  EXPECT_NE(r.err.find("bad.pbtxt: line 2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("delta"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("b.png")));
 }

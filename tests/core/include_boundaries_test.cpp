@@ -32,7 +32,7 @@ const std::map<std::string, std::set<std::string>>& allowed() {
        {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers"}},
       {"analyzers/replay",
        {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers",
-        "analyzers/replay"}},
+        "analyzers/compare", "analyzers/replay"}},
       {"analyzers/compare",
        {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers",
         "analyzers/compare"}},
