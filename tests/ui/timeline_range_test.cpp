@@ -2,7 +2,10 @@
 // use; a plain drag still seeks, a Shift+click clears the selection.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <QApplication>
+#include <QLineSeries>
 #include <QMouseEvent>
 #include <QTest>
 
@@ -85,6 +88,29 @@ TEST_F(TimelineRange, APlainDragSeeksAndAShiftClickClearsTheSelection) {
   const auto range = w_->panels()->table1()->range();
   ASSERT_TRUE(range.has_value());
   EXPECT_DOUBLE_EQ(range->spans.at(0).first, tl->visible_range().first);
+}
+
+// The plots' y axes follow the values of the window the timeline shows.
+TEST_F(TimelineRange, PlotYAxesFitTheValuesInView) {
+  auto* plots = w_->panels()->plots();
+  auto max_speed = [&] {
+    double m = 0;
+    for (const QPointF& p : plots->series(1, 0)->points()) m = std::max(m, p.y());
+    return m;
+  };
+  for (auto [t0, t1] : {std::pair{0.0, 60.0}, std::pair{20.0, 24.0}}) {
+    w_->timeline()->set_visible_range(t0, t1);
+    w_->panels()->refresh_plots();
+    const double top = max_speed();
+    ASSERT_GT(top, 0) << t0;
+    const auto [lo, hi] = plots->y_range(1);
+    EXPECT_GE(lo, 0);
+    EXPECT_GT(hi, top) << t0;                    // every value inside
+    EXPECT_LT(hi, top + 0.2 * top + 0.5) << t0;  // and no fixed 6 m/s ceiling
+    const auto [dlo, dhi] = plots->y_range(2);
+    EXPECT_GT(dhi, w_->host()->session()->skills_config().m_exit);  // M_exit stays in view
+    EXPECT_EQ(plots->y_range(3), std::make_pair(-1.2, 1.2));        // possession keeps its axis
+  }
 }
 
 }  // namespace
