@@ -21,7 +21,9 @@ void click_first_cell(Table1Panel& t) {
 
 }  // namespace
 
-QStringList panel_names() { return {"window", "events", "table1", "plots", "bookmarks"}; }
+QStringList panel_names() {
+  return {"window", "events", "table1", "plots", "bookmarks", "variant"};
+}
 
 bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString& path,
                       QString* error) {
@@ -31,7 +33,15 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
     *error = window.status_text();
     return false;
   }
+  if (!shot.variant.isEmpty() && !window.open_variant(shot.variant)) {
+    *error = window.status_text();
+    return false;
+  }
   window.host()->session()->wait();
+  if (auto* run = window.variant_panel()->run()) {
+    run->wait();
+    window.variant_panel()->poll();
+  }
   for (int k = 0; k < 5; ++k) {
     QTest::qWait(60);  // the host polls every 100 ms
     QApplication::processEvents();
@@ -55,6 +65,12 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
   }
   if (shot.panel == "table1") click_first_cell(*panels->table1());
   window.seek(shot.at);
+  if (shot.panel == "variant") {
+    // The first divergence from `at` on, selected in the table and shown on the field with
+    // B's ghost; the legend (which names the ghost) in front on the right.
+    window.variant_panel()->step(shot.at - 1e-6, true);
+    if (auto* legend = window.findChild<QDockWidget*>("legend_dock")) legend->raise();
+  }
   QApplication::processEvents();
   if (!window.grab().save(path)) {
     *error = QString("%1: cannot be written").arg(path);
