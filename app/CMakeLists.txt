@@ -4,6 +4,7 @@ skillscope_library(commands
   commands/analyze_command.cpp
   commands/checked_config.cpp
   commands/compare_command.cpp
+  commands/compare_rollouts.cpp
   commands/log_inputs.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp

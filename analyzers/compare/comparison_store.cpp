@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "analyzers/compare/rollout_store.h"
 #include "analyzers/store/run_writer.h"
 
 namespace skillscope::analyzers {
@@ -71,7 +72,8 @@ Status insert_spans(store::Database& db, std::int64_t comparison_id, const Decis
 
 Status insert_all(store::Database& db, const LogComparison& log,
                   const std::vector<Variant>& variants, const std::string& team,
-                  const std::string& tool_version) {
+                  const std::string& tool_version, const RolloutReport* rollouts,
+                  std::size_t log_index) {
   auto log_id = store::upsert_log(db, log.log);
   if (!log_id) return log_id.error();
   auto drop = db.prepare(
@@ -107,7 +109,18 @@ Status insert_all(store::Database& db, const LogComparison& log,
         .bind(12, static_cast<std::int64_t>(c.both_frames));
     add->bind(13, static_cast<std::int64_t>(c.agree_frames)).bind(14, confusion_json(c));
     if (Status s = add->run(); !s) return s;
-    if (Status s = insert_spans(db, db.last_insert_id(), c); !s) return s;
+    const std::int64_t comparison_id = db.last_insert_id();
+    if (Status s = insert_spans(db, comparison_id, c); !s) return s;
+    if (!rollouts) continue;
+    std::vector<const SpanRollouts*> mine;
+    for (const auto& r : rollouts->spans) {
+      if (r.log == log_index && r.variant == v) mine.push_back(&r);
+    }
+    if (Status s = insert_rollouts(db, comparison_id, mine, rollouts->settings, variants[0].hash,
+                                   variants[v].hash);
+        !s) {
+      return s;
+    }
   }
   return Status::Ok();
 }
@@ -160,12 +173,14 @@ Result<report::Table> stored_comparisons(store::Database& db,
 
 Status write_comparisons(store::Database& db, const LogComparison& log,
                          const std::vector<Variant>& variants, const std::string& team,
-                         const std::string& tool_version) {
+                         const std::string& tool_version, const RolloutReport* rollouts,
+                         std::size_t log_index) {
   constexpr int kAttempts = 6;
   for (int attempt = 1;; ++attempt) {
     Status s = [&]() -> Status {
       if (auto b = db.exec("BEGIN IMMEDIATE"); !b) return b;
-      if (Status r = insert_all(db, log, variants, team, tool_version); !r) return r;
+      if (Status r = insert_all(db, log, variants, team, tool_version, rollouts, log_index); !r)
+        return r;
       return db.exec("COMMIT");
     }();
     if (s) return s;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "analyzers/compare/compare_report.h"
+#include "analyzers/compare/rollout_report.h"
 #include "analyzers/store/database.h"
 
 namespace skillscope::analyzers {

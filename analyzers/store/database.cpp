@@ -163,11 +163,11 @@ Status Database::exec_immediate_checked() {
       q = Statement();
       std::string sql;
       if (objects == 0) {
-        sql = std::string(kSchemaSql) + kCompareSql + kViewsSql;
+        sql = std::string(kSchemaSql) + kCompareSql + kRolloutsSql + kViewsSql;
       } else if (version < kSchemaVersion) {
-        // Versions 1 and 2 have today's run tables; the views changed, the comparison
-        // tables are new.
-        sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql;
+        // Versions 1 to 3 have today's run tables; the views changed, the comparison
+        // tables (versions 1, 2) and the rollouts table (versions 1 to 3) are new.
+        sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql + kRolloutsSql;
       }
       sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) +
              ";PRAGMA application_id=" + std::to_string(kApplicationId) + ";";

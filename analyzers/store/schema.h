@@ -5,9 +5,11 @@ namespace skillscope::analyzers::store {
 
 // Version 2: passes may end as `own_goal`; match_figures counts an opponent's own goal
 // among a team's goals and has `own_goals`. Version 3: the tables of `skillscope compare`
-// (comparisons, divergences). Older databases are migrated in place: the views are
-// recreated and the comparison tables added (kCompareSql); no other table changed.
-inline constexpr int kSchemaVersion = 3;
+// (comparisons, divergences). Version 4: the counterfactual rollouts of `skillscope
+// compare --rollouts` (rollouts). Older databases are migrated in place: the views are
+// recreated and the comparison and rollout tables added (kCompareSql, kRolloutsSql); no
+// other table changed.
+inline constexpr int kSchemaVersion = 4;
 
 inline constexpr const char* kSchemaSql = R"SQL(
 CREATE TABLE logs (
@@ -155,6 +157,35 @@ CREATE TABLE IF NOT EXISTS divergences (
   d_rho REAL, d_t REAL
 );
 CREATE INDEX IF NOT EXISTS divergences_comparison ON divergences(comparison_id, rank);
+)SQL";
+
+// Version 4: counterfactual rollouts per divergent span and side (`skillscope compare
+// --rollouts`, docs/compare.md); span_rank is the span's rank in `divergences`.
+inline constexpr const char* kRolloutsSql = R"SQL(
+CREATE TABLE IF NOT EXISTS rollouts (
+  id INTEGER PRIMARY KEY,
+  comparison_id INTEGER NOT NULL REFERENCES comparisons(id) ON DELETE CASCADE,
+  span_rank INTEGER NOT NULL,
+  side TEXT NOT NULL,
+  config_hash TEXT NOT NULL,
+  team TEXT NOT NULL,
+  robot INTEGER NOT NULL,
+  start_t_ns INTEGER NOT NULL,
+  rollouts INTEGER NOT NULL,
+  completed INTEGER NOT NULL,
+  kept INTEGER NOT NULL,
+  lost INTEGER NOT NULL,
+  out_of_field INTEGER NOT NULL,
+  timeouts INTEGER NOT NULL,
+  success_rate REAL,
+  ci_lo REAL, ci_hi REAL,
+  difference REAL, diff_lo REAL, diff_hi REAL,
+  horizon_s REAL NOT NULL,
+  opponent TEXT NOT NULL,
+  pressers INTEGER NOT NULL,
+  seed INTEGER NOT NULL
+);
+CREATE INDEX IF NOT EXISTS rollouts_comparison ON rollouts(comparison_id, span_rank);
 )SQL";
 
 // The statistics views; dropped and recreated when an older schema is migrated.

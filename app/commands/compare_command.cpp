@@ -12,8 +12,11 @@
 
 #include "analyzers/compare/compare_report.h"
 #include "analyzers/compare/comparison_store.h"
+#include "analyzers/compare/rollout_report.h"
 #include "app/commands/commands.h"
+#include "app/commands/compare_rollouts.h"
 #include "app/commands/log_inputs.h"
+#include "app/commands/option_checks.h"
 #include "app/commands/project_config.h"
 #include "core/skills/config_io.h"
 
@@ -26,6 +29,14 @@ struct CompareArgs {
   unsigned jobs = 1;
   std::size_t spans = 20;
   bool episodes = false;
+  // Counterfactual rollouts (0: none).
+  int rollouts = 0;
+  double horizon = 3.0;
+  std::string opponent = "mix";
+  std::size_t max_spans = 100;
+  int pressers = 2;
+  std::uint64_t rollout_seed = 1;
+  std::vector<std::string> rollout_only;  // rollout options given without --rollouts
 };
 
 constexpr const char* kPrefix = "skillscope compare: ";
@@ -120,15 +131,17 @@ std::vector<analyzers::LogComparison> compare_logs(const std::vector<std::string
 }
 
 bool store_all(const std::string& path, const analyzers::ComparisonReport& report,
-               const std::string& team) {
+               const std::string& team, const analyzers::RolloutReport* rollouts) {
   auto db = analyzers::store::Database::open(path);
   if (!db) {
     std::cerr << kPrefix << db.error().to_string() << "\n";
     return false;
   }
   bool ok = true;
-  for (const auto& l : report.logs) {
-    if (Status s = analyzers::write_comparisons(*db, l, report.variants, team, SKILLSCOPE_VERSION);
+  for (std::size_t i = 0; i < report.logs.size(); ++i) {
+    const auto& l = report.logs[i];
+    if (Status s = analyzers::write_comparisons(*db, l, report.variants, team, SKILLSCOPE_VERSION,
+                                                rollouts, i);
         !s) {
       std::cerr << kPrefix << l.log.path << ": not stored: " << s.error().to_string() << "\n";
       ok = false;
@@ -141,6 +154,10 @@ int run(const CompareArgs& a) {
   const auto format = analyzers::report::parse_format(a.format);
   if (!format) {
     std::cerr << kPrefix << "--format must be md, csv, latex or json\n";
+    return kExitUsage;
+  }
+  if (a.rollouts == 0 && !a.rollout_only.empty()) {
+    std::cerr << kPrefix << a.rollout_only.front() << " needs --rollouts K\n";
     return kExitUsage;
   }
   LoadedVariants variants;
@@ -168,11 +185,38 @@ int run(const CompareArgs& a) {
   }
   auto report = analyzers::make_report(variants.names, compare_logs(logs, opt, failed));
   if (report.logs.empty()) return kExitFailed;
-  if (!a.db.empty() && !store_all(a.db, report, a.team)) failed = true;
+  std::optional<analyzers::RolloutReport> rollouts;
+  if (a.rollouts > 0) {
+    CompareRolloutOptions ro;
+    ro.rollouts = a.rollouts;
+    ro.max_spans = a.max_spans;
+    ro.seed = a.rollout_seed;
+    ro.jobs = a.jobs;
+    // The simulator's settings are the baseline file's.
+    ro.params = sim::rollout_params_from(baseline.sim);
+    ro.params.horizon = a.horizon;
+    ro.params.pressers = a.pressers;
+    ro.params.opponent = a.opponent == "drive"   ? sim::RolloutOpponent::kDrive
+                         : a.opponent == "clear" ? sim::RolloutOpponent::kClear
+                                                 : sim::RolloutOpponent::kMix;
+    auto r = compare_rollouts(report, opt.variants, opt.world, ro);
+    if (!r) {
+      std::cerr << kPrefix << "rollouts: " << r.error().to_string() << "\n";
+      failed = true;
+    } else {
+      rollouts = std::move(r.value());
+    }
+  }
+  if (!a.db.empty() && !store_all(a.db, report, a.team, rollouts ? &*rollouts : nullptr))
+    failed = true;
   analyzers::ReportOptions ro;
   ro.max_spans = a.spans;
   ro.episodes = a.episodes;
-  std::cout << analyzers::report::format_tables(analyzers::report_tables(report, ro), *format);
+  auto tables = analyzers::report_tables(report, ro);
+  if (rollouts) {
+    for (auto& t : analyzers::rollout_tables(report, *rollouts)) tables.push_back(std::move(t));
+  }
+  std::cout << analyzers::report::format_tables(tables, *format);
   return failed ? kExitFailed : kExitOk;
 }
 
@@ -199,7 +243,29 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                   "Divergent spans listed per log and variant (all are stored)");
   cmd->add_flag("--episodes", a->episodes, "List every episode with each variant's choice");
   cmd->add_option("--world", a->world, "fused (our fusion of raw vision) or tracked[:SOURCE]");
-  cmd->callback([a, &exit_code] { exit_code = run(*a); });
+  cmd->add_option("--rollouts", a->rollouts,
+                  "Counterfactual rollouts per divergent span and variant (paired seeds)")
+      ->check(CLI::Range(1, 100000));
+  auto* horizon = cmd->add_option("--horizon", a->horizon, "Seconds a rollout runs at most (3)")
+                      ->check(finite_range(0.05, 60.0));
+  auto* opponent =
+      cmd->add_option("--opponent", a->opponent,
+                      "How the opponents nearest the ball press it: drive, clear or mix (mix)")
+          ->check(CLI::IsMember({"drive", "clear", "mix"}));
+  auto* max_spans =
+      cmd->add_option("--max-spans", a->max_spans,
+                      "Divergent spans rolled out per variant pair, longest first (100)")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  auto* pressers =
+      cmd->add_option("--pressers", a->pressers, "Opponents nearest the ball that press it (2)")
+          ->check(CLI::Range(0, 11));
+  auto* seed = cmd->add_option("--rollout-seed", a->rollout_seed, "Seed of the rollouts (1)");
+  cmd->callback([a, horizon, opponent, max_spans, pressers, seed, &exit_code] {
+    for (auto* o : {horizon, opponent, max_spans, pressers, seed}) {
+      if (o->count() > 0) a->rollout_only.push_back(o->get_name());
+    }
+    exit_code = run(*a);
+  });
 }
 
 }  // namespace skillscope::app

@@ -20,10 +20,12 @@ const std::map<std::string, std::pair<const char*, const char*>> kTypes = {
     {"episodes", {"episodes", "start_t_ns"}},
     {"decisions", {"frame_decisions", "t_ns"}},
     {"comparisons", {"comparisons", ""}},
-    {"divergences", {"divergences", ""}}};
+    {"divergences", {"divergences", ""}},
+    {"rollouts", {"rollouts", ""}}};
 
 // The query of one type: the run tables join their run and log; the comparison tables
-// (schema version 3, `skillscope compare --db`) their comparison and log.
+// (schema version 3, `skillscope compare --db`) and the rollouts (version 4, `compare
+// --rollouts K --db`) their comparison and log.
 std::string events_sql(const std::string& type, const char* table, const char* time_col) {
   const std::string where = " WHERE (?1 IS NULL OR l.path GLOB ?1) ORDER BY l.path, ";
   if (type == "comparisons") {
@@ -36,12 +38,18 @@ std::string events_sql(const std::string& type, const char* table, const char* t
            "c.id = e.comparison_id JOIN logs l ON l.id = c.log_id" +
            where + "e.comparison_id, e.rank";
   }
+  if (type == "rollouts") {
+    return "SELECT l.path AS log, c.baseline_name, c.variant_name, e.* FROM rollouts e JOIN "
+           "comparisons c ON c.id = e.comparison_id JOIN logs l ON l.id = c.log_id" +
+           where + "e.comparison_id, e.span_rank, e.side";
+  }
   return std::string("SELECT l.path AS log, e.* FROM ") + table +
          " e JOIN runs r ON r.id = e.run_id JOIN logs l ON l.id = r.log_id" + where +
          "e.run_id, e." + time_col + ", e.id";
 }
 
-// A database from before version 3, opened read-only, has no comparison tables: no rows.
+// A database from before version 3 (4), opened read-only, has no comparison (rollouts)
+// tables: no rows.
 bool has_table(analyzers::store::Database& db, const char* table) {
   auto q = db.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?1");
   if (!q) return false;
@@ -55,7 +63,7 @@ bool has_table(analyzers::store::Database& db, const char* table) {
 void add_events_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("events",
                                  "List stored events: kicks, passes, possession, steals, threats, "
-                                 "episodes, decisions, comparisons, divergences");
+                                 "episodes, decisions, comparisons, divergences, rollouts");
   struct Args {
     std::string db, type = "passes";
     std::optional<std::string> log;

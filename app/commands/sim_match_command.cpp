@@ -1,5 +1,7 @@
 // `skillscope sim match --duration SEC --seed S -o OUT.log[.gz] --truth OUT.truth.json`:
 // a simulated match with both teams on the SDA, recorded with its ground truth.
+// `--yellow-config A.pbtxt --blue-config B.pbtxt`: each team plays the skills part of its
+// own file (the simulator's part stays --config's).
 #include <iostream>
 
 #include "app/commands/commands.h"
@@ -16,7 +18,7 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
     double duration = 60;
     std::uint64_t seed = 1;
     int robots = 6;
-    std::string out, truth, config;
+    std::string out, truth, config, yellow_config, blue_config;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--duration", a->duration, "Simulated seconds")->check(finite_range(1.0, 7200.0));
@@ -28,9 +30,27 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
   cmd->add_option(
       "--config", a->config,
       "Configuration (.pbtxt): its skills part drives the robots, its sim part the simulator");
+  cmd->add_option("--yellow-config", a->yellow_config,
+                  "Configuration (.pbtxt) whose skills part drives the yellow team only");
+  cmd->add_option("--blue-config", a->blue_config,
+                  "Configuration (.pbtxt) whose skills part drives the blue team only");
   cmd->callback([a, &exit_code] {
     const auto cfg = load_sim_run_config(a->config, "skillscope sim match");
     if (!cfg) {
+      exit_code = kExitFailed;
+      return;
+    }
+    // A team's own file replaces the skills part of --config for that team.
+    auto team_skills = [&](const std::string& path,
+                           const char* option) -> std::optional<skills::SkillsConfig> {
+      if (path.empty()) return cfg->skills;
+      const auto team = load_sim_run_config(path, std::string("skillscope sim match: ") + option);
+      if (!team) return std::nullopt;
+      return team->skills;
+    };
+    const auto yellow = team_skills(a->yellow_config, "--yellow-config");
+    const auto blue = team_skills(a->blue_config, "--blue-config");
+    if (!yellow || !blue) {
       exit_code = kExitFailed;
       return;
     }
@@ -38,7 +58,7 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
     p.duration = a->duration;
     p.seed = a->seed;
     p.robots_per_team = a->robots;
-    auto r = sim::run_match(p, cfg->skills, a->out, a->truth);
+    auto r = sim::run_match(p, *yellow, *blue, a->out, a->truth);
     if (!r) {
       std::cerr << "skillscope sim match: " << r.error().to_string() << "\n";
       exit_code = kExitFailed;

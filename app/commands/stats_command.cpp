@@ -4,6 +4,7 @@
 #include <set>
 
 #include "analyzers/compare/comparison_store.h"
+#include "analyzers/compare/rollout_store.h"
 #include "analyzers/report/stats_format.h"
 #include "analyzers/store/stats_query.h"
 #include "app/commands/commands.h"
@@ -24,8 +25,9 @@ void add_stats_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"md", "csv", "latex", "json"}));
   cmd->add_option("--log", a->log, "Only logs whose path matches this glob, e.g. '*final*'");
   auto* team = cmd->add_option("--team", a->team, "Only this team (its name, or yellow/blue)");
-  cmd->add_flag("--comparisons", a->comparisons,
-                "The stored variant comparisons (skillscope compare --db) instead")
+  cmd->add_flag(
+         "--comparisons", a->comparisons,
+         "The stored variant comparisons (skillscope compare --db), and their rollouts, instead")
       ->excludes(team);
   cmd->callback([a, &exit_code] {
     auto db = analyzers::store::Database::open_read_only(a->db);
@@ -37,12 +39,15 @@ void add_stats_command(CLI::App& app, int& exit_code) {
     const auto format = *analyzers::report::parse_format(a->format);
     if (a->comparisons) {
       auto t = analyzers::stored_comparisons(*db, a->log);
-      if (!t) {
-        std::cerr << "skillscope stats: " << t.error().to_string() << "\n";
+      auto r = analyzers::stored_rollouts(*db, a->log);
+      if (!t || !r) {
+        std::cerr << "skillscope stats: " << (t ? r.error() : t.error()).to_string() << "\n";
         exit_code = kExitFailed;
         return;
       }
-      std::cout << analyzers::report::format_tables({t.value()}, format);
+      std::vector<analyzers::report::Table> tables{t.value()};
+      if (!r->rows.empty()) tables.push_back(r.value());  // only with stored rollouts
+      std::cout << analyzers::report::format_tables(tables, format);
       exit_code = kExitOk;
       return;
     }

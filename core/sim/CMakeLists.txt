@@ -16,6 +16,9 @@ skillscope_library(sim
   match/team_play.cpp
   motion_controller.cpp
   random.cpp
+  rollout/rollout.cpp
+  rollout/rollout_batch.cpp
+  rollout/rollout_judge.cpp
   sim_config_check.cpp
   sim_config_io.cpp
   referee_message.cpp
@@ -31,4 +34,5 @@ skillscope_library(sim
 find_package(box2d 2.4 REQUIRED)
 target_link_libraries(skillscope_sim PUBLIC skillscope::skills skillscope::world skillscope::log
                       skillscope::motion skillscope::common nlohmann_json::nlohmann_json
+                      Threads::Threads
                       PRIVATE box2d::box2d)

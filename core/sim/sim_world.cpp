@@ -204,6 +204,14 @@ void SimWorld::place_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel
   impl_->phase.restart(vel.norm(), impl_->params.ball);
 }
 
+void SimWorld::set_robot_velocity(RobotId robot, const Eigen::Vector2d& vel, double omega) {
+  for (SimRobot& r : impl_->robots) {
+    if (!(r.ref == robot)) continue;
+    r.body->SetLinearVelocity(to_b2(vel));
+    r.body->SetAngularVelocity(static_cast<float>(omega));
+  }
+}
+
 void SimWorld::set_command(RobotId robot, const RobotCommand& cmd) {
   for (SimRobot& r : impl_->robots) {
     if (r.ref == robot) r.cmd = cmd;

@@ -39,6 +39,8 @@ class SimWorld {
 
   void add_robot(RobotId robot, const Eigen::Vector2d& pos, double heading);
   void place_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel = Eigen::Vector2d::Zero());
+  // A robot's velocity (m/s) and angular velocity (rad/s), e.g. a start from a logged frame.
+  void set_robot_velocity(RobotId robot, const Eigen::Vector2d& vel, double omega);
   // The command stays in force until replaced. Unknown robots are ignored.
   void set_command(RobotId robot, const RobotCommand& cmd);
   void set_referee(const world::RefereeState& referee);

@@ -109,6 +109,47 @@ TEST_F(CompareCli, StoredComparisonsShowInStatsAndEvents) {
   EXPECT_EQ(j[0]["variant_skill"], "K");
 }
 
+TEST_F(CompareCli, RolloutsAreTheSameBytesForOneAndTwoJobsAndStored) {
+  const std::string db = dir_->file("r.db");
+  const std::string args = "--variant default --variant " + shell_quote(variant("k.pbtxt")) +
+                           " --format json --rollouts 2 --max-spans 2 --horizon 0.5";
+  const auto one = run_command(compare(args + " --jobs 1"));
+  const auto two = run_command(compare(args + " --jobs 2 --db " + shell_quote(db)));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  EXPECT_EQ(one.out, two.out);
+  const auto j = nlohmann::json::parse(one.out);
+  ASSERT_TRUE(j.contains("rollouts"));
+  ASSERT_TRUE(j.contains("rollout_differences"));
+  const auto& pooled = j["rollout_differences"]["rows"].back();
+  EXPECT_EQ(pooled["rank"], "all");
+  EXPECT_EQ(j["rollouts"]["rows"].size(), 2 * (j["rollout_differences"]["rows"].size() - 1));
+  const auto events =
+      run_command(bin() + " events --db " + shell_quote(db) + " --type rollouts --json");
+  ASSERT_EQ(events.exit_code, 0) << events.err;
+  EXPECT_EQ(nlohmann::json::parse(events.out).size(), j["rollouts"]["rows"].size());
+  const auto stats =
+      run_command(bin() + " stats --db " + shell_quote(db) + " --comparisons --format md");
+  ASSERT_EQ(stats.exit_code, 0) << stats.err;
+  EXPECT_NE(stats.out.find("Stored counterfactual rollouts"), std::string::npos) << stats.out;
+}
+
+TEST_F(CompareCli, BadRolloutOptionsAreUsageErrorsNamingTheOption) {
+  const std::string base = "--variant default --variant " + shell_quote(variant("k.pbtxt"));
+  for (const std::string& bad :
+       {std::string("--rollouts 0"), std::string("--rollouts 2 --horizon -1"),
+        std::string("--rollouts 2 --horizon nan"), std::string("--rollouts 2 --opponent foo"),
+        std::string("--rollouts 2 --max-spans 0"), std::string("--rollouts 2 --pressers 12")}) {
+    const auto r = run_command(compare(base + " " + bad));
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    const std::string option = bad.substr(bad.rfind("--"), bad.rfind(' ') - bad.rfind("--"));
+    EXPECT_NE(r.err.find(option), std::string::npos) << bad << ": " << r.err;
+  }
+  const auto alone = run_command(compare(base + " --horizon 2"));
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.err.find("--horizon needs --rollouts"), std::string::npos) << alone.err;
+}
+
 TEST(ConfigDiffCli, PrintsTheFieldsThatDifferWithBothValues) {
   TempDir dir;
   const auto a = write_file(dir, "a.pbtxt", "skills { sda { delta: 0.2 } }\n");

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/run_command.h"
@@ -74,6 +75,43 @@ TEST(CliSim, MatchWritesALogThatAnalyzeReads) {
   auto a = run_command(bin() + " analyze " + shell_quote(dir.file("m.log.gz")) + " --db " +
                        shell_quote(dir.file("a.db")) + " -q");
   EXPECT_EQ(a.exit_code, 0) << a.err;
+}
+
+TEST(CliSim, MatchTakesASkillsConfigurationPerTeam) {
+  testing::TempDir dir;
+  std::ofstream(dir.file("k.pbtxt")) << "skills { sda { kick_only: true } }\n";
+  auto match = [&](const std::string& name, const std::string& options) {
+    return run_command(bin() + " sim match --duration 6 --seed 2 -o " +
+                       shell_quote(dir.file(name + ".log")) + " --truth " +
+                       shell_quote(dir.file(name + ".json")) + options);
+  };
+  ASSERT_EQ(match("plain", "").exit_code, 0);
+  ASSERT_EQ(match("same", " --yellow-config " + shell_quote(dir.file("k.pbtxt")) +
+                              " --blue-config " + shell_quote(dir.file("k.pbtxt")))
+                .exit_code,
+            0);
+  ASSERT_EQ(match("yellow_k", " --yellow-config " + shell_quote(dir.file("k.pbtxt"))).exit_code, 0);
+  auto executed = [&](const std::string& name, const std::string& team) {
+    std::ifstream in(dir.file(name + ".json"));
+    std::set<std::string> labels;
+    for (const auto& s : nlohmann::json::parse(in)["executed"]) {
+      if (s["robot"]["team"] == team) labels.insert(s["label"].get<std::string>());
+    }
+    return labels;
+  };
+  // Kick-only robots never run a maneuvering skill; robots on the defaults do.
+  auto maneuvers = [&](const std::string& name, const std::string& team) {
+    int n = 0;
+    for (const auto& l : executed(name, team)) n += l == "DR" || l == "DM" || l == "AnotD";
+    return n;
+  };
+  EXPECT_GT(maneuvers("plain", "yellow") + maneuvers("plain", "blue"), 0);
+  EXPECT_EQ(maneuvers("same", "yellow") + maneuvers("same", "blue"), 0);
+  EXPECT_EQ(maneuvers("yellow_k", "yellow"), 0);
+  const auto bad = match("bad", " --blue-config " + shell_quote(dir.file("missing.pbtxt")));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--blue-config"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("missing.pbtxt"), std::string::npos) << bad.err;
 }
 
 TEST(CliSim, UnknownExperimentAndMissingOptionsAreUsageErrors) {

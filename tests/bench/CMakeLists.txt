@@ -40,3 +40,7 @@ endif()
 add_executable(compare_bench compare_bench.cpp)
 target_link_libraries(compare_bench PRIVATE skillscope::compare skillscope::test_support CLI11::CLI11)
 skillscope_warnings(compare_bench)
+
+add_executable(rollout_bench rollout_bench.cpp)
+target_link_libraries(rollout_bench PRIVATE skillscope::sim)
+skillscope_warnings(rollout_bench)

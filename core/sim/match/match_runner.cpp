@@ -17,6 +17,12 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& skills,
                                const std::string& log_path, const std::string& truth_path) {
+  return run_match(p, skills, skills, log_path, truth_path);
+}
+
+Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& yellow,
+                               const skills::SkillsConfig& blue, const std::string& log_path,
+                               const std::string& truth_path) {
   if (p.robots_per_team < 1 || p.robots_per_team > 6) {
     return Error::of(ErrorCode::kInvalidArgument, "robots per team", std::nullopt,
                      "a team has 1 to 6 robots");
@@ -26,10 +32,10 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
                      "the match needs a positive, finite duration");
   SimWorld world(p.sim, p.field);
   MatchReferee referee(p.field, p.rules);
-  skills::SkillsConfig sk = skills;
-  sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
   std::vector<TeamController> teams;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
+    skills::SkillsConfig sk = c == world::TeamColor::kYellow ? yellow : blue;
+    sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
     TeamParams tp = p.team;
     tp.play = c == world::TeamColor::kYellow ? p.yellow_play : p.blue_play;
     teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, tp);

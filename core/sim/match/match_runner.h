@@ -46,5 +46,10 @@ struct MatchSummary {
 // Writes the log to `log_path` and the match ground truth to `truth_path`.
 Result<MatchSummary> run_match(const MatchParams& params, const skills::SkillsConfig& skills,
                                const std::string& log_path, const std::string& truth_path);
+// The same with a skills configuration per team (`sim match --yellow-config --blue-config`):
+// each team's robots play their own SDA and skills.
+Result<MatchSummary> run_match(const MatchParams& params, const skills::SkillsConfig& yellow,
+                               const skills::SkillsConfig& blue, const std::string& log_path,
+                               const std::string& truth_path);
 
 }  // namespace skillscope::sim

@@ -5,6 +5,7 @@ add_executable(compare_tests
   comparison_store_test.cpp
   divergence_test.cpp
   observational_test.cpp
+  rollout_report_test.cpp
   variants_test.cpp
   wilson_test.cpp)
 target_link_libraries(compare_tests PRIVATE skillscope::compare skillscope::test_support GTest::gtest_main

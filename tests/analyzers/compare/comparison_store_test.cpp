@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "analyzers/compare/rollout_store.h"
 #include "tests/support/temp_dir.h"
 
 namespace skillscope::analyzers {
@@ -77,9 +78,68 @@ TEST(ComparisonStore, AVersionTwoDatabaseGainsTheComparisonTablesWhenOpened) {
   }
   auto db = store::Database::open(path);
   ASSERT_TRUE(db.ok()) << db.error().to_string();
-  EXPECT_EQ(count(*db, "PRAGMA user_version"), 3);
+  EXPECT_EQ(count(*db, "PRAGMA user_version"), 4);
   ASSERT_TRUE(write_comparisons(*db, one_log(), kVariants, "both", "test").ok());
   EXPECT_EQ(count(*db, "SELECT COUNT(*) FROM comparisons"), 1);
+}
+
+RolloutReport rollouts_of(const LogComparison& l) {
+  RolloutReport r;
+  r.settings = {3, 2.0, "drive", 1, 7};
+  SpanRollouts s;
+  s.log = 0;
+  s.variant = 1;
+  s.log_rank = 1;
+  s.rank = 1;
+  s.span = l.pairs[0].spans[0];
+  s.baseline = {world::RolloutEnd::kLost, world::RolloutEnd::kKept, world::RolloutEnd::kOut};
+  s.variant_ends = {world::RolloutEnd::kCompleted, world::RolloutEnd::kKept,
+                    world::RolloutEnd::kTimeout};
+  r.spans.push_back(s);
+  return r;
+}
+
+TEST(ComparisonStore, WritesTheRolloutsBesideTheirSpanAndListsThem) {
+  testing::TempDir dir;
+  auto db = store::Database::open(dir.file("c.db"));
+  ASSERT_TRUE(db.ok());
+  const LogComparison log = one_log();
+  const RolloutReport r = rollouts_of(log);
+  ASSERT_TRUE(write_comparisons(*db, log, kVariants, "both", "test", &r, 0).ok());
+  EXPECT_EQ(count(*db, "SELECT COUNT(*) FROM rollouts"), 2);
+  EXPECT_EQ(count(*db,
+                  "SELECT COUNT(*) FROM rollouts r JOIN divergences d ON d.comparison_id = "
+                  "r.comparison_id AND d.rank = r.span_rank"),
+            2);
+  EXPECT_EQ(count(*db, "SELECT lost FROM rollouts WHERE side = 'baseline'"), 1);
+  EXPECT_EQ(count(*db, "SELECT completed + kept FROM rollouts WHERE side = 'variant'"), 2);
+  auto t = stored_rollouts(*db, std::nullopt);
+  ASSERT_TRUE(t.ok()) << t.error().to_string();
+  ASSERT_EQ(t->rows.size(), 2u);
+  EXPECT_EQ(std::get<std::string>(t->rows[0][4]), "baseline");
+  // Compared again without rollouts: the comparison is replaced, its rollouts go with it.
+  ASSERT_TRUE(write_comparisons(*db, log, kVariants, "both", "test").ok());
+  EXPECT_EQ(count(*db, "SELECT COUNT(*) FROM rollouts"), 0);
+}
+
+TEST(ComparisonStore, AVersionThreeDatabaseGainsTheRolloutsTableWhenOpened) {
+  testing::TempDir dir;
+  const std::string path = dir.file("v3.db");
+  {
+    auto db = store::Database::open(path);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE(db->exec("DROP TABLE rollouts; PRAGMA user_version = 3;").ok());
+    auto t = stored_rollouts(*db, std::nullopt);  // no table: no rows, no error
+    ASSERT_TRUE(t.ok());
+    EXPECT_TRUE(t->rows.empty());
+  }
+  auto db = store::Database::open(path);
+  ASSERT_TRUE(db.ok()) << db.error().to_string();
+  EXPECT_EQ(count(*db, "PRAGMA user_version"), 4);
+  const LogComparison log = one_log();
+  const RolloutReport r = rollouts_of(log);
+  ASSERT_TRUE(write_comparisons(*db, log, kVariants, "both", "test", &r, 0).ok());
+  EXPECT_EQ(count(*db, "SELECT COUNT(*) FROM rollouts"), 2);
 }
 
 }  // namespace

@@ -1,0 +1,85 @@
+// A counterfactual rollout (`skillscope compare --rollouts`, docs/compare.md): the simulator
+// started from a logged world frame, the carrier playing one skill variant's SDA and skills,
+// the opponents nearest the ball pressing it as takers, its teammates getting open and
+// receiving, everyone else holding, until a pass completes, the ball is lost or leaves the
+// field, or the horizon comes.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/sim/sim_config.h"
+#include "core/sim/sim_config_io.h"
+#include "core/sim/taker_actor.h"
+#include "core/sim/teammate_actor.h"
+#include "core/skills/skills_config.h"
+#include "core/world/rollout_end.h"
+#include "core/world/world_frame.h"
+
+namespace skillscope::sim {
+
+// How the pressing opponents play: all drive-to-ball, all clear-ball, or each one drawn
+// from the rollout's seed (the same draw for every variant).
+enum class RolloutOpponent { kDrive, kClear, kMix };
+const char* rollout_opponent_name(RolloutOpponent o);  // "drive", "clear", "mix"
+
+struct RolloutParams {
+  SimParams sim;
+  TakerParams taker;
+  // The teammates get open in a box of this area's size centred on where they start
+  // (clipped to the field), and receive.
+  TeammateParams teammate;
+  // Defaults: the passing-with-marking experiment's (config::ExperimentConfig) and the
+  // match's (config::TeamPlayConfig), their single source.
+  static const config::ExperimentConfig& experiment_defaults() {
+    return config::ExperimentConfig::default_instance();
+  }
+  double control_dt = experiment_defaults().control_dt();  // s between two commands
+  double steal_time = experiment_defaults().steal_time();  // s an opponent must hold the ball
+  double steal_tolerance = experiment_defaults().steal_tolerance();  // m beyond robot + ball
+  // s: the kicker's face touching its own kick right after it is no touch
+  double own_contact_time = experiment_defaults().own_contact_time();
+  // rad: widest touch bearing off the receiver's heading that receives a pass
+  double receive_bearing = experiment_defaults().receive_bearing_rad();
+  // m: at the horizon the team keeps the ball when its robot is the nearest to it and this
+  // near (sim.match.yellow_play.holder_distance).
+  double holder_distance = config::TeamPlayConfig::default_instance().holder_distance();
+  // Each rollout moves every robot and the ball off the logged estimate by up to this
+  // much per axis (uniform), and turns every robot by up to heading_jitter: the rollouts
+  // sample the uncertainty of the fused frame (the same draw for every variant).
+  double position_jitter = experiment_defaults().position_jitter();    // m
+  double heading_jitter = experiment_defaults().heading_jitter_rad();  // rad
+  double horizon = 3.0;                                                // s of simulated time
+  int pressers = 2;  // opponents nearest the ball that press it
+  RolloutOpponent opponent = RolloutOpponent::kMix;
+};
+
+// The simulator's settings of a project config as rollout parameters (horizon, pressers
+// and opponent stay at their defaults for the caller).
+RolloutParams rollout_params_from(const SimSettings& s);
+
+// Where a rollout starts: a fused frame (SI units; its field, every robot's and the ball's
+// position and velocity) and the carrier.
+struct RolloutStart {
+  world::WorldFrame frame;
+  RobotId carrier;
+};
+
+struct RolloutResult {
+  world::RolloutEnd end = world::RolloutEnd::kTimeout;
+  double duration = 0;  // s of simulated time
+  int kicks = 0;        // by the carrier's team
+  std::uint64_t physics_steps = 0;
+};
+
+// Whether `start` can be rolled out: it has a ball and the carrier is in the frame.
+bool can_roll_out(const RolloutStart& start);
+
+// Rollout `index` of `seed`: every random draw (the mix of takers, the skills' ERRT) comes
+// from (seed, index) alone, so two variants rolled out with the same pair are paired.
+// `skills.seed` is replaced by that draw. Precondition: can_roll_out(start).
+RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig& skills,
+                          const RolloutParams& params, std::uint64_t seed, std::uint64_t index);
+
+}  // namespace skillscope::sim

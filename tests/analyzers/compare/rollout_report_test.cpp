@@ -1,0 +1,86 @@
+#include "analyzers/compare/rollout_report.h"
+
+#include <gtest/gtest.h>
+
+namespace skillscope::analyzers {
+namespace {
+
+using world::RolloutEnd;
+
+TEST(RolloutTally, CountsEachEndAndCompletedOrKeptAsSuccess) {
+  const RolloutTally t = tally({RolloutEnd::kCompleted, RolloutEnd::kKept, RolloutEnd::kLost,
+                                RolloutEnd::kOut, RolloutEnd::kTimeout, RolloutEnd::kLost});
+  EXPECT_EQ(t.n(), 6u);
+  EXPECT_EQ(t.successes(), 2u);
+  EXPECT_EQ(t.ends[static_cast<int>(RolloutEnd::kLost)], 2u);
+  EXPECT_NEAR(t.rate(), 2.0 / 6.0, 1e-12);
+  EXPECT_LT(t.ci().lo, t.rate());
+  EXPECT_GT(t.ci().hi, t.rate());
+}
+
+TEST(PairedCounts, PairsRolloutKOfBothSides) {
+  const PairedCounts c = paired_counts(
+      {RolloutEnd::kKept, RolloutEnd::kKept, RolloutEnd::kLost, RolloutEnd::kLost},
+      {RolloutEnd::kCompleted, RolloutEnd::kOut, RolloutEnd::kKept, RolloutEnd::kTimeout});
+  EXPECT_EQ(c.both, 1u);
+  EXPECT_EQ(c.baseline_only, 1u);
+  EXPECT_EQ(c.variant_only, 1u);
+  EXPECT_EQ(c.neither, 1u);
+}
+
+// Newcombe (1998), "Improved confidence intervals for the difference between binomial
+// proportions based on paired data", Table II, example (a): 36 both, 12 and 2 discordant,
+// 0 neither (n = 50): theta = 0.2, method 10 gives 0.0569 to 0.3404.
+TEST(PairedDifference, MatchesNewcombesPublishedIntervals) {
+  PairedCounts c;
+  c.both = 36;
+  c.variant_only = 12;
+  c.baseline_only = 2;
+  c.neither = 0;
+  const PairedDifference d = paired_difference(c);
+  EXPECT_NEAR(d.diff, 0.2, 1e-12);
+  EXPECT_NEAR(d.ci.lo, 0.0569, 5e-4);
+  EXPECT_NEAR(d.ci.hi, 0.3404, 5e-4);
+}
+
+TEST(PairedDifference, IsZeroWithTheFullRangeWithoutPairsAndSignedByTheVariant) {
+  EXPECT_EQ(paired_difference(PairedCounts{}).n, 0u);
+  EXPECT_EQ(paired_difference(PairedCounts{}).ci.lo, -1);
+  PairedCounts worse;
+  worse.baseline_only = 15;
+  worse.neither = 5;
+  const PairedDifference d = paired_difference(worse);
+  EXPECT_NEAR(d.diff, -0.75, 1e-12);
+  EXPECT_LT(d.ci.hi, 0);
+  EXPECT_GE(d.ci.lo, -1);
+}
+
+TEST(RolloutTables, GiveEachSideAndThePairedDifferencePerSpanAndPooled) {
+  ComparisonReport r;
+  r.variants = {{"default", "h0"}, {"k.pbtxt", "h1"}};
+  r.logs.resize(1);
+  r.logs[0].log.path = "x.log";
+  RolloutReport ro;
+  ro.settings = {2, 3.0, "mix", 2, 1};
+  for (std::size_t rank = 1; rank <= 2; ++rank) {
+    SpanRollouts s;
+    s.rank = rank;
+    s.log_rank = rank;
+    s.baseline = {RolloutEnd::kLost, RolloutEnd::kKept};
+    s.variant_ends = {RolloutEnd::kKept, RolloutEnd::kKept};
+    ro.spans.push_back(s);
+  }
+  const auto tables = rollout_tables(r, ro);
+  ASSERT_EQ(tables.size(), 2u);
+  EXPECT_EQ(tables[0].name, "rollouts");
+  EXPECT_EQ(tables[0].rows.size(), 4u);  // 2 spans x 2 sides
+  EXPECT_EQ(tables[1].name, "rollout_differences");
+  ASSERT_EQ(tables[1].rows.size(), 3u);  // 2 spans, then pooled
+  const auto& pooled = tables[1].rows.back();
+  EXPECT_EQ(std::get<std::string>(pooled[2]), "all");
+  EXPECT_EQ(std::get<std::int64_t>(pooled[3]), 4);
+  EXPECT_NEAR(std::get<double>(pooled[6]), 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace skillscope::analyzers
