@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace skillscope::analyzers {
 namespace {
@@ -108,10 +109,12 @@ PairedDifference paired_difference(const PairedCounts& c, double z) {
 std::vector<report::Table> rollout_tables(const ComparisonReport& r,
                                           const RolloutReport& rollouts) {
   const auto& st = rollouts.settings;
+  char horizon[32];
+  std::snprintf(horizon, sizeof horizon, "%g", st.horizon);
   const std::string settings = std::to_string(st.rollouts) + " rollouts per span and variant, " +
-                               "horizon " + std::to_string(st.horizon).substr(0, 4) + " s, " +
-                               std::to_string(st.pressers) + " pressing opponents (" + st.opponent +
-                               "), seed " + std::to_string(st.seed) + ".";
+                               "horizon " + horizon + " s, " + std::to_string(st.pressers) +
+                               " pressing opponents (" + st.opponent + "), seed " +
+                               std::to_string(st.seed) + ".";
   Table per_side{
       "rollouts",
       "Counterfactual rollouts per divergent span",
