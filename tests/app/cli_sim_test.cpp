@@ -81,7 +81,7 @@ TEST(CliSim, MatchTakesASkillsConfigurationPerTeam) {
   testing::TempDir dir;
   std::ofstream(dir.file("k.pbtxt")) << "skills { sda { kick_only: true } }\n";
   auto match = [&](const std::string& name, const std::string& options) {
-    return run_command(bin() + " sim match --duration 6 --seed 2 -o " +
+    return run_command(bin() + " sim match --duration 10 --seed 2 -o " +
                        shell_quote(dir.file(name + ".log")) + " --truth " +
                        shell_quote(dir.file(name + ".json")) + options);
   };
@@ -94,7 +94,8 @@ TEST(CliSim, MatchTakesASkillsConfigurationPerTeam) {
   auto executed = [&](const std::string& name, const std::string& team) {
     std::ifstream in(dir.file(name + ".json"));
     std::set<std::string> labels;
-    for (const auto& s : nlohmann::json::parse(in)["executed"]) {
+    const auto truth = nlohmann::json::parse(in);
+    for (const auto& s : truth["executed"]) {
       if (s["robot"]["team"] == team) labels.insert(s["label"].get<std::string>());
     }
     return labels;
