@@ -1,9 +1,7 @@
 #include "analyzers/compare/comparison_store.h"
 
-#include <chrono>
 #include <ctime>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "analyzers/compare/rollout_store.h"
 #include "analyzers/store/run_writer.h"
@@ -175,19 +173,8 @@ Status write_comparisons(store::Database& db, const LogComparison& log,
                          const std::vector<Variant>& variants, const std::string& team,
                          const std::string& tool_version, const RolloutReport* rollouts,
                          std::size_t log_index) {
-  constexpr int kAttempts = 6;
-  for (int attempt = 1;; ++attempt) {
-    Status s = [&]() -> Status {
-      if (auto b = db.exec("BEGIN IMMEDIATE"); !b) return b;
-      if (Status r = insert_all(db, log, variants, team, tool_version, rollouts, log_index); !r)
-        return r;
-      return db.exec("COMMIT");
-    }();
-    if (s) return s;
-    (void)db.exec("ROLLBACK");
-    if (s.error().code != ErrorCode::kBusy || attempt == kAttempts) return s;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100 * attempt));
-  }
+  return db.write_transaction(
+      [&] { return insert_all(db, log, variants, team, tool_version, rollouts, log_index); });
 }
 
 }  // namespace skillscope::analyzers

@@ -6,6 +6,7 @@ add_executable(compare_tests
   divergence_test.cpp
   observational_test.cpp
   rollout_report_test.cpp
+  shared_targets_test.cpp
   variants_test.cpp
   wilson_test.cpp)
 target_link_libraries(compare_tests PRIVATE skillscope::compare skillscope::test_support GTest::gtest_main
@@ -13,4 +14,4 @@ target_link_libraries(compare_tests PRIVATE skillscope::compare skillscope::test
 target_compile_definitions(compare_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(compare_tests)
 include(GoogleTest)
-gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS compare_tests)
