@@ -6,6 +6,7 @@ add_executable(compare_tests
   comparison_store_test.cpp
   divergence_test.cpp
   observational_test.cpp
+  rollout_report_test.cpp
   shared_targets_test.cpp
   variants_test.cpp
   wilson_test.cpp)
