@@ -5,6 +5,7 @@ skillscope_library(ui
   analysis_panels.cpp
   bookmarks_panel.cpp
   clip_frames.cpp
+  clip_video.cpp
   event_table_model.cpp
   events_panel.cpp
   field_painter.cpp

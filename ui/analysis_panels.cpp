@@ -2,6 +2,7 @@
 
 #include <QColorDialog>
 #include <QDialog>
+#include <QApplication>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -12,6 +13,7 @@
 #include "analyzers/replay/clip_export.h"
 #include "analyzers/replay/event_rows.h"
 #include "ui/clip_frames.h"
+#include "ui/clip_video.h"
 
 namespace skillscope::ui {
 namespace {
@@ -226,6 +228,24 @@ void AnalysisPanels::export_frames_dialog(OverlaySet overlays) {
   window_->statusBar()->showMessage(n >= 0 ? tr("Wrote %1 PNG frames to %2").arg(n).arg(dir)
                                            : tr("Frames not written: %1").arg(error),
                                     5000);
+}
+
+void AnalysisPanels::export_video_dialog(OverlaySet overlays) {
+  auto* s = host_->session();
+  if (!s) return;
+  const QString out = QFileDialog::getSaveFileName(window_, tr("Save the clips as MP4"),
+                                                   "clips.mp4", tr("MP4 video (*.mp4)"));
+  if (out.isEmpty()) return;
+  FrameSequence seq;
+  seq.overlays = overlays;
+  window_->statusBar()->showMessage(tr("Encoding the clips with ffmpeg..."));
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  QString error;
+  const int n = export_clip_video(*s, export_clips(), seq, out, &error);
+  QApplication::restoreOverrideCursor();
+  window_->statusBar()->showMessage(
+      n >= 0 ? tr("Wrote %1 frames to %2").arg(n).arg(out) : tr("Video not written: %1").arg(error),
+      8000);
 }
 
 void AnalysisPanels::table_for_timeline_view() {

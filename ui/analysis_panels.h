@@ -50,6 +50,7 @@ class AnalysisPanels : public QObject {
   void export_clips_dialog();
   // The same clips as a PNG sequence of the field with the overlays shown.
   void export_frames_dialog(OverlaySet overlays);
+  void export_video_dialog(OverlaySet overlays);
   // Table 1 over the range selected on the timeline, else the range it shows.
   void table_for_timeline_view();
 

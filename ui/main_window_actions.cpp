@@ -17,6 +17,7 @@
 #include <cmath>
 
 #include "analyzers/replay/frame_view.h"
+#include "ui/clip_video.h"
 #include "ui/main_window.h"
 #include "ui/palette.h"
 #include "ui/screenshot.h"
@@ -230,11 +231,22 @@ void MainWindow::build_panel_actions(QMenu* view) {
               "export_frames", tr("Export clips as PNG frames..."), QKeySequence(),
               tr("Render the same clips as a PNG sequence of the field with the overlays shown")),
           &QAction::triggered, this, [this] { panels_->export_frames_dialog(field_->overlays()); });
+  {
+    const bool ffmpeg = !find_ffmpeg().isEmpty();
+    QAction* video = add_action(
+        "export_video", tr("Export clips as MP4..."), QKeySequence(),
+        ffmpeg ? tr("Encode the same clips, field and overlays, as one MP4 video with ffmpeg")
+               : tr("Needs ffmpeg on the PATH (not found when the window opened)"));
+    video->setEnabled(ffmpeg);
+    connect(video, &QAction::triggered, this,
+            [this] { panels_->export_video_dialog(field_->overlays()); });
+  }
   QMenu* panels = view->addMenu(tr("&Panels"));
   for (QDockWidget* d : panels_->docks()) panels->addAction(d->toggleViewAction());
   panels->addSeparator();
-  for (const char* n : {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next",
-                        "bookmark_prev", "table_view_range", "export_clips", "export_frames"}) {
+  for (const char* n :
+       {"result_next", "result_prev", "list_stop", "bookmark_add", "bookmark_next", "bookmark_prev",
+        "table_view_range", "export_clips", "export_frames", "export_video"}) {
     panels->addAction(action(n));
   }
 }

@@ -10,12 +10,15 @@
 #include <QImage>
 #include <QTest>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "analyzers/store/database.h"
 #include "tests/analyzers/replay/panel_fixture.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/temp_dir.h"
 #include "ui/clip_frames.h"
+#include "ui/clip_video.h"
 #include "ui/main_window.h"
 
 namespace skillscope::ui {
@@ -247,6 +250,102 @@ TEST_F(PanelsWindow, ClipsExportAsAPngSequenceOfEveryStepOfEachClip) {
   seq.fps = 0;
   EXPECT_EQ(export_frame_sequence(*window_->host()->session(), clips, seq, out, &error), -1);
   EXPECT_NE(error.indexOf("frames per second"), -1);
+}
+
+// PATH set to `dir` (and /bin, /usr/bin for a script's tools, unless `alone`) while alive.
+class PathOnly {
+ public:
+  explicit PathOnly(const QString& dir, bool alone = false) : saved_(qgetenv("PATH")) {
+    qputenv("PATH", (alone ? dir : dir + ":/bin:/usr/bin").toLocal8Bit());
+  }
+  ~PathOnly() { qputenv("PATH", saved_); }
+
+ private:
+  QByteArray saved_;
+};
+
+// A stand-in ffmpeg: records its arguments and how many frames its input glob matches,
+// then writes the output file (its last argument) or fails as told.
+QString fake_ffmpeg(const std::string& dir, bool fail) {
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/ffmpeg";
+  std::ofstream f(path);
+  f << "#!/bin/sh\n"
+    << "echo \"$@\" > " << dir << "/args.txt\n"
+    << "while [ \"$1\" != \"-i\" ]; do shift; done; ls $2 | wc -l > " << dir << "/count.txt\n"
+    << (fail ? "echo 'Unknown encoder libx264' >&2; exit 1\n"
+             : "for a; do out=\"$a\"; done; echo video > \"$out\"\n");
+  f.close();
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all);
+  return QString::fromStdString(dir);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST_F(PanelsWindow, ClipsEncodeAsOneVideoOfEveryStepInOrderWithFfmpeg) {
+  const std::vector<replay::Clip> clips = {{10.0, 11.0, 10.5}, {30.0, 30.4, 30.0}};
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(320, 200);
+  const std::string bin = dir_.file("bin");
+  const PathOnly path(fake_ffmpeg(bin, false));
+  ASSERT_EQ(find_ffmpeg(), QString::fromStdString(bin + "/ffmpeg"));
+  QString error;
+  const QString out = QString::fromStdString(dir_.file("clips.mp4"));
+  EXPECT_EQ(export_clip_video(*window_->host()->session(), clips, seq, out, &error), 11 + 5)
+      << error.toStdString();
+  EXPECT_EQ(read_text(bin + "/count.txt"), "16\n");  // the glob reads every frame written
+  const std::string args = read_text(bin + "/args.txt");
+  EXPECT_NE(args.find("-framerate 10 "), std::string::npos) << args;
+  EXPECT_NE(args.find("-pattern_type glob"), std::string::npos) << args;
+  EXPECT_NE(args.find("-c:v libx264 -pix_fmt yuv420p " + out.toStdString()), std::string::npos)
+      << args;
+  EXPECT_TRUE(QFile::exists(out));
+}
+
+TEST_F(PanelsWindow, AVideoThatFfmpegCannotWriteGivesItsMessage) {
+  const std::vector<replay::Clip> clips = {{10.0, 10.4, 10.0}};
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(160, 100);
+  const PathOnly path(fake_ffmpeg(dir_.file("bin"), true));
+  QString error;
+  const QString out = QString::fromStdString(dir_.file("clips.mp4"));
+  EXPECT_EQ(export_clip_video(*window_->host()->session(), clips, seq, out, &error), -1);
+  EXPECT_NE(error.indexOf("Unknown encoder libx264"), -1) << error.toStdString();
+  EXPECT_NE(error.indexOf("exit 1"), -1) << error.toStdString();
+}
+
+TEST_F(PanelsWindow, WithoutFfmpegOnThePathNoVideoIsWrittenAndTheReasonIsSaid) {
+  const std::string empty = dir_.file("empty");
+  std::filesystem::create_directories(empty);
+  const PathOnly path(QString::fromStdString(empty), true);
+  ASSERT_TRUE(find_ffmpeg().isEmpty());
+  QString error;
+  const QString out = QString::fromStdString(dir_.file("clips.mp4"));
+  EXPECT_EQ(export_clip_video(*window_->host()->session(), {{10.0, 10.4, 10.0}}, {}, out, &error),
+            -1);
+  EXPECT_NE(error.indexOf("ffmpeg is not on the PATH"), -1) << error.toStdString();
+  EXPECT_FALSE(QFile::exists(out));
+}
+
+// With a real ffmpeg installed (not in CI's packages), the file is an MP4: an ftyp box.
+TEST_F(PanelsWindow, ARealFfmpegWritesAnMp4) {
+  if (find_ffmpeg().isEmpty()) GTEST_SKIP() << "no ffmpeg on the PATH";
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(321, 201);  // odd sides: padded to even for yuv420p
+  QString error;
+  const QString out = QString::fromStdString(dir_.file("real.mp4"));
+  EXPECT_EQ(export_clip_video(*window_->host()->session(), {{10.0, 10.9, 10.0}}, seq, out, &error),
+            10)
+      << error.toStdString();
+  EXPECT_EQ(read_text(out.toStdString()).substr(4, 4), "ftyp");
 }
 
 TEST(PanelsBookmarks, SurviveARestartAndARenamedLog) {
