@@ -169,6 +169,11 @@ TeamPlay team_play_from(const config::TeamPlayConfig& m) {
   t.marking = m.marking();
   t.mark_distance = m.mark_distance();
   t.holder_distance = m.holder_distance();
+  t.press_distance = m.press_distance();
+  t.tackle_rate = m.tackle_rate();
+  t.tackle_delay = m.tackle_delay();
+  t.free_kick_distance = m.free_kick_distance();
+  t.free_kick_moved = m.free_kick_moved();
   return t;
 }
 

@@ -27,6 +27,7 @@ struct Figures {
   int outcome_ok = 0, outcome_n = 0;
   int skill_ok = 0, skill_n = 0;
   int free_ok = 0, free_n = 0;           // episodes mostly uncontested (no opponent pressing)
+  int set_ok = 0, set_n = 0;             // episodes of a set piece (free kick, kick-off)
   std::map<std::string, int> confusion;  // "executed->observed"
 };
 
@@ -123,7 +124,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
   // Observed skill of each episode that ended in a kick against what the simulator's
   // kicker did with the ball before that kick (the truth's executed_skill).
   for (const auto& ep : res.episodes) {
-    if (ep.end_reason != EpisodeEnd::kKicked || ep.set_piece) continue;
+    if (ep.end_reason != EpisodeEnd::kKicked) continue;
     const nlohmann::json* kick = nullptr;
     for (const auto& k : truth["kicks"]) {
       if (team_of(k["kicker"]) == ep.robot.team &&
@@ -143,6 +144,10 @@ void score_log(const std::string& name, const std::string& log, const std::strin
                   to_string(ep.observed));
     }
     ++fig.confusion[executed + "->" + to_string(ep.observed)];
+    if (ep.set_piece) {
+      ++fig.set_n;
+      fig.set_ok += executed == to_string(ep.observed);
+    }
     if (ep.contested_share < 0.5) {
       ++fig.free_n;
       fig.free_ok += executed == to_string(ep.observed);
@@ -215,8 +220,24 @@ Rates report(const char* what, const Figures& fig) {
           ? static_cast<double>(fig.skill_ok - fig.free_ok) / (fig.skill_n - fig.free_n)
           : 0.0,
       fig.skill_ok - fig.free_ok, fig.skill_n - fig.free_n);
-  for (const auto& [k, n] : fig.confusion)
+  std::printf("%s: observed skill accuracy in open play %.3f (%d/%d), at set pieces %.3f (%d/%d)\n",
+              what,
+              fig.skill_n > fig.set_n
+                  ? static_cast<double>(fig.skill_ok - fig.set_ok) / (fig.skill_n - fig.set_n)
+                  : 0.0,
+              fig.skill_ok - fig.set_ok, fig.skill_n - fig.set_n,
+              fig.set_n ? static_cast<double>(fig.set_ok) / fig.set_n : 0.0, fig.set_ok, fig.set_n);
+  std::map<std::string, int> executed, observed;
+  for (const auto& [k, n] : fig.confusion) {
     std::printf("  executed->observed %s: %d\n", k.c_str(), n);
+    executed[k.substr(0, k.find("->"))] += n;
+    observed[k.substr(k.find("->") + 2)] += n;
+  }
+  for (const auto& [k, n] : executed) {
+    const int ok = fig.confusion.count(k + "->" + k) ? fig.confusion.at(k + "->" + k) : 0;
+    std::printf("  %s: executed %d, observed %d, recall %.3f\n", k.c_str(), n,
+                observed.count(k) ? observed.at(k) : 0, n ? static_cast<double>(ok) / n : 0.0);
+  }
   return r;
 }
 
@@ -232,6 +253,8 @@ void add(Figures& to, const Figures& f) {
   to.skill_n += f.skill_n;
   to.free_ok += f.free_ok;
   to.free_n += f.free_n;
+  to.set_ok += f.set_ok;
+  to.set_n += f.set_n;
   for (const auto& [k, n] : f.confusion) to.confusion[k] += n;
 }
 

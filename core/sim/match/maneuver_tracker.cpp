@@ -17,7 +17,10 @@ void ManeuverTracker::on_step(double t, double dt,
     const auto r = frame.robot(ref.team, ref.id);
     if (!r) continue;
     const bool held = std::find(on_dribbler.begin(), on_dribbler.end(), ref) != on_dribbler.end();
-    const bool near = cmd.label == "AnotD" && ((*r)->pos - frame.ball->pos).norm() <= p_.reach &&
+    // A-not-D works the ball without touching it, and so does the K that ends it (the kicker
+    // fires as the robot reaches the ball): both handle a slow ball within reach.
+    const bool near = (cmd.label == "AnotD" || cmd.label == "K") &&
+                      ((*r)->pos - frame.ball->pos).norm() <= p_.reach &&
                       (frame.ball->vel - (*r)->vel).norm() <= p_.slow;
     if (!held && !near) continue;
     Stretch& s = stretches_[ref];

@@ -19,8 +19,9 @@ namespace skillscope::sim {
 
 struct ManeuverParams {
   // A robot running a dribbling skill or K handles the ball while it is on its dribbler;
-  // one running A-not-D, which works the ball without touching it, while the ball lies
-  // within `reach` of its centre and moves slower than `slow` relative to it.
+  // one running A-not-D, which works the ball without touching it, or K (the kick that ends
+  // such an approach) also while the ball lies within `reach` of its centre and moves
+  // slower than `slow` relative to it.
   // Defaults: config::MatchTruthConfig (proto/skillscope_sim.proto), their single source.
   static const config::MatchTruthConfig& proto_defaults() {
     return config::MatchTruthConfig::default_instance();

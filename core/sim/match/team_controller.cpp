@@ -99,15 +99,18 @@ RobotCommand TeamController::keeper(const world::RobotState& r, const Eigen::Vec
 }
 
 bool TeamController::defend(const world::WorldFrame& f, const world::RobotState& r,
+                            const world::RobotState& holder, double t,
                             const world::RobotState* carrier,
                             const std::vector<std::pair<std::uint32_t, Eigen::Vector2d>>& marks,
                             RobotCommand& c) const {
   const Eigen::Vector2d ball = f.ball->pos;
   if (carrier && r.id == carrier->id) {
-    if (pressing_) return false;  // the SDA drives at the ball
-    c.target_pos = block_spot(ball, field_.goal_center(-side_), params_.play);
+    if (pressing_ && tackling_ && t - spell_start_ >= params_.play.tackle_delay)
+      return false;  // the tackle: the SDA drives at the ball
+    c.target_pos = pressing_ ? press_spot(ball, holder.pos, params_.play)
+                             : block_spot(ball, field_.goal_center(-side_), params_.play);
     c.target_heading = heading_to(r.pos, ball);
-    c.label = "block";
+    c.label = pressing_ ? "press" : "block";
     return true;
   }
   for (const auto& [id, spot] : marks) {
@@ -152,8 +155,11 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
       phase == MatchPhase::kRunning ? opponent_holder(f, team_, params_.play) : std::nullopt;
   const std::optional<std::uint32_t> spell =
       holder ? std::optional<std::uint32_t>((*holder)->id) : std::nullopt;
-  if (spell && spell != opponent_spell_)
+  if (spell && spell != opponent_spell_) {
     pressing_ = press_rng_.uniform(0.0, 1.0) < params_.play.press_rate;
+    tackling_ = press_rng_.uniform(0.0, 1.0) < params_.play.tackle_rate;
+    spell_start_ = t;
+  }
   opponent_spell_ = spell;
   std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> marks;
   if (holder && params_.play.marking) {
@@ -163,6 +169,18 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
     }
     marks = marking_spots(f, team_, markers, (*holder)->id, params_.play);
   }
+  // The opponents' free kick: the ball is in play once it has moved.
+  const auto cmd = referee.state().command;
+  const bool their_free_kick =
+      phase == MatchPhase::kRunning && referee.restart_team() && !ours &&
+      (cmd == world::Command::kDirectFreeBlue || cmd == world::Command::kDirectFreeYellow);
+  if (!their_free_kick) {
+    free_kick_spot_.reset();
+  } else if (!free_kick_spot_) {
+    free_kick_spot_ = ball;
+  }
+  const bool keep_off =
+      free_kick_spot_ && (ball - *free_kick_spot_).norm() < params_.play.free_kick_moved;
   for (const auto* r : mine) {
     const RobotId ref{team_, r->id};
     RobotCommand c;
@@ -174,7 +192,13 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
       } else {
         c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id), ball, 0.75);
       }
-    } else if (holder && defend(f, *r, carrier, marks, c)) {
+    } else if (keep_off && r->id != kKeeper) {
+      c = keep_clear(*r,
+                     carrier && r->id == carrier->id
+                         ? block_spot(ball, field_.goal_center(-side_), params_.play)
+                         : home(r->id) + 0.3 * ball,
+                     ball, params_.play.free_kick_distance);
+    } else if (holder && defend(f, *r, **holder, t, carrier, marks, c)) {
       // pressing, blocking or marking (set by defend)
     } else if (carrier && r->id == carrier->id) {
       ActorContext ctx{f, *r, field_.goal_center(side_), t, rngs_.at(r->id)};

@@ -2,7 +2,9 @@
 // planner's target; the keeper guards the goal; the others get open in zones of the field
 // and receive passes; at stops and kick-offs everyone takes a legal position. While the
 // opponents hold the ball, the robot closest to it presses in a share of their spells of
-// possession and blocks otherwise, and the supporters mark (team_play.h).
+// possession (closes it down, then tackles in some spells) and blocks otherwise, and the
+// supporters mark (team_play.h). At the opponents' free kick all keep their distance from
+// the ball until it is in play.
 #pragma once
 
 #include <map>
@@ -66,10 +68,14 @@ class TeamController {
   // The opponents' current spell of possession: its holder and whether we press it.
   std::optional<std::uint32_t> opponent_spell_;
   bool pressing_ = true;
+  bool tackling_ = false;  // a pressed spell the presser tackles after tackle_delay
+  double spell_start_ = 0;
+  // The opponents' free kick not yet taken: where the ball lay when play resumed.
+  std::optional<Eigen::Vector2d> free_kick_spot_;
   Random press_rng_;
-  // The commands while the opponents hold the ball; false: play as usual.
+  // The commands while the opponents' `holder` has the ball; false: play as usual.
   bool defend(const world::WorldFrame& f, const world::RobotState& r,
-              const world::RobotState* carrier,
+              const world::RobotState& holder, double t, const world::RobotState* carrier,
               const std::vector<std::pair<std::uint32_t, Eigen::Vector2d>>& marks,
               RobotCommand& c) const;
 };

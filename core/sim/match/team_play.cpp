@@ -30,6 +30,13 @@ Eigen::Vector2d block_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& o
   return ball + to_goal.normalized() * play.block_distance;
 }
 
+Eigen::Vector2d press_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& holder,
+                           const TeamPlay& play) {
+  const Eigen::Vector2d ahead = ball - holder;
+  const Eigen::Vector2d dir = ahead.norm() > 1e-6 ? ahead.normalized() : Eigen::Vector2d(1, 0);
+  return ball + dir * play.press_distance;
+}
+
 std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> marking_spots(
     const world::WorldFrame& f, world::TeamColor team, const std::vector<std::uint32_t>& markers,
     std::optional<std::uint32_t> holder, const TeamPlay& play) {

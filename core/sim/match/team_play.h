@@ -1,6 +1,7 @@
 // A simulated team's defending roles while the opponents hold the ball: the robot nearest
-// the ball presses the holder in a share of the opponents' spells of possession and blocks
-// the way to its own goal in the others; supporters mark the opponents' field players.
+// the ball presses the holder in a share of the opponents' spells of possession (closes it
+// down, and in some of them then tackles) and blocks the way to its own goal in the others;
+// supporters mark the opponents' field players.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +24,12 @@ struct TeamPlay {
   bool marking = proto_defaults().marking();
   double mark_distance = proto_defaults().mark_distance();      // m from the marked robot
   double holder_distance = proto_defaults().holder_distance();  // m: an opponent holds
+  double press_distance = proto_defaults().press_distance();    // m beyond the ball
+  double tackle_rate = proto_defaults().tackle_rate();          // share of pressed spells tackled
+  double tackle_delay = proto_defaults().tackle_delay();        // s of closing down before a tackle
+  // m kept from the ball at the opponents' free kick, until it has moved free_kick_moved
+  double free_kick_distance = proto_defaults().free_kick_distance();
+  double free_kick_moved = proto_defaults().free_kick_moved();  // m
 };
 
 // The opponent of `team` holding the ball: its centre within holder_distance of the ball
@@ -33,6 +40,11 @@ std::optional<const world::RobotState*> opponent_holder(const world::WorldFrame&
 
 // Where a robot blocks the way from the ball to the goal at `own_goal`.
 Eigen::Vector2d block_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& own_goal,
+                           const TeamPlay& play);
+
+// Where a presser closes down the holder at `holder`: press_distance beyond the ball on
+// the holder's line through it, in the way of its kick.
+Eigen::Vector2d press_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& holder,
                            const TeamPlay& play);
 
 // Marking: each of `markers` (robot ids of `team`, in order) takes the nearest opponent

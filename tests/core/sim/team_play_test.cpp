@@ -48,6 +48,15 @@ TEST(TeamPlay, TheBlockSpotLiesOnTheWayToTheOwnGoal) {
               1e-12);
 }
 
+TEST(TeamPlay, ThePressSpotLiesBeyondTheBallOnTheHoldersLine) {
+  TeamPlay play;
+  play.press_distance = 0.4;
+  const Eigen::Vector2d spot = press_spot({1, 1}, {0.9, 1}, play);
+  EXPECT_NEAR((spot - Eigen::Vector2d(1.4, 1)).norm(), 0, 1e-12);
+  // A holder on the ball (no line through it): still press_distance away.
+  EXPECT_NEAR((press_spot({1, 1}, {1, 1}, play) - Eigen::Vector2d(1, 1)).norm(), 0.4, 1e-12);
+}
+
 TEST(TeamPlay, EachMarkerTakesTheNearestFreeOpponentButNotTheHolderOrKeeper) {
   TeamPlay play;
   play.mark_distance = 0.4;
@@ -97,6 +106,31 @@ TEST(TeamPlay, EachTeamPlaysItsOwnSettings) {
   EXPECT_TRUE(yellow.count("mark"));
   EXPECT_FALSE(blue.count("block"));
   EXPECT_FALSE(blue.count("mark"));
+  EXPECT_TRUE(blue.count("press"));  // closing down before a tackle
+  EXPECT_FALSE(yellow.count("press"));
+}
+
+// The free-kick distance reaches the controllers: without it the match plays differently
+// (the defenders go for the placed ball at once). Pressing shows as its own label.
+TEST(TeamPlay, TheFreeKickDistanceChangesHowAMatchIsPlayed) {
+  testing::TempDir dir;
+  MatchParams p;
+  p.duration = 60;
+  p.seed = 3;
+  ASSERT_TRUE(
+      run_match(p, skills::SkillsConfig::defaults(), dir.file("m.log"), dir.file("m.json")).ok());
+  std::ifstream in(dir.file("m.json"));
+  const auto truth = nlohmann::json::parse(in);
+  ASSERT_FALSE(truth["referee_calls"].empty());  // the match had restarts
+  MatchParams off = p;
+  off.yellow_play.free_kick_distance = 0.0;
+  off.blue_play.free_kick_distance = 0.0;
+  ASSERT_TRUE(
+      run_match(off, skills::SkillsConfig::defaults(), dir.file("o.log"), dir.file("o.json")).ok());
+  std::ifstream a(dir.file("m.json")), b(dir.file("o.json"));
+  const std::string sa((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string sb((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  EXPECT_NE(sa, sb);
 }
 
 }  // namespace
