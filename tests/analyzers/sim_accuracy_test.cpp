@@ -46,7 +46,7 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 }
 
 // Regression floors (see the test).
-constexpr double kFloorF1 = 0.93, kFloorOutcome = 0.88, kFloorSkill = 0.70;
+constexpr double kFloorF1 = 0.93, kFloorOutcome = 0.88, kFloorSkill = 0.75;
 
 constexpr std::int64_t kT0 = 1'767'225'600'000'000'000;  // the recorder's start time
 
@@ -286,10 +286,10 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
   // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85. Today, on seeds
-  // 11-20 and the sample logs together (with the simulator's team play): F1 0.965,
-  // outcome 0.936, observed 0.769 (under its goal, not asserted). The floors sit under those
-  // figures, with room for other CPUs, whose libm may round differently and so play a different
-  // match.
+  // 11-20 and the sample logs together (team play with closing down, tackles and the
+  // free-kick distance; set pieces scored): F1 0.979, outcome 0.922, observed 0.800 (under
+  // its goal, not asserted). The floors sit under those figures, with room for other CPUs,
+  // whose libm may round differently and so play a different match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);
     EXPECT_GE(r.outcome, kFloorOutcome);
