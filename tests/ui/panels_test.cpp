@@ -181,7 +181,7 @@ TEST_F(PanelsWindow, ThePlaylistVisitsEachClipInOrderThenStops) {
 }
 
 TEST_F(PanelsWindow, NextResultStepsThroughTheFilteredRowsAndClipsWhileAListPlays) {
-  ASSERT_TRUE(events().set_query("kind = steal or kind = goal"));
+  ASSERT_TRUE(events().set_query("kind = steal or kind = goal or kind = referee"));
   const auto spans = events().shown_spans();
   ASSERT_GE(spans.size(), 2u);
   window_->seek(0);

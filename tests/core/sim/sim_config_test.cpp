@@ -138,7 +138,7 @@ void expect_tuned_match(const MatchParams& m) {
   EXPECT_EQ(m.team.support_clearance, 0.5);
   EXPECT_EQ(m.truth.maneuvers.reach, 0.25);  // ManeuverParams
   EXPECT_EQ(m.truth.maneuvers.slow, 0.5);
-  EXPECT_EQ(m.truth.maneuvers.gap, 0.1);
+  EXPECT_EQ(m.truth.maneuvers.gap, 0.25);  // 0.1 until the team play of 2026-12-17
   EXPECT_EQ(m.truth.maneuvers.kick_at_once, 0.3);
   EXPECT_EQ(m.truth.maneuvers.min_skill_time, 0.1);
   EXPECT_EQ(m.truth.kicker_grace, 0.4);  // were MatchTruth constants
