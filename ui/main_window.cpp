@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -96,7 +97,13 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   connect(variant_, &VariantPanel::changed, this, &MainWindow::on_variant_changed);
   connect(variant_, &VariantPanel::progressed, this, &MainWindow::refresh_status);
   QSettings settings;
-  resize(1280, 860);
+  // First run: most of the screen (at least 1280x860 where it fits); then as last left.
+  QSize size(1280, 860);
+  if (const QScreen* sc = screen()) {
+    const QSize avail = sc->availableGeometry().size();
+    size = size.expandedTo(avail * 0.92).boundedTo(avail);
+  }
+  resize(size);
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
 }

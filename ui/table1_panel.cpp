@@ -10,6 +10,12 @@
 namespace skillscope::ui {
 namespace {
 
+// As `skillscope stats` heads a team: "Sim Yellow (yellow)", or the colour alone.
+QString team_label(const analyzers::store::TeamStats& t) {
+  if (t.name.empty() || t.name == t.color) return QString::fromStdString(t.color);
+  return QString::fromStdString(t.name + " (" + t.color + ")");
+}
+
 constexpr const char* kSkills[] = {"K", "AnotD", "DR", "DM"};
 
 QTableWidgetItem* item(const QString& text, bool clickable = false) {
@@ -138,8 +144,7 @@ void Table1Panel::recompute() {
     for (int s = 0; s < 4; ++s) {
       const int row = static_cast<int>(t) * 4 + s;
       const auto& c = team.skills[static_cast<std::size_t>(s)];
-      table_->setItem(row, 0,
-                      item(QString::fromStdString(team.name.empty() ? team.color : team.name)));
+      table_->setItem(row, 0, item(team_label(team)));
       table_->setItem(row, 1, item(kSkills[s]));
       table_->setItem(
           row, 2, item(QString::number(c.uses_success) + pct(c.uses_success, c.uses_total), true));
@@ -159,7 +164,7 @@ void Table1Panel::fill_figures(const std::vector<analyzers::store::TeamStats>& t
   for (std::size_t t = 0; t < teams.size(); ++t) {
     const auto& f = teams[t].figures;
     const int r = static_cast<int>(t);
-    figures_->setItem(r, 0, item(QString::fromStdString(teams[t].color)));
+    figures_->setItem(r, 0, item(team_label(teams[t])));
     figures_->setItem(r, 1, item(QString::number(f.possession_s, 'f', 1)));
     figures_->setItem(r, 2, item(QString::number(f.running_s, 'f', 1)));
     const int counts[] = {f.passes, f.passes_completed, f.interceptions, f.steals, f.shots,
