@@ -38,8 +38,7 @@ void add_side(Table& t, const std::string& scope, const std::string& pair, const
 }
 
 void add_difference(Table& t, const std::string& scope, const std::string& pair, Cell rank,
-                    const PairedCounts& c) {
-  const PairedDifference d = paired_difference(c);
+                    const PairedCounts& c, const PairedDifference& d) {
   const double n = static_cast<double>(c.n());
   t.rows.push_back({scope, pair, rank, count(c.n()),
                     n > 0 ? Cell((c.both + c.baseline_only) / n) : Cell(),
@@ -106,6 +105,28 @@ PairedDifference paired_difference(const PairedCounts& c, double z) {
   return d;
 }
 
+PairedDifference pooled_difference(const std::vector<PairedCounts>& spans, double z) {
+  PairedCounts all;
+  for (const auto& c : spans) all.add(c);
+  PairedDifference d = paired_difference(all, z);
+  std::size_t used = 0;
+  for (const auto& c : spans) used += c.n() > 0;
+  if (used < 2) return d;
+  const double n = static_cast<double>(all.n()), s = static_cast<double>(used);
+  double var = 0;
+  for (const auto& c : spans) {
+    if (c.n() == 0) continue;
+    const double ns = static_cast<double>(c.n());
+    const double ds =
+        (static_cast<double>(c.variant_only) - static_cast<double>(c.baseline_only)) / ns;
+    var += (ns / n) * (ns / n) * (ds - d.diff) * (ds - d.diff);
+  }
+  const double half = z * std::sqrt(s / (s - 1) * var);
+  d.ci.lo = std::max(-1.0, std::min(d.ci.lo, d.diff - half));
+  d.ci.hi = std::min(1.0, std::max(d.ci.hi, d.diff + half));
+  return d;
+}
+
 std::vector<report::Table> rollout_tables(const ComparisonReport& r,
                                           const RolloutReport& rollouts) {
   const auto& st = rollouts.settings;
@@ -130,20 +151,25 @@ std::vector<report::Table> rollout_tables(const ComparisonReport& r,
               "ci_lo", "ci_hi"},
              {},
              "Rollout k of both sides shares its seed; 95% interval of the paired difference "
-             "(Newcombe's hybrid score). rank `all`: pooled over the pair's spans."};
+             "(Newcombe's hybrid score). rank `all`: pooled over the pair's spans, its interval "
+             "the wider of that over all pairs and the spans-as-clusters one (the rollouts of a "
+             "span share its start, so they are not independent)."};
   for (std::size_t v = 1; v < r.variants.size(); ++v) {
     const std::string pair = r.variants[0].name + " vs " + r.variants[v].name;
     PairedCounts pooled;
+    std::vector<PairedCounts> per_span;
     for (const auto& s : rollouts.spans) {
       if (s.variant != v) continue;
       const std::string scope = s.log < r.logs.size() ? r.logs[s.log].log.path : std::string();
       add_side(per_side, scope, pair, s, "baseline", r.variants[0].name, s.baseline);
       add_side(per_side, scope, pair, s, "variant", r.variants[v].name, s.variant_ends);
       const PairedCounts c = paired_counts(s.baseline, s.variant_ends);
-      add_difference(diff, scope, pair, count(s.rank), c);
+      add_difference(diff, scope, pair, count(s.rank), c, paired_difference(c));
       pooled.add(c);
+      per_span.push_back(c);
     }
-    add_difference(diff, "all spans", pair, std::string("all"), pooled);
+    add_difference(diff, "all spans", pair, std::string("all"), pooled,
+                   pooled_difference(per_span));
   }
   return {per_side, diff};
 }

@@ -44,6 +44,13 @@ struct PairedDifference {
 };
 PairedDifference paired_difference(const PairedCounts& c, double z = kZ95);
 
+// The difference pooled over spans (each span's pairs together), with an interval that
+// also holds when the rollouts of one span are not independent (they share its start):
+// the wider of the paired interval above over all pairs and the normal interval with the
+// spans as clusters, d +- z * sqrt(S / (S - 1) * sum_s (n_s / N)^2 (d_s - d)^2) (the
+// cluster-robust variance of a ratio estimator; used from two spans on).
+PairedDifference pooled_difference(const std::vector<PairedCounts>& spans, double z = kZ95);
+
 struct SpanRollouts {
   std::size_t log = 0;       // index into ComparisonReport::logs
   std::size_t variant = 1;   // the pair: the baseline against variant `variant`

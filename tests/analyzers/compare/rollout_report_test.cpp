@@ -55,6 +55,39 @@ TEST(PairedDifference, IsZeroWithTheFullRangeWithoutPairsAndSignedByTheVariant) 
   EXPECT_GE(d.ci.lo, -1);
 }
 
+PairedCounts span(std::uint64_t both, std::uint64_t base_only, std::uint64_t var_only,
+                  std::uint64_t neither) {
+  PairedCounts c;
+  c.both = both;
+  c.baseline_only = base_only;
+  c.variant_only = var_only;
+  c.neither = neither;
+  return c;
+}
+
+TEST(PooledDifference, WidensToTheSpreadOfTheSpansWhenTheyDisagree) {
+  // Span 1: d = +0.6 over 10 pairs; span 2: d = 0 over 10 pairs. Pooled d = 0.3; the
+  // clustered variance is 2/1 * (0.25 * 0.09 + 0.25 * 0.09) = 0.09, so d +- 1.96 * 0.3.
+  const auto d = pooled_difference({span(2, 0, 6, 2), span(5, 1, 1, 3)});
+  EXPECT_NEAR(d.diff, 0.3, 1e-12);
+  EXPECT_NEAR(d.ci.lo, 0.3 - kZ95 * 0.3, 1e-9);
+  EXPECT_NEAR(d.ci.hi, 0.3 + kZ95 * 0.3, 1e-9);
+  const auto independent = paired_difference(span(7, 1, 7, 5));
+  EXPECT_GT(independent.ci.lo, d.ci.lo);  // counted as 20 independent pairs: narrower
+}
+
+TEST(PooledDifference, KeepsThePairedIntervalWhenTheSpansAgreeOrThereIsOne) {
+  const PairedCounts a = span(5, 1, 3, 1);
+  const auto same = pooled_difference({a, a, a});
+  const auto all = paired_difference(span(15, 3, 9, 3));
+  EXPECT_NEAR(same.diff, all.diff, 1e-12);
+  EXPECT_NEAR(same.ci.lo, all.ci.lo, 1e-12);
+  EXPECT_NEAR(same.ci.hi, all.ci.hi, 1e-12);
+  const auto one = pooled_difference({a});
+  EXPECT_NEAR(one.ci.lo, paired_difference(a).ci.lo, 1e-12);
+  EXPECT_EQ(pooled_difference({}).n, 0u);
+}
+
 TEST(RolloutTables, GiveEachSideAndThePairedDifferencePerSpanAndPooled) {
   ComparisonReport r;
   r.variants = {{"default", "h0"}, {"k.pbtxt", "h1"}};
