@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "analyzers/replay/chunked_store.h"
+#include "analyzers/replay/decision_lookup.h"
 #include "analyzers/replay/frame_cache.h"
 #include "analyzers/store/run_reader.h"
 #include "core/world/world_stream.h"
@@ -325,17 +326,7 @@ std::optional<Eigen::Vector2d> ReplaySession::ball_position(std::size_t i) const
 
 std::optional<skills::DecisionRow> ReplaySession::decision(std::uint64_t frame_index) const {
   std::lock_guard lock(impl_->rows_mu);
-  const auto& rows = impl_->rows;
-  std::size_t lo = 0, hi = rows.size();
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    if (rows[mid].frame_index < frame_index)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  if (lo == rows.size() || rows[lo].frame_index != frame_index) return std::nullopt;
-  return rows[lo];
+  return decision_of_frame(impl_->rows, frame_index);
 }
 
 std::size_t ReplaySession::decision_count() const {

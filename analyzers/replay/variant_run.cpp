@@ -11,6 +11,7 @@
 
 #include "analyzers/compare/comparison_reader.h"
 #include "analyzers/replay/chunked_store.h"
+#include "analyzers/replay/decision_lookup.h"
 #include "analyzers/replay/variant_lanes.h"
 #include "analyzers/store/content_hash.h"
 
@@ -66,17 +67,21 @@ struct VariantRun::Impl {
   void publish_partial() {
     auto r = std::make_shared<VariantResult>();
     if (stored) {
-      r->source = options.database + " (comparison " + std::to_string(stored->id) + ")";
-      r->stored = true;
-      r->carrier_frames = stored->carrier_frames;
-      r->agree_frames = stored->agree_frames;
-      r->spans = by_start(stored->spans, origin());
+      take_stored(*r);
       r->divergence = divergence_lane(r->spans);
     }
     r->b = decision_lane(decided, LaneKind::kVariantB, origin());
     publish(std::move(r));
   }
   Timestamp origin() const { return session.origin().value_or(Timestamp{}); }
+  // The spans and agreement of the comparison read from the database.
+  void take_stored(VariantResult& r) const {
+    r.source = options.database + " (comparison " + std::to_string(stored->id) + ")";
+    r.stored = true;
+    r.carrier_frames = stored->carrier_frames;
+    r.agree_frames = stored->agree_frames;
+    r.spans = by_start(stored->spans, origin());
+  }
   void read_stored();
   void run();
 };
@@ -164,11 +169,7 @@ void VariantRun::Impl::run() {
   r->b = decision_lane(decided, LaneKind::kVariantB, origin());
   r->final = true;
   if (stored) {
-    r->source = options.database + " (comparison " + std::to_string(stored->id) + ")";
-    r->stored = true;
-    r->carrier_frames = stored->carrier_frames;
-    r->agree_frames = stored->agree_frames;
-    r->spans = by_start(stored->spans, origin());
+    take_stored(*r);
   } else {
     const auto c = analyzers::compare_decisions(a, decided, options.merge_gap_s);
     r->source = "computed";
@@ -207,17 +208,7 @@ VariantProgress VariantRun::progress() const {
 
 std::optional<skills::DecisionRow> VariantRun::decision(std::uint64_t frame_index) const {
   std::lock_guard lock(impl_->rows_mu);
-  const auto& rows = impl_->rows;
-  std::size_t lo = 0, hi = rows.size();
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    if (rows[mid].frame_index < frame_index)
-      lo = mid + 1;
-    else
-      hi = mid;
-  }
-  if (lo == rows.size() || rows[lo].frame_index != frame_index) return std::nullopt;
-  return rows[lo];
+  return decision_of_frame(impl_->rows, frame_index);
 }
 
 std::shared_ptr<const VariantResult> VariantRun::result() const {
