@@ -1,10 +1,6 @@
 #include "analyzers/replay/replay_session.h"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -14,6 +10,7 @@
 
 #include "analyzers/replay/chunked_store.h"
 #include "analyzers/replay/decision_lookup.h"
+#include "analyzers/replay/thread_priority.h"
 #include "analyzers/replay/frame_cache.h"
 #include "analyzers/store/run_reader.h"
 #include "core/world/world_stream.h"
@@ -25,15 +22,6 @@ using Clock = std::chrono::steady_clock;
 // How often the workers publish lanes and events for the GUI to pick up.
 constexpr auto kPublishEvery = std::chrono::milliseconds(200);
 constexpr std::size_t kWakeEvery = 256;
-
-// Lowers the calling thread's priority by `nice` steps; best effort (a failure leaves it).
-void lower_priority(int nice) {
-  if (nice <= 0) return;
-  const int tid = static_cast<int>(gettid());
-  errno = 0;
-  const int current = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
-  if (errno == 0) setpriority(PRIO_PROCESS, static_cast<id_t>(tid), std::min(19, current + nice));
-}
 
 }  // namespace
 
@@ -124,7 +112,7 @@ std::optional<analyzers::store::StoredRun> ReplaySession::Impl::stored_events() 
 }
 
 void ReplaySession::Impl::index() {
-  lower_priority(options.worker_nice);
+  lower_thread_priority(options.worker_nice);
   std::optional<analyzers::FrameAnalyzer> analyzer;
   std::optional<analyzers::store::StoredRun> stored;
   std::shared_ptr<analyzers::LogAnalysis> stored_analysis;
@@ -196,7 +184,7 @@ void ReplaySession::Impl::index() {
 }
 
 void ReplaySession::Impl::decide() {
-  lower_priority(options.worker_nice);
+  lower_thread_priority(options.worker_nice);
   std::size_t next = 0;
   skills::FrameSource source = [&](world::WorldFrame& out) {
     std::shared_lock lock(frames_mu);

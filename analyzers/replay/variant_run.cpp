@@ -1,9 +1,5 @@
 #include "analyzers/replay/variant_run.h"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <mutex>
@@ -12,6 +8,7 @@
 #include "analyzers/compare/comparison_reader.h"
 #include "analyzers/replay/chunked_store.h"
 #include "analyzers/replay/decision_lookup.h"
+#include "analyzers/replay/thread_priority.h"
 #include "analyzers/replay/variant_lanes.h"
 #include "analyzers/store/content_hash.h"
 
@@ -21,14 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr auto kPublishEvery = std::chrono::milliseconds(200);
 constexpr auto kPollEvery = std::chrono::milliseconds(20);
-
-void lower_priority(int nice) {
-  if (nice <= 0) return;
-  const int tid = static_cast<int>(gettid());
-  errno = 0;
-  const int current = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
-  if (errno == 0) setpriority(PRIO_PROCESS, static_cast<id_t>(tid), std::min(19, current + nice));
-}
 
 }  // namespace
 
@@ -117,7 +106,7 @@ void VariantRun::Impl::read_stored() {
 }
 
 void VariantRun::Impl::run() {
-  lower_priority(options.worker_nice);
+  lower_thread_priority(options.worker_nice);
   session.wait_first_frame();
   read_stored();
   publish_partial();
