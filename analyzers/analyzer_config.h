@@ -84,6 +84,12 @@ struct ObservedSkillConfig {
   // approach_speed relative to it is going for it (A-not-D): its episode opens.
   double approach_distance = 0;  // m
   double approach_speed = 0;     // m/s
+  // A robot set (centre within set_distance of the ball, facing within set_angle of its
+  // kick heading) from within kick_at_once of taking it until it kicked: K.
+  double set_distance = 0;  // m
+  double set_angle = 0;     // rad
+  // rad turned with the ball on the dribbler that makes an episode dribbling (D_R's turn)
+  double rotate_turn = 0;
 };
 
 struct AnalyzerConfig {

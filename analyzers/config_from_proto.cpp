@@ -81,6 +81,9 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.await_pass = o.await_pass();
   a.observed.approach_distance = o.approach_distance();
   a.observed.approach_speed = o.approach_speed();
+  a.observed.set_distance = o.set_distance();
+  a.observed.set_angle = o.set_angle_deg() * kRadiansPerDegree;
+  a.observed.rotate_turn = o.rotate_turn_deg() * kRadiansPerDegree;
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
   a.compare_span_merge_gap = c.compare().span_merge_gap_s();

@@ -19,11 +19,33 @@ ObservedSkill EpisodeTracker::classify(const PossessionEpisode& e, const Observe
   const double duration = (e.end - e.control_start).to_seconds();
   const bool kicked = e.end_reason == EpisodeEnd::kKicked;
   if (duration <= c.kick_at_once) return kicked ? ObservedSkill::kKick : ObservedSkill::kNone;
-  if (e.contact_fraction >= c.contact_fraction) {
+  // Dribbling: the ball on the dribbler most of the time, or for a turn as large as D_R's
+  // quick rotation to pt (a robot that first drove to the ball for a while has a low
+  // contact share, but turned with the ball on its dribbler all the same).
+  if (e.contact_fraction >= c.contact_fraction || e.contact_turn >= c.rotate_turn) {
     if (e.ball_displacement >= c.move_distance) return ObservedSkill::kDribblingMove;
     return ObservedSkill::kDribblingRotate;
   }
+  // Without the dribbler: a robot aligned by eq. (1) from (almost) the start, within d of
+  // the ball and facing where it kicked, ran K: the SDA had no aligning left to do, and K
+  // only drove it onto the ball (its kicker arms once the ball would leave on its aim).
+  // A robot that first turned or drove into that pose aligned: A-not-D.
+  if (kicked && e.set_after <= c.kick_at_once) return ObservedSkill::kKick;
   return ObservedSkill::kAlignNonDribbling;
+}
+
+double EpisodeTracker::set_after(const std::vector<SetPose>& poses, Timestamp control_start,
+                                 const ObservedSkillConfig& c) {
+  if (poses.empty()) return 0;
+  const double heading = poses.back().heading;
+  auto set = [&](const SetPose& p) {
+    return p.ball_distance <= c.set_distance &&
+           std::abs(wrap_angle(p.heading - heading)) <= c.set_angle;
+  };
+  std::size_t first = poses.size();
+  while (first > 0 && set(poses[first - 1])) --first;
+  const Timestamp since = first < poses.size() ? poses[first].t : poses.back().t;
+  return std::max(0.0, (since - control_start).to_seconds());
 }
 
 bool EpisodeTracker::pressed(const world::WorldFrame& f, const world::RobotState& holder) const {
@@ -101,6 +123,10 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
       }
       ++o.frames;
       if (contact) ++o.contact_frames;
+      if (contact && o.last_contact)
+        o.ep.contact_turn += std::abs(wrap_angle(rs.heading - o.last_heading));
+      o.last_contact = contact;
+      o.last_heading = rs.heading;
       o.ep.heading_change =
           std::max(o.ep.heading_change, std::abs(wrap_angle(rs.heading - o.heading_start)));
       const double orbit =
@@ -108,6 +134,7 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
       if (o.orbit_started) o.ep.orbit_angle += std::abs(wrap_angle(orbit - o.last_orbit));
       o.last_orbit = orbit;
       o.orbit_started = true;
+      if (in_hand) o.poses.push_back({f.time, rs.heading, rel.norm()});
     }
   }
   o.ep.end = f.time;
@@ -142,6 +169,7 @@ void EpisodeTracker::close(Timestamp now) {
   o.ep.ball_displacement = o.own_move.norm();
   o.ep.contested_share =
       o.in_hand_frames > 0 ? static_cast<double>(o.pressed_frames) / o.in_hand_frames : 0;
+  o.ep.set_after = set_after(o.poses, o.ep.control_start, cfg_);
   o.ep.end_reason = EpisodeEnd::kLost;
   o.ep.observed = classify(o.ep, cfg_);
   closed_.push_back({o.ep, std::move(o.start_frame), now, true});

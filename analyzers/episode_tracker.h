@@ -42,6 +42,16 @@ class EpisodeTracker {
   std::vector<PossessionEpisode> take_done();
 
   static ObservedSkill classify(const PossessionEpisode& e, const ObservedSkillConfig& c);
+  // PossessionEpisode::set_after: s from control_start to the first of the last run of
+  // `poses` (the frames the ball was in hand) in which the robot was set: within
+  // set_distance of the ball and facing within set_angle of its last heading. 0 when set
+  // throughout or with no poses.
+  struct SetPose {
+    Timestamp t;
+    double heading, ball_distance;  // rad, m
+  };
+  static double set_after(const std::vector<SetPose>& poses, Timestamp control_start,
+                          const ObservedSkillConfig& c);
 
  private:
   struct Open {
@@ -52,8 +62,11 @@ class EpisodeTracker {
     Eigen::Vector2d own_move = Eigen::Vector2d::Zero();   // its travel, unpushed steps only
     double heading_start = 0, last_orbit = 0;
     bool orbit_started = false;
-    bool controlled = false;  // the maneuver has begun (see ObservedSkillConfig)
-    Timestamp last_held;      // the last frame the robot held the ball
+    bool last_contact = false;   // the previous controlled frame had the ball on the dribbler
+    double last_heading = 0;     // and the robot's heading then
+    std::vector<SetPose> poses;  // the controlled frames', for set_after
+    bool controlled = false;     // the maneuver has begun (see ObservedSkillConfig)
+    Timestamp last_held;         // the last frame the robot held the ball
   };
   struct Closed {
     PossessionEpisode ep;

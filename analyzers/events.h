@@ -75,6 +75,13 @@ struct PossessionEpisode {
   double ball_displacement = 0;  // m
   double heading_change = 0;     // rad, total absolute
   double orbit_angle = 0;        // rad the robot travelled around the ball
+  // s from control_start until the robot stood set as it ended (within set_distance of the
+  // ball, facing within set_angle of its last heading: eq. (1) for the kick's direction)
+  // and stayed so. A robot set from the start did not align before its kick. Not stored.
+  double set_after = 0;
+  // rad the robot turned (total absolute) between frames with the ball on its dribbler:
+  // D_R's quick rotation with the ball. Not stored.
+  double contact_turn = 0;
   // Share of the controlled frames with an opponent pressing the holder or the ball
   // (within press_radius): a contested ball. Not stored.
   double contested_share = 0;

@@ -318,6 +318,89 @@ TEST(MatchAnalyzer, AligningBehindAFreeBallFromAfarThenKickingIsObservedAnotD) {
   EXPECT_LT(r.episodes[0].contact_fraction, 0.2);
 }
 
+// Eq. (1) holds from the start (facing the pass, within d of the ball) though the ball
+// is at the robot's side: the SDA runs K, whose controller slides the robot sideways onto
+// the ball keeping its heading, and the kicker fires once the ball is in front. No turn,
+// no drive in: the robot did not align first.
+TEST(MatchAnalyzer, SlidingOntoTheBallAlreadyFacingThePassThenKickingIsObservedK) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, -0.11}, 0);  // the ball on its left, 0.11 m from its centre
+  s.add(TeamColor::kBlue, 2, {2.5, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.ball().pos = {0, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames, [](ScriptedScene& sc, double t) {
+    const double bearing = (kPi / 2) * (1.0 - std::min(1.0, t / 0.45));
+    sc.robot(TeamColor::kBlue, 1).pos =
+        -0.11 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  });
+  s.attach(TeamColor::kBlue, 1);
+  s.run(0.03, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  const auto& e = r.episodes[0];
+  EXPECT_EQ(e.end_reason, EpisodeEnd::kKicked);
+  EXPECT_GT((e.end - e.control_start).to_seconds(), 0.4);  // longer than a quick kick
+  EXPECT_LT(e.set_after, 0.05);
+  EXPECT_EQ(e.observed, ObservedSkill::kKick);
+}
+
+// The same slide with the robot turned 40 deg off the pass (away from the ball) at first,
+// turning onto it as it goes: it aligned before kicking (A-not-D).
+TEST(MatchAnalyzer, SlidingOntoTheBallWhileTurningToThePassIsObservedAnotD) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, -0.11}, -0.7);
+  s.add(TeamColor::kBlue, 2, {2.5, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.ball().pos = {0, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(0.5, frames, [](ScriptedScene& sc, double t) {
+    const double done = std::min(1.0, t / 0.45);
+    const double bearing = (kPi / 2) * (1.0 - done);
+    auto& r = sc.robot(TeamColor::kBlue, 1);
+    r.pos = -0.11 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    r.heading = -0.7 * (1.0 - done);
+  });
+  s.attach(TeamColor::kBlue, 1);
+  s.run(0.03, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  EXPECT_GT(r.episodes[0].set_after, 0.3);
+  EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kAlignNonDribbling);
+}
+
+// D_R approaches a slow ball for a while before its dribbler touches it, so most of the
+// episode is without contact; then it turns 120 deg with the ball on the dribbler.
+TEST(MatchAnalyzer, TurningWithTheBallAfterALongApproachIsObservedDR) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {-0.24, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {-0.09 + 2.5 * std::cos(2 * kPi / 3), 2.5 * std::sin(2 * kPi / 3)}, 0);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.ball().pos = {0, 0};
+  std::vector<world::WorldFrame> frames;
+  s.run(0.8, frames, [](ScriptedScene& sc, double t) {
+    sc.robot(TeamColor::kBlue, 1).pos.x() = -0.24 + 0.14 * std::min(1.0, t / 0.75);
+  });
+  s.robot(TeamColor::kBlue, 1).pos = {-0.09, 0};
+  s.attach(TeamColor::kBlue, 1);
+  s.run(0.5, frames, [](ScriptedScene& sc, double t) {
+    sc.robot(TeamColor::kBlue, 1).heading = (2 * kPi / 3) * std::min(1.0, t / 0.45);
+  });
+  s.kick(3.0);
+  s.run(1.5, frames);
+  auto r = analyze(frames);
+  ASSERT_FALSE(r.episodes.empty());
+  const auto& e = r.episodes[0];
+  EXPECT_EQ(e.end_reason, EpisodeEnd::kKicked);
+  EXPECT_LT(e.contact_fraction, 0.6);
+  EXPECT_GT(e.contact_turn, 1.9);
+  EXPECT_EQ(e.observed, ObservedSkill::kDribblingRotate);
+}
+
 TEST(MatchAnalyzer, ARobotPassingByAFastBallOpensNoEpisode) {
   ScriptedScene s;
   s.rolling_deceleration = 0;

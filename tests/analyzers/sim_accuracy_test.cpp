@@ -1,8 +1,8 @@
 // The analyzers on simulated matches with ground truth: kick detection, pass outcomes and
 // observed skill against the skill the simulator executed, on freshly simulated matches
-// (seeds 11-20) and on the committed sample logs. The analyzers' rules were worked out on
-// development seeds (3-10, 22-25); seeds 11-20 were not looked at while choosing them. Prints
-// the figures and every disagreement.
+// (seeds 201-240) and on the committed sample logs. The analyzers' rules were worked out on
+// development seeds (3-10, 22-25, 101-140); seeds 201-240 were not looked at while choosing
+// them (docs/analyzers.md, Accuracy). Prints the figures and every disagreement.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -46,7 +46,9 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 }
 
 // Regression floors (see the test).
-constexpr double kFloorF1 = 0.93, kFloorOutcome = 0.88, kFloorSkill = 0.75;
+constexpr double kFloorF1 = 0.94, kFloorOutcome = 0.89, kFloorSkill = 0.82;
+// The bar for the reported seeds: at least this many executed episodes of each skill.
+constexpr int kMinExecutedPerSkill = 15;
 
 constexpr std::int64_t kT0 = 1'767'225'600'000'000'000;  // the recorder's start time
 
@@ -159,7 +161,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
       out << name << ',' << ep.robot.id << ',' << executed << ',' << to_string(ep.observed) << ','
           << (ep.end - ep.control_start).to_seconds() << ',' << ep.contact_fraction << ','
           << ep.ball_displacement << ',' << ep.heading_change << ',' << ep.orbit_angle << ','
-          << ep.contested_share << ',';
+          << ep.contested_share << ',' << ep.set_after << ',' << ep.contact_turn << ',';
       std::map<std::string, double> mix;
       for (const auto& seg : truth["executed"]) {
         if (team_of(seg["robot"]) != ep.robot.team ||
@@ -262,7 +264,7 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   // SKILLSCOPE_SIM_SEEDS="3 4" evaluates development seeds instead of the reported ones.
   const char* env = std::getenv("SKILLSCOPE_SIM_SEEDS");
   std::vector<std::uint64_t> seeds;
-  for (std::uint64_t s = 11; s <= 20; ++s) seeds.push_back(s);
+  for (std::uint64_t s = 201; s <= 240; ++s) seeds.push_back(s);
   if (env) {
     seeds.clear();
     std::istringstream in(env);
@@ -285,15 +287,18 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   add(all, samples);
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
-  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85. Today, on seeds
-  // 11-20 and the sample logs together (team play with closing down, tackles and the
-  // free-kick distance; set pieces scored): F1 0.979, outcome 0.922, observed 0.800 (under
-  // its goal, not asserted). The floors sit under those figures, with room for other CPUs,
+  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85, with at least 15
+  // executed episodes of each skill. Today, on seeds 201-240 and the sample logs together:
+  // see docs/analyzers.md. The floors sit under those figures, with room for other CPUs,
   // whose libm may round differently and so play a different match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);
     EXPECT_GE(r.outcome, kFloorOutcome);
     EXPECT_GE(r.skill, kFloorSkill);
+    std::map<std::string, int> executed;
+    for (const auto& [k, n] : all.confusion) executed[k.substr(0, k.find("->"))] += n;
+    for (const char* skill : {"K", "AnotD", "DR", "DM"})
+      EXPECT_GE(executed[skill], kMinExecutedPerSkill) << skill;
   }
 }
 
