@@ -130,8 +130,11 @@ void print_json(const WorldFrame& f, bool with_field, std::ostream& o) {
       << world::command_name(ref.command) << "\",\"command_counter\":" << ref.command_counter
       << ",\"running\":" << tf(ref.running) << ",\"yellow\":" << team_json(ref.yellow)
       << ",\"blue\":" << team_json(ref.blue) << ",\"blue_on_positive_half\":"
-      << (ref.blue_on_positive_half ? tf(*ref.blue_on_positive_half) : "null")
-      << ",\"new_events\":[";
+      << (ref.blue_on_positive_half ? tf(*ref.blue_on_positive_half) : "null");
+    if (ref.designated_position)  // ball placement: where the ball must go
+      o << ",\"designated_position\":{\"x\":" << num(ref.designated_position->x())
+        << ",\"y\":" << num(ref.designated_position->y()) << "}";
+    o << ",\"new_events\":[";
     for (std::size_t i = 0; i < ref.new_events.size(); ++i)
       o << (i ? "," : "") << event_json(ref.new_events[i]);
     o << "]}";

@@ -9,6 +9,8 @@ skillscope_library(sim
   ground_truth.cpp
   kick_policy.cpp
   match/match_referee.cpp
+  match/ball_placement.cpp
+  match/crash_watch.cpp
   match/match_runner.cpp
   match/maneuver_tracker.cpp
   match/match_truth.cpp

@@ -17,6 +17,9 @@ void fill_team(Referee::TeamInfo* t, const world::TeamInfo& info) {
   t->set_timeouts(4);
   t->set_timeout_time(300000000);
   t->set_goalkeeper(info.goalkeeper);
+  t->set_foul_counter(info.fouls);
+  t->set_ball_placement_failures(info.placement_failures);
+  t->set_can_place_ball(true);
 }
 
 // Game-controller geometry is in metres already.
@@ -51,6 +54,28 @@ void fill_event(GameEvent* g, const world::GameEventInfo& e) {
     case world::game_event::kNoProgressInGame:
       if (e.has_location) set_location(g->mutable_no_progress_in_game()->mutable_location(), e);
       break;
+    case world::game_event::kPlacementSucceeded: {
+      auto* p = g->mutable_placement_succeeded();
+      p->set_by_team(team);
+      if (e.time_taken) p->set_time_taken(static_cast<float>(*e.time_taken));
+      if (e.precision) p->set_precision(static_cast<float>(*e.precision));
+      break;
+    }
+    case world::game_event::kPlacementFailed: {
+      auto* p = g->mutable_placement_failed();
+      p->set_by_team(team);
+      if (e.precision) p->set_remaining_distance(static_cast<float>(*e.precision));
+      break;
+    }
+    case world::game_event::kBotCrashUnique: {
+      auto* c = g->mutable_bot_crash_unique();
+      c->set_by_team(team);
+      if (e.by_bot) c->set_violator(*e.by_bot);
+      if (e.victim_bot) c->set_victim(*e.victim_bot);
+      if (e.has_location) set_location(c->mutable_location(), e);
+      if (e.crash_speed) c->set_crash_speed(static_cast<float>(*e.crash_speed));
+      break;
+    }
     default: break;
   }
 }
@@ -72,6 +97,11 @@ Referee referee_message(const world::RefereeState& ref, Timestamp at, Timestamp 
   if (ref.blue_on_positive_half) r.set_blue_team_on_positive_half(*ref.blue_on_positive_half);
   if (ref.next_command)
     r.set_next_command(static_cast<Referee::Command>(static_cast<int>(*ref.next_command)));
+  if (ref.designated_position) {
+    // The one field in mm (ssl_gc_referee_message.proto: Point, vision coordinates).
+    r.mutable_designated_position()->set_x(static_cast<float>(ref.designated_position->x() * 1000));
+    r.mutable_designated_position()->set_y(static_cast<float>(ref.designated_position->y() * 1000));
+  }
   for (const auto& e : events) fill_event(r.add_game_events(), e);
   return r;
 }

@@ -159,6 +159,11 @@ MatchRules match_rules_from(const config::MatchRulesConfig& m) {
   r.placement_inset = m.placement_inset();
   r.call_delay = m.call_delay();
   r.stage_duration = m.stage_duration();
+  r.placement_tolerance = m.placement_tolerance();
+  r.placement_timeout = m.placement_timeout();
+  r.placement_clearance = m.placement_clearance();
+  r.crash_speed = m.crash_speed();
+  r.crash_cooldown = m.crash_cooldown();
   return r;
 }
 
@@ -174,6 +179,9 @@ TeamPlay team_play_from(const config::TeamPlayConfig& m) {
   t.tackle_delay = m.tackle_delay();
   t.free_kick_distance = m.free_kick_distance();
   t.free_kick_moved = m.free_kick_moved();
+  t.placement_speed = m.placement_speed();
+  t.placement_release = m.placement_release();
+  t.placement_back_off = m.placement_back_off();
   return t;
 }
 

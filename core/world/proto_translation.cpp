@@ -48,6 +48,8 @@ TeamInfo team_info(const Referee::TeamInfo& t) {
   out.yellow_cards = t.yellow_cards();
   out.timeouts = t.timeouts();
   if (t.has_max_allowed_bots()) out.max_allowed_bots = t.max_allowed_bots();
+  out.fouls = t.foul_counter();
+  out.placement_failures = t.ball_placement_failures();
   return out;
 }
 
@@ -98,6 +100,22 @@ GameEventInfo to_game_event(const GameEvent& g) {
       if (e.type == 0) e.type = game_event::kNoProgressInGame;
       set_location(g.no_progress_in_game(), e);
       break;
+    case GameEvent::kPlacementSucceeded:
+      if (e.type == 0) e.type = game_event::kPlacementSucceeded;
+      e.by_team = static_cast<int>(g.placement_succeeded().by_team());
+      break;
+    case GameEvent::kPlacementFailed:
+      if (e.type == 0) e.type = game_event::kPlacementFailed;
+      e.by_team = static_cast<int>(g.placement_failed().by_team());
+      break;
+    case GameEvent::kBotCrashUnique: {
+      const auto& c = g.bot_crash_unique();
+      if (e.type == 0) e.type = game_event::kBotCrashUnique;
+      e.by_team = static_cast<int>(c.by_team());
+      if (c.has_violator()) e.by_bot = c.violator();
+      set_location(c, e);
+      break;
+    }
     case GameEvent::EVENT_NOT_SET: break;
   }
   return e;

@@ -59,6 +59,8 @@ struct TeamInfo {
   std::uint32_t red_cards = 0, yellow_cards = 0;
   std::uint32_t timeouts = 0;  // timeouts left
   std::optional<std::uint32_t> max_allowed_bots;
+  std::uint32_t fouls = 0;               // foul_counter
+  std::uint32_t placement_failures = 0;  // ball_placement_failures
   bool operator==(const TeamInfo&) const = default;
 };
 
@@ -74,15 +76,23 @@ struct GameEventInfo {
   std::optional<Timestamp> created;          // GameEvent.created_timestamp
   std::optional<std::uint32_t> kicking_bot;  // goal events
   std::optional<Eigen::Vector2d> kick_location;  // goal events, m
+  // The simulator's referee writes these; the log reader leaves them empty.
+  std::optional<std::uint32_t> victim_bot;  // bot crash: the slower robot (by_bot the violator)
+  std::optional<double> crash_speed;        // bot crash, m/s
+  std::optional<double> time_taken;         // placement succeeded, s
+  std::optional<double> precision;          // placement succeeded or failed: m off the spot
   bool operator==(const GameEventInfo&) const = default;
 };
 
 // Wire values of GameEvent.Type that the analyzers act on.
 namespace game_event {
 inline constexpr int kNoProgressInGame = 2;
+inline constexpr int kPlacementFailed = 3;
+inline constexpr int kPlacementSucceeded = 5;
 inline constexpr int kBallLeftFieldTouchLine = 6;
 inline constexpr int kBallLeftFieldGoalLine = 7;
 inline constexpr int kGoal = 8;
+inline constexpr int kBotCrashUnique = 22;
 inline constexpr int kPossibleGoal = 39;
 inline constexpr int kInvalidGoal = 42;
 }  // namespace game_event

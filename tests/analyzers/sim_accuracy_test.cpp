@@ -1,7 +1,7 @@
 // The analyzers on simulated matches with ground truth: kick detection, pass outcomes and
 // observed skill against the skill the simulator executed, on freshly simulated matches
-// (seeds 201-240) and on the committed sample logs. The analyzers' rules were worked out on
-// development seeds (3-10, 22-25, 101-140); seeds 201-240 were not looked at while choosing
+// (seeds 201-260) and on the committed sample logs. The analyzers' rules were worked out on
+// development seeds (3-10, 22-25, 101-140); seeds 201-260 were not looked at while choosing
 // them (docs/analyzers.md, Accuracy). Prints the figures and every disagreement.
 #include <gtest/gtest.h>
 
@@ -264,7 +264,7 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   // SKILLSCOPE_SIM_SEEDS="3 4" evaluates development seeds instead of the reported ones.
   const char* env = std::getenv("SKILLSCOPE_SIM_SEEDS");
   std::vector<std::uint64_t> seeds;
-  for (std::uint64_t s = 201; s <= 240; ++s) seeds.push_back(s);
+  for (std::uint64_t s = 201; s <= 260; ++s) seeds.push_back(s);
   if (env) {
     seeds.clear();
     std::istringstream in(env);
@@ -288,7 +288,7 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
   // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85, with at least 15
-  // executed episodes of each skill. Today, on seeds 201-240 and the sample logs together:
+  // executed episodes of each skill. Today, on seeds 201-260 and the sample logs together:
   // see docs/analyzers.md. The floors sit under those figures, with room for other CPUs,
   // whose libm may round differently and so play a different match.
   if (!env) {

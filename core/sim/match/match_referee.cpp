@@ -63,6 +63,7 @@ void MatchReferee::stop(double t, double duration, Next next, std::optional<worl
   next_ = next;
   restart_team_ = team;
   placement_ = placement;
+  place_by_hand_ = false;
   slow_since_.reset();
 }
 
@@ -77,7 +78,7 @@ std::optional<world::Command> MatchReferee::next_command() const {
   using world::Command;
   const bool blue = restart_team_ == world::TeamColor::kBlue;
   if (phase_ == MatchPhase::kPrepareKickoff) return Command::kNormalStart;
-  if (phase_ != MatchPhase::kStop) return std::nullopt;
+  if (phase_ != MatchPhase::kStop && phase_ != MatchPhase::kPlacement) return std::nullopt;
   switch (next_) {
     case Next::kKickoff:
       return blue ? Command::kPrepareKickoffBlue : Command::kPrepareKickoffYellow;
@@ -88,16 +89,98 @@ std::optional<world::Command> MatchReferee::next_command() const {
 }
 
 std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallState& ball,
-                                                    std::optional<world::TeamColor> last_touch) {
+                                                    std::optional<world::TeamColor> last_touch,
+                                                    double ball_clearance) {
   state_.new_events.clear();
   state_.stage_time_left_us = std::llround((rules_.stage_duration - t) * 1e6);
-  const auto place = step(t, ball, last_touch);
+  const auto place = step(t, ball, last_touch, ball_clearance);
   state_.next_command = next_command();
   return place;
 }
 
+void MatchReferee::announce(world::GameEventInfo e, double t) {
+  e.created = Timestamp::from_seconds(t);
+  e.received = Timestamp::from_seconds(t);
+  state_.new_events.push_back(std::move(e));
+}
+
+void MatchReferee::crash(double t, const RobotId& violator, const RobotId& victim,
+                         const Eigen::Vector2d& where, double speed) {
+  world::GameEventInfo e = game_event(world::game_event::kBotCrashUnique, violator.team, where);
+  e.by_bot = violator.id;
+  e.victim_bot = victim.id;
+  e.crash_speed = speed;
+  (violator.team == world::TeamColor::kBlue ? state_.blue : state_.yellow).fouls += 1;
+  announce(std::move(e), t);
+}
+
+void MatchReferee::restart(double t) {
+  if (next_ == Next::kKickoff) {
+    command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kPrepareKickoffBlue
+                                                      : world::Command::kPrepareKickoffYellow,
+            t);
+    phase_ = MatchPhase::kPrepareKickoff;
+    phase_end_ = t + rules_.kickoff_prepare;
+  } else if (next_ == Next::kFreeKick) {
+    command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kDirectFreeBlue
+                                                      : world::Command::kDirectFreeYellow,
+            t);
+    phase_ = MatchPhase::kRunning;
+  } else {
+    command(world::Command::kForceStart, t);
+    phase_ = MatchPhase::kRunning;
+  }
+}
+
+std::optional<Eigen::Vector2d> MatchReferee::end_stop(double t, const world::BallState& ball) {
+  const auto spot = std::exchange(placement_, std::nullopt);
+  const bool by_hand = std::exchange(place_by_hand_, false);
+  if (spot && !by_hand && restart_team_ && (ball.pos - *spot).norm() > rules_.placement_tolerance) {
+    // The team to restart carries the ball there, as in a game controller's match.
+    command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kBallPlacementBlue
+                                                      : world::Command::kBallPlacementYellow,
+            t);
+    state_.designated_position = *spot;
+    phase_ = MatchPhase::kPlacement;
+    phase_end_ = t + rules_.placement_timeout;
+    placement_start_ = t;
+    placement_from_ = ball.pos;
+    return std::nullopt;
+  }
+  restart(t);
+  return by_hand ? spot : std::nullopt;
+}
+
+std::optional<Eigen::Vector2d> MatchReferee::follow_placement(double t,
+                                                              const world::BallState& ball,
+                                                              double ball_clearance) {
+  const Eigen::Vector2d spot = *state_.designated_position;
+  const double off = (ball.pos - spot).norm();
+  const bool placed = off <= rules_.placement_tolerance && ball.vel.norm() < rules_.stall_speed &&
+                      ball_clearance >= rules_.placement_clearance;
+  if (!placed && t < phase_end_) return std::nullopt;
+  world::GameEventInfo e = game_event(
+      placed ? world::game_event::kPlacementSucceeded : world::game_event::kPlacementFailed,
+      restart_team_, ball.pos);
+  e.has_location = false;
+  e.precision = off;
+  if (placed) {
+    e.time_taken = t - placement_start_;
+  } else {
+    (*restart_team_ == world::TeamColor::kBlue ? state_.blue : state_.yellow).placement_failures +=
+        1;
+  }
+  announce(std::move(e), t);
+  state_.designated_position.reset();
+  // A short STOP, then the restart; after a failure the referee puts the ball there.
+  stop(t, rules_.stop_time, next_, restart_team_, placed ? std::nullopt : std::optional(spot));
+  place_by_hand_ = !placed;
+  return std::nullopt;
+}
+
 std::optional<Eigen::Vector2d> MatchReferee::step(double t, const world::BallState& ball,
-                                                  std::optional<world::TeamColor> last_touch) {
+                                                  std::optional<world::TeamColor> last_touch,
+                                                  double ball_clearance) {
   std::optional<Eigen::Vector2d> place;
   if (pending_) {
     if (t < pending_->at) return place;  // the call is made; the STOP is on its way
@@ -114,25 +197,8 @@ std::optional<Eigen::Vector2d> MatchReferee::step(double t, const world::BallSta
     stop(t, pc.duration, pc.next, pc.team, pc.placement);
     return place;
   }
-  if (phase_ == MatchPhase::kStop && t >= phase_end_) {
-    place = std::exchange(placement_, std::nullopt);
-    if (next_ == Next::kKickoff) {
-      command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kPrepareKickoffBlue
-                                                        : world::Command::kPrepareKickoffYellow,
-              t);
-      phase_ = MatchPhase::kPrepareKickoff;
-      phase_end_ = t + rules_.kickoff_prepare;
-    } else if (next_ == Next::kFreeKick) {
-      command(*restart_team_ == world::TeamColor::kBlue ? world::Command::kDirectFreeBlue
-                                                        : world::Command::kDirectFreeYellow,
-              t);
-      phase_ = MatchPhase::kRunning;
-    } else {
-      command(world::Command::kForceStart, t);
-      phase_ = MatchPhase::kRunning;
-    }
-    return place;
-  }
+  if (phase_ == MatchPhase::kStop && t >= phase_end_) return end_stop(t, ball);
+  if (phase_ == MatchPhase::kPlacement) return follow_placement(t, ball, ball_clearance);
   if (phase_ == MatchPhase::kPrepareKickoff && t >= phase_end_) {
     command(world::Command::kNormalStart, t);
     phase_ = MatchPhase::kRunning;

@@ -38,9 +38,18 @@ struct MatchRules {
   double call_delay = proto_defaults().call_delay();
   // s of the stage; stage_time_left counts down from it
   double stage_duration = proto_defaults().stage_duration();
+  // Ball placement: m of the designated position the ball must lie within, s before the
+  // referee places it by hand, m every robot keeps from touching the placed ball.
+  double placement_tolerance = proto_defaults().placement_tolerance();
+  double placement_timeout = proto_defaults().placement_timeout();
+  double placement_clearance = proto_defaults().placement_clearance();
+  // m/s of closing speed that makes a collision of opponents a crash (a foul that does
+  // not stop play), and s before the same pair is called again.
+  double crash_speed = proto_defaults().crash_speed();
+  double crash_cooldown = proto_defaults().crash_cooldown();
 };
 
-enum class MatchPhase { kStop, kPrepareKickoff, kRunning };
+enum class MatchPhase { kStop, kPlacement, kPrepareKickoff, kRunning };
 
 // A decision of the referee, for the ground truth.
 struct RefereeCall {
@@ -56,15 +65,23 @@ class MatchReferee {
   // Blue defends the negative x goal; robot 0 keeps goal for both teams.
   MatchReferee(const world::FieldGeometry& field, const MatchRules& rules);
 
-  // Advances to time t with the true ball; returns a placement when the ball must be
-  // moved (a restart spot). `last_touch` is the team that touched the ball last.
+  // Advances to time t with the true ball; returns a placement when the referee moves the
+  // ball by hand (a failed ball placement). `last_touch` is the team that touched the ball
+  // last; `ball_clearance` the gap, m, between the ball and the nearest robot's body.
   std::optional<Eigen::Vector2d> update(double t, const world::BallState& ball,
-                                        std::optional<world::TeamColor> last_touch);
+                                        std::optional<world::TeamColor> last_touch,
+                                        double ball_clearance = 1e9);
+  // A crash seen this step (crash_watch.h): a foul for `violator`'s team, counted and
+  // announced at once; play goes on.
+  void crash(double t, const RobotId& violator, const RobotId& victim, const Eigen::Vector2d& where,
+             double speed);
 
   const world::RefereeState& state() const { return state_; }
   MatchPhase phase() const { return phase_; }
   // The team kicking off or taking the free kick now (nullopt after a forced start).
   std::optional<world::TeamColor> restart_team() const { return restart_team_; }
+  // Where the ball must go while the restart team places it (BALL_PLACEMENT_*).
+  std::optional<Eigen::Vector2d> designated_position() const { return state_.designated_position; }
   std::vector<RefereeCall> take_calls() { return std::exchange(calls_, {}); }
 
  private:
@@ -72,7 +89,16 @@ class MatchReferee {
   void command(world::Command c, double t);
   // update() without the fields it fills on every step.
   std::optional<Eigen::Vector2d> step(double t, const world::BallState& ball,
-                                      std::optional<world::TeamColor> last_touch);
+                                      std::optional<world::TeamColor> last_touch,
+                                      double ball_clearance);
+  // The end of a STOP: ball placement when the ball is away from its restart spot, else
+  // the restart itself.
+  std::optional<Eigen::Vector2d> end_stop(double t, const world::BallState& ball);
+  void restart(double t);
+  // The placing team's progress (BALL_PLACEMENT_*).
+  std::optional<Eigen::Vector2d> follow_placement(double t, const world::BallState& ball,
+                                                  double ball_clearance);
+  void announce(world::GameEventInfo e, double t);
   void stop(double t, double duration, Next next, std::optional<world::TeamColor> team,
             std::optional<Eigen::Vector2d> placement);
 
@@ -84,6 +110,9 @@ class MatchReferee {
   Next next_ = Next::kKickoff;
   std::optional<world::TeamColor> restart_team_ = world::TeamColor::kBlue;
   std::optional<Eigen::Vector2d> placement_;
+  bool place_by_hand_ = false;  // the placement failed: the referee moves the ball
+  double placement_start_ = 0;
+  Eigen::Vector2d placement_from_ = Eigen::Vector2d::Zero();
   std::optional<double> slow_since_;
   std::vector<RefereeCall> calls_;
   // A call made but not yet announced: its STOP goes out call_delay later.

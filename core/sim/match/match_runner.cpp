@@ -1,9 +1,11 @@
 #include "core/sim/match/match_runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "core/common/angles.h"
+#include "core/sim/match/crash_watch.h"
 #include "core/sim/match/match_truth.h"
 #include "core/sim/match/team_controller.h"
 
@@ -12,6 +14,15 @@ namespace {
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// m between the ball and the nearest robot's body (what ball placement asks to be clear).
+double ball_clearance(const world::WorldFrame& f, double robot_radius, double ball_radius) {
+  double gap = 1e9;
+  if (!f.ball) return gap;
+  for (const auto& r : f.robots)
+    gap = std::min(gap, (r.pos - f.ball->pos).norm() - robot_radius - ball_radius);
+  return gap;
 }
 }  // namespace
 
@@ -60,11 +71,19 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   SimRecorder recorder(log_path, rp);
   if (auto s = recorder.begin(world, p.seed, 0); !s) return s.error();
   MatchTruth truth(p.truth);
+  CrashWatch crashes(p.sim.robot.radius, p.rules.crash_speed, p.rules.crash_cooldown);
 
   const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
   double t = 0;
   while (t < p.duration) {
-    if (auto place = referee.update(t, world.ball(), truth.last_touch())) world.place_ball(*place);
+    const auto before = world.frame();
+    const double clearance = ball_clearance(before, p.sim.robot.radius, p.sim.ball.radius);
+    if (auto place = referee.update(t, world.ball(), truth.last_touch(), clearance))
+      world.place_ball(*place);
+    if (referee.phase() == MatchPhase::kRunning) {
+      for (const auto& c : crashes.update(t, before))
+        referee.crash(t, c.violator, c.victim, c.where, c.speed);
+    }
     truth.on_calls(referee.take_calls());
     world.set_referee(referee.state());
     const auto now = world.frame();

@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/sim/match/ball_placement.h"
+
 namespace skillscope::sim {
 namespace {
 
 constexpr std::uint32_t kKeeper = 0;
+// m every robot but the placer keeps from the ball and its way to the spot during ball
+// placement (the rules' 0.5 m, plus a margin for the robots' tracking).
+constexpr double kPlacementClearance = 0.7;
 
 // Zones (in the frame of a team attacking +x) where supporters get open, by slot.
 struct Zone {
@@ -123,6 +128,34 @@ bool TeamController::defend(const world::WorldFrame& f, const world::RobotState&
   return false;
 }
 
+RobotCommand TeamController::placement(const world::RobotState& r, const Eigen::Vector2d& ball,
+                                       const MatchReferee& referee, bool ours,
+                                       const std::vector<const world::RobotState*>& mine) const {
+  const auto spot = referee.designated_position();
+  if (ours && spot && r.id != kKeeper) {
+    // The placer: the team's field player nearest the ball.
+    const world::RobotState* placer = nullptr;
+    for (const auto* m : mine) {
+      if (m->id != kKeeper && (!placer || (m->pos - ball).norm() < (placer->pos - ball).norm()))
+        placer = m;
+    }
+    if (placer && placer->id == r.id) {
+      PlacementMotion pm;
+      pm.hold_offset = sim_.robot.face_distance + sim_.ball.radius;
+      pm.carry_speed = params_.play.placement_speed;
+      pm.release_distance = params_.play.placement_release;
+      pm.back_off = params_.play.placement_back_off;
+      return place_ball(r, ball, *spot, pm);
+    }
+  }
+  if (r.id == kKeeper) return keeper(r, ball);
+  // Everyone else holds its place, or steps straight out, away from the ball and its way
+  // to the spot (not across them toward a formation spot, in the placer's way).
+  RobotCommand c = keep_clear(r, r.pos, ball, kPlacementClearance);
+  if (spot) c.target_pos = clear_of_placement(c.target_pos, ball, *spot, kPlacementClearance);
+  return c;
+}
+
 std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const world::WorldFrame& f,
                                                                       const MatchReferee& referee,
                                                                       double t) {
@@ -184,7 +217,9 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   for (const auto* r : mine) {
     const RobotId ref{team_, r->id};
     RobotCommand c;
-    if (phase == MatchPhase::kStop) {
+    if (phase == MatchPhase::kPlacement) {
+      c = placement(*r, ball, referee, ours, mine);
+    } else if (phase == MatchPhase::kStop) {
       c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id) + 0.3 * ball, ball, 0.6);
     } else if (phase == MatchPhase::kPrepareKickoff) {
       if (ours && carrier && r->id == carrier->id) {

@@ -53,6 +53,10 @@ class TeamController {
   RobotCommand keep_clear(const world::RobotState& r, const Eigen::Vector2d& spot,
                           const Eigen::Vector2d& ball, double clearance) const;
   RobotCommand keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const;
+  // A robot's command while a team places the ball (ours: the restart team is this one).
+  RobotCommand placement(const world::RobotState& r, const Eigen::Vector2d& ball,
+                         const MatchReferee& referee, bool ours,
+                         const std::vector<const world::RobotState*>& mine) const;
 
   world::TeamColor team_;
   int robots_;

@@ -30,6 +30,10 @@ struct TeamPlay {
   // m kept from the ball at the opponents' free kick, until it has moved free_kick_moved
   double free_kick_distance = proto_defaults().free_kick_distance();
   double free_kick_moved = proto_defaults().free_kick_moved();  // m
+  // Ball placement: m/s carrying the ball, m from the spot it lets go, m it backs off.
+  double placement_speed = proto_defaults().placement_speed();
+  double placement_release = proto_defaults().placement_release();
+  double placement_back_off = proto_defaults().placement_back_off();
 };
 
 // The opponent of `team` holding the ball: its centre within holder_distance of the ball

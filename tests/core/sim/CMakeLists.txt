@@ -1,5 +1,6 @@
 skillscope_test_executable(sim_tests skillscope::sim
   actors_test.cpp
+  ball_placement_test.cpp
   ball_physics_test.cpp
   episode_test.cpp
   match_test.cpp

@@ -1,7 +1,8 @@
 // The referee stream of a simulated match carries what a game controller fills: every
 // message has the packet and command timestamps, the stage time left and the side blue
 // defends; every STOP names the command that follows and carries the game event that
-// caused it (ball out of the field, goal, no progress).
+// caused it (ball out of the field, goal, no progress); a ball placement names its
+// designated position and ends in PLACEMENT_SUCCEEDED or _FAILED; crashes are fouls.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -43,7 +44,7 @@ TEST(MatchRefereeStream, EveryMessageHasTheFieldsAGameControllerFills) {
   ASSERT_GT(messages.size(), 10u);
   std::int64_t last_left = std::numeric_limits<std::int64_t>::max();
   std::set<int> event_types;
-  int stops_after_play = 0, stops_with_event = 0;
+  int stops_after_play = 0, stops_with_event = 0, placements = 0;
   std::uint32_t counter = 0;
   for (const auto& r : messages) {
     EXPECT_TRUE(r.has_packet_timestamp());
@@ -55,9 +56,18 @@ TEST(MatchRefereeStream, EveryMessageHasTheFieldsAGameControllerFills) {
     ASSERT_TRUE(r.has_blue_team_on_positive_half());
     EXPECT_FALSE(r.blue_team_on_positive_half());  // blue defends negative x
     EXPECT_TRUE(r.yellow().has_name() && r.blue().has_name());
+    const bool placing = r.command() == Referee::BALL_PLACEMENT_BLUE ||
+                         r.command() == Referee::BALL_PLACEMENT_YELLOW;
     const bool waiting = r.command() == Referee::STOP ||
                          r.command() == Referee::PREPARE_KICKOFF_BLUE ||
-                         r.command() == Referee::PREPARE_KICKOFF_YELLOW;
+                         r.command() == Referee::PREPARE_KICKOFF_YELLOW || placing;
+    // A placement names where the ball goes, in mm as vision does; nothing else does.
+    EXPECT_EQ(r.has_designated_position(), placing) << r.ShortDebugString();
+    if (placing) {
+      ++placements;
+      EXPECT_LE(std::abs(r.designated_position().x()), 4500.0f);
+      EXPECT_LE(std::abs(r.designated_position().y()), 3000.0f);
+    }
     // Every STOP but the one that ends the match says what follows it.
     if (waiting && &r != &messages.back())
       EXPECT_TRUE(r.has_next_command()) << r.ShortDebugString();
@@ -70,6 +80,11 @@ TEST(MatchRefereeStream, EveryMessageHasTheFieldsAGameControllerFills) {
     for (const auto& e : r.game_events()) {
       event_types.insert(e.type());
       EXPECT_TRUE(e.has_created_timestamp());
+      if (e.has_placement_succeeded()) EXPECT_NE(e.placement_succeeded().by_team(), UNKNOWN);
+      if (e.has_bot_crash_unique()) {
+        EXPECT_NE(e.bot_crash_unique().by_team(), UNKNOWN);
+        EXPECT_GE(e.bot_crash_unique().crash_speed(), 1.5f);
+      }
     }
   }
   EXPECT_NEAR(static_cast<double>(messages.front().stage_time_left()), 300e6, 1e6);
@@ -77,6 +92,7 @@ TEST(MatchRefereeStream, EveryMessageHasTheFieldsAGameControllerFills) {
   // Every STOP that interrupts play (not the last, which ends the match) carries its cause.
   EXPECT_GE(stops_with_event, stops_after_play - 1);
   EXPECT_FALSE(event_types.empty());
+  EXPECT_GT(placements, 0);  // the ball left the field and was carried back
 }
 
 TEST(MatchRefereeStream, TheStopAfterTheBallLeavesCarriesTheEventAndNamesTheFreeKick) {
@@ -110,8 +126,26 @@ TEST(MatchRefereeStream, TheStopAfterTheBallLeavesCarriesTheEventAndNamesTheFree
   EXPECT_EQ(wire.next_command(), Referee::DIRECT_FREE_YELLOW);
   EXPECT_EQ(wire.stage_time_left(), 300'000'000 - 5'300'000);
 
-  ref.update(6.9, ball, world::TeamColor::kBlue);  // the free kick: play resumes
+  ref.update(6.9, ball, world::TeamColor::kBlue);  // yellow places the ball
+  EXPECT_EQ(ref.state().command, world::Command::kBallPlacementYellow);
+  const Referee placing = referee_message(ref.state(), Timestamp::from_seconds(6.9),
+                                          Timestamp::from_seconds(6.9), log.events());
+  ASSERT_TRUE(placing.has_designated_position());
+  EXPECT_FLOAT_EQ(placing.designated_position().x(), 1000.0f);  // mm
+  EXPECT_FLOAT_EQ(placing.designated_position().y(), 2800.0f);
+  EXPECT_EQ(placing.next_command(), Referee::DIRECT_FREE_YELLOW);
+  ball.pos = {1.0, 2.8};
+  ref.update(8.0, ball, world::TeamColor::kYellow, 0.3);  // placed
   log.update(ref.state());
+  const Referee placed = referee_message(ref.state(), Timestamp::from_seconds(8.0),
+                                         Timestamp::from_seconds(8.0), log.events());
+  bool succeeded = false;
+  for (const auto& e : placed.game_events())
+    if (e.has_placement_succeeded()) succeeded = e.placement_succeeded().by_team() == YELLOW;
+  EXPECT_TRUE(succeeded);
+  ref.update(9.5, ball, world::TeamColor::kYellow, 0.3);  // the free kick: play resumes
+  log.update(ref.state());
+  EXPECT_EQ(ref.state().command, world::Command::kDirectFreeYellow);
   EXPECT_TRUE(log.events().empty());
 }
 

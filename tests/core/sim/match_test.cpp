@@ -14,13 +14,13 @@ namespace {
 
 skills::SkillsConfig skills_defaults() { return skills::SkillsConfig::defaults(); }
 
-TEST(MatchReferee, BallOverTheTouchLineStopsThenGivesTheOtherTeamAFreeKickInside) {
+TEST(MatchReferee, BallOverTheTouchLineStopsThenTheOtherTeamPlacesItAndTakesTheFreeKick) {
   const auto field = world::FieldGeometry::division_b();
   MatchReferee ref(field, MatchRules{});
   world::BallState ball;
   EXPECT_EQ(ref.phase(), MatchPhase::kStop);
-  auto place = ref.update(1.0, ball, std::nullopt);  // first stop ends: kick-off
-  ASSERT_TRUE(place);
+  // The first stop ends with the ball on the centre spot already: no placement.
+  EXPECT_FALSE(ref.update(1.0, ball, std::nullopt));
   EXPECT_EQ(ref.state().command, world::Command::kPrepareKickoffBlue);
   ref.update(3.0, ball, std::nullopt);
   EXPECT_EQ(ref.state().command, world::Command::kNormalStart);
@@ -34,10 +34,77 @@ TEST(MatchReferee, BallOverTheTouchLineStopsThenGivesTheOtherTeamAFreeKickInside
   auto calls = ref.take_calls();
   ASSERT_EQ(calls.size(), 1u);
   EXPECT_EQ(calls[0].kind, RefereeCall::Kind::kOutTouchLine);
-  place = ref.update(6.9, ball, world::TeamColor::kBlue);
-  ASSERT_TRUE(place);
-  EXPECT_NEAR(place->y(), 3.0 - 0.2, 1e-9);
-  EXPECT_EQ(ref.state().command, world::Command::kDirectFreeYellow);  // blue touched last
+  ball.vel = {0, 0};
+  // The STOP ends: yellow (blue touched last) places the ball 0.2 m inside the line.
+  EXPECT_FALSE(ref.update(6.9, ball, world::TeamColor::kBlue));
+  EXPECT_EQ(ref.phase(), MatchPhase::kPlacement);
+  EXPECT_EQ(ref.state().command, world::Command::kBallPlacementYellow);
+  EXPECT_FALSE(ref.state().running);
+  ASSERT_TRUE(ref.designated_position());
+  EXPECT_NEAR(ref.designated_position()->x(), 1.0, 1e-9);
+  EXPECT_NEAR(ref.designated_position()->y(), 3.0 - 0.2, 1e-9);
+  EXPECT_EQ(ref.state().next_command, world::Command::kDirectFreeYellow);
+  // Near the spot but the placer still touches it: not placed yet.
+  ball.pos = {1.05, 2.75};
+  ref.update(9.0, ball, world::TeamColor::kYellow, 0.01);
+  EXPECT_EQ(ref.phase(), MatchPhase::kPlacement);
+  // Let go and cleared: PLACEMENT_SUCCEEDED, a short STOP, then the free kick.
+  ref.update(9.5, ball, world::TeamColor::kYellow, 0.2);
+  EXPECT_EQ(ref.state().command, world::Command::kStop);
+  ASSERT_EQ(ref.state().new_events.size(), 1u);
+  const auto& ev = ref.state().new_events[0];
+  EXPECT_EQ(ev.type, world::game_event::kPlacementSucceeded);
+  EXPECT_EQ(ev.by_team, 1);
+  ASSERT_TRUE(ev.time_taken);
+  EXPECT_NEAR(*ev.time_taken, 2.6, 1e-9);
+  EXPECT_FALSE(ref.designated_position());
+  EXPECT_FALSE(ref.update(11.0, ball, world::TeamColor::kYellow, 0.2));  // no hand placement
+  EXPECT_EQ(ref.state().command, world::Command::kDirectFreeYellow);
+  EXPECT_TRUE(ref.state().running);
+}
+
+TEST(MatchReferee, APlacementThatTimesOutFailsAndTheRefereePlacesTheBall) {
+  MatchRules rules;
+  rules.placement_timeout = 5;
+  MatchReferee ref(world::FieldGeometry::division_b(), rules);
+  world::BallState ball;
+  ref.update(1.0, ball, std::nullopt);
+  ref.update(3.0, ball, std::nullopt);
+  ball.pos = {1.0, 3.1};
+  ref.update(5.0, ball, world::TeamColor::kBlue);
+  ref.update(5.3, ball, world::TeamColor::kBlue);
+  ref.update(6.9, ball, world::TeamColor::kBlue);
+  ASSERT_EQ(ref.phase(), MatchPhase::kPlacement);
+  ref.update(11.8, ball, world::TeamColor::kBlue);
+  EXPECT_EQ(ref.phase(), MatchPhase::kPlacement);
+  ref.update(11.9, ball, world::TeamColor::kBlue);  // 5 s: the placement failed
+  EXPECT_EQ(ref.state().command, world::Command::kStop);
+  ASSERT_EQ(ref.state().new_events.size(), 1u);
+  EXPECT_EQ(ref.state().new_events[0].type, world::game_event::kPlacementFailed);
+  EXPECT_EQ(ref.state().yellow.placement_failures, 1u);
+  const auto place = ref.update(13.4, ball, world::TeamColor::kBlue);
+  ASSERT_TRUE(place);  // the referee puts the ball on the spot by hand
+  EXPECT_NEAR(place->y(), 2.8, 1e-9);
+  EXPECT_EQ(ref.state().command, world::Command::kDirectFreeYellow);
+}
+
+TEST(MatchReferee, ACrashIsAFoulOfTheFasterTeamAndPlayGoesOn) {
+  MatchReferee ref(world::FieldGeometry::division_b(), MatchRules{});
+  world::BallState ball;
+  ref.update(1.0, ball, std::nullopt);
+  ref.update(3.0, ball, std::nullopt);
+  ref.update(4.0, ball, std::nullopt);
+  ref.crash(4.0, RobotId{world::TeamColor::kBlue, 3}, RobotId{world::TeamColor::kYellow, 2},
+            {1.0, 0.5}, 2.1);
+  EXPECT_EQ(ref.state().command, world::Command::kNormalStart);
+  EXPECT_EQ(ref.state().blue.fouls, 1u);
+  EXPECT_EQ(ref.state().yellow.fouls, 0u);
+  ASSERT_EQ(ref.state().new_events.size(), 1u);
+  const auto& e = ref.state().new_events[0];
+  EXPECT_EQ(e.type, world::game_event::kBotCrashUnique);
+  EXPECT_EQ(e.by_team, 2);
+  EXPECT_EQ(e.by_bot, 3u);
+  EXPECT_EQ(e.victim_bot, 2u);
 }
 
 TEST(MatchReferee, GoalScoresAndTheConcedingTeamKicksOff) {
@@ -53,7 +120,16 @@ TEST(MatchReferee, GoalScoresAndTheConcedingTeamKicksOff) {
   EXPECT_EQ(ref.state().blue.score, 1u);
   ASSERT_EQ(ref.state().new_events.size(), 1u);
   EXPECT_EQ(ref.state().new_events[0].type, 8);
+  // Yellow carries the ball back to the centre spot, then kicks off.
   ref.update(7.0, ball, world::TeamColor::kBlue);
+  EXPECT_EQ(ref.state().command, world::Command::kBallPlacementYellow);
+  ASSERT_TRUE(ref.designated_position());
+  EXPECT_NEAR(ref.designated_position()->norm(), 0, 1e-9);
+  EXPECT_EQ(ref.state().next_command, world::Command::kPrepareKickoffYellow);
+  ball.pos = {0.05, 0};
+  ball.vel = {0, 0};
+  ref.update(10.0, ball, world::TeamColor::kYellow, 0.3);
+  ref.update(11.5, ball, world::TeamColor::kYellow, 0.3);
   EXPECT_EQ(ref.state().command, world::Command::kPrepareKickoffYellow);
 }
 
