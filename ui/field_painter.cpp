@@ -155,6 +155,36 @@ void paint_ball(QPainter& p, const replay::FrameView& view, const PaintContext& 
   p.restore();
 }
 
+void paint_placement(QPainter& p, const replay::FrameView& view, const PaintContext& ctx) {
+  const auto& ref = view.frame.referee;
+  if (!ref.designated_position) return;
+  // The placing team's colour (BALL_PLACEMENT_YELLOW / _BLUE), white if the command says
+  // neither.
+  QColor c = kLineWhite;
+  if (ref.command == world::Command::kBallPlacementYellow)
+    c = team_color(world::TeamColor::kYellow);
+  if (ref.command == world::Command::kBallPlacementBlue) c = team_color(world::TeamColor::kBlue);
+  const QPointF spot = ctx.transform.to_screen(*ref.designated_position);
+  const double tol = std::max(4.0, 0.15 * ctx.transform.scale());  // the rules' 0.15 m
+  p.save();
+  if (view.frame.ball) {
+    QPen way(c, 1.5, Qt::DashLine);
+    p.setPen(way);
+    p.drawLine(ctx.transform.to_screen(view.frame.ball->pos), spot);
+  }
+  p.setPen(QPen(c, 2));
+  p.setBrush(Qt::NoBrush);
+  p.drawEllipse(spot, tol, tol);
+  const double arm = tol * 0.6;
+  p.drawLine(spot - QPointF(arm, arm), spot + QPointF(arm, arm));
+  p.drawLine(spot - QPointF(arm, -arm), spot + QPointF(arm, -arm));
+  // The label to the left of the spot: the ball usually lies beyond it, toward a line.
+  const QString label = QStringLiteral("placement");
+  const double w = p.fontMetrics().horizontalAdvance(label);
+  p.drawText(QPointF(spot.x() - tol - 4 - w, spot.y() + p.fontMetrics().ascent() / 2.0), label);
+  p.restore();
+}
+
 void FieldLayer::paint(QPainter& p, const QRectF& area, const world::FieldGeometry& field,
                        const world::RefereeState& referee, const FieldTransform& t,
                        qreal device_pixel_ratio) {
@@ -190,6 +220,7 @@ void paint_frame(QPainter& p, const QRectF& area, const replay::FrameView& view,
   if (ctx.overlays.has(Overlay::kPasses)) paint_passes(p, view, ctx);
   OverlayLabels labels;
   paint_decision(p, view, ctx, labels);
+  paint_placement(p, view, ctx);
   paint_robots(p, view.frame, ctx);
   paint_ball(p, view, ctx);
   paint_labels(p, labels);

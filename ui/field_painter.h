@@ -47,6 +47,9 @@ void paint_field(QPainter& p, const QRectF& area, const world::FieldGeometry& fi
                  const world::RefereeState& referee, const FieldTransform& t);
 void paint_robots(QPainter& p, const world::WorldFrame& frame, const PaintContext& ctx);
 void paint_ball(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
+// During a ball placement (the referee's designated_position): the spot with the rules'
+// 0.15 m circle and the ball's way to it, in the placing team's colour.
+void paint_placement(QPainter& p, const replay::FrameView& view, const PaintContext& ctx);
 
 // A label of an overlay: drawn after the robots, so that none hides it.
 struct OverlayLabel {

@@ -20,6 +20,11 @@ std::optional<Carrier> find_ball_carrier(const world::WorldFrame& frame, const S
                                          world::TeamColor team,
                                          std::optional<std::uint32_t> previous) {
   if (!frame.ball) return std::nullopt;
+  // A ball placement: the robot carrying the ball to the designated position obeys the
+  // referee, it chooses no skill.
+  if (frame.referee.known && (frame.referee.command == world::Command::kBallPlacementYellow ||
+                              frame.referee.command == world::Command::kBallPlacementBlue))
+    return std::nullopt;
   const Eigen::Vector2d ball = frame.ball->pos;
   const double speed = frame.ball->vel.norm();
   const world::RobotState* best = nullptr;

@@ -5,7 +5,8 @@
 // centre within carrier_max_distance, however fast the ball) or is going for a ball its
 // team can claim (within carrier_reach of a ball slower than carrier_claim_ball_speed).
 // The team's carrier of the previous frame keeps the role while it still qualifies and no
-// teammate is closer to the ball by more than carrier_hysteresis.
+// teammate is closer to the ball by more than carrier_hysteresis. While the referee has
+// the ball placed (BALL_PLACEMENT_*) nobody carries it.
 #pragma once
 
 #include <array>

@@ -53,6 +53,33 @@ TEST(FieldView, RobotsAndBallAreDrawnAtTheirPositionsInTeamColours) {
   EXPECT_TRUE(close_to(img.pixelColor(t.to_screen({-3.0, -2.0}).toPoint()), kFieldGreen, 10));
 }
 
+TEST(FieldView, ABallPlacementShowsTheSpotInThePlacingTeamsColour) {
+  auto frame = known_frame();
+  frame.frame.referee.known = true;
+  frame.frame.referee.command = world::Command::kBallPlacementBlue;
+  frame.frame.referee.designated_position = Eigen::Vector2d(-1.0, -2.0);
+  FieldView view;
+  view.resize(1600, 1100);
+  view.set_view(frame);
+  const QImage img = view.grab().toImage();
+  const FieldTransform& t = view.transform();
+  // The cross at the spot, and the 0.15 m circle around it.
+  EXPECT_TRUE(close_to(img.pixelColor(t.to_screen({-1.0, -2.0}).toPoint()),
+                       team_color(world::TeamColor::kBlue)));
+  bool ring = false;
+  for (int dx = -2; dx <= 2 && !ring; ++dx) {
+    const QPoint q = t.to_screen({-1.0 + 0.15, -2.0}).toPoint() + QPoint(dx, 0);
+    ring = close_to(img.pixelColor(q), team_color(world::TeamColor::kBlue));
+  }
+  EXPECT_TRUE(ring);
+  // Without a placement nothing is drawn there.
+  FieldView plain;
+  plain.resize(1600, 1100);
+  plain.set_view(known_frame());
+  EXPECT_TRUE(close_to(plain.grab().toImage().pixelColor(t.to_screen({-1.0, -2.0}).toPoint()),
+                       kFieldGreen, 10));
+}
+
 TEST(FieldView, TheFieldKeepsItsAspectRatio) {
   FieldView view;
   view.resize(1600, 500);  // wide: the height limits the scale

@@ -31,6 +31,16 @@ TEST(BallCarrier, ARobotGoingForASlowBallWithinReachIsTheCarrier) {
   EXPECT_FALSE(find_ball_carrier(f, cfg, TeamColor::kBlue));
 }
 
+TEST(BallCarrier, TheRobotPlacingTheBallForTheRefereeIsNoCarrier) {
+  const SkillsConfig cfg = SkillsConfig::defaults();
+  auto f = testing::FrameBuilder({0, 0}).yellow(2, {-0.1, 0}).build();
+  f.referee.known = true;
+  f.referee.command = world::Command::kBallPlacementYellow;
+  EXPECT_FALSE(find_ball_carrier(f, cfg, TeamColor::kYellow));
+  f.referee.command = world::Command::kDirectFreeYellow;
+  EXPECT_TRUE(find_ball_carrier(f, cfg, TeamColor::kYellow));
+}
+
 TEST(BallCarrier, NobodyBeyondReachCarries) {
   const SkillsConfig cfg = SkillsConfig::defaults();
   const auto f = testing::FrameBuilder({0, 0}).yellow(0, {cfg.carrier_reach + 0.01, 0}).build();
