@@ -318,27 +318,36 @@ TEST(MatchAnalyzer, AligningBehindAFreeBallFromAfarThenKickingIsObservedAnotD) {
   EXPECT_LT(r.episodes[0].contact_fraction, 0.2);
 }
 
-// Eq. (1) holds from the start (facing the pass, within d of the ball) though the ball
-// is at the robot's side: the SDA runs K, whose controller slides the robot sideways onto
-// the ball keeping its heading, and the kicker fires once the ball is in front. No turn,
-// no drive in: the robot did not align first.
-TEST(MatchAnalyzer, SlidingOntoTheBallAlreadyFacingThePassThenKickingIsObservedK) {
+// Blue 1 slides round the ball at 0.11 m over 0.45 s, from the ball on its left to the
+// ball in front, turning from `start_heading` to face the pass to blue 2 (heading 0), then
+// touches the ball and kicks.
+AnalysisResult slide_onto_the_ball_and_kick(double start_heading) {
   ScriptedScene s;
-  s.add(TeamColor::kBlue, 1, {0, -0.11}, 0);  // the ball on its left, 0.11 m from its centre
+  s.add(TeamColor::kBlue, 1, {0, -0.11}, start_heading);
   s.add(TeamColor::kBlue, 2, {2.5, 0}, kPi);
   s.set_catcher(TeamColor::kBlue, 2, true);
   s.ball().pos = {0, 0};
   std::vector<world::WorldFrame> frames;
-  s.run(0.5, frames, [](ScriptedScene& sc, double t) {
-    const double bearing = (kPi / 2) * (1.0 - std::min(1.0, t / 0.45));
-    sc.robot(TeamColor::kBlue, 1).pos =
-        -0.11 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+  s.run(0.5, frames, [start_heading](ScriptedScene& sc, double t) {
+    const double done = std::min(1.0, t / 0.45);
+    const double bearing = (kPi / 2) * (1.0 - done);
+    auto& r = sc.robot(TeamColor::kBlue, 1);
+    r.pos = -0.11 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    r.heading = start_heading * (1.0 - done);
   });
   s.attach(TeamColor::kBlue, 1);
   s.run(0.03, frames);
   s.kick(3.0);
   s.run(1.5, frames);
-  auto r = analyze(frames);
+  return analyze(frames);
+}
+
+// Eq. (1) holds from the start (facing the pass, within d of the ball) though the ball
+// is at the robot's side: the SDA runs K, whose controller slides the robot sideways onto
+// the ball keeping its heading, and the kicker fires once the ball is in front. No turn,
+// no drive in: the robot did not align first.
+TEST(MatchAnalyzer, SlidingOntoTheBallAlreadyFacingThePassThenKickingIsObservedK) {
+  const auto r = slide_onto_the_ball_and_kick(0.0);
   ASSERT_FALSE(r.episodes.empty());
   const auto& e = r.episodes[0];
   EXPECT_EQ(e.end_reason, EpisodeEnd::kKicked);
@@ -350,24 +359,7 @@ TEST(MatchAnalyzer, SlidingOntoTheBallAlreadyFacingThePassThenKickingIsObservedK
 // The same slide with the robot turned 40 deg off the pass (away from the ball) at first,
 // turning onto it as it goes: it aligned before kicking (A-not-D).
 TEST(MatchAnalyzer, SlidingOntoTheBallWhileTurningToThePassIsObservedAnotD) {
-  ScriptedScene s;
-  s.add(TeamColor::kBlue, 1, {0, -0.11}, -0.7);
-  s.add(TeamColor::kBlue, 2, {2.5, 0}, kPi);
-  s.set_catcher(TeamColor::kBlue, 2, true);
-  s.ball().pos = {0, 0};
-  std::vector<world::WorldFrame> frames;
-  s.run(0.5, frames, [](ScriptedScene& sc, double t) {
-    const double done = std::min(1.0, t / 0.45);
-    const double bearing = (kPi / 2) * (1.0 - done);
-    auto& r = sc.robot(TeamColor::kBlue, 1);
-    r.pos = -0.11 * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
-    r.heading = -0.7 * (1.0 - done);
-  });
-  s.attach(TeamColor::kBlue, 1);
-  s.run(0.03, frames);
-  s.kick(3.0);
-  s.run(1.5, frames);
-  auto r = analyze(frames);
+  const auto r = slide_onto_the_ball_and_kick(-0.7);
   ASSERT_FALSE(r.episodes.empty());
   EXPECT_GT(r.episodes[0].set_after, 0.3);
   EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kAlignNonDribbling);
