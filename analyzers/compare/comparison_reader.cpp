@@ -16,14 +16,6 @@ constexpr const char* kSpansSql =
     "a_baseline, a_variant, p_baseline, p_variant, d_rho, d_t FROM divergences WHERE "
     "comparison_id = ?1 ORDER BY rank";
 
-bool has_table(store::Database& db) {
-  auto q = db.prepare(
-      "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'comparisons'");
-  if (!q) return false;
-  auto row = q->step();
-  return row && row.value() && q->int64(0) > 0;
-}
-
 std::optional<skills::Skill> skill_of(std::string_view name) {
   for (auto s : {skills::Skill::kKick, skills::Skill::kAlignNonDribbling,
                  skills::Skill::kDribbleRotate, skills::Skill::kDribbleMove}) {
@@ -79,7 +71,7 @@ Result<std::optional<StoredComparison>> read_comparison(store::Database& db,
                                                         const std::string& baseline_hash,
                                                         const std::string& variant_hash,
                                                         const std::string& team, Timestamp origin) {
-  if (!has_table(db)) return std::optional<StoredComparison>();
+  if (!db.has_table("comparisons")) return std::optional<StoredComparison>();
   auto c = db.prepare(kComparisonSql);
   if (!c) return c.error();
   c->bind(1, content_hash).bind(2, baseline_hash).bind(3, variant_hash).bind(4, team);

@@ -131,14 +131,6 @@ constexpr const char* kStoredSql =
     "FROM comparisons c JOIN logs l ON l.id = c.log_id WHERE (?1 IS NULL OR l.path GLOB ?1) ORDER "
     "BY l.path, c.id";
 
-bool has_comparisons(store::Database& db) {
-  auto q = db.prepare(
-      "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'comparisons'");
-  if (!q) return false;
-  auto row = q->step();
-  return row && row.value() && q->int64(0) > 0;
-}
-
 }  // namespace
 
 Result<report::Table> stored_comparisons(store::Database& db,
@@ -150,7 +142,7 @@ Result<report::Table> stored_comparisons(store::Database& db,
        "agreement", "divergent_spans", "longest_span_s"},
       {},
       "From `skillscope compare --db`; agreement over frames where either variant decided."};
-  if (!has_comparisons(db)) return t;
+  if (!db.has_table("comparisons")) return t;
   auto q = db.prepare(kStoredSql);
   if (!q) return q.error();
   q->bind(1, log_glob);

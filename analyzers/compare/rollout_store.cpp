@@ -5,14 +5,6 @@
 namespace skillscope::analyzers {
 namespace {
 
-bool has_rollouts(store::Database& db) {
-  auto q =
-      db.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'rollouts'");
-  if (!q) return false;
-  auto row = q->step();
-  return row && row.value() && q->int64(0) > 0;
-}
-
 std::int64_t i64(std::uint64_t n) { return static_cast<std::int64_t>(n); }
 
 constexpr const char* kStoredSql =
@@ -74,7 +66,7 @@ Result<report::Table> stored_rollouts(store::Database& db,
                   {},
                   "From `skillscope compare --rollouts K --db`; difference: variant - baseline, "
                   "paired by seed."};
-  if (!has_rollouts(db)) return t;
+  if (!db.has_table("rollouts")) return t;
   auto q = db.prepare(kStoredSql);
   if (!q) return q.error();
   q->bind(1, log_glob);

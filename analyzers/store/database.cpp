@@ -277,6 +277,14 @@ Status Database::exec_immediate(const std::string& sql) {
   return write_transaction([&] { return exec(sql); });
 }
 
+bool Database::has_table(const std::string& name) {
+  auto q = prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?1");
+  if (!q) return false;
+  q->bind(1, name);
+  auto row = q->step();
+  return row && row.value() && q->int64(0) > 0;
+}
+
 Result<Statement> Database::prepare(const std::string& sql) {
   sqlite3_stmt* s = nullptr;
   if (const int rc = sqlite3_prepare_v2(db_.get(), sql.c_str(), -1, &s, nullptr); rc != SQLITE_OK) {

@@ -90,6 +90,9 @@ class Database {
   // write_transaction of one SQL text.
   Status exec_immediate(const std::string& sql);
   Result<Statement> prepare(const std::string& sql);
+  // Whether the database holds a table of that name (false when the query fails: an
+  // older schema without the table reads as having none).
+  bool has_table(const std::string& name);
   std::int64_t last_insert_id() const { return sqlite3_last_insert_rowid(db_.get()); }
   const std::string& path() const { return path_; }
 

@@ -101,6 +101,16 @@ TEST(StoreSafety, NewDatabaseCarriesTheApplicationId) {
   EXPECT_EQ(count(*db, "PRAGMA user_version"), kSchemaVersion);
 }
 
+TEST(StoreSafety, HasTableNamesOnlyTablesThatExist) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok());
+  EXPECT_TRUE(db->has_table("logs"));
+  EXPECT_TRUE(db->has_table("comparisons"));
+  EXPECT_FALSE(db->has_table("no_such_table"));
+  EXPECT_FALSE(db->has_table("logs' OR '1' = '1"));  // a bound name, not SQL
+}
+
 TEST(StoreSafety, ForeignSqliteFileIsRefusedAndLeftUnchanged) {
   testing::TempDir dir;
   const std::string path = dir.file("other.db");
