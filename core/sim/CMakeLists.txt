@@ -6,6 +6,7 @@ skillscope_library(sim
   box2d_bodies.cpp
   episode_runner.cpp
   experiment.cpp
+  judging.cpp
   ground_truth.cpp
   kick_policy.cpp
   match/match_referee.cpp
@@ -30,7 +31,8 @@ skillscope_library(sim
   tables.cpp
   taker_actor.cpp
   teammate_actor.cpp
-  vision_cameras.cpp)
+  vision_cameras.cpp
+  PRIVATE_HEADERS box2d_bodies.h)
 # Box2D 2.4 (Debian libbox2d-dev): linked by this library alone; its headers stay inside
 # core/sim's .cpp files and the private box2d_bodies.h.
 find_package(box2d 2.4 REQUIRED)

@@ -57,9 +57,10 @@ EpisodeResult run_episode(const EpisodeSpec& spec, Actor& rho_policy, const Expe
 
   TakerActor taker(spec.opponent, p.sim, p.taker);
   TeammateActor teammate(p.sim, p.teammate);
-  std::vector<Participant> cast = {{kRho, &rho_policy, Random::stream(spec.seed, spec.episode, 1)},
-                                   {kRho2, &teammate, Random::stream(spec.seed, spec.episode, 2)},
-                                   {kTaker, &taker, Random::stream(spec.seed, spec.episode, 3)}};
+  std::vector<Participant> cast = {
+      {kRho, &rho_policy, Random::stream(spec.seed, spec.episode, Stream::kRho)},
+      {kRho2, &teammate, Random::stream(spec.seed, spec.episode, Stream::kRho2)},
+      {kTaker, &taker, Random::stream(spec.seed, spec.episode, Stream::kTaker)}};
 
   EpisodeResult result;
   result.spec = spec;

@@ -22,7 +22,7 @@ const char* outcome_name(Outcome o) {
 }
 
 StartLayout start_layout(const EpisodeSpec& spec, const ExperimentParams& p) {
-  Random rng = Random::stream(spec.seed, spec.episode, 0);
+  Random rng = Random::stream(spec.seed, spec.episode, Stream::kStartLayout);
   auto jitter = [&](double a) { return Eigen::Vector2d(rng.uniform(-a, a), rng.uniform(-a, a)); };
   StartLayout s;
   s.ball = p.ball_start;
@@ -60,17 +60,14 @@ std::optional<Outcome> EpisodeJudge::update(const SimWorld& world,
           e.robot == kRho && rho2 && (rho2->pos - ball.pos).norm() >= p_.min_pass_distance;
       if (pass_in_flight_) pass_time_ = e.time;
     }
-    if (e.kind == BallEventKind::kTouch && e.robot == kRho2 && pass_in_flight_ && rho2) {
-      const Eigen::Vector2d rel = ball.pos - rho2->pos;
-      const double bearing = std::atan2(rel.y(), rel.x()) - rho2->heading;
-      if (std::abs(std::remainder(bearing, 2 * kPi)) <= p_.receive_bearing) {
-        return Outcome::kSuccess;
-      }
+    if (e.kind == BallEventKind::kTouch && e.robot == kRho2 && pass_in_flight_ && rho2 &&
+        receives(*rho2, ball.pos, p_.judge)) {
+      return Outcome::kSuccess;
     }
     // Anyone else touching the ball ends the pass in flight (rho's own face right after
     // its kick does not).
     const bool kicker_contact =
-        e.robot == kRho && pass_time_ && e.time - *pass_time_ < p_.own_contact_time;
+        e.robot == kRho && pass_time_ && e.time - *pass_time_ < p_.judge.own_contact_time;
     if (e.kind == BallEventKind::kTouch && !(e.robot == kRho2) && !kicker_contact) {
       pass_in_flight_ = false;
     }
@@ -80,21 +77,11 @@ std::optional<Outcome> EpisodeJudge::update(const SimWorld& world,
       if (r == kRho2) return Outcome::kSuccess;
     }
   }
-
-  const double half_l = p_.field.length / 2 + p_.sim.ball.radius;
-  const double half_w = p_.field.width / 2 + p_.sim.ball.radius;
-  if (std::abs(ball.pos.x()) > half_l || std::abs(ball.pos.y()) > half_w) {
-    return Outcome::kOutOfBounds;
-  }
-
+  if (ball_out_of_field(ball.pos, p_.field, p_.sim.ball.radius)) return Outcome::kOutOfBounds;
   const auto taker = world.robot(kTaker);
-  const double reach = p_.sim.robot.radius + p_.sim.ball.radius + p_.steal_tolerance;
-  if (taker && (taker->pos - ball.pos).norm() <= reach) {
-    if (!steal_start_) steal_start_ = now;
-    if (now - *steal_start_ >= p_.steal_time - 1e-9) return Outcome::kSteal;
-  } else {
-    steal_start_.reset();
-  }
+  const auto taker_distance =
+      taker ? std::optional<double>((taker->pos - ball.pos).norm()) : std::nullopt;
+  if (steal_.update(now, taker_distance)) return Outcome::kSteal;
   if (now >= p_.timeout - 1e-9) return Outcome::kTimeout;
   return std::nullopt;
 }

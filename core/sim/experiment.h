@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/judging.h"
 #include "core/sim/kick_policy.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_world.h"
@@ -49,15 +50,10 @@ struct ExperimentParams {
   double teammate_jitter = proto_defaults().teammate_jitter();    // m, rho2 inside its area
   double control_dt = proto_defaults().control_dt();              // s: actors run at 100 Hz
   double timeout = proto_defaults().timeout();                    // s without a result: a failure
-  double steal_time = proto_defaults().steal_time();  // s, paper: T holds the ball this long
-  // m beyond robot radius + ball radius
-  double steal_tolerance = proto_defaults().steal_tolerance();
-  // s: rho's face touching its own kick is no touch
-  double own_contact_time = proto_defaults().own_contact_time();
+  // The steal, reception and own-contact rules, shared with the rollouts (judging.h).
+  JudgeParams judge;
   // m: a kick from nearer to rho2 is a touch, not a pass
   double min_pass_distance = proto_defaults().min_pass_distance();
-  // rad (60 deg): widest touch bearing off rho2's heading
-  double receive_bearing = proto_defaults().receive_bearing_rad();
   // Ball speed at rho2 of the passes the passer is told to lead rho2 for (the skills'
   // receive_speed): pt is rho2's position plus its velocity times that pass's travel time.
   double pass_arrival_speed = proto_defaults().pass_arrival_speed();  // m/s
@@ -85,15 +81,16 @@ StartLayout start_layout(const EpisodeSpec& spec, const ExperimentParams& p);
 // Judges an episode step by step: success, steal, out of bounds, timeout.
 class EpisodeJudge {
  public:
-  explicit EpisodeJudge(const ExperimentParams& p) : p_(p) {}
+  explicit EpisodeJudge(const ExperimentParams& p) : p_(p), steal_(p.judge, p.sim) {}
   // Call after every physics step with the events of that step.
   std::optional<Outcome> update(const SimWorld& world, const std::vector<BallEvent>& events);
-  std::optional<double> pass_time() const { return pass_time_; }      // rho's last kick
-  std::optional<double> steal_start() const { return steal_start_; }  // T's contact began
+  std::optional<double> pass_time() const { return pass_time_; }        // rho's last kick
+  std::optional<double> steal_start() const { return steal_.start(); }  // T's contact began
 
  private:
   const ExperimentParams& p_;
-  std::optional<double> pass_time_, steal_start_;
+  StealTimer steal_;
+  std::optional<double> pass_time_;
   bool pass_in_flight_ = false;
 };
 

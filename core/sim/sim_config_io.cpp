@@ -112,11 +112,8 @@ ExperimentParams experiment_params_from(const config::SimConfig& cfg) {
   p.teammate_jitter = e.teammate_jitter();
   p.control_dt = e.control_dt();
   p.timeout = e.timeout();
-  p.steal_time = e.steal_time();
-  p.steal_tolerance = e.steal_tolerance();
-  p.own_contact_time = e.own_contact_time();
+  p.judge = judge_params_from(e);
   p.min_pass_distance = e.min_pass_distance();
-  p.receive_bearing = e.receive_bearing_rad();
   p.pass_arrival_speed = e.pass_arrival_speed();
   p.taker = taker_params_from(cfg.taker());
   p.kick_policy = kick_policy_params_from(cfg.kick_policy());

@@ -29,7 +29,7 @@ CameraRig::CameraRig(const world::FieldGeometry& field, const CameraParams& p, s
     c.centre = 0.5 * (c.min + c.max);
     c.period = 1.0 / p.rates[i];
     c.next = p.phases[i];
-    c.rng = Random::stream(seed, episode, 100 + i);
+    c.rng = Random::stream(seed, episode, Stream::kCamera, i);
     cameras_.push_back(std::move(c));
   }
 }

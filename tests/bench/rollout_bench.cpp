@@ -20,7 +20,7 @@ using Clock = std::chrono::steady_clock;
 // Start s: the ball somewhere on the Division B field, the yellow carrier at it, the
 // others scattered over the field, one blue robot close to the ball.
 sim::RolloutStart start(std::uint64_t s) {
-  sim::Random rng = sim::Random::stream(42, s, 0);
+  sim::Random rng = sim::Random::stream(42, s, sim::Stream::kStartLayout);
   sim::RolloutStart out;
   out.frame.field = world::FieldGeometry::division_b();
   const auto& f = out.frame.field;

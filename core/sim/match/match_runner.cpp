@@ -46,13 +46,14 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   std::vector<TeamController> teams;
   for (auto c : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
     skills::SkillsConfig sk = c == world::TeamColor::kYellow ? yellow : blue;
-    sk.seed ^= p.seed * 0x9e3779b97f4a7c15ULL;  // the skills' draws (ERRT) follow the match seed
+    // The skills' draws (ERRT) follow the match seed and the team's own skills.seed.
+    sk.seed = mix_seed(stream_seed(p.seed, 0, Stream::kMatchSkills), sk.seed);
     TeamParams tp = p.team;
     tp.play = c == world::TeamColor::kYellow ? p.yellow_play : p.blue_play;
     teams.emplace_back(c, p.robots_per_team, p.sim, sk, p.field, p.seed, tp);
   }
   // The seed moves every robot a little from its formation spot, so that matches differ.
-  Random start_rng = Random::stream(p.seed, 0, 999);
+  Random start_rng = Random::stream(p.seed, 0, Stream::kMatchStart);
   for (const auto& t : teams) {
     for (const auto& [ref, pos] : t.start_positions()) {
       const Eigen::Vector2d jitter(start_rng.uniform(-p.start_jitter, p.start_jitter),

@@ -46,7 +46,7 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
       skills_(skills),
       field_(field),
       params_(params),
-      press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), 100)) {
+      press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), Stream::kTeamPress)) {
   const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
   for (int i = 0; i < robots; ++i) {
     const auto id = static_cast<std::uint32_t>(i);
@@ -60,7 +60,8 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
       tp.area_max = {std::max(xa, xb), z.y1 * sy};
       supporters_[id] = std::make_unique<TeammateActor>(sim, tp);
     }
-    rngs_.emplace(id, Random::stream(seed, static_cast<std::uint64_t>(team), id));
+    rngs_.emplace(id,
+                  Random::stream(seed, static_cast<std::uint64_t>(team), Stream::kMatchRobot, id));
   }
 }
 

@@ -98,10 +98,7 @@ RolloutParams rollout_params_from(const SimSettings& s) {
   p.taker = e.taker;
   p.teammate = e.teammate;
   p.control_dt = e.control_dt;
-  p.steal_time = e.steal_time;
-  p.steal_tolerance = e.steal_tolerance;
-  p.own_contact_time = e.own_contact_time;
-  p.receive_bearing = e.receive_bearing;
+  p.judge = e.judge;
   p.holder_distance = s.match.yellow_play.holder_distance;
   p.position_jitter = e.position_jitter;
   p.heading_jitter = e.heading_jitter;
@@ -118,7 +115,7 @@ RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig&
   const world::WorldFrame& f = start.frame;
   const world::FieldGeometry& field = f.field;
   SimWorld world(p.sim, field);
-  Random jitter = Random::stream(seed, index, 5);
+  Random jitter = Random::stream(seed, index, Stream::kRolloutJitter);
   auto moved = [&](const Eigen::Vector2d& at) {
     const double a = p.position_jitter;
     return Eigen::Vector2d(at.x() + jitter.uniform(-a, a), at.y() + jitter.uniform(-a, a));
@@ -134,15 +131,16 @@ RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig&
   world.set_referee(running_referee(f.referee));
 
   skills::SkillsConfig sk = skills;
-  sk.seed = mix_seed(seed, index, 11);  // the same ERRT draws for every variant
-  Random draws = Random::stream(seed, index, 7);
+  sk.seed =
+      stream_seed(seed, index, Stream::kRolloutSkills);  // the same ERRT draws for every variant
+  Random draws = Random::stream(seed, index, Stream::kRolloutTakers);
   const world::TeamColor team = start.carrier.team;
   const auto pressing = opponents_by_distance(f, team);
   std::vector<Participant> cast;
   std::uint64_t slot = 0;
   for (const auto& r : f.robots) {
     const RobotId ref{r.team, r.id};
-    Participant c{ref, nullptr, Random::stream(seed, index, 100 + slot++)};
+    Participant c{ref, nullptr, Random::stream(seed, index, Stream::kRolloutActor, slot++)};
     if (ref == start.carrier) {
       c.actor = std::make_unique<SkillActor>(std::nullopt, sk, SkillActor::TargetSource::kPlanner);
       c.carrier = true;

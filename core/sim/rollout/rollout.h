@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/sim/judging.h"
 #include "core/sim/sim_config.h"
 #include "core/sim/sim_config_io.h"
 #include "core/sim/taker_actor.h"
@@ -36,12 +37,8 @@ struct RolloutParams {
     return config::ExperimentConfig::default_instance();
   }
   double control_dt = experiment_defaults().control_dt();  // s between two commands
-  double steal_time = experiment_defaults().steal_time();  // s an opponent must hold the ball
-  double steal_tolerance = experiment_defaults().steal_tolerance();  // m beyond robot + ball
-  // s: the kicker's face touching its own kick right after it is no touch
-  double own_contact_time = experiment_defaults().own_contact_time();
-  // rad: widest touch bearing off the receiver's heading that receives a pass
-  double receive_bearing = experiment_defaults().receive_bearing_rad();
+  // The steal, reception and own-contact rules: the experiment's (judging.h).
+  JudgeParams judge;
   // m: at the horizon the team keeps the ball when its robot is the nearest to it and this
   // near (sim.match.yellow_play.holder_distance).
   double holder_distance = config::TeamPlayConfig::default_instance().holder_distance();

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "core/common/angles.h"
-
 namespace skillscope::sim {
 
 std::optional<world::RolloutEnd> RolloutJudge::on_event(const SimWorld& world, const BallEvent& e) {
@@ -24,13 +22,11 @@ std::optional<world::RolloutEnd> RolloutJudge::on_event(const SimWorld& world, c
     return std::nullopt;
   }
   if (e.robot == *kicker_) {
-    if (e.time - kick_time_ >= p_.own_contact_time) kicker_.reset();
+    if (e.time - kick_time_ >= p_.judge.own_contact_time) kicker_.reset();
     return std::nullopt;
   }
   const auto receiver = world.robot(e.robot);
-  const Eigen::Vector2d rel = world.ball().pos - receiver->pos;
-  const double bearing = std::atan2(rel.y(), rel.x()) - receiver->heading;
-  if (std::abs(std::remainder(bearing, 2 * kPi)) <= p_.receive_bearing) {
+  if (receiver && receives(*receiver, world.ball().pos, p_.judge)) {
     return world::RolloutEnd::kCompleted;
   }
   kicker_.reset();  // deflected off a teammate's body: loose
@@ -48,11 +44,8 @@ std::optional<world::RolloutEnd> RolloutJudge::update(const SimWorld& world,
     }
   }
   const world::BallState ball = world.ball();
-  const world::FieldGeometry& field = world.field();
-  if (std::abs(ball.pos.x()) > field.length / 2 + p_.sim.ball.radius ||
-      std::abs(ball.pos.y()) > field.width / 2 + p_.sim.ball.radius) {
+  if (ball_out_of_field(ball.pos, world.field(), p_.sim.ball.radius))
     return world::RolloutEnd::kOut;
-  }
   // The nearest robot of each team to the ball.
   const world::WorldFrame f = world.frame();
   double ours = std::numeric_limits<double>::infinity(), theirs = ours;
@@ -60,14 +53,8 @@ std::optional<world::RolloutEnd> RolloutJudge::update(const SimWorld& world,
     const double d = (r.pos - ball.pos).norm();
     (r.team == team_ ? ours : theirs) = std::min(r.team == team_ ? ours : theirs, d);
   }
-  const double reach = p_.sim.robot.radius + p_.sim.ball.radius + p_.steal_tolerance;
   const double now = world.time();
-  if (theirs <= reach) {
-    if (!steal_start_) steal_start_ = now;
-    if (now - *steal_start_ >= p_.steal_time - 1e-9) return world::RolloutEnd::kLost;
-  } else {
-    steal_start_.reset();
-  }
+  if (steal_.update(now, theirs)) return world::RolloutEnd::kLost;
   if (now >= p_.horizon - 1e-9) {
     const bool kept = !kicker_ && ours < theirs && ours <= p_.holder_distance;
     return kept ? world::RolloutEnd::kKept : world::RolloutEnd::kTimeout;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/sim/judging.h"
 #include "core/sim/rollout/rollout.h"
 #include "core/sim/sim_world.h"
 
@@ -15,7 +16,8 @@ namespace skillscope::sim {
 
 class RolloutJudge {
  public:
-  RolloutJudge(const RolloutParams& p, world::TeamColor team) : p_(p), team_(team) {}
+  RolloutJudge(const RolloutParams& p, world::TeamColor team)
+      : p_(p), team_(team), steal_(p.judge, p.sim) {}
   // Call after every physics step with the events of that step.
   std::optional<world::RolloutEnd> update(const SimWorld& world,
                                           const std::vector<BallEvent>& events);
@@ -30,7 +32,7 @@ class RolloutJudge {
   world::TeamColor team_;
   std::optional<RobotId> kicker_;  // of the pass in flight
   double kick_time_ = 0;
-  std::optional<double> steal_start_;
+  StealTimer steal_;
   int kicks_ = 0;
 };
 

@@ -3,6 +3,7 @@ skillscope_test_executable(sim_tests skillscope::sim
   ball_placement_test.cpp
   ball_physics_test.cpp
   episode_test.cpp
+  judging_test.cpp
   match_test.cpp
   match_referee_stream_test.cpp
   team_play_test.cpp

@@ -99,7 +99,7 @@ TEST(EpisodeJudge, DriveToBallStealsFromAPasserThatDoesNothing) {
   const EpisodeResult r =
       run_episode({Experiment::kExp1, TakerMode::kDriveToBall, 0.46, 1, 0}, idle, p);
   EXPECT_EQ(r.outcome, Outcome::kSteal);
-  EXPECT_GE(r.duration, p.steal_time);
+  EXPECT_GE(r.duration, p.judge.steal_time);
 }
 
 TEST(EpisodeJudge, NothingHappeningEndsInATimeout) {

@@ -58,11 +58,11 @@ void expect_tuned_experiment(const ExperimentParams& p) {
   EXPECT_EQ(p.teammate_jitter, 0.1);
   EXPECT_EQ(p.control_dt, 0.01);
   EXPECT_EQ(p.timeout, 15.0);
-  EXPECT_EQ(p.steal_time, 1.0);
-  EXPECT_EQ(p.steal_tolerance, 0.005);
-  EXPECT_EQ(p.own_contact_time, 0.1);
+  EXPECT_EQ(p.judge.steal_time, 1.0);
+  EXPECT_EQ(p.judge.steal_tolerance, 0.005);
+  EXPECT_EQ(p.judge.own_contact_time, 0.1);
   EXPECT_EQ(p.min_pass_distance, 0.3);
-  EXPECT_EQ(p.receive_bearing, 1.05);
+  EXPECT_EQ(p.judge.receive_bearing, 1.05);
   EXPECT_EQ(p.pass_arrival_speed, 2.0);
   EXPECT_EQ(p.ball_start, Eigen::Vector2d(-1.0, 0.0));
   EXPECT_EQ(p.taker.dribbler_range, 0.3);
