@@ -9,7 +9,7 @@
 #include "analyzers/replay/frame_view.h"
 #include "app/commands/commands.h"
 #include "app/commands/option_checks.h"
-#include "app/commands/replay_options.h"
+#include "analyzers/replay/replay_options.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
 #include "ui/window_shot.h"
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
     std::cerr << "skillscope-gui: --size wants WxH between 64 and 16384, got '" << a.size << "'\n";
     return app::kExitUsage;
   }
-  auto replay_options = app::replay_options(a.config, a.world);
+  auto replay_options = replay::options_from_config(a.config, a.world);
   if (!replay_options) {
     std::cerr << "skillscope-gui: " << replay_options.error().to_string() << "\n";
     return app::exit_code_for(replay_options.error());
@@ -126,10 +126,9 @@ int main(int argc, char** argv) {
   options.replay = std::move(*replay_options);
   options.replay.database = a.db;
   options.replay.worker_nice = 5;  // the window stays responsive while the workers run
-  options.load_variant = app::variant_options;
   if (!a.variant.empty()) {
     // A bad file is a usage error before any window opens, named as every command names it.
-    if (auto v = app::variant_options(a.variant); !v) {
+    if (auto v = replay::variant_options_from_config(a.variant); !v) {
       std::cerr << "skillscope-gui: --variant " << a.variant << ": " << v.error().to_string()
                 << "\n";
       return app::exit_code_for(v.error());

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "analyzers/replay/frame_view.h"
+#include "analyzers/replay/replay_options.h"
 
 namespace skillscope::ui {
 namespace {
@@ -146,11 +147,8 @@ bool MainWindow::open_log(const QString& path) {
 }
 
 bool MainWindow::open_variant(const QString& path) {
-  if (!options_.load_variant) {
-    show_problem(tr("Cannot open variant"), tr("This window cannot read config files."));
-    return false;
-  }
-  auto v = options_.load_variant(path.toStdString());
+  // The project's one config loader: an error names the file, line and field.
+  auto v = replay::variant_options_from_config(path.toStdString());
   if (!v) {
     show_problem(tr("Cannot open variant"), QString::fromStdString(v.error().to_string()));
     return false;

@@ -7,7 +7,6 @@
 #include <QMainWindow>
 #include <QMap>
 #include <QProgressBar>
-#include <functional>
 #include <optional>
 
 #include "analyzers/replay/lanes.h"
@@ -30,9 +29,6 @@ struct GuiOptions {
   bool dialogs = true;
   // Where bookmark sidecars are kept; empty: the application data folder's "bookmarks".
   QString bookmarks_dir;
-  // Reads a variant config (B) for the variant view through the project's loader; an error
-  // names the file, line and field. Unset: the variant view cannot open one.
-  std::function<Result<replay::VariantOptions>(const std::string& path)> load_variant;
 };
 
 class MainWindow : public QMainWindow {

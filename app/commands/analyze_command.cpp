@@ -14,7 +14,7 @@
 #include "analyzers/store/run_writer.h"
 #include "app/commands/commands.h"
 #include "app/commands/log_inputs.h"
-#include "app/commands/project_config.h"
+#include "core/config/project_config.h"
 #include "core/world/world_options.h"
 
 namespace skillscope::app {
@@ -34,7 +34,7 @@ struct Setup {
 };
 
 std::variant<Setup, int> load_setup(const Args& a) {
-  auto cfg = load_project_config(a.config);
+  auto cfg = project::load_project_config(a.config);
   if (!cfg) {
     std::cerr << "skillscope analyze: " << cfg.error().to_string() << "\n";
     return exit_code_for(cfg.error());

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/commands/commands.h"
-#include "app/commands/project_config.h"
+#include "core/config/project_config.h"
 #include "core/skills/config_io.h"
 
 namespace skillscope::app {
@@ -20,9 +20,9 @@ void add_config_diff(CLI::App& config, int& exit_code) {
       ->required()
       ->expected(2);
   diff->callback([files, &exit_code] {
-    std::vector<ProjectConfig> cfgs;
+    std::vector<project::ProjectConfig> cfgs;
     for (const auto& f : *files) {
-      auto cfg = load_project_config(f == "default" ? std::string() : f);
+      auto cfg = project::load_project_config(f == "default" ? std::string() : f);
       if (!cfg) {
         std::cerr << "skillscope config diff: " << cfg.error().to_string() << "\n";
         exit_code = exit_code_for(cfg.error());
@@ -63,7 +63,7 @@ void add_config_command(CLI::App& app, int& exit_code) {
       exit_code = kExitUsage;
       return;
     }
-    auto cfg = load_project_config(*check);
+    auto cfg = project::load_project_config(*check);
     if (!cfg) {
       std::cerr << "skillscope config: " << cfg.error().to_string() << "\n";
       exit_code = exit_code_for(cfg.error());

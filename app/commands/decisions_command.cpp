@@ -10,7 +10,7 @@
 #include "analyzers/report/decision_format.h"
 #include "analyzers/skill_replay.h"
 #include "app/commands/commands.h"
-#include "app/commands/project_config.h"
+#include "core/config/project_config.h"
 #include "app/commands/option_checks.h"
 #include "core/skills/config_io.h"
 #include "core/skills/decision_run.h"
@@ -49,7 +49,7 @@ Result<world::WorldOptions> world_options(const DecisionsArgs& a, const world::F
 // Hindsight targets: every pass the analyzers find, aimed where the ball ended up (a
 // completed pass: at its receiver).
 Result<std::vector<skills::KickTarget>> hindsight_kicks(const DecisionsArgs& a,
-                                                        const ProjectConfig& cfg,
+                                                        const project::ProjectConfig& cfg,
                                                         ProblemCount& warnings) {
   auto o = world_options(a, cfg.fusion, warnings);
   if (!o) return o.error();
@@ -74,7 +74,7 @@ int run(const DecisionsArgs& a) {
     std::cerr << "skillscope decisions: --world: " << st.error().message << "\n";
     return exit_code_for(st.error());
   }
-  auto loaded = load_project_config(a.config);
+  auto loaded = project::load_project_config(a.config);
   if (!loaded) {
     std::cerr << "skillscope decisions: " << loaded.error().to_string() << "\n";
     return exit_code_for(loaded.error());

@@ -2,13 +2,13 @@
 
 #include <iostream>
 
-#include "app/commands/project_config.h"
+#include "core/config/project_config.h"
 
 namespace skillscope::app {
 
 std::optional<SimRunConfig> load_sim_run_config(const std::string& path,
                                                 const std::string& command) {
-  auto cfg = load_project_config(path);
+  auto cfg = project::load_project_config(path);
   if (!cfg) {
     std::cerr << command << ": " << cfg.error().to_string() << "\n";
     return std::nullopt;

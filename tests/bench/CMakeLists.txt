@@ -26,14 +26,14 @@ target_link_libraries(world_bench PRIVATE skillscope::core skillscope::test_supp
 skillscope_warnings(world_bench)
 
 add_executable(replay_bench replay_bench.cpp)
-target_link_libraries(replay_bench PRIVATE skillscope::replay skillscope::commands skillscope::test_support CLI11::CLI11)
+target_link_libraries(replay_bench PRIVATE skillscope::replay skillscope::test_support CLI11::CLI11)
 skillscope_warnings(replay_bench)
 if(SKILLSCOPE_BUILD_GUI)
   add_executable(gui_bench gui_bench.cpp)
-  target_link_libraries(gui_bench PRIVATE skillscope::ui skillscope::commands skillscope::test_support CLI11::CLI11)
+  target_link_libraries(gui_bench PRIVATE skillscope::ui skillscope::test_support CLI11::CLI11)
   skillscope_warnings(gui_bench)
   add_executable(panels_bench panels_bench.cpp)
-  target_link_libraries(panels_bench PRIVATE skillscope::ui skillscope::commands skillscope::test_support CLI11::CLI11)
+  target_link_libraries(panels_bench PRIVATE skillscope::ui skillscope::test_support CLI11::CLI11)
   skillscope_warnings(panels_bench)
 endif()
 

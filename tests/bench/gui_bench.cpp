@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "analyzers/replay/frame_view.h"
-#include "app/commands/replay_options.h"
+#include "analyzers/replay/replay_options.h"
 #include "tests/bench/bench_logs.h"
 #include "tests/bench/percentile.h"
 #include "ui/main_window.h"
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   if (log.empty()) return 1;
   QApplication app(argc, argv);
   ui::GuiOptions options;
-  options.replay = app::replay_options("").value();
+  options.replay = replay::options_from_config("").value();
   options.dialogs = false;
   options.replay.worker_nice = 5;  // as skillscope-gui runs them
   ui::MainWindow window(options);

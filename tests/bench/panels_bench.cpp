@@ -12,7 +12,7 @@
 #include "analyzers/replay/event_rows.h"
 #include "analyzers/replay/range_stats.h"
 #include "analyzers/replay/replay_session.h"
-#include "app/commands/replay_options.h"
+#include "analyzers/replay/replay_options.h"
 #include "tests/bench/bench_logs.h"
 #include "tests/bench/percentile.h"
 #include "ui/events_panel.h"
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   if (log.empty()) return 1;
   QApplication app(argc, argv);
 
-  auto options = app::replay_options("").value();
+  auto options = replay::options_from_config("").value();
   options.decisions = false;  // the panels read the analyzers' events only
   auto session = replay::ReplaySession::open(log, options);
   if (!session) {

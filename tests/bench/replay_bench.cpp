@@ -12,7 +12,7 @@
 
 #include "analyzers/log_analysis.h"
 #include "analyzers/replay/frame_view.h"
-#include "app/commands/replay_options.h"
+#include "analyzers/replay/replay_options.h"
 #include "tests/bench/bench_logs.h"
 #include "tests/bench/percentile.h"
 #include "tests/bench/child_measure.h"
@@ -44,7 +44,7 @@ bool g_decisions = true, g_analysis = true;
 
 SessionFigures run_session(const std::string& path, double log_s) {
   SessionFigures f;
-  auto opts = app::replay_options("");
+  auto opts = replay::options_from_config("");
   opts->decisions = g_decisions;
   opts->analysis = g_analysis;
   const auto t0 = Clock::now();
@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
   const std::string plain = gz.empty() ? std::string() : bench::plain_copy(gz);
   if (gz.empty() || plain.empty()) return 1;
   const auto analyze = bench::in_child([&] {
-    auto opts = app::replay_options("");
+    auto opts = replay::options_from_config("");
     analyzers::LogAnalysisOptions o;
     o.config = opts->analyzers;
     o.skills = opts->skills;

@@ -12,7 +12,7 @@ add_executable(ui_tests
   variant_view_test.cpp
   ../analyzers/replay/panel_fixture.cpp
   ../analyzers/replay/replay_test_support.cpp)
-target_link_libraries(ui_tests PRIVATE skillscope::ui skillscope::commands skillscope::test_support Qt6::Test GTest::gtest)
+target_link_libraries(ui_tests PRIVATE skillscope::ui skillscope::test_support Qt6::Test GTest::gtest)
 target_compile_definitions(ui_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(ui_tests)
 include(GoogleTest)

@@ -11,8 +11,8 @@
 
 #include "analyzers/compare/compare_run.h"
 #include "analyzers/replay/variant_lanes.h"
-#include "app/commands/project_config.h"
-#include "app/commands/replay_options.h"
+#include "core/config/project_config.h"
+#include "analyzers/replay/replay_options.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/temp_dir.h"
 #include "ui/main_window.h"
@@ -27,8 +27,8 @@ std::string variant_file() {
 // compare_log over the sample log, defaults against kick_only: the spans by start time.
 const std::vector<analyzers::DivergentSpan>& expected_spans() {
   static const auto spans = [] {
-    auto a = app::load_project_config("");
-    auto b = app::load_project_config(variant_file());
+    auto a = project::load_project_config("");
+    auto b = project::load_project_config(variant_file());
     EXPECT_TRUE(a.ok() && b.ok());
     analyzers::CompareOptions o;
     o.variants = {a->skills, b->skills};
@@ -47,7 +47,6 @@ class VariantWindow : public ::testing::Test {
     GuiOptions o;
     o.replay = testing::default_options();
     o.dialogs = false;
-    o.load_variant = app::variant_options;
     w_ = std::make_unique<MainWindow>(o);
     w_->resize(1500, 1000);
     w_->show();

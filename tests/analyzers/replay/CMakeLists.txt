@@ -14,7 +14,7 @@ add_executable(replay_tests
   replay_test_support.cpp
   variant_lanes_test.cpp
   variant_run_test.cpp)
-target_link_libraries(replay_tests PRIVATE skillscope::replay skillscope::commands skillscope::test_support GTest::gtest_main)
+target_link_libraries(replay_tests PRIVATE skillscope::replay skillscope::test_support GTest::gtest_main)
 target_compile_definitions(replay_tests PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
 skillscope_warnings(replay_tests)
 include(GoogleTest)

@@ -1,7 +1,7 @@
 #include "tests/analyzers/replay/panel_fixture.h"
 
 #include "analyzers/log_analysis.h"
-#include "app/commands/project_config.h"
+#include "core/config/project_config.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 
 namespace skillscope::testing {
@@ -9,7 +9,7 @@ namespace {
 
 std::unique_ptr<StoredSample> make() {
   auto s = std::make_unique<StoredSample>();
-  auto cfg = app::load_project_config("");
+  auto cfg = project::load_project_config("");
   EXPECT_TRUE(cfg.ok());
   analyzers::LogAnalysisOptions opt;
   opt.config = cfg->analyzers;

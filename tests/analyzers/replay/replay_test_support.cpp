@@ -46,7 +46,7 @@ std::vector<world::WorldFrame> linear_pass(const std::string& path, Timestamp* o
 }
 
 replay::ReplayOptions default_options() {
-  auto o = app::replay_options("");
+  auto o = replay::options_from_config("");
   EXPECT_TRUE(o.ok());
   return o.ok() ? *o : replay::ReplayOptions{};
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/commands/replay_options.h"
+#include "analyzers/replay/replay_options.h"
 #include "core/world/world_frame.h"
 
 namespace skillscope::testing {

@@ -8,7 +8,7 @@
 #include "analyzers/compare/compare_run.h"
 #include "analyzers/compare/comparison_store.h"
 #include "analyzers/replay/variant_lanes.h"
-#include "app/commands/project_config.h"
+#include "core/config/project_config.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/temp_dir.h"
 
@@ -22,12 +22,12 @@ std::string variant_file() {
 }
 
 struct Configs {
-  app::ProjectConfig a, b;
+  project::ProjectConfig a, b;
 };
 
 Configs configs() {
-  auto a = app::load_project_config("");
-  auto b = app::load_project_config(variant_file());
+  auto a = project::load_project_config("");
+  auto b = project::load_project_config(variant_file());
   EXPECT_TRUE(a.ok() && b.ok());
   return {std::move(*a), std::move(*b)};
 }

@@ -1,6 +1,6 @@
-// The one configuration loader of the commands: reads a .pbtxt file (or takes the
-// defaults), validates every part of it the same way (skills, analyzers, simulator, fusion), and
-// returns the typed configuration of each part with the file's hash.
+// The one project-config loader of the commands and the GUI: reads a .pbtxt file (or takes
+// the defaults), validates every part of it the same way (skills, analyzers, simulator,
+// fusion), and returns the typed configuration of each part with the file's hash.
 #pragma once
 
 #include <string>
@@ -12,7 +12,7 @@
 #include "core/world/fusion_config.h"
 #include "skillscope_config.pb.h"
 
-namespace skillscope::app {
+namespace skillscope::project {
 
 struct ProjectConfig {
   config::Config proto;  // as read (unset fields default)
@@ -24,7 +24,7 @@ struct ProjectConfig {
 };
 
 // `path` empty: the defaults. Errors name the file and the field, as `config --check`, and
-// carry their kind (load_checked_config: a missing file, a folder, an invalid field).
+// carry their kind (kNotFound: a missing file; kInvalidConfig: a folder, an invalid field).
 Result<ProjectConfig> load_project_config(const std::string& path);
 
-}  // namespace skillscope::app
+}  // namespace skillscope::project
