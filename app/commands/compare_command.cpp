@@ -1,9 +1,6 @@
 // `skillscope compare LOG|DIR... --variant A --variant B [...]`: skill variants decided on
 // the same fused frames; decisions diff, divergent spans, the observational estimate
 // (docs/compare.md).
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -13,12 +10,12 @@
 #include "analyzers/compare/compare_report.h"
 #include "analyzers/compare/comparison_store.h"
 #include "analyzers/compare/rollout_report.h"
+#include "analyzers/compare/rollouts/span_rollouts.h"
+#include "analyzers/compare/target_groups.h"
 #include "app/commands/commands.h"
-#include "app/commands/compare_rollouts.h"
 #include "app/commands/log_inputs.h"
 #include "app/commands/option_checks.h"
-#include "app/commands/project_config.h"
-#include "core/skills/config_io.h"
+#include "core/config/project_config.h"
 
 namespace skillscope::app {
 namespace {
@@ -44,7 +41,7 @@ constexpr const char* kPrefix = "skillscope compare: ";
 // "default" names the built-in defaults; a file is named as given.
 struct LoadedVariants {
   std::vector<analyzers::Variant> names;
-  std::vector<ProjectConfig> configs;
+  std::vector<project::ProjectConfig> configs;
 };
 
 std::string identity(const std::string& v) {
@@ -68,7 +65,7 @@ int load_variants(const std::vector<std::string>& given, LoadedVariants& out) {
       std::cerr << kPrefix << "--variant " << v << " is given twice\n";
       return kExitUsage;
     }
-    auto cfg = load_project_config(v == "default" ? std::string() : v);
+    auto cfg = project::load_project_config(v == "default" ? std::string() : v);
     if (!cfg) {
       std::cerr << kPrefix << "--variant " << v << ": " << cfg.error().to_string() << "\n";
       return exit_code_for(cfg.error());
@@ -77,28 +74,6 @@ int load_variants(const std::vector<std::string>& given, LoadedVariants& out) {
     out.configs.push_back(std::move(cfg.value()));
   }
   return 0;
-}
-
-// Variants whose skills parts are equal but for skills.sda (Algorithm 1 and eq. (1), (2),
-// which the planner does not read) share the planner's targets: one group id each.
-std::vector<std::size_t> target_groups(const std::vector<ProjectConfig>& configs) {
-  std::vector<std::string> keys;
-  std::vector<std::size_t> groups;
-  for (const auto& c : configs) {
-    config::SkillsConfig s = skills::with_defaults(c.proto).skills();
-    s.clear_sda();
-    std::string key;
-    {
-      google::protobuf::io::StringOutputStream os(&key);
-      google::protobuf::io::CodedOutputStream cos(&os);
-      cos.SetSerializationDeterministic(true);
-      s.SerializeToCodedStream(&cos);
-    }
-    auto it = std::find(keys.begin(), keys.end(), key);
-    groups.push_back(static_cast<std::size_t>(it - keys.begin()));
-    if (it == keys.end()) keys.push_back(std::move(key));
-  }
-  return groups;
 }
 
 std::optional<world::TeamColor> team_of(const std::string& t) {
@@ -162,7 +137,7 @@ int run(const CompareArgs& a) {
   }
   LoadedVariants variants;
   if (int rc = load_variants(a.variants, variants); rc != 0) return rc;
-  const ProjectConfig& baseline = variants.configs.front();
+  const project::ProjectConfig& baseline = variants.configs.front();
   analyzers::CompareOptions opt;
   for (const auto& c : variants.configs) opt.variants.push_back(c.skills);
   opt.analyzers = baseline.analyzers;
@@ -172,7 +147,9 @@ int run(const CompareArgs& a) {
     return exit_code_for(s.error());
   }
   opt.team = team_of(a.team);
-  opt.target_groups = target_groups(variants.configs);
+  std::vector<config::Config> protos;
+  for (const auto& c : variants.configs) protos.push_back(c.proto);
+  opt.target_groups = analyzers::planner_target_groups(protos);
   opt.jobs = a.jobs;
 
   std::vector<std::string> missing;
@@ -187,7 +164,7 @@ int run(const CompareArgs& a) {
   if (report.logs.empty()) return kExitFailed;
   std::optional<analyzers::RolloutReport> rollouts;
   if (a.rollouts > 0) {
-    CompareRolloutOptions ro;
+    analyzers::SpanRolloutOptions ro;
     ro.rollouts = a.rollouts;
     ro.max_spans = a.max_spans;
     ro.seed = a.rollout_seed;
@@ -199,7 +176,7 @@ int run(const CompareArgs& a) {
     ro.params.opponent = a.opponent == "drive"   ? sim::RolloutOpponent::kDrive
                          : a.opponent == "clear" ? sim::RolloutOpponent::kClear
                                                  : sim::RolloutOpponent::kMix;
-    auto r = compare_rollouts(report, opt.variants, opt.world, ro);
+    auto r = analyzers::run_span_rollouts(report, opt.variants, opt.world, ro);
     if (!r) {
       std::cerr << kPrefix << "rollouts: " << r.error().to_string() << "\n";
       failed = true;
