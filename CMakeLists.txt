@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.25)
 project(skillscope VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -39,24 +39,122 @@ function(skillscope_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()
 
-# One folder = one library: skillscope_library(NAME SOURCES...) adds the static library
-# skillscope_NAME with the alias skillscope::NAME. Headers are included by their path from
-# the source root ("core/world/world_frame.h"); tests/core/include_boundaries_test.cpp
-# checks that a library includes only the libraries it links.
+# One folder = one library: skillscope_library(NAME SOURCES... [PRIVATE_HEADERS H...])
+# adds the static library skillscope_NAME with the alias skillscope::NAME. Headers are
+# included by their path from the source root ("core/world/world_frame.h"). Every header
+# beside the library's sources is in its PUBLIC header set unless it is named after
+# PRIVATE_HEADERS: those are the library's own (tests/core/include_boundaries_test.cpp reads
+# the sets and the links from the build's library manifest and checks that a library
+# includes only its own headers and the public headers of the libraries it links).
 function(skillscope_library name)
-  add_library(skillscope_${name} STATIC ${ARGN})
-  add_library(skillscope::${name} ALIAS skillscope_${name})
-  target_include_directories(skillscope_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  skillscope_warnings(skillscope_${name})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PRIVATE_HEADERS")
+  set(target skillscope_${name})
+  add_library(${target} STATIC ${arg_UNPARSED_ARGUMENTS})
+  add_library(skillscope::${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  skillscope_warnings(${target})
+  set(dirs "")
+  foreach(src IN LISTS arg_UNPARSED_ARGUMENTS)
+    get_filename_component(dir "${CMAKE_CURRENT_SOURCE_DIR}/${src}" DIRECTORY)
+    list(APPEND dirs "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES dirs)
+  set(globs "")
+  foreach(dir IN LISTS dirs)
+    list(APPEND globs "${dir}/*.h")
+  endforeach()
+  file(GLOB headers CONFIGURE_DEPENDS ${globs})
+  set(private "")
+  foreach(h IN LISTS arg_PRIVATE_HEADERS)
+    if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${h}")
+      message(FATAL_ERROR "skillscope_library(${name}): no private header ${h}")
+    endif()
+    list(APPEND private "${CMAKE_CURRENT_SOURCE_DIR}/${h}")
+  endforeach()
+  if(private)
+    list(REMOVE_ITEM headers ${private})
+    target_sources(${target} PRIVATE FILE_SET private_headers TYPE HEADERS
+                   BASE_DIRS ${PROJECT_SOURCE_DIR} FILES ${private})
+  endif()
+  if(headers)
+    target_sources(${target} PUBLIC FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}
+                   FILES ${headers})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY SKILLSCOPE_LIBRARIES ${target})
+endfunction()
+
+# An executable of the project's own sources (the CLI, the GUI): in the library manifest
+# too, so its includes are checked against what it links.
+function(skillscope_program target)
+  set_property(GLOBAL APPEND PROPERTY SKILLSCOPE_LIBRARIES ${target})
+endfunction()
+
+# The library manifest the boundary test reads: per library (or program), its folder, its
+# files by kind (source, public, private) relative to the source root, the project
+# libraries it links directly (PUBLIC or PRIVATE) and those it passes on (PUBLIC), and the
+# outside libraries it links.
+function(skillscope_write_library_manifest path)
+  get_property(targets GLOBAL PROPERTY SKILLSCOPE_LIBRARIES)
+  set(text "")
+  foreach(t IN LISTS targets)
+    string(APPEND text "library ${t}\n")
+    get_target_property(dir ${t} SOURCE_DIR)
+    get_target_property(srcs ${t} SOURCES)
+    foreach(s IN LISTS srcs)
+      if(NOT IS_ABSOLUTE "${s}")
+        set(s "${dir}/${s}")
+      endif()
+      if(s MATCHES "\\.(cpp|h)$")
+        file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}" "${s}")
+        string(APPEND text "source ${rel}\n")
+      endif()
+    endforeach()
+    foreach(kind IN ITEMS public private)
+      set(prop HEADER_SET)
+      if(kind STREQUAL "private")
+        set(prop HEADER_SET_private_headers)
+      endif()
+      get_target_property(files ${t} ${prop})
+      if(files)
+        foreach(f IN LISTS files)
+          file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}" "${f}")
+          string(APPEND text "${kind} ${rel}\n")
+        endforeach()
+      endif()
+    endforeach()
+    # link: every direct link; public: the links its users see too (INTERFACE_LINK_LIBRARIES
+    # without the $<LINK_ONLY:...> a static library's PRIVATE links get there).
+    foreach(kind IN ITEMS link public_link)
+      set(prop LINK_LIBRARIES)
+      if(kind STREQUAL "public_link")
+        set(prop INTERFACE_LINK_LIBRARIES)
+      endif()
+      get_target_property(links ${t} ${prop})
+      if(links)
+        foreach(l IN LISTS links)
+          if(l MATCHES "^skillscope::(.*)$")
+            string(APPEND text "${kind} skillscope_${CMAKE_MATCH_1}\n")
+          elseif(kind STREQUAL "link" AND NOT l MATCHES "^\\$<")
+            string(APPEND text "external ${l}\n")
+          endif()
+        endforeach()
+      endif()
+    endforeach()
+  endforeach()
+  file(WRITE "${path}.new" "${text}")
+  file(COPY_FILE "${path}.new" "${path}" ONLY_IF_DIFFERENT)
 endfunction()
 
 add_subdirectory(proto)
 add_subdirectory(core)
 add_subdirectory(analyzers)
+add_subdirectory(core/config)
 if(SKILLSCOPE_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+set(SKILLSCOPE_LIBRARY_MANIFEST "${PROJECT_BINARY_DIR}/skillscope_libraries.txt")
+skillscope_write_library_manifest("${SKILLSCOPE_LIBRARY_MANIFEST}")
 
 if(SKILLSCOPE_BUILD_TESTS)
   enable_testing()

@@ -2,9 +2,7 @@
 # which the tests also link (app/commands/sim_table_format.h).
 skillscope_library(commands
   commands/analyze_command.cpp
-  commands/checked_config.cpp
   commands/compare_command.cpp
-  commands/compare_rollouts.cpp
   commands/log_inputs.cpp
   commands/events_command.cpp
   commands/sim_match_command.cpp
@@ -19,14 +17,14 @@ skillscope_library(commands
   commands/info_command.cpp
   commands/option_checks.cpp
   commands/sim_command.cpp
-  commands/project_config.cpp
-  commands/replay_options.cpp
   commands/sim_run_config.cpp)
-target_link_libraries(skillscope_commands PUBLIC skillscope::analyzers skillscope::compare skillscope::replay skillscope::sim skillscope::log
+target_link_libraries(skillscope_commands PUBLIC skillscope::config skillscope::analyzers skillscope::compare
+                      skillscope::compare_rollouts skillscope::sim skillscope::log
                       CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(skillscope main.cpp)
 target_link_libraries(skillscope PRIVATE skillscope::commands)
+skillscope_program(skillscope)
 target_compile_definitions(skillscope PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(skillscope_commands PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")
 skillscope_warnings(skillscope)
@@ -35,6 +33,7 @@ if(SKILLSCOPE_BUILD_GUI)
   add_executable(skillscope-gui gui_main.cpp)
   target_include_directories(skillscope-gui PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(skillscope-gui PRIVATE skillscope::ui skillscope::commands CLI11::CLI11)
+  skillscope_program(skillscope-gui)
   target_compile_definitions(skillscope-gui PRIVATE SKILLSCOPE_VERSION="${PROJECT_VERSION}")
   skillscope_warnings(skillscope-gui)
 endif()

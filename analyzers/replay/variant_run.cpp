@@ -10,7 +10,7 @@
 #include "analyzers/replay/decision_lookup.h"
 #include "analyzers/replay/thread_priority.h"
 #include "analyzers/replay/variant_lanes.h"
-#include "analyzers/store/content_hash.h"
+#include "analyzers/store/run_reader.h"
 
 namespace skillscope::replay {
 namespace {
@@ -86,7 +86,7 @@ void VariantRun::Impl::read_stored() {
     problem(db.error().message + "; computing the comparison");
     return;
   }
-  auto hash = analyzers::store::content_hash(session.path());
+  auto hash = analyzers::store::log_content_hash(session.path());
   if (!hash) {
     problem(hash.error().to_string() + "; computing the comparison");
     return;

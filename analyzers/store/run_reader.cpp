@@ -264,6 +264,8 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
   return std::optional<StoredRun>(std::move(run));
 }
 
+Result<std::string> log_content_hash(const std::string& log_path) { return content_hash(log_path); }
+
 Result<std::optional<StoredRun>> read_run_of_log(Database& db, const std::string& log_path,
                                                  const std::optional<std::string>& config_hash) {
   auto hash = content_hash(log_path);

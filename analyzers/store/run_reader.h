@@ -27,8 +27,12 @@ Result<std::optional<StoredRun>> read_run(
     Database& db, const std::string& content_hash,
     const std::optional<std::string>& config_hash = std::nullopt);
 
-// The same for the log file at `log_path`, found by its content hash (a renamed log still
-// matches).
+// The content hash that names a log in the database (logs.content_hash), whatever its
+// path: for a lookup by another table keyed on it (the comparisons).
+Result<std::string> log_content_hash(const std::string& log_path);
+
+// The same as read_run for the log file at `log_path`, found by its content hash (a
+// renamed log still matches).
 Result<std::optional<StoredRun>> read_run_of_log(
     Database& db, const std::string& log_path,
     const std::optional<std::string>& config_hash = std::nullopt);

@@ -8,7 +8,8 @@ skillscope_library(log
   log_reader.cpp
   log_summary.cpp
   log_writer.cpp
-  message_decoder.cpp)
+  message_decoder.cpp
+  PRIVATE_HEADERS inflater.h posix_file.h)
 target_link_libraries(skillscope_log PUBLIC skillscope::common skillscope::proto PRIVATE ZLIB::ZLIB)
 if(TARGET PkgConfig::ISAL)
   target_link_libraries(skillscope_log PRIVATE PkgConfig::ISAL)

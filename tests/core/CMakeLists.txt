@@ -10,7 +10,14 @@ endfunction()
 
 skillscope_test_executable(core_tests skillscope::core engine_has_no_qt_test.cpp
                            include_boundaries_test.cpp)
-target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(SKILLSCOPE_BUILD_GUI)
+  set(skillscope_with_gui 1)
+else()
+  set(skillscope_with_gui 0)
+endif()
+target_compile_definitions(core_tests PRIVATE SKILLSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SKILLSCOPE_LIBRARY_MANIFEST="${SKILLSCOPE_LIBRARY_MANIFEST}"
+                           SKILLSCOPE_WITH_GUI=${skillscope_with_gui})
 add_subdirectory(common)
 add_subdirectory(log)
 add_subdirectory(world)

@@ -1,13 +1,18 @@
-// The house rules on libraries (docs/architecture.md): a library includes only the headers
-// of the libraries it links, and a library's private headers are included by that library
-// (and its tests) alone.
+// The house rules on libraries (docs/architecture.md), checked by library, not by folder:
+// the build writes a manifest (SKILLSCOPE_LIBRARY_MANIFEST, from skillscope_library in the
+// top CMakeLists.txt) with each library's sources, public and private headers and links.
+// A library includes only its own headers and the public headers of the libraries it sees
+// (those it links, and what they pass on PUBLIC); a private header is its library's alone;
+// every engine file belongs to exactly one library.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,108 +21,251 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Each library folder and the library folders its sources may include (its own included),
-// as linked in the CMakeLists: app -> analyzers -> skills -> world -> log -> common, with
-// motion beside; the simulator is linked by the app, not by the analyzers.
-const std::map<std::string, std::set<std::string>>& allowed() {
-  static const std::map<std::string, std::set<std::string>> m = {
-      {"core/common", {"core/common"}},
-      {"core/log", {"core/common", "core/log"}},
-      {"core/motion", {"core/common", "core/motion"}},
-      {"core/world", {"core/common", "core/log", "core/world"}},
-      {"core/skills", {"core/common", "core/log", "core/world", "core/motion", "core/skills"}},
-      {"core/sim",
-       {"core/common", "core/log", "core/world", "core/motion", "core/skills", "core/sim"}},
-      {"analyzers",
-       {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers"}},
-      {"analyzers/replay",
-       {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers",
-        "analyzers/compare", "analyzers/replay"}},
-      {"analyzers/compare",
-       {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers",
-        "analyzers/compare"}},
-      {"ui",
-       {"core/common", "core/log", "core/world", "core/motion", "core/skills", "analyzers",
-        "analyzers/replay", "ui"}},
-  };
-  return m;
-}
-
-// Headers no other library includes: implementation details behind a library's public
-// headers (Box2D stays inside core/sim; zlib and ISA-L inside core/log).
-const std::map<std::string, std::string>& private_headers() {
-  static const std::map<std::string, std::string> m = {
-      {"core/log/inflater.h", "core/log"},       {"core/log/posix_file.h", "core/log"},
-      {"core/sim/box2d_bodies.h", "core/sim"},   {"analyzers/store/content_hash.h", "analyzers"},
-      {"analyzers/store/schema.h", "analyzers"},
-  };
-  return m;
-}
-
-// The library folder of an included path ("core/world/x.h" -> "core/world"), or "": the
-// longest that matches ("analyzers/replay/x.h" is the replay's, not the analyzers').
-std::string library_of(const std::string& include) {
-  std::string best;
-  for (const auto& [lib, _] : allowed()) {
-    if (include.rfind(lib + "/", 0) == 0 && lib.size() > best.size()) best = lib;
+struct Library {
+  std::set<std::string> sources, public_headers, private_headers;
+  std::set<std::string> links, public_links, external;
+  bool owns(const std::string& f) const {
+    return sources.count(f) || public_headers.count(f) || private_headers.count(f);
   }
-  return best;
+};
+
+using Manifest = std::map<std::string, Library>;
+
+const Manifest& manifest() {
+  static const Manifest m = [] {
+    Manifest out;
+    std::ifstream in(SKILLSCOPE_LIBRARY_MANIFEST);
+    std::string line;
+    Library* lib = nullptr;
+    while (std::getline(in, line)) {
+      const auto sp = line.find(' ');
+      if (sp == std::string::npos) continue;
+      const std::string kind = line.substr(0, sp), value = line.substr(sp + 1);
+      if (kind == "library") {
+        lib = &out[value];
+        continue;
+      }
+      if (!lib) continue;
+      if (kind == "source") lib->sources.insert(value);
+      if (kind == "public") lib->public_headers.insert(value);
+      if (kind == "private") lib->private_headers.insert(value);
+      if (kind == "link") lib->links.insert(value);
+      if (kind == "public_link") lib->public_links.insert(value);
+      if (kind == "external") lib->external.insert(value);
+    }
+    return out;
+  }();
+  return m;
 }
 
 struct Include {
-  std::string file;
   int line = 0;
   std::string path;
 };
 
-std::vector<Include> project_includes(const fs::path& dir) {
+std::vector<Include> includes_of(const std::string& file) {
   static const std::regex include_re(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::vector<Include> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const auto ext = e.path().extension().string();
-    if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
-    std::ifstream in(e.path());
-    std::string line;
-    std::smatch m;
-    for (int n = 1; std::getline(in, line); ++n) {
-      if (std::regex_search(line, m, include_re)) out.push_back({e.path().string(), n, m[1]});
+  std::ifstream in(std::string(SKILLSCOPE_SOURCE_DIR) + "/" + file);
+  std::string line;
+  std::smatch m;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (std::regex_search(line, m, include_re)) out.push_back({n, m[1]});
+  }
+  return out;
+}
+
+// The library (or program) a file belongs to, "" for none.
+std::string owner_of(const Manifest& m, const std::string& file) {
+  for (const auto& [name, lib] : m) {
+    if (lib.owns(file)) return name;
+  }
+  return "";
+}
+
+// What `name` may include: itself, what it links, and what those pass on PUBLIC (and so
+// on), as the compiler's include paths would have it with one include folder per library.
+std::set<std::string> visible_from(const Manifest& m, const std::string& name) {
+  std::set<std::string> seen = {name};
+  std::vector<std::string> todo(m.at(name).links.begin(), m.at(name).links.end());
+  while (!todo.empty()) {
+    const std::string l = todo.back();
+    todo.pop_back();
+    if (!seen.insert(l).second || !m.count(l)) continue;
+    for (const auto& p : m.at(l).public_links) todo.push_back(p);
+  }
+  return seen;
+}
+
+// Every library it links, PUBLIC or PRIVATE, through every level.
+std::set<std::string> linked_closure(const std::string& name) {
+  std::set<std::string> seen;
+  std::vector<std::string> todo(manifest().at(name).links.begin(), manifest().at(name).links.end());
+  while (!todo.empty()) {
+    const std::string l = todo.back();
+    todo.pop_back();
+    if (!seen.insert(l).second || !manifest().count(l)) continue;
+    for (const auto& p : manifest().at(l).links) todo.push_back(p);
+  }
+  return seen;
+}
+
+// The engine's and the programs' own files, relative to the source root.
+std::vector<std::string> engine_files() {
+  const std::string root = SKILLSCOPE_SOURCE_DIR;
+  std::vector<std::string> out;
+  for (const char* dir : {"core", "analyzers", "ui", "app"}) {
+    for (const auto& e : fs::recursive_directory_iterator(root + "/" + dir)) {
+      const auto ext = e.path().extension().string();
+      if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
+      const std::string rel = e.path().string().substr(root.size() + 1);
+      // Without the GUI (-DSKILLSCOPE_BUILD_GUI=OFF) its files are in no library.
+      if (!SKILLSCOPE_WITH_GUI && (rel.rfind("ui/", 0) == 0 || rel == "app/gui_main.cpp")) continue;
+      out.push_back(rel);
     }
   }
   return out;
 }
 
-TEST(HouseRules, EachLibraryIncludesOnlyTheLibrariesItLinks) {
-  const std::string root = SKILLSCOPE_SOURCE_DIR;
-  int checked = 0;
-  for (const auto& [lib, may_include] : allowed()) {
-    for (const Include& inc : project_includes(root + "/" + lib)) {
-      if (library_of(inc.file.substr(root.size() + 1)) != lib) continue;  // a sub-library's file
-      const std::string target = library_of(inc.path);
-      if (target.empty()) continue;  // generated protobuf headers, "app/..." is caught below
-      ++checked;
-      EXPECT_TRUE(may_include.count(target))
-          << inc.file << ":" << inc.line << ": " << lib << " includes " << inc.path;
-    }
-    for (const Include& inc : project_includes(root + "/" + lib)) {
-      EXPECT_NE(inc.path.rfind("app/", 0), 0u) << inc.file << ":" << inc.line;
-    }
+TEST(HouseRules, TheManifestNamesEveryLibraryWithItsHeaders) {
+  for (const char* lib :
+       {"skillscope_common", "skillscope_log", "skillscope_motion", "skillscope_world",
+        "skillscope_skills", "skillscope_sim", "skillscope_analyzers", "skillscope_config",
+        "skillscope_compare", "skillscope_compare_rollouts", "skillscope_replay",
+        "skillscope_commands", "skillscope"}) {
+    ASSERT_TRUE(manifest().count(lib)) << lib << " is not in " << SKILLSCOPE_LIBRARY_MANIFEST;
+    EXPECT_FALSE(manifest().at(lib).sources.empty()) << lib;
   }
-  EXPECT_GT(checked, 200);
+  if (SKILLSCOPE_WITH_GUI) {
+    EXPECT_TRUE(manifest().count("skillscope_ui"));
+    EXPECT_TRUE(manifest().count("skillscope-gui"));
+  }
+  EXPECT_TRUE(manifest().at("skillscope_world").public_headers.count("core/world/world_frame.h"));
 }
 
-TEST(HouseRules, PrivateHeadersAreIncludedOnlyByTheirOwnLibrary) {
-  const std::string root = SKILLSCOPE_SOURCE_DIR;
-  for (const char* dir : {"core", "analyzers", "ui", "app"}) {
-    for (const Include& inc : project_includes(root + "/" + dir)) {
-      const auto it = private_headers().find(inc.path);
-      if (it == private_headers().end()) continue;
-      const std::string own = root + "/" + it->second + "/";
-      EXPECT_EQ(inc.file.rfind(own, 0), 0u)
-          << inc.file << ":" << inc.line << " includes the private header " << inc.path;
+TEST(HouseRules, EveryEngineFileBelongsToExactlyOneLibrary) {
+  int checked = 0;
+  for (const std::string& f : engine_files()) {
+    int owners = 0;
+    for (const auto& [name, lib] : manifest()) owners += lib.owns(f) ? 1 : 0;
+    EXPECT_EQ(owners, 1) << f << " belongs to " << owners << " libraries";
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
+}
+
+// Every include of a library's files that reaches a library it does not see, or a
+// private header of another library; `checked` counts the project includes looked at.
+std::vector<std::string> include_violations(
+    const Manifest& m, const std::function<std::vector<Include>(const std::string&)>& includes,
+    int& checked) {
+  std::vector<std::string> out;
+  for (const auto& [name, lib] : m) {
+    const auto visible = visible_from(m, name);
+    std::set<std::string> files = lib.sources;
+    files.insert(lib.public_headers.begin(), lib.public_headers.end());
+    files.insert(lib.private_headers.begin(), lib.private_headers.end());
+    for (const std::string& f : files) {
+      for (const Include& inc : includes(f)) {
+        const std::string target = owner_of(m, inc.path);
+        if (target.empty()) continue;  // generated protobuf headers
+        ++checked;
+        if (target == name) continue;
+        const std::string at = f + ":" + std::to_string(inc.line) + ": " + name + " includes " +
+                               inc.path + " of " + target;
+        if (!visible.count(target)) out.push_back(at + ", which it does not link");
+        if (!m.at(target).public_headers.count(inc.path)) out.push_back(at + ", a private header");
+      }
     }
   }
-  for (const auto& [header, lib] : private_headers()) {
-    EXPECT_TRUE(fs::exists(root + "/" + header)) << header;
+  return out;
+}
+
+TEST(HouseRules, TheCheckFindsAnUnlinkedLibraryAndAnotherLibrarysPrivateHeader) {
+  Manifest m;
+  m["a"].sources = {"a/x.cpp"};
+  m["a"].links = {"b"};
+  m["b"].public_headers = {"b/pub.h"};
+  m["b"].private_headers = {"b/priv.h"};
+  m["b"].links = {"c"};  // PRIVATE: a does not see c
+  m["c"].public_headers = {"c/q.h"};
+  const std::map<std::string, std::vector<Include>> inc = {
+      {"a/x.cpp", {{1, "b/pub.h"}, {2, "b/priv.h"}, {3, "c/q.h"}, {4, "x.pb.h"}}}};
+  int checked = 0;
+  const auto found = include_violations(
+      m,
+      [&](const std::string& f) {
+        const auto it = inc.find(f);
+        return it == inc.end() ? std::vector<Include>{} : it->second;
+      },
+      checked);
+  EXPECT_EQ(checked, 3);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_NE(found[0].find("a/x.cpp:2: a includes b/priv.h of b, a private header"),
+            std::string::npos)
+      << found[0];
+  EXPECT_NE(found[1].find("a/x.cpp:3: a includes c/q.h of c, which it does not link"),
+            std::string::npos)
+      << found[1];
+  m["b"].public_links = {"c"};  // PUBLIC: now a sees c
+  checked = 0;
+  EXPECT_EQ(
+      include_violations(
+          m,
+          [&](const std::string& f) { return inc.count(f) ? inc.at(f) : std::vector<Include>{}; },
+          checked)
+          .size(),
+      1u);
+}
+
+TEST(HouseRules, EachLibraryIncludesOnlyItsOwnHeadersAndThePublicHeadersOfWhatItSees) {
+  int checked = 0;
+  for (const std::string& v : include_violations(manifest(), includes_of, checked))
+    ADD_FAILURE() << v;
+  EXPECT_GT(checked, 700);
+}
+
+TEST(HouseRules, PrivateHeadersAreDeclaredAndIncludedOnlyByTheirOwnLibrary) {
+  const std::map<std::string, std::string> declared = {
+      {"core/log/inflater.h", "skillscope_log"},
+      {"core/log/posix_file.h", "skillscope_log"},
+      {"core/sim/box2d_bodies.h", "skillscope_sim"},
+      {"analyzers/store/content_hash.h", "skillscope_analyzers"},
+      {"analyzers/store/schema.h", "skillscope_analyzers"},
+      {"core/config/checked_config.h", "skillscope_config"},
+  };
+  for (const auto& [header, lib] : declared) {
+    ASSERT_TRUE(manifest().count(lib)) << lib;
+    EXPECT_TRUE(manifest().at(lib).private_headers.count(header)) << header << " of " << lib;
+  }
+  for (const std::string& f : engine_files()) {
+    for (const Include& inc : includes_of(f)) {
+      for (const auto& [name, lib] : manifest()) {
+        if (!lib.private_headers.count(inc.path)) continue;
+        EXPECT_TRUE(lib.owns(f)) << f << ":" << inc.line << " includes " << inc.path
+                                 << ", a private header of " << name;
+      }
+    }
+  }
+}
+
+TEST(HouseRules, OnlyTheSimulatorLinksBox2DAndTheAnalyzersAndCompareDoNotLinkIt) {
+  for (const auto& [name, lib] : manifest()) {
+    for (const auto& e : lib.external) {
+      if (e.find("box2d") != std::string::npos) EXPECT_EQ(name, "skillscope_sim") << e;
+    }
+  }
+  for (const char* lib : {"skillscope_analyzers", "skillscope_compare"}) {
+    EXPECT_FALSE(linked_closure(lib).count("skillscope_sim")) << lib << " links the simulator";
+  }
+  EXPECT_TRUE(linked_closure("skillscope_compare_rollouts").count("skillscope_sim"));
+}
+
+TEST(HouseRules, NoLibraryButTheProgramsLinksTheCommands) {
+  for (const auto& [name, lib] : manifest()) {
+    if (name == "skillscope" || name == "skillscope-gui" || name == "skillscope_commands") continue;
+    EXPECT_FALSE(linked_closure(name).count("skillscope_commands"))
+        << name << " links the command line's library";
   }
 }
 
