@@ -130,6 +130,7 @@ Status SimRecorder::finish(const SimWorld& world, const EpisodeResult* result) {
     last.command = world::Command::kStop;
     ++last.command_counter;
     last.next_command.reset();
+    last.designated_position.reset();  // a STOP names no placement spot, even mid-placement
     last.new_events.clear();
     const Referee r = referee_message(last, at, at, s.game_events.events());
     s.pending.push_back({at + Duration::microseconds(1),
