@@ -11,6 +11,7 @@ skillscope_library(world
   robot_tracker.cpp
   vision_fusion.cpp
   world_builder.cpp
+  detection_checks.cpp
   world_frame.cpp
   world_options.cpp
   world_stream.cpp)

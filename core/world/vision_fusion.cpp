@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include "core/world/detection_checks.h"
+
 namespace skillscope::world {
 
 VisionFusion::VisionFusion(FusionConfig config,
@@ -27,6 +29,14 @@ bool VisionFusion::add_staged(FusedStep& out) {
   std::size_t slot = cycle_size_;
   const CameraFrame* frame = &cycle_[slot];
   ++counters_.camera_frames;
+  const DetectionCheck check = check_detections(
+      cycle_[slot], [&](const std::string& message) { warn_(cycle_[slot], message); });
+  counters_.bad_detections += check.dropped;
+  counters_.duplicate_ids += check.duplicate_ids;
+  if (check.frame_dropped) {
+    ++counters_.bad_frames;
+    return false;
+  }
   const double t = frame->t_capture;
   char buf[160];
   const double newest = last_fused_t_.value_or(-1e300);

@@ -24,14 +24,18 @@ struct FusedStep {
 
 struct FusionCounters {
   std::uint64_t camera_frames = 0;
-  std::uint64_t duplicates = 0;  // same camera, frame number and t_capture again
-  std::uint64_t late = 0;        // older than the last fused step: dropped
-  std::uint64_t resets = 0;      // the vision clock jumped back: tracks cleared
+  std::uint64_t duplicates = 0;      // same camera, frame number and t_capture again
+  std::uint64_t late = 0;            // older than the last fused step: dropped
+  std::uint64_t resets = 0;          // the vision clock jumped back: tracks cleared
+  std::uint64_t bad_detections = 0;  // not finite, or a robot id above 15: dropped
+  std::uint64_t duplicate_ids = 0;   // a team's id twice in one camera frame
+  std::uint64_t bad_frames = 0;      // a capture time that is not finite: dropped
 };
 
 class VisionFusion {
  public:
-  // `warn` receives duplicates, late frames and resets (never fatal).
+  // `warn` receives duplicates, late frames, resets and bad detections (detection_checks.h;
+  // never fatal).
   VisionFusion(FusionConfig config, std::function<void(const CameraFrame&, std::string)> warn);
 
   // Adds one camera frame. When it belongs to a new cycle, the previous cycle is fused

@@ -1,6 +1,7 @@
 #include "core/world/world_builder.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <variant>
 
 #include "core/common/overloaded.h"
@@ -22,6 +23,9 @@ FusionCounters plus(FusionCounters a, const FusionCounters& b) {
   a.duplicates += b.duplicates;
   a.late += b.late;
   a.resets += b.resets;
+  a.bad_detections += b.bad_detections;
+  a.duplicate_ids += b.duplicate_ids;
+  a.bad_frames += b.bad_frames;
   return a;
 }
 }  // namespace
@@ -95,23 +99,32 @@ void WorldBuilder::add(const log::RecordView& record) {
   std::visit(Overloaded{
                  [](std::monostate) {},
                  [&](const SSL_WrapperPacket* w) {
-                   if (w->has_geometry()) {
-                     field_ = translate_geometry(w->geometry().field());
-                     field_chosen_ = true;
-                   }
+                   if (w->has_geometry()) set_field(translate_geometry(w->geometry().field()));
                    if (w->has_detection()) on_vision(w->detection(), record, false);
                  },
                  [&](const RoboCup2014Legacy::Wrapper::SSL_WrapperPacket* w) {
-                   if (w->has_geometry()) {
-                     field_ = translate_legacy_geometry(w->geometry().field());
-                     field_chosen_ = true;
-                   }
+                   if (w->has_geometry())
+                     set_field(translate_legacy_geometry(w->geometry().field()));
                    if (w->has_detection()) on_vision(w->detection(), record, true);
                  },
                  [&](const Referee* r) { on_referee(*r, record); },
                  [&](const TrackerWrapperPacket* t) { on_tracker(*t, record); },
              },
              decoded.value());
+}
+
+void WorldBuilder::set_field(const FieldGeometry& field) {
+  // A field that changes size in the middle of a log is kept (the newest geometry wins) but
+  // said: positions before and after it are on different fields.
+  if (geometry_seen_ && (field.length != field_.length || field.width != field_.width)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the field changed size from %.3f x %.3f m to %.3f x %.3f m",
+                  field_.length, field_.width, field.length, field.width);
+    problem(current_offset_, buf, Severity::kWarning);
+  }
+  field_ = field;
+  field_chosen_ = true;
+  geometry_seen_ = true;
 }
 
 void WorldBuilder::on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record,

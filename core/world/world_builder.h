@@ -49,6 +49,8 @@ class WorldBuilder {
 
  private:
   void on_vision(const SSL_DetectionFrame& detection, const log::RecordView& record, bool legacy);
+  // A geometry packet's field; a change of size after the first is a warning.
+  void set_field(const FieldGeometry& field);
   void on_referee(const Referee& referee, const log::RecordView& record);
   void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
   // Moves the step's robots into the frame (the step gets the frame slot's old buffer).
@@ -74,6 +76,7 @@ class WorldBuilder {
   std::deque<std::pair<RefereeMessage, Timestamp>> pending_referee_;  // arrived mid-cycle
   FieldGeometry field_;
   bool field_chosen_ = false;
+  bool geometry_seen_ = false;               // a geometry packet set field_
   std::optional<std::string> tracker_uuid_;  // the tracker followed in kTracked mode
   std::vector<std::string> ignored_trackers_;
   // Frames not yet taken: a ring (rarely more than one) whose slots are reused.
