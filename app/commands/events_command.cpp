@@ -48,16 +48,6 @@ std::string events_sql(const std::string& type, const char* table, const char* t
          "e.run_id, e." + time_col + ", e.id";
 }
 
-// A database from before version 3 (4), opened read-only, has no comparison (rollouts)
-// tables: no rows.
-bool has_table(analyzers::store::Database& db, const char* table) {
-  auto q = db.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?1");
-  if (!q) return false;
-  q->bind(1, table);
-  auto row = q->step();
-  return row && row.value() && q->int64(0) > 0;
-}
-
 }  // namespace
 
 void add_events_command(CLI::App& app, int& exit_code) {
@@ -85,7 +75,9 @@ void add_events_command(CLI::App& app, int& exit_code) {
       return;
     }
     const auto& [table, time_col] = kTypes.at(a->type);
-    if (!has_table(*db, table)) {
+    // A database from before version 3 (4), opened read-only, has no comparison (rollouts)
+    // tables: no rows.
+    if (!db->has_table(table)) {
       if (a->json) std::cout << "[]\n";
       exit_code = kExitOk;
       return;

@@ -65,6 +65,37 @@ TEST(CliAnalyze, GrSimRecordingGivesTable1AndEvents) {
   EXPECT_EQ(again.out, e.out);
 }
 
+TEST(CliEvents, OnADatabaseWithoutTheComparisonTablesListsNoComparisonRowsAndSucceeds) {
+  TempDir dir;
+  const std::string db = dir.file("v2.db");
+  ASSERT_EQ(run_command(bin() + " analyze " + shell_quote(synthetic_log(dir, "a.log", 20, 1)) +
+                        " --db " + shell_quote(db) + " -q")
+                .exit_code,
+            0);
+  {
+    // What a version 2 database holds: no comparisons, divergences or rollouts tables.
+    auto w = analyzers::store::Database::open(db);
+    ASSERT_TRUE(w.ok()) << w.error().to_string();
+    ASSERT_TRUE(w->exec("DROP TABLE rollouts; DROP TABLE divergences; DROP TABLE comparisons; "
+                        "PRAGMA user_version = 2;")
+                    .ok());
+  }
+  for (const char* type : {"comparisons", "divergences", "rollouts"}) {
+    SCOPED_TRACE(type);
+    auto json = run_command(bin() + " events --db " + shell_quote(db) + " --type " + type +
+                            " --json");
+    EXPECT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_EQ(json.out, "[]\n");
+    auto csv = run_command(bin() + " events --db " + shell_quote(db) + " --type " + type);
+    EXPECT_EQ(csv.exit_code, 0) << csv.err;
+    EXPECT_EQ(csv.out, "");
+  }
+  // The run tables are there: their rows are listed.
+  auto kicks = run_command(bin() + " events --db " + shell_quote(db) + " --type kicks");
+  EXPECT_EQ(kicks.exit_code, 0) << kicks.err;
+  EXPECT_EQ(kicks.out.rfind("log,id,run_id,t_ns,", 0), 0u) << kicks.out;
+}
+
 TEST(CliAnalyze, ParallelJobsGiveTheSameDatabaseAsOne) {
   TempDir dir;
   synthetic_log(dir, "a.log.gz", 20, 1);
