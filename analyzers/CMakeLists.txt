@@ -19,7 +19,8 @@ skillscope_library(analyzers
   store/database.cpp
   store/run_reader.cpp
   store/run_writer.cpp
-  store/stats_query.cpp)
+  store/stats_query.cpp
+  table1.cpp)
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 # The analyzers link the engine up to the skills; not the simulator (nor Box2D).

@@ -6,7 +6,6 @@
 #include "core/common/angles.h"
 
 namespace skillscope::analyzers {
-namespace {}  // namespace
 
 bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball,
                       const ObservedSkillConfig& c) {
@@ -172,7 +171,7 @@ void EpisodeTracker::close(Timestamp now) {
   o.ep.set_after = set_after(o.poses, o.ep.control_start, cfg_);
   o.ep.end_reason = EpisodeEnd::kLost;
   o.ep.observed = classify(o.ep, cfg_);
-  closed_.push_back({o.ep, std::move(o.start_frame), now, true});
+  closed_.push_back({o.ep, std::move(o.start_frame), std::nullopt, now, true});
   open_.reset();
 }
 
@@ -194,12 +193,13 @@ void EpisodeTracker::on_kick(const KickEvent& k) {
   }
 }
 
-void EpisodeTracker::on_pass(const PassEvent& p) {
+void EpisodeTracker::on_pass(const PassEvent& p, std::size_t index) {
   for (auto& c : closed_) {
-    if (c.ep.end_reason == EpisodeEnd::kKicked && !c.ep.pass && c.ep.robot == p.kick.kicker &&
+    if (c.ep.end_reason == EpisodeEnd::kKicked && !c.ep.pass_index && c.ep.robot == p.kick.kicker &&
         p.kick.time <= c.ep.end + Duration::seconds(cfg_.kick_match_slack) &&
         p.kick.time >= c.ep.start - Duration::seconds(cfg_.kick_match_slack)) {
-      c.ep.pass = p;
+      c.ep.pass_index = index;
+      c.pass = p;
       c.awaiting_pass = false;
       return;
     }
@@ -217,7 +217,10 @@ std::vector<PossessionEpisode> EpisodeTracker::take_done() {
   std::size_t n = 0;
   while (n < closed_.size() && !closed_[n].awaiting_pass) ++n;
   for (std::size_t i = 0; i < n; ++i) {
-    if (evaluate_) evaluate_(closed_[i].start_frame, closed_[i].ep);
+    if (evaluate_) {
+      const auto& pass = closed_[i].pass;
+      evaluate_(closed_[i].start_frame, pass ? &*pass : nullptr, closed_[i].ep);
+    }
     out.push_back(std::move(closed_[i].ep));
   }
   closed_.erase(closed_.begin(), closed_.begin() + static_cast<std::ptrdiff_t>(n));

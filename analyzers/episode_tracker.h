@@ -13,10 +13,11 @@
 
 namespace skillscope::analyzers {
 
-// Called once an episode's outcome is known, with the frame the episode opened on: fills
-// its threat and SDA fields (the skills replay, which may use the episode's kick as the
-// hindsight target), or leaves them empty.
-using EpisodeEvaluator = std::function<void(const world::WorldFrame&, PossessionEpisode&)>;
+// Called once an episode's outcome is known, with the frame the episode opened on and the
+// pass its kick made (nullptr: none): fills its threat and SDA fields (the skills replay,
+// which uses that pass as the hindsight target), or leaves them empty.
+using EpisodeEvaluator =
+    std::function<void(const world::WorldFrame&, const PassEvent*, PossessionEpisode&)>;
 
 // The ball sits on r's dribbler: centre within contact_distance and within contact_angle
 // of the heading.
@@ -31,7 +32,8 @@ class EpisodeTracker {
   // `holder`: the robot that holds the ball this frame (near it, its team in possession).
   void update(const world::WorldFrame& frame, const std::optional<RobotId>& holder, bool set_piece);
   void on_kick(const KickEvent& kick);
-  void on_pass(const PassEvent& pass);
+  // `index`: where the pass is kept (AnalysisResult::passes), for the episode's pass_index.
+  void on_pass(const PassEvent& pass, std::size_t index);
   // Closes everything (end of the log or of play).
   void flush();
   // The robot of the episode still open, if any.
@@ -71,6 +73,7 @@ class EpisodeTracker {
   struct Closed {
     PossessionEpisode ep;
     world::WorldFrame start_frame;
+    std::optional<PassEvent> pass;  // ep.pass_index's pass, for the evaluator
     Timestamp closed_at;
     bool awaiting_pass = false;
   };

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/common/time.h"
 #include "core/skills/skill.h"
@@ -27,6 +28,12 @@ struct KickEvent {
   bool chip = false;                                   // ball seen above ground in the window
   bool set_piece = false;  // play was not running (kick-off, free kick...)
 };
+
+// A kick's identity: its time and kicker (two kicks are kick.min_separation apart). A pass
+// holds a copy of its kick; the store finds the pass's kick row by this key, the events
+// panel and the lanes a kick's pass. An episode names its pass by index, not by key.
+using KickKey = std::pair<std::int64_t, RobotId>;
+inline KickKey kick_key(const KickEvent& k) { return {k.time.ns(), k.kicker}; }
 
 using world::PassOutcome;  // core/world/pass_outcome.h, shared with the simulator's truth
 using world::to_string;
@@ -85,7 +92,8 @@ struct PossessionEpisode {
   // Share of the controlled frames with an opponent pressing the holder or the ball
   // (within press_radius): a contested ball. Not stored.
   double contested_share = 0;
-  std::optional<PassEvent> pass;  // the kick that ended it, once resolved
+  // The pass its kick made, once resolved: an index into AnalysisResult::passes.
+  std::optional<std::size_t> pass_index;
   bool set_piece = false;
   // Filled by the skills replay when available, on the episode's first frame: the threat
   // P (eq. (2)) and the SDA's choice for the hindsight target (the episode's own kick) and

@@ -158,7 +158,7 @@ void MatchAnalyzer::collect() {
   for (auto& c : possession_.take_changes()) result_.possession_changes.push_back(c);
   for (auto& s : possession_.take_steals()) result_.steals.push_back(s);
   for (auto& p : passes_.take_passes()) {
-    episodes_.on_pass(p);
+    episodes_.on_pass(p, result_.passes.size());
     result_.passes.push_back(std::move(p));
   }
   for (auto& e : episodes_.take_done()) result_.episodes.push_back(std::move(e));

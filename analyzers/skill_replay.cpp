@@ -20,7 +20,7 @@ skills::KickTarget kick_target(const PassEvent& p) {
 }
 
 EpisodeEvaluator make_skill_evaluator(const skills::SkillsConfig& cfg) {
-  return [cfg](const world::WorldFrame& f, PossessionEpisode& e) {
+  return [cfg](const world::WorldFrame& f, const PassEvent* pass, PossessionEpisode& e) {
     auto rho = f.robot(e.robot.team, e.robot.id);
     if (!rho || !f.ball) return;
     const world::RobotState& r = **rho;
@@ -34,8 +34,8 @@ EpisodeEvaluator make_skill_evaluator(const skills::SkillsConfig& cfg) {
         e.e_planner = d->evaluation.e;
       }
     }
-    if (e.pass) {
-      const skills::Target t = skills::hindsight_target(f, kick_target(*e.pass));
+    if (pass) {
+      const skills::Target t = skills::hindsight_target(f, kick_target(*pass));
       if (auto d = skills::decide(f, r, t, cfg)) {
         e.sda_skill_hindsight = skills::skill_name(d->skill);
         e.e_hindsight = d->evaluation.e;

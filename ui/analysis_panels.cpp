@@ -34,12 +34,13 @@ AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback*
   table1_ = new Table1Panel;
   bookmarks_ = new BookmarksPanel(bookmarks_dir);
   plots_ = new PlotsPanel(m_exit);
-  dock(tr("Events"), "events_dock", events_, Qt::BottomDockWidgetArea);
-  dock(tr("Table 1"), "table1_dock", table1_, Qt::RightDockWidgetArea);
-  dock(tr("Bookmarks"), "bookmarks_dock", bookmarks_, Qt::RightDockWidgetArea);
-  dock(tr("Plots"), "plots_dock", plots_, Qt::BottomDockWidgetArea);
-  window->tabifyDockWidget(docks_[0], docks_[3]);
-  docks_[0]->raise();
+  add_dock(PanelDock::kEvents, tr("Events"), "events_dock", events_, Qt::BottomDockWidgetArea);
+  add_dock(PanelDock::kTable1, tr("Table 1"), "table1_dock", table1_, Qt::RightDockWidgetArea);
+  add_dock(PanelDock::kBookmarks, tr("Bookmarks"), "bookmarks_dock", bookmarks_,
+           Qt::RightDockWidgetArea);
+  add_dock(PanelDock::kPlots, tr("Plots"), "plots_dock", plots_, Qt::BottomDockWidgetArea);
+  window->tabifyDockWidget(dock(PanelDock::kEvents), dock(PanelDock::kPlots));
+  dock(PanelDock::kEvents)->raise();
   connect(plots_, &PlotsPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
 
   connect(events_, &EventsPanel::seekRequested, this, &AnalysisPanels::seek_from_panel);
@@ -53,14 +54,13 @@ AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback*
   connect(host_, &SessionHost::finished, this, [this] { refresh(true); });
 }
 
-QDockWidget* AnalysisPanels::dock(const QString& title, const QString& name, QWidget* w,
-                                  Qt::DockWidgetArea area) {
+void AnalysisPanels::add_dock(PanelDock which, const QString& title, const QString& name,
+                              QWidget* w, Qt::DockWidgetArea area) {
   auto* d = new QDockWidget(title, window_);
   d->setObjectName(name);
   d->setWidget(w);
   window_->addDockWidget(area, d);
-  docks_.push_back(d);
-  return d;
+  docks_[static_cast<std::size_t>(which)] = d;
 }
 
 void AnalysisPanels::log_opened(const QString& path) {

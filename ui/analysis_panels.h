@@ -5,6 +5,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -20,6 +21,10 @@
 #include "ui/timeline_view.h"
 
 namespace skillscope::ui {
+
+// The panels' docks, by what they hold.
+enum class PanelDock { kEvents, kTable1, kBookmarks, kPlots };
+inline constexpr int kPanelDockCount = 4;
 
 class AnalysisPanels : public QObject {
   Q_OBJECT
@@ -60,12 +65,15 @@ class AnalysisPanels : public QObject {
   PlotsPanel* plots() const { return plots_; }
   // Resamples the plots over the timeline's visible range.
   void refresh_plots();
-  QList<QDockWidget*> docks() const { return docks_; }
+  QDockWidget* dock(PanelDock d) const { return docks_[static_cast<std::size_t>(d)]; }
+  // Every dock, in PanelDock's order (View > Panels lists them so).
+  QList<QDockWidget*> docks() const { return {docks_.begin(), docks_.end()}; }
 
  private:
   void on_time(double t);
   void seek_from_panel(double t);
-  QDockWidget* dock(const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area);
+  void add_dock(PanelDock d, const QString& title, const QString& name, QWidget* w,
+                Qt::DockWidgetArea area);
   QMainWindow* window_;
   SessionHost* host_;
   Playback* playback_;
@@ -76,7 +84,7 @@ class AnalysisPanels : public QObject {
   BookmarksPanel* bookmarks_ = nullptr;
   PlotsPanel* plots_ = nullptr;
   std::pair<double, double> plotted_range_{-1, -1};
-  QList<QDockWidget*> docks_;
+  std::array<QDockWidget*, kPanelDockCount> docks_{};
   std::optional<replay::PlaylistCursor> playlist_;
   std::vector<replay::Clip> last_clips_;
   std::shared_ptr<const analyzers::LogAnalysis> shown_;

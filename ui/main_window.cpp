@@ -79,14 +79,15 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   build_toolbar();
   build_legend();
   // The legend, Table 1 and bookmarks share the right side as tabs; events fill the bottom.
-  const auto docks = panels_->docks();
-  tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), docks[1]);
-  tabifyDockWidget(docks[1], docks[2]);
-  tabifyDockWidget(docks[0], variant_dock);
-  docks[1]->raise();
-  docks[0]->raise();
-  resizeDocks({docks[0]}, {280}, Qt::Vertical);
-  resizeDocks({docks[1]}, {520}, Qt::Horizontal);
+  QDockWidget* events = panels_->dock(PanelDock::kEvents);
+  QDockWidget* table1 = panels_->dock(PanelDock::kTable1);
+  tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), table1);
+  tabifyDockWidget(table1, panels_->dock(PanelDock::kBookmarks));
+  tabifyDockWidget(events, variant_dock);
+  table1->raise();
+  events->raise();
+  resizeDocks({events}, {280}, Qt::Vertical);
+  resizeDocks({table1}, {520}, Qt::Horizontal);
 
   connect(playback_, &Playback::timeChanged, this, &MainWindow::on_time);
   connect(timeline_, &TimelineView::seekRequested, this, &MainWindow::seek);

@@ -11,7 +11,7 @@ namespace skillscope::ui {
 namespace {
 
 // As `skillscope stats` heads a team: "Sim Yellow (yellow)", or the colour alone.
-QString team_label(const analyzers::store::TeamStats& t) {
+QString team_label(const analyzers::TeamStats& t) {
   if (t.name.empty() || t.name == t.color) return QString::fromStdString(t.color);
   return QString::fromStdString(t.name + " (" + t.color + ")");
 }
@@ -47,7 +47,7 @@ Table1Panel::Table1Panel(QWidget* parent) : QWidget(parent) {
   connect(range_box_, &QComboBox::currentIndexChanged, this, &Table1Panel::recompute);
   connect(apply, &QPushButton::clicked, this, &Table1Panel::recompute);
 
-  table_ = new QTableWidget(8, 2 + replay::kTable1Columns);
+  table_ = new QTableWidget(8, 2 + analyzers::kTable1Columns);
   table_->setHorizontalHeaderLabels({tr("team"), tr("skill"), tr("kicked"), tr("uses"),
                                      tr("threat pass ok"), tr("threat passes"),
                                      tr("threat unknown")});
@@ -122,8 +122,10 @@ std::optional<replay::TimeRange> Table1Panel::range() const {
   if (!lanes_) return std::nullopt;
   switch (static_cast<RangeChoice>(range_box_->currentIndex())) {
     case RangeChoice::kWhole: return std::nullopt;
-    case RangeChoice::kFirstHalf: return replay::half_range(*lanes_, "first");
-    case RangeChoice::kSecondHalf: return replay::half_range(*lanes_, "second");
+    case RangeChoice::kFirstHalf:
+      return replay::half_range(*lanes_, world::Stage::kNormalFirstHalf);
+    case RangeChoice::kSecondHalf:
+      return replay::half_range(*lanes_, world::Stage::kNormalSecondHalf);
     case RangeChoice::kRunning: return replay::running_play(*lanes_);
     case RangeChoice::kBetween: return replay::between(from_->value(), to_->value());
   }
@@ -160,7 +162,7 @@ void Table1Panel::recompute() {
   fill_figures(teams);
 }
 
-void Table1Panel::fill_figures(const std::vector<analyzers::store::TeamStats>& teams) {
+void Table1Panel::fill_figures(const std::vector<analyzers::TeamStats>& teams) {
   for (std::size_t t = 0; t < teams.size(); ++t) {
     const auto& f = teams[t].figures;
     const int r = static_cast<int>(t);
@@ -179,9 +181,10 @@ void Table1Panel::fill_figures(const std::vector<analyzers::store::TeamStats>& t
 }
 
 void Table1Panel::click_cell(int row, int column) {
-  if (!result_ || row < 0 || row >= 8 || column < 2 || column >= 2 + replay::kTable1Columns) return;
+  if (!result_ || row < 0 || row >= 8 || column < 2 || column >= 2 + analyzers::kTable1Columns)
+    return;
   const auto team = row < 4 ? world::TeamColor::kYellow : world::TeamColor::kBlue;
-  const auto col = static_cast<replay::Table1Column>(column - 2);
+  const auto col = static_cast<analyzers::Table1Column>(column - 2);
   const auto eps = replay::cell_episodes(input(), range(), team, kSkills[row % 4], col);
   episodes_->clear();
   listed_.clear();

@@ -39,7 +39,7 @@ class Table1Panel : public QWidget {
   static int row_of(world::TeamColor team, int skill_index) {
     return (team == world::TeamColor::kBlue ? 4 : 0) + skill_index;
   }
-  static int column_of(replay::Table1Column c) { return 2 + static_cast<int>(c); }
+  static int column_of(analyzers::Table1Column c) { return 2 + static_cast<int>(c); }
 
  Q_SIGNALS:
   void seekRequested(double t);
@@ -48,7 +48,7 @@ class Table1Panel : public QWidget {
 
  private:
   replay::RangeStatsInput input() const;
-  void fill_figures(const std::vector<analyzers::store::TeamStats>& teams);
+  void fill_figures(const std::vector<analyzers::TeamStats>& teams);
   std::shared_ptr<const analyzers::AnalysisResult> result_;
   std::shared_ptr<const replay::Lanes> lanes_;
   Timestamp origin_;

@@ -44,11 +44,8 @@ void TimelineView::set_variant_lanes(std::vector<replay::Lane> lanes) {
 
 const replay::Lane* TimelineView::lane_at_row(int row) const {
   if (row < 0) return nullptr;
-  if (row < replay::kLaneCount) {
-    return lanes_ && static_cast<std::size_t>(row) < lanes_->lanes.size()
-               ? &lanes_->lanes[static_cast<std::size_t>(row)]
-               : nullptr;
-  }
+  if (row < replay::kLaneCount)
+    return lanes_ ? &lanes_->lane(replay::kLanes[static_cast<std::size_t>(row)]) : nullptr;
   const auto v = static_cast<std::size_t>(row - replay::kLaneCount);
   return v < variant_.size() ? &variant_[v] : nullptr;
 }
@@ -95,8 +92,9 @@ double TimelineView::t_of(double x) const {
 }
 
 int TimelineView::lane_y(replay::LaneKind k) const {
-  int row = static_cast<int>(k);
-  if (row >= replay::kLaneCount) {
+  const auto at = std::find(replay::kLanes.begin(), replay::kLanes.end(), k);
+  int row = static_cast<int>(at - replay::kLanes.begin());
+  if (at == replay::kLanes.end()) {
     row = replay::kLaneCount;
     for (const auto& l : variant_) {
       if (l.kind == k) break;
@@ -164,7 +162,7 @@ void TimelineView::paintEvent(QPaintEvent*) {
   for (int i = 0; i < row_count(); ++i) {
     const auto* lane = lane_at_row(i);
     const auto kind = i < replay::kLaneCount
-                          ? static_cast<replay::LaneKind>(i)
+                          ? replay::kLanes[static_cast<std::size_t>(i)]
                           : variant_[static_cast<std::size_t>(i - replay::kLaneCount)].kind;
     const int y = kRuler + i * kRow + kRow / 2;
     const bool variant = i >= replay::kLaneCount;

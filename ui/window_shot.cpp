@@ -11,7 +11,7 @@ namespace {
 // The first Table 1 cell that counts some episodes: the shot shows its drill-down.
 void click_first_cell(Table1Panel& t) {
   for (int row = 0; row < 8; ++row) {
-    const int col = Table1Panel::column_of(replay::Table1Column::kUsesTotal);
+    const int col = Table1Panel::column_of(analyzers::Table1Column::kUsesTotal);
     if (t.table()->item(row, col) && t.table()->item(row, col)->text().toInt() > 0) {
       t.click_cell(row, col);
       return;

@@ -4,19 +4,12 @@
 #include <array>
 #include <cstdio>
 #include <map>
-#include <tuple>
 
 namespace skillscope::replay {
 namespace {
 
 constexpr std::array<const char*, kRowKindCount> kKindNames = {
     "kick", "pass", "possession", "steal", "threat", "episode", "goal", "referee"};
-
-// A kick as the store keys it (run_writer's kick_key): time, team, robot.
-using KickKey = std::tuple<std::int64_t, int, int>;
-KickKey key_of(const analyzers::KickEvent& k) {
-  return {k.time.ns(), static_cast<int>(k.kicker.team), static_cast<int>(k.kicker.id)};
-}
 
 std::string robot_text(const RobotId& r) {
   return std::string(team_name(r.team)) + " " + std::to_string(r.id);
@@ -26,15 +19,6 @@ std::string fixed(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
-}
-
-std::string half_of_stage(const std::string& stage) {
-  if (stage == "NORMAL_FIRST_HALF") return "first";
-  if (stage == "NORMAL_SECOND_HALF") return "second";
-  if (stage == "EXTRA_FIRST_HALF") return "extra_first";
-  if (stage == "EXTRA_SECOND_HALF") return "extra_second";
-  if (stage == "PENALTY_SHOOTOUT") return "shootout";
-  return "";
 }
 
 class RowMaker {
@@ -74,12 +58,23 @@ std::optional<RowKind> parse_row_kind(const std::string& name) {
   return std::nullopt;
 }
 
+const char* half_name(world::Stage stage) {
+  switch (stage) {
+    case world::Stage::kNormalFirstHalf: return "first";
+    case world::Stage::kNormalSecondHalf: return "second";
+    case world::Stage::kExtraFirstHalf: return "extra_first";
+    case world::Stage::kExtraSecondHalf: return "extra_second";
+    case world::Stage::kPenaltyShootout: return "shootout";
+    default: return "";
+  }
+}
+
 std::vector<HalfSpan> half_spans(const Lanes& lanes) {
   std::vector<HalfSpan> out;
-  if (lanes.lanes.size() != static_cast<std::size_t>(kLaneCount)) return out;
   for (const Span& s : lanes.lane(LaneKind::kReferee).spans) {
-    std::string half = half_of_stage(s.label);
-    if (!half.empty()) out.push_back(HalfSpan{s.t0, s.t1, std::move(half)});
+    if (!s.stage) continue;
+    std::string half = half_name(*s.stage);
+    if (!half.empty()) out.push_back(HalfSpan{s.t0, s.t1, *s.stage, std::move(half)});
   }
   return out;
 }
@@ -96,31 +91,32 @@ std::vector<EventRow> build_event_rows(const analyzers::AnalysisResult& r,
                                        const Lanes& lanes, Timestamp origin) {
   RowMaker m(origin, half_spans(lanes));
   std::vector<EventRow> rows;
-  // The episode each kick ended, for the kick's and pass's skill and threat columns.
-  std::map<KickKey, std::size_t> episode_of_kick;
+  // The episode each pass's kick ended, for the kick's and pass's skill and threat columns,
+  // and the pass each kick made.
+  std::map<std::size_t, std::size_t> episode_of_pass;
   for (std::size_t i = 0; i < r.episodes.size(); ++i) {
-    const auto& e = r.episodes[i];
-    if (e.pass) episode_of_kick[key_of(e.pass->kick)] = i;
+    if (const auto& p = r.episodes[i].pass_index) episode_of_pass[*p] = i;
   }
-  auto copy_episode = [&](EventRow& row, const analyzers::KickEvent& k) {
-    auto it = episode_of_kick.find(key_of(k));
-    if (it == episode_of_kick.end()) return;
+  std::map<analyzers::KickKey, std::size_t> pass_of_kick;
+  for (std::size_t i = 0; i < r.passes.size(); ++i)
+    pass_of_kick[analyzers::kick_key(r.passes[i].kick)] = i;
+  auto copy_episode = [&](EventRow& row, std::size_t pass) {
+    auto it = episode_of_pass.find(pass);
+    if (it == episode_of_pass.end()) return;
     const auto& e = r.episodes[it->second];
     row.skill = analyzers::to_string(e.observed);
     row.sda_skill = e.sda_skill.value_or("");
     row.threat_at_start = e.threat_at_start;
     row.e = e.e_at_start;
   };
-  std::map<KickKey, bool> is_pass;
   for (std::size_t i = 0; i < r.passes.size(); ++i) {
     const auto& p = r.passes[i];
-    is_pass[key_of(p.kick)] = true;
     EventRow& row = m.add(rows, RowKind::kPass, m.rel(p.kick.time), m.rel(p.end_time), i);
     set_robot(row, p.kick.kicker);
     row.outcome = analyzers::to_string(p.outcome);
     row.shot = p.shot;
     row.set_piece = p.kick.set_piece;
-    copy_episode(row, p.kick);
+    copy_episode(row, i);
     row.detail = std::string(p.shot ? "shot" : "pass") + " by " + robot_text(p.kick.kicker) + ", " +
                  row.outcome + ", " + fixed(p.length) + " m" +
                  (p.receiver ? ", to " + robot_text(*p.receiver) : "");
@@ -142,8 +138,9 @@ std::vector<EventRow> build_event_rows(const analyzers::AnalysisResult& r,
     EventRow& row = m.add(rows, RowKind::kKick, m.rel(k.time), m.rel(k.time), i);
     set_robot(row, k.kicker);
     row.set_piece = k.set_piece;
-    row.outcome = is_pass.count(key_of(k)) ? "pass" : "kick";
-    copy_episode(row, k);
+    const auto pass = pass_of_kick.find(analyzers::kick_key(k));
+    row.outcome = pass != pass_of_kick.end() ? "pass" : "kick";
+    if (pass != pass_of_kick.end()) copy_episode(row, pass->second);
     row.detail = "kick by " + robot_text(k.kicker) + " at " + fixed(k.speed) + " m/s" +
                  (k.chip ? ", chip" : "");
   }
@@ -178,17 +175,15 @@ std::vector<EventRow> build_event_rows(const analyzers::AnalysisResult& r,
     row.threat_at_start = e.threat_at_start;
     row.e = e.e_at_start;
     row.set_piece = e.set_piece;
-    if (e.pass) row.shot = e.pass->shot;
+    if (e.pass_index && *e.pass_index < r.passes.size()) row.shot = r.passes[*e.pass_index].shot;
     row.detail = robot_text(e.robot) + ": observed " + row.skill + ", ended " + row.outcome +
                  (e.sda_skill ? "; SDA chose " + *e.sda_skill : "");
   }
-  if (lanes.lanes.size() == static_cast<std::size_t>(kLaneCount)) {
-    const auto& marks = lanes.lane(LaneKind::kReferee).marks;
-    for (std::size_t i = 0; i < marks.size(); ++i) {
-      EventRow& row = m.add(rows, RowKind::kReferee, marks[i].t, marks[i].t, i);
-      row.outcome = marks[i].label;
-      row.detail = marks[i].detail;
-    }
+  const auto& marks = lanes.lane(LaneKind::kReferee).marks;
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    EventRow& row = m.add(rows, RowKind::kReferee, marks[i].t, marks[i].t, i);
+    row.outcome = marks[i].label;
+    row.detail = marks[i].detail;
   }
   std::stable_sort(rows.begin(), rows.end(), [](const EventRow& a, const EventRow& b) {
     return a.t != b.t ? a.t < b.t : a.kind < b.kind;

@@ -49,10 +49,15 @@ struct EventRow {
   std::string detail;
 };
 
-// The stretches of each half, from the referee lane's stages.
+// A half's name as the events panel's `half` field spells it: "first", "second",
+// "extra_first", "extra_second", "shootout"; "" for a stage that is no half.
+const char* half_name(world::Stage stage);
+
+// The stretches of each half, from the stages of the referee lane's spans.
 struct HalfSpan {
   double t0 = 0, t1 = 0;
-  std::string name;
+  world::Stage stage = world::Stage::kNormalFirstHalf;
+  std::string name;  // half_name(stage)
 };
 std::vector<HalfSpan> half_spans(const Lanes& lanes);
 // The half t falls in, or "" (a break, or no referee).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
 
 namespace skillscope::replay {
 namespace {
@@ -67,6 +68,10 @@ bool matches(EventKind kind, Category c) {
 
 }  // namespace
 
+Lanes::Lanes() {
+  for (LaneKind k : kLanes) lanes[k].kind = k;
+}
+
 const char* lane_name(LaneKind k) {
   switch (k) {
     case LaneKind::kPossession: return "Possession";
@@ -124,29 +129,33 @@ Category skill_category(skills::Skill s) {
 
 void LaneBuilder::add_frame(const world::WorldFrame& f) {
   const double t = rel(f.time);
-  Lane& referee = frame_lanes_[0];
-  Lane& quality = frame_lanes_[1];
+  Lane& referee = lanes_[LaneKind::kReferee];
+  Lane& quality = lanes_[LaneKind::kDataQuality];
+  std::optional<Span>& stage = open_[LaneKind::kReferee];
+  std::optional<Span>& unseen_span = open_[LaneKind::kDataQuality];
   if (last_frame_t_ && t - *last_frame_t_ > kCameraGapS) {
     quality.spans.push_back(Span{*last_frame_t_, t, Category::kCameraGap, "gap",
                                  "no vision for " + fixed(t - *last_frame_t_) + " s"});
   }
   const bool unseen = !f.ball || !f.ball->seen;
-  if (unseen && !open_unseen_)
-    open_unseen_ = Span{t, t, Category::kBallUnseen, "", "ball not seen"};
-  if (!unseen && open_unseen_) {
-    if (t - open_unseen_->t0 >= kBallUnseenMinS) {
-      open_unseen_->detail = "ball not seen for " + fixed(t - open_unseen_->t0) + " s";
-      close_into(open_unseen_, quality, t);
+  if (unseen && !unseen_span) unseen_span = Span{t, t, Category::kBallUnseen, "", "ball not seen"};
+  if (!unseen && unseen_span) {
+    if (t - unseen_span->t0 >= kBallUnseenMinS) {
+      unseen_span->detail = "ball not seen for " + fixed(t - unseen_span->t0) + " s";
+      close_into(unseen_span, quality, t);
     }
-    open_unseen_.reset();
+    unseen_span.reset();
   }
   if (f.referee.known) {
-    const std::string stage = world::stage_name(f.referee.stage);
-    if (open_stage_ && open_stage_->label != stage) close_into(open_stage_, referee, t);
-    if (!open_stage_) {
-      open_stage_ =
-          Span{t, t, is_half(f.referee.stage) ? Category::kStageRunning : Category::kStageBreak,
-               stage, "stage " + stage};
+    if (stage && stage->stage != f.referee.stage) close_into(stage, referee, t);
+    if (!stage) {
+      const std::string name = world::stage_name(f.referee.stage);
+      stage = Span{t,
+                   t,
+                   is_half(f.referee.stage) ? Category::kStageRunning : Category::kStageBreak,
+                   name,
+                   "stage " + name,
+                   f.referee.stage};
     }
     // A new command, or the same one given again (the counter moves on).
     if (!last_command_ || last_command_->first != f.referee.command ||
@@ -157,7 +166,8 @@ void LaneBuilder::add_frame(const world::WorldFrame& f) {
       last_command_ = {f.referee.command, f.referee.command_counter};
     }
   }
-  const bool running = !f.referee.known || f.referee.running;
+  // The analyzers' own test, with their config: only_running_play off counts every frame.
+  const bool running = analyzers::counts_as_play(f, config_);
   if (running && !open_running_) open_running_ = t;
   if (!running && open_running_) {
     running_.emplace_back(*open_running_, t);
@@ -168,16 +178,17 @@ void LaneBuilder::add_frame(const world::WorldFrame& f) {
 }
 
 void LaneBuilder::add_decision(const skills::DecisionRow& row) {
-  const int team = row.team == world::TeamColor::kYellow ? 0 : 1;
+  const LaneKind k =
+      row.team == world::TeamColor::kYellow ? LaneKind::kSdaYellow : LaneKind::kSdaBlue;
   const Category c = skill_category(row.decision.skill);
   const double t = rel(row.time);
-  auto& open = open_sda_[team];
-  const bool consecutive =
-      last_decision_frame_[team] && *last_decision_frame_[team] + 1 == row.frame_index;
+  auto& open = open_[k];
+  auto& last_frame = last_decision_frame_[k];
+  const bool consecutive = last_frame && *last_frame + 1 == row.frame_index;
   const std::string label =
       std::string(skills::skill_name(row.decision.skill)) + " " + std::to_string(row.robot);
   if (open && (!consecutive || open->label != label))
-    close_into(open, sda_[team], consecutive ? t : open->t1);
+    close_into(open, lanes_[k], consecutive ? t : open->t1);
   if (!open) {
     open = Span{t, t, c, label,
                 std::string(world::team_name(row.team)) + " " + std::to_string(row.robot) + ": " +
@@ -185,7 +196,7 @@ void LaneBuilder::add_decision(const skills::DecisionRow& row) {
                     skills::sda_branch_reason(row.decision.branch)};
   }
   open->t1 = t;
-  last_decision_frame_[team] = row.frame_index;
+  last_frame = row.frame_index;
 }
 
 void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
@@ -217,9 +228,9 @@ void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
         rel(th.start), rel(th.end), Category::kThreat, std::to_string(th.carrier.id),
         "threat on " + robot_text(th.carrier) + ", closest opponent " + fixed(th.min_d_t) + " m"});
   }
-  std::vector<Timestamp> pass_kicks;
+  std::set<analyzers::KickKey> pass_kicks;
   for (const auto& p : r.passes) {
-    pass_kicks.push_back(p.kick.time);
+    pass_kicks.insert(analyzers::kick_key(p.kick));
     std::string detail = std::string(p.shot ? "shot" : "pass") + " by " +
                          robot_text(p.kick.kicker) + ", " + analyzers::to_string(p.outcome) + ", " +
                          fixed(p.length) + " m at " + fixed(p.kick.speed) + " m/s";
@@ -228,7 +239,7 @@ void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
         Mark{rel(p.kick.time), pass_category(p), analyzers::to_string(p.outcome), detail});
   }
   for (const auto& k : r.kicks) {
-    if (std::find(pass_kicks.begin(), pass_kicks.end(), k.time) != pass_kicks.end()) continue;
+    if (pass_kicks.count(analyzers::kick_key(k))) continue;  // marked as its pass
     kicks.marks.push_back(
         Mark{rel(k.time), Category::kKick, "kick",
              "kick by " + robot_text(k.kicker) + " at " + fixed(k.speed) + " m/s"});
@@ -238,10 +249,10 @@ void LaneBuilder::set_events(const analyzers::AnalysisResult& r,
   std::stable_sort(episodes.spans.begin(), episodes.spans.end(), by_t0);
   std::stable_sort(threat_lane.spans.begin(), threat_lane.spans.end(), by_t0);
   std::stable_sort(kicks.marks.begin(), kicks.marks.end(), by_t);
-  events_[0] = std::move(possession);
-  events_[1] = std::move(episodes);
-  events_[2] = std::move(threat_lane);
-  events_[3] = std::move(kicks);
+  lanes_[LaneKind::kPossession] = std::move(possession);
+  lanes_[LaneKind::kEpisodes] = std::move(episodes);
+  lanes_[LaneKind::kThreats] = std::move(threat_lane);
+  lanes_[LaneKind::kKicks] = std::move(kicks);
 }
 
 Lanes LaneBuilder::snapshot() const {
@@ -249,27 +260,17 @@ Lanes LaneBuilder::snapshot() const {
   out.end_s = last_t_;
   out.running = running_;
   if (open_running_) out.running.emplace_back(*open_running_, last_t_);
-  out.lanes.resize(kLaneCount);
-  for (int i = 0; i < kLaneCount; ++i)
-    out.lanes[static_cast<std::size_t>(i)].kind = static_cast<LaneKind>(i);
-  auto put = [&](LaneKind k, const Lane& from, const std::optional<Span>& open) {
-    Lane& l = out.lanes[static_cast<std::size_t>(k)];
-    l.spans = from.spans;
-    l.marks = from.marks;
-    if (open) {
+  for (LaneKind k : kLanes) {
+    Lane& l = out.lane(k);
+    l.spans = lanes_[k].spans;
+    l.marks = lanes_[k].marks;
+    if (const auto& open = open_[k]) {
+      // An SDA span ends at its last decision; the others reach the last frame.
       Span s = *open;
       if (k != LaneKind::kSdaYellow && k != LaneKind::kSdaBlue) s.t1 = last_t_;
       l.spans.push_back(std::move(s));
     }
-  };
-  put(LaneKind::kPossession, events_[0], std::nullopt);
-  put(LaneKind::kSdaYellow, sda_[0], open_sda_[0]);
-  put(LaneKind::kSdaBlue, sda_[1], open_sda_[1]);
-  put(LaneKind::kEpisodes, events_[1], std::nullopt);
-  put(LaneKind::kThreats, events_[2], std::nullopt);
-  put(LaneKind::kKicks, events_[3], std::nullopt);
-  put(LaneKind::kReferee, frame_lanes_[0], open_stage_);
-  put(LaneKind::kDataQuality, frame_lanes_[1], open_unseen_);
+  }
   return out;
 }
 

@@ -2,12 +2,14 @@
 // first record, built from the frames, the SDA decisions and the analyzers' events.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "analyzers/analyzer_config.h"
 #include "analyzers/events.h"
 #include "analyzers/match_analyzer.h"
 #include "core/skills/decision_run.h"
@@ -31,7 +33,19 @@ enum class LaneKind : std::uint8_t {
   kDivergence,  // spans where A and B chose differently
 };
 inline constexpr int kLaneCount = 8;
+// The lanes of Lanes, top to bottom as the timeline draws them.
+inline constexpr std::array<LaneKind, kLaneCount> kLanes = {
+    LaneKind::kPossession, LaneKind::kSdaYellow, LaneKind::kSdaBlue, LaneKind::kEpisodes,
+    LaneKind::kThreats,    LaneKind::kKicks,     LaneKind::kReferee, LaneKind::kDataQuality};
 const char* lane_name(LaneKind k);
+
+// One value per lane of Lanes, indexed by its kind (one of kLanes, not a variant lane).
+template <typename T>
+struct PerLane {
+  std::array<T, kLaneCount> values{};
+  T& operator[](LaneKind k) { return values[static_cast<std::size_t>(k)]; }
+  const T& operator[](LaneKind k) const { return values[static_cast<std::size_t>(k)]; }
+};
 
 // What a colour stands for; the GUI maps each to one fixed colour.
 enum class Category : std::uint8_t {
@@ -64,6 +78,8 @@ struct Span {
   Category category = Category::kNobody;
   std::string label;   // short text drawn inside when there is room
   std::string detail;  // the hover text
+  // The referee lane's spans: the stage they show (the halves are found by it).
+  std::optional<world::Stage> stage;
 };
 
 struct Mark {
@@ -92,22 +108,27 @@ enum class EventKind : std::uint8_t {
 const char* event_kind_name(EventKind k);
 
 struct Lanes {
-  std::vector<Lane> lanes;  // one per LaneKind, in enum order
-  double end_s = 0;         // the last frame's time
-  // Stretches of running play (the referee says so, or it has said nothing yet), as
-  // counts_as_play takes them with only_running_play on.
+  Lanes();  // every lane empty, each with its kind
+  PerLane<Lane> lanes;
+  double end_s = 0;  // the last frame's time
+  // Stretches of the frames that count as play (analyzers::counts_as_play with the
+  // session's analyzer config: while the referee says play is running, or always when
+  // only_running_play is off or no referee message has come yet).
   std::vector<std::pair<double, double>> running;
-  const Lane& lane(LaneKind k) const { return lanes[static_cast<std::size_t>(k)]; }
+  const Lane& lane(LaneKind k) const { return lanes[k]; }
+  Lane& lane(LaneKind k) { return lanes[k]; }
 };
 
 Category skill_category(skills::Skill s);
 Category pass_category(const analyzers::PassEvent& p);
 
 // Builds lanes from frames and decisions as they come (in frame order) and from an
-// analysis result, which replaces the event lanes each time it is given.
+// analysis result, which replaces the event lanes each time it is given. `config` is the
+// analyzers' (the session's): which frames count as play.
 class LaneBuilder {
  public:
-  explicit LaneBuilder(Timestamp origin) : origin_(origin) {}
+  LaneBuilder(Timestamp origin, const analyzers::AnalyzerConfig& config)
+      : origin_(origin), config_(config) {}
   void add_frame(const world::WorldFrame& frame);
   void add_decision(const skills::DecisionRow& row);
   void set_events(const analyzers::AnalysisResult& result,
@@ -118,17 +139,16 @@ class LaneBuilder {
  private:
   double rel(Timestamp t) const { return (t - origin_).to_seconds(); }
   Timestamp origin_;
+  analyzers::AnalyzerConfig config_;
   double last_t_ = 0;
   std::optional<double> last_frame_t_;
-  Lane frame_lanes_[2];  // referee, data quality
-  std::optional<Span> open_stage_, open_unseen_;
+  PerLane<Lane> lanes_;  // the closed spans and the marks
+  // The span still growing: the referee's stage, the ball unseen, each SDA lane's skill.
+  PerLane<std::optional<Span>> open_;
+  PerLane<std::optional<std::uint64_t>> last_decision_frame_;  // of the SDA lanes
   std::vector<std::pair<double, double>> running_;
   std::optional<double> open_running_;
   std::optional<std::pair<world::Command, std::uint32_t>> last_command_;
-  Lane sda_[2];  // yellow, blue
-  std::optional<Span> open_sda_[2];
-  std::optional<std::uint64_t> last_decision_frame_[2];
-  Lane events_[4];  // possession, episodes, threats, kicks
 };
 
 // The time of the next (forward) or previous event of `kind` strictly after / before t.

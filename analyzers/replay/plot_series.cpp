@@ -42,9 +42,7 @@ PlotSeries sample_series(const ReplaySession& session, const Lanes& lanes, doubl
     last = i;
     const double ft = session.t_rel(*i);
     if (f.ball && f.ball->seen) out.ball_speed.emplace_back(ft, f.ball->vel.norm());
-    if (lanes.lanes.size() == static_cast<std::size_t>(kLaneCount)) {
-      out.possession.emplace_back(ft, possession_at(lanes, ft));
-    }
+    out.possession.emplace_back(ft, possession_at(lanes, ft));
     const auto d = session.decision(f.index);
     if (!d) continue;
     (d->team == world::TeamColor::kYellow ? out.e_yellow : out.e_blue)

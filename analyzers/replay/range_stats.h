@@ -1,6 +1,6 @@
-// The paper's Table 1, the SDA agreement and the match figures of one replayed log,
-// counted from its events as the database's views count them (analyzers/store/schema.h),
-// over the whole log or only the episodes and events that start inside a time range.
+// The paper's Table 1, the SDA agreement and the match figures of one replayed log, over the
+// whole log or only the episodes and events that start inside a time range: counted by
+// analyzers::team_stats (analyzers/table1.h), as `skillscope stats` counts them.
 #pragma once
 
 #include <optional>
@@ -10,7 +10,7 @@
 
 #include "analyzers/match_analyzer.h"
 #include "analyzers/replay/lanes.h"
-#include "analyzers/store/stats_query.h"
+#include "analyzers/table1.h"
 
 namespace skillscope::replay {
 
@@ -23,19 +23,9 @@ struct TimeRange {
 };
 TimeRange between(double t0, double t1);
 TimeRange running_play(const Lanes& lanes);
-// The stretches of a half ("first", "second", ...; see half_spans).
-TimeRange half_range(const Lanes& lanes, const std::string& half);
+// The stretches of a half: the referee lane's spans of that stage (see half_spans).
+TimeRange half_range(const Lanes& lanes, world::Stage half);
 TimeRange intersect(const TimeRange& a, const TimeRange& b);
-
-enum class Table1Column {
-  kUsesSuccess,
-  kUsesTotal,
-  kThreatPassSuccess,
-  kThreatPassTotal,
-  kThreatUnknown
-};
-inline constexpr int kTable1Columns = 5;
-const char* table1_column_name(Table1Column c);
 
 struct RangeStatsInput {
   const analyzers::AnalysisResult* result = nullptr;
@@ -46,13 +36,14 @@ struct RangeStatsInput {
 
 // Yellow then blue, each with K, AnotD, DR, DM in that order (store::query_stats' shape).
 // Without a range the possession and running seconds are the analysis' own (as stored);
-// with one they are the possession lane's spans within running play and the range.
-std::vector<analyzers::store::TeamStats> range_stats(const RangeStatsInput& in,
-                                                     const std::optional<TimeRange>& range);
+// with one they are the possession lane's spans within running play (Lanes::running, as
+// analyzers::counts_as_play takes it) and the range.
+std::vector<analyzers::TeamStats> range_stats(const RangeStatsInput& in,
+                                              const std::optional<TimeRange>& range);
 
 // The episodes (indices into result.episodes) a Table 1 cell counts, in time order.
 std::vector<std::size_t> cell_episodes(const RangeStatsInput& in,
                                        const std::optional<TimeRange>& range, world::TeamColor team,
-                                       const std::string& skill, Table1Column column);
+                                       const std::string& skill, analyzers::Table1Column column);
 
 }  // namespace skillscope::replay

@@ -139,7 +139,7 @@ void ReplaySession::Impl::index() {
     if (cache.size() % kWakeEvery == 1) frames_cv.notify_all();  // also on the first frame
     {
       std::lock_guard lock(lanes_mu);
-      if (!builder) builder.emplace(*origin);
+      if (!builder) builder.emplace(*origin, options.analyzers);
       builder->add_frame(frame);
     }
     // Stored events are whole from the start: show them once the clock's origin is known.

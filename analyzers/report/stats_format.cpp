@@ -19,7 +19,7 @@ std::string pct(double part, double whole) {
 }
 
 // "P + Pass" is unknown when no episode had its threat evaluated.
-std::string threat_cell(const store::SkillStats& s) {
+std::string threat_cell(const SkillStats& s) {
   if (s.uses_total > 0 && s.threat_unknown == s.uses_total) return "n/a";
   return frac(s.threat_pass_success, s.threat_pass_total);
 }

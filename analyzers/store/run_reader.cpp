@@ -56,15 +56,29 @@ std::optional<double> opt_real(const Statement& s, int col) {
 Result<std::optional<StoredRun>> read_run(Database& db, const std::string& content_hash,
                                           const std::optional<std::string>& config_hash) {
   auto find = db.prepare(
-      "SELECT runs.id, runs.config_hash, runs.frames, runs.running_s, runs.yellow_possession_s, "
-      "runs.blue_possession_s FROM runs JOIN logs ON logs.id = runs.log_id WHERE logs.content_hash "
-      "= ?1 "
+      "SELECT runs.id FROM runs JOIN logs ON logs.id = runs.log_id WHERE logs.content_hash = ?1 "
       "AND (?2 IS NULL OR runs.config_hash = ?2) ORDER BY runs.id DESC LIMIT 1");
   if (!find) return find.error();
   find->bind(1, content_hash).bind(2, config_hash);
   auto found = find->step();
   if (!found) return found.error();
   if (!*found) return std::optional<StoredRun>{};
+  auto run = read_run_by_id(db, find->int64(0));
+  if (!run) return run.error();
+  return std::optional<StoredRun>(std::move(*run));
+}
+
+Result<StoredRun> read_run_by_id(Database& db, std::int64_t run_id) {
+  auto find = db.prepare(
+      "SELECT id, config_hash, frames, running_s, yellow_possession_s, blue_possession_s FROM "
+      "runs WHERE id = ?1");
+  if (!find) return find.error();
+  find->bind(1, run_id);
+  auto found = find->step();
+  if (!found) return found.error();
+  if (!*found)
+    return Error{db.path(), std::nullopt,
+                 "no run " + std::to_string(run_id) + " in the runs table"};
   StoredRun run;
   run.run_id = find->int64(0);
   std::map<std::int64_t, std::size_t> pass_index;  // passes.id -> index in result.passes
@@ -253,7 +267,7 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
                        auto it = pass_index.find(s.int64(21));
                        if (it == pass_index.end())
                          return bad_value(db, "episodes", s.int64(0), "pass_id " + s.text(21));
-                       e.pass = r.passes[it->second];
+                       e.pass_index = it->second;
                      }
                      r.episodes.push_back(e);
                      return {};
@@ -261,7 +275,7 @@ Result<std::optional<StoredRun>> read_run(Database& db, const std::string& conte
       !done) {
     return done.error();
   }
-  return std::optional<StoredRun>(std::move(run));
+  return run;
 }
 
 Result<std::optional<StoredRun>> read_run_of_log(Database& db, const std::string& log_path,

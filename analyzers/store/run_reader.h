@@ -27,8 +27,11 @@ Result<std::optional<StoredRun>> read_run(
     Database& db, const std::string& content_hash,
     const std::optional<std::string>& config_hash = std::nullopt);
 
-// The same for the log file at `log_path`, found by its content hash (a renamed log still
-// matches).
+// The run with that id (runs.id); an error when there is none.
+Result<StoredRun> read_run_by_id(Database& db, std::int64_t run_id);
+
+// The same as read_run for the log file at `log_path`, found by its content hash (a renamed log
+// still matches).
 Result<std::optional<StoredRun>> read_run_of_log(
     Database& db, const std::string& log_path,
     const std::optional<std::string>& config_hash = std::nullopt);

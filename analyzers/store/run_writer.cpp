@@ -22,10 +22,10 @@ std::optional<std::string> team_opt(const std::optional<world::TeamColor>& t) {
   return t ? std::optional<std::string>(team_text(*t)) : std::nullopt;
 }
 
-// Kicks and passes are found again by their time and kicker.
-using KickKey = std::pair<std::int64_t, RobotId>;
+// A pass finds its kick's row by the kick's key (events.h); an episode its pass's row by
+// the pass's index in AnalysisResult::passes.
 using KickIds = std::map<KickKey, std::int64_t>;
-KickKey kick_key(const KickEvent& k) { return {k.time.ns(), k.kicker}; }
+using PassIds = std::vector<std::int64_t>;
 
 // Prepares `sql` and runs `bind_and_run(statement, row)` for every row, stopping at the
 // first error.
@@ -88,7 +88,7 @@ Status insert_kicks(Database& db, std::int64_t run_id, const std::vector<KickEve
 }
 
 Status insert_passes(Database& db, std::int64_t run_id, const std::vector<PassEvent>& passes,
-                     const KickIds& kick_ids, KickIds& pass_ids) {
+                     const KickIds& kick_ids, PassIds& pass_ids) {
   return insert_rows(
       db,
       "INSERT INTO passes(run_id, kick_id, team, robot, t_ns, shot, outcome, receiver_team, "
@@ -113,7 +113,7 @@ Status insert_passes(Database& db, std::int64_t run_id, const std::vector<PassEv
                 .bind(13, p.length)
                 .bind(14, p.goal_confirmed)
                 .run();
-        if (s) pass_ids[kick_key(p.kick)] = db.last_insert_id();
+        if (s) pass_ids.push_back(db.last_insert_id());
         return s;
       });
 }
@@ -164,7 +164,7 @@ Status insert_threats(Database& db, std::int64_t run_id,
 }
 
 Status insert_episodes(Database& db, std::int64_t run_id,
-                       const std::vector<PossessionEpisode>& episodes, const KickIds& pass_ids) {
+                       const std::vector<PossessionEpisode>& episodes, const PassIds& pass_ids) {
   return insert_rows(
       db,
       "INSERT INTO episodes(run_id, team, robot, start_t_ns, end_t_ns, end_reason, observed_skill, "
@@ -196,10 +196,7 @@ Status insert_episodes(Database& db, std::int64_t run_id,
             .bind(20, e.e_planner)
             .bind(21, e.sda_skill_hindsight)
             .bind(22, e.e_hindsight);
-        if (e.pass) {
-          if (auto pid = pass_ids.find(kick_key(e.pass->kick)); pid != pass_ids.end())
-            st.bind(18, pid->second);
-        }
+        if (e.pass_index && *e.pass_index < pass_ids.size()) st.bind(18, pass_ids[*e.pass_index]);
         return st.run();
       });
 }
@@ -236,7 +233,8 @@ Result<std::int64_t> insert_run(Database& db, const LogRecord& log, const RunRec
   auto run_id = replace_run(db, *log_id, run, r);
   if (!run_id) return run_id.error();
   const std::int64_t id = *run_id;
-  KickIds kick_ids, pass_ids;
+  KickIds kick_ids;
+  PassIds pass_ids;
   if (Status s = insert_kicks(db, id, r.kicks, kick_ids); !s) return s.error();
   if (Status s = insert_passes(db, id, r.passes, kick_ids, pass_ids); !s) return s.error();
   if (Status s = insert_possession_changes(db, id, r.possession_changes); !s) return s.error();

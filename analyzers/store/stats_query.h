@@ -1,4 +1,5 @@
-// Reads Table 1, the SDA agreement and the match figures back from an analysis database.
+// Table 1, the SDA agreement and the match figures of the runs an analysis database holds:
+// each run's events read back and counted by analyzers::team_stats (analyzers/table1.h).
 #pragma once
 
 #include <optional>
@@ -6,32 +7,9 @@
 #include <vector>
 
 #include "analyzers/store/database.h"
+#include "analyzers/table1.h"
 
 namespace skillscope::analyzers::store {
-
-struct SkillStats {
-  std::string skill;  // K, AnotD, DR, DM
-  int uses_success = 0, uses_total = 0;
-  int threat_pass_success = 0, threat_pass_total = 0;
-  int threat_unknown = 0;  // episodes whose threat at start was not evaluated
-};
-
-struct Agreement {
-  int agree_total = 0, agree_success = 0, differ_total = 0, differ_success = 0;
-};
-
-struct MatchFigures {
-  double possession_s = 0, running_s = 0;
-  int passes = 0, passes_completed = 0, interceptions = 0, steals = 0, shots = 0, goals = 0;
-};
-
-struct TeamStats {
-  std::string color;  // yellow | blue
-  std::string name;
-  std::vector<SkillStats> skills;  // in the order K, AnotD, DR, DM
-  std::optional<Agreement> agreement;
-  MatchFigures figures;
-};
 
 struct MatchStats {
   std::int64_t run_id = 0;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/support/scripted_scene.h"
 
 namespace skillscope::analyzers {
@@ -172,8 +174,41 @@ TEST(MatchAnalyzer, QuickKickAfterReceivingIsObservedK) {
   EXPECT_EQ(r.episodes[0].robot.id, 1u);
   EXPECT_EQ(r.episodes[0].end_reason, EpisodeEnd::kKicked);
   EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kKick);
-  ASSERT_TRUE(r.episodes[0].pass);
-  EXPECT_EQ(r.episodes[0].pass->outcome, PassOutcome::kCompleted);
+  ASSERT_TRUE(r.episodes[0].pass_index);
+  EXPECT_EQ(r.passes.at(*r.episodes[0].pass_index).outcome, PassOutcome::kCompleted);
+}
+
+TEST(MatchAnalyzer, AnEpisodesPassIndexPointsAtThePassItsKickMadeWhichTheEvaluatorIsGiven) {
+  ScriptedScene s;
+  s.add(TeamColor::kBlue, 1, {0, 0}, 0);
+  s.add(TeamColor::kBlue, 2, {2, 0}, kPi);
+  s.set_catcher(TeamColor::kBlue, 2, true);
+  s.attach(TeamColor::kBlue, 1);
+  std::vector<world::WorldFrame> frames;
+  s.run(0.1, frames);
+  s.kick(3.0);
+  s.run(1.5, frames);  // blue 2 receives and holds the ball
+  s.set_catcher(TeamColor::kBlue, 1, true);
+  s.kick(3.0);  // and passes it back
+  s.run(1.5, frames);
+  std::vector<std::pair<RobotId, Timestamp>> evaluated;  // the evaluator's pass, per episode
+  auto r = analyze(frames, [&](const world::WorldFrame&, const PassEvent* p, PossessionEpisode& e) {
+    if (p) evaluated.emplace_back(e.robot, p->kick.time);
+  });
+  ASSERT_EQ(r.passes.size(), 2u);
+  int with_pass = 0;
+  for (const auto& e : r.episodes) {
+    if (!e.pass_index) continue;
+    ++with_pass;
+    ASSERT_LT(*e.pass_index, r.passes.size());
+    const PassEvent& p = r.passes[*e.pass_index];
+    EXPECT_EQ(p.kick.kicker, e.robot);
+    EXPECT_LE(p.kick.time, e.end);
+    EXPECT_NE(std::find(evaluated.begin(), evaluated.end(), std::pair{e.robot, p.kick.time}),
+              evaluated.end());
+  }
+  EXPECT_EQ(with_pass, 2);
+  EXPECT_EQ(evaluated.size(), 2u);
 }
 
 TEST(MatchAnalyzer, DribblingAMetreThenPassingIsObservedDM) {
@@ -432,7 +467,7 @@ TEST(MatchAnalyzer, EvaluatorSeesTheEpisodeStartFrame) {
   std::vector<world::WorldFrame> frames;
   s.run(0.5, frames);
   int calls = 0;
-  auto r = analyze(frames, [&](const world::WorldFrame& f, PossessionEpisode& e) {
+  auto r = analyze(frames, [&](const world::WorldFrame& f, const PassEvent*, PossessionEpisode& e) {
     ++calls;
     EXPECT_EQ(e.start, f.time);
     e.threat_at_start = true;

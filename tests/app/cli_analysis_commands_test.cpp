@@ -82,8 +82,8 @@ TEST(CliEvents, OnADatabaseWithoutTheComparisonTablesListsNoComparisonRowsAndSuc
   }
   for (const char* type : {"comparisons", "divergences", "rollouts"}) {
     SCOPED_TRACE(type);
-    auto json = run_command(bin() + " events --db " + shell_quote(db) + " --type " + type +
-                            " --json");
+    auto json =
+        run_command(bin() + " events --db " + shell_quote(db) + " --type " + type + " --json");
     EXPECT_EQ(json.exit_code, 0) << json.err;
     EXPECT_EQ(json.out, "[]\n");
     auto csv = run_command(bin() + " events --db " + shell_quote(db) + " --type " + type);

@@ -119,8 +119,8 @@ int main(int argc, char** argv) {
     (void)replay::range_stats(in, replay::between(a, b));
   });
   const auto halves = timed(50, [&](int k) {
-    (void)replay::range_stats(
-        in, k % 2 ? replay::half_range(*lanes, "first") : replay::running_play(*lanes));
+    (void)replay::range_stats(in, k % 2 ? replay::half_range(*lanes, world::Stage::kNormalFirstHalf)
+                                        : replay::running_play(*lanes));
   });
 
   std::printf(

@@ -119,7 +119,7 @@ TEST_F(PanelsWindow, ClickingATableOneCellListsItsEpisodesAndSeeksToTheFirst) {
   auto* table = table1().table();
   bool clicked = false;
   for (int row = 0; row < 8 && !clicked; ++row) {
-    const int col = Table1Panel::column_of(replay::Table1Column::kUsesTotal);
+    const int col = Table1Panel::column_of(analyzers::Table1Column::kUsesTotal);
     const int count = table->item(row, col)->text().toInt();
     if (count == 0) continue;
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
@@ -378,6 +378,25 @@ TEST(PanelsBookmarks, SurviveARestartAndARenamedLog) {
   QFile csv(QString::fromStdString(dir.file("marks.csv")));
   ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
   EXPECT_EQ(csv.readAll().count('\n'), 3);
+}
+
+TEST(PanelsLayout, EachDockIsFoundByThePanelItHoldsAndViewPanelsListsThemInThatOrder) {
+  skillscope::testing::TempDir dir;
+  MainWindow w(options(dir.path()));
+  const AnalysisPanels* p = w.panels();
+  const std::pair<PanelDock, std::pair<const char*, QWidget*>> docks[] = {
+      {PanelDock::kEvents, {"events_dock", p->events()}},
+      {PanelDock::kTable1, {"table1_dock", p->table1()}},
+      {PanelDock::kBookmarks, {"bookmarks_dock", p->bookmarks()}},
+      {PanelDock::kPlots, {"plots_dock", p->plots()}}};
+  ASSERT_EQ(p->docks().size(), kPanelDockCount);
+  for (const auto& [which, want] : docks) {
+    QDockWidget* d = p->dock(which);
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->objectName(), want.first);
+    EXPECT_EQ(d->widget(), want.second);
+    EXPECT_EQ(p->docks()[static_cast<int>(which)], d);
+  }
 }
 
 TEST(PanelsLayout, DocksHiddenInOneRunStayHiddenInTheNext) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "analyzers/replay/event_rows.h"
+#include "analyzers/replay/range_stats.h"
+
 namespace skillscope::replay {
 namespace {
 
@@ -21,7 +24,7 @@ skills::DecisionRow row(std::uint64_t frame, double t, skills::Skill skill, std:
 }
 
 TEST(LaneBuilder, ConsecutiveFramesWithOneSkillMakeOneSpan) {
-  LaneBuilder b(at(0));
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
   for (std::uint64_t i = 0; i < 10; ++i)
     b.add_decision(row(i, 0.1 * static_cast<double>(i), skills::Skill::kDribbleRotate));
   const auto lanes = b.snapshot();
@@ -34,7 +37,7 @@ TEST(LaneBuilder, ConsecutiveFramesWithOneSkillMakeOneSpan) {
 }
 
 TEST(LaneBuilder, ASkillChangeOrAFrameGapStartsANewSpan) {
-  LaneBuilder b(at(0));
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
   b.add_decision(row(0, 0.0, skills::Skill::kAlignNonDribbling));
   b.add_decision(row(1, 0.1, skills::Skill::kAlignNonDribbling));
   b.add_decision(row(2, 0.2, skills::Skill::kKick));
@@ -48,7 +51,7 @@ TEST(LaneBuilder, ASkillChangeOrAFrameGapStartsANewSpan) {
 }
 
 TEST(LaneBuilder, RefereeCommandsAreMarkedWhenTheCounterMoves) {
-  LaneBuilder b(at(0));
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
   world::WorldFrame f;
   f.referee.known = true;
   f.referee.stage = world::Stage::kNormalFirstHalf;
@@ -67,8 +70,84 @@ TEST(LaneBuilder, RefereeCommandsAreMarkedWhenTheCounterMoves) {
   EXPECT_NEAR(marks[2].t, 2.0, 1e-9);
 }
 
+// Ten seconds at 10 Hz: play runs for 0-4 s, stops for 4-7 s, runs again.
+void add_stop_in_the_middle(LaneBuilder& b) {
+  world::WorldFrame f;
+  f.referee.known = true;
+  f.referee.stage = world::Stage::kNormalFirstHalf;
+  for (int i = 0; i <= 100; ++i) {
+    f.index = static_cast<std::uint64_t>(i);
+    f.time = at(0.1 * i);
+    f.referee.running = i < 40 || i >= 70;
+    f.referee.command = f.referee.running ? world::Command::kForceStart : world::Command::kStop;
+    b.add_frame(f);
+  }
+}
+
+TEST(LaneBuilder, RunningPlayLeavesOutStoppedFramesWithOnlyRunningPlayOn) {
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
+  add_stop_in_the_middle(b);
+  const auto lanes = b.snapshot();
+  ASSERT_EQ(lanes.running.size(), 2u);
+  EXPECT_NEAR(lanes.running[0].second, 4.0, 1e-9);
+  EXPECT_NEAR(lanes.running[1].first, 7.0, 1e-9);
+}
+
+TEST(LaneBuilder, RunningPlayHonoursOnlyRunningPlayOffAStoppedFrameCounts) {
+  auto cfg = analyzers::default_analyzer_config();
+  cfg.only_running_play = false;
+  LaneBuilder b(at(0), cfg);
+  add_stop_in_the_middle(b);
+  const auto lanes = b.snapshot();
+  ASSERT_EQ(lanes.running.size(), 1u);  // as analyzers::counts_as_play takes every frame
+  EXPECT_NEAR(lanes.running[0].first, 0.0, 1e-9);
+  EXPECT_NEAR(lanes.running[0].second, 10.0, 1e-9);
+  // A range's Table 1 takes its running seconds from these stretches.
+  analyzers::AnalysisResult r;
+  const auto stats = range_stats(RangeStatsInput{&r, &lanes, at(0), "", ""}, between(3, 8));
+  ASSERT_EQ(stats.size(), 2u);
+  EXPECT_NEAR(stats[0].figures.running_s, 5.0, 1e-9);
+}
+
+TEST(LaneBuilder, RefereeSpansKeepTheirStageAndTheHalvesAreFoundByItNotByTheLabel) {
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
+  world::WorldFrame f;
+  f.referee.known = true;
+  const world::Stage stages[] = {world::Stage::kNormalFirstHalf, world::Stage::kNormalHalfTime,
+                                 world::Stage::kNormalSecondHalf};
+  for (int i = 0; i < 30; ++i) {
+    f.index = static_cast<std::uint64_t>(i);
+    f.time = at(0.1 * i);
+    f.referee.stage = stages[i / 10];
+    b.add_frame(f);
+  }
+  auto lanes = b.snapshot();
+  auto& spans = lanes.lane(LaneKind::kReferee).spans;
+  ASSERT_EQ(spans.size(), 3u);
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    EXPECT_EQ(spans[i].stage, stages[i]);
+    spans[i].label = "relabelled";  // what is drawn does not decide the half
+  }
+  const auto halves = half_spans(lanes);
+  ASSERT_EQ(halves.size(), 2u);
+  EXPECT_EQ(halves[0].name, "first");
+  EXPECT_EQ(halves[1].name, "second");
+  EXPECT_NEAR(halves[1].t0, 2.0, 1e-9);
+  const auto second = half_range(lanes, world::Stage::kNormalSecondHalf);
+  ASSERT_EQ(second.spans.size(), 1u);
+  EXPECT_NEAR(second.spans[0].first, 2.0, 1e-9);
+}
+
+TEST(Lanes, EachLaneIsFoundByItsKindEvenWhenEmpty) {
+  const Lanes lanes;
+  for (LaneKind k : kLanes) {
+    EXPECT_EQ(lanes.lane(k).kind, k);
+    EXPECT_TRUE(lanes.lane(k).spans.empty());
+  }
+}
+
 TEST(LaneBuilder, VisionGapsAndABallLostForMoreThanAFewFramesShowInTheDataQualityLane) {
-  LaneBuilder b(at(0));
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
   world::WorldFrame f;
   f.ball = world::BallState{};
   double t = 0;
@@ -87,7 +166,7 @@ TEST(LaneBuilder, VisionGapsAndABallLostForMoreThanAFewFramesShowInTheDataQualit
 }
 
 TEST(NextEvent, FindsTheNearestEventOfTheKindEachWay) {
-  LaneBuilder b(at(0));
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
   analyzers::AnalysisResult r;
   auto pass = [&](double t, analyzers::PassOutcome o) {
     analyzers::PassEvent p;
@@ -111,7 +190,7 @@ TEST(NextEvent, FindsTheNearestEventOfTheKindEachWay) {
 }
 
 TEST(NextEvent, SkillChangesAreWhereTheSdaPicksAnotherSkill) {
-  LaneBuilder b(at(0));
+  LaneBuilder b(at(0), analyzers::default_analyzer_config());
   b.add_decision(row(0, 0.0, skills::Skill::kAlignNonDribbling));
   b.add_decision(row(1, 0.1, skills::Skill::kAlignNonDribbling));
   b.add_decision(row(2, 0.2, skills::Skill::kKick));

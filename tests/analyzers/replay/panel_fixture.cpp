@@ -29,7 +29,7 @@ std::unique_ptr<StoredSample> make() {
   s->yellow = la->log.yellow_team;
   s->blue = la->log.blue_team;
   const auto frames = linear_pass(sample_log(), &s->origin);
-  replay::LaneBuilder builder(s->origin);
+  replay::LaneBuilder builder(s->origin, cfg->analyzers);
   for (const auto& f : frames) builder.add_frame(f);
   builder.set_events(s->run.result, s->run.threats);
   s->lanes = builder.snapshot();

@@ -9,11 +9,13 @@
 #include "analyzers/replay/event_query.h"
 #include "analyzers/replay/range_stats.h"
 #include "analyzers/store/stats_query.h"
+#include "analyzers/table1.h"
 #include "tests/analyzers/replay/panel_fixture.h"
 
 namespace skillscope::replay {
 namespace {
 
+using analyzers::Table1Column;
 using testing::stored_sample;
 
 analyzers::store::Database open_db() {
@@ -104,7 +106,7 @@ TEST(PanelsAgainstDatabase, TheTimeRangeFilterKeepsTheStoredRowsInsideIt) {
                    std::to_string(o + 40'000'000'000LL)));
 }
 
-void expect_same_team(const analyzers::store::TeamStats& a, const analyzers::store::TeamStats& b) {
+void expect_same_team(const analyzers::TeamStats& a, const analyzers::TeamStats& b) {
   EXPECT_EQ(a.color, b.color);
   EXPECT_EQ(a.name, b.name);
   ASSERT_EQ(a.skills.size(), b.skills.size());
@@ -145,9 +147,66 @@ TEST(PanelsAgainstDatabase, WholeLogTableOneEqualsWhatStatsReads) {
   for (int t = 0; t < 2; ++t) expect_same_team(mine[t], (*stored)[0].teams[t]);
 }
 
+// The database's views say in SQL what analyzers::team_stats counts: checked on the run
+// of the sample log, cell by cell.
+TEST(PanelsAgainstDatabase, TheDatabaseViewsCountWhatTheOneTable1FunctionCounts) {
+  const auto& s = stored_sample();
+  auto db = open_db();
+  auto cells = db.prepare(
+      "SELECT uses_success, uses_total, threat_pass_success, threat_pass_total, threat_unknown "
+      "FROM table1 WHERE run_id = ?1 AND team = ?2 AND observed_skill = ?3");
+  auto agree = db.prepare(
+      "SELECT agree_total, agree_success, differ_total, differ_success FROM sda_agreement WHERE "
+      "run_id = ?1 AND team = ?2");
+  auto figs = db.prepare(
+      "SELECT possession_s, running_s, passes, passes_completed, interceptions, steals, shots, "
+      "goals FROM match_figures WHERE run_id = ?1 AND team = ?2");
+  ASSERT_TRUE(cells.ok() && agree.ok() && figs.ok());
+  int counted = 0;
+  for (world::TeamColor team : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
+    const auto mine = analyzers::team_stats(s.run.result, team);
+    const std::string color = world::team_name(team);
+    for (const auto& cell : mine.skills) {
+      SCOPED_TRACE(color + " " + cell.skill);
+      cells->bind(1, s.run_id).bind(2, color).bind(3, cell.skill);
+      const bool row = cells->step().value();
+      const auto col = [&](int c) { return row ? static_cast<int>(cells->int64(c)) : 0; };
+      EXPECT_EQ(cell.uses_success, col(0));
+      EXPECT_EQ(cell.uses_total, col(1));
+      EXPECT_EQ(cell.threat_pass_success, col(2));
+      EXPECT_EQ(cell.threat_pass_total, col(3));
+      EXPECT_EQ(cell.threat_unknown, col(4));
+      counted += cell.uses_total;
+      cells->reset();
+    }
+    agree->bind(1, s.run_id).bind(2, color);
+    ASSERT_EQ(agree->step().value(), mine.agreement.has_value());
+    if (mine.agreement) {
+      EXPECT_EQ(mine.agreement->agree_total, agree->int64(0));
+      EXPECT_EQ(mine.agreement->agree_success, agree->int64(1));
+      EXPECT_EQ(mine.agreement->differ_total, agree->int64(2));
+      EXPECT_EQ(mine.agreement->differ_success, agree->int64(3));
+    }
+    agree->reset();
+    figs->bind(1, s.run_id).bind(2, color);
+    ASSERT_TRUE(figs->step().value());
+    const auto& f = mine.figures;
+    EXPECT_EQ(f.possession_s, figs->real(0));
+    EXPECT_EQ(f.running_s, figs->real(1));
+    EXPECT_EQ(f.passes, figs->int64(2));
+    EXPECT_EQ(f.passes_completed, figs->int64(3));
+    EXPECT_EQ(f.interceptions, figs->int64(4));
+    EXPECT_EQ(f.steals, figs->int64(5));
+    EXPECT_EQ(f.shots, figs->int64(6));
+    EXPECT_EQ(f.goals, figs->int64(7));
+    figs->reset();
+  }
+  EXPECT_GT(counted, 0);
+}
+
 // The table1 view over the stored episodes starting in [lo, hi] ns, one team and skill.
-analyzers::store::SkillStats stored_cell(std::int64_t lo, std::int64_t hi, const std::string& team,
-                                         const std::string& skill) {
+analyzers::SkillStats stored_cell(std::int64_t lo, std::int64_t hi, const std::string& team,
+                                  const std::string& skill) {
   auto db = open_db();
   auto st = db.prepare(
       "SELECT COALESCE(SUM(e.end_reason = 'kicked'), 0), COUNT(*), "
@@ -161,12 +220,12 @@ analyzers::store::SkillStats stored_cell(std::int64_t lo, std::int64_t hi, const
   EXPECT_TRUE(st.ok());
   st->bind(1, stored_sample().run_id).bind(2, skill).bind(3, team).bind(4, lo).bind(5, hi);
   EXPECT_TRUE(st->step().value());
-  return analyzers::store::SkillStats{skill,
-                                      static_cast<int>(st->int64(0)),
-                                      static_cast<int>(st->int64(1)),
-                                      static_cast<int>(st->int64(2)),
-                                      static_cast<int>(st->int64(3)),
-                                      static_cast<int>(st->int64(4))};
+  return analyzers::SkillStats{skill,
+                               static_cast<int>(st->int64(0)),
+                               static_cast<int>(st->int64(1)),
+                               static_cast<int>(st->int64(2)),
+                               static_cast<int>(st->int64(3)),
+                               static_cast<int>(st->int64(4))};
 }
 
 TEST(PanelsAgainstDatabase, RangeTableOneCountsExactlyTheStoredEpisodesStartingInsideTheRange) {

@@ -28,8 +28,9 @@ PossessionEpisode episode(TeamColor team, std::uint32_t id, ObservedSkill skill,
   return e;
 }
 
-PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome,
-                  std::optional<RobotId> receiver) {
+// Adds the kick and pass that end `e` to `r`, e naming the pass by its index.
+void add_pass(AnalysisResult& r, PossessionEpisode& e, PassOutcome outcome,
+              std::optional<RobotId> receiver) {
   PassEvent p;
   p.kick.kicker = e.robot;
   p.kick.time = e.end;
@@ -37,7 +38,9 @@ PassEvent pass_of(const PossessionEpisode& e, PassOutcome outcome,
   p.receiver = receiver;
   p.end_time = e.end + Duration::seconds(1);
   p.length = 2;
-  return p;
+  e.pass_index = r.passes.size();
+  r.kicks.push_back(p.kick);
+  r.passes.push_back(p);
 }
 
 // Blue: DM under threat twice (one pass completed), DR once lost; yellow: one AnotD pass
@@ -52,15 +55,11 @@ AnalysisResult sample_result() {
   auto e2 = episode(TeamColor::kBlue, 2, ObservedSkill::kDribblingMove, true, true, 5);
   auto e3 = episode(TeamColor::kBlue, 3, ObservedSkill::kDribblingRotate, false, false, 9);
   auto e4 = episode(TeamColor::kYellow, 4, ObservedSkill::kAlignNonDribbling, true, true, 12);
-  e1.pass = pass_of(e1, PassOutcome::kCompleted, RobotId{TeamColor::kBlue, 2});
-  e2.pass = pass_of(e2, PassOutcome::kIntercepted, RobotId{TeamColor::kYellow, 4});
-  e4.pass = pass_of(e4, PassOutcome::kIntercepted, RobotId{TeamColor::kBlue, 1});
+  add_pass(r, e1, PassOutcome::kCompleted, RobotId{TeamColor::kBlue, 2});
+  add_pass(r, e2, PassOutcome::kIntercepted, RobotId{TeamColor::kYellow, 4});
+  add_pass(r, e4, PassOutcome::kIntercepted, RobotId{TeamColor::kBlue, 1});
   e1.sda_skill = "DM";
   e2.sda_skill = "DR";
-  for (auto* e : {&e1, &e2, &e4}) {
-    r.kicks.push_back(e->pass->kick);
-    r.passes.push_back(*e->pass);
-  }
   r.episodes = {e1, e2, e3, e4};
   r.steals.push_back({Timestamp::from_seconds(9.5), {TeamColor::kYellow, 5}, TeamColor::kBlue});
   return r;
@@ -187,9 +186,7 @@ TEST(Store, AnOwnGoalCountsAmongTheOtherTeamsGoals) {
   ASSERT_TRUE(db.ok());
   AnalysisResult r = sample_result();
   auto own = episode(TeamColor::kYellow, 3, ObservedSkill::kKick, true, false, 20);
-  own.pass = pass_of(own, PassOutcome::kOwnGoal, std::nullopt);
-  r.kicks.push_back(own.pass->kick);
-  r.passes.push_back(*own.pass);
+  add_pass(r, own, PassOutcome::kOwnGoal, std::nullopt);
   ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, r).ok());
   auto q = db->prepare("SELECT team, goals, own_goals FROM match_figures ORDER BY team");
   ASSERT_TRUE(q.ok());
@@ -253,7 +250,7 @@ TEST(StatsFormat, MarkdownShowsTheTable1LayoutAndLatexEscapes) {
   EXPECT_FALSE(report::parse_format("xml"));
 }
 
-TEST(RunReader, EpisodesReadBackCarryThePassTheirKickMade) {
+TEST(RunReader, AnEpisodeReadBackNamesByIndexThePassItsKickMade) {
   testing::TempDir dir;
   auto db = Database::open(dir.file("a.db"));
   ASSERT_TRUE(db.ok());
@@ -263,15 +260,39 @@ TEST(RunReader, EpisodesReadBackCarryThePassTheirKickMade) {
   const auto& eps = (*run)->result.episodes;
   ASSERT_EQ(eps.size(), 4u);
   int with_pass = 0;
+  const auto& passes = (*run)->result.passes;
   for (const auto& e : eps) {
-    if (!e.pass) continue;
+    if (!e.pass_index) continue;
     ++with_pass;
-    EXPECT_EQ(e.pass->kick.kicker, e.robot);
-    EXPECT_EQ(e.pass->kick.time, e.end);
+    ASSERT_LT(*e.pass_index, passes.size());
+    EXPECT_EQ(passes[*e.pass_index].kick.kicker, e.robot);
+    EXPECT_EQ(passes[*e.pass_index].kick.time, e.end);
   }
   EXPECT_EQ(with_pass, 3);
-  EXPECT_FALSE(eps[2].pass);  // the DR episode was lost
-  EXPECT_EQ(eps[1].pass->outcome, PassOutcome::kIntercepted);
+  EXPECT_FALSE(eps[2].pass_index);  // the DR episode was lost
+  EXPECT_EQ(passes.at(*eps[1].pass_index).outcome, PassOutcome::kIntercepted);
+}
+
+TEST(RunWriter, AnEpisodesPassIdIsTheRowOfThePassAtItsIndexEvenWhenTwoPassesShareAKickKey) {
+  // Two passes with one kick key (a kick time repeated by a second log segment): the
+  // episode names its own pass, not the last one written with that key.
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("a.db"));
+  ASSERT_TRUE(db.ok());
+  AnalysisResult r;
+  auto first = episode(TeamColor::kBlue, 1, ObservedSkill::kKick, true, true, 1);
+  auto second = episode(TeamColor::kBlue, 1, ObservedSkill::kKick, true, true, 1);
+  add_pass(r, first, PassOutcome::kCompleted, RobotId{TeamColor::kBlue, 2});
+  add_pass(r, second, PassOutcome::kIntercepted, RobotId{TeamColor::kYellow, 2});
+  r.episodes = {first, second};
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, r).ok());
+  auto q = db->prepare(
+      "SELECT p.outcome FROM episodes e JOIN passes p ON p.id = e.pass_id ORDER BY e.id");
+  ASSERT_TRUE(q.ok());
+  ASSERT_TRUE(q->step().value());
+  EXPECT_EQ(q->text(0), "completed");
+  ASSERT_TRUE(q->step().value());
+  EXPECT_EQ(q->text(0), "intercepted");
 }
 
 }  // namespace
