@@ -1,6 +1,7 @@
 #include "analyzers/replay/variant_lanes.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <string>
 #include <tuple>
@@ -28,33 +29,36 @@ Lane decision_lane(const std::vector<analyzers::VariantDecision>& rows, LaneKind
   Lane lane;
   lane.kind = kind;
   // Per team, as LaneBuilder's SDA lanes: both teams' carriers may decide on one frame.
-  std::optional<Span> open[2];
-  std::optional<std::uint64_t> last_frame[2];
-  std::string open_key[2];
+  struct Open {
+    std::optional<Span> span;
+    std::optional<std::uint64_t> last_frame;
+    std::string key;  // the skill and carrier the span shows
+  };
+  std::array<Open, 2> by_team;  // indexed by TeamColor
   for (const auto& r : rows) {
     const double t = (r.time - origin).to_seconds();
-    const int team = r.team == world::TeamColor::kYellow ? 0 : 1;
-    const bool consecutive = last_frame[team] && *last_frame[team] + 1 == r.frame_index;
+    Open& open = by_team[static_cast<std::size_t>(r.team)];
+    const bool consecutive = open.last_frame && *open.last_frame + 1 == r.frame_index;
     const std::string key = std::string(skills::skill_name(r.skill)) + " " +
                             std::string(world::team_name(r.team)).substr(0, 1) +
                             std::to_string(r.robot);
-    if (open[team] && (!consecutive || open_key[team] != key)) {
-      if (consecutive) open[team]->t1 = t;
-      lane.spans.push_back(std::move(*open[team]));
-      open[team].reset();
+    if (open.span && (!consecutive || open.key != key)) {
+      if (consecutive) open.span->t1 = t;
+      lane.spans.push_back(std::move(*open.span));
+      open.span.reset();
     }
-    if (!open[team]) {
-      open[team] =
+    if (!open.span) {
+      open.span =
           Span{r.t_rel, r.t_rel, skill_category(r.skill), key,
                std::string(world::team_name(r.team)) + " " + std::to_string(r.robot) + ": " +
                    skills::skill_name(r.skill) + ", " + skills::sda_branch_reason(r.branch)};
-      open_key[team] = key;
+      open.key = key;
     }
-    open[team]->t1 = t;
-    last_frame[team] = r.frame_index;
+    open.span->t1 = t;
+    open.last_frame = r.frame_index;
   }
-  for (auto& o : open) {
-    if (o) lane.spans.push_back(std::move(*o));
+  for (auto& o : by_team) {
+    if (o.span) lane.spans.push_back(std::move(*o.span));
   }
   std::stable_sort(lane.spans.begin(), lane.spans.end(),
                    [](const Span& a, const Span& b) { return a.t0 < b.t0; });
