@@ -20,6 +20,7 @@ skillscope_library(analyzers
   store/run_reader.cpp
   store/run_writer.cpp
   store/stats_query.cpp
+  table1.cpp
   PRIVATE_HEADERS store/content_hash.h store/schema.h)
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)

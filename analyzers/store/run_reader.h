@@ -31,6 +31,9 @@ Result<std::optional<StoredRun>> read_run(
 // path: for a lookup by another table keyed on it (the comparisons).
 Result<std::string> log_content_hash(const std::string& log_path);
 
+// The run with that id (runs.id); an error when there is none.
+Result<StoredRun> read_run_by_id(Database& db, std::int64_t run_id);
+
 // The same as read_run for the log file at `log_path`, found by its content hash (a
 // renamed log still matches).
 Result<std::optional<StoredRun>> read_run_of_log(
