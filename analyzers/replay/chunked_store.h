@@ -1,10 +1,15 @@
 // An append-only array in large fixed chunks: no element ever moves, growth never copies,
 // and each chunk asks the kernel for transparent huge pages, so an hour of frames costs a
 // few hundred page faults instead of a hundred thousand.
+//
+// Threads: one writer calls prepare() and push_back(); readers of the elements and of
+// size() take the lock the writer holds around push_back() (prepare() runs outside it).
+// bytes() may be called from any thread at any time, with or without that lock.
 #pragma once
 
 #include <sys/mman.h>
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <new>
@@ -28,9 +33,14 @@ class ChunkedStore {
   const T& back() const { return (*this)[size_ - 1]; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  std::size_t bytes() const { return (chunks_.size() + (spare_ ? 1 : 0)) * kChunk * sizeof(T); }
+  // Heap bytes of the chunks allocated, the spare included: an atomic count, since the spare
+  // is allocated outside the readers' lock.
+  std::size_t bytes() const {
+    return allocated_.load(std::memory_order_relaxed) * kChunk * sizeof(T);
+  }
   // Allocates the next chunk ahead, so that a writer can do it outside the lock its readers
-  // take: push_back then only moves a pointer. For the one writer, between its pushes.
+  // take: push_back then only moves a pointer. For the one writer, between its pushes; it
+  // touches nothing a reader reads but the count bytes() loads.
   void prepare(std::size_t more) {
     if (!spare_ && size_ + more > chunks_.size() * kChunk) spare_ = new_chunk();
   }
@@ -44,17 +54,19 @@ class ChunkedStore {
     }
   };
   using Chunk = std::unique_ptr<T, Free>;
-  static Chunk new_chunk() {
+  Chunk new_chunk() {
     const std::size_t bytes = kChunk * sizeof(T);
     void* raw = ::operator new (bytes, std::align_val_t{kAlign});
     madvise(raw, bytes, MADV_HUGEPAGE);  // advice only: failure costs speed, not correctness
     T* p = static_cast<T*>(raw);
     for (std::size_t i = 0; i < kChunk; ++i) new (p + i) T();
+    allocated_.fetch_add(1, std::memory_order_relaxed);
     return Chunk(p);
   }
   std::vector<Chunk> chunks_;
-  Chunk spare_;
+  Chunk spare_;  // the writer's alone: readers never look at it
   std::size_t size_ = 0;
+  std::atomic<std::size_t> allocated_{0};  // chunks_ and spare_
 };
 
 }  // namespace skillscope::replay

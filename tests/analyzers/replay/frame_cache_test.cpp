@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <mutex>
+#include <thread>
+
 #include "tests/analyzers/replay/replay_test_support.h"
 
 namespace skillscope::replay {
@@ -62,6 +66,41 @@ TEST(FrameCache, ATimeThatStepsBackDoesNotMakeTheSearchGoBackwards) {
 
 TEST(FrameCache, EmptyCacheHasNoIndex) {
   EXPECT_FALSE(FrameCache{}.index_at(Timestamp::from_ns(0)));
+}
+
+// The header's promise: one writer prepares outside the readers' lock and pushes under it,
+// while readers take the lock for the elements and call bytes() as they like (ThreadSanitizer
+// checks the build of this suite).
+TEST(ChunkedStore, BytesMayBeReadWhileTheWriterPreparesOutsideTheLock) {
+  ChunkedStore<std::uint64_t, 256> store;
+  std::mutex mu;
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    for (std::uint64_t i = 0; i < 10000; ++i) {
+      store.prepare(1);
+      std::lock_guard lock(mu);
+      store.push_back(i);
+    }
+    done = true;
+  });
+  std::size_t last_bytes = 0, last_size = 0;
+  while (!done) {
+    const std::size_t b = store.bytes();  // no lock
+    EXPECT_GE(b, last_bytes);
+    last_bytes = b;
+    std::lock_guard lock(mu);
+    const std::size_t n = store.size();
+    EXPECT_GE(n, last_size);
+    if (n > 0) {
+      EXPECT_EQ(store[n - 1], n - 1);
+    }
+    last_size = n;
+  }
+  writer.join();
+  EXPECT_EQ(store.size(), 10000u);
+  // Every chunk counted, the spare prepared ahead included.
+  EXPECT_GE(store.bytes(), 10000 * sizeof(std::uint64_t));
+  EXPECT_LE(store.bytes(), (10000 / 256 + 2) * 256 * sizeof(std::uint64_t));
 }
 
 }  // namespace
