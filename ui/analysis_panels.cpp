@@ -51,6 +51,23 @@ AnalysisPanels::AnalysisPanels(QMainWindow* window, SessionHost* host, Playback*
   connect(playback_, &Playback::timeChanged, this, &AnalysisPanels::on_time);
   connect(host_, &SessionHost::lanesChanged, this, [this] { refresh(); });
   connect(host_, &SessionHost::finished, this, [this] { refresh(true); });
+
+  // Clip exports run beside the window: progress on the status line, a button to cancel.
+  export_job_ = new ClipExportJob(this);
+  cancel_export_ = new QPushButton(tr("Cancel export"));
+  cancel_export_->setObjectName("cancel_export");
+  cancel_export_->setToolTip(tr("Stop the clip export that is running"));
+  cancel_export_->setVisible(false);
+  window_->statusBar()->addPermanentWidget(cancel_export_);
+  connect(cancel_export_, &QPushButton::clicked, export_job_, &ClipExportJob::cancel);
+  connect(export_job_, &ClipExportJob::progressed, this, [this] {
+    window_->statusBar()->showMessage(tr("Exporting clips: %1").arg(export_job_->progress_text()));
+  });
+  connect(export_job_, &ClipExportJob::finished, this, [this](bool ok, const QString& message) {
+    cancel_export_->setVisible(false);
+    window_->statusBar()->showMessage(ok ? message : tr("Clips not exported: %1").arg(message),
+                                      8000);
+  });
 }
 
 QDockWidget* AnalysisPanels::dock(const QString& title, const QString& name, QWidget* w,
@@ -217,35 +234,42 @@ void AnalysisPanels::export_clips_dialog() {
 }
 
 void AnalysisPanels::export_frames_dialog(OverlaySet overlays) {
-  auto* s = host_->session();
-  if (!s) return;
+  if (!host_->session()) return;
   const QString dir = QFileDialog::getExistingDirectory(window_, tr("Folder for the PNG frames"));
   if (dir.isEmpty()) return;
-  FrameSequence seq;
-  seq.overlays = overlays;
-  QString error;
-  const int n = export_frame_sequence(*s, export_clips(), seq, dir, &error);
-  window_->statusBar()->showMessage(n >= 0 ? tr("Wrote %1 PNG frames to %2").arg(n).arg(dir)
-                                           : tr("Frames not written: %1").arg(error),
-                                    5000);
+  export_frames(dir, overlays);
 }
 
 void AnalysisPanels::export_video_dialog(OverlaySet overlays) {
-  auto* s = host_->session();
-  if (!s) return;
+  if (!host_->session()) return;
   const QString out = QFileDialog::getSaveFileName(window_, tr("Save the clips as MP4"),
                                                    "clips.mp4", tr("MP4 video (*.mp4)"));
   if (out.isEmpty()) return;
-  FrameSequence seq;
+  export_video(out, overlays);
+}
+
+bool AnalysisPanels::export_frames(const QString& dir, OverlaySet overlays, FrameSequence seq) {
   seq.overlays = overlays;
-  window_->statusBar()->showMessage(tr("Encoding the clips with ffmpeg..."));
-  QApplication::setOverrideCursor(Qt::WaitCursor);
   QString error;
-  const int n = export_clip_video(*s, export_clips(), seq, out, &error);
-  QApplication::restoreOverrideCursor();
-  window_->statusBar()->showMessage(
-      n >= 0 ? tr("Wrote %1 frames to %2").arg(n).arg(out) : tr("Video not written: %1").arg(error),
-      8000);
+  if (!host_->session() ||
+      !export_job_->start_frames(host_->shared_session(), export_clips(), seq, dir, &error)) {
+    window_->statusBar()->showMessage(tr("Frames not written: %1").arg(error), 8000);
+    return false;
+  }
+  cancel_export_->setVisible(true);
+  return true;
+}
+
+bool AnalysisPanels::export_video(const QString& out, OverlaySet overlays, FrameSequence seq) {
+  seq.overlays = overlays;
+  QString error;
+  if (!host_->session() ||
+      !export_job_->start_video(host_->shared_session(), export_clips(), seq, out, &error)) {
+    window_->statusBar()->showMessage(tr("Video not written: %1").arg(error), 8000);
+    return false;
+  }
+  cancel_export_->setVisible(true);
+  return true;
 }
 
 void AnalysisPanels::table_for_timeline_view() {

@@ -5,12 +5,14 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPushButton>
 #include <functional>
 #include <memory>
 #include <optional>
 
 #include "analyzers/replay/playlist.h"
 #include "ui/bookmarks_panel.h"
+#include "ui/clip_video.h"
 #include "ui/events_panel.h"
 #include "ui/overlays.h"
 #include "ui/playback.h"
@@ -48,9 +50,15 @@ class AnalysisPanels : public QObject {
   // else the range the timeline shows.
   std::vector<replay::Clip> export_clips() const;
   void export_clips_dialog();
-  // The same clips as a PNG sequence of the field with the overlays shown.
+  // The same clips as a PNG sequence of the field with the overlays shown, or as an MP4
+  // through ffmpeg: the dialogs ask where, then start the export job (export_job()), which
+  // renders and encodes beside the GUI thread and reports on the status line. False when
+  // the job cannot start (the status line says why).
   void export_frames_dialog(OverlaySet overlays);
   void export_video_dialog(OverlaySet overlays);
+  bool export_frames(const QString& dir, OverlaySet overlays, FrameSequence seq = {});
+  bool export_video(const QString& out, OverlaySet overlays, FrameSequence seq = {});
+  ClipExportJob* export_job() const { return export_job_; }
   // Table 1 over the range selected on the timeline, else the range it shows.
   void table_for_timeline_view();
 
@@ -77,6 +85,8 @@ class AnalysisPanels : public QObject {
   PlotsPanel* plots_ = nullptr;
   std::pair<double, double> plotted_range_{-1, -1};
   QList<QDockWidget*> docks_;
+  ClipExportJob* export_job_ = nullptr;
+  QPushButton* cancel_export_ = nullptr;
   std::optional<replay::PlaylistCursor> playlist_;
   std::vector<replay::Clip> last_clips_;
   std::shared_ptr<const analyzers::LogAnalysis> shown_;

@@ -109,8 +109,8 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  // B's worker reads the session's frames: stop it before the host (an earlier child,
-  // deleted first by QObject) takes the session away.
+  // B's worker shares the session, so either order is safe; stopping it here first means
+  // no worker of this window runs on after it, and its panel signals nothing more.
   variant_->blockSignals(true);
   variant_->close();
 }
@@ -126,7 +126,7 @@ bool MainWindow::open_log(const QString& path) {
     return false;
   }
   playback_->pause();
-  // B's worker reads the session's frames: it stops before the session is replaced.
+  // B decides on the open log's frames: it starts over on the new one.
   variant_->close();
   if (auto error = host_->open(path, options_.replay)) {
     show_problem(tr("Cannot open log"), tr("%1 is not a readable SSL log:\n%2").arg(path, *error));
@@ -139,7 +139,9 @@ bool MainWindow::open_log(const QString& path) {
   add_recent(info.absoluteFilePath());
   panels_->log_opened(info.absoluteFilePath());
   progress_->setVisible(true);
-  host_->session()->wait_first_frame();
+  progress_->setValue(0);
+  // Nothing waits here: the first frame is shown when the host's poll sees it (the
+  // indexer starts at once; a database lookup hashes the log beside it).
   start_variant();
   on_progress();
   return true;
@@ -177,7 +179,7 @@ void MainWindow::close_variant() {
 
 void MainWindow::start_variant() {
   if (!variant_options_ || !host_->session()) return;
-  variant_->open(*host_->session(), *variant_options_);
+  variant_->open(host_->shared_session(), *variant_options_);
 }
 
 void MainWindow::on_variant_changed() {
@@ -265,9 +267,13 @@ void MainWindow::refresh_status() {
   auto* s = host_->session();
   if (!s) return;
   const auto& p = host_->progress();
-  QString text = tr("%1 frames").arg(p.frames);
-  if (!p.frames_done)
-    text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
+  QString text = p.frames == 0 && !p.frames_done
+                     ? tr("Opening %1").arg(QFileInfo(QString::fromStdString(s->path())).fileName())
+                     : tr("%1 frames").arg(p.frames);
+  if (!p.frames_done) text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
+  if (p.looking_up)
+    text += tr(", looking for its events in the database (hashing the log, %1%)")
+                .arg(static_cast<int>(p.lookup_fraction * 100));
   else if (!p.all_done())
     text += tr(", analysing (%1 decisions)").arg(s->decision_count());
   else

@@ -1,9 +1,17 @@
 #include "ui/session_host.h"
 
 namespace skillscope::ui {
+namespace {
+
+// Quick polls until the first frame is there (the window shows it at once), then ten a
+// second.
+constexpr int kFirstFramePollMs = 10;
+constexpr int kPollMs = 100;
+
+}  // namespace
 
 SessionHost::SessionHost(QObject* parent) : QObject(parent) {
-  timer_.setInterval(100);
+  timer_.setInterval(kPollMs);
   connect(&timer_, &QTimer::timeout, this, &SessionHost::poll);
 }
 
@@ -18,7 +26,7 @@ std::optional<QString> SessionHost::open(const QString& path,
   lanes_.reset();
   progress_ = {};
   session_->start();
-  timer_.start();
+  timer_.start(kFirstFramePollMs);
   Q_EMIT opened();
   return std::nullopt;
 }
@@ -26,10 +34,12 @@ std::optional<QString> SessionHost::open(const QString& path,
 void SessionHost::poll() {
   if (!session_) return;
   const auto p = session_->progress();
-  const bool changed = p.frames != progress_.frames || p.frames_done != progress_.frames_done ||
-                       p.analysis_done != progress_.analysis_done ||
-                       p.decisions_done != progress_.decisions_done;
+  const bool changed =
+      p.frames != progress_.frames || p.frames_done != progress_.frames_done ||
+      p.analysis_done != progress_.analysis_done || p.decisions_done != progress_.decisions_done ||
+      p.looking_up != progress_.looking_up || p.lookup_fraction != progress_.lookup_fraction;
   progress_ = p;
+  if (p.frames > 0 && timer_.interval() != kPollMs) timer_.setInterval(kPollMs);
   if (auto l = session_->lanes(); l != lanes_) {
     lanes_ = std::move(l);
     Q_EMIT lanesChanged();

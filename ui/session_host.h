@@ -1,5 +1,6 @@
-// Owns the open ReplaySession for the GUI and turns its progress into signals: it polls
-// the workers ten times a second, so the UI thread never waits on them.
+// Holds the open ReplaySession for the GUI and turns its progress into signals: it polls
+// the workers ten times a second, so the UI thread never waits on them. Whatever reads the
+// session from a thread of its own (the variant view, a video export) shares it.
 #pragma once
 
 #include <QObject>
@@ -21,8 +22,12 @@ class SessionHost : public QObject {
   // session that was open.
   std::optional<QString> open(const QString& path, const replay::ReplayOptions& options);
   replay::ReplaySession* session() const { return session_.get(); }
+  std::shared_ptr<const replay::ReplaySession> shared_session() const { return session_; }
   std::shared_ptr<const replay::Lanes> lanes() const { return lanes_; }
   const replay::ReplayProgress& progress() const { return progress_; }
+  // Reads the session's progress and lanes now and signals what changed (the timer does it
+  // ten times a second while the workers run).
+  void poll();
 
  Q_SIGNALS:
   void opened();
@@ -31,8 +36,7 @@ class SessionHost : public QObject {
   void finished();
 
  private:
-  void poll();
-  std::unique_ptr<replay::ReplaySession> session_;
+  std::shared_ptr<replay::ReplaySession> session_;
   std::shared_ptr<const replay::Lanes> lanes_;
   replay::ReplayProgress progress_;
   QTimer timer_;

@@ -70,9 +70,10 @@ VariantPanel::VariantPanel(SeekFn seek, CursorFn cursor, QWidget* parent)
 
 VariantPanel::~VariantPanel() = default;
 
-void VariantPanel::open(const replay::ReplaySession& session, replay::VariantOptions options) {
+void VariantPanel::open(std::shared_ptr<const replay::ReplaySession> session,
+                        replay::VariantOptions options) {
   close();
-  run_ = std::make_unique<replay::VariantRun>(session, std::move(options));
+  run_ = std::make_unique<replay::VariantRun>(std::move(session), std::move(options));
   timer_.start();
   poll();
 }

@@ -26,8 +26,8 @@ class VariantPanel : public QWidget {
 
   VariantPanel(SeekFn seek, CursorFn cursor, QWidget* parent = nullptr);
   ~VariantPanel() override;
-  // Starts B over `session`; replaces a variant that was open.
-  void open(const replay::ReplaySession& session, replay::VariantOptions options);
+  // Starts B over `session` (which the run then shares); replaces a variant that was open.
+  void open(std::shared_ptr<const replay::ReplaySession> session, replay::VariantOptions options);
   void close();
   replay::VariantRun* run() const { return run_.get(); }
   std::shared_ptr<const replay::VariantResult> result() const { return shown_; }

@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QPixmap>
-#include <QTest>
 
 namespace skillscope::ui {
 namespace {
@@ -37,15 +36,14 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
     *error = window.status_text();
     return false;
   }
+  // An image of the finished state: wait for the workers, then take what the timers would.
   window.host()->session()->wait();
+  window.host()->poll();
   if (auto* run = window.variant_panel()->run()) {
     run->wait();
     window.variant_panel()->poll();
   }
-  for (int k = 0; k < 5; ++k) {
-    QTest::qWait(60);  // the host polls every 100 ms
-    QApplication::processEvents();
-  }
+  QApplication::processEvents();
   auto* panels = window.panels();
   panels->refresh(true);
   if (!shot.query.isEmpty() && !panels->events()->set_query(shot.query)) {

@@ -12,6 +12,7 @@
 #include "analyzers/replay/decision_lookup.h"
 #include "analyzers/replay/thread_priority.h"
 #include "analyzers/replay/frame_cache.h"
+#include "analyzers/store/content_hash.h"
 #include "analyzers/store/run_reader.h"
 #include "core/world/world_stream.h"
 
@@ -34,7 +35,9 @@ struct ReplaySession::Impl {
   mutable std::shared_mutex frames_mu;  // cache, origin
   FrameCache cache;
   std::optional<Timestamp> origin;
-  mutable std::condition_variable_any frames_cv;
+  // Notified when frames arrive (every kWakeEvery), a worker finishes or stop() is called;
+  // each of those changes under frames_mu, so that no waiter misses its wake-up.
+  mutable std::condition_variable_any changed_cv;
 
   mutable std::mutex rows_mu;
   ChunkedStore<skills::DecisionRow, std::size_t{1} << 13> rows;  // in frame order
@@ -49,11 +52,35 @@ struct ReplaySession::Impl {
   mutable std::mutex problems_mu;
   std::vector<Error> problems;
 
+  // The database lookup's result, handed from the lookup thread to the indexer.
+  std::mutex lookup_mu;
+  std::optional<analyzers::store::StoredRun> looked_up;
+  std::atomic<std::uint64_t> lookup_bytes{0};
+
   std::atomic<std::uint64_t> bytes_read{0};
   std::atomic<bool> frames_done{false}, analysis_done{false}, decisions_done{false};
+  bool use_lookup = false;  // set by start() before any worker runs
+  std::atomic<bool> lookup_done{true};
   std::atomic<bool> cancel{false};
   std::atomic<bool> complete{true};
-  std::thread indexer, decider;
+  std::thread indexer, decider, lookup;
+
+  // Sets `flag` under frames_mu and wakes every waiter.
+  void signal(std::atomic<bool>& flag) {
+    {
+      std::unique_lock lock(frames_mu);
+      flag = true;
+    }
+    changed_cv.notify_all();
+  }
+  // Blocks until `ready` holds (read under frames_mu): true; false at once when the session
+  // or `stop` stops, even if it holds (a stopped reader takes nothing more).
+  template <typename Ready>
+  bool wait_until(const std::stop_token& stop, Ready ready) const {
+    std::shared_lock lock(frames_mu);
+    changed_cv.wait(lock, stop, [&] { return cancel || ready(); });
+    return !cancel && !stop.stop_requested() && ready();
+  }
 
   void publish_lanes() {
     auto snap = [&] {
@@ -84,6 +111,9 @@ struct ReplaySession::Impl {
   }
   std::string events_source = "analyzers";
 
+  void look_up();
+  // Takes the lookup's result once: with a stored run its events replace the analyzer's.
+  void take_lookup(std::optional<analyzers::FrameAnalyzer>& analyzer);
   void index();
   void decide();
 };
@@ -98,7 +128,15 @@ std::optional<analyzers::store::StoredRun> ReplaySession::Impl::stored_events() 
     problem(db.error().message + "; running the analyzers");
     return std::nullopt;
   }
-  auto run = analyzers::store::read_run_of_log(*db, path, options.config_hash);
+  auto hash = analyzers::store::content_hash(path, [this](std::uint64_t bytes) {
+    lookup_bytes = bytes;
+    return !cancel;
+  });
+  if (!hash) {
+    if (!cancel) problem(hash.error().to_string() + "; running the analyzers");
+    return std::nullopt;
+  }
+  auto run = analyzers::store::read_run(*db, *hash, options.config_hash);
   if (!run) {
     problem(run.error().message + "; running the analyzers");
     return std::nullopt;
@@ -111,21 +149,49 @@ std::optional<analyzers::store::StoredRun> ReplaySession::Impl::stored_events() 
   return std::move(**run);
 }
 
+// On a thread of its own: hashing a long log takes a while, and the indexer (with the
+// analyzers, in case the database has no run) goes on meanwhile.
+void ReplaySession::Impl::look_up() {
+  lower_thread_priority(options.worker_nice);
+  auto run = stored_events();
+  {
+    std::lock_guard lock(lookup_mu);
+    looked_up = std::move(run);
+  }
+  signal(lookup_done);
+}
+
+void ReplaySession::Impl::take_lookup(std::optional<analyzers::FrameAnalyzer>& analyzer) {
+  std::optional<analyzers::store::StoredRun> stored;
+  {
+    std::lock_guard lock(lookup_mu);
+    stored = std::move(looked_up);
+    looked_up.reset();
+  }
+  if (!stored) return;
+  analyzer.reset();
+  {
+    std::lock_guard lock(problems_mu);
+    events_source = options.database + " (run " + std::to_string(stored->run_id) + ")";
+  }
+  // Stored events are whole from the start.
+  auto full = std::make_shared<analyzers::LogAnalysis>();
+  full->log.path = path;
+  full->result = std::move(stored->result);
+  full->threats = std::move(stored->threats);
+  publish_events(full->result, full->threats, full);
+}
+
 void ReplaySession::Impl::index() {
   lower_thread_priority(options.worker_nice);
   std::optional<analyzers::FrameAnalyzer> analyzer;
-  std::optional<analyzers::store::StoredRun> stored;
-  std::shared_ptr<analyzers::LogAnalysis> stored_analysis;
-  if (options.analysis && !options.database.empty()) stored = stored_events();
-  if (stored) {
-    std::lock_guard lock(problems_mu);
-    events_source = options.database + " (run " + std::to_string(stored->run_id) + ")";
-  } else if (options.analysis) {
+  if (options.analysis) {
     analyzers::LogAnalysisOptions ao;
     ao.config = options.analyzers;
     ao.skills = options.skills;
     analyzer.emplace(ao);
   }
+  bool lookup_pending = use_lookup;
   auto last_publish = Clock::now();
   world::WorldFrame frame;
   while (!cancel && stream->next(frame)) {
@@ -136,20 +202,16 @@ void ReplaySession::Impl::index() {
       cache.append(frame);
     }
     // The decider takes frames in batches: waking it for each would cost a syscall a frame.
-    if (cache.size() % kWakeEvery == 1) frames_cv.notify_all();  // also on the first frame
+    if (cache.size() % kWakeEvery == 1) changed_cv.notify_all();  // also on the first frame
     {
       std::lock_guard lock(lanes_mu);
       if (!builder) builder.emplace(*origin);
       builder->add_frame(frame);
     }
-    // Stored events are whole from the start: show them once the clock's origin is known.
-    if (stored && !stored_analysis) {
-      auto full = std::make_shared<analyzers::LogAnalysis>();
-      full->log.path = path;
-      full->result = std::move(stored->result);
-      full->threats = std::move(stored->threats);
-      stored_analysis = full;
-      publish_events(full->result, full->threats, full);
+    // Once the lookup is over (the lanes' origin is known by now): stored events or not.
+    if (lookup_pending && lookup_done) {
+      lookup_pending = false;
+      take_lookup(analyzer);
     }
     if (analyzer) analyzer->on_frame(frame);
     bytes_read = stream->file_bytes_consumed();
@@ -166,8 +228,8 @@ void ReplaySession::Impl::index() {
   }
   complete = stream->complete();
   bytes_read = file_size;
-  frames_done = true;
-  frames_cv.notify_all();
+  signal(frames_done);
+  if (lookup_pending && wait_until({}, [&] { return lookup_done.load(); })) take_lookup(analyzer);
   if (analyzer && !cancel) {
     auto full = std::make_shared<analyzers::LogAnalysis>();
     full->log.path = path;
@@ -179,8 +241,8 @@ void ReplaySession::Impl::index() {
     }
     publish_events(full->result, full->threats, full);
   }
-  analysis_done = true;
   publish_lanes();
+  signal(analysis_done);
 }
 
 void ReplaySession::Impl::decide() {
@@ -188,7 +250,7 @@ void ReplaySession::Impl::decide() {
   std::size_t next = 0;
   skills::FrameSource source = [&](world::WorldFrame& out) {
     std::shared_lock lock(frames_mu);
-    frames_cv.wait(lock, [&] { return cancel || next < cache.size() || frames_done; });
+    changed_cv.wait(lock, [&] { return cancel || next < cache.size() || frames_done; });
     if (cancel || next >= cache.size()) return false;
     cache.frame(next++, out);
     return true;
@@ -216,8 +278,8 @@ void ReplaySession::Impl::decide() {
       last_publish = Clock::now();
     }
   });
-  decisions_done = true;
   publish_lanes();
+  signal(decisions_done);
 }
 
 Result<std::unique_ptr<ReplaySession>> ReplaySession::open(const std::string& path,
@@ -245,29 +307,42 @@ Result<std::unique_ptr<ReplaySession>> ReplaySession::open(const std::string& pa
 ReplaySession::ReplaySession(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 ReplaySession::~ReplaySession() {
-  impl_->cancel = true;
-  impl_->frames_cv.notify_all();
-  if (impl_->indexer.joinable()) impl_->indexer.join();
-  if (impl_->decider.joinable()) impl_->decider.join();
+  stop();
+  wait();
 }
 
 void ReplaySession::start() {
   if (impl_->indexer.joinable()) return;
   if (!impl_->options.decisions) impl_->decisions_done = true;
   if (!impl_->options.analysis) impl_->analysis_done = true;
+  // The lookup starts first: the indexer asks whether it runs.
+  if (impl_->options.analysis && !impl_->options.database.empty()) {
+    impl_->use_lookup = true;
+    impl_->lookup_done = false;
+    impl_->lookup = std::thread([this] { impl_->look_up(); });
+  }
   impl_->indexer = std::thread([this] { impl_->index(); });
   if (impl_->options.decisions) impl_->decider = std::thread([this] { impl_->decide(); });
 }
 
 void ReplaySession::wait() {
   if (impl_->indexer.joinable()) impl_->indexer.join();
+  if (impl_->lookup.joinable()) impl_->lookup.join();
   if (impl_->decider.joinable()) impl_->decider.join();
 }
 
-bool ReplaySession::wait_first_frame() const {
-  std::shared_lock lock(impl_->frames_mu);
-  impl_->frames_cv.wait(lock, [&] { return !impl_->cache.empty() || impl_->frames_done; });
-  return !impl_->cache.empty();
+void ReplaySession::stop() { impl_->signal(impl_->cancel); }
+
+bool ReplaySession::wait_first_frame(std::stop_token stop) const { return wait_frame(0, stop); }
+
+bool ReplaySession::wait_frame(std::size_t i, std::stop_token stop) const {
+  // Once indexing ended, the answer is whether the frame exists.
+  return impl_->wait_until(stop, [&] { return i < impl_->cache.size() || impl_->frames_done; }) &&
+         frame_count() > i;
+}
+
+bool ReplaySession::wait_decisions(std::stop_token stop) const {
+  return impl_->wait_until(stop, [&] { return impl_->decisions_done.load(); });
 }
 
 const std::string& ReplaySession::path() const { return impl_->path; }
@@ -346,6 +421,9 @@ ReplayProgress ReplaySession::progress() const {
   p.frames_done = impl_->frames_done;
   p.analysis_done = impl_->analysis_done;
   p.decisions_done = impl_->decisions_done;
+  p.looking_up = !impl_->lookup_done;
+  p.lookup_fraction = std::min(
+      1.0, static_cast<double>(impl_->lookup_bytes.load()) / static_cast<double>(impl_->file_size));
   return p;
 }
 

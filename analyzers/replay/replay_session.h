@@ -1,6 +1,11 @@
 // A log opened for replay: one pass indexes every frame into a frame cache while the
 // analyzers and the SDA run beside it on worker threads; every accessor is safe to call
 // from the GUI thread while they work. The Qt-free engine behind skillscope-gui.
+//
+// Threads: the session owns its workers (the indexer, the decider and, with a database,
+// the lookup that hashes the log) and joins them when destroyed. Whatever else reads it
+// from a thread of its own (a VariantRun) holds it by shared_ptr, so it cannot go away
+// underneath. Every wait is on a condition variable and ends on stop() or a stop token.
 #pragma once
 
 #include <atomic>
@@ -8,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -41,6 +47,10 @@ struct ReplayProgress {
   double fraction = 0;  // of the file read
   std::uint64_t frames = 0;
   bool frames_done = false, analysis_done = false, decisions_done = false;
+  // With a database: its lookup (hashing the log to find its run) is still running, and
+  // the fraction of the file hashed. Frames are read meanwhile.
+  bool looking_up = false;
+  double lookup_fraction = 0;
   bool all_done() const { return frames_done && analysis_done && decisions_done; }
 };
 
@@ -57,8 +67,17 @@ class ReplaySession {
   void start();
   // Blocks until every worker has finished (tests, benchmarks, --screenshot).
   void wait();
-  // Blocks until frame 0 exists or indexing ended; false when the log has no frame.
-  bool wait_first_frame() const;
+  // Asks every worker to stop soon (between two frames) and wakes every wait below; what
+  // was read stays readable. The destructor calls it.
+  void stop();
+  // Blocks until frame 0 exists or indexing ended, stop() was called or `stop` requested;
+  // true when frame 0 exists, false when it does not or on a stop (a stopped reader reads
+  // nothing more).
+  bool wait_first_frame(std::stop_token stop = {}) const;
+  // The same for frame i: woken as frames arrive (in batches) and when indexing ends.
+  bool wait_frame(std::size_t i, std::stop_token stop = {}) const;
+  // Blocks until the SDA worker has been over every frame (true), or a stop as above.
+  bool wait_decisions(std::stop_token stop = {}) const;
 
   const std::string& path() const;
   std::size_t frame_count() const;

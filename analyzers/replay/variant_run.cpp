@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <stop_token>
 #include <thread>
 
 #include "analyzers/compare/comparison_reader.h"
@@ -17,7 +18,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kPublishEvery = std::chrono::milliseconds(200);
-constexpr auto kPollEvery = std::chrono::milliseconds(20);
 
 }  // namespace
 
@@ -28,7 +28,7 @@ double VariantResult::agreement() const {
 }
 
 struct VariantRun::Impl {
-  const ReplaySession& session;
+  std::shared_ptr<const ReplaySession> session;
   VariantOptions options;
   mutable std::mutex rows_mu;
   ChunkedStore<skills::DecisionRow, std::size_t{1} << 13> rows;  // B's, in frame order
@@ -37,11 +37,14 @@ struct VariantRun::Impl {
   std::shared_ptr<const VariantResult> result = std::make_shared<VariantResult>();
   std::vector<Error> problems;
   std::atomic<std::uint64_t> frames{0};
-  std::atomic<bool> decided_all{false}, done{false}, cancel{false};
+  std::atomic<bool> decided_all{false}, done{false};
   std::optional<analyzers::StoredComparison> stored;
-  std::thread worker;
+  std::mutex worker_mu;          // wait() and stop() from different threads
+  std::jthread worker;           // last: it stops and joins before the members it reads go
+  std::stop_source stop_source;  // the worker's, for stop() beside a wait()
 
-  Impl(const ReplaySession& s, VariantOptions o) : session(s), options(std::move(o)) {}
+  Impl(std::shared_ptr<const ReplaySession> s, VariantOptions o)
+      : session(std::move(s)), options(std::move(o)) {}
 
   void publish(std::shared_ptr<const VariantResult> r) {
     std::lock_guard lock(publish_mu);
@@ -62,7 +65,7 @@ struct VariantRun::Impl {
     r->b = decision_lane(decided, LaneKind::kVariantB, origin());
     publish(std::move(r));
   }
-  Timestamp origin() const { return session.origin().value_or(Timestamp{}); }
+  Timestamp origin() const { return session->origin().value_or(Timestamp{}); }
   // The spans and agreement of the comparison read from the database.
   void take_stored(VariantResult& r) const {
     r.source = options.database + " (comparison " + std::to_string(stored->id) + ")";
@@ -71,11 +74,11 @@ struct VariantRun::Impl {
     r.agree_frames = stored->agree_frames;
     r.spans = by_start(stored->spans, origin());
   }
-  void read_stored();
-  void run();
+  void read_stored(const std::stop_token& stop);
+  void run(const std::stop_token& stop);
 };
 
-void VariantRun::Impl::read_stored() {
+void VariantRun::Impl::read_stored(const std::stop_token& stop) {
   if (options.database.empty()) return;
   if (!std::filesystem::is_regular_file(options.database)) {
     problem("no such database; computing the comparison");
@@ -86,13 +89,14 @@ void VariantRun::Impl::read_stored() {
     problem(db.error().message + "; computing the comparison");
     return;
   }
-  auto hash = analyzers::store::content_hash(session.path());
+  auto hash = analyzers::store::content_hash(session->path(),
+                                             [&](std::uint64_t) { return !stop.stop_requested(); });
   if (!hash) {
     problem(hash.error().to_string() + "; computing the comparison");
     return;
   }
   auto c = analyzers::read_comparison(*db, *hash, options.baseline_hash, options.config_hash,
-                                      "both", session.origin().value_or(Timestamp{}));
+                                      "both", session->origin().value_or(Timestamp{}));
   if (!c) {
     problem(c.error().to_string() + "; computing the comparison");
     return;
@@ -105,29 +109,25 @@ void VariantRun::Impl::read_stored() {
   stored = std::move(**c);
 }
 
-void VariantRun::Impl::run() {
+void VariantRun::Impl::run(const std::stop_token& stop) {
   lower_thread_priority(options.worker_nice);
-  session.wait_first_frame();
-  read_stored();
+  session->wait_first_frame(stop);
+  if (stop.stop_requested()) return;
+  read_stored(stop);
+  if (stop.stop_requested()) return;
   publish_partial();
   std::size_t next = 0;
   skills::FrameSource source = [&](world::WorldFrame& out) {
-    for (;;) {
-      if (cancel) return false;
-      const bool all = session.progress().frames_done;  // before the read: no frame is missed
-      if (session.frame(next, out)) {
-        ++next;
-        frames = next;
-        return true;
-      }
-      if (all) return false;
-      std::this_thread::sleep_for(kPollEvery);
-    }
+    // Woken by the session as frames arrive; false at the log's end or on a stop.
+    if (!session->wait_frame(next, stop) || !session->frame(next, out)) return false;
+    ++next;
+    frames = next;
+    return true;
   };
   skills::DecisionRunOptions opt;
   opt.jobs = options.jobs;
   opt.origin = [&](const world::WorldFrame& first) {
-    return session.origin().value_or(first.time);
+    return session->origin().value_or(first.time);
   };
   const skills::PlannerTargets targets;
   auto last = Clock::now();
@@ -143,15 +143,14 @@ void VariantRun::Impl::run() {
       last = Clock::now();
     }
   });
-  if (cancel) return;
+  if (stop.stop_requested()) return;
   decided_all = true;
   publish_partial();
   // A's decisions are the session's: wait for its decider to finish.
-  while (!cancel && !session.progress().decisions_done) std::this_thread::sleep_for(kPollEvery);
-  if (cancel) return;
+  if (!session->wait_decisions(stop)) return;
   std::vector<analyzers::VariantDecision> a;
-  a.reserve(session.decision_count());
-  session.for_each_decision(
+  a.reserve(session->decision_count());
+  session->for_each_decision(
       [&](const skills::DecisionRow& r) { a.push_back(analyzers::to_variant_decision(r)); });
   auto r = std::make_shared<VariantResult>();
   r->a = decision_lane(a, LaneKind::kVariantA, origin());
@@ -171,15 +170,19 @@ void VariantRun::Impl::run() {
   done = true;
 }
 
-VariantRun::VariantRun(const ReplaySession& session, VariantOptions options)
-    : impl_(std::make_unique<Impl>(session, std::move(options))) {
-  impl_->worker = std::thread([this] { impl_->run(); });
+VariantRun::VariantRun(std::shared_ptr<const ReplaySession> session, VariantOptions options)
+    : impl_(std::make_unique<Impl>(std::move(session), std::move(options))) {
+  Impl* impl = impl_.get();
+  impl_->worker = std::jthread([impl](std::stop_token stop) { impl->run(stop); });
+  impl_->stop_source = impl_->worker.get_stop_source();
 }
 
 VariantRun::~VariantRun() {
-  impl_->cancel = true;
-  if (impl_->worker.joinable()) impl_->worker.join();
+  stop();
+  wait();
 }
+
+void VariantRun::stop() { impl_->stop_source.request_stop(); }
 
 const VariantOptions& VariantRun::options() const { return impl_->options; }
 
@@ -211,6 +214,7 @@ std::vector<Error> VariantRun::problems() const {
 }
 
 void VariantRun::wait() {
+  std::lock_guard lock(impl_->worker_mu);
   if (impl_->worker.joinable()) impl_->worker.join();
 }
 

@@ -4,6 +4,10 @@
 // the comparison `compare --db` stored for this log and pair of configs, its divergent
 // spans are shown at once; B's decisions (its lane and the ghost overlays) are computed
 // either way. Every accessor is safe from the GUI thread while the worker runs.
+//
+// Threads: the run shares the ownership of its session, so the session outlives the
+// worker that reads it whoever lets go of it first. The worker waits on the session's
+// condition variable for frames and for A's decisions; stop() and the destructor wake it.
 #pragma once
 
 #include <atomic>
@@ -53,9 +57,9 @@ struct VariantResult {
 
 class VariantRun {
  public:
-  // Starts the worker over `session` (started, and alive until this is destroyed).
-  VariantRun(const ReplaySession& session, VariantOptions options);
-  ~VariantRun();  // stops the worker and waits for it
+  // Starts the worker over `session` (started or about to be); keeps it alive.
+  VariantRun(std::shared_ptr<const ReplaySession> session, VariantOptions options);
+  ~VariantRun();  // stops the worker and waits for it, then lets go of the session
   VariantRun(const VariantRun&) = delete;
   VariantRun& operator=(const VariantRun&) = delete;
 
@@ -67,8 +71,11 @@ class VariantRun {
   std::shared_ptr<const VariantResult> result() const;
   // Problems met (a database that could not be read); the view still computes.
   std::vector<Error> problems() const;
-  // Blocks until the comparison is made (tests, --screenshot).
+  // Blocks until the comparison is made or the worker stopped (tests, --screenshot).
   void wait();
+  // Asks the worker to stop soon (between two frames); what it made so far stays readable,
+  // and progress().done stays false.
+  void stop();
 
  private:
   struct Impl;

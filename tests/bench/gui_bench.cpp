@@ -61,6 +61,14 @@ int main(int argc, char** argv) {
   QElapsedTimer clock;
   clock.start();
   if (!window.open_log(QString::fromStdString(log))) return 1;
+  {
+    // open_log returns at once; the window shows frame 0 when the host's poll sees it.
+    QEventLoop first;
+    QObject::connect(window.host(), &ui::SessionHost::progressed, &first, [&] {
+      if (window.current_index()) first.quit();
+    });
+    if (!window.current_index()) first.exec();
+  }
   window.field_view()->repaint();
   const double first_ms = clock.nsecsElapsed() / 1e6;
   ticker.start();

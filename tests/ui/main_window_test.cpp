@@ -6,12 +6,14 @@
 #include <QAction>
 #include <QApplication>
 #include <QTest>
+#include <chrono>
 
 #include "analyzers/replay/frame_view.h"
 #include "core/log/log_reader.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/log_builder.h"
 #include "tests/support/temp_dir.h"
+#include "tests/ui/window_wait.h"
 
 namespace skillscope::ui {
 namespace {
@@ -33,9 +35,7 @@ class OpenWindow : public ::testing::Test {
     window_->resize(1400, 900);
     window_->show();
     ASSERT_TRUE(window_->open_log(QString::fromStdString(sample_log())));
-    window_->host()->session()->wait();
-    QTest::qWait(250);  // the host polls every 100 ms
-    QApplication::processEvents();
+    ASSERT_TRUE(testing::wait_until_settled(*window_));
   }
   replay::ReplaySession& session() { return *window_->host()->session(); }
   std::unique_ptr<MainWindow> window_;
@@ -86,7 +86,8 @@ TEST_F(OpenWindow, KeyboardShortcutsStepSeekPlayAndChangeSpeed) {
   EXPECT_DOUBLE_EQ(window_->playback()->rate(), 0.5);
   QTest::keyClick(window_.get(), Qt::Key_Space);
   EXPECT_TRUE(window_->playback()->playing());
-  QTest::qWait(300);
+  // Playing moves the clock by wall time: wait until it has, however busy the machine.
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window_->playback()->time() > t + 5.5; }, 10000));
   QTest::keyClick(window_.get(), Qt::Key_Space);
   EXPECT_FALSE(window_->playback()->playing());
   EXPECT_GT(window_->playback()->time(), t + 5.5);  // it moved while playing
@@ -173,10 +174,26 @@ TEST(MainWindow, ASeekPastWhatIsIndexedLandsOnceTheIndexerGetsThere) {
   MainWindow w(options());
   ASSERT_TRUE(w.open_log(QString::fromStdString(sample_log())));
   w.seek(55.0);  // what --at does, right after opening
-  w.host()->session()->wait();
-  QTest::qWait(300);
+  ASSERT_TRUE(testing::wait_until_settled(w));
   EXPECT_DOUBLE_EQ(w.playback()->time(), 55.0);
   EXPECT_EQ(*w.current_index(), *w.host()->session()->index_at(55.0));
+}
+
+TEST(MainWindow, OpeningALogReturnsAtOnceAndShowsTheFirstFrameWhenItComes) {
+  MainWindow w(options());
+  w.show();
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(w.open_log(QString::fromStdString(sample_log())));
+  // The GUI thread waited for no frame: indexing the whole log takes far longer.
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+  EXPECT_FALSE(w.host()->session()->progress().all_done());
+  EXPECT_FALSE(w.status_text().isEmpty());
+  // The host's poll shows frame 0 as soon as it exists, while the workers go on.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.current_index().has_value(); }, 30000));
+  EXPECT_EQ(*w.current_index(), 0u);
+  ASSERT_TRUE(w.field_view()->view());
+  ASSERT_TRUE(testing::wait_until_settled(w));
+  EXPECT_TRUE(w.status_text().contains("frames")) << w.status_text().toStdString();
 }
 
 TEST(MainWindow, MissingFileIsRefusedWithItsName) {
@@ -209,9 +226,10 @@ TEST(MainWindow, DamagedLogOpensUpToItsFaultWithTheProblemShown) {
   const std::string path = b.write(dir.file("cut.log"));
   MainWindow w(options());
   ASSERT_TRUE(w.open_log(QString::fromStdString(path)));
-  w.host()->session()->wait();
-  QTest::qWait(250);
-  EXPECT_TRUE(w.status_text().contains("damaged")) << w.status_text().toStdString();
+  ASSERT_TRUE(testing::wait_until_settled(w));
+  EXPECT_FALSE(w.host()->session()->complete());
+  EXPECT_TRUE(w.status_text().contains("log damaged, shown up to its fault"))
+      << w.status_text().toStdString();
   EXPECT_GT(w.host()->session()->frame_count(), 50u);
   ASSERT_TRUE(w.field_view()->view());
 }

@@ -8,7 +8,12 @@
 #include <QFile>
 #include <QHeaderView>
 #include <QImage>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStatusBar>
 #include <QTest>
+#include <QTimer>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +22,7 @@
 #include "tests/analyzers/replay/panel_fixture.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/temp_dir.h"
+#include "tests/ui/window_wait.h"
 #include "ui/clip_frames.h"
 #include "ui/clip_video.h"
 #include "ui/main_window.h"
@@ -42,9 +48,7 @@ std::unique_ptr<MainWindow> open_window(const std::string& log, const std::strin
   w->resize(1500, 950);
   w->show();
   EXPECT_TRUE(w->open_log(QString::fromStdString(log)));
-  w->host()->session()->wait();
-  QTest::qWait(250);
-  QApplication::processEvents();
+  EXPECT_TRUE(testing::wait_until_settled(*w));
   w->panels()->refresh(true);
   return w;
 }
@@ -265,16 +269,18 @@ class PathOnly {
 };
 
 // A stand-in ffmpeg: records its arguments and how many frames its input glob matches,
-// then writes the output file (its last argument) or fails as told.
-QString fake_ffmpeg(const std::string& dir, bool fail) {
+// runs `meanwhile` (a shell line: a pause, progress lines), then writes the output file (its
+// last argument) or fails as told.
+QString fake_ffmpeg(const std::string& dir, bool fail, const std::string& meanwhile = "") {
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/ffmpeg";
   std::ofstream f(path);
   f << "#!/bin/sh\n"
     << "echo \"$@\" > " << dir << "/args.txt\n"
+    << "for a; do out=\"$a\"; done\n"
     << "while [ \"$1\" != \"-i\" ]; do shift; done; ls $2 | wc -l > " << dir << "/count.txt\n"
-    << (fail ? "echo 'Unknown encoder libx264' >&2; exit 1\n"
-             : "for a; do out=\"$a\"; done; echo video > \"$out\"\n");
+    << meanwhile << "\n"
+    << (fail ? "echo 'Unknown encoder libx264' >&2; exit 1\n" : "echo video > \"$out\"\n");
   f.close();
   std::filesystem::permissions(path, std::filesystem::perms::owner_all);
   return QString::fromStdString(dir);
@@ -346,6 +352,98 @@ TEST_F(PanelsWindow, ARealFfmpegWritesAnMp4) {
             10)
       << error.toStdString();
   EXPECT_EQ(read_text(out.toStdString()).substr(4, 4), "ftyp");
+}
+
+TEST_F(PanelsWindow, AVideoExportRunsBesideTheGuiThreadWithProgressOnTheStatusLine) {
+  window_->timeline()->set_selection(std::pair{10.0, 11.0});
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(320, 200);
+  const std::string bin = dir_.file("bin");
+  // Encoding takes a while and says how far it is, as ffmpeg's -progress does.
+  const PathOnly path(fake_ffmpeg(bin, false, "echo frame=5; sleep 0.3; echo frame=11"));
+  const QString out = QString::fromStdString(dir_.file("async.mp4"));
+  auto* job = window_->panels()->export_job();
+  QSignalSpy done(job, &ClipExportJob::finished);
+  QSignalSpy moved(job, &ClipExportJob::progressed);
+  int ticks = 0;  // the event loop turns while the job works
+  QTimer tick;
+  QObject::connect(&tick, &QTimer::timeout, [&] { ++ticks; });
+  tick.start(10);
+  bool saw_encoding = false, saw_status = false;
+  QObject::connect(job, &ClipExportJob::progressed, [&] {
+    saw_encoding = saw_encoding || job->stage() == ClipExportJob::Stage::kEncoding;
+    saw_status = saw_status || window_->statusBar()->currentMessage().contains("Exporting clips");
+  });
+  ASSERT_TRUE(window_->panels()->export_video(out, OverlaySet::all(), seq))
+      << window_->statusBar()->currentMessage().toStdString();
+  EXPECT_TRUE(job->running());  // started, not done: export_video returned at once
+  ASSERT_TRUE(done.wait(60000));
+  EXPECT_TRUE(done.at(0).at(0).toBool()) << done.at(0).at(1).toString().toStdString();
+  EXPECT_GT(moved.count(), 1);
+  EXPECT_TRUE(saw_encoding);
+  EXPECT_TRUE(saw_status);
+  EXPECT_GT(ticks, 5);
+  EXPECT_EQ(read_text(bin + "/count.txt"), "11\n");
+  EXPECT_TRUE(QFile::exists(out));
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains("Wrote 11 frames"))
+      << window_->statusBar()->currentMessage().toStdString();
+}
+
+TEST_F(PanelsWindow, CancellingAVideoExportStopsFfmpegAndWritesNothing) {
+  window_->timeline()->set_selection(std::pair{10.0, 10.4});
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(160, 100);
+  const std::string bin = dir_.file("bin");
+  const PathOnly path(fake_ffmpeg(bin, false, "exec sleep 60"));
+  const QString out = QString::fromStdString(dir_.file("never.mp4"));
+  auto* job = window_->panels()->export_job();
+  QSignalSpy done(job, &ClipExportJob::finished);
+  ASSERT_TRUE(window_->panels()->export_video(out, OverlaySet::all(), seq));
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return job->stage() == ClipExportJob::Stage::kEncoding; }, 30000));
+  auto* cancel = window_->findChild<QPushButton*>("cancel_export");
+  ASSERT_NE(cancel, nullptr);
+  EXPECT_TRUE(cancel->isVisible());
+  const auto t0 = std::chrono::steady_clock::now();
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  ASSERT_TRUE(done.wait(10000));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_FALSE(done.at(0).at(0).toBool());
+  EXPECT_EQ(done.at(0).at(1).toString(), "cancelled");
+  EXPECT_FALSE(QFile::exists(out));
+  EXPECT_FALSE(cancel->isVisible());
+  EXPECT_FALSE(job->running());
+}
+
+TEST_F(PanelsWindow, AFailedVideoExportShowsFfmpegsMessageOnTheStatusLine) {
+  window_->timeline()->set_selection(std::pair{10.0, 10.4});
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(160, 100);
+  const PathOnly path(fake_ffmpeg(dir_.file("bin"), true));
+  auto* job = window_->panels()->export_job();
+  QSignalSpy done(job, &ClipExportJob::finished);
+  ASSERT_TRUE(window_->panels()->export_video(QString::fromStdString(dir_.file("x.mp4")),
+                                              OverlaySet::all(), seq));
+  ASSERT_TRUE(done.wait(60000));
+  const QString status = window_->statusBar()->currentMessage();
+  EXPECT_TRUE(status.contains("Unknown encoder libx264")) << status.toStdString();
+  EXPECT_TRUE(status.contains("exit 1")) << status.toStdString();
+}
+
+TEST_F(PanelsWindow, PngFramesAreWrittenBesideTheGuiThreadToo) {
+  window_->timeline()->set_selection(std::pair{30.0, 30.4});
+  FrameSequence seq;
+  seq.fps = 10;
+  seq.size = QSize(160, 100);
+  const QString out = QString::fromStdString(dir_.file("pngs"));
+  QSignalSpy done(window_->panels()->export_job(), &ClipExportJob::finished);
+  ASSERT_TRUE(window_->panels()->export_frames(out, OverlaySet::all(), seq));
+  ASSERT_TRUE(done.wait(60000));
+  EXPECT_TRUE(done.at(0).at(0).toBool()) << done.at(0).at(1).toString().toStdString();
+  EXPECT_TRUE(QFile::exists(out + "/clip_01_00004.png"));
 }
 
 TEST(PanelsBookmarks, SurviveARestartAndARenamedLog) {

@@ -10,6 +10,7 @@
 #include <QTest>
 
 #include "tests/analyzers/replay/replay_test_support.h"
+#include "tests/ui/window_wait.h"
 #include "ui/main_window.h"
 
 namespace skillscope::ui {
@@ -39,9 +40,7 @@ class TimelineRange : public ::testing::Test {
     w_->resize(1500, 950);
     w_->show();
     ASSERT_TRUE(w_->open_log(QString::fromStdString(testing::sample_log())));
-    w_->host()->session()->wait();
-    QTest::qWait(250);
-    QApplication::processEvents();
+    ASSERT_TRUE(testing::wait_until_settled(*w_));
     w_->timeline()->set_visible_range(0, 60);
   }
   std::unique_ptr<MainWindow> w_;

@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QImage>
 #include <QTest>
+#include <chrono>
 
 #include "analyzers/compare/compare_run.h"
 #include "analyzers/replay/variant_lanes.h"
@@ -15,6 +16,7 @@
 #include "app/commands/replay_options.h"
 #include "tests/analyzers/replay/replay_test_support.h"
 #include "tests/support/temp_dir.h"
+#include "tests/ui/window_wait.h"
 #include "ui/main_window.h"
 
 namespace skillscope::ui {
@@ -56,12 +58,12 @@ class VariantWindow : public ::testing::Test {
   void open_and_wait() {
     ASSERT_TRUE(w_->open_variant(QString::fromStdString(variant_file())))
         << w_->status_text().toStdString();
-    w_->host()->session()->wait();
     ASSERT_NE(w_->variant_panel()->run(), nullptr);
-    w_->variant_panel()->run()->wait();
-    QTest::qWait(250);
-    QApplication::processEvents();
-    w_->variant_panel()->poll();
+    ASSERT_TRUE(testing::wait_until_settled(*w_));
+    // The panel's timer takes B's final result.
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] { return w_->variant_panel()->result() && w_->variant_panel()->result()->final; },
+        60000));
   }
   double now() const { return w_->playback()->time(); }
   std::unique_ptr<MainWindow> w_;
@@ -161,12 +163,26 @@ TEST_F(VariantWindow, ClosingTheVariantRemovesItsLanesAndOpeningAnotherLogKeepsI
   EXPECT_NE(w_->variant_panel()->run(), nullptr);  // restarted over the new session
 }
 
-TEST_F(VariantWindow, ClosingTheWindowWhileBIsComputedStopsItsWorkerFirst) {
+TEST_F(VariantWindow, ClosingTheWindowWhileBIsComputedStopsItsWorkerAndLetsGoOfTheSession) {
   ASSERT_TRUE(w_->open_variant(QString::fromStdString(variant_file())));
   ASSERT_NE(w_->variant_panel()->run(), nullptr);
   EXPECT_FALSE(w_->variant_panel()->run()->progress().done);
-  w_.reset();  // must neither hang nor touch the session after it is gone
-  SUCCEED();
+  const std::weak_ptr<const replay::ReplaySession> session = w_->host()->shared_session();
+  const auto t0 = std::chrono::steady_clock::now();
+  w_.reset();  // neither hangs nor leaves a worker reading the session
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_TRUE(session.expired());
+}
+
+TEST_F(VariantWindow, OpeningAnotherLogWhileBIsComputedStartsItOverOnTheNewSession) {
+  ASSERT_TRUE(w_->open_variant(QString::fromStdString(variant_file())));
+  const std::weak_ptr<const replay::ReplaySession> old = w_->host()->shared_session();
+  ASSERT_NE(w_->variant_panel()->run(), nullptr);
+  ASSERT_TRUE(w_->open_log(QString::fromStdString(testing::sample_log())));
+  EXPECT_TRUE(old.expired());  // B's old worker stopped and let go of the old session
+  ASSERT_NE(w_->variant_panel()->run(), nullptr);
+  open_and_wait();  // and B over the new one runs to the end
+  EXPECT_EQ(w_->timeline()->variant_lanes().at(2).spans.size(), expected_spans().size());
 }
 
 }  // namespace

@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
 #include <random>
+#include <thread>
 
 #include "analyzers/log_analysis.h"
 #include "analyzers/store/run_writer.h"
-#include <filesystem>
 #include "core/log/log_reader.h"
 #include "core/skills/decision_run.h"
 #include "core/world/world_stream.h"
@@ -51,6 +53,7 @@ TEST(ReplaySession, RandomSeeksForwardAndBackGiveTheFramesOfALinearPass) {
   auto s = open_and_run(sample_log());
   ASSERT_TRUE(s);
   ASSERT_EQ(s->frame_count(), linear.size());
+  EXPECT_TRUE(s->complete());
   const double end = (linear.back().time - origin).to_seconds();
   std::mt19937_64 rng(7);
   world::WorldFrame got;
@@ -183,7 +186,7 @@ TEST(ReplaySession, DamagedLogOpensUpToItsFaultWithTheProblemReported) {
   auto s = open_and_run(path);
   ASSERT_TRUE(s);
   EXPECT_GT(s->frame_count(), 100u);
-  EXPECT_FALSE(s->complete() && s->problems().empty());
+  EXPECT_FALSE(s->complete());
   ASSERT_FALSE(s->problems().empty());
   EXPECT_NE(s->problems().back().to_string().find("damaged.log"), std::string::npos);
   EXPECT_TRUE(s->progress().all_done());
@@ -201,13 +204,92 @@ TEST(ReplaySession, ForeignFileFailsToOpen) {
   EXPECT_FALSE(ReplaySession::open(dir.file("notes.txt"), default_options()).ok());
 }
 
-TEST(ReplaySession, DestroyingWhileIndexingStopsTheWorkers) {
+using Clock = std::chrono::steady_clock;
+
+TEST(ReplaySession, StoppingWhileIndexingEndsTheWorkersEarly) {
+  const auto linear = linear_pass(sample_log());
+  auto opened = ReplaySession::open(sample_log(), default_options());
+  ASSERT_TRUE(opened.ok());
+  auto& s = **opened;
+  s.start();
+  ASSERT_TRUE(s.wait_first_frame());
+  const auto t0 = Clock::now();
+  s.stop();
+  s.wait();
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_GT(s.frame_count(), 0u);
+  EXPECT_LT(s.frame_count(), linear.size());
+  EXPECT_FALSE(s.progress().frames_done && s.frame_count() == linear.size());
+  // What was read stays readable.
+  world::WorldFrame got;
+  ASSERT_TRUE(s.frame(0, got));
+  EXPECT_TRUE(same_frame(got, linear[0]));
+}
+
+TEST(ReplaySession, DestroyingWhileIndexingStopsTheWorkersWithinABound) {
   auto s = ReplaySession::open(sample_log(), default_options());
   ASSERT_TRUE(s.ok());
   (*s)->start();
   ASSERT_TRUE((*s)->wait_first_frame());
+  const auto t0 = Clock::now();
   s.value().reset();  // joins without waiting for the whole log
-  SUCCEED();
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(5));
+}
+
+TEST(ReplaySession, WaitForTheFirstFrameEndsWhenItsStopTokenIsRequested) {
+  auto s = ReplaySession::open(sample_log(), default_options());
+  ASSERT_TRUE(s.ok());  // never started: no frame comes
+  std::stop_source stop;
+  std::atomic<int> got{-1};
+  std::thread waiter([&] { got = (*s)->wait_first_frame(stop.get_token()) ? 1 : 0; });
+  EXPECT_EQ(got, -1);  // still waiting
+  const auto t0 = Clock::now();
+  stop.request_stop();
+  waiter.join();
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2));
+  EXPECT_EQ(got, 0);
+}
+
+TEST(ReplaySession, StopEndsEveryWaitOnTheSession) {
+  auto s = ReplaySession::open(sample_log(), default_options());
+  ASSERT_TRUE(s.ok());
+  std::atomic<int> ended{0};
+  std::thread first([&] { ended += (*s)->wait_first_frame() ? 100 : 1; });
+  std::thread decisions([&] { ended += (*s)->wait_decisions() ? 100 : 1; });
+  const auto t0 = Clock::now();
+  (*s)->stop();
+  first.join();
+  decisions.join();
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(2));
+  EXPECT_EQ(ended, 2);                // both woken, neither with what it waited for
+  EXPECT_FALSE((*s)->wait_frame(0));  // and a wait after the stop returns at once
+}
+
+TEST(ReplaySession, WaitsEndWithTheAnswerOnceTheWorkersFinish) {
+  auto s = open_and_run(sample_log());
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->wait_first_frame());
+  EXPECT_TRUE(s->wait_frame(s->frame_count() - 1));
+  EXPECT_FALSE(s->wait_frame(s->frame_count()));  // past the end: indexing is over
+  EXPECT_TRUE(s->wait_decisions());
+}
+
+// ReplaySession reads memory_bytes() (ChunkedStore::bytes) while its workers append; run
+// under ThreadSanitizer this is where a spare chunk written outside the lock shows.
+TEST(ReplaySession, MemoryBytesMayBeReadWhileTheWorkersAppend) {
+  auto opened = ReplaySession::open(sample_log(), default_options());
+  ASSERT_TRUE(opened.ok());
+  auto& s = **opened;
+  s.start();
+  std::size_t last = 0;
+  while (!s.progress().all_done()) {
+    const std::size_t n = s.memory_bytes();
+    EXPECT_GE(n, last);  // chunks are only ever added
+    last = n;
+    std::this_thread::yield();
+  }
+  s.wait();
+  EXPECT_GT(s.memory_bytes(), 0u);
 }
 
 }  // namespace
@@ -279,6 +361,34 @@ TEST(ReplaySession, ADatabaseWithoutTheRunFallsBackToTheAnalyzersAndSaysSo) {
   EXPECT_EQ(s->analysis()->result.passes.size(), expected.result.passes.size());
   ASSERT_FALSE(s->problems().empty());
   EXPECT_NE(s->problems().front().to_string().find("holds no run of this log"), std::string::npos);
+}
+
+TEST(ReplaySession, StoppingDuringTheDatabaseLookupEndsEveryWorker) {
+  testing::TempDir dir;
+  ReplayOptions o = testing::default_options();
+  analyzers::LogAnalysis expected;
+  o.database = stored_sample(dir, o, &expected);
+  auto opened = ReplaySession::open(testing::sample_log(), o);
+  ASSERT_TRUE(opened.ok());
+  auto& s = **opened;
+  s.start();
+  const auto t0 = std::chrono::steady_clock::now();
+  s.stop();
+  s.wait();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_FALSE(s.progress().looking_up);
+}
+
+TEST(ReplaySession, TheLookupIsOverOnceTheEventsComeFromTheDatabase) {
+  testing::TempDir dir;
+  ReplayOptions o = testing::default_options();
+  analyzers::LogAnalysis expected;
+  o.database = stored_sample(dir, o, &expected);
+  auto s = open_and_run(testing::sample_log(), o);
+  ASSERT_TRUE(s);
+  EXPECT_FALSE(s->progress().looking_up);
+  EXPECT_DOUBLE_EQ(s->progress().lookup_fraction, 1.0);  // the whole file was hashed
+  EXPECT_NE(s->events_source().find("analysis.db"), std::string::npos);
 }
 
 TEST(ReplaySession, AMissingDatabaseIsReportedAndNotCreated) {

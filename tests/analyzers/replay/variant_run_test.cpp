@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "analyzers/compare/compare_run.h"
 #include "analyzers/compare/comparison_store.h"
 #include "analyzers/replay/variant_lanes.h"
@@ -53,7 +56,7 @@ class VariantRunTest : public ::testing::Test {
     delete configs_;
     delete expected_;
   }
-  std::unique_ptr<ReplaySession> open_session() {
+  std::shared_ptr<ReplaySession> open_session() {
     auto o = testing::default_options();
     o.skills = configs_->a.skills;
     o.config_hash = configs_->a.hash;
@@ -106,7 +109,7 @@ TEST_F(VariantRunTest, ComputedDivergencesEqualThoseOfCompare) {
   const auto& want = expected_->pairs.at(0);
   ASSERT_FALSE(want.spans.empty()) << "kick_only diverges from the defaults on this log";
   auto session = open_session();
-  VariantRun run(*session, variant_options());
+  VariantRun run(session, variant_options());
   run.wait();
   const auto r = run.result();
   ASSERT_TRUE(r->final);
@@ -128,7 +131,7 @@ TEST_F(VariantRunTest, ComputedDivergencesEqualThoseOfCompare) {
 
 TEST_F(VariantRunTest, GhostDecisionsAreConfigBsOnTheirFrames) {
   auto session = open_session();
-  VariantRun run(*session, variant_options());
+  VariantRun run(session, variant_options());
   run.wait();
   // kick_only: every decision of B is K, with a target and a command.
   std::size_t seen = 0;
@@ -156,7 +159,7 @@ TEST_F(VariantRunTest, ReadsTheSpansCompareStoredWhenTheDatabaseHasThem) {
                     .ok());
   }
   auto session = open_session();
-  VariantRun run(*session, variant_options(path));
+  VariantRun run(session, variant_options(path));
   run.wait();
   auto r = run.result();
   EXPECT_TRUE(r->stored);
@@ -169,7 +172,7 @@ TEST_F(VariantRunTest, ReadsTheSpansCompareStoredWhenTheDatabaseHasThem) {
     auto db = analyzers::store::Database::open(path);
     ASSERT_TRUE(db->exec("DELETE FROM divergences WHERE rank = 1").ok());
   }
-  VariantRun again(*session, variant_options(path));
+  VariantRun again(session, variant_options(path));
   again.wait();
   EXPECT_EQ(again.result()->spans.size(), expected_->pairs.at(0).spans.size() - 1);
 }
@@ -179,25 +182,83 @@ TEST_F(VariantRunTest, ADatabaseWithoutTheComparisonIsReportedAndTheSpansCompute
   const std::string path = dir.file("empty.db");
   { ASSERT_TRUE(analyzers::store::Database::open(path).ok()); }
   auto session = open_session();
-  VariantRun run(*session, variant_options(path));
+  VariantRun run(session, variant_options(path));
   run.wait();
   EXPECT_EQ(run.result()->source, "computed");
   ASSERT_EQ(run.problems().size(), 1u);
   EXPECT_NE(run.problems()[0].message.find("holds no comparison"), std::string::npos);
   EXPECT_EQ(run.result()->spans.size(), expected_->pairs.at(0).spans.size());
 
-  VariantRun missing(*session, variant_options(dir.file("nope.db")));
+  VariantRun missing(session, variant_options(dir.file("nope.db")));
   missing.wait();
   ASSERT_EQ(missing.problems().size(), 1u);
   EXPECT_NE(missing.problems()[0].message.find("no such database"), std::string::npos);
 }
 
-TEST_F(VariantRunTest, DestroyingWhileItComputesStopsTheWorker) {
+// Until `run` has decided on some frames (the stop then lands inside run_decisions).
+bool has_started(const VariantRun& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (run.progress().frames == 0) {
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(30)) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+TEST_F(VariantRunTest, StoppingWhileItComputesEndsTheWorkerEarly) {
   auto session = open_session();
-  auto run = std::make_unique<VariantRun>(*session, variant_options());
-  run.reset();  // must not hang or crash
+  VariantRun run(session, variant_options());
+  ASSERT_TRUE(has_started(run));
+  const auto t0 = std::chrono::steady_clock::now();
+  run.stop();
+  run.wait();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
   session->wait();
-  SUCCEED();
+  const auto p = run.progress();
+  EXPECT_GT(p.frames, 0u);
+  EXPECT_LT(p.frames, session->frame_count());
+  EXPECT_LT(p.decisions, expected_->decisions.at(1));
+  EXPECT_FALSE(p.done);
+  EXPECT_FALSE(run.result()->final);
+}
+
+TEST_F(VariantRunTest, DestroyingWhileItComputesStopsTheWorkerWithinABound) {
+  auto session = open_session();
+  auto run = std::make_unique<VariantRun>(session, variant_options());
+  ASSERT_TRUE(has_started(*run));
+  const auto t0 = std::chrono::steady_clock::now();
+  run.reset();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  session->wait();
+  EXPECT_TRUE(session->progress().all_done());
+}
+
+TEST_F(VariantRunTest, TheRunKeepsItsSessionAliveAfterItsOwnerLetsGo) {
+  auto session = open_session();
+  const std::weak_ptr<ReplaySession> watch = session;
+  auto run = std::make_unique<VariantRun>(session, variant_options());
+  session.reset();  // as a window replacing its log would
+  EXPECT_FALSE(watch.expired());
+  run->wait();  // reads the session to the end and compares with A
+  const auto r = run->result();
+  ASSERT_TRUE(r->final);
+  EXPECT_EQ(r->spans.size(), expected_->pairs.at(0).spans.size());
+  run.reset();
+  EXPECT_TRUE(watch.expired());  // the run held the last reference
+}
+
+TEST_F(VariantRunTest, ARunOverASessionThatNeverStartsEndsOnStop) {
+  auto o = testing::default_options();
+  auto opened = ReplaySession::open(testing::sample_log(), std::move(o));
+  ASSERT_TRUE(opened.ok());
+  std::shared_ptr<ReplaySession> session = std::move(*opened);  // never started: no frame
+  VariantRun run(session, variant_options());
+  EXPECT_EQ(run.progress().frames, 0u);
+  const auto t0 = std::chrono::steady_clock::now();
+  run.stop();
+  run.wait();  // the wait for the first frame ends on the stop
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
+  EXPECT_FALSE(run.progress().done);
 }
 
 }  // namespace
