@@ -270,14 +270,15 @@ void MainWindow::refresh_status() {
   QString text = p.frames == 0 && !p.frames_done
                      ? tr("Opening %1").arg(QFileInfo(QString::fromStdString(s->path())).fileName())
                      : tr("%1 frames").arg(p.frames);
-  if (!p.frames_done) text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
-  if (p.looking_up)
-    text += tr(", looking for its events in the database (hashing the log, %1%)")
-                .arg(static_cast<int>(p.lookup_fraction * 100));
+  if (!p.frames_done)
+    text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
   else if (!p.all_done())
     text += tr(", analysing (%1 decisions)").arg(s->decision_count());
   else
     text += tr(", %1 decisions").arg(s->decision_count());
+  if (p.looking_up)
+    text += tr(", looking for its events in the database (hashing the log, %1%)")
+                .arg(static_cast<int>(p.lookup_fraction * 100));
   text += tr(", events from %1").arg(QString::fromStdString(s->events_source()));
   if (const QString v = variant_->status(); !v.isEmpty()) text += ", " + v;
   if (const auto* run = variant_->run(); run && !run->problems().empty())

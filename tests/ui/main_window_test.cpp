@@ -187,7 +187,10 @@ TEST(MainWindow, OpeningALogReturnsAtOnceAndShowsTheFirstFrameWhenItComes) {
   // The GUI thread waited for no frame: indexing the whole log takes far longer.
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
   EXPECT_FALSE(w.host()->session()->progress().all_done());
-  EXPECT_FALSE(w.status_text().isEmpty());
+  // What the status line says until the first frame: the file and how much is read.
+  EXPECT_TRUE(w.status_text().startsWith("Opening match_seed1.log.gz, reading"))
+      << w.status_text().toStdString();
+  EXPECT_FALSE(w.status_text().contains("analysing")) << w.status_text().toStdString();
   // The host's poll shows frame 0 as soon as it exists, while the workers go on.
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.current_index().has_value(); }, 30000));
   EXPECT_EQ(*w.current_index(), 0u);
