@@ -239,14 +239,19 @@ void MainWindow::refresh_view() {
   if (!replay::frame_view(*s, *index_, view)) return;
   if (const auto* run = variant_->run()) view.variant_decision = run->decision(view.frame.index);
   referee_->set_state(view.frame.referee, view.t);
+  shown_frame_ = view.frame.index;
+  refresh_clock();
+  timeline_->set_cursor(playback_->time());
+  field_->set_view(std::move(view));
+}
+
+void MainWindow::refresh_clock() {
   clock_->setText(QString("%1 / %2   frame %3   %4x")
                       .arg(clock_text(playback_->time()), clock_text(playback_->end()))
-                      .arg(view.frame.index)
+                      .arg(shown_frame_)
                       .arg(playback_->rate() < 1
                                ? QString("1/%1").arg(std::lround(1 / playback_->rate()))
                                : QString::number(playback_->rate())));
-  timeline_->set_cursor(playback_->time());
-  field_->set_view(std::move(view));
 }
 
 void MainWindow::on_progress() {
@@ -254,6 +259,7 @@ void MainWindow::on_progress() {
   if (!s) return;
   const auto& p = host_->progress();
   if (s->frame_count() > 0) playback_->set_end(s->t_rel(s->frame_count() - 1));
+  refresh_clock();  // the end grows while indexing
   if (!index_ && s->frame_count() > 0) show_index(0);
   if (pending_seek_ && (p.frames_done || playback_->end() >= *pending_seek_)) seek(*pending_seek_);
   progress_->setValue(

@@ -84,6 +84,7 @@ class MainWindow : public QMainWindow {
   void on_time(double t);
   void on_progress();
   void refresh_view();
+  void refresh_clock();
   void refresh_status();
   void show_problem(const QString& title, const QString& text);
   void go_to_time();
@@ -114,6 +115,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QMap<QString, QAction*> actions_;
   std::optional<std::size_t> index_;
+  std::uint64_t shown_frame_ = 0;  // the frame index the clock names
   std::optional<double> pending_seek_;
   bool showing_ = false;  // guards seek -> timeChanged -> seek
 };
