@@ -21,9 +21,11 @@ namespace skillscope::ui {
 namespace {
 
 QString clock_text(double t) {
-  const double s = std::max(0.0, t);
-  const int m = static_cast<int>(s / 60);
-  return QString("%1:%2").arg(m).arg(s - 60 * m, 6, 'f', 3, QChar('0'));
+  // Whole milliseconds first, so that 1199.9999 s reads 20:00.000, not 19:60.000.
+  const long long ms = std::llround(std::max(0.0, t) * 1000);
+  const long long m = ms / 60000;
+  return QString("%1:%2").arg(m).arg(static_cast<double>(ms - 60000 * m) / 1000, 6, 'f', 3,
+                                     QChar('0'));
 }
 
 }  // namespace
