@@ -39,9 +39,9 @@ struct VariantRun::Impl {
   std::atomic<std::uint64_t> frames{0};
   std::atomic<bool> decided_all{false}, done{false};
   std::optional<analyzers::StoredComparison> stored;
-  std::mutex worker_mu;          // wait() and stop() from different threads
-  std::jthread worker;           // last: it stops and joins before the members it reads go
-  std::stop_source stop_source;  // the worker's, for stop() beside a wait()
+  std::mutex worker_mu;          // wait() from more than one thread joins once
+  std::jthread worker;           // stopped and joined by ~VariantRun before any member goes
+  std::stop_source stop_source;  // the worker's, so that stop() never touches the thread
 
   Impl(std::shared_ptr<const ReplaySession> s, VariantOptions o)
       : session(std::move(s)), options(std::move(o)) {}
