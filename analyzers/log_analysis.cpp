@@ -59,6 +59,11 @@ void FrameAnalyzer::finish(LogAnalysis& out) {
 
 Result<std::string> log_content_hash(const std::string& path) { return store::content_hash(path); }
 
+Result<std::string> log_content_hash(const std::string& path,
+                                     const std::function<bool(std::uint64_t bytes)>& go_on) {
+  return store::content_hash(path, go_on);
+}
+
 Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions options) {
   LogAnalysis out;
   auto hash = store::content_hash(path);

@@ -61,6 +61,10 @@ class FrameAnalyzer {
 // The content hash a stored run names its log by (XXH3-64 of the bytes, hex): a renamed
 // log keeps it. For front ends that key their own files by it (bookmarks).
 Result<std::string> log_content_hash(const std::string& path);
+// The same, calling `go_on` with the bytes hashed so far after every megabyte (from the
+// calling thread); when it returns false the hash stops with an error saying so.
+Result<std::string> log_content_hash(const std::string& path,
+                                     const std::function<bool(std::uint64_t bytes)>& go_on);
 
 // Fails only when the log cannot be opened or hashed; problems met while reading are
 // kept in `problems` and the analysis covers what was read.

@@ -22,9 +22,11 @@ namespace skillscope::ui {
 namespace {
 
 QString clock_text(double t) {
-  const double s = std::max(0.0, t);
-  const int m = static_cast<int>(s / 60);
-  return QString("%1:%2").arg(m).arg(s - 60 * m, 6, 'f', 3, QChar('0'));
+  // Whole milliseconds first, so that 1199.9999 s reads 20:00.000, not 19:60.000.
+  const long long ms = std::llround(std::max(0.0, t) * 1000);
+  const long long m = ms / 60000;
+  return QString("%1:%2").arg(m).arg(static_cast<double>(ms - 60000 * m) / 1000, 6, 'f', 3,
+                                     QChar('0'));
 }
 
 }  // namespace
@@ -111,8 +113,8 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  // B's worker reads the session's frames: stop it before the host (an earlier child,
-  // deleted first by QObject) takes the session away.
+  // B's worker shares the session, so either order is safe; stopping it here first means
+  // no worker of this window runs on after it, and its panel signals nothing more.
   variant_->blockSignals(true);
   variant_->close();
 }
@@ -128,7 +130,7 @@ bool MainWindow::open_log(const QString& path) {
     return false;
   }
   playback_->pause();
-  // B's worker reads the session's frames: it stops before the session is replaced.
+  // B decides on the open log's frames: it starts over on the new one.
   variant_->close();
   if (auto error = host_->open(path, options_.replay)) {
     show_problem(tr("Cannot open log"), tr("%1 is not a readable SSL log:\n%2").arg(path, *error));
@@ -141,7 +143,9 @@ bool MainWindow::open_log(const QString& path) {
   add_recent(info.absoluteFilePath());
   panels_->log_opened(info.absoluteFilePath());
   progress_->setVisible(true);
-  host_->session()->wait_first_frame();
+  progress_->setValue(0);
+  // Nothing waits here: the first frame is shown when the host's poll sees it (the
+  // indexer starts at once; a database lookup hashes the log beside it).
   start_variant();
   on_progress();
   return true;
@@ -176,7 +180,7 @@ void MainWindow::close_variant() {
 
 void MainWindow::start_variant() {
   if (!variant_options_ || !host_->session()) return;
-  variant_->open(*host_->session(), *variant_options_);
+  variant_->open(host_->shared_session(), *variant_options_);
 }
 
 void MainWindow::on_variant_changed() {
@@ -236,14 +240,19 @@ void MainWindow::refresh_view() {
   if (!replay::frame_view(*s, *index_, view)) return;
   if (const auto* run = variant_->run()) view.variant_decision = run->decision(view.frame.index);
   referee_->set_state(view.frame.referee, view.t);
+  shown_frame_ = view.frame.index;
+  refresh_clock();
+  timeline_->set_cursor(playback_->time());
+  field_->set_view(std::move(view));
+}
+
+void MainWindow::refresh_clock() {
   clock_->setText(QString("%1 / %2   frame %3   %4x")
                       .arg(clock_text(playback_->time()), clock_text(playback_->end()))
-                      .arg(view.frame.index)
+                      .arg(shown_frame_)
                       .arg(playback_->rate() < 1
                                ? QString("1/%1").arg(std::lround(1 / playback_->rate()))
                                : QString::number(playback_->rate())));
-  timeline_->set_cursor(playback_->time());
-  field_->set_view(std::move(view));
 }
 
 void MainWindow::on_progress() {
@@ -251,6 +260,7 @@ void MainWindow::on_progress() {
   if (!s) return;
   const auto& p = host_->progress();
   if (s->frame_count() > 0) playback_->set_end(s->t_rel(s->frame_count() - 1));
+  refresh_clock();  // the end grows while indexing
   if (!index_ && s->frame_count() > 0) show_index(0);
   if (pending_seek_ && (p.frames_done || playback_->end() >= *pending_seek_)) seek(*pending_seek_);
   progress_->setValue(
@@ -264,13 +274,18 @@ void MainWindow::refresh_status() {
   auto* s = host_->session();
   if (!s) return;
   const auto& p = host_->progress();
-  QString text = tr("%1 frames").arg(p.frames);
+  QString text = p.frames == 0 && !p.frames_done
+                     ? tr("Opening %1").arg(QFileInfo(QString::fromStdString(s->path())).fileName())
+                     : tr("%1 frames").arg(p.frames);
   if (!p.frames_done)
     text += tr(", reading %1%").arg(static_cast<int>(p.fraction * 100));
   else if (!p.all_done())
     text += tr(", analysing (%1 decisions)").arg(s->decision_count());
   else
     text += tr(", %1 decisions").arg(s->decision_count());
+  if (p.looking_up)
+    text += tr(", looking for its events in the database (hashing the log, %1%)")
+                .arg(static_cast<int>(p.lookup_fraction * 100));
   text += tr(", events from %1").arg(QString::fromStdString(s->events_source()));
   if (const QString v = variant_->status(); !v.isEmpty()) text += ", " + v;
   if (const auto* run = variant_->run(); run && !run->problems().empty())

@@ -278,8 +278,6 @@ Result<StoredRun> read_run_by_id(Database& db, std::int64_t run_id) {
   return run;
 }
 
-Result<std::string> log_content_hash(const std::string& log_path) { return content_hash(log_path); }
-
 Result<std::optional<StoredRun>> read_run_of_log(Database& db, const std::string& log_path,
                                                  const std::optional<std::string>& config_hash) {
   auto hash = content_hash(log_path);

@@ -27,10 +27,6 @@ Result<std::optional<StoredRun>> read_run(
     Database& db, const std::string& content_hash,
     const std::optional<std::string>& config_hash = std::nullopt);
 
-// The content hash that names a log in the database (logs.content_hash), whatever its
-// path: for a lookup by another table keyed on it (the comparisons).
-Result<std::string> log_content_hash(const std::string& log_path);
-
 // The run with that id (runs.id); an error when there is none.
 Result<StoredRun> read_run_by_id(Database& db, std::int64_t run_id);
 
