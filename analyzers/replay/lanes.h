@@ -79,7 +79,7 @@ struct Span {
   std::string label;   // short text drawn inside when there is room
   std::string detail;  // the hover text
   // The referee lane's spans: the stage they show (the halves are found by it).
-  std::optional<world::Stage> stage;
+  std::optional<world::Stage> stage = std::nullopt;
 };
 
 struct Mark {

@@ -69,9 +69,12 @@ TEST(MatchRefereeStream, EveryMessageHasTheFieldsAGameControllerFills) {
       EXPECT_LE(std::abs(r.designated_position().y()), 3000.0f);
     }
     // Every STOP but the one that ends the match says what follows it.
-    if (waiting && &r != &messages.back())
+    if (waiting && &r != &messages.back()) {
       EXPECT_TRUE(r.has_next_command()) << r.ShortDebugString();
-    if (!waiting) EXPECT_FALSE(r.has_next_command()) << r.ShortDebugString();
+    }
+    if (!waiting) {
+      EXPECT_FALSE(r.has_next_command()) << r.ShortDebugString();
+    }
     if (r.command() == Referee::STOP && r.command_counter() != counter && r.command_counter() > 1) {
       ++stops_after_play;
       if (r.game_events_size() > 0) ++stops_with_event;
@@ -80,7 +83,9 @@ TEST(MatchRefereeStream, EveryMessageHasTheFieldsAGameControllerFills) {
     for (const auto& e : r.game_events()) {
       event_types.insert(e.type());
       EXPECT_TRUE(e.has_created_timestamp());
-      if (e.has_placement_succeeded()) EXPECT_NE(e.placement_succeeded().by_team(), UNKNOWN);
+      if (e.has_placement_succeeded()) {
+        EXPECT_NE(e.placement_succeeded().by_team(), UNKNOWN);
+      }
       if (e.has_bot_crash_unique()) {
         EXPECT_NE(e.bot_crash_unique().by_team(), UNKNOWN);
         EXPECT_GE(e.bot_crash_unique().crash_speed(), 1.5f);
