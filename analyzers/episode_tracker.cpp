@@ -11,6 +11,7 @@ bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball,
                       const ObservedSkillConfig& c) {
   const Eigen::Vector2d rel = ball - r.pos;
   if (rel.norm() > c.contact_distance) return false;
+  if (!r.heading_known) return true;  // no orientation in the log: within reach is contact
   return std::abs(wrap_angle(std::atan2(rel.y(), rel.x()) - r.heading)) <= c.contact_angle;
 }
 

@@ -24,6 +24,7 @@ void KickDetector::update(const world::WorldFrame& f) {
         s.robot = RobotRef{r.team, r.id};
         s.robot_pos = r.pos;
         s.robot_heading = r.heading;
+        s.robot_heading_known = r.heading_known;
       }
     }
     s.robot_distance = best;
@@ -106,10 +107,14 @@ void KickDetector::evaluate_front() {
   }
   if (!end) return;
   if (prev < cfg_.end_radius) return;
-  const Eigen::Vector2d rel = end->ball - k.robot_pos;
-  const double ahead = rel.dot(heading), side = std::abs(rel.dot(normal));
-  if (ahead < cfg_.min_ahead) return;
-  if (side > cfg_.lateral + cfg_.lateral_per_m * ahead) return;
+  // The ball must leave ahead of the kicker's face; a robot whose orientation the log does
+  // not give is judged by the ball leaving its reach fast alone.
+  if (k.robot_heading_known) {
+    const Eigen::Vector2d rel = end->ball - k.robot_pos;
+    const double ahead = rel.dot(heading), side = std::abs(rel.dot(normal));
+    if (ahead < cfg_.min_ahead) return;
+    if (side > cfg_.lateral + cfg_.lateral_per_m * ahead) return;
+  }
   const double dt = (end->time - k.time).to_seconds();
   if (dt <= 0 || (end->ball - k.ball).norm() / dt < cfg_.min_speed) return;
   // A ball that leaves the robot slower than it came bounced off it.

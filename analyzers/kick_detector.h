@@ -36,6 +36,7 @@ class KickDetector {
     std::optional<RobotRef> robot;  // closest to the ball
     Eigen::Vector2d robot_pos = Eigen::Vector2d::Zero();
     double robot_heading = 0;
+    bool robot_heading_known = true;  // false: the log gave no orientation
     double robot_distance = 0;
     bool running = false;
     std::vector<std::pair<RobotRef, Eigen::Vector2d>> robots;  // every robot's position

@@ -109,13 +109,18 @@ void paint_robots(QPainter& p, const world::WorldFrame& frame, const PaintContex
     p.setOpacity(alpha);
     const QPointF c = t.to_screen(r.pos);
     p.translate(c);
-    p.rotate(-r.heading * kDeg);
     p.scale(t.scale(), t.scale());
     p.setPen(QPen(QColor(20, 20, 20), 1.5 / t.scale()));
     p.setBrush(team_color(r.team));
-    p.drawPath(outline);
-    p.setPen(QPen(QColor(20, 20, 20), 2.0 / t.scale()));
-    p.drawLine(QPointF(0, 0), QPointF(radius * 0.95, 0));
+    if (r.heading_known) {
+      p.rotate(-r.heading * kDeg);
+      p.drawPath(outline);
+      p.setPen(QPen(QColor(20, 20, 20), 2.0 / t.scale()));
+      p.drawLine(QPointF(0, 0), QPointF(radius * 0.95, 0));
+    } else {
+      // No orientation in the log: a plain disc, no front and no heading mark.
+      p.drawEllipse(QPointF(0, 0), radius, radius);
+    }
     p.restore();
     p.save();
     p.setOpacity(alpha);

@@ -52,7 +52,8 @@ void write_csv_row(std::ostream& out, const DecisionRow& row, const std::string&
       << sda_branch_reason(d.branch) << ',' << num(c.target_location.x()) << ','
       << num(c.target_location.y()) << ',' << num(c.target_angle) << ',' << (c.dribbler ? 1 : 0)
       << ',' << opt(kick, DecisionFormat::kCsv, 3) << ',' << c.path.size() << ','
-      << opt(c.angular_velocity, DecisionFormat::kCsv, 3) << ',' << config_hash << '\n';
+      << opt(c.angular_velocity, DecisionFormat::kCsv, 3) << ',' << config_hash << ','
+      << (d.alignment.heading_estimated ? 1 : 0) << '\n';
 }
 
 void write_json_row(std::ostream& out, const DecisionRow& row, const std::string& config_hash) {
@@ -73,8 +74,9 @@ void write_json_row(std::ostream& out, const DecisionRow& row, const std::string
       << ",\"open_angle\":" << num(d.evaluation.open_angle)
       << ",\"intercept_margin\":" << opt(d.evaluation.intercept_margin, DecisionFormat::kJson)
       << ",\"A\":" << (d.alignment.aligned ? "true" : "false")
-      << ",\"cos\":" << num(d.alignment.cosine) << ",\"P\":" << (d.threat.threat ? "true" : "false")
-      << ",\"d_rho\":" << num(d.threat.d_rho)
+      << ",\"cos\":" << num(d.alignment.cosine)
+      << ",\"heading_estimated\":" << (d.alignment.heading_estimated ? "true" : "false")
+      << ",\"P\":" << (d.threat.threat ? "true" : "false") << ",\"d_rho\":" << num(d.threat.d_rho)
       << ",\"d_T\":" << opt(d.threat.d_t, DecisionFormat::kJson)
       << ",\"opponent\":" << opt(d.threat.opponent, DecisionFormat::kJson)
       << ",\"skill\":" << quoted(skill_name(d.skill))
@@ -101,7 +103,7 @@ void write_text_row(std::ostream& out, const DecisionRow& row) {
   std::snprintf(
       buf, sizeof buf,
       "%7llu %9.3f %-6s %3u %-10s %-5s %7.3f %7.3f %6.3f %d %d %6.3f %6s %-5s %-10s %7.3f "
-      "%7.3f %6.3f %4s %5s %4zu\n",
+      "%7.3f %6.3f %4s %5s %4zu",
       static_cast<unsigned long long>(row.frame_index), row.t_rel, team, row.robot,
       skills::carrier_claim_name(row.claim), kind, z(d.target.point.x()), z(d.target.point.y()),
       d.evaluation.e, d.alignment.aligned ? 1 : 0, d.threat.threat ? 1 : 0, d.threat.d_rho,
@@ -109,7 +111,7 @@ void write_text_row(std::ostream& out, const DecisionRow& row) {
       sda_branch_reason(d.branch), z(c.target_location.x()), z(c.target_location.y()),
       z(c.target_angle), c.dribbler ? "on" : "off", opt(kick, DecisionFormat::kText, 2).c_str(),
       c.path.size());
-  out << buf;
+  out << buf << (d.alignment.heading_estimated ? " heading-estimated\n" : "\n");
 }
 
 }  // namespace
@@ -120,7 +122,7 @@ void write_decision_header(std::ostream& out, DecisionFormat format,
     case DecisionFormat::kCsv:
       out << "frame,t,team,robot,claim,target,target_x,target_y,receiver,E,f_angle,f_intercept,"
              "f_distance,A,cos,P,d_rho,d_T,opponent,skill,reason,cmd_x,cmd_y,cmd_angle,"
-             "dribbler,kick_speed,path_points,cmd_omega,config_hash\n";
+             "dribbler,kick_speed,path_points,cmd_omega,config_hash,heading_estimated\n";
       break;
     case DecisionFormat::kText:
       out << "# config " << config_hash << "\n"

@@ -62,9 +62,9 @@ void print_csv(const WorldFrame& f, std::ostream& o) {
   }
   for (const auto& r : f.robots) {
     o << head << ",robot," << world::team_name(r.team) << "," << r.id << "," << num(r.pos.x())
-      << "," << num(r.pos.y()) << ",," << num(r.heading) << "," << num(r.vel.x()) << ","
-      << num(r.vel.y()) << "," << num(r.omega) << "," << tf(r.seen) << ","
-      << num(r.age.to_seconds()) << "," << ref << "\n";
+      << "," << num(r.pos.y()) << ",," << (r.heading_known ? num(r.heading) : "") << ","
+      << num(r.vel.x()) << "," << num(r.vel.y()) << "," << (r.heading_known ? num(r.omega) : "")
+      << "," << tf(r.seen) << "," << num(r.age.to_seconds()) << "," << ref << "\n";
   }
   if (!f.ball && f.robots.empty()) o << head << ",none,,,,,,,,,,,," << ref << "\n";
 }
@@ -119,8 +119,9 @@ void print_json(const WorldFrame& f, bool with_field, std::ostream& o) {
     const auto& r = f.robots[i];
     o << (i ? "," : "") << "{\"team\":\"" << world::team_name(r.team) << "\",\"id\":" << r.id
       << ",\"x\":" << num(r.pos.x()) << ",\"y\":" << num(r.pos.y())
-      << ",\"heading\":" << num(r.heading) << ",\"vx\":" << num(r.vel.x())
-      << ",\"vy\":" << num(r.vel.y()) << ",\"omega\":" << num(r.omega) << ",\"seen\":" << tf(r.seen)
+      << ",\"heading\":" << (r.heading_known ? num(r.heading) : "null")
+      << ",\"vx\":" << num(r.vel.x()) << ",\"vy\":" << num(r.vel.y())
+      << ",\"omega\":" << (r.heading_known ? num(r.omega) : "null") << ",\"seen\":" << tf(r.seen)
       << ",\"age\":" << num(r.age.to_seconds()) << "}";
   }
   o << "]";
@@ -158,7 +159,8 @@ void print_text(const WorldFrame& f, std::ostream& o) {
   }
   for (const auto& r : f.robots) {
     o << " " << (r.team == world::TeamColor::kYellow ? 'Y' : 'B') << r.id << "("
-      << num(r.pos.x(), 3) << "," << num(r.pos.y(), 3) << "," << num(r.heading, 2) << ")";
+      << num(r.pos.x(), 3) << "," << num(r.pos.y(), 3) << ","
+      << (r.heading_known ? num(r.heading, 2) : "?") << ")";
   }
   for (const auto& e : f.referee.new_events) o << " event " << e.type;
   o << "\n";

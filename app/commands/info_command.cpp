@@ -1,6 +1,7 @@
 // `skillscope info LOG [--json]`: what a log holds, and what went wrong reading it.
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 #include <nlohmann/json.hpp>
 
 #include "app/commands/commands.h"
@@ -69,6 +70,12 @@ nlohmann::ordered_json to_json(const log::LogSummary& s) {
   }
   j["segment_starts"] = segs;
   j["decode_errors"] = s.decode_errors;
+  j["robot_detections"] = s.robot_detections;
+  j["ball_detections"] = s.ball_detections;
+  j["referee_messages"] = s.referee_messages;
+  j["geometry_packets"] = s.geometry_packets;
+  j["missing_fields"] = nlohmann::ordered_json::object();
+  for (const auto& [field, n] : s.missing_fields) j["missing_fields"][field] = n;
   ordered_json probs = ordered_json::array();
   for (const auto& p : s.problems) {
     probs.push_back({{"severity", p.severity == Severity::kError ? "error" : "warning"},
@@ -133,6 +140,24 @@ void print_text(const log::LogSummary& s, std::ostream& o) {
     }
   }
   if (s.decode_errors > 0) o << "undecodable: " << s.decode_errors << " payloads\n";
+  if (!s.missing_fields.empty()) {
+    o << "missing fields (left out by the log; nothing is invented for them):\n";
+    for (const auto& [field, n] : s.missing_fields) {
+      const std::string_view kind(field.data(), field.find('.'));
+      const std::uint64_t of = kind == "robot"     ? s.robot_detections
+                               : kind == "ball"    ? s.ball_detections
+                               : kind == "referee" ? s.referee_messages
+                                                   : s.geometry_packets;
+      o << "  " << field << ": " << n << " of " << of << " "
+        << (kind == "robot"     ? "robot detections"
+            : kind == "ball"    ? "ball detections"
+            : kind == "referee" ? "referee messages"
+                                : "geometry packets")
+        << (of ? " (" + fmt("%.1f", 100.0 * static_cast<double>(n) / static_cast<double>(of)) + "%)"
+               : "")
+        << "\n";
+    }
+  }
 }
 
 }  // namespace

@@ -56,12 +56,33 @@ class Summarizer {
     c.first_capture_s = std::min(c.first_capture_s, d.t_capture());
     c.last_capture_s = std::max(c.last_capture_s, d.t_capture());
     ++c.frames;
+    for (const auto* team : {&d.robots_yellow(), &d.robots_blue()}) {
+      for (const auto& r : *team) {
+        ++s_.robot_detections;
+        if (!r.has_orientation()) ++s_.missing_fields["robot.orientation"];
+        if (!r.has_robot_id()) ++s_.missing_fields["robot.robot_id"];
+        if (!r.has_height()) ++s_.missing_fields["robot.height"];
+      }
+    }
+    for (const auto& b : d.balls()) {
+      ++s_.ball_detections;
+      if (!b.has_z()) ++s_.missing_fields["ball.z"];
+    }
+  }
+
+  template <typename Field>
+  void geometry(const Field& f) {
+    ++s_.geometry_packets;
+    if constexpr (requires { f.has_penalty_area_depth(); }) {
+      if (!f.has_penalty_area_depth()) ++s_.missing_fields["geometry.penalty_area"];
+    }
   }
 
   void vision(const SSL_WrapperPacket& w) {
     if (w.has_detection()) detection(w.detection());
     if (w.has_geometry()) {
       const auto& f = w.geometry().field();
+      geometry(f);
       s_.field = FieldSummary{f.field_length() / 1000.0,   f.field_width() / 1000.0,
                               f.goal_width() / 1000.0,     f.goal_depth() / 1000.0,
                               f.boundary_width() / 1000.0, false};
@@ -72,6 +93,7 @@ class Summarizer {
     if (w.has_detection()) detection(w.detection());
     if (w.has_geometry()) {
       const auto& f = w.geometry().field();
+      geometry(f);
       s_.field = FieldSummary{f.field_length() / 1000.0,   f.field_width() / 1000.0,
                               f.goal_width() / 1000.0,     f.goal_depth() / 1000.0,
                               f.boundary_width() / 1000.0, true};
@@ -79,6 +101,10 @@ class Summarizer {
   }
 
   void referee(const Referee& r) {
+    ++s_.referee_messages;
+    if (!r.has_stage_time_left()) ++s_.missing_fields["referee.stage_time_left"];
+    if (!r.has_blue_team_on_positive_half())
+      ++s_.missing_fields["referee.blue_team_on_positive_half"];
     s_.yellow_name = r.yellow().name();
     s_.blue_name = r.blue().name();
     s_.yellow_score = r.yellow().score();

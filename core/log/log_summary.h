@@ -58,6 +58,14 @@ struct LogSummary {
   std::vector<TrackerSource> trackers;                    // in order of first appearance
   bool has_index = false;
   std::uint64_t decode_errors = 0;
+  // Optional fields a log may leave out, and how often it did: the detections, referee
+  // messages and geometry packets seen, and per field ("robot.orientation",
+  // "robot.robot_id", "robot.height", "ball.z", "referee.stage_time_left",
+  // "referee.blue_team_on_positive_half", "geometry.penalty_area") how many of them lacked
+  // it. Only fields missing at least once are listed.
+  std::uint64_t robot_detections = 0, ball_detections = 0, referee_messages = 0,
+                geometry_packets = 0;
+  std::map<std::string, std::uint64_t> missing_fields;
   // 1 + the segments that start later (log::SegmentStart: a second SSL_LOG_FILE header, or
   // the receive time jumping back); the time span covers every segment.
   std::uint32_t segments = 1;

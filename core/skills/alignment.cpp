@@ -1,11 +1,21 @@
 #include "core/skills/alignment.h"
 
+#include <cmath>
+
 namespace skillscope::skills {
+
+double estimated_heading(const world::RobotState& rho, const Vec2& ball) {
+  constexpr double kMovingSpeed = 0.2;  // m/s
+  if (rho.vel.norm() > kMovingSpeed) return std::atan2(rho.vel.y(), rho.vel.x());
+  const Vec2 to_ball = ball - rho.pos;
+  return to_ball.norm() > 1e-9 ? std::atan2(to_ball.y(), to_ball.x()) : 0.0;
+}
 
 Alignment alignment(const world::RobotState& rho, const Vec2& ball, const Vec2& target,
                     const SkillsConfig& cfg) {
   Alignment a;
-  const Vec2 phi = unit_vector(rho.heading);
+  a.heading_estimated = !rho.heading_known;
+  const Vec2 phi = unit_vector(rho.heading_known ? rho.heading : estimated_heading(rho, ball));
   const Vec2 to_target = target - rho.pos;
   const double n = to_target.norm();
   a.cosine = n > 1e-12 ? phi.dot(to_target) / n : 1.0;

@@ -14,10 +14,18 @@ struct Alignment {
   bool aligned = false;
   double cosine = 0;    // phi . (pt - p_rho) / (|phi| |pt - p_rho|), phi the heading
   double distance = 0;  // |p_b - p_rho|
+  // The log gave no orientation for rho: phi is estimated_heading's, not a measurement.
+  bool heading_estimated = false;
 };
+
+// The heading of a robot whose orientation the log does not give (heading_known false):
+// the direction it moves in when faster than 0.2 m/s (a robot drives forward to the ball
+// and with it), else the direction to the ball (a robot at the ball faces it).
+double estimated_heading(const world::RobotState& rho, const Vec2& ball);
 
 // eq. (1): aligned when the heading is within acos(a) of the target and the ball within d.
 // The paper prints "< a"; its own reading ("aligned by less than acos(a)") needs cos > a.
+// A robot of unknown heading is judged with estimated_heading.
 Alignment alignment(const world::RobotState& rho, const Vec2& ball, const Vec2& target,
                     const SkillsConfig& cfg);
 

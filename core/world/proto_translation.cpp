@@ -127,9 +127,10 @@ std::optional<RobotState> tracked_robot(const TrackedRobot& r) {
   s.team = r.robot_id().team() == YELLOW ? TeamColor::kYellow : TeamColor::kBlue;
   s.id = r.robot_id().id();
   s.pos = {r.pos().x(), r.pos().y()};
-  s.heading = wrap_angle(static_cast<double>(r.orientation()));
+  s.heading_known = r.has_orientation();
+  if (s.heading_known) s.heading = wrap_angle(static_cast<double>(r.orientation()));
   if (r.has_vel()) s.vel = {r.vel().x(), r.vel().y()};
-  s.omega = r.vel_angular();
+  if (s.heading_known) s.omega = r.vel_angular();
   s.seen = !r.has_visibility() || r.visibility() > 0;
   return s;
 }

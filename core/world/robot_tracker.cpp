@@ -200,6 +200,7 @@ void RobotTracker::push_state(TeamColor team, std::uint32_t id, const Track& tra
   s.id = id;
   s.pos = track.pos.pos() + coast * track.pos.vel();
   s.vel = holding ? Eigen::Vector2d::Zero() : track.pos.vel();
+  s.heading_known = track.has_heading;
   if (track.has_heading) {
     const double turn = std::max(0.0, coast_end - track.heading.time());
     s.heading = wrap_angle(track.heading.angle() + turn * track.heading.omega());

@@ -24,7 +24,10 @@ struct RobotState {
   TeamColor team = TeamColor::kYellow;
   std::uint32_t id = 0;
   Eigen::Vector2d pos = Eigen::Vector2d::Zero();  // m
-  double heading = 0;                             // rad, in (-pi, pi]
+  double heading = 0;                             // rad, in (-pi, pi]; see heading_known
+  // False when the log never gave this robot's orientation (an optional field of the
+  // detection and tracker messages): `heading` and `omega` are then 0 and mean nothing.
+  bool heading_known = true;
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();  // m/s
   double omega = 0;                               // rad/s
   bool seen = true;                               // detected in this frame's camera cycle

@@ -3,6 +3,8 @@
 
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/support/log_builder.h"
 #include "tests/support/messages.h"
@@ -148,6 +150,84 @@ TEST(CliFrames, DamagedLogKeepsFramesAndFails) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("bad.log"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("\n27,"), std::string::npos);  // frames before the damage are kept
+}
+
+}  // namespace
+}  // namespace skillscope
+
+namespace skillscope {
+namespace {
+
+// Robots without orientation, as some official logs have them: `frames` prints the heading
+// and the angular velocity empty (CSV) or null (JSON), never a 0 the log did not give, and
+// `info` says which fields were missing and how often.
+std::string log_without_orientation(const testing::TempDir& dir) {
+  testing::LogBuilder b;
+  std::int64_t ts = kT0;
+  for (std::uint32_t i = 0; i < 30; ++i) {
+    auto frame = testing::make_detection_frame(0, i, 1.0 + i / 60.0, {{0, 0}}, {{2, 500, 0, 0}},
+                                               {{1, -500, 0, 0}});
+    for (auto& r : *frame.mutable_robots_yellow()) r.clear_orientation();
+    b.record(ts += 16'666'667, log::MessageType::kVision2014, testing::make_vision(frame));
+  }
+  return b.write(dir.file("no_orientation.log"));
+}
+
+TEST(CliFrames, ARobotWithoutOrientationHasNoHeadingInCsvAndJson) {
+  testing::TempDir dir;
+  const std::string path = shell_quote(log_without_orientation(dir));
+  auto csv = run_command(bin() + " frames --csv " + path);
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  int yellow = 0, blue = 0;
+  std::istringstream lines(csv.out);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cols;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) cols.push_back(c);
+    if (cols.size() < 13 || cols[3] != "robot") continue;
+    if (cols[4] == "yellow") {
+      ++yellow;
+      EXPECT_EQ(cols[9], "") << line;   // heading_rad
+      EXPECT_EQ(cols[12], "") << line;  // omega_radps
+    } else {
+      ++blue;
+      EXPECT_NE(cols[9], "") << line;
+    }
+  }
+  EXPECT_GT(yellow, 20);
+  EXPECT_GT(blue, 20);
+  auto json = run_command(bin() + " frames --json " + path);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  std::istringstream jl(json.out);
+  int checked = 0;
+  for (std::string line; std::getline(jl, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (!j.contains("robots")) continue;
+    for (const auto& r : j["robots"]) {
+      EXPECT_EQ(r["heading"].is_null(), r["team"] == "yellow") << r.dump();
+      EXPECT_EQ(r["omega"].is_null(), r["team"] == "yellow") << r.dump();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TEST(CliInfo, SaysWhichOptionalFieldsTheLogLeftOutAndHowOften) {
+  testing::TempDir dir;
+  const std::string path = shell_quote(log_without_orientation(dir));
+  auto text = run_command(bin() + " info " + path);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("robot.orientation: 30 of 60 robot detections (50.0%)"),
+            std::string::npos)
+      << text.out;
+  auto json = run_command(bin() + " info --json " + path);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["robot_detections"], 60);
+  EXPECT_EQ(j["missing_fields"]["robot.orientation"], 30);
+  EXPECT_EQ(j["missing_fields"]["ball.z"], 30);  // the test's detections give no height
+  EXPECT_EQ(j["missing_fields"]["robot.height"], 60);
+  EXPECT_FALSE(j["missing_fields"].contains("robot.robot_id")) << j["missing_fields"].dump();
 }
 
 }  // namespace
