@@ -22,6 +22,12 @@ Result<std::string> read_config_text(const std::string& path) {
                          ? "is a directory, not a config file"
                          : "is not a regular file, not a config file");
   }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxConfigBytes) {
+    return Error::of(ErrorCode::kInvalidConfig, path, std::nullopt,
+                     "is " + std::to_string(size) + " bytes; a config file is at most " +
+                         std::to_string(kMaxConfigBytes) + " bytes");
+  }
   std::ifstream f(path, std::ios::binary);
   if (!f)
     return Error::of(ErrorCode::kInvalidConfig, path, std::nullopt, "cannot open config file");

@@ -1,0 +1,1 @@
+skillscope_test_executable(config_tests skillscope::config project_config_test.cpp)
