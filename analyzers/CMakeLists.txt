@@ -13,6 +13,7 @@ skillscope_library(analyzers
   skill_replay.cpp
   threat_tracker.cpp
   report/decision_format.cpp
+  report/escape.cpp
   report/stats_format.cpp
   report/table_format.cpp
   store/content_hash.cpp

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "analyzers/report/csv.h"
+#include "analyzers/report/escape.h"
 
 namespace skillscope::replay {
 namespace {

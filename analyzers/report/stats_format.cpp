@@ -1,6 +1,6 @@
 #include "analyzers/report/stats_format.h"
 
-#include "analyzers/report/csv.h"
+#include "analyzers/report/escape.h"
 #include "analyzers/report/table_format.h"
 
 #include <cstdio>
@@ -34,9 +34,10 @@ const char* latex_skill(const std::string& s) {
 std::string markdown(const std::vector<store::MatchStats>& all) {
   std::ostringstream o;
   for (const auto& m : all) {
-    o << "## " << m.log_path << "\n\n";
+    o << "## " << markdown_escape(m.log_path) << "\n\n";
     for (const auto& t : m.teams) {
-      o << "### " << (t.name.empty() ? t.color : t.name) << " (" << t.color << ")\n\n";
+      o << "### " << markdown_escape(t.name.empty() ? t.color : t.name) << " (" << t.color
+        << ")\n\n";
       o << "| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) "
            "|\n|---|---|---|\n";
       for (const auto& s : t.skills)
@@ -143,7 +144,7 @@ std::string json(const std::vector<store::MatchStats>& all) {
     jm["teams"] = teams;
     out.push_back(jm);
   }
-  return out.dump(2) + "\n";
+  return json_text(out);
 }
 
 }  // namespace

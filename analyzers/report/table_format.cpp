@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "analyzers/report/csv.h"
+#include "analyzers/report/escape.h"
 #include "core/common/overloaded.h"
 
 namespace skillscope::analyzers::report {
@@ -31,14 +31,14 @@ nlohmann::ordered_json json_of(const Cell& c) {
 }
 
 void markdown(std::ostream& o, const Table& t) {
-  o << "### " << t.title << "\n\n|";
-  for (const auto& c : t.columns) o << ' ' << c << " |";
+  o << "### " << markdown_escape(t.title) << "\n\n|";
+  for (const auto& c : t.columns) o << ' ' << markdown_escape(c) << " |";
   o << "\n|";
   for (std::size_t i = 0; i < t.columns.size(); ++i) o << "---|";
   o << "\n";
   for (const auto& r : t.rows) {
     o << "|";
-    for (const auto& c : r) o << ' ' << text(c) << " |";
+    for (const auto& c : r) o << ' ' << markdown_escape(text(c)) << " |";
     o << "\n";
   }
   if (!t.note.empty()) o << "\n" << t.note << "\n";
@@ -47,7 +47,7 @@ void markdown(std::ostream& o, const Table& t) {
 
 void csv(std::ostream& o, const Table& t, bool first) {
   if (!first) o << "\n";
-  o << "# " << t.name << "\n";
+  o << "# " << latex_comment(t.name) << "\n";
   for (std::size_t i = 0; i < t.columns.size(); ++i) o << (i ? "," : "") << csv_cell(t.columns[i]);
   o << "\n";
   for (const auto& r : t.rows) {
@@ -57,7 +57,7 @@ void csv(std::ostream& o, const Table& t, bool first) {
 }
 
 void latex(std::ostream& o, const Table& t) {
-  o << "% " << t.name << "\n\\begin{tabular}{" << std::string(t.columns.size(), 'l')
+  o << "% " << latex_comment(t.name) << "\n\\begin{tabular}{" << std::string(t.columns.size(), 'l')
     << "}\n\\hline\n"
     << "\\multicolumn{" << t.columns.size() << "}{l}{" << latex_escape(t.title)
     << "}\\\\\n\\hline\n";
@@ -69,7 +69,7 @@ void latex(std::ostream& o, const Table& t) {
     o << " \\\\\n";
   }
   o << "\\hline\n\\end{tabular}\n";
-  if (!t.note.empty()) o << "% " << t.note << "\n";
+  if (!t.note.empty()) o << "% " << latex_comment(t.note) << "\n";
   o << "\n";
 }
 
@@ -85,19 +85,10 @@ std::string json(const std::vector<Table>& tables) {
     }
     out[t.name] = {{"title", t.title}, {"note", t.note}, {"rows", rows}};
   }
-  return out.dump(2) + "\n";
+  return json_text(out);
 }
 
 }  // namespace
-
-std::string latex_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$') out += '\\';
-    out += c;
-  }
-  return out;
-}
 
 std::string format_tables(const std::vector<Table>& tables, Format format) {
   if (format == Format::kJson) return json(tables);

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "analyzers/report/escape.h"
 #include "analyzers/report/stats_format.h"
 
 namespace skillscope::analyzers::report {
@@ -21,9 +22,6 @@ struct Table {
   std::vector<std::vector<Cell>> rows;
   std::string note;  // printed under the table (e.g. what an estimate is and is not)
 };
-
-// `_`, `&`, `%`, `#`, `$` escaped for LaTeX text.
-std::string latex_escape(const std::string& s);
 
 // Markdown: a heading per table; CSV: each table after a `# name` line, tables apart by a
 // blank line; LaTeX: a tabular per table; JSON: one object, a key per table holding

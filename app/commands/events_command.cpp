@@ -3,7 +3,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "analyzers/report/csv.h"
+#include "analyzers/report/escape.h"
 #include "analyzers/store/database.h"
 #include "app/commands/commands.h"
 
@@ -126,7 +126,7 @@ void add_events_command(CLI::App& app, int& exit_code) {
       else
         std::cout << "\n";
     }
-    if (a->json) std::cout << rows.dump(2) << "\n";
+    if (a->json) std::cout << analyzers::report::json_text(rows);
     exit_code = kExitOk;
   });
 }

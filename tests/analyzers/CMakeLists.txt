@@ -8,6 +8,7 @@ add_executable(analyzers_tests
   possession_test.cpp
   threat_tracker_test.cpp
   report/decision_output_test.cpp
+  report/escape_test.cpp
   sim_accuracy_test.cpp
   store/store_safety_test.cpp
   store/store_test.cpp
