@@ -31,3 +31,4 @@ target_link_libraries(skillscope_analyzers PUBLIC skillscope::skills skillscope:
                                            PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 add_subdirectory(replay)
 add_subdirectory(compare)
+add_subdirectory(html_report)

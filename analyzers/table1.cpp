@@ -101,4 +101,34 @@ TeamStats team_stats(const AnalysisResult& r, world::TeamColor team, const Event
   return ts;
 }
 
+void add_team_stats(TeamStats& into, const TeamStats& from) {
+  for (const SkillStats& f : from.skills) {
+    auto at = std::find_if(into.skills.begin(), into.skills.end(),
+                           [&](const SkillStats& s) { return s.skill == f.skill; });
+    if (at == into.skills.end()) at = into.skills.insert(into.skills.end(), SkillStats{f.skill});
+    at->uses_success += f.uses_success;
+    at->uses_total += f.uses_total;
+    at->threat_pass_success += f.threat_pass_success;
+    at->threat_pass_total += f.threat_pass_total;
+    at->threat_unknown += f.threat_unknown;
+  }
+  if (from.agreement) {
+    Agreement& a = into.agreement ? *into.agreement : into.agreement.emplace();
+    a.agree_total += from.agreement->agree_total;
+    a.agree_success += from.agreement->agree_success;
+    a.differ_total += from.agreement->differ_total;
+    a.differ_success += from.agreement->differ_success;
+  }
+  MatchFigures& m = into.figures;
+  const MatchFigures& f = from.figures;
+  m.possession_s += f.possession_s;
+  m.running_s += f.running_s;
+  m.passes += f.passes;
+  m.passes_completed += f.passes_completed;
+  m.interceptions += f.interceptions;
+  m.steals += f.steals;
+  m.shots += f.shots;
+  m.goals += f.goals;
+}
+
 }  // namespace skillscope::analyzers

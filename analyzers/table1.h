@@ -74,4 +74,8 @@ using EventWindow = std::function<bool(Timestamp)>;
 TeamStats team_stats(const AnalysisResult& result, world::TeamColor team,
                      const EventWindow& window = {});
 
+// Adds `from`'s counts, agreement and figures to `into` (one team over several matches, as
+// a tournament page shows it); the skills are matched by name, in `into`'s order.
+void add_team_stats(TeamStats& into, const TeamStats& from);
+
 }  // namespace skillscope::analyzers

@@ -16,10 +16,11 @@ skillscope_library(commands
   commands/index_command.cpp
   commands/info_command.cpp
   commands/option_checks.cpp
+  commands/report_command.cpp
   commands/sim_command.cpp
   commands/sim_run_config.cpp)
 target_link_libraries(skillscope_commands PUBLIC skillscope::config skillscope::analyzers skillscope::compare
-                      skillscope::compare_rollouts skillscope::sim skillscope::log
+                      skillscope::compare_rollouts skillscope::html_report skillscope::sim skillscope::log
                       CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(skillscope main.cpp)

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add_events_command(app, exit_code);
   add_decisions_command(app, exit_code);
   add_compare_command(app, exit_code);
+  add_report_command(app, exit_code);
   add_sim_command(app, exit_code);
   reject_non_finite_numbers(app);
   try {

@@ -1,5 +1,7 @@
 #include "analyzers/compare/compare_report.h"
 
+#include <cstdio>
+
 #include "core/skills/skill.h"
 
 namespace skillscope::analyzers {
@@ -203,6 +205,39 @@ std::vector<report::Table> report_tables(const ComparisonReport& r, const Report
   if (options.episodes) out.push_back(episodes(r));
   out.push_back(estimate(r));
   return out;
+}
+
+Table verdict_table(const ComparisonReport& r) {
+  Table t{"verdict",
+          "Verdict against the baseline (observational estimate, 95% intervals)",
+          {"variant", "threat", "baseline rate", "baseline ci", "variant rate", "variant ci",
+           "verdict"},
+          {},
+          kEstimateNote};
+  if (r.estimates.empty()) return t;
+  auto ci = [](const EstimateCell& c) {
+    char b[64];
+    std::snprintf(b, sizeof b, "[%.3f, %.3f]", c.ci.lo, c.ci.hi);
+    return std::string(b);
+  };
+  for (std::size_t v = 1; v < r.variants.size() && v < r.estimates.size(); ++v) {
+    for (std::size_t s = 0; s < kThreatSplits; ++s) {
+      const EstimateCell& b = r.estimates[0].cells[s];
+      const EstimateCell& c = r.estimates[v].cells[s];
+      std::string verdict = "no clear difference";
+      if (b.matched == 0 || c.matched == 0)
+        verdict = "not enough episodes";
+      else if (c.ci.lo > b.ci.hi)
+        verdict = "higher";
+      else if (c.ci.hi < b.ci.lo)
+        verdict = "lower";
+      t.rows.push_back({r.variants[v].name,
+                        std::string(threat_split_name(static_cast<ThreatSplit>(s))),
+                        b.matched ? Cell(b.rate()) : Cell(), ci(b),
+                        c.matched ? Cell(c.rate()) : Cell(), ci(c), verdict});
+    }
+  }
+  return t;
 }
 
 }  // namespace skillscope::analyzers

@@ -34,4 +34,10 @@ struct ReportOptions {
 
 std::vector<report::Table> report_tables(const ComparisonReport& r, const ReportOptions& options);
 
+// Each variant against the baseline on the observational estimate, per threat split: its
+// rate and 95% Wilson interval beside the baseline's, and a verdict read from the two
+// intervals ("higher" or "lower" when they do not overlap, else "no clear difference").
+// The report page's summary of a comparison; an association, like the estimate itself.
+report::Table verdict_table(const ComparisonReport& r);
+
 }  // namespace skillscope::analyzers

@@ -1,6 +1,7 @@
 #include "analyzers/report/stats_format.h"
 
 #include "analyzers/report/escape.h"
+#include "analyzers/report/stats_tables.h"
 #include "analyzers/report/table_format.h"
 
 #include <cstdio>
@@ -148,6 +149,36 @@ std::string json(const std::vector<store::MatchStats>& all) {
 }
 
 }  // namespace
+
+Table table1_table(const TeamStats& t) {
+  Table out{"table1",
+            "Table 1",
+            {"Skill", "Total # of uses (Success/Total)", "P + Pass (Success/Total)"},
+            {},
+            {}};
+  for (const auto& s : t.skills)
+    out.rows.push_back({s.skill, frac(s.uses_success, s.uses_total), threat_cell(s)});
+  return out;
+}
+
+std::string agreement_text(const TeamStats& t) {
+  if (!t.agreement) return "n/a";
+  return "agrees " + frac(t.agreement->agree_success, t.agreement->agree_total) +
+         " successful, differs " + frac(t.agreement->differ_success, t.agreement->differ_total) +
+         " successful";
+}
+
+Table figures_table(const TeamStats& t) {
+  const auto& f = t.figures;
+  return Table{"figures",
+               "Match figures",
+               {"possession", "passes (completed)", "interceptions", "steals", "shots", "goals"},
+               {{pct(f.possession_s, f.running_s),
+                 std::to_string(f.passes) + " (" + std::to_string(f.passes_completed) + ")",
+                 std::int64_t{f.interceptions}, std::int64_t{f.steals}, std::int64_t{f.shots},
+                 std::int64_t{f.goals}}},
+               {}};
+}
 
 std::optional<Format> parse_format(std::string_view n) {
   if (n == "md" || n == "markdown") return Format::kMarkdown;
