@@ -177,7 +177,7 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& w,
             static_cast<std::uint64_t>(o.start_ns / 1000) +
                 static_cast<std::uint64_t>(next_ref * 1e6),
             next_ref < o.duration_s / 2 ? Referee::NORMAL_FIRST_HALF : Referee::NORMAL_SECOND_HALF,
-            command, counter, "Synthetic Yellow", "Synthetic Blue",
+            command, counter, o.yellow_name, o.blue_name,
             static_cast<std::uint32_t>(next_ref / 600), static_cast<std::uint32_t>(next_ref / 900));
         r.SerializeToString(&buf);
         if (auto s = w.write(Timestamp::from_ns(o.start_ns) + Duration::seconds(next_ref + 0.001),
@@ -252,6 +252,13 @@ Status write_synthetic_match_file(const std::string& path, double seconds, std::
   o.duration_s = seconds;
   o.seed = seed;
   if (auto st = write_synthetic_match(*w, o); !st) return st.error();
+  return w->close();
+}
+
+Status write_synthetic_match_file(const std::string& path, const SyntheticMatchOptions& options) {
+  auto w = log::LogWriter::create(path, log::Compression::kGzip, 1);
+  if (!w) return w.error();
+  if (auto st = write_synthetic_match(*w, options); !st) return st.error();
   return w->close();
 }
 

@@ -21,6 +21,7 @@ struct SyntheticMatchOptions {
   double noise_m = 0.003;
   std::uint64_t seed = 1;
   std::int64_t start_ns = 1'700'000'000'000'000'000;
+  std::string yellow_name = "Synthetic Yellow", blue_name = "Synthetic Blue";  // the referee's
 };
 
 struct SyntheticMatchStats {
@@ -32,5 +33,7 @@ Result<SyntheticMatchStats> write_synthetic_match(log::LogWriter& writer,
 
 // A gzip log at `path` of `seconds` of synthetic match (level 1), written and closed.
 Status write_synthetic_match_file(const std::string& path, double seconds, std::uint64_t seed);
+// The same with the options given (duration and seed among them).
+Status write_synthetic_match_file(const std::string& path, const SyntheticMatchOptions& options);
 
 }  // namespace skillscope::testing
