@@ -13,4 +13,5 @@ $SUDO apt-get install -y -q --no-install-recommends \
   libsqlite3-dev libxxhash-dev libbox2d-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev libgl-dev fonts-dejavu-core \
-  clang-14 clang-format libfuzzer-14-dev libclang-rt-14-dev ccache
+  clang-14 clang-format libfuzzer-14-dev libclang-rt-14-dev ccache \
+  chromium help2man
