@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "analyzers/report/escape.h"
 #include "app/commands/commands.h"
 #include "core/log/log_format.h"
 #include "core/log/log_summary.h"
@@ -153,7 +154,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
       return;
     }
     if (*json) {
-      std::cout << to_json(*s).dump(2) << "\n";
+      std::cout << analyzers::report::json_text(to_json(*s));
     } else {
       print_text(*s, std::cout);
     }

@@ -155,6 +155,18 @@ TEST_F(HostileNames, ReportEscapesTheNameAndPathInTheHtml) {
   EXPECT_EQ(page.find("<i>"), std::string::npos);
 }
 
+TEST(CliInfo, JsonOfATeamNameThatIsNotUtf8StillParses) {
+  TempDir dir;
+  testing::SyntheticMatchOptions o;
+  o.duration_s = 2;
+  o.blue_name = "Bad \xff\xfe Bytes";
+  ASSERT_TRUE(testing::write_synthetic_match_file(dir.file("b.log.gz"), o).ok());
+  auto r = run_command(bin() + " info " + shell_quote(dir.file("b.log.gz")) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_NO_THROW((void)nlohmann::json::parse(r.out));
+  EXPECT_NE(r.out.find("Bad \xEF\xBF\xBD\xEF\xBF\xBD Bytes"), std::string::npos) << r.out;
+}
+
 TEST(CliReport, WritesOneSelfContainedPageForALog) {
   TempDir dir;
   auto r = run_command(bin() + " report " + shell_quote(kSample) + " -o " +
