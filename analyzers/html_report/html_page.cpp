@@ -212,7 +212,7 @@ std::string match_page(const MatchReport& r, const PageOptions& opt) {
   o << "</div></section>\n" << plots_section(r);
   if (!r.comparison.empty()) {
     o << "<section id=\"comparison\"><h2>Variant comparison</h2>";
-    for (const auto& t : r.comparison) o << html_table(t);
+    for (const auto& t : r.comparison) o << "<div class=\"wide\">" << html_table(t) << "</div>";
     o << "</section>\n";
   }
   o << episodes_section(r, opt) << passes_section(r, opt);

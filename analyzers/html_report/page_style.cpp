@@ -75,7 +75,7 @@ svg .steal { stroke: var(--steal); stroke-width: 3; }
 .legend .swatch.yellow { background: var(--yellow); height: 10px; }
 .legend .swatch.blue { background: var(--blue); height: 10px; }
 .legend .swatch.nobody { background: var(--nobody); height: 10px; }
-.verdict { font-weight: 600; }
+.wide { overflow-x: auto; }
 footer { margin-top: 40px; color: var(--muted); font-size: 13px; }
 @media print {
   :root { --bg: #fff; --fg: #000; --card: #fff; --muted: #444; }

@@ -31,13 +31,17 @@ bool write_file(const std::filesystem::path& path, const std::string& text) {
   return static_cast<bool>(f);
 }
 
+// A config as the comparison names it: its file name, or "default".
+std::string config_name(const std::string& path) {
+  if (path.empty() || path == "default") return "default";
+  return std::filesystem::path(path).filename().string();
+}
+
 // The compare summary, estimate and verdict of the baseline against `variant` on one log.
-std::vector<analyzers::report::Table> comparison(const std::string& log,
-                                                 const project::ProjectConfig& base,
-                                                 const project::ProjectConfig& variant,
-                                                 const std::string& variant_name,
-                                                 const analyzers::LogAnalysisOptions& opt,
-                                                 bool& failed) {
+std::vector<analyzers::report::Table> comparison(
+    const std::string& log, const project::ProjectConfig& base,
+    const project::ProjectConfig& variant, const std::string& base_name,
+    const std::string& variant_name, const analyzers::LogAnalysisOptions& opt, bool& failed) {
   analyzers::CompareOptions co;
   co.variants = {base.skills, variant.skills};
   co.analyzers = base.analyzers;
@@ -51,8 +55,8 @@ std::vector<analyzers::report::Table> comparison(const std::string& log,
   }
   std::vector<analyzers::LogComparison> logs;
   logs.push_back(std::move(r.value()));
-  const auto report = analyzers::make_report(
-      {{"baseline", base.hash}, {variant_name, variant.hash}}, std::move(logs));
+  const auto report = analyzers::make_report({{base_name, base.hash}, {variant_name, variant.hash}},
+                                             std::move(logs));
   std::vector<analyzers::report::Table> out;
   for (auto& t : analyzers::report_tables(report, {}))
     if (t.name == "summary" || t.name == "estimate") out.push_back(std::move(t));
@@ -120,7 +124,13 @@ int run(const Args& a) {
         failed = true;
       }
     }
-    if (variant) m->report.comparison = comparison(log, *cfg, *variant, a.variant, o, failed);
+    if (variant) {
+      // File names, unless they are the same (then the paths as given).
+      const bool same = config_name(a.config) == config_name(a.variant);
+      m->report.comparison = comparison(
+          log, *cfg, *variant, same && !a.config.empty() ? a.config : config_name(a.config),
+          same ? a.variant : config_name(a.variant), o, failed);
+    }
     reports.push_back(std::move(m->report));
     report_logs.push_back(log);
   }
