@@ -83,5 +83,32 @@ TEST(CompareReport, MaxSpansLimitsTheListedSpans) {
   }
 }
 
+// An estimate cell of `s` successes in `n` matched episodes with the interval [lo, hi].
+EstimateCell cell(std::uint64_t s, std::uint64_t n, double lo, double hi) {
+  EstimateCell c;
+  c.successes = s;
+  c.matched = n;
+  c.ci = {lo, hi};
+  return c;
+}
+
+TEST(VerdictTable, ReadsHigherLowerOrNoClearDifferenceFromTheTwoIntervals) {
+  ComparisonReport r;
+  r.variants = {{"base", "h0"}, {"up", "h1"}, {"down", "h2"}};
+  r.estimates.resize(3);
+  r.estimates[0].cells = {cell(5, 10, 0.3, 0.7), cell(1, 10, 0.0, 0.3), cell(5, 10, 0.3, 0.7)};
+  r.estimates[1].cells = {cell(9, 10, 0.75, 0.99), cell(2, 10, 0.05, 0.5), cell(0, 0, 0, 1)};
+  r.estimates[2].cells = {cell(1, 10, 0.01, 0.25), cell(1, 10, 0.0, 0.3), cell(5, 10, 0.3, 0.7)};
+  const report::Table t = verdict_table(r);
+  ASSERT_EQ(t.rows.size(), 6u);
+  auto verdict = [&](std::size_t row) { return std::get<std::string>(t.rows[row].back()); };
+  EXPECT_EQ(verdict(0), "higher");
+  EXPECT_EQ(verdict(1), "no clear difference");
+  EXPECT_EQ(verdict(2), "not enough episodes");
+  EXPECT_EQ(verdict(3), "lower");
+  EXPECT_EQ(std::get<std::string>(t.rows[0][0]), "up");
+  EXPECT_EQ(std::get<std::string>(t.rows[0][3]), "[0.300, 0.700]");
+}
+
 }  // namespace
 }  // namespace skillscope::analyzers
