@@ -147,5 +147,27 @@ TEST(Table1, AWindowCountsOnlyTheEventsStartingInsideIt) {
   EXPECT_EQ(blue.figures.passes, 1);
 }
 
+TEST(AddTeamStats, SumsCountsAgreementAndFiguresSkillBySkill) {
+  TeamStats a, b;
+  a.skills = {{"K", 1, 2, 0, 1, 0}, {"DR", 0, 1, 0, 0, 1}};
+  b.skills = {{"DR", 2, 3, 1, 2, 0}, {"DM", 1, 1, 0, 0, 0}};
+  b.agreement = Agreement{2, 1, 1, 0};
+  a.figures.passes = 3;
+  b.figures.passes = 4;
+  b.figures.running_s = 10;
+  add_team_stats(a, b);
+  ASSERT_EQ(a.skills.size(), 3u);
+  EXPECT_EQ(a.skills[1].skill, "DR");
+  EXPECT_EQ(a.skills[1].uses_success, 2);
+  EXPECT_EQ(a.skills[1].uses_total, 4);
+  EXPECT_EQ(a.skills[1].threat_pass_total, 2);
+  EXPECT_EQ(a.skills[1].threat_unknown, 1);
+  EXPECT_EQ(a.skills[2].skill, "DM");
+  ASSERT_TRUE(a.agreement.has_value());
+  EXPECT_EQ(a.agreement->agree_total, 2);
+  EXPECT_EQ(a.figures.passes, 7);
+  EXPECT_DOUBLE_EQ(a.figures.running_s, 10);
+}
+
 }  // namespace
 }  // namespace skillscope::analyzers
