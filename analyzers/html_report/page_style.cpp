@@ -41,6 +41,7 @@ th { color: var(--muted); font-weight: 600; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .list { max-height: 520px; overflow: auto; border: 1px solid var(--rule); border-radius: 6px; }
 .list table { margin: 0; width: 100%; }
+.list td, .list th { white-space: nowrap; }
 .list th { position: sticky; top: 0; background: var(--card); }
 figure { margin: 12px 0 20px; break-inside: avoid; }
 figcaption { color: var(--muted); font-size: 13px; margin-top: 4px; }
