@@ -23,6 +23,8 @@ for m in re.finditer(r'"(node\d+)" -> "(node\d+)"\s*(\[ style = (\w+) \])?', s):
     a, b = labels[m.group(1)], labels[m.group(2)]
     if not a.startswith('skillscope') or a == 'skillscope_test_support':
         continue
+    if a == b:  # a tool's build step that runs the tool itself (its completion, its manual page)
+        continue
     if b.startswith('skillscope') or b in external:
         edges.add((a, b, m.group(4) or ''))
 out = ['// From `cmake --graphviz` (scripts/library-graph.sh): the project\'s libraries and their',
