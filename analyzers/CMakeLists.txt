@@ -13,6 +13,7 @@ skillscope_library(analyzers
   skill_replay.cpp
   threat_tracker.cpp
   report/decision_format.cpp
+  report/escape.cpp
   report/stats_format.cpp
   report/table_format.cpp
   store/content_hash.cpp
@@ -30,3 +31,4 @@ target_link_libraries(skillscope_analyzers PUBLIC skillscope::skills skillscope:
                                            PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 add_subdirectory(replay)
 add_subdirectory(compare)
+add_subdirectory(html_report)

@@ -8,6 +8,7 @@ add_executable(analyzers_tests
   possession_test.cpp
   threat_tracker_test.cpp
   report/decision_output_test.cpp
+  report/escape_test.cpp
   sim_accuracy_test.cpp
   store/store_safety_test.cpp
   store/store_test.cpp
@@ -22,3 +23,4 @@ include(GoogleTest)
 gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS analyzers_tests)
 add_subdirectory(replay)
 add_subdirectory(compare)
+add_subdirectory(html_report)
