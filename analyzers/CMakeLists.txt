@@ -29,4 +29,5 @@ target_link_libraries(skillscope_analyzers PUBLIC skillscope::skills skillscope:
                                                   skillscope::common SQLite::SQLite3
                                            PRIVATE nlohmann_json::nlohmann_json PkgConfig::XXHASH)
 add_subdirectory(replay)
+add_subdirectory(live)
 add_subdirectory(compare)

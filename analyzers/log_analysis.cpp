@@ -44,17 +44,24 @@ const std::vector<ThreatEpisode>& FrameAnalyzer::threats_so_far() const {
   return s_->threats ? s_->threats->episodes() : kNone;
 }
 
-void FrameAnalyzer::finish(LogAnalysis& out) {
-  s_->analyzer.finish();
-  out.result = s_->analyzer.result();
-  if (s_->threats) {
-    s_->threats->finish();
-    out.threats = std::move(s_->threats->episodes());
-    out.decisions = std::move(s_->threats->decisions());
+void FrameAnalyzer::finish_state(State& s, LogAnalysis& out) {
+  s.analyzer.finish();
+  out.result = s.analyzer.result();
+  if (s.threats) {
+    s.threats->finish();
+    out.threats = std::move(s.threats->episodes());
+    out.decisions = std::move(s.threats->decisions());
   }
-  out.log.yellow_team = s_->yellow_team;
-  out.log.blue_team = s_->blue_team;
-  out.log.duration_s = s_->first ? (*s_->last - *s_->first).to_seconds() : 0.0;
+  out.log.yellow_team = s.yellow_team;
+  out.log.blue_team = s.blue_team;
+  out.log.duration_s = s.first ? (*s.last - *s.first).to_seconds() : 0.0;
+}
+
+void FrameAnalyzer::finish(LogAnalysis& out) { finish_state(*s_, out); }
+
+void FrameAnalyzer::snapshot(LogAnalysis& out) const {
+  State copy = *s_;
+  finish_state(copy, out);
 }
 
 Result<std::string> log_content_hash(const std::string& path) { return store::content_hash(path); }

@@ -52,9 +52,13 @@ class FrameAnalyzer {
   // Ends open passes, episodes and threats and moves every result into `out` (result,
   // threats, decisions, team names, duration). Call once, after the last frame.
   void finish(LogAnalysis& out);
+  // What finish() would give if the frames ended here, leaving this analyzer running (a
+  // copy of its state is finished): a live run stored at half-time.
+  void snapshot(LogAnalysis& out) const;
 
  private:
   struct State;
+  static void finish_state(State& s, LogAnalysis& out);
   std::unique_ptr<State> s_;
 };
 

@@ -15,12 +15,14 @@ skillscope_library(commands
   commands/frames_command.cpp
   commands/index_command.cpp
   commands/info_command.cpp
+  commands/live_command.cpp
   commands/option_checks.cpp
   commands/sim_command.cpp
+  commands/send_command.cpp
   commands/sim_run_config.cpp)
 target_link_libraries(skillscope_commands PUBLIC skillscope::config skillscope::analyzers skillscope::compare
-                      skillscope::compare_rollouts skillscope::sim skillscope::log
-                      CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+                      skillscope::compare_rollouts skillscope::sim skillscope::live
+                      skillscope::net skillscope::log CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(skillscope main.cpp)
 target_link_libraries(skillscope PRIVATE skillscope::commands)

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   add_decisions_command(app, exit_code);
   add_compare_command(app, exit_code);
   add_sim_command(app, exit_code);
+  add_live_command(app, exit_code);
+  add_send_command(app, exit_code);
   reject_non_finite_numbers(app);
   try {
     app.parse(argc, argv);

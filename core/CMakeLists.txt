@@ -6,6 +6,7 @@ add_subdirectory(motion)
 add_subdirectory(world)
 add_subdirectory(skills)
 add_subdirectory(sim)
+add_subdirectory(net)
 
 # skillscope::core links every engine library, for code that wants the whole engine.
 add_library(skillscope_core INTERFACE)

@@ -10,7 +10,7 @@ $SUDO apt-get install -y -q --no-install-recommends \
   libprotobuf-dev protobuf-compiler \
   zlib1g-dev libisal-dev isal gzip \
   libeigen3-dev libcli11-dev nlohmann-json3-dev \
-  libsqlite3-dev libxxhash-dev libbox2d-dev \
+  libsqlite3-dev libxxhash-dev libbox2d-dev libasio-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev libgl-dev fonts-dejavu-core \
   clang-14 clang-format libfuzzer-14-dev libclang-rt-14-dev ccache

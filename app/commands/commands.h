@@ -29,6 +29,8 @@ void add_stats_command(CLI::App& app, int& exit_code);
 void add_events_command(CLI::App& app, int& exit_code);
 void add_decisions_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
+void add_live_command(CLI::App& app, int& exit_code);
+void add_send_command(CLI::App& app, int& exit_code);
 void add_sim_command(CLI::App& app, int& exit_code);
 // `sim match`, added under the `sim` command.
 void add_sim_match_command(CLI::App& sim, int& exit_code);

@@ -9,6 +9,7 @@ skillscope_library(log
   log_summary.cpp
   log_writer.cpp
   message_decoder.cpp
+  segment_detector.cpp
   PRIVATE_HEADERS inflater.h posix_file.h)
 target_link_libraries(skillscope_log PUBLIC skillscope::common skillscope::proto PRIVATE ZLIB::ZLIB)
 if(TARGET PkgConfig::ISAL)

@@ -87,7 +87,6 @@ void LogReader::start_segment(SegmentStart s) {
   s.segment = ++segment_;
   if (segment_starts_.size() == kMaxSegmentStarts) segment_starts_.erase(segment_starts_.begin());
   segment_starts_.push_back(s);
-  latest_.reset();
 }
 
 bool LogReader::skip_repeated_header() {
@@ -167,15 +166,10 @@ std::optional<RecordView> LogReader::next() {
   }
   rec.payload = std::span<const std::uint8_t>(buf_.data() + head_ + kRecordHeaderSize,
                                               static_cast<std::size_t>(size));
-  const bool trailer = rec.type == static_cast<std::int32_t>(MessageType::kIndex2021);
-  if (header_pending_) {
-    header_pending_ = false;
-    start_segment(SegmentStart{0, pos_, true, latest_ ? rec.timestamp - *latest_ : Duration()});
-  } else if (!trailer && latest_ && rec.timestamp.ns() < latest_->ns() &&
-             (*latest_ - rec.timestamp).ns() > kSegmentBackwardJumpNs) {
-    start_segment(SegmentStart{0, pos_, false, rec.timestamp - *latest_});
+  if (auto jump = segments_.observe(rec.timestamp, rec.type, header_pending_)) {
+    start_segment(SegmentStart{0, pos_, header_pending_, *jump});
   }
-  if (!trailer && (!latest_ || rec.timestamp > *latest_)) latest_ = rec.timestamp;
+  header_pending_ = false;
   rec.segment = segment_;
   head_ += total;
   pos_ += total;
@@ -193,7 +187,7 @@ Status LogReader::seek(std::uint64_t offset) {
   pos_ = offset;
   problem_.reset();
   ended_ = false;
-  latest_.reset();  // random access: no segment detection across a seek
+  segments_.reset();  // random access: no segment detection across a seek
   header_pending_ = false;
   return Status::Ok();
 }

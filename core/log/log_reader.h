@@ -12,6 +12,7 @@
 #include "core/common/time.h"
 #include "core/log/byte_source.h"
 #include "core/log/log_format.h"
+#include "core/log/segment_detector.h"
 
 namespace skillscope::log {
 
@@ -97,8 +98,8 @@ class LogReader {
   std::optional<Error> problem_;
   bool ended_ = false;
   std::uint32_t segment_ = 0;
-  std::optional<Timestamp> latest_;  // latest receive time in this segment
-  bool header_pending_ = false;      // a repeated header was skipped before the next record
+  SegmentDetector segments_;
+  bool header_pending_ = false;  // a repeated header was skipped before the next record
   std::vector<SegmentStart> segment_starts_;
 };
 

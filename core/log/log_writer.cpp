@@ -80,6 +80,16 @@ Status LogWriter::write(Timestamp timestamp, std::int32_t type,
   return put(payload.data(), payload.size());
 }
 
+Status LogWriter::flush() {
+  if (!sink_ || (!sink_->plain && !sink_->gz)) return Error{path_, pos_, "flush after close"};
+  const bool ok =
+      sink_->gz ? gzflush(sink_->gz, Z_SYNC_FLUSH) == Z_OK : std::fflush(sink_->plain) == 0;
+  if (!ok)
+    return Error::of(ErrorCode::kIo, path_, pos_,
+                     std::string("flush failed: ") + std::strerror(errno));
+  return Status::Ok();
+}
+
 Status LogWriter::close() {
   if (!sink_) return Status::Ok();
   bool ok = true;

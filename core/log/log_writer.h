@@ -28,6 +28,10 @@ class LogWriter {
   Status write(const RecordView& record) {
     return write(record.timestamp, record.type, record.payload);
   }
+  // Hands everything written so far to the operating system (a gzip log is sync-flushed,
+  // so a reader decodes every record up to here): a recorder calls it every so often so
+  // that a crash loses only what came after.
+  Status flush();
   // Flushes and closes the file; further writes fail.
   Status close();
 
