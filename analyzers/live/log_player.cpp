@@ -39,10 +39,14 @@ Status play_once(const std::string& path, const PlayOptions& o, const SendFn& se
   std::optional<Timestamp> anchor_log;
   Clock::time_point anchor_wall;
   std::uint32_t segment = 0;
+  bool started = false;
   while (auto rec = reader->next()) {
     if (!first) first = rec->timestamp;
     const auto stream = stream_of(rec->type);
-    if (!stream || (rec->timestamp - *first).to_seconds() < o.from_s) {
+    // from_s is a seek: once a record at or after it was reached, every later one is sent
+    // (a segment stamped earlier included).
+    if (!started && (rec->timestamp - *first).to_seconds() >= o.from_s) started = true;
+    if (!stream || !started) {
       ++stats.skipped;
       continue;
     }

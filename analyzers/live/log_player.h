@@ -17,7 +17,7 @@ namespace skillscope::live {
 
 struct PlayOptions {
   double speed = 1;   // 2: twice as fast as recorded
-  double from_s = 0;  // seconds after the log's first record to start at
+  double from_s = 0;  // seconds after the log's first record to start at (a seek)
   bool loop = false;  // start again at from_s after the end, until stopped
   // With loop: how many plays at most (0: until stopped). For tests.
   std::uint64_t max_plays = 0;
