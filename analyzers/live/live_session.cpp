@@ -1,7 +1,8 @@
 #include "analyzers/live/live_session.h"
 
+#include "analyzers/live/record_writer.h"
+
 #include "core/log/log_format.h"
-#include "core/log/log_writer.h"
 #include "core/log/segment_detector.h"
 #include "core/skills/alignment.h"
 #include "core/skills/ball_carrier.h"
@@ -13,11 +14,6 @@ namespace {
 
 bool is_half_time(world::Stage s) {
   return s == world::Stage::kNormalHalfTime || s == world::Stage::kExtraHalfTime;
-}
-
-log::Compression compression_for(const std::string& path) {
-  return path.size() >= 3 && path.compare(path.size() - 3, 3, ".gz") == 0 ? log::Compression::kGzip
-                                                                          : log::Compression::kNone;
 }
 
 }  // namespace
@@ -36,7 +32,7 @@ struct LiveSession::State {
   void decide_for_carriers(const world::WorldFrame& f);
 
   LiveOptions options;
-  std::optional<log::LogWriter> writer;
+  std::unique_ptr<RecordWriter> writer;  // its own thread: compression off the decision path
   // Offsets and segments as a reader of the recorded log will find them.
   std::uint64_t offset = log::kFileHeaderSize;
   log::SegmentDetector segments;
@@ -47,6 +43,7 @@ struct LiveSession::State {
   world::WorldFrame frame;  // reused
   LiveStatus status;
   std::optional<Timestamp> first, last, last_flush;
+  bool unflushed = false;  // records written since the last flush
   std::optional<world::Stage> stage;
   bool half_time = false;
   bool finished = false;
@@ -100,10 +97,9 @@ LiveSession::~LiveSession() = default;
 Result<LiveSession> LiveSession::start(LiveOptions options) {
   auto s = std::make_unique<State>(std::move(options));
   if (!s->options.record_path.empty()) {
-    auto w =
-        log::LogWriter::create(s->options.record_path, compression_for(s->options.record_path));
+    auto w = RecordWriter::create(s->options.record_path);
     if (!w) return w.error();
-    s->writer.emplace(std::move(w).value());
+    s->writer = std::move(w).value();
   }
   return LiveSession(std::move(s));
 }
@@ -119,11 +115,13 @@ Status LiveSession::add(Stream stream, Timestamp received, std::span<const std::
   if (s.segments.observe(received, rec.type)) ++s.segment;
   rec.segment = s.segment;
   if (s.writer) {
-    if (auto w = s.writer->write(rec); !w) return w;
+    if (auto w = s.writer->write(rec.timestamp, rec.type, rec.payload); !w) return w;
     if (!s.last_flush) s.last_flush = received;
+    s.unflushed = true;
     if (received - *s.last_flush >= s.options.flush_every || received < *s.last_flush) {
-      if (auto f = s.writer->flush(); !f) return f;
+      if (auto f = s.writer->request_flush(); !f) return f;
       s.last_flush = received;
+      s.unflushed = false;
     }
   }
   s.offset += log::kRecordHeaderSize + payload.size();
@@ -137,8 +135,9 @@ Status LiveSession::add(Stream stream, Timestamp received, std::span<const std::
 }
 
 Status LiveSession::flush() {
-  if (!s_->writer || s_->finished) return Status::Ok();
-  return s_->writer->flush();
+  if (!s_->writer || s_->finished || !s_->unflushed) return Status::Ok();
+  s_->unflushed = false;
+  return s_->writer->request_flush();
 }
 
 LiveStatus LiveSession::status() const {
@@ -172,7 +171,9 @@ Status name_log(const std::string& path, analyzers::LogAnalysis& out) {
 }  // namespace
 
 Result<analyzers::LogAnalysis> LiveSession::snapshot() {
-  if (auto f = flush(); !f) return f.error();
+  if (s_->writer && !s_->finished) {
+    if (auto f = s_->writer->flush(); !f) return f.error();
+  }
   analyzers::LogAnalysis out;
   s_->analyzer.snapshot(out);
   if (auto n = name_log(s_->options.record_path, out); !n) return n.error();

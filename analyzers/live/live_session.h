@@ -44,7 +44,8 @@ class LiveSession {
   // does not decode is counted and reported through on_problem, never fatal; only a
   // failed write of the recorded log is an error.
   Status add(Stream stream, Timestamp received, std::span<const std::uint8_t> payload);
-  // Hands the recorded log to the system (a no-op without one).
+  // Asks for the recorded log to be handed to the system (a no-op without one); an
+  // earlier failed write is the error.
   Status flush();
 
   // The figures so far, per team.

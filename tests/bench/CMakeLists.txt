@@ -44,3 +44,8 @@ skillscope_warnings(compare_bench)
 add_executable(rollout_bench rollout_bench.cpp)
 target_link_libraries(rollout_bench PRIVATE skillscope::sim)
 skillscope_warnings(rollout_bench)
+
+add_executable(live_bench live_bench.cpp)
+target_link_libraries(live_bench PRIVATE skillscope::live skillscope::config skillscope::test_support
+                      CLI11::CLI11)
+skillscope_warnings(live_bench)
