@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QLayout>
 #include <QPixmap>
 
 namespace skillscope::ui {
@@ -18,6 +19,15 @@ void click_first_cell(Table1Panel& t) {
   }
 }
 
+// A top-level window never shrinks below its layout's minimum, and the docks' minimum sizes
+// can add up to more than the size asked for (1600x1000 gave 1600x1181): let the layout go
+// below it, so that the picture has exactly the asked size.
+void fit_to(MainWindow& window, QSize size) {
+  if (auto* l = window.layout()) l->setSizeConstraint(QLayout::SetNoConstraint);
+  window.setMinimumSize(0, 0);
+  window.resize(size);
+}
+
 }  // namespace
 
 QStringList panel_names() {
@@ -26,7 +36,7 @@ QStringList panel_names() {
 
 bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString& path,
                       QString* error) {
-  window.resize(shot.size);
+  fit_to(window, shot.size);
   window.show();
   if (!window.open_log(shot.log)) {
     *error = window.status_text();
@@ -69,6 +79,7 @@ bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString&
     window.variant_panel()->step(shot.at - 1e-6, true);
     if (auto* legend = window.findChild<QDockWidget*>("legend_dock")) legend->raise();
   }
+  fit_to(window, shot.size);
   QApplication::processEvents();
   if (!window.grab().save(path)) {
     *error = QString("%1: cannot be written").arg(path);

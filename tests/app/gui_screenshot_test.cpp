@@ -76,6 +76,29 @@ TEST(GuiScreenshot, APanelRendersTheWholeWindowWithThatPanelInFront) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
+// Width and height from a PNG's IHDR chunk.
+std::pair<unsigned, unsigned> png_size(const std::string& png) {
+  auto be32 = [&](std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png.at(at + i));
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST(GuiScreenshot, AWindowShotHasExactlyTheAskedSize) {
+  testing::TempDir dir;
+  const std::string out = dir.file("w.png");
+  const std::string env =
+      "XDG_CONFIG_HOME=" + shell_quote(dir.path()) + " XDG_DATA_HOME=" + shell_quote(dir.path());
+  auto r = run_command("env " + env + " " + gui() + " " + sample() + " --screenshot " +
+                       shell_quote(out) + " --panel window --at 21.5 --size 1600x1000");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string png = testing::read_file(out);
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png_size(png), std::make_pair(1600u, 1000u));
+}
+
 TEST(GuiScreenshot, ABadPanelQueryFailsNamingTheFieldAndAnUnknownPanelIsAUsageError) {
   testing::TempDir dir;
   const std::string env = "env XDG_CONFIG_HOME=" + shell_quote(dir.path()) +
