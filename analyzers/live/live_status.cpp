@@ -10,6 +10,11 @@ std::string format_team_line(const TeamLive& t) {
   std::string line = t.color;
   if (!t.name.empty()) line += " " + t.name;
   line += ": ";
+  {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "possession %.1f s, ", t.stats.figures.possession_s);
+    line += buf;
+  }
   if (t.carrier) {
     line += "ball #" + std::to_string(*t.carrier) + (t.holds ? " holds" : " approaches");
     if (t.threat) {

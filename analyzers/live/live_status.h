@@ -31,8 +31,9 @@ struct LiveStatus {
   std::array<TeamLive, 2> teams;  // yellow, blue
 };
 
-// "yellow Name: ball #3 holds, threat (d_T 0.21 s), SDA K | passes 4: 3 completed, 1
-// intercepted | Table 1 K 1/1 AnotD 0/1 DR 2/3 DM 0/0" (uses success/total).
+// "yellow Name: possession 12.3 s, ball #3 holds, threat (d_T 0.21 s), SDA K | passes 4: 3
+// completed, 1 intercepted | Table 1 K 1/1 AnotD 0/1 DR 2/3 DM 0/0" (uses success/total;
+// possession in running play).
 std::string format_team_line(const TeamLive& team);
 // "12.3 s, 920 frames, 4211 packets (0 undecodable), NORMAL_FIRST_HALF".
 std::string format_run_line(const LiveStatus& status);

@@ -226,12 +226,14 @@ TEST(LiveStatusLine, TeamLineShowsCarrierThreatChoicePassesAndTable1) {
   t.threat = true;
   t.d_t = 0.25;
   t.choice = skills::Skill::kDribbleRotate;
+  t.stats.figures.possession_s = 12.34;
   t.stats.figures.passes = 4;
   t.stats.figures.passes_completed = 3;
   t.stats.figures.interceptions = 1;
   t.stats.skills = {{"K", 1, 2, 0, 0, 0}};
   EXPECT_EQ(format_team_line(t),
-            "blue ER-Force: ball #3 holds, threat (d_T 0.25 s), SDA DR | passes 4: 3 completed, "
+            "blue ER-Force: possession 12.3 s, ball #3 holds, threat (d_T 0.25 s), SDA DR | "
+            "passes 4: 3 completed, "
             "1 intercepted | Table 1 K 1/2");
 }
 
