@@ -126,7 +126,9 @@ int run(const Args& a) {
   auto la = session->finish();
   if (!la) return fail(la.error());
   std::cout << "received " << status.packets << " packets";
-  if (receiver->truncated() > 0) std::cout << " (" << receiver->truncated() << " cut)";
+  if (receiver->truncated() > 0) std::cout << ", " << receiver->truncated() << " cut";
+  if (receiver->overflowed() > 0)
+    std::cout << ", " << receiver->overflowed() << " dropped (the analysis fell behind)";
   std::cout << "\n";
   print_status(std::cout, session->status());
   if (db) {

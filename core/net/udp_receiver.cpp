@@ -3,9 +3,14 @@
 #include <asio/io_context.hpp>
 #include <asio/ip/multicast.hpp>
 #include <asio/ip/udp.hpp>
+#include <asio/executor_work_guard.hpp>
+#include <asio/post.hpp>
 #include <asio/signal_set.hpp>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <csignal>
 #include <deque>
 
@@ -13,6 +18,9 @@ namespace skillscope::net {
 namespace {
 
 constexpr std::size_t kMaxDatagram = 65536;
+// Datagrams waiting for their consumer at most (about a minute of a league's feeds); past
+// it, new ones are counted as overflowed and dropped.
+constexpr std::size_t kMaxQueued = 1 << 20;
 
 Timestamp now_utc() {
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -22,6 +30,9 @@ Timestamp now_utc() {
 
 }  // namespace
 
+// The sockets are served by one thread of the receiver's own, so that a datagram is taken
+// from the kernel and stamped as it arrives, however long its consumer takes with the one
+// before: a burst waits in `ready` rather than overflowing the socket's buffer.
 struct UdpReceiver::Impl {
   struct Socket {
     explicit Socket(asio::io_context& io) : socket(io), buffer(kMaxDatagram) {}
@@ -30,13 +41,30 @@ struct UdpReceiver::Impl {
     std::vector<std::uint8_t> buffer;
   };
 
+  ~Impl() {
+    io.stop();
+    if (thread.joinable()) thread.join();
+  }
+
   asio::io_context io;
+  asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
   std::vector<std::unique_ptr<Socket>> sockets;
-  std::deque<Datagram> ready;
-  std::optional<asio::signal_set> signals;
+  std::optional<asio::signal_set> signals;  // created and used on the io thread
+  std::mutex mu;
+  std::condition_variable cv;
+  std::deque<Datagram> ready;  // guarded by mu
   std::atomic<bool> stopped{false};
   std::atomic<bool> interrupted{false};
-  std::uint64_t truncated = 0;
+  std::atomic<std::uint64_t> truncated{0}, overflowed{0};
+  std::thread thread;  // runs io; started once the sockets are bound
+
+  void halt() {
+    {
+      std::lock_guard lock(mu);
+      stopped.store(true);
+    }
+    cv.notify_all();
+  }
 
   void start_receive(std::size_t i) {
     auto& s = *sockets[i];
@@ -44,10 +72,18 @@ struct UdpReceiver::Impl {
         asio::buffer(s.buffer), s.from, [this, i](const std::error_code& ec, std::size_t n) {
           if (ec == asio::error::operation_aborted) return;
           if (!ec) {
+            const auto received = now_utc();
             const auto& buf = sockets[i]->buffer;
-            ready.push_back(Datagram{i, now_utc(), {buf.begin(), buf.begin() + n}});
+            std::unique_lock lock(mu);
+            if (ready.size() < kMaxQueued) {
+              ready.push_back(Datagram{i, received, {buf.begin(), buf.begin() + n}});
+              lock.unlock();
+              cv.notify_one();
+            } else {
+              overflowed.fetch_add(1);
+            }
           } else if (ec == asio::error::message_size) {
-            ++truncated;
+            truncated.fetch_add(1);
           }
           start_receive(i);
         });
@@ -106,39 +142,36 @@ Result<UdpReceiver> UdpReceiver::open(const std::vector<Endpoint>& endpoints,
     impl->sockets.push_back(std::move(s));
   }
   for (std::size_t i = 0; i < impl->sockets.size(); ++i) impl->start_receive(i);
+  Impl* m = impl.get();
+  impl->thread = std::thread([m] { m->io.run(); });
   return UdpReceiver(std::move(impl));
 }
 
 std::optional<Datagram> UdpReceiver::receive(Duration timeout) {
   auto& m = *impl_;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(timeout.ns());
-  while (m.ready.empty() && !m.stopped.load()) {
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::nanoseconds::zero()) break;
-    if (m.io.stopped()) m.io.restart();
-    m.io.run_one_for(left);
-  }
+  std::unique_lock lock(m.mu);
+  m.cv.wait_for(lock, std::chrono::nanoseconds(timeout.ns()),
+                [&] { return m.stopped.load() || !m.ready.empty(); });
   if (m.stopped.load() || m.ready.empty()) return std::nullopt;
   Datagram d = std::move(m.ready.front());
   m.ready.pop_front();
   return d;
 }
 
-void UdpReceiver::stop() {
-  impl_->stopped.store(true);
-  impl_->io.stop();
-}
+void UdpReceiver::stop() { impl_->halt(); }
 
 bool UdpReceiver::stopped() const { return impl_->stopped.load(); }
 
 void UdpReceiver::stop_on_interrupt() {
-  auto& m = *impl_;
-  if (m.signals) return;
-  m.signals.emplace(m.io, SIGINT, SIGTERM);
-  m.signals->async_wait([&m](const std::error_code& ec, int) {
-    if (ec) return;
-    m.interrupted.store(true);
-    m.stopped.store(true);
+  Impl* m = impl_.get();
+  asio::post(m->io, [m] {
+    if (m->signals) return;
+    m->signals.emplace(m->io, SIGINT, SIGTERM);
+    m->signals->async_wait([m](const std::error_code& ec, int) {
+      if (ec) return;
+      m->interrupted.store(true);
+      m->halt();
+    });
   });
 }
 
@@ -150,6 +183,8 @@ std::uint16_t UdpReceiver::local_port(std::size_t stream) const {
   return ec ? 0 : e.port();
 }
 
-std::uint64_t UdpReceiver::truncated() const { return impl_->truncated; }
+std::uint64_t UdpReceiver::truncated() const { return impl_->truncated.load(); }
+
+std::uint64_t UdpReceiver::overflowed() const { return impl_->overflowed.load(); }
 
 }  // namespace skillscope::net

@@ -21,7 +21,9 @@ struct Datagram {
   std::vector<std::uint8_t> bytes;
 };
 
-// One owner thread calls receive(); stop() may be called from any thread.
+// One owner thread calls receive(); stop() may be called from any thread. The sockets are
+// read by a thread of the receiver's own, so a slow consumer does not lose datagrams to a
+// full socket buffer; they wait (up to about a million) until it takes them.
 class UdpReceiver {
  public:
   // Binds one socket per endpoint. A multicast group is joined on the interface named
@@ -49,6 +51,8 @@ class UdpReceiver {
   std::uint16_t local_port(std::size_t stream) const;
   // Datagrams cut because they were larger than 64 KiB (never with UDP over IPv4).
   std::uint64_t truncated() const;
+  // Datagrams dropped because a million were already waiting for the consumer.
+  std::uint64_t overflowed() const;
 
  private:
   struct Impl;
