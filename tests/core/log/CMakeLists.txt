@@ -8,7 +8,8 @@ skillscope_test_executable(log_tests skillscope::log
   log_segments_test.cpp
   log_summary_test.cpp
   log_writer_test.cpp
-  message_decoder_test.cpp)
+  message_decoder_test.cpp
+  segment_detector_test.cpp)
 target_link_libraries(log_tests PRIVATE ZLIB::ZLIB)
 if(TARGET PkgConfig::ISAL)
   target_compile_definitions(log_tests PRIVATE SKILLSCOPE_HAVE_ISAL=1)
