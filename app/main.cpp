@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   add_compare_command(app, exit_code);
   add_report_command(app, exit_code);
   add_sim_command(app, exit_code);
+  add_live_command(app, exit_code);
+  add_send_command(app, exit_code);
   reject_non_finite_numbers(app);
   try {
     app.parse(argc, argv);

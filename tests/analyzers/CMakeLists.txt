@@ -24,3 +24,4 @@ gtest_discover_tests(analyzers_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS anal
 add_subdirectory(replay)
 add_subdirectory(compare)
 add_subdirectory(html_report)
+add_subdirectory(live)
