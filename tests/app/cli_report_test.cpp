@@ -135,7 +135,10 @@ TEST_F(HostileNames, CompareJsonAndCsvHoldTheLogPathAndMarkdownAndLatexEscapeIt)
   auto json = run_command(base + " --format json");
   ASSERT_EQ(json.exit_code, 0) << json.err;
   EXPECT_NE(json.out.find(nlohmann::json(log_).dump()), std::string::npos);
-  ASSERT_NO_THROW((void)nlohmann::json::parse(json.out));
+  ASSERT_NO_THROW({
+    const auto parsed = nlohmann::json::parse(json.out);
+    EXPECT_FALSE(parsed.is_null());
+  });
   auto csv = run_command(base + " --format csv");
   EXPECT_NE(csv.out.find(analyzers::report::csv_cell(log_)), std::string::npos);
   auto md = run_command(base + " --format md");
@@ -163,7 +166,10 @@ TEST(CliInfo, JsonOfATeamNameThatIsNotUtf8StillParses) {
   ASSERT_TRUE(testing::write_synthetic_match_file(dir.file("b.log.gz"), o).ok());
   auto r = run_command(bin() + " info " + shell_quote(dir.file("b.log.gz")) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_NO_THROW((void)nlohmann::json::parse(r.out));
+  ASSERT_NO_THROW({
+    const auto parsed = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(parsed.is_null());
+  });
   EXPECT_NE(r.out.find("Bad \xEF\xBF\xBD\xEF\xBF\xBD Bytes"), std::string::npos) << r.out;
 }
 
