@@ -81,6 +81,17 @@ class RolloutJudgeEnds : public ::testing::Test {
     e.time = t;
     return e;
   }
+  // Steps `w` and judges every step until the judge ends the rollout (it must by the
+  // horizon; the loop stops a second after it regardless).
+  std::optional<world::RolloutEnd> judge_until_end(SimWorld& w) const {
+    RolloutJudge judge(params_, world::TeamColor::kBlue);
+    std::optional<world::RolloutEnd> end;
+    while (!end && w.time() < params_.horizon + 1.0) {
+      w.step();
+      end = judge.update(w, w.take_events());
+    }
+    return end;
+  }
   RolloutParams params_;
   SimWorld world_{params_.sim, world::FieldGeometry{}};
 };
@@ -114,12 +125,7 @@ TEST_F(RolloutJudgeEnds, AnOpponentHoldingTheBallForStealTimeIsLost) {
   w.add_robot(kBlue0, {-1, 0}, 0);
   w.add_robot(kYellow0, {0.114, 0}, kPi);
   w.place_ball({0, 0});
-  RolloutJudge judge(params_, world::TeamColor::kBlue);
-  std::optional<world::RolloutEnd> end;
-  while (!end && w.time() < params_.horizon) {
-    w.step();
-    end = judge.update(w, w.take_events());
-  }
+  const auto end = judge_until_end(w);
   EXPECT_EQ(end, world::RolloutEnd::kLost);
   EXPECT_NEAR(w.time(), params_.judge.steal_time, 2 * params_.sim.physics_dt);
 }
@@ -135,12 +141,7 @@ TEST_F(RolloutJudgeEnds, AtTheHorizonTheNearestRobotWithinHolderDistanceKeepsIt)
   w.add_robot(kBlue0, {0.15, 0}, kPi);
   w.add_robot(kYellow0, {-1, 0}, 0);
   w.place_ball({0, 0});
-  RolloutJudge judge(params_, world::TeamColor::kBlue);
-  std::optional<world::RolloutEnd> end;
-  while (!end) {
-    w.step();
-    end = judge.update(w, w.take_events());
-  }
+  const auto end = judge_until_end(w);
   EXPECT_EQ(end, world::RolloutEnd::kKept);
   EXPECT_NEAR(w.time(), params_.horizon, 2 * params_.sim.physics_dt);
 }
@@ -150,12 +151,7 @@ TEST_F(RolloutJudgeEnds, AtTheHorizonABallNoRobotHoldsTimesOut) {
   w.add_robot(kBlue0, {1.0, 0}, kPi);  // nearest, but beyond holder_distance
   w.add_robot(kYellow0, {-1.5, 0}, 0);
   w.place_ball({0, 0});
-  RolloutJudge judge(params_, world::TeamColor::kBlue);
-  std::optional<world::RolloutEnd> end;
-  while (!end) {
-    w.step();
-    end = judge.update(w, w.take_events());
-  }
+  const auto end = judge_until_end(w);
   EXPECT_EQ(end, world::RolloutEnd::kTimeout);
 }
 
