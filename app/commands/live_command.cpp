@@ -68,6 +68,10 @@ int run(const Args& a) {
   options.analysis.config = cfg->analyzers;
   options.analysis.skills = cfg->skills;
   options.analysis.world.fusion = cfg->fusion;
+  // Live cannot wait for the future: the ball is the causal filter's unless the
+  // configuration asks for a smoothing lag itself (docs/world.md, "Fixed-lag smoothing").
+  if (!cfg->proto.fusion().has_ball_smoothing_lag_s())
+    options.analysis.world.fusion.ball_smoothing_lag_s = 0;
   if (auto s = world::parse_world_source(a.world, options.analysis.world); !s) {
     std::cerr << "skillscope live: --world: " << s.error().message << "\n";
     return exit_code_for(s.error());

@@ -1,5 +1,6 @@
 # Geometry, referee state, vision fusion, the protobuf-to-domain translation, WorldFrame.
 skillscope_library(world
+  ball_smoother.cpp
   ball_tracker.cpp
   field_geometry.cpp
   field_sides.cpp

@@ -23,9 +23,9 @@ void BallTracker::prune(double t) {
   });
 }
 
-void BallTracker::predict(Track& track, double t) const {
+bool BallTracker::predict(Track& track, double t) const {
   const double dt = t - track.kf.time();
-  if (!(dt > 0)) return;
+  if (!(dt > 0)) return true;
   const Eigen::Vector2d v0 = track.kf.vel();
   track.kf.predict(t, cfg_.ball_jerk_sigma, cfg_.ball_accel_tau_s);
   // Friction stops a ball; it never drives it backwards.
@@ -33,7 +33,27 @@ void BallTracker::predict(Track& track, double t) const {
   if (v0.dot(v1) < 0 || (v0.isZero() && !v1.isZero())) {
     track.kf.set_velocity(Eigen::Vector2d::Zero());
     track.kf.set_acceleration(Eigen::Vector2d::Zero());
+    return false;
   }
+  return true;
+}
+
+void BallTracker::record(Track& track, double t, const PlanarAccelFilter& predicted,
+                         bool linked) const {
+  if (cfg_.ball_smoothing_lag_s > 0)
+    track.smoother.record(t, predicted, track.kf, linked, cfg_.ball_accel_tau_s);
+}
+
+bool BallTracker::smooth(int track, double t, BallState& ball) const {
+  if (cfg_.ball_smoothing_lag_s <= 0) return false;
+  for (const auto& tr : tracks_) {
+    if (tr.id == track) return tr.smoother.smoothed(t, cfg_.ball_accel_tau_s, ball.pos, ball.vel);
+  }
+  return false;
+}
+
+void BallTracker::forget_before(double t) {
+  for (auto& tr : tracks_) tr.smoother.forget_before(t);
 }
 
 void BallTracker::update(const CameraFrame& frame) {
@@ -68,13 +88,16 @@ void BallTracker::update(const CameraFrame& frame) {
     det_used_[p.det] = track_used_[p.track] = 1;
     Track& tr = tracks_[p.track];
     const BallDetection& d = frame.balls[p.det];
-    predict(tr, t);
+    bool linked = predict(tr, t);
     if (tr.kf.nis(d.pos, cfg_.ball_meas_sigma_m) > cfg_.ball_maneuver_nis) {
       // Kicked, bounced or released since the previous detection.
       tr.kf.inflate_velocity(cfg_.ball_maneuver_vel_sigma, t - tr.last_update,
                              cfg_.ball_accel_sigma);
+      linked = false;
     }
+    const PlanarAccelFilter predicted = tr.kf;
     tr.kf.update(d.pos, cfg_.ball_meas_sigma_m);
+    record(tr, t, predicted, linked);
     tr.last_update = t;
     ++tr.updates;
     if (!tr.moved && (tr.kf.pos() - tr.birth_pos).norm() > cfg_.ball_moved_distance_m)
@@ -106,6 +129,7 @@ void BallTracker::update(const CameraFrame& frame) {
     tr.last_update = t;
     tr.updates = 1;
     tr.z = d.z.value_or(0.0);
+    record(tr, t, tr.kf, false);
   }
 }
 
@@ -150,7 +174,7 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
   const double cover = cfg_.robot_radius_m + cfg_.ball_radius_m + cfg_.ball_occlusion_margin_m;
   for (auto& tr : tracks_) {
     if (!tr.confirmed(cfg_) || tr.last_update >= cycle_start) continue;
-    predict(tr, t);
+    const bool linked = predict(tr, t);
     if (tr.hidden) {
       const auto it = std::find_if(robots.begin(), robots.end(), [&](const RobotState& r) {
         return r.team == tr.hidden->team && r.id == tr.hidden->id;
@@ -162,6 +186,7 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
         tr.kf.set_velocity(it->vel);
         tr.kf.set_acceleration(Eigen::Vector2d::Zero());
       }
+      record(tr, t, tr.kf, false);
       continue;
     }
     // Not seen this step: is a robot standing on it? Take the nearest that covers it.
@@ -179,8 +204,12 @@ std::optional<BallState> BallTracker::step(double t, double cycle_start,
           Occlusion{under->team, under->id, rotate(tr.kf.pos() - under->pos, -under->heading)};
       tr.kf.set_velocity(under->vel);
     }
+    record(tr, t, tr.kf, under == nullptr && linked);
   }
   prune(t);
+  // A bound on the history for callers that never call forget_before (no frame older
+  // than the lag is smoothed again once a second has passed).
+  if (cfg_.ball_smoothing_lag_s > 0) forget_before(t - cfg_.ball_smoothing_lag_s - 1.0);
   const Track* ball = choose(t, cycle_start);
   if (ball == nullptr) {
     chosen_.reset();

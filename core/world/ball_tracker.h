@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/world/ball_smoother.h"
 #include "core/world/fusion_config.h"
 #include "core/world/kalman_filters.h"
 #include "core/world/vision_types.h"
@@ -26,6 +27,16 @@ class BallTracker {
   void prune(double t);
   void clear();
   std::size_t size() const { return tracks_.size(); }
+  // The track step() chose, if any.
+  std::optional<int> chosen() const { return chosen_; }
+
+  // Fixed-lag smoothing (fusion.ball_smoothing_lag_s > 0; ball_smoother.h): replaces the
+  // position and velocity of `ball`, the estimate of track `track` at t, by the smoothed
+  // one given every detection so far. False (ball untouched) when the track is gone or has
+  // no step at or before t, or smoothing is off.
+  bool smooth(int track, double t, BallState& ball) const;
+  // Forgets the smoothing history before t (no frame before t will be smoothed again).
+  void forget_before(double t);
 
  private:
   struct Occlusion {
@@ -43,10 +54,14 @@ class BallTracker {
     int updates = 0;
     double z = 0;
     std::optional<Occlusion> hidden;
+    BallSmoother smoother;  // empty when smoothing is off
     bool confirmed(const FusionConfig& c) const { return updates >= c.ball_confirm_updates; }
   };
 
-  void predict(Track& track, double t) const;
+  // True when the model alone moved the state (not friction stopping the ball).
+  bool predict(Track& track, double t) const;
+  // Records the track's step at t for the smoother (when smoothing is on).
+  void record(Track& track, double t, const PlanarAccelFilter& predicted, bool linked) const;
   const Track* choose(double t, double cycle_start);
 
   const FusionConfig& cfg_;

@@ -39,6 +39,8 @@ struct FusionConfig {
   int ball_max_tracks = 0;
   // A track that has moved this far from where it was born is preferred over still ones.
   double ball_moved_distance_m = 0;
+  // s of later detections a frame's ball may use (fixed-lag smoother); 0: causal only.
+  double ball_smoothing_lag_s = 0;
 
   // --- Robots: constant-velocity filter on x, y and a separate one on heading ---
   double robot_meas_sigma_m = 0;

@@ -32,6 +32,7 @@ FusionConfig fusion_config_from(const config::FusionConfig& m) {
   c.ball_new_track_min_distance_m = m.ball_new_track_min_distance_m();
   c.ball_max_tracks = m.ball_max_tracks();
   c.ball_moved_distance_m = m.ball_moved_distance_m();
+  c.ball_smoothing_lag_s = m.ball_smoothing_lag_s();
   c.robot_meas_sigma_m = m.robot_meas_sigma_m();
   c.robot_heading_sigma = m.robot_heading_sigma();
   c.robot_accel_sigma = m.robot_accel_sigma();

@@ -115,6 +115,24 @@ void PlanarAccelFilter::inflate_velocity(double sigma, double since, double acc_
   p22_ = acc_sigma * acc_sigma;
 }
 
+Eigen::Matrix<double, 3, 2> PlanarAccelFilter::state() const {
+  Eigen::Matrix<double, 3, 2> s;
+  for (int a = 0; a < 2; ++a) s.col(a) << x_[a].p, x_[a].v, x_[a].a;
+  return s;
+}
+
+Eigen::Matrix3d PlanarAccelFilter::covariance() const {
+  Eigen::Matrix3d p;
+  p << p00_, p01_, p02_, p01_, p11_, p12_, p02_, p12_, p22_;
+  return p;
+}
+
+Eigen::Matrix3d PlanarAccelFilter::transition(double dt, double accel_tau) {
+  Eigen::Matrix3d f;
+  f << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, std::exp(-dt / accel_tau);
+  return f;
+}
+
 void PlanarAccelFilter::set_velocity(const Eigen::Vector2d& v) {
   x_[0].v = v.x();
   x_[1].v = v.y();

@@ -66,6 +66,11 @@ class PlanarAccelFilter {
   Eigen::Vector2d vel() const { return {x_[0].v, x_[1].v}; }
   Eigen::Vector2d accel() const { return {x_[0].a, x_[1].a}; }
   double time() const { return t_; }
+  // For the fixed-lag smoother (ball_smoother.h): [p, v, a] of each axis as a column, one
+  // axis' covariance (both are equal), and the mean's transition over dt.
+  Eigen::Matrix<double, 3, 2> state() const;
+  Eigen::Matrix3d covariance() const;
+  static Eigen::Matrix3d transition(double dt, double accel_tau);
 
  private:
   struct Axis {

@@ -133,6 +133,7 @@ void VisionFusion::fuse(FusedStep& step) {
   robots_.prune(step.t_capture);
   robots_.states(step.t_capture, cycle_start, step.robots);
   step.ball = balls_.step(step.t_capture, cycle_start, step.robots);
+  step.ball_track = step.ball ? balls_.chosen() : std::nullopt;
   last_fused_t_ = step.t_capture;
   cycle_size_ = 0;
 }

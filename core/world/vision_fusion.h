@@ -19,6 +19,7 @@ struct FusedStep {
   double t_capture = 0;
   Timestamp time;  // latest receive time among the cycle's packets
   std::optional<BallState> ball;
+  std::optional<int> ball_track;   // the ball track it came from (for smoothing)
   std::vector<RobotState> robots;  // sorted by (team, id)
 };
 
@@ -48,6 +49,11 @@ class VisionFusion {
   // Fuses the open cycle, if any (end of the log), into `out`.
   bool flush(FusedStep& out);
   const FusionCounters& counters() const { return counters_; }
+  // The fixed-lag smoother (BallTracker::smooth, forget_before).
+  bool smooth_ball(int track, double t, BallState& ball) const {
+    return balls_.smooth(track, t, ball);
+  }
+  void forget_ball_history_before(double t) { balls_.forget_before(t); }
   bool has_open_cycle() const { return cycle_size_ > 0; }
 
  private:

@@ -57,6 +57,7 @@ std::unique_ptr<VisionFusion> WorldBuilder::make_fusion() const {
 
 void WorldBuilder::start_segment(const log::RecordView& record) {
   if (fusion_->flush(step_)) emit(step_);
+  release(true);  // smoothed by the filters of the segment they belong to
   apply_pending_referee();
   const FusionCounters before = fusion_->counters();
   segment_ = record.segment;
@@ -196,12 +197,16 @@ void WorldBuilder::on_tracker(const TrackerWrapperPacket& packet, const log::Rec
 void WorldBuilder::emit(FusedStep& step) {
   if (ready_count_ == ready_.size()) {
     // Full: grow, after rotating the oldest frame to the front so the ring stays in order.
-    std::rotate(ready_.begin(), ready_.begin() + static_cast<std::ptrdiff_t>(ready_head_),
-                ready_.end());
+    const auto head = static_cast<std::ptrdiff_t>(ready_head_);
+    std::rotate(ready_.begin(), ready_.begin() + head, ready_.end());
+    std::rotate(ready_track_.begin(), ready_track_.begin() + head, ready_track_.end());
     ready_head_ = 0;
     ready_.emplace_back();
+    ready_track_.emplace_back();
   }
-  WorldFrame& f = ready_[(ready_head_ + ready_count_) % ready_.size()];
+  const std::size_t slot = (ready_head_ + ready_count_) % ready_.size();
+  WorldFrame& f = ready_[slot];
+  ready_track_[slot] = step.ball_track;
   ++ready_count_;
   f.index = next_index_++;
   f.segment = segment_;
@@ -212,10 +217,29 @@ void WorldBuilder::emit(FusedStep& step) {
   referee_.take_frame_state(f.referee);
   f.field = field_;
   ++stats_.frames;
+  release(false);
+}
+
+void WorldBuilder::release(bool all) {
+  const double lag = options_.source == WorldSource::kFused ? options_.fusion.ball_smoothing_lag_s : 0;
+  if (lag <= 0 || ready_count_ == 0) {
+    released_ = ready_count_;
+    return;
+  }
+  const double newest = ready_[(ready_head_ + ready_count_ - 1) % ready_.size()].t_capture;
+  while (released_ < ready_count_) {
+    const std::size_t slot = (ready_head_ + released_) % ready_.size();
+    WorldFrame& f = ready_[slot];
+    if (!all && newest - f.t_capture < lag) break;
+    if (f.ball && ready_track_[slot]) fusion_->smooth_ball(*ready_track_[slot], f.t_capture, *f.ball);
+    fusion_->forget_ball_history_before(f.t_capture);
+    ++released_;
+  }
 }
 
 void WorldBuilder::finish() {
   if (fusion_->flush(step_)) emit(step_);
+  release(true);
   apply_pending_referee();
   stats_.fusion = plus(fusion_->counters(), carried_counters_);
   if (stats_.decode_errors > kMaxReportedDecodeErrors) {
@@ -242,7 +266,7 @@ std::optional<WorldFrame> WorldBuilder::pop() {
 
 bool WorldBuilder::pop(WorldFrame& out) {
   stats_.fusion = plus(fusion_->counters(), carried_counters_);
-  if (ready_count_ == 0) return false;
+  if (released_ == 0) return false;
   // Vectors trade places (no copy, both keep capacity); the rest is copied, which for the
   // referee's strings reuses out's storage and is cheaper than swapping whole frames.
   WorldFrame& f = ready_[ready_head_];
@@ -261,6 +285,7 @@ bool WorldBuilder::pop(WorldFrame& out) {
   out.field = f.field;
   ready_head_ = (ready_head_ + 1) % ready_.size();
   --ready_count_;
+  --released_;
   return true;
 }
 

@@ -55,6 +55,10 @@ class WorldBuilder {
   void on_tracker(const TrackerWrapperPacket& packet, const log::RecordView& record);
   // Moves the step's robots into the frame (the step gets the frame slot's old buffer).
   void emit(FusedStep& step);
+  // Makes frames available to pop(): at once without smoothing; with a smoothing lag, the
+  // frames that lie that far behind the newest (all of them at the end or a new segment),
+  // their ball smoothed first.
+  void release(bool all);
   void apply_pending_referee();
   void problem(std::optional<std::uint64_t> offset, std::string message, Severity severity);
   // A new log segment: fuses what is open, then starts with fresh filters and referee state.
@@ -82,6 +86,8 @@ class WorldBuilder {
   // Frames not yet taken: a ring (rarely more than one) whose slots are reused.
   std::vector<WorldFrame> ready_;
   std::size_t ready_head_ = 0, ready_count_ = 0;
+  std::size_t released_ = 0;  // the first released_ frames of the ring can be popped
+  std::vector<std::optional<int>> ready_track_;  // per slot: the ball track of its frame
   FusedStep step_;  // reused for every fused cycle
   std::uint64_t next_index_ = 0;
   std::uint64_t current_offset_ = 0;

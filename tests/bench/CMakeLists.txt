@@ -49,3 +49,7 @@ add_executable(live_bench live_bench.cpp)
 target_link_libraries(live_bench PRIVATE skillscope::live skillscope::config skillscope::test_support
                       CLI11::CLI11)
 skillscope_warnings(live_bench)
+
+add_executable(ball_bench ball_bench.cpp)
+target_link_libraries(ball_bench PRIVATE skillscope::sim CLI11::CLI11)
+skillscope_warnings(ball_bench)

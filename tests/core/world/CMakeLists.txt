@@ -10,6 +10,7 @@ skillscope_test_executable(world_tests skillscope::world
   fusion_config_io_test.cpp
   grsim_recording_test.cpp
   world_segments_test.cpp
-  detection_checks_test.cpp)
+  detection_checks_test.cpp
+  ball_smoother_test.cpp)
 target_compile_definitions(world_tests PRIVATE SKILLSCOPE_SHARED_DATA_DIR="${SKILLSCOPE_SHARED_DATA_DIR}")
 target_link_libraries(world_tests PRIVATE ZLIB::ZLIB)
