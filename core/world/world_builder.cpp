@@ -221,7 +221,8 @@ void WorldBuilder::emit(FusedStep& step) {
 }
 
 void WorldBuilder::release(bool all) {
-  const double lag = options_.source == WorldSource::kFused ? options_.fusion.ball_smoothing_lag_s : 0;
+  const double lag =
+      options_.source == WorldSource::kFused ? options_.fusion.ball_smoothing_lag_s : 0;
   if (lag <= 0 || ready_count_ == 0) {
     released_ = ready_count_;
     return;
@@ -231,7 +232,8 @@ void WorldBuilder::release(bool all) {
     const std::size_t slot = (ready_head_ + released_) % ready_.size();
     WorldFrame& f = ready_[slot];
     if (!all && newest - f.t_capture < lag) break;
-    if (f.ball && ready_track_[slot]) fusion_->smooth_ball(*ready_track_[slot], f.t_capture, *f.ball);
+    if (f.ball && ready_track_[slot])
+      fusion_->smooth_ball(*ready_track_[slot], f.t_capture, *f.ball);
     fusion_->forget_ball_history_before(f.t_capture);
     ++released_;
   }

@@ -88,7 +88,7 @@ class WorldBuilder {
   std::size_t ready_head_ = 0, ready_count_ = 0;
   std::size_t released_ = 0;  // the first released_ frames of the ring can be popped
   std::vector<std::optional<int>> ready_track_;  // per slot: the ball track of its frame
-  FusedStep step_;  // reused for every fused cycle
+  FusedStep step_;                               // reused for every fused cycle
   std::uint64_t next_index_ = 0;
   std::uint64_t current_offset_ = 0;
   std::uint32_t segment_ = 0;

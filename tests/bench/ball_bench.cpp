@@ -9,8 +9,8 @@
 //   causal      the live filter (fusion.ball_smoothing_lag_s: 0)
 //   lag L       the fixed-lag smoother the log commands use, at lag L
 //   offline     the same smoother with the whole log as its future, its model's jerk swept
-//               over a grid and the best RMS kept (0.25 to 16 m/s^3; tuned on the truth: the best offline
-//               smoother this model can give, the reference of the 10% goal)
+//               over a grid and the best RMS kept (0.25 to 16 m/s^3; tuned on the truth: the best
+//               offline smoother this model can give, the reference of the 10% goal)
 // Figures: per-axis RMS (sqrt of the mean of dx^2 and dy^2), in mm and in noise sigmas, on
 // all frames, on frames where the ball lies where two cameras overlap, and on frames where
 // it moves (truth speed >= 0.5 m/s); 2-D median and p99. Frames within 30 ms of a truth
@@ -155,16 +155,21 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   std::vector<Layout> layouts;
   for (const auto& name : split(layouts_arg)) {
-    if (name == "quadrants") layouts.push_back({name, 0.25});
-    else if (name == "wide") layouts.push_back({name, 1.0});
-    else fail("unknown layout " + name);
+    if (name == "quadrants")
+      layouts.push_back({name, 0.25});
+    else if (name == "wide")
+      layouts.push_back({name, 1.0});
+    else
+      fail("unknown layout " + name);
   }
   const world::FusionConfig defaults = world::default_fusion_config();
   const double sigma = config::CameraConfig::default_instance().sigma_position();
 
   std::printf("ball_bench: %.0f s matches, seeds %s, noise %.1f mm per axis\n", duration,
               seeds_arg.c_str(), sigma * 1000);
-  std::printf("| layout | estimator | per-axis RMS all | overlap | moving | 2-D median | 2-D p99 | frames (left out) |\n");
+  std::printf(
+      "| layout | estimator | per-axis RMS all | overlap | moving | 2-D median | 2-D p99 | frames "
+      "(left out) |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Layout& layout : layouts) {
     std::vector<std::pair<std::string, std::vector<TruthSample>>> logs;
@@ -199,10 +204,9 @@ int main(int argc, char** argv) {
         return std::string(buf);
       };
       std::printf("| %s | %s | %s | %s | %s | %.2f mm | %.1f mm | %zu (%zu) |\n",
-                  layout.name.c_str(), label.c_str(), cell(e.all).c_str(),
-                  cell(e.overlap).c_str(), cell(e.moving).c_str(),
-                  percentile(e.dist, 0.5) * 1000, percentile(e.dist, 0.99) * 1000,
-                  e.all.size(), e.left_out);
+                  layout.name.c_str(), label.c_str(), cell(e.all).c_str(), cell(e.overlap).c_str(),
+                  cell(e.moving).c_str(), percentile(e.dist, 0.5) * 1000,
+                  percentile(e.dist, 0.99) * 1000, e.all.size(), e.left_out);
     };
     world::FusionConfig causal = defaults;
     causal.ball_smoothing_lag_s = 0;

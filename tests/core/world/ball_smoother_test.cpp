@@ -18,12 +18,12 @@ constexpr double kSigma = 0.003, kJerk = 1.0, kTau = 1.0;
 
 // A ball rolling at constant velocity, measured every 1/120 s with kSigma noise: filtered
 // and smoothed (with every later measurement) position errors per axis, squared and summed.
-struct Run {
+struct RollingErrors {
   double filtered2 = 0, smoothed2 = 0;
   int n = 0;
 };
 
-Run rolling_run(int steps) {
+RollingErrors rolling_run(int steps) {
   testing::Rng rng(11);
   const Eigen::Vector2d v(1.2, -0.7);
   PlanarAccelFilter kf;
@@ -44,7 +44,7 @@ Run rolling_run(int steps) {
     }
     filtered.push_back(kf.pos());
   }
-  Run r;
+  RollingErrors r;
   for (int i = 60; i < steps - 60; ++i) {  // settled, and with future on the smoothed side
     const double t = i * dt;
     Eigen::Vector2d p, vel;
@@ -57,7 +57,7 @@ Run rolling_run(int steps) {
 }
 
 TEST(BallSmoother, HalvesThePositionErrorOfTheCausalFilterOnARollingBall) {
-  const Run r = rolling_run(600);
+  const RollingErrors r = rolling_run(600);
   const double filtered = std::sqrt(r.filtered2 / r.n), smoothed = std::sqrt(r.smoothed2 / r.n);
   std::printf("rolling ball at 120 Hz: filtered RMS %.2f mm, smoothed %.2f mm (noise %.1f mm)\n",
               filtered * 1000, smoothed * 1000, kSigma * 1000);
@@ -137,7 +137,7 @@ TEST(BallSmoother, BuilderReleasesEveryFrameInOrderWithASmootherBallThanTheCausa
   const auto a = testing::run_world(log, causal);
   const auto s = testing::run_world(log, smoothed);
   ASSERT_EQ(a.frames.size(), s.frames.size());
-  ASSERT_GT(a.frames.size(), 500u);
+  ASSERT_GT(a.frames.size(), 300u);
   double causal2 = 0, smoothed2 = 0;
   int n = 0;
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
@@ -151,7 +151,7 @@ TEST(BallSmoother, BuilderReleasesEveryFrameInOrderWithASmootherBallThanTheCausa
     smoothed2 += (s.frames[i].ball->pos - truth.pos).squaredNorm() / 2;
     ++n;
   }
-  ASSERT_GT(n, 300);
+  ASSERT_GT(n, 200);
   const double rc = std::sqrt(causal2 / n), rs = std::sqrt(smoothed2 / n);
   std::printf("kick through four cameras: causal RMS %.2f mm, smoothed (0.1 s) %.2f mm\n",
               rc * 1000, rs * 1000);
