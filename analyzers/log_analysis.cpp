@@ -85,9 +85,11 @@ Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions opti
   auto stream = world::WorldStream::open(path, options.world);
   if (!stream) return stream.error();
   FrameAnalyzer analyzer(options);
-  while (auto f = stream->next()) {
-    analyzer.on_frame(*f);
-    if (options.on_frame) options.on_frame(*f);
+  // One frame reused: its vectors and strings keep their storage from frame to frame.
+  world::WorldFrame f;
+  while (stream->next(f)) {
+    analyzer.on_frame(f);
+    if (options.on_frame) options.on_frame(f);
   }
   analyzer.finish(out);
   out.complete = stream->complete();

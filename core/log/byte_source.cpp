@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -89,12 +90,12 @@ class GzipSource final : public ByteSource {
   std::size_t read(std::uint8_t* dst, std::size_t n) override {
     std::size_t got = 0;
     while (got < n) {
-      if (cur_pos_ == cur_.size()) {
+      if (cur_pos_ == cur_.size) {
         if (!next_block()) break;
         continue;
       }
-      const std::size_t k = std::min(n - got, cur_.size() - cur_pos_);
-      std::memcpy(dst + got, cur_.data() + cur_pos_, k);
+      const std::size_t k = std::min(n - got, cur_.size - cur_pos_);
+      std::memcpy(dst + got, cur_.data.get() + cur_pos_, k);
       cur_pos_ += k;
       got += k;
     }
@@ -109,14 +110,20 @@ class GzipSource final : public ByteSource {
   }
 
  private:
+  // kBlockSize bytes, `size` of them inflated data; not zeroed when made (inflating
+  // overwrites them), which a resized vector would do on every step.
   struct Block {
-    std::vector<std::uint8_t> data;
+    std::unique_ptr<std::uint8_t[]> data;
+    std::size_t size = 0;
   };
+  static Block new_block() {
+    return {std::make_unique_for_overwrite<std::uint8_t[]>(kBlockSize), 0};
+  }
 
   // Swaps the drained current block for the next inflated one; false at the end.
   bool next_block() {
     std::unique_lock lock(mu_);
-    if (cur_.capacity() > 0) free_.push_back(std::move(cur_));
+    if (cur_.data) free_.push_back(std::move(cur_));
     cur_ = {};
     cur_pos_ = 0;
     cv_.notify_all();
@@ -132,7 +139,7 @@ class GzipSource final : public ByteSource {
   }
 
   // Hands a full block to the reader; false when the reader has gone.
-  bool push(std::vector<std::uint8_t>& block) {
+  bool push(Block& block) {
     std::unique_lock lock(mu_);
     cv_.wait(lock, [&] { return full_.size() < kQueueBlocks || stop_; });
     if (stop_) return false;
@@ -140,10 +147,9 @@ class GzipSource final : public ByteSource {
     if (!free_.empty()) {
       block = std::move(free_.back());
       free_.pop_back();
-      block.clear();
+      block.size = 0;
     } else {
-      block = {};
-      block.reserve(kBlockSize);
+      block = new_block();
     }
     cv_.notify_all();
     return true;
@@ -164,8 +170,7 @@ class GzipSource final : public ByteSource {
     std::uint64_t inflated = 0;  // decompressed bytes produced
     bool file_eof = false;
     bool in_member = true;  // the first member starts at byte 0
-    std::vector<std::uint8_t> block;
-    block.reserve(kBlockSize);
+    Block block = new_block();
 
     // Moves unread input to the front and tops the chunk up; returns bytes added or -1.
     auto refill = [&]() -> long {
@@ -216,17 +221,15 @@ class GzipSource final : public ByteSource {
         inflater->reset();
         in_member = true;
       }
-      const std::size_t old = block.size();
-      block.resize(kBlockSize);
-      const InflateStep s =
-          inflater->step(in.data() + in_pos, in_len - in_pos, block.data() + old, kBlockSize - old);
-      block.resize(old + s.produced);
+      const InflateStep s = inflater->step(in.data() + in_pos, in_len - in_pos,
+                                           block.data.get() + block.size, kBlockSize - block.size);
+      block.size += s.produced;
       in_pos += s.consumed;
       file_pos += s.consumed;
       inflated += s.produced;
       if (s.failed) return fail("gzip stream is corrupt (" + s.what + ")" + after());
       if (s.member_end) in_member = false;
-      if (block.size() == kBlockSize && !push(block)) return;
+      if (block.size == kBlockSize && !push(block)) return;
       if (s.consumed == 0 && s.produced == 0 && !s.member_end) {
         // No progress with input left: the inflater wants more than the chunk holds.
         const long added = refill();
@@ -236,8 +239,8 @@ class GzipSource final : public ByteSource {
     }
   }
 
-  void flush_block(std::vector<std::uint8_t>& block) {
-    if (!block.empty()) push(block);
+  void flush_block(Block& block) {
+    if (block.size > 0) push(block);
   }
 
   std::string path_;
@@ -246,14 +249,14 @@ class GzipSource final : public ByteSource {
 
   mutable std::mutex mu_;
   std::condition_variable cv_;
-  std::deque<std::vector<std::uint8_t>> full_;
-  std::vector<std::vector<std::uint8_t>> free_;
+  std::deque<Block> full_;
+  std::vector<Block> free_;
   bool stop_ = false;
   bool done_ = false;
   std::optional<Error> worker_error_;
   std::uint64_t compressed_consumed_ = 0;
 
-  std::vector<std::uint8_t> cur_;
+  Block cur_;
   std::size_t cur_pos_ = 0;
   std::optional<Error> error_;
   std::thread worker_;

@@ -1,6 +1,8 @@
 #include "core/world/referee_tracker.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 
 namespace skillscope::world {
@@ -15,6 +17,17 @@ std::string event_key(const GameEventInfo& e) {
                 static_cast<long long>(e.created ? e.created->ns() : -1), e.has_location ? 1 : 0,
                 e.x, e.y);
   return buf;
+}
+
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+// Equal in every field event_key reads (doubles bit for bit): then the keys are equal too.
+bool same_key_fields(const GameEventInfo& a, const GameEventInfo& b) {
+  return a.id == b.id && a.type == b.type && a.by_team == b.by_team && a.by_bot == b.by_bot &&
+         a.created == b.created && a.has_location == b.has_location && same_bits(a.x, b.x) &&
+         same_bits(a.y, b.y);
 }
 
 }  // namespace
@@ -57,6 +70,11 @@ void RefereeTracker::apply(const RefereeMessage& m, Timestamp received) {
   state_.blue = m.blue;
   if (m.blue_on_positive_half) state_.blue_on_positive_half = m.blue_on_positive_half;
 
+  // The same events as the previous message: the same keys, every one seen before.
+  if (m.events.size() == previous_events_.size() &&
+      std::equal(m.events.begin(), m.events.end(), previous_events_.begin(), same_key_fields))
+    return;
+  previous_events_ = m.events;
   keys_.clear();
   for (const auto& e : m.events) {
     std::string key = event_key(e);

@@ -27,6 +27,9 @@ class RefereeTracker {
   std::vector<GameEventInfo> unreported_;
   std::vector<std::string> previous_keys_;  // events listed in the previous message only
   std::vector<std::string> keys_;
+  // The previous message's events, to skip the keys when a message repeats them (the
+  // usual case: a referee message lists its events for as long as they stand).
+  std::vector<GameEventInfo> previous_events_;
 };
 
 }  // namespace skillscope::world

@@ -1,4 +1,10 @@
 # Benchmarks: built with the project, run by hand (not by ctest). Each prints its figures.
+# The logs they read (bench_logs.h), generated once and kept between runs.
+add_library(skillscope_bench_logs STATIC bench_logs.cpp)
+target_link_libraries(skillscope_bench_logs PUBLIC skillscope::config skillscope::sim
+                      skillscope::test_support CLI11::CLI11)
+skillscope_warnings(skillscope_bench_logs)
+
 add_executable(make_synthetic_log make_synthetic_log.cpp)
 target_link_libraries(make_synthetic_log PRIVATE skillscope::test_support CLI11::CLI11)
 
@@ -9,7 +15,7 @@ foreach(t make_synthetic_log log_read_bench)
 endforeach()
 
 add_executable(analyze_bench analyze_bench.cpp)
-target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope::test_support CLI11::CLI11)
+target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope_bench_logs)
 skillscope_warnings(analyze_bench)
 
 add_executable(skills_bench skills_bench.cpp)
@@ -26,19 +32,19 @@ target_link_libraries(world_bench PRIVATE skillscope::core skillscope::test_supp
 skillscope_warnings(world_bench)
 
 add_executable(replay_bench replay_bench.cpp)
-target_link_libraries(replay_bench PRIVATE skillscope::replay skillscope::test_support CLI11::CLI11)
+target_link_libraries(replay_bench PRIVATE skillscope::replay skillscope_bench_logs)
 skillscope_warnings(replay_bench)
 if(SKILLSCOPE_BUILD_GUI)
   add_executable(gui_bench gui_bench.cpp)
-  target_link_libraries(gui_bench PRIVATE skillscope::ui skillscope::test_support CLI11::CLI11)
+  target_link_libraries(gui_bench PRIVATE skillscope::ui skillscope_bench_logs)
   skillscope_warnings(gui_bench)
   add_executable(panels_bench panels_bench.cpp)
-  target_link_libraries(panels_bench PRIVATE skillscope::ui skillscope::test_support CLI11::CLI11)
+  target_link_libraries(panels_bench PRIVATE skillscope::ui skillscope_bench_logs)
   skillscope_warnings(panels_bench)
 endif()
 
 add_executable(compare_bench compare_bench.cpp)
-target_link_libraries(compare_bench PRIVATE skillscope::compare skillscope::test_support CLI11::CLI11)
+target_link_libraries(compare_bench PRIVATE skillscope::compare skillscope_bench_logs)
 skillscope_warnings(compare_bench)
 
 add_executable(rollout_bench rollout_bench.cpp)

@@ -1,60 +1,70 @@
-// `analyze` of a one-hour synthetic log against reading it alone, and peak memory; each
-// stage runs in a child process so that its peak resident size is its own.
+// `analyze` of each benchmark log (the synthetic hour, the played hour, any --log) against
+// `igzip -dc` of the same file and against reading or fusing it alone, measured in the
+// same run: medians of --runs, wall and CPU time, peak memory. Each stage runs in a child
+// process so that its time and peak resident size are its own.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
 
 #include "analyzers/log_analysis.h"
 #include "core/log/log_reader.h"
 #include "core/log/message_decoder.h"
-#include "core/skills/config_io.h"
 #include "core/world/world_stream.h"
-#include "skillscope_config.pb.h"
 #include "tests/bench/bench_logs.h"
 #include "tests/bench/child_measure.h"
 
 namespace {
 using namespace skillscope;
-using bench::in_child;
-}  // namespace
+using bench::Measure;
 
-int main(int argc, char** argv) {
-  CLI::App app{"analyze benchmark"};
-  double minutes = 60;
-  std::string dir = "/tmp/skillscope-bench";
-  app.add_option("--minutes", minutes, "Length of the synthetic log");
-  app.add_option("--dir", dir, "Where the generated log is kept between runs");
-  CLI11_PARSE(app, argc, argv);
-  const std::string path = bench::synthetic_log(dir, minutes);
-  if (path.empty()) return 1;
-  const auto read = in_child([&] {
+void row(const char* what, const Measure& m, const char* unit) {
+  std::printf("  %-34s %7.2f s  cpu %7.2f s  peak %7.1f MB  (%llu %s)\n", what, m.seconds,
+              m.cpu_seconds, m.peak_mb, static_cast<unsigned long long>(m.count), unit);
+}
+
+void bench_log(const bench::BenchLog& log, int runs) {
+  const std::string& path = log.path;
+  const auto igzip = bench::command_in_child(runs, "igzip -dc '" + path + "' > /dev/null");
+  const auto read = bench::median_in_child(runs, [&] {
     auto r = log::LogReader::open(path);
     log::MessageDecoder dec;
     std::uint64_t n = 0;
     while (auto rec = r->next()) n += dec.decode(*rec, path).ok();
     return n;
   });
-  const auto frames = in_child([&] {
+  const auto frames = bench::median_in_child(runs, [&] {
     auto s = world::WorldStream::open(path, {});
     return s->for_each([](const world::WorldFrame&) {});
   });
-  const auto full = in_child([&] {
+  const auto full = bench::median_in_child(runs, [&] {
     analyzers::LogAnalysisOptions opt;
-    opt.skills = skills::SkillsConfig::from_proto(skills::with_defaults(config::Config()).skills());
+    opt.skills = skills::SkillsConfig::defaults();
     auto a = analyzers::analyze_log(path, opt);
     return a ? a->result.frames : 0;
   });
-  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu records)\n", "read + parse", read.seconds,
-              read.peak_mb, static_cast<unsigned long long>(read.count));
-  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu frames)\n", "world frames (fusion)",
-              frames.seconds, frames.peak_mb, static_cast<unsigned long long>(frames.count));
-  std::printf("%-34s %8.2f s  peak %7.1f MB  (%llu frames)\n", "analyze (all analyzers + skills)",
-              full.seconds, full.peak_mb, static_cast<unsigned long long>(full.count));
-  std::printf(
-      "\nfusion / read: %.2f (goal <= 1.5)\nanalyze / read: %.2f (goal <= 1.5)\nanalyze peak "
-      "memory: %.1f MB (goal < 300)\n",
-      frames.seconds / read.seconds, full.seconds / read.seconds, full.peak_mb);
+  std::printf("\n[%s] %s (medians of %d)\n", log.name.c_str(), path.c_str(), runs);
+  if (igzip.count) row("igzip -dc", igzip, "ok");
+  row("read + parse", read, "records");
+  row("world frames (fusion)", frames, "frames");
+  row("analyze (all analyzers + skills)", full, "frames");
+  if (igzip.count)
+    std::printf("  analyze / igzip -dc: %.2f wall (goal <= 1.3), %.2f cpu\n",
+                full.seconds / igzip.seconds, full.cpu_seconds / igzip.cpu_seconds);
+  else
+    std::printf("  igzip is not installed: no analyze / igzip -dc figure\n");
+  std::printf("  fusion / read: %.2f   analyze / read: %.2f (goal <= 1.5)\n",
+              frames.seconds / read.seconds, full.seconds / read.seconds);
+  std::printf("  analyze peak memory: %.1f MB (goal < 300)\n", full.peak_mb);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"analyze benchmark"};
+  bench::LogChoice choice;
+  bench::add_log_options(app, choice);
+  CLI11_PARSE(app, argc, argv);
+  const auto logs = bench::bench_logs(choice);
+  if (logs.empty()) return 1;
+  for (const auto& log : logs) bench_log(log, choice.runs);
   return 0;
 }

@@ -6,9 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace skillscope::bench {
 
@@ -16,6 +19,7 @@ struct Measure {
   double seconds = 0;
   double peak_mb = 0;
   double cpu_seconds = 0;   // user + system time of the child, all its threads
+  double sys_seconds = 0;   // system time alone
   std::uint64_t count = 0;  // what the work returned
 };
 
@@ -44,7 +48,36 @@ Measure in_child(F work) {
     return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
   };
   m.cpu_seconds = secs(ru.ru_utime) + secs(ru.ru_stime);
+  m.sys_seconds = secs(ru.ru_stime);
   return m;
+}
+
+// `work` in `runs` children: the median wall and CPU time, the largest peak.
+template <typename F>
+Measure median_in_child(int runs, F work) {
+  std::vector<double> wall, cpu, sys;
+  Measure out;
+  for (int k = 0; k < std::max(1, runs); ++k) {
+    const Measure m = in_child(work);
+    wall.push_back(m.seconds);
+    cpu.push_back(m.cpu_seconds);
+    sys.push_back(m.sys_seconds);
+    out.peak_mb = std::max(out.peak_mb, m.peak_mb);
+    out.count = m.count;
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  std::sort(sys.begin(), sys.end());
+  out.seconds = wall[wall.size() / 2];
+  out.cpu_seconds = cpu[cpu.size() / 2];
+  out.sys_seconds = sys[sys.size() / 2];
+  return out;
+}
+
+// A shell command in a child (its time includes the shell's start, about a millisecond);
+// count is 1 when it exited with 0.
+inline Measure command_in_child(int runs, const std::string& cmd) {
+  return median_in_child(runs, [&] { return std::uint64_t{std::system(cmd.c_str()) == 0}; });
 }
 
 }  // namespace skillscope::bench
