@@ -10,58 +10,60 @@ constexpr std::size_t kBatch = 32;
 }  // namespace
 
 FrameFanout::FrameFanout(std::size_t consumers, std::size_t capacity)
-    : taken_(consumers),
-      taken_at_(consumers, 0),
-      cursor_(consumers, 0),
-      capacity_(std::max<std::size_t>(kBatch, capacity)) {}
+    : slots_(std::max<std::size_t>(kBatch, capacity)),
+      writable_until_(slots_.size()),
+      next_(consumers, 0),
+      held_until_(consumers, 0),
+      released_(consumers, 0) {}
 
-void FrameFanout::push(const world::WorldFrame& frame) {
-  pending_.push_back(std::make_shared<const world::WorldFrame>(frame));
-  if (pending_.size() >= kBatch) flush();
+std::uint64_t FrameFanout::space_end() const {
+  const std::uint64_t slowest =
+      released_.empty() ? written_ : *std::min_element(released_.begin(), released_.end());
+  return slowest + slots_.size();
 }
 
-void FrameFanout::flush() {
-  if (pending_.empty()) return;
-  std::unique_lock lock(mu_);
-  has_space_.wait(lock, [&] { return frames_.size() + pending_.size() <= capacity_; });
-  for (auto& f : pending_) frames_.push_back(std::move(f));
-  pending_.clear();
+void FrameFanout::publish() {
+  std::lock_guard lock(mu_);
+  published_ = written_;
+  writable_until_ = space_end();
   has_frame_.notify_all();
 }
 
+void FrameFanout::push(const world::WorldFrame& frame) {
+  if (written_ == writable_until_) {
+    // The ring is full as far as we know: hand over what is written, wait for a slot.
+    std::unique_lock lock(mu_);
+    published_ = written_;
+    has_frame_.notify_all();
+    has_space_.wait(lock, [&] { return space_end() > written_; });
+    writable_until_ = space_end();
+  }
+  // No consumer reads this slot: its previous frame was released by every one.
+  slots_[written_ % slots_.size()] = frame;
+  ++written_;
+  if (written_ - published_ >= kBatch) publish();
+}
+
 void FrameFanout::close() {
-  flush();
   std::lock_guard lock(mu_);
+  published_ = written_;
   closed_ = true;
   has_frame_.notify_all();
 }
 
 bool FrameFanout::next(std::size_t c, world::WorldFrame& out) {
-  auto& mine = taken_[c];
-  if (taken_at_[c] == mine.size()) {
-    mine.clear();
-    taken_at_[c] = 0;
+  if (next_[c] == held_until_[c]) {
+    // The held batch is read: release it and take the next one.
     std::unique_lock lock(mu_);
-    has_frame_.wait(lock, [&] { return closed_ || cursor_[c] < base_ + frames_.size(); });
-    const std::uint64_t end = base_ + frames_.size();
-    while (cursor_[c] < end && mine.size() < kBatch) mine.push_back(frames_[cursor_[c]++ - base_]);
-    drop_read();
-    if (mine.empty()) return false;
+    released_[c] = next_[c];
+    has_space_.notify_one();
+    has_frame_.wait(lock, [&] { return closed_ || published_ > next_[c]; });
+    held_until_[c] = std::min<std::uint64_t>(published_, next_[c] + kBatch);
+    if (next_[c] == held_until_[c]) return false;
   }
-  out = *mine[taken_at_[c]];
-  mine[taken_at_[c]++].reset();
+  out = slots_[next_[c] % slots_.size()];
+  ++next_[c];
   return true;
-}
-
-void FrameFanout::drop_read() {
-  const std::uint64_t slowest = *std::min_element(cursor_.begin(), cursor_.end());
-  bool dropped = false;
-  while (!frames_.empty() && base_ < slowest) {
-    frames_.pop_front();
-    ++base_;
-    dropped = true;
-  }
-  if (dropped) has_space_.notify_all();
 }
 
 }  // namespace skillscope::analyzers

@@ -1,12 +1,13 @@
 // One stream of frames read once and handed to several consumers on their own threads,
 // with a bounded number of frames in flight (the slowest consumer holds the reader back).
-// Frames move in batches, so the lock is taken once per batch rather than per frame.
+// The frames live in a ring of `capacity` slots that are copied into, so that after the
+// first lap neither side allocates (the slots' and the consumers' vectors and strings keep
+// their storage); frames are published and released in batches, so the lock is taken once
+// per batch rather than per frame.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
-#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -26,20 +27,19 @@ class FrameFanout {
   bool next(std::size_t c, world::WorldFrame& out);
 
  private:
-  using FramePtr = std::shared_ptr<const world::WorldFrame>;
-  void flush();      // the producer's pending frames into the queue
-  void drop_read();  // with mu_ held
+  void publish();                   // the producer's written frames, to the consumers
+  std::uint64_t space_end() const;  // with mu_ held: the sequence number writes stop at
 
-  std::vector<FramePtr> pending_;             // the producer's, not yet queued
-  std::vector<std::vector<FramePtr>> taken_;  // per consumer, taken from the queue
-  std::vector<std::size_t> taken_at_;         // per consumer, the next of taken_
+  std::vector<world::WorldFrame> slots_;  // frame with sequence number s in slots_[s % size]
+  // The producer's own: frames written to slots, and how far it may write without asking.
+  std::uint64_t written_ = 0, writable_until_ = 0;
+  // Each consumer's own: its next frame, and the end of the batch it holds.
+  std::vector<std::uint64_t> next_, held_until_;
 
   std::mutex mu_;
   std::condition_variable has_space_, has_frame_;
-  std::deque<FramePtr> frames_;
-  std::uint64_t base_ = 0;  // sequence number of frames_.front()
-  std::vector<std::uint64_t> cursor_;
-  std::size_t capacity_;
+  std::uint64_t published_ = 0;          // frames consumers may read (written by the producer)
+  std::vector<std::uint64_t> released_;  // per consumer: every frame before it is read
   bool closed_ = false;
 };
 

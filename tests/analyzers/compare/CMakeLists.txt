@@ -5,6 +5,7 @@ add_executable(compare_tests
   comparison_reader_test.cpp
   comparison_store_test.cpp
   divergence_test.cpp
+  frame_fanout_test.cpp
   observational_test.cpp
   rollout_report_test.cpp
   shared_targets_test.cpp

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <vector>
+
 #include "tests/support/frame_builder.h"
 
 namespace skillscope::skills {
@@ -54,6 +57,62 @@ TEST(RunDecisions, WithoutCommandsTheDecisionsAreTheSameAndNoSkillRuns) {
   EXPECT_EQ(full[0].decision.skill, Skill::kDribbleMove);
   EXPECT_FALSE(full[0].command.path.empty() && !full[0].command.velocity &&
                !full[0].command.angular_velocity);
+}
+
+// One job runs frames as they come; several cut them into chunks first: the rows (with
+// the skills' commands, whose state starts afresh at every chunk) and the counts are the
+// same, with or without a window that starts and ends inside a chunk.
+TEST(RunDecisions, OneJobGivesTheRowsAndCountsOfSeveralForAnyWindow) {
+  std::vector<world::WorldFrame> frames;
+  for (int i = 0; i < 60; ++i) {
+    const double x = 0.01 * i;  // the play moves, so that chunks do not repeat each other
+    frames.push_back(FrameBuilder({x, 0}, static_cast<std::uint64_t>(i + 1))
+                         .yellow(0, {x - 0.095, 0}, 0)
+                         .yellow(1, {2.5, 0.1 * (i % 7)})
+                         .blue(3, {x + 0.25, 0.02 * (i % 5)})
+                         .build());
+  }
+  auto cfg = SkillsConfig::defaults();
+  cfg.chunk_frames = 8;
+  struct Window {
+    std::optional<double> from_s, to_s;
+  };
+  for (const Window w : {Window{}, Window{0.3, {}}, Window{{}, 0.7}, Window{0.3, 0.7}}) {
+    std::vector<std::vector<DecisionRow>> rows(2);
+    std::vector<DecisionRunStats> stats(2);
+    for (int k = 0; k < 2; ++k) {
+      std::size_t next = 0;
+      FrameSource source = [&](world::WorldFrame& out) {
+        if (next == frames.size()) return false;
+        out = frames[next++];
+        return true;
+      };
+      DecisionRunOptions opt;
+      opt.jobs = k == 0 ? 1 : 3;
+      opt.from_s = w.from_s;
+      opt.to_s = w.to_s;
+      stats[k] = run_decisions(source, PlannerTargets{}, cfg, opt,
+                               [&](const DecisionRow& r) { rows[k].push_back(r); });
+    }
+    SCOPED_TRACE(::testing::Message()
+                 << "from " << w.from_s.value_or(-1) << " to " << w.to_s.value_or(-1));
+    EXPECT_EQ(stats[0].frames, stats[1].frames);
+    EXPECT_EQ(stats[0].carrier_frames, stats[1].carrier_frames);
+    EXPECT_EQ(stats[0].rows, stats[1].rows);
+    ASSERT_EQ(rows[0].size(), rows[1].size());
+    ASSERT_FALSE(rows[0].empty());
+    if (w.from_s) EXPECT_GE(rows[0].front().t_rel, *w.from_s);
+    for (std::size_t i = 0; i < rows[0].size(); ++i) {
+      const DecisionRow &a = rows[0][i], &b = rows[1][i];
+      EXPECT_EQ(a.frame_index, b.frame_index);
+      EXPECT_EQ(a.team, b.team);
+      EXPECT_EQ(a.robot, b.robot);
+      EXPECT_EQ(a.decision.skill, b.decision.skill);
+      EXPECT_EQ(a.decision.evaluation.e, b.decision.evaluation.e);
+      EXPECT_EQ(a.command.path, b.command.path);
+      EXPECT_EQ(a.command.velocity, b.command.velocity);
+    }
+  }
 }
 
 }  // namespace
