@@ -1,5 +1,7 @@
 #include "analyzers/log_analysis.h"
 
+#include <future>
+
 #include "analyzers/skill_replay.h"
 #include "analyzers/store/content_hash.h"
 #include "analyzers/threat_tracker.h"
@@ -73,17 +75,20 @@ Result<std::string> log_content_hash(const std::string& path,
 
 Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions options) {
   LogAnalysis out;
-  auto hash = store::content_hash(path);
-  if (!hash) return hash.error();
-  out.log.path = path;
-  out.log.content_hash = hash.value();
+  // The content hash reads the file once more: on a thread of its own, beside reading and
+  // inflating the stream instead of before it. Its error still comes first.
+  auto hashing = std::async(std::launch::async, [&path] { return store::content_hash(path); });
   auto user_problem = options.world.on_problem;
   options.world.on_problem = [&](const Error& e) {
     out.problems.push_back(e);
     if (user_problem) user_problem(e);
   };
   auto stream = world::WorldStream::open(path, options.world);
-  if (!stream) return stream.error();
+  if (!stream) {
+    auto hash = hashing.get();
+    if (!hash) return hash.error();
+    return stream.error();
+  }
   FrameAnalyzer analyzer(options);
   // One frame reused: its vectors and strings keep their storage from frame to frame.
   world::WorldFrame f;
@@ -93,6 +98,10 @@ Result<LogAnalysis> analyze_log(const std::string& path, LogAnalysisOptions opti
   }
   analyzer.finish(out);
   out.complete = stream->complete();
+  auto hash = hashing.get();
+  if (!hash) return hash.error();
+  out.log.path = path;
+  out.log.content_hash = hash.value();
   return out;
 }
 

@@ -1,7 +1,6 @@
 // Runs every analyzer over a stream of WorldFrames and gathers their events.
 #pragma once
 
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -9,6 +8,7 @@
 #include "analyzers/episode_tracker.h"
 #include "analyzers/events.h"
 #include "analyzers/field_sides.h"
+#include "analyzers/frame_ring.h"
 #include "analyzers/kick_detector.h"
 #include "analyzers/pass_tracker.h"
 #include "analyzers/possession.h"
@@ -53,7 +53,7 @@ class MatchAnalyzer {
   PassTracker passes_;
   EpisodeTracker episodes_;
   FieldSides sides_;
-  std::deque<world::WorldFrame> recent_;  // for replaying a kick's first frames
+  FrameRing recent_;  // for replaying a kick's first frames
   AnalysisResult result_;
   std::optional<Timestamp> last_time_;
   bool was_running_ = false;

@@ -58,7 +58,12 @@ class ParallelAnalysis {
   // `erase` clears the progress line before a report ("" when there is none).
   ParallelAnalysis(const std::vector<std::string>& logs, const analyzers::LogAnalysisOptions& base,
                    unsigned jobs, const char* erase)
-      : logs_(logs), base_(base), erase_(erase), results_(logs.size()), damaged_(logs.size(), 0) {
+      : logs_(logs),
+        base_(base),
+        erase_(erase),
+        window_(2 * static_cast<std::size_t>(jobs)),
+        results_(logs.size()),
+        damaged_(logs.size(), 0) {
     for (unsigned j = 0; j < jobs; ++j) pool_.emplace_back([this] { work(); });
   }
   ~ParallelAnalysis() {
@@ -70,6 +75,8 @@ class ParallelAnalysis {
     cv_.wait(lock, [&] { return results_[i].has_value(); });
     auto r = std::move(*results_[i]);
     results_[i].reset();
+    taken_ = i + 1;
+    cv_.notify_all();
     return r;
   }
   // True once an error (not a warning) was reported for log i, e.g. undecodable payloads.
@@ -89,9 +96,13 @@ class ParallelAnalysis {
     for (;;) {
       std::size_t i;
       {
-        std::lock_guard lock(mu_);
+        std::unique_lock lock(mu_);
         if (next_ >= logs_.size()) return;
         i = next_++;
+        // At most window_ logs between the one stored next and the newest started: what
+        // is held (results waiting to be stored, analyses under way) grows with the jobs,
+        // not with the logs, however slow one log is.
+        cv_.wait(lock, [&] { return i < taken_ + window_; });
       }
       auto opt = base_;
       opt.world.on_problem = [this, i](const Error& e) {
@@ -109,11 +120,13 @@ class ParallelAnalysis {
   const std::vector<std::string>& logs_;
   const analyzers::LogAnalysisOptions& base_;
   const char* erase_;
+  std::size_t window_;
   std::vector<std::optional<Result<analyzers::LogAnalysis>>> results_;
   std::vector<char> damaged_;
   std::mutex mu_;
   std::condition_variable cv_;
   std::size_t next_ = 0;
+  std::size_t taken_ = 0;  // results taken so far (take() goes in order)
   std::vector<std::thread> pool_;
 };
 

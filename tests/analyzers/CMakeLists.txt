@@ -5,6 +5,7 @@ add_executable(analyzers_tests
   kick_detector_test.cpp
   match_analyzer_test.cpp
   field_sides_test.cpp
+  frame_ring_test.cpp
   possession_test.cpp
   threat_tracker_test.cpp
   report/decision_output_test.cpp

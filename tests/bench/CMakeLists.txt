@@ -18,6 +18,17 @@ add_executable(analyze_bench analyze_bench.cpp)
 target_link_libraries(analyze_bench PRIVATE skillscope::analyzers skillscope_bench_logs)
 skillscope_warnings(analyze_bench)
 
+add_executable(info_bench info_bench.cpp)
+target_link_libraries(info_bench PRIVATE skillscope_bench_logs)
+skillscope_warnings(info_bench)
+
+# Runs the skillscope command itself (analyze DIR --jobs N), as a user does.
+add_executable(analyze_jobs_bench analyze_jobs_bench.cpp)
+target_link_libraries(analyze_jobs_bench PRIVATE skillscope_bench_logs)
+target_compile_definitions(analyze_jobs_bench PRIVATE SKILLSCOPE_BIN="$<TARGET_FILE:skillscope>")
+add_dependencies(analyze_jobs_bench skillscope)
+skillscope_warnings(analyze_jobs_bench)
+
 add_executable(skills_bench skills_bench.cpp)
 target_link_libraries(skills_bench PRIVATE skillscope::core CLI11::CLI11)
 target_include_directories(skills_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
-// The replay engine on a one-hour synthetic log (gzip and plain): time to the first frame,
+// The replay engine on each benchmark log (the synthetic and the played hour, any --log;
+// gzip and an indexed plain copy): time to the first frame,
 // time until every lane is complete against `analyze` of the same log, seek latency
 // (p50 / p99 / max, while indexing and after), the longest time a GUI-thread call waits
 // on the workers, and peak memory. Each stage runs in a child process.
@@ -42,7 +43,7 @@ double timed_seek(const replay::ReplaySession& s, double t, replay::FrameView& v
 
 bool g_decisions = true, g_analysis = true;
 
-SessionFigures run_session(const std::string& path, double log_s) {
+SessionFigures run_session(const std::string& path) {
   SessionFigures f;
   auto opts = replay::options_from_config("");
   opts->decisions = g_decisions;
@@ -69,6 +70,7 @@ SessionFigures run_session(const std::string& path, double log_s) {
   }
   f.lanes_s = ms_since(t0) / 1000;
   if (f.frames_s == 0) f.frames_s = f.lanes_s;
+  const double log_s = (*s)->t_rel((*s)->frame_count() - 1);
   for (int k = 0; k < 2000; ++k) {
     f.seeks_after.push_back(
         timed_seek(**s, static_cast<double>(rng() % 100000) / 100000.0 * log_s, view));
@@ -81,7 +83,7 @@ void report(const char* name, const std::string& path, double analyze_s) {
   // The child writes its figures to a pipe-free temporary file: simpler than a protocol.
   const std::string out = path + ".replay-figures";
   const auto m = bench::in_child([&] {
-    const SessionFigures f = run_session(path, 3600);
+    const SessionFigures f = run_session(path);
     FILE* fp = std::fopen(out.c_str(), "w");
     std::fprintf(fp, "%f %f %f %f %f %f %f %f %f %f\n", f.first_frame_ms, f.frames_s, f.lanes_s,
                  f.stall_max_ms, percentile(f.seeks_indexing, 0.5),
@@ -116,31 +118,36 @@ void report(const char* name, const std::string& path, double analyze_s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"replay benchmark"};
-  double minutes = 60;
-  std::string dir = "/tmp/skillscope-bench";
-  app.add_option("--minutes", minutes, "Length of the synthetic log");
-  app.add_option("--dir", dir, "Where the generated logs are kept between runs");
+  bench::LogChoice choice;
+  bench::add_log_options(app, choice);
   bool no_decisions = false, no_analysis = false, gzip_only = false;
   app.add_flag("--no-decisions", no_decisions, "Leave the SDA worker out (to see what it costs)");
   app.add_flag("--no-analysis", no_analysis, "Leave the analyzers out");
-  app.add_flag("--gzip-only", gzip_only, "Only the gzip log");
+  app.add_flag("--gzip-only", gzip_only, "Only the gzip logs");
   CLI11_PARSE(app, argc, argv);
   g_decisions = !no_decisions;
   g_analysis = !no_analysis;
-  const std::string gz = bench::synthetic_log(dir, minutes);
-  const std::string plain = gz.empty() ? std::string() : bench::plain_copy(gz);
-  if (gz.empty() || plain.empty()) return 1;
-  const auto analyze = bench::in_child([&] {
-    auto opts = replay::options_from_config("");
-    analyzers::LogAnalysisOptions o;
-    o.config = opts->analyzers;
-    o.skills = opts->skills;
-    auto a = analyzers::analyze_log(gz, o);
-    return a ? a->result.frames : 0;
-  });
-  std::printf("analyze (baseline, same log)  %8.2f s  peak %7.1f MB  (%llu frames)\n",
-              analyze.seconds, analyze.peak_mb, static_cast<unsigned long long>(analyze.count));
-  report("gzip", gz, analyze.seconds);
-  if (!gzip_only) report("plain", plain, analyze.seconds);
+  const auto logs = bench::bench_logs(choice);
+  if (logs.empty()) return 1;
+  for (const auto& log : logs) {
+    const auto analyze = bench::median_in_child(choice.runs, [&] {
+      auto opts = replay::options_from_config("");
+      analyzers::LogAnalysisOptions o;
+      o.config = opts->analyzers;
+      o.skills = opts->skills;
+      auto a = analyzers::analyze_log(log.path, o);
+      return a ? a->result.frames : 0;
+    });
+    std::printf(
+        "\n==== %s: analyze (baseline, same log, median of %d) %6.2f s  cpu %6.2f s  "
+        "peak %6.1f MB  (%llu frames)\n",
+        log.name.c_str(), choice.runs, analyze.seconds, analyze.cpu_seconds, analyze.peak_mb,
+        static_cast<unsigned long long>(analyze.count));
+    report("gzip", log.path, analyze.seconds);
+    if (gzip_only) continue;
+    const std::string plain = bench::plain_copy(log.path);
+    if (plain.empty()) return 1;
+    report("plain", plain, analyze.seconds);
+  }
   return 0;
 }
