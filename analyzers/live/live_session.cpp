@@ -199,4 +199,6 @@ Result<analyzers::LogAnalysis> LiveSession::finish() {
 
 const std::string& LiveSession::record_path() const { return s_->options.record_path; }
 
+std::optional<Timestamp> LiveSession::first_record_time() const { return s_->first; }
+
 }  // namespace skillscope::live

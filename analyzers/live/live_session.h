@@ -61,6 +61,9 @@ class LiveSession {
   Result<analyzers::LogAnalysis> finish();
 
   const std::string& record_path() const;
+  // Receive time of the run's first packet (the recorded log's first record); nullopt
+  // before any.
+  std::optional<Timestamp> first_record_time() const;
 
  private:
   struct State;

@@ -23,13 +23,36 @@ using Clock = std::chrono::steady_clock;
 constexpr auto kPublishEvery = std::chrono::milliseconds(200);
 constexpr std::size_t kWakeEvery = 256;
 
+// A log file as a feed: the world stream the CLI reads.
+class LogFeed final : public FrameFeed {
+ public:
+  explicit LogFeed(world::WorldStream stream) : stream_(std::move(stream)) {}
+  bool next(world::WorldFrame& out) override {
+    const bool more = !stopped_ && stream_.next(out);
+    bytes_ = stream_.file_bytes_consumed();
+    return more;
+  }
+  void stop() override { stopped_ = true; }
+  std::optional<Timestamp> first_record_time() const override {
+    return stream_.first_record_time();
+  }
+  bool complete() const override { return stream_.complete(); }
+  std::uint64_t bytes() const { return bytes_; }
+
+ private:
+  world::WorldStream stream_;
+  std::atomic<bool> stopped_{false};
+  std::uint64_t bytes_ = 0;
+};
+
 }  // namespace
 
 struct ReplaySession::Impl {
   std::string path;
   ReplayOptions options;
   std::uint64_t file_size = 1;
-  std::optional<world::WorldStream> stream;
+  std::shared_ptr<FrameFeed> feed;  // a LogFeed unless the session is live
+  LogFeed* log = nullptr;           // feed, when it is a log
 
   mutable std::shared_mutex frames_mu;  // cache, origin
   FrameCache cache;
@@ -193,11 +216,11 @@ void ReplaySession::Impl::index() {
   bool lookup_pending = use_lookup;
   auto last_publish = Clock::now();
   world::WorldFrame frame;
-  while (!cancel && stream->next(frame)) {
+  while (!cancel && feed->next(frame)) {
     cache.prepare(frame);  // the indexer is the cache's one writer
     {
       std::unique_lock lock(frames_mu);
-      if (!origin) origin = stream->first_record_time().value_or(frame.time);
+      if (!origin) origin = feed->first_record_time().value_or(frame.time);
       cache.append(frame);
     }
     // The decider takes frames in batches: waking it for each would cost a syscall a frame.
@@ -213,7 +236,7 @@ void ReplaySession::Impl::index() {
       take_lookup(analyzer);
     }
     if (analyzer) analyzer->on_frame(frame);
-    bytes_read = stream->file_bytes_consumed();
+    if (log) bytes_read = log->bytes();
     if (Clock::now() - last_publish > kPublishEvery) {
       if (analyzer) {
         auto partial = std::make_shared<analyzers::LogAnalysis>();
@@ -225,7 +248,7 @@ void ReplaySession::Impl::index() {
       last_publish = Clock::now();
     }
   }
-  complete = stream->complete();
+  complete = feed->complete();
   bytes_read = file_size;
   signal(frames_done);
   if (lookup_pending && wait_until({}, [&] { return lookup_done.load(); })) take_lookup(analyzer);
@@ -297,9 +320,22 @@ Result<std::unique_ptr<ReplaySession>> ReplaySession::open(const std::string& pa
   impl->options = std::move(options);
   auto stream = world::WorldStream::open(path, impl->options.world);
   if (!stream) return stream.error();
-  impl->stream.emplace(std::move(stream.value()));
+  auto log = std::make_shared<LogFeed>(std::move(stream.value()));
+  impl->log = log.get();
+  impl->feed = std::move(log);
   std::error_code ec;
   impl->file_size = std::max<std::uint64_t>(1, std::filesystem::file_size(path, ec));
+  return std::unique_ptr<ReplaySession>(new ReplaySession(std::move(impl)));
+}
+
+std::unique_ptr<ReplaySession> ReplaySession::open_feed(std::string name,
+                                                        std::shared_ptr<FrameFeed> feed,
+                                                        ReplayOptions options) {
+  auto impl = std::make_unique<Impl>();
+  impl->path = std::move(name);
+  impl->options = std::move(options);
+  impl->options.database.clear();
+  impl->feed = std::move(feed);
   return std::unique_ptr<ReplaySession>(new ReplaySession(std::move(impl)));
 }
 
@@ -330,7 +366,10 @@ void ReplaySession::wait() {
   if (impl_->decider.joinable()) impl_->decider.join();
 }
 
-void ReplaySession::stop() { impl_->signal(impl_->cancel); }
+void ReplaySession::stop() {
+  impl_->signal(impl_->cancel);
+  impl_->feed->stop();
+}
 
 bool ReplaySession::wait_first_frame(std::stop_token stop) const { return wait_frame(0, stop); }
 
@@ -420,6 +459,7 @@ ReplayProgress ReplaySession::progress() const {
   p.frames_done = impl_->frames_done;
   p.analysis_done = impl_->analysis_done;
   p.decisions_done = impl_->decisions_done;
+  p.live = impl_->log == nullptr;
   p.looking_up = !impl_->lookup_done;
   p.lookup_fraction = std::min(
       1.0, static_cast<double>(impl_->lookup_bytes.load()) / static_cast<double>(impl_->file_size));

@@ -23,6 +23,7 @@
 #include "core/common/result.h"
 #include "core/skills/decision_run.h"
 #include "core/skills/skills_config.h"
+#include "core/world/world_frame.h"
 #include "core/world/world_options.h"
 
 namespace skillscope::replay {
@@ -43,6 +44,22 @@ struct ReplayOptions {
   std::string database;
 };
 
+// Frames from somewhere other than a log file, such as the league's network feeds as they
+// arrive: the indexer takes them in order, as it takes a log's.
+class FrameFeed {
+ public:
+  virtual ~FrameFeed() = default;
+  // Blocks until the next frame (true) or the end of the feed (false). Called by the
+  // indexer's thread only.
+  virtual bool next(world::WorldFrame& out) = 0;
+  // Makes a next() in progress, and every later one, return false soon. Any thread.
+  virtual void stop() = 0;
+  // Receive time of the feed's first record (t = 0); nullopt: the first frame's time.
+  virtual std::optional<Timestamp> first_record_time() const = 0;
+  // False once the feed ended in a fault.
+  virtual bool complete() const { return true; }
+};
+
 struct ReplayProgress {
   double fraction = 0;  // of the file read
   std::uint64_t frames = 0;
@@ -51,6 +68,7 @@ struct ReplayProgress {
   // the fraction of the file hashed. Frames are read meanwhile.
   bool looking_up = false;
   double lookup_fraction = 0;
+  bool live = false;  // frames come from a FrameFeed: fraction means nothing, no end yet
   bool all_done() const { return frames_done && analysis_done && decisions_done; }
 };
 
@@ -60,6 +78,12 @@ class ReplaySession {
   // Nothing runs until start().
   static Result<std::unique_ptr<ReplaySession>> open(const std::string& path,
                                                      ReplayOptions options);
+  // The same over frames of a feed (live): `name` stands for the log's path (the recorded
+  // log's, or a name of the feeds). options.world is not used (the feed builds its frames);
+  // options.database neither (a feed has no stored run). The session shares the feed and
+  // stops it on stop().
+  static std::unique_ptr<ReplaySession> open_feed(std::string name, std::shared_ptr<FrameFeed> feed,
+                                                  ReplayOptions options);
   ~ReplaySession();  // stops the workers and waits for them
   ReplaySession(const ReplaySession&) = delete;
   ReplaySession& operator=(const ReplaySession&) = delete;
