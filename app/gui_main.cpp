@@ -10,6 +10,7 @@
 #include "app/commands/commands.h"
 #include "app/commands/option_checks.h"
 #include "analyzers/replay/replay_options.h"
+#include "core/net/endpoint.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
 #include "ui/window_shot.h"
@@ -22,7 +23,29 @@ struct Args {
   std::string log, config, db, world = "fused", screenshot, size = "1920x1080", overlays = "all",
                                panel, query, variant;
   std::optional<double> at;
+  bool live = false;
+  std::string vision = "224.5.23.2:10006", referee = "224.5.23.1:10003",
+              tracker = "224.5.23.2:10010", interface_name, record;
 };
+
+// The feeds --live listens to, as `skillscope live` takes them; a malformed ADDRESS:PORT is
+// named on standard error.
+std::optional<ui::LiveRequest> live_request(const Args& a) {
+  ui::LiveRequest r;
+  for (const auto& [name, text] :
+       {std::pair{"--vision", &a.vision}, std::pair{"--referee", &a.referee},
+        std::pair{"--tracker", &a.tracker}}) {
+    auto e = net::parse_endpoint(*text);
+    if (!e) {
+      std::cerr << "skillscope-gui: " << name << ": " << e.error().message << "\n";
+      return std::nullopt;
+    }
+    r.endpoints.push_back(*e);
+  }
+  r.interface_name = QString::fromStdString(a.interface_name);
+  r.record = QString::fromStdString(a.record);
+  return r;
+}
 
 int screenshot(const Args& a, const ui::GuiOptions& options, QSize size) {
   auto session = replay::ReplaySession::open(a.log, options.replay);
@@ -95,6 +118,25 @@ int main(int argc, char** argv) {
           ->check(CLI::IsMember({"window", "events", "table1", "plots", "bookmarks", "variant"}))
           ->needs(shot);
   cli.add_option("--query", a.query, "With --panel: the events panel's query")->needs(panel);
+  auto* live = cli.add_flag("--live", a.live,
+                            "Show the league's feeds as they arrive (no LOG): pause, scrub back, "
+                            "return to live; recorded with --record");
+  live->excludes(shot);
+  cli.add_option("--vision", a.vision, "With --live: vision feed, ADDRESS:PORT")
+      ->capture_default_str()
+      ->needs(live);
+  cli.add_option("--referee", a.referee, "With --live: referee feed, ADDRESS:PORT")
+      ->capture_default_str()
+      ->needs(live);
+  cli.add_option("--tracker", a.tracker, "With --live: tracker feed, ADDRESS:PORT")
+      ->capture_default_str()
+      ->needs(live);
+  cli.add_option("--interface", a.interface_name,
+                 "With --live: the network interface the multicast groups are joined on")
+      ->needs(live);
+  cli.add_option("--record", a.record,
+                 "With --live: write the feeds to this log as they arrive (gzip when .gz)")
+      ->needs(live);
   cli.set_version_flag("--version", std::string(SKILLSCOPE_VERSION));
   app::reject_non_finite_numbers(cli);
   try {
@@ -149,11 +191,28 @@ int main(int argc, char** argv) {
     if (!a.panel.empty()) return window_screenshot(a, options, QSize(w, h));
     return screenshot(a, options, QSize(w, h));
   }
+  std::optional<ui::LiveRequest> live_feeds;
+  if (a.live) {
+    if (!a.log.empty() || !a.db.empty() || a.at) {
+      std::cerr << "skillscope-gui: --live shows the feeds, not a LOG (no LOG, --db or --at)\n";
+      return app::kExitUsage;
+    }
+    live_feeds = live_request(a);
+    if (!live_feeds) return app::kExitUsage;
+  }
   QApplication qapp(argc, argv);
   QApplication::setOrganizationName("skillscope");
   QApplication::setApplicationName("skillscope-gui");
   ui::MainWindow window(options);
   window.show();
+  if (live_feeds) {
+    // An address in use, an interface that does not exist: named here and in the window.
+    if (!window.open_live(*live_feeds)) {
+      std::cerr << "skillscope-gui: " << window.status_text().toStdString() << "\n";
+      return app::kExitFailed;
+    }
+    if (!a.variant.empty()) window.open_variant(QString::fromStdString(a.variant));
+  }
   if (!a.log.empty()) {
     if (!window.open_log(QString::fromStdString(a.log))) return app::kExitFailed;
     if (!a.variant.empty()) window.open_variant(QString::fromStdString(a.variant));

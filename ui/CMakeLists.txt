@@ -11,6 +11,7 @@ skillscope_library(ui
   field_painter.cpp
   field_transform.cpp
   field_view.cpp
+  live_control.cpp
   main_window.cpp
   main_window_actions.cpp
   overlay_painter.cpp
@@ -24,8 +25,9 @@ skillscope_library(ui
   table1_panel.cpp
   timeline_view.cpp
   variant_panel.cpp
+  window_layout.cpp
   window_shot.cpp)
 set_target_properties(skillscope_ui PROPERTIES AUTOMOC ON)
 # Q_EMIT, Q_SIGNALS, Q_SLOTS: the engine has members named emit.
 target_compile_definitions(skillscope_ui PUBLIC QT_NO_KEYWORDS)
-target_link_libraries(skillscope_ui PUBLIC skillscope::replay Qt6::Widgets Qt6::Svg Qt6::Charts PRIVATE Qt6::Test)
+target_link_libraries(skillscope_ui PUBLIC skillscope::replay skillscope::live Qt6::Widgets Qt6::Svg Qt6::Charts PRIVATE Qt6::Test)

@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QStatusBar>
 
 #include "analyzers/replay/clip_export.h"
@@ -75,15 +76,29 @@ void AnalysisPanels::add_dock(PanelDock which, const QString& title, const QStri
                               QWidget* w, Qt::DockWidgetArea area) {
   auto* d = new QDockWidget(title, window_);
   d->setObjectName(name);
-  d->setWidget(w);
+  if (which == PanelDock::kEvents) {
+    // Its filter rows are wider than the panels' column beside the field: in a narrow
+    // column they scroll sideways rather than push the field aside.
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName("events_scroll");
+    scroll->setWidget(w);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    d->setWidget(scroll);
+  } else {
+    d->setWidget(w);
+  }
   window_->addDockWidget(area, d);
   docks_[static_cast<std::size_t>(which)] = d;
 }
 
-void AnalysisPanels::log_opened(const QString& path) {
+void AnalysisPanels::log_opened(const QString& path, bool bookmarks) {
   stop_list();
   shown_.reset();
-  if (!bookmarks_->open_log(path))
+  if (!bookmarks)
+    bookmarks_->open_log({});  // none: a sidecar is named by the finished log's content
+  else if (!bookmarks_->open_log(path))
     window_->statusBar()->showMessage(tr("Bookmarks: %1").arg(bookmarks_->error()), 5000);
   refresh(true);
 }

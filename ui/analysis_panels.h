@@ -35,7 +35,8 @@ class AnalysisPanels : public QObject {
   using SeekFn = std::function<void(double)>;
   AnalysisPanels(QMainWindow* window, SessionHost* host, Playback* playback, TimelineView* timeline,
                  SeekFn seek, const QString& bookmarks_dir, double m_exit);
-  void log_opened(const QString& path);
+  // `bookmarks` false (a live run, whose log is still being written): no bookmarks.
+  void log_opened(const QString& path, bool bookmarks = true);
   // Rebuilds the rows and the table from the session's latest events (rate-limited while
   // the workers run unless `force`).
   void refresh(bool force = false);

@@ -10,6 +10,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
+#include <QStyle>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -17,6 +18,7 @@
 
 #include "analyzers/replay/frame_view.h"
 #include "analyzers/replay/replay_options.h"
+#include "ui/window_layout.h"
 
 namespace skillscope::ui {
 namespace {
@@ -78,19 +80,10 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   variant_dock->setWidget(variant_);
   addDockWidget(Qt::BottomDockWidgetArea, variant_dock);
   build_actions();
+  live_ = new LiveControl(action("live_return"), this);
   build_menus();
   build_toolbar();
   build_legend();
-  // The legend, Table 1 and bookmarks share the right side as tabs; events fill the bottom.
-  QDockWidget* events = panels_->dock(PanelDock::kEvents);
-  QDockWidget* table1 = panels_->dock(PanelDock::kTable1);
-  tabifyDockWidget(findChild<QDockWidget*>("legend_dock"), table1);
-  tabifyDockWidget(table1, panels_->dock(PanelDock::kBookmarks));
-  tabifyDockWidget(events, variant_dock);
-  table1->raise();
-  events->raise();
-  resizeDocks({events}, {280}, Qt::Vertical);
-  resizeDocks({table1}, {520}, Qt::Horizontal);
 
   connect(playback_, &Playback::timeChanged, this, &MainWindow::on_time);
   connect(timeline_, &TimelineView::seekRequested, this, &MainWindow::seek);
@@ -100,6 +93,20 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
           [this] { timeline_->set_lanes(host_->lanes()); });
   connect(variant_, &VariantPanel::changed, this, &MainWindow::on_variant_changed);
   connect(variant_, &VariantPanel::progressed, this, &MainWindow::refresh_status);
+  // Live: playing behind the feed takes it up again on reaching its end.
+  connect(playback_, &Playback::reachedEnd, this, [this] {
+    if (live_->active()) return_to_live();
+  });
+  connect(live_, &LiveControl::ticked, this, [this] {
+    live_->refresh(playback_->end() - playback_->time());
+    refresh_status();
+  });
+  connect(live_, &LiveControl::followingChanged, this, [this](bool on) {
+    action("play")->setText(on ? tr("Pause") : tr("Play"));
+    action("play")->setIcon(
+        style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    live_->refresh(playback_->end() - playback_->time());
+  });
   QSettings settings;
   // First run: most of the screen (at least 1280x860 where it fits); then as last left.
   QSize size(1280, 860);
@@ -109,7 +116,43 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
   }
   resize(size);
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  // The field first; then the layout as last left (a layout of an earlier version is not
+  // restored: the default replaced it).
+  apply_default_layout(*this);
+  ui::restore_layout(*this, kLastLayoutKey);
+}
+
+void MainWindow::reset_layout() {
+  hidden_panels_.clear();
+  apply_default_layout(*this);
+}
+
+void MainWindow::save_layout() {
+  ui::save_layout(*this, kSavedLayoutKey);
+  statusBar()->showMessage(tr("Layout saved"), 2000);
+}
+
+bool MainWindow::restore_layout() {
+  if (!ui::restore_layout(*this, kSavedLayoutKey)) {
+    statusBar()->showMessage(tr("No saved layout (View > Save layout keeps one)"), 3000);
+    return false;
+  }
+  hidden_panels_.clear();
+  return true;
+}
+
+void MainWindow::toggle_panels() {
+  if (!hidden_panels_.isEmpty()) {
+    for (QDockWidget* d : hidden_panels_) d->show();
+    hidden_panels_.clear();
+    return;
+  }
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    if (d->isVisible()) {
+      hidden_panels_.push_back(d);
+      d->hide();
+    }
+  }
 }
 
 MainWindow::~MainWindow() {
@@ -137,6 +180,7 @@ bool MainWindow::open_log(const QString& path) {
     start_variant();
     return false;
   }
+  live_->clear();  // a live run shown until now ends (its recorded log is closed)
   index_.reset();
   pending_seek_.reset();
   setWindowTitle(QString("skillscope - %1").arg(info.fileName()));
@@ -149,6 +193,70 @@ bool MainWindow::open_log(const QString& path) {
   start_variant();
   on_progress();
   return true;
+}
+
+bool MainWindow::open_live(const LiveRequest& request) {
+  live::LiveFeedOptions o;
+  o.endpoints = request.endpoints;
+  o.interface_name = request.interface_name.toStdString();
+  o.live.analysis.config = options_.replay.analyzers;
+  o.live.analysis.world = options_.replay.world;
+  // The replay session's decider runs the SDA on every frame: the feed's session needs
+  // only its world builder and recorder (and its status).
+  o.live.analysis.skills.reset();
+  o.live.record_path = request.record.toStdString();
+  auto feed = live::LiveFeed::open(std::move(o));
+  if (!feed) {
+    show_problem(tr("Cannot listen to the feeds"),
+                 QString::fromStdString(feed.error().to_string()));
+    return false;
+  }
+  playback_->pause();
+  variant_->close();
+  const QString name = request.record.isEmpty() ? QString::fromStdString((*feed)->state().listening)
+                                                : request.record;
+  host_->open_feed(name, *feed, options_.replay);
+  live_->start(std::move(feed).value());
+  index_.reset();
+  pending_seek_.reset();
+  setWindowTitle(
+      request.record.isEmpty()
+          ? tr("skillscope - live")
+          : tr("skillscope - live, recording %1").arg(QFileInfo(request.record).fileName()));
+  panels_->log_opened(name, false);
+  progress_->setVisible(false);
+  start_variant();
+  on_progress();
+  return true;
+}
+
+void MainWindow::return_to_live() {
+  if (!live_->active()) return;
+  playback_->pause();
+  live_->set_following(true);
+  follow_live();
+}
+
+void MainWindow::follow_live() {
+  auto* s = host_->session();
+  if (!s || s->frame_count() == 0) return;
+  following_update_ = true;
+  show_index(s->frame_count() - 1);
+  following_update_ = false;
+}
+
+void MainWindow::toggle_play() {
+  if (live_->following()) {
+    // Pause: the view stays on this frame; the feed goes on being received and recorded.
+    live_->set_following(false);
+    return;
+  }
+  // At the feed's newest frame, playing is following it.
+  if (live_->active() && !playback_->playing() && playback_->time() >= playback_->end()) {
+    return_to_live();
+    return;
+  }
+  playback_->toggle();
 }
 
 bool MainWindow::open_variant(const QString& path) {
@@ -207,6 +315,7 @@ void MainWindow::seek(double t) {
 void MainWindow::show_index(std::size_t i) {
   auto* s = host_->session();
   if (!s || i >= s->frame_count()) return;
+  if (!following_update_) live_->set_following(false);
   index_ = i;
   showing_ = true;
   playback_->seek(s->t_rel(i));
@@ -225,6 +334,7 @@ void MainWindow::step_frame(int delta) {
 
 void MainWindow::on_time(double t) {
   if (showing_) return;
+  live_->set_following(false);  // the user went to another time
   auto* s = host_->session();
   if (!s) return;
   const auto i = s->index_at(t);
@@ -261,7 +371,17 @@ void MainWindow::on_progress() {
   const auto& p = host_->progress();
   if (s->frame_count() > 0) playback_->set_end(s->t_rel(s->frame_count() - 1));
   refresh_clock();  // the end grows while indexing
-  if (!index_ && s->frame_count() > 0) show_index(0);
+  if (live_->following())
+    follow_live();
+  else if (!index_ && s->frame_count() > 0)
+    show_index(0);
+  if (live_->active()) {
+    live_->refresh(playback_->end() - playback_->time());
+    progress_->setVisible(false);
+    refresh_status();
+    if (p.all_done()) refresh_view();
+    return;
+  }
   if (pending_seek_ && (p.frames_done || playback_->end() >= *pending_seek_)) seek(*pending_seek_);
   progress_->setValue(
       static_cast<int>(1000 * (p.frames_done ? (p.all_done() ? 1.0 : 0.95) : p.fraction * 0.95)));
@@ -274,6 +394,13 @@ void MainWindow::refresh_status() {
   auto* s = host_->session();
   if (!s) return;
   const auto& p = host_->progress();
+  if (live_->active()) {
+    QString text = live_->status_text();
+    text += tr(", %1 decisions").arg(s->decision_count());
+    if (const QString v = variant_->status(); !v.isEmpty()) text += ", " + v;
+    status_->setText(text);
+    return;
+  }
   QString text = p.frames == 0 && !p.frames_done
                      ? tr("Opening %1").arg(QFileInfo(QString::fromStdString(s->path())).fileName())
                      : tr("%1 frames").arg(p.frames);
@@ -342,7 +469,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings().setValue("window/geometry", saveGeometry());
-  QSettings().setValue("window/state", saveState());
+  ui::save_layout(*this, kLastLayoutKey);
   QMainWindow::closeEvent(e);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QComboBox>
+#include <QDockWidget>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMap>
@@ -12,7 +13,9 @@
 #include "analyzers/replay/lanes.h"
 #include "analyzers/replay/replay_session.h"
 #include "ui/analysis_panels.h"
+#include "core/net/endpoint.h"
 #include "ui/field_view.h"
+#include "ui/live_control.h"
 #include "ui/overlays.h"
 #include "ui/playback.h"
 #include "ui/referee_bar.h"
@@ -31,6 +34,14 @@ struct GuiOptions {
   QString bookmarks_dir;
 };
 
+// What --live listens to: the vision, referee and tracker feeds, where, and the log the
+// packets are recorded to as they arrive (empty: none).
+struct LiveRequest {
+  std::vector<net::Endpoint> endpoints;
+  QString interface_name;
+  QString record;
+};
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -40,6 +51,17 @@ class MainWindow : public QMainWindow {
 
   // Opens a log; false (with a dialog when allowed) when it cannot be opened.
   bool open_log(const QString& path);
+  // Listens to the feeds and shows the game as it arrives, following it; false (with a
+  // dialog when allowed) when they cannot be listened to (an address in use, no such
+  // interface) or the record file cannot be created.
+  bool open_live(const LiveRequest& request);
+  LiveControl* live() const { return live_; }
+  // Shows the newest frame and follows the feed from now on (a no-op unless live).
+  void return_to_live();
+  // The window's layout: the default (the field first), or the one View > Save layout kept.
+  void reset_layout();
+  void save_layout();
+  bool restore_layout();
   // Shows the frame at t seconds since the log's first record.
   void seek(double t);
   // Shows frame i (frame steps land exactly on frames).
@@ -93,6 +115,9 @@ class MainWindow : public QMainWindow {
   void start_variant();
   void open_variant_dialog();
   void on_variant_changed();
+  void follow_live();
+  void toggle_play();
+  void toggle_panels();
 
   GuiOptions options_;
   SessionHost* host_ = nullptr;
@@ -114,6 +139,9 @@ class MainWindow : public QMainWindow {
   std::uint64_t shown_frame_ = 0;  // the frame index the clock names
   std::optional<double> pending_seek_;
   bool showing_ = false;  // guards seek -> timeChanged -> seek
+  LiveControl* live_ = nullptr;
+  bool following_update_ = false;      // show_index is following the feed, not the user's
+  QList<QDockWidget*> hidden_panels_;  // by View > Hide panels, to show again
 };
 
 }  // namespace skillscope::ui

@@ -96,7 +96,7 @@ void MainWindow::build_actions() {
   connect(add_action("quit", tr("&Quit"), QKeySequence::Quit, tr("Quit skillscope")),
           &QAction::triggered, this, &QWidget::close);
   connect(add_action("play", tr("Play / pause"), QKeySequence(Qt::Key_Space), tr("Play or pause")),
-          &QAction::triggered, playback_, &Playback::toggle);
+          &QAction::triggered, this, &MainWindow::toggle_play);
   connect(add_action("frame_next", tr("Next frame"), QKeySequence(Qt::Key_Right),
                      tr("One frame forward")),
           &QAction::triggered, this, [this] { step_frame(+1); });
@@ -120,8 +120,31 @@ void MainWindow::build_actions() {
   connect(
       add_action("end", tr("Go to end"), QKeySequence(Qt::Key_End), tr("The last frame indexed")),
       &QAction::triggered, this, [this] {
+        if (live_->active()) return return_to_live();
         if (auto* s = host_->session(); s && s->frame_count() > 0) show_index(s->frame_count() - 1);
       });
+  connect(add_action("live_return", tr("Return to live"), QKeySequence(Qt::Key_L),
+                     tr("Live: show the newest frame and follow the feed again")),
+          &QAction::triggered, this, &MainWindow::return_to_live);
+  connect(add_action("live_end", tr("End live run"), QKeySequence(),
+                     tr("Live: stop listening and close the recorded log; what was received "
+                        "stays to replay")),
+          &QAction::triggered, this, [this] {
+            if (auto* f = live_->feed()) f->end();
+          });
+  connect(add_action("layout_reset", tr("Reset layout"), QKeySequence(),
+                     tr("The default layout: the field first, the panels tabbed on its right")),
+          &QAction::triggered, this, &MainWindow::reset_layout);
+  connect(add_action("layout_save", tr("Save layout"), QKeySequence(),
+                     tr("Keep where the panels are, to restore it later")),
+          &QAction::triggered, this, &MainWindow::save_layout);
+  connect(add_action("layout_restore", tr("Restore saved layout"), QKeySequence(),
+                     tr("The layout Save layout kept")),
+          &QAction::triggered, this, [this] { restore_layout(); });
+  connect(add_action("panels_toggle", tr("Hide / show panels"), QKeySequence(Qt::Key_F9),
+                     tr("Hide every panel so that the field and timeline fill the window, or "
+                        "show them again")),
+          &QAction::triggered, this, &MainWindow::toggle_panels);
   connect(add_action("faster", tr("Faster"), QKeySequence(Qt::Key_BracketRight),
                      tr("Double the speed (up to 16x)")),
           &QAction::triggered, playback_, &Playback::faster);
@@ -179,12 +202,14 @@ void MainWindow::build_menus() {
   file->addAction(action("variant_open"));
   file->addAction(action("variant_close"));
   file->addAction(action("screenshot"));
+  file->addAction(action("live_end"));
   file->addSeparator();
   file->addAction(action("quit"));
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
-  for (const char* n : {"play", "frame_next", "frame_prev", "step_fwd", "step_back", "jump_fwd",
-                        "jump_back", "start", "end", "faster", "slower", "normal_speed",
-                        "event_next", "event_prev", "goto", "divergence_next", "divergence_prev"}) {
+  for (const char* n :
+       {"play", "frame_next", "frame_prev", "step_fwd", "step_back", "jump_fwd", "jump_back",
+        "start", "end", "faster", "slower", "normal_speed", "event_next", "event_prev", "goto",
+        "divergence_next", "divergence_prev", "live_return"}) {
     play->addAction(action(n));
   }
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -194,6 +219,9 @@ void MainWindow::build_menus() {
   for (const auto& info : overlay_infos())
     overlays->addAction(action(QString("overlay_%1").arg(info.key)));
   build_panel_actions(view);
+  view->addSeparator();
+  for (const char* n : {"panels_toggle", "layout_save", "layout_restore", "layout_reset"})
+    view->addAction(action(n));
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(action("shortcuts"));
 }
@@ -262,6 +290,8 @@ void MainWindow::build_toolbar() {
     bar->addAction(action(n));
   }
   bar->addSeparator();
+  live_->button()->setFocusPolicy(Qt::NoFocus);
+  live_->set_toolbar_action(bar->addWidget(live_->button()));
   speed_ = new QComboBox;
   speed_->setFocusPolicy(Qt::NoFocus);
   speed_->setToolTip(tr("Playback speed ([ slower, ] faster, = normal)"));
@@ -278,6 +308,7 @@ void MainWindow::build_toolbar() {
     refresh_view();
   });
   connect(playback_, &Playback::playingChanged, this, [this](bool on) {
+    if (live_->following()) return;  // following the feed shows Pause
     action("play")->setText(on ? tr("Pause") : tr("Play"));
     action("play")->setIcon(
         style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));

@@ -43,6 +43,7 @@ void Playback::tick() {
   if (next >= end_) {
     seek(end_);
     pause();
+    Q_EMIT reachedEnd();
     return;
   }
   seek(next);

@@ -34,6 +34,8 @@ class Playback : public QObject {
   void timeChanged(double t);
   void playingChanged(bool playing);
   void rateChanged(double rate);
+  // Playing reached the end (and paused there): where a live window takes up the feed again.
+  void reachedEnd();
 
  private:
   void tick();

@@ -7,6 +7,7 @@ namespace {
 // second.
 constexpr int kFirstFramePollMs = 10;
 constexpr int kPollMs = 100;
+constexpr int kLivePollMs = 40;
 
 }  // namespace
 
@@ -31,6 +32,17 @@ std::optional<QString> SessionHost::open(const QString& path,
   return std::nullopt;
 }
 
+void SessionHost::open_feed(const QString& name, std::shared_ptr<replay::FrameFeed> feed,
+                            const replay::ReplayOptions& options) {
+  timer_.stop();
+  session_ = replay::ReplaySession::open_feed(name.toStdString(), std::move(feed), options);
+  lanes_.reset();
+  progress_ = {};
+  session_->start();
+  timer_.start(kFirstFramePollMs);
+  Q_EMIT opened();
+}
+
 void SessionHost::poll() {
   if (!session_) return;
   const auto p = session_->progress();
@@ -39,7 +51,8 @@ void SessionHost::poll() {
       p.analysis_done != progress_.analysis_done || p.decisions_done != progress_.decisions_done ||
       p.looking_up != progress_.looking_up || p.lookup_fraction != progress_.lookup_fraction;
   progress_ = p;
-  if (p.frames > 0 && timer_.interval() != kPollMs) timer_.setInterval(kPollMs);
+  const int every = p.live ? kLivePollMs : kPollMs;
+  if (p.frames > 0 && timer_.interval() != every) timer_.setInterval(every);
   if (auto l = session_->lanes(); l != lanes_) {
     lanes_ = std::move(l);
     Q_EMIT lanesChanged();

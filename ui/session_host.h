@@ -21,6 +21,10 @@ class SessionHost : public QObject {
   // Opens `path` and starts indexing; on failure returns the message and keeps the
   // session that was open.
   std::optional<QString> open(const QString& path, const replay::ReplayOptions& options);
+  // Starts a session over a feed's frames (live); `name` stands for the log's path. Polled
+  // more often than a log (the field follows the feed at about 25 frames a second).
+  void open_feed(const QString& name, std::shared_ptr<replay::FrameFeed> feed,
+                 const replay::ReplayOptions& options);
   replay::ReplaySession* session() const { return session_.get(); }
   std::shared_ptr<const replay::ReplaySession> shared_session() const { return session_; }
   std::shared_ptr<const replay::Lanes> lanes() const { return lanes_; }

@@ -37,6 +37,8 @@ QStringList panel_names() {
 bool save_window_shot(MainWindow& window, const WindowShot& shot, const QString& path,
                       QString* error) {
   fit_to(window, shot.size);
+  // The default layout, whatever the user's settings keep: the pictures are reproducible.
+  window.reset_layout();
   window.show();
   if (!window.open_log(shot.log)) {
     *error = window.status_text();

@@ -3,6 +3,8 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(ui_tests
   events_filters_test.cpp
   field_view_test.cpp
+  layout_test.cpp
+  live_window_test.cpp
   main_window_test.cpp
   overlays_test.cpp
   panels_test.cpp

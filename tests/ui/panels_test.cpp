@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QImage>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
@@ -492,7 +493,10 @@ TEST(PanelsLayout, EachDockIsFoundByThePanelItHoldsAndViewPanelsListsThemInThatO
     QDockWidget* d = p->dock(which);
     ASSERT_TRUE(d);
     EXPECT_EQ(d->objectName(), want.first);
-    EXPECT_EQ(d->widget(), want.second);
+    // The events panel sits in a scroll area (its filter rows are wider than the column).
+    QWidget* held = d->widget();
+    if (auto* scroll = qobject_cast<QScrollArea*>(held)) held = scroll->widget();
+    EXPECT_EQ(held, want.second);
     EXPECT_EQ(p->docks()[static_cast<int>(which)], d);
   }
 }
