@@ -32,6 +32,12 @@ void FieldView::home() {
   update();
 }
 
+void FieldView::set_placeholder(const QString& text) {
+  placeholder_ = text;
+  view_.reset();
+  update();
+}
+
 void FieldView::fit() {
   transform_.fit(view_ ? view_->frame.field : world::FieldGeometry::division_b(), QRectF(rect()));
 }
@@ -42,7 +48,9 @@ void FieldView::paintEvent(QPaintEvent*) {
   if (!view_) {
     p.fillRect(rect(), kPanelDark);
     p.setPen(kLineWhite);
-    p.drawText(rect(), Qt::AlignCenter, tr("Open a log (File > Open, or drop it here)"));
+    p.drawText(
+        rect(), Qt::AlignCenter,
+        placeholder_.isEmpty() ? tr("Open a log (File > Open, or drop it here)") : placeholder_);
     return;
   }
   paint_frame(p, QRectF(rect()), *view_, PaintContext{transform_, cfg_, overlays_}, &layer_,

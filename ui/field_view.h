@@ -23,6 +23,9 @@ class FieldView : public QWidget {
   const replay::FrameView* view() const { return view_ ? &*view_ : nullptr; }
   void set_overlays(OverlaySet overlays);
   OverlaySet overlays() const { return overlays_; }
+  // The text shown before any frame (empty: how to open a log); drops the frame shown.
+  void set_placeholder(const QString& text);
+  QString placeholder() const { return placeholder_; }
   // The transform of the last paint (tests map world points to pixels with it).
   const FieldTransform& transform() const { return transform_; }
 
@@ -45,6 +48,7 @@ class FieldView : public QWidget {
   FieldTransform transform_;
   FieldLayer layer_;
   std::optional<QPointF> drag_;
+  QString placeholder_;
 };
 
 }  // namespace skillscope::ui

@@ -66,8 +66,9 @@ void LiveControl::refresh(double behind_s) {
 
 QString silence_text(const live::LiveFeedState& state, double warn_after_s) {
   if (state.ended || state.silent_s < warn_after_s) return {};
-  return QObject::tr("no packets for %1 s on %2 (is the sender running, and the interface the "
-                     "one it sends on?)")
+  return QObject::tr(
+             "no packets for %1 s on %2 (is the sender running, and the interface the "
+             "one it sends on?)")
       .arg(state.silent_s, 0, 'f', 1)
       .arg(QString::fromStdString(state.listening));
 }
@@ -75,12 +76,12 @@ QString silence_text(const live::LiveFeedState& state, double warn_after_s) {
 QString LiveControl::status_text() const {
   if (!feed_) return {};
   const auto st = feed_->state();
-  QString text = tr("%1: %2")
-                     .arg(st.ended ? tr("Live run ended") : tr("Live"),
-                          QString::fromStdString(live::format_run_line(st.status)));
+  QString text = tr("%1: %2").arg(st.ended ? tr("Live run ended") : tr("Live"),
+                                  QString::fromStdString(live::format_run_line(st.status)));
   text += st.record_path.empty()
               ? tr(", not recorded")
-              : tr(", recorded to %1").arg(QFileInfo(QString::fromStdString(st.record_path)).fileName());
+              : tr(", recorded to %1")
+                    .arg(QFileInfo(QString::fromStdString(st.record_path)).fileName());
   if (const QString s = silence_text(st, kSilenceWarnS); !s.isEmpty()) text += "  |  " + s;
   if (st.error)
     text += tr("  |  recording failed, the run ended: %1")

@@ -5,6 +5,7 @@
 #include <QDockWidget>
 #include <QDropEvent>
 #include <QFileInfo>
+#include <QLayout>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QScreen>
@@ -115,11 +116,15 @@ MainWindow::MainWindow(GuiOptions options, QWidget* parent)
     size = size.expandedTo(avail * 0.92).boundedTo(avail);
   }
   resize(size);
-  restoreGeometry(settings.value("window/geometry").toByteArray());
   // The field first; then the layout as last left (a layout of an earlier version is not
   // restored: the default replaced it).
   apply_default_layout(*this);
   ui::restore_layout(*this, kLastLayoutKey);
+  // The minimum size taken while the panels were being added one under the other (taller
+  // than most screens) gives way to the layout's own, and the window takes its size again.
+  if (QLayout* l = QWidget::layout()) l->activate();
+  resize(size);
+  restoreGeometry(settings.value("window/geometry").toByteArray());
 }
 
 void MainWindow::reset_layout() {
@@ -180,6 +185,7 @@ bool MainWindow::open_log(const QString& path) {
     start_variant();
     return false;
   }
+  if (live_->active()) field_->set_placeholder({});
   live_->clear();  // a live run shown until now ends (its recorded log is closed)
   index_.reset();
   pending_seek_.reset();
@@ -216,6 +222,8 @@ bool MainWindow::open_live(const LiveRequest& request) {
   const QString name = request.record.isEmpty() ? QString::fromStdString((*feed)->state().listening)
                                                 : request.record;
   host_->open_feed(name, *feed, options_.replay);
+  field_->set_placeholder(
+      tr("Waiting for packets on %1").arg(QString::fromStdString((*feed)->state().listening)));
   live_->start(std::move(feed).value());
   index_.reset();
   pending_seek_.reset();

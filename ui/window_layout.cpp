@@ -27,10 +27,10 @@ void apply_default_layout(QMainWindow& window) {
   for (QDockWidget* d : window.findChildren<QDockWidget*>())
     if (!docks.contains(d)) docks.push_back(d);
   if (docks.isEmpty()) return;
-  for (QDockWidget* d : docks) {
-    d->setFloating(false);
-    window.addDockWidget(Qt::RightDockWidgetArea, d);
-  }
+  // Straight into the first one's tabs: docks side by side in a column, even for a moment,
+  // would make the window as tall as their minimum heights added up.
+  for (QDockWidget* d : docks) d->setFloating(false);
+  window.addDockWidget(Qt::RightDockWidgetArea, docks.front());
   for (int i = 1; i < docks.size(); ++i) window.tabifyDockWidget(docks.front(), docks[i]);
   for (QDockWidget* d : docks) {
     const QString name = d->objectName();

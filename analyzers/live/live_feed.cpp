@@ -14,7 +14,8 @@ constexpr auto kStatusEvery = Duration::milliseconds(100);
 
 Result<std::shared_ptr<LiveFeed>> LiveFeed::open(LiveFeedOptions options) {
   if (options.endpoints.size() != kStreams.size())
-    return Error{"live", std::nullopt, "a live feed needs the vision, referee and tracker endpoints"};
+    return Error{"live", std::nullopt,
+                 "a live feed needs the vision, referee and tracker endpoints"};
   std::shared_ptr<LiveFeed> f(new LiveFeed);
   auto receiver = net::UdpReceiver::open(options.endpoints, options.interface_name);
   if (!receiver) return receiver.error();
@@ -22,8 +23,8 @@ Result<std::shared_ptr<LiveFeed>> LiveFeed::open(LiveFeedOptions options) {
   for (std::size_t i = 0; i < kStreams.size(); ++i) {
     // The port bound, which is the one asked for unless that was 0.
     const net::Endpoint bound{options.endpoints[i].address, f->receiver_->local_port(i)};
-    f->listening_ += (i == 0 ? "" : ", ") + std::string(stream_name(kStreams[i])) + " " +
-                     bound.to_string();
+    f->listening_ +=
+        (i == 0 ? "" : ", ") + std::string(stream_name(kStreams[i])) + " " + bound.to_string();
   }
   LiveFeed* raw = f.get();
   auto user_problem = options.live.analysis.world.on_problem;

@@ -42,7 +42,7 @@ struct LiveFeedState {
   // Wall-clock seconds since the last packet on any feed (since the feed opened when none
   // came yet).
   double silent_s = 0;
-  std::uint64_t problems = 0;       // undecodable packets and vision oddities
+  std::uint64_t problems = 0;  // undecodable packets and vision oddities
   std::optional<Error> last_problem;
   std::uint64_t dropped_frames = 0;  // see max_queued_frames
   std::uint64_t overflowed = 0;      // datagrams the receiver dropped (the run fell behind)
@@ -92,7 +92,7 @@ class LiveFeed final : public replay::FrameFeed {
   LiveFeedState state_;
   std::optional<std::chrono::steady_clock::time_point> last_packet_;
   std::optional<Timestamp> first_;
-  bool stopped_ = false;  // stop(): next() returns false at once
+  bool stopped_ = false;   // stop(): next() returns false at once
   bool finished_ = false;  // the run ended: no frame comes after those queued
   std::thread thread_;     // last: starts once the members above exist
 };

@@ -279,6 +279,8 @@ void ReplaySession::Impl::decide() {
   };
   skills::DecisionRunOptions opt;
   opt.jobs = options.decision_jobs;
+  // A feed's frames come as the game goes: each decided as it arrives, not by the chunk.
+  opt.streaming = log == nullptr;
   opt.origin = [&](const world::WorldFrame& first) {
     std::shared_lock lock(frames_mu);
     return origin.value_or(first.time);

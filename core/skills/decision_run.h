@@ -34,6 +34,9 @@ struct DecisionRunOptions {
   std::optional<world::TeamColor> team;  // nullopt: both
   std::optional<double> from_s, to_s;    // window on t_rel, inclusive
   unsigned jobs = 1;
+  // True: each frame is decided as soon as it is read and its rows handed over at once (a
+  // live feed), on the calling thread; `jobs` is not used. The rows are the same.
+  bool streaming = false;
   // false: decisions only, the skills are not run (DecisionRow::command stays empty): what
   // `skillscope compare` needs.
   bool commands = true;

@@ -32,6 +32,8 @@ void show_at(MainWindow& w, int width, int height) {
 TEST(WindowLayout, FieldTakesAtLeastSixtyPercentOfA1600By1000WindowByDefault) {
   MainWindow w(options());
   show_at(w, 1600, 1000);
+  // The panels' minimum heights do not add up: the window is the size asked for.
+  EXPECT_EQ(w.size(), QSize(1600, 1000));
   EXPECT_GE(w.field_view()->width(), 0.6 * 1600) << w.field_view()->width();
   // And most of the height: no panel sits under the field.
   EXPECT_GE(w.field_view()->height(), 0.5 * 1000) << w.field_view()->height();

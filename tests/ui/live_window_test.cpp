@@ -42,18 +42,18 @@ class Sender {
     for (std::size_t i = 0; i < 3; ++i) targets.push_back({"127.0.0.1", feed.local_port(i)});
     auto sender = net::UdpSender::open(targets);
     EXPECT_TRUE(sender) << sender.error().to_string();
-    thread_ = std::thread([this, speed, s = std::make_shared<net::UdpSender>(
-                                            std::move(sender).value())] {
-      live::PlayOptions play;
-      play.speed = speed;
-      ok_ = live::LogPlayer::play(
-                testing::sample_log(), play,
-                [&](live::Stream st, std::span<const std::uint8_t> b) {
-                  return s->send(static_cast<std::size_t>(st), b);
-                },
-                stop_, stats_)
-                .ok();
-    });
+    thread_ =
+        std::thread([this, speed, s = std::make_shared<net::UdpSender>(std::move(sender).value())] {
+          live::PlayOptions play;
+          play.speed = speed;
+          ok_ = live::LogPlayer::play(
+                    testing::sample_log(), play,
+                    [&](live::Stream st, std::span<const std::uint8_t> b) {
+                      return s->send(static_cast<std::size_t>(st), b);
+                    },
+                    stop_, stats_)
+                    .ok();
+        });
   }
   ~Sender() { finish(); }
   // Stops sending and returns how many packets were sent.
@@ -95,6 +95,8 @@ TEST(LiveWindow, FollowsTheFeedPausesScrubsBackAndReturnsToLiveWhileRecordingGoe
   EXPECT_GE(*w.current_index() + 30, frames(w)) << "the view lags the feed";
   EXPECT_TRUE(w.status_text().startsWith("Live: ")) << w.status_text().toStdString();
   EXPECT_TRUE(w.action("live_return")->text().contains("LIVE"));
+  // The SDA decides each frame as it arrives, not a chunk of frames later.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host()->session()->decision_count() > 0; }, 10000));
 
   // Pause (Space): the view stays; frames, lanes and the recorded log go on growing.
   w.action("play")->trigger();
