@@ -137,7 +137,9 @@ DecisionRunStats run_decisions(const FrameSource& source, const TargetProvider& 
                                const SkillsConfig& cfg, const DecisionRunOptions& options,
                                const std::function<void(const DecisionRow&)>& sink) {
   const unsigned jobs = std::max(1u, options.jobs);
-  if (jobs == 1) return run_streaming(source, targets, cfg, options, sink);
+  // One job, or a live feed (options.streaming): each frame is decided as it is read and
+  // its rows handed over at once.
+  if (jobs == 1 || options.streaming) return run_streaming(source, targets, cfg, options, sink);
   DecisionRunStats stats;
   std::optional<double> t0;
   std::vector<Chunk> batch;
