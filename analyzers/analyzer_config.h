@@ -90,6 +90,7 @@ struct ObservedSkillConfig {
   double set_angle = 0;     // rad
   // rad turned with the ball on the dribbler that makes an episode dribbling (D_R's turn)
   double rotate_turn = 0;
+  bool use_model = true;  // label with the built-in model (else the rules alone)
 };
 
 struct AnalyzerConfig {

@@ -84,6 +84,7 @@ AnalyzerConfig analyzer_config_from(const config::AnalyzersConfig& c) {
   a.observed.set_distance = o.set_distance();
   a.observed.set_angle = o.set_angle_deg() * kRadiansPerDegree;
   a.observed.rotate_turn = o.rotate_turn_deg() * kRadiansPerDegree;
+  a.observed.use_model = o.use_model();
   a.only_running_play = c.only_running_play();
   a.max_frame_gap = c.max_frame_gap();
   a.compare_span_merge_gap = c.compare().span_merge_gap_s();

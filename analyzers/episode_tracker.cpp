@@ -90,6 +90,10 @@ void EpisodeTracker::open_episode(const world::WorldFrame& f, const RobotId& hol
       o.ep.control_start = cs.since;
       o.heading_start = (*r)->heading;
       o.frames = o.contact_frames = cs.frames - (cs.last == f.time ? 1 : 0);
+      o.regain = o.contact_since = cs.since;
+      o.last_in_hand = o.last_contact_at = cs.last;
+      o.any_in_hand = o.any_contact = true;
+      o.longest_contact = (cs.last - cs.since).to_seconds();
     }
   }
   o.start_frame = f;
@@ -111,6 +115,7 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
       o.heading_start = rs.heading;
     }
     if (o.controlled) {
+      track_features(o, f, rs, contact, in_hand);
       // The ball's travel under control (not where a kick sent it), leaving out the steps
       // an opponent in contact pushed robot and ball through: D_R's robot circles a ball
       // that stays put, unless someone shoves the pair.
@@ -138,6 +143,35 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
     }
   }
   o.ep.end = f.time;
+}
+
+void EpisodeTracker::track_features(Open& o, const world::WorldFrame& f,
+                                    const world::RobotState& rs, bool contact, bool in_hand) const {
+  const Duration gap = Duration::seconds(cfg_.holder_gap);
+  if (in_hand) {
+    if (!o.any_in_hand) o.ball_first = f.ball->pos;
+    if (!o.any_in_hand || f.time - o.last_in_hand > gap) o.regain = f.time;
+    if (o.any_in_hand && !pressed(f, rs)) o.ball_path += (f.ball->pos - o.ball_last).norm();
+    o.last_in_hand = f.time;
+    o.any_in_hand = true;
+  }
+  if (contact) {
+    if (!o.any_contact || f.time - o.last_contact_at > gap) o.contact_since = f.time;
+    o.last_contact_at = f.time;
+    o.any_contact = true;
+    o.longest_contact = std::max(o.longest_contact, (f.time - o.contact_since).to_seconds());
+    o.speed_contact_sum += rs.vel.norm();
+    ++o.speed_contact_frames;
+  }
+  if (o.robot_seen) o.robot_path += (rs.pos - o.robot_last).norm();
+  o.robot_last = rs.pos;
+  o.robot_seen = true;
+  double closest = kFarOpponent;
+  for (const auto& r : f.robots)
+    if (r.team != rs.team) closest = std::min(closest, (r.pos - f.ball->pos).norm());
+  o.opp_min = std::min(o.opp_min, closest);
+  o.opp_sum += closest;
+  ++o.opp_frames;
 }
 
 void EpisodeTracker::update(const world::WorldFrame& f, const std::optional<RobotId>& holder,
@@ -171,9 +205,64 @@ void EpisodeTracker::close(Timestamp now) {
       o.in_hand_frames > 0 ? static_cast<double>(o.pressed_frames) / o.in_hand_frames : 0;
   o.ep.set_after = set_after(o.poses, o.ep.control_start, cfg_);
   o.ep.end_reason = EpisodeEnd::kLost;
-  o.ep.observed = classify(o.ep, cfg_);
-  closed_.push_back({o.ep, std::move(o.start_frame), std::nullopt, now, true});
+  SkillFeatures& x = o.ep.features;
+  using F = SkillFeature;
+  x[F::kBallDisplacement] = o.ep.ball_displacement;
+  x[F::kBallPath] = o.ball_path;
+  x[F::kBallStraightness] = o.ball_path > 1e-3 ? o.ep.ball_displacement / o.ball_path : 0;
+  x[F::kBallRawDisplacement] = o.any_in_hand ? (o.ball_last - o.ball_first).norm() : 0;
+  x[F::kHeadingChange] = o.ep.heading_change;
+  x[F::kOrbitAngle] = o.ep.orbit_angle;
+  x[F::kContactTurn] = o.ep.contact_turn;
+  x[F::kContestedShare] = o.ep.contested_share;
+  x[F::kRobotPath] = o.robot_path;
+  x[F::kRobotSpeedContact] =
+      o.speed_contact_frames > 0 ? o.speed_contact_sum / o.speed_contact_frames : 0;
+  x[F::kOpponentMin] = o.opp_min;
+  x[F::kOpponentMean] = o.opp_frames > 0 ? o.opp_sum / o.opp_frames : kFarOpponent;
+  x[F::kLongestContact] = o.longest_contact;
+  x[F::kSetPiece] = o.ep.set_piece ? 1 : 0;
+  Closed c;
+  c.ep = o.ep;
+  c.start_frame = std::move(o.start_frame);
+  c.closed_at = now;
+  c.awaiting_pass = true;
+  c.regain = o.any_in_hand ? o.regain : o.ep.control_start;
+  c.contact_since = o.contact_since;
+  c.last_contact_at = o.last_contact_at;
+  c.any_contact = o.any_contact;
+  label(c);
+  closed_.push_back(std::move(c));
   open_.reset();
+}
+
+void EpisodeTracker::label(Closed& c) const {
+  PossessionEpisode& e = c.ep;
+  SkillFeatures& x = e.features;
+  using F = SkillFeature;
+  const Timestamp from = std::max(e.control_start, std::min(c.regain, e.end));
+  x[F::kDuration] = (e.end - e.control_start).to_seconds();
+  x[F::kApproach] = std::max(0.0, (e.control_start - e.start).to_seconds());
+  x[F::kContactFraction] = e.contact_fraction;
+  x[F::kSetAfter] = e.set_after;
+  x[F::kSinceRegain] = std::max(0.0, (e.end - from).to_seconds());
+  // The run on the dribbler still going at the end (a short break, within the holder gap,
+  // does not end it).
+  const bool run_to_end =
+      c.any_contact && e.end - c.last_contact_at <= Duration::seconds(cfg_.holder_gap);
+  x[F::kLastContact] =
+      run_to_end
+          ? std::max(0.0, (std::min(c.last_contact_at, e.end) - c.contact_since).to_seconds())
+          : 0;
+  const ObservedSkill rules = classify(e, cfg_);
+  e.observed = rules;
+  e.confidence = 1;
+  const bool kicked = e.end_reason == EpisodeEnd::kKicked;
+  if (rules == ObservedSkill::kNone || !model_) return;
+  if (!kicked && x[F::kDuration] <= cfg_.kick_at_once) return;
+  const SkillModel::Prediction p = model_->predict(x);
+  e.observed = p.skill;
+  e.confidence = p.probability;
 }
 
 void EpisodeTracker::on_kick(const KickEvent& k) {
@@ -187,7 +276,7 @@ void EpisodeTracker::on_kick(const KickEvent& k) {
       it->ep.end_reason = EpisodeEnd::kKicked;
       it->ep.end = std::min(it->ep.end, k.time);
       it->ep.control_start = std::min(it->ep.control_start, it->ep.end);
-      it->ep.observed = classify(it->ep, cfg_);
+      label(*it);
       it->awaiting_pass = true;
       return;
     }

@@ -9,6 +9,7 @@
 
 #include "analyzers/analyzer_config.h"
 #include "analyzers/events.h"
+#include "analyzers/skill_model.h"
 #include "core/world/world_frame.h"
 
 namespace skillscope::analyzers {
@@ -27,7 +28,9 @@ bool ball_on_dribbler(const world::RobotState& r, const Eigen::Vector2d& ball,
 class EpisodeTracker {
  public:
   EpisodeTracker(const ObservedSkillConfig& config, EpisodeEvaluator evaluator = {})
-      : cfg_(config), evaluate_(std::move(evaluator)) {}
+      : cfg_(config),
+        evaluate_(std::move(evaluator)),
+        model_(config.use_model ? &SkillModel::built_in() : nullptr) {}
 
   // `holder`: the robot that holds the ball this frame (near it, its team in possession).
   void update(const world::WorldFrame& frame, const std::optional<RobotId>& holder, bool set_piece);
@@ -43,6 +46,7 @@ class EpisodeTracker {
   // Episodes whose outcome is known, in start order.
   std::vector<PossessionEpisode> take_done();
 
+  // The hand rules of docs/analyzers.md (the model's fallback, and its comparison).
   static ObservedSkill classify(const PossessionEpisode& e, const ObservedSkillConfig& c);
   // PossessionEpisode::set_after: s from control_start to the first of the last run of
   // `poses` (the frames the ball was in hand) in which the robot was set: within
@@ -56,6 +60,7 @@ class EpisodeTracker {
                           const ObservedSkillConfig& c);
 
  private:
+  static constexpr double kFarOpponent = 3.0;  // m: opponent distances are capped here
   struct Open {
     PossessionEpisode ep;
     world::WorldFrame start_frame;
@@ -69,6 +74,16 @@ class EpisodeTracker {
     std::vector<SetPose> poses;  // the controlled frames', for set_after
     bool controlled = false;     // the maneuver has begun (see ObservedSkillConfig)
     Timestamp last_held;         // the last frame the robot held the ball
+    // For the model's features (skill_features.h), over the controlled frames.
+    Eigen::Vector2d ball_first = Eigen::Vector2d::Zero(), robot_last = Eigen::Vector2d::Zero();
+    bool robot_seen = false;
+    double ball_path = 0, robot_path = 0, speed_contact_sum = 0;
+    double opp_min = kFarOpponent, opp_sum = 0;
+    int opp_frames = 0, speed_contact_frames = 0;
+    Timestamp last_in_hand, regain;            // the last in-hand frame; the last regain
+    Timestamp contact_since, last_contact_at;  // the current run on the dribbler
+    double longest_contact = 0;
+    bool any_in_hand = false, any_contact = false;
   };
   struct Closed {
     PossessionEpisode ep;
@@ -76,7 +91,13 @@ class EpisodeTracker {
     std::optional<PassEvent> pass;  // ep.pass_index's pass, for the evaluator
     Timestamp closed_at;
     bool awaiting_pass = false;
+    // The regain and the current run on the dribbler (skill_features.h), for a kick
+    // reported after the close that moves the episode's end.
+    Timestamp regain, contact_since, last_contact_at;
+    bool any_contact = false;
   };
+  // Fills the features that depend on the episode's end, then its label and confidence.
+  void label(Closed& c) const;
   void close(Timestamp now);
   // An opponent in contact with the holder or the ball.
   bool pressed(const world::WorldFrame& f, const world::RobotState& holder) const;
@@ -84,6 +105,8 @@ class EpisodeTracker {
   void track_contacts(const world::WorldFrame& f);
   void open_episode(const world::WorldFrame& f, const RobotId& holder, bool set_piece);
   void follow_maneuver(const world::WorldFrame& f);
+  void track_features(Open& o, const world::WorldFrame& f, const world::RobotState& rs,
+                      bool contact, bool in_hand) const;
 
   // Per robot: since when the ball has been on its dribbler with no break longer than
   // holder_gap. Two robots pinching the ball both handle it, though only one at a time
@@ -101,6 +124,7 @@ class EpisodeTracker {
 
   ObservedSkillConfig cfg_;
   EpisodeEvaluator evaluate_;
+  const SkillModel* model_;
   std::optional<Open> open_;
   std::vector<Closed> closed_;
   Timestamp now_;

@@ -11,6 +11,7 @@
 #include "core/skills/skill.h"
 #include "core/world/pass_outcome.h"
 #include "core/world/world_frame.h"
+#include "analyzers/skill_features.h"
 
 namespace skillscope::analyzers {
 
@@ -92,6 +93,11 @@ struct PossessionEpisode {
   // Share of the controlled frames with an opponent pressing the holder or the ball
   // (within press_radius): a contested ball. Not stored.
   double contested_share = 0;
+  // The label's confidence: the model's probability of `observed` (1 from the hand rules,
+  // or for "none"). Stored.
+  double confidence = 1;
+  // What the model read (skill_features.h). Not stored.
+  SkillFeatures features;
   // The pass its kick made, once resolved: an index into AnalysisResult::passes.
   std::optional<std::size_t> pass_index;
   bool set_piece = false;

@@ -64,6 +64,8 @@ bool in_table1_cell(const PossessionEpisode& e, const PassEvent* p, Table1Column
   return false;
 }
 
+bool is_low_confidence(const PossessionEpisode& e) { return e.confidence < kLowConfidence; }
+
 const PassEvent* pass_of(const PossessionEpisode& e, const std::vector<PassEvent>& passes) {
   return e.pass_index && *e.pass_index < passes.size() ? &passes[*e.pass_index] : nullptr;
 }
@@ -81,6 +83,7 @@ TeamStats team_stats(const AnalysisResult& r, world::TeamColor team, const Event
     const PassEvent* p = pass_of(e, r.passes);
     s.uses_success += in_table1_cell(e, p, Table1Column::kUsesSuccess);
     s.uses_total += 1;
+    s.low_confidence += is_low_confidence(e);
     s.threat_pass_success += in_table1_cell(e, p, Table1Column::kThreatPassSuccess);
     s.threat_pass_total += in_table1_cell(e, p, Table1Column::kThreatPassTotal);
     s.threat_unknown += in_table1_cell(e, p, Table1Column::kThreatUnknown);
@@ -111,6 +114,7 @@ void add_team_stats(TeamStats& into, const TeamStats& from) {
     at->threat_pass_success += f.threat_pass_success;
     at->threat_pass_total += f.threat_pass_total;
     at->threat_unknown += f.threat_unknown;
+    at->low_confidence += f.low_confidence;
   }
   if (from.agreement) {
     Agreement& a = into.agreement ? *into.agreement : into.agreement.emplace();

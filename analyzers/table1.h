@@ -25,6 +25,7 @@ struct SkillStats {
   int uses_success = 0, uses_total = 0;
   int threat_pass_success = 0, threat_pass_total = 0;
   int threat_unknown = 0;  // episodes whose threat at start was not evaluated
+  int low_confidence = 0;  // uses labelled with low confidence (is_low_confidence)
 };
 
 struct Agreement {
@@ -54,6 +55,11 @@ enum class Table1Column {
 };
 inline constexpr int kTable1Columns = 5;
 const char* table1_column_name(Table1Column c);
+
+// An episode's label is low confidence when the model gave it a probability under this
+// (docs/analyzers.md: about one label in N is, and those are right less often).
+inline constexpr double kLowConfidence = 0.6;
+bool is_low_confidence(const PossessionEpisode& e);
 
 // Table 1 counts an episode that is no set piece and whose skill was observed.
 bool counts_in_table1(const PossessionEpisode& e);

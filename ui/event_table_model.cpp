@@ -2,6 +2,7 @@
 
 #include <QColor>
 
+#include "analyzers/table1.h"
 #include "ui/palette.h"
 
 namespace skillscope::ui {
@@ -18,6 +19,7 @@ constexpr Column kColumns[] = {
     {"robot", replay::RowColumn::kRobot},
     {"outcome", replay::RowColumn::kOutcome},
     {"skill", replay::RowColumn::kSkill},
+    {"conf", replay::RowColumn::kSkillConfidence},
     {"SDA", replay::RowColumn::kSdaSkill},
     {"threat", replay::RowColumn::kThreat},
     {"E", replay::RowColumn::kE},
@@ -35,12 +37,13 @@ QVariant cell(const replay::EventRow& r, int c) {
     case 3: return r.robot < 0 ? QVariant() : QVariant(r.robot);
     case 4: return QString::fromStdString(r.outcome);
     case 5: return QString::fromStdString(r.skill);
-    case 6: return QString::fromStdString(r.sda_skill);
-    case 7: return r.threat_at_start ? QString(*r.threat_at_start ? "yes" : "no") : QString();
-    case 8: return r.e ? QString::number(*r.e, 'f', 2) : QString();
-    case 9: return QString::fromStdString(r.half);
-    case 10: return r.t_end > r.t ? QString::number(r.t_end - r.t, 'f', 2) : QString();
-    case 11: return QString::fromStdString(r.detail);
+    case 6: return r.skill_confidence ? QString::number(*r.skill_confidence, 'f', 2) : QString();
+    case 7: return QString::fromStdString(r.sda_skill);
+    case 8: return r.threat_at_start ? QString(*r.threat_at_start ? "yes" : "no") : QString();
+    case 9: return r.e ? QString::number(*r.e, 'f', 2) : QString();
+    case 10: return QString::fromStdString(r.half);
+    case 11: return r.t_end > r.t ? QString::number(r.t_end - r.t, 'f', 2) : QString();
+    case 12: return QString::fromStdString(r.detail);
   }
   return {};
 }
@@ -73,6 +76,11 @@ QVariant EventTableModel::data(const QModelIndex& index, int role) const {
   if (!r) return {};
   if (role == Qt::DisplayRole) return cell(*r, index.column());
   if (role == Qt::ToolTipRole) return QString::fromStdString(r->detail);
+  // A label the model was unsure of (analyzers::kLowConfidence) is greyed out, with the
+  // skill it is the confidence of.
+  if (role == Qt::ForegroundRole && (index.column() == 5 || index.column() == 6) &&
+      r->skill_confidence && *r->skill_confidence < analyzers::kLowConfidence)
+    return QColor(Qt::gray);
   if (role == Qt::ForegroundRole && index.column() == 2 && r->team) {
     return category_color(*r->team == world::TeamColor::kYellow ? replay::Category::kYellow
                                                                 : replay::Category::kBlue);

@@ -367,6 +367,7 @@ void sort_rows(const std::vector<EventRow>& rows, std::vector<std::size_t>& indi
       case RowColumn::kRobot: return a.robot < b.robot;
       case RowColumn::kOutcome: return a.outcome < b.outcome;
       case RowColumn::kSkill: return a.skill < b.skill;
+      case RowColumn::kSkillConfidence: return a.skill_confidence < b.skill_confidence;
       case RowColumn::kSdaSkill: return a.sda_skill < b.sda_skill;
       case RowColumn::kThreat: return a.threat_at_start < b.threat_at_start;
       case RowColumn::kE: return a.e < b.e;

@@ -51,6 +51,7 @@ enum class RowColumn {
   kRobot,
   kOutcome,
   kSkill,
+  kSkillConfidence,
   kSdaSkill,
   kThreat,
   kE,

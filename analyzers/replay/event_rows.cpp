@@ -105,6 +105,7 @@ std::vector<EventRow> build_event_rows(const analyzers::AnalysisResult& r,
     if (it == episode_of_pass.end()) return;
     const auto& e = r.episodes[it->second];
     row.skill = analyzers::to_string(e.observed);
+    row.skill_confidence = e.confidence;
     row.sda_skill = e.sda_skill.value_or("");
     row.threat_at_start = e.threat_at_start;
     row.e = e.e_at_start;
@@ -171,12 +172,14 @@ std::vector<EventRow> build_event_rows(const analyzers::AnalysisResult& r,
     set_robot(row, e.robot);
     row.outcome = analyzers::to_string(e.end_reason);
     row.skill = analyzers::to_string(e.observed);
+    row.skill_confidence = e.confidence;
     row.sda_skill = e.sda_skill.value_or("");
     row.threat_at_start = e.threat_at_start;
     row.e = e.e_at_start;
     row.set_piece = e.set_piece;
     if (e.pass_index && *e.pass_index < r.passes.size()) row.shot = r.passes[*e.pass_index].shot;
-    row.detail = robot_text(e.robot) + ": observed " + row.skill + ", ended " + row.outcome +
+    row.detail = robot_text(e.robot) + ": observed " + row.skill + " (confidence " +
+                 fixed(e.confidence) + "), ended " + row.outcome +
                  (e.sda_skill ? "; SDA chose " + *e.sda_skill : "");
   }
   const auto& marks = lanes.lane(LaneKind::kReferee).marks;

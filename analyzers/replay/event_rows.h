@@ -40,6 +40,8 @@ struct EventRow {
   // pass, kick and episode: the skill observed in the episode the kick ended (K, AnotD,
   // DR, DM, none); empty when no episode ended in it.
   std::string skill;
+  // That label's confidence (PossessionEpisode::confidence); nullopt without an episode.
+  std::optional<double> skill_confidence;
   std::string sda_skill;                // the SDA's choice at the episode's start
   std::optional<bool> threat_at_start;  // P of eq. (2) at the episode's start
   std::optional<double> e;              // E(pt) of the SDA's target at the episode's start

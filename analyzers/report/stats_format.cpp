@@ -39,11 +39,11 @@ std::string markdown(const std::vector<store::MatchStats>& all) {
     for (const auto& t : m.teams) {
       o << "### " << markdown_escape(t.name.empty() ? t.color : t.name) << " (" << t.color
         << ")\n\n";
-      o << "| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) "
-           "|\n|---|---|---|\n";
+      o << "| Skill | Total # of uses (Success/Total) | P + Pass (Success/Total) | Low "
+           "confidence |\n|---|---|---|---|\n";
       for (const auto& s : t.skills)
         o << "| " << s.skill << " | " << frac(s.uses_success, s.uses_total) << " | "
-          << threat_cell(s) << " |\n";
+          << threat_cell(s) << " | " << s.low_confidence << " |\n";
       o << "\n";
       if (t.agreement) {
         o << "SDA agreement: agrees " << frac(t.agreement->agree_success, t.agreement->agree_total)
@@ -64,13 +64,14 @@ std::string markdown(const std::vector<store::MatchStats>& all) {
 std::string csv(const std::vector<store::MatchStats>& all) {
   std::ostringstream o;
   o << "log,team_color,team_name,skill,uses_success,uses_total,threat_pass_success,threat_pass_"
-       "total,threat_evaluated\n";
+       "total,threat_evaluated,low_confidence\n";
   for (const auto& m : all)
     for (const auto& t : m.teams)
       for (const auto& s : t.skills)
         o << csv_cell(m.log_path) << "," << t.color << "," << csv_cell(t.name) << "," << s.skill
           << "," << s.uses_success << "," << s.uses_total << "," << s.threat_pass_success << ","
-          << s.threat_pass_total << "," << (s.threat_unknown == 0 ? 1 : 0) << "\n";
+          << s.threat_pass_total << "," << (s.threat_unknown == 0 ? 1 : 0) << ","
+          << s.low_confidence << "\n";
   o << "\nlog,team_color,team_name,possession_s,running_s,passes,passes_completed,interceptions,"
        "steals,shots,goals\n";
   for (const auto& m : all)
@@ -89,14 +90,14 @@ std::string latex(const std::vector<store::MatchStats>& all) {
   std::ostringstream o;
   for (const auto& m : all)
     for (const auto& t : m.teams) {
-      o << "\\begin{tabular}{lcc}\n\\hline\n\\multicolumn{3}{c}{"
+      o << "\\begin{tabular}{lccc}\n\\hline\n\\multicolumn{4}{c}{"
         << latex_escape(t.name.empty() ? t.color : t.name) << " --- " << latex_escape(m.log_path)
         << "}\\\\\n\\hline\n"
-        << "Skill & Total \\# of Uses & P + Pass \\\\\n & (Success/Total) & (Success/Total) "
-           "\\\\\n\\hline\n";
+        << "Skill & Total \\# of Uses & P + Pass & Low \\\\\n & (Success/Total) & "
+           "(Success/Total) & confidence \\\\\n\\hline\n";
       for (const auto& s : t.skills)
         o << latex_skill(s.skill) << " & " << frac(s.uses_success, s.uses_total) << " & "
-          << threat_cell(s) << " \\\\\n";
+          << threat_cell(s) << " & " << s.low_confidence << " \\\\\n";
       o << "\\hline\n\\end{tabular}\n\n";
     }
   return o.str();
@@ -120,7 +121,8 @@ std::string json(const std::vector<store::MatchStats>& all) {
                         {"uses_total", s.uses_total},
                         {"threat_pass_success", s.threat_pass_success},
                         {"threat_pass_total", s.threat_pass_total},
-                        {"threat_evaluated", s.threat_unknown == 0}});
+                        {"threat_evaluated", s.threat_unknown == 0},
+                        {"low_confidence", s.low_confidence}});
       }
       jt["table1"] = rows;
       if (t.agreement) {
@@ -151,13 +153,15 @@ std::string json(const std::vector<store::MatchStats>& all) {
 }  // namespace
 
 Table table1_table(const TeamStats& t) {
-  Table out{"table1",
-            "Table 1",
-            {"Skill", "Total # of uses (Success/Total)", "P + Pass (Success/Total)"},
-            {},
-            {}};
+  Table out{
+      "table1",
+      "Table 1",
+      {"Skill", "Total # of uses (Success/Total)", "P + Pass (Success/Total)", "Low confidence"},
+      {},
+      {}};
   for (const auto& s : t.skills)
-    out.rows.push_back({s.skill, frac(s.uses_success, s.uses_total), threat_cell(s)});
+    out.rows.push_back({s.skill, frac(s.uses_success, s.uses_total), threat_cell(s),
+                        std::to_string(s.low_confidence)});
   return out;
 }
 

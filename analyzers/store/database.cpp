@@ -163,9 +163,16 @@ Status Database::exec_immediate_checked() {
     if (objects == 0) {
       sql = std::string(kSchemaSql) + kCompareSql + kRolloutsSql + kViewsSql;
     } else if (version < kSchemaVersion) {
-      // Versions 1 to 3 have today's run tables; the views changed, the comparison
-      // tables (versions 1, 2) and the rollouts table (versions 1 to 3) are new.
+      // Versions 1 to 4 have today's run tables but for episodes.confidence (version 5);
+      // the views changed, the comparison tables (versions 1, 2) and the rollouts table
+      // (versions 1 to 3) are new.
       sql = std::string(kDropViewsSql) + kViewsSql + kCompareSql + kRolloutsSql;
+      auto c =
+          prepare("SELECT COUNT(*) FROM pragma_table_info('episodes') WHERE name = 'confidence'");
+      if (!c) return c.error();
+      auto has = c->step();
+      if (!has) return has.error();
+      if (*has && c->int64(0) == 0) sql += kEpisodeConfidenceSql;
     }
     sql += "PRAGMA user_version=" + std::to_string(kSchemaVersion) +
            ";PRAGMA application_id=" + std::to_string(kApplicationId) + ";";

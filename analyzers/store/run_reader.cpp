@@ -221,57 +221,72 @@ Result<StoredRun> read_run_by_id(Database& db, std::int64_t run_id) {
       !done) {
     return done.error();
   }
-  if (Status done =
-          each_row(db,
-                   "SELECT id, team, robot, start_t_ns, end_t_ns, end_reason, observed_skill, "
-                   "contact_fraction, "
-                   "ball_displacement, heading_change, orbit_angle, set_piece, threat_at_start, "
-                   "sda_skill, e_at_start, d_rho, "
-                   "d_t, sda_skill_planner, e_planner, sda_skill_hindsight, e_hindsight, pass_id "
-                   "FROM episodes WHERE run_id = ?1 "
-                   "ORDER BY start_t_ns, id",
-                   run.run_id,
-                   [&](const Statement& s) -> Status {
-                     PossessionEpisode e;
-                     auto who = robot(s, 1, 2, "episodes");
-                     if (!who) return who.error();
-                     e.robot = *who;
-                     e.start = ns(s, 3);
-                     e.end = ns(s, 4);
-                     const auto end = parse(
-                         s.text(5), {EpisodeEnd::kKicked, EpisodeEnd::kLost, EpisodeEnd::kStopped});
-                     const auto observed =
-                         parse(s.text(6), {ObservedSkill::kKick, ObservedSkill::kAlignNonDribbling,
-                                           ObservedSkill::kDribblingRotate,
-                                           ObservedSkill::kDribblingMove, ObservedSkill::kNone});
-                     if (!end) return bad_value(db, "episodes", s.int64(0), s.text(5));
-                     if (!observed) return bad_value(db, "episodes", s.int64(0), s.text(6));
-                     e.end_reason = *end;
-                     e.observed = *observed;
-                     e.contact_fraction = s.real(7);
-                     e.ball_displacement = s.real(8);
-                     e.heading_change = s.real(9);
-                     e.orbit_angle = s.real(10);
-                     e.set_piece = s.int64(11) != 0;
-                     if (!s.is_null(12)) e.threat_at_start = s.int64(12) != 0;
-                     e.sda_skill = opt_text(s, 13);
-                     e.e_at_start = opt_real(s, 14);
-                     e.d_rho_at_start = opt_real(s, 15);
-                     e.d_t_at_start = opt_real(s, 16);
-                     e.sda_skill_planner = opt_text(s, 17);
-                     e.e_planner = opt_real(s, 18);
-                     e.sda_skill_hindsight = opt_text(s, 19);
-                     e.e_hindsight = opt_real(s, 20);
-                     // The pass the episode's kick made (Table 1's threat columns read it).
-                     if (!s.is_null(21)) {
-                       auto it = pass_index.find(s.int64(21));
-                       if (it == pass_index.end())
-                         return bad_value(db, "episodes", s.int64(0), "pass_id " + s.text(21));
-                       e.pass_index = it->second;
-                     }
-                     r.episodes.push_back(e);
-                     return {};
-                   });
+  // episodes.confidence came with schema version 5; an older database read without
+  // migrating it (read-only) has no such column.
+  std::string confidence_column = "NULL";
+  {
+    auto q =
+        db.prepare("SELECT COUNT(*) FROM pragma_table_info('episodes') WHERE name = 'confidence'");
+    if (!q) return q.error();
+    auto row = q->step();
+    if (!row) return row.error();
+    if (*row && q->int64(0) > 0) confidence_column = "confidence";
+  }
+  if (Status done = each_row(
+          db,
+          "SELECT id, team, robot, start_t_ns, end_t_ns, end_reason, observed_skill, "
+          "contact_fraction, "
+          "ball_displacement, heading_change, orbit_angle, set_piece, threat_at_start, "
+          "sda_skill, e_at_start, d_rho, "
+          "d_t, sda_skill_planner, e_planner, sda_skill_hindsight, e_hindsight, pass_id, " +
+              confidence_column +
+              " FROM episodes WHERE run_id = ?1 "
+              "ORDER BY start_t_ns, id",
+          run.run_id,
+          [&](const Statement& s) -> Status {
+            PossessionEpisode e;
+            auto who = robot(s, 1, 2, "episodes");
+            if (!who) return who.error();
+            e.robot = *who;
+            e.start = ns(s, 3);
+            e.end = ns(s, 4);
+            const auto end =
+                parse(s.text(5), {EpisodeEnd::kKicked, EpisodeEnd::kLost, EpisodeEnd::kStopped});
+            const auto observed =
+                parse(s.text(6), {ObservedSkill::kKick, ObservedSkill::kAlignNonDribbling,
+                                  ObservedSkill::kDribblingRotate, ObservedSkill::kDribblingMove,
+                                  ObservedSkill::kNone});
+            if (!end) return bad_value(db, "episodes", s.int64(0), s.text(5));
+            if (!observed) return bad_value(db, "episodes", s.int64(0), s.text(6));
+            e.end_reason = *end;
+            e.observed = *observed;
+            e.contact_fraction = s.real(7);
+            e.ball_displacement = s.real(8);
+            e.heading_change = s.real(9);
+            e.orbit_angle = s.real(10);
+            e.set_piece = s.int64(11) != 0;
+            if (!s.is_null(12)) e.threat_at_start = s.int64(12) != 0;
+            e.sda_skill = opt_text(s, 13);
+            e.e_at_start = opt_real(s, 14);
+            e.d_rho_at_start = opt_real(s, 15);
+            e.d_t_at_start = opt_real(s, 16);
+            e.sda_skill_planner = opt_text(s, 17);
+            e.e_planner = opt_real(s, 18);
+            e.sda_skill_hindsight = opt_text(s, 19);
+            e.e_hindsight = opt_real(s, 20);
+            // The pass the episode's kick made (Table 1's threat columns read it).
+            if (!s.is_null(21)) {
+              auto it = pass_index.find(s.int64(21));
+              if (it == pass_index.end())
+                return bad_value(db, "episodes", s.int64(0), "pass_id " + s.text(21));
+              e.pass_index = it->second;
+            }
+            // Rows written before version 5 hold no confidence: labelled by the
+            // hand rules, which give 1.
+            e.confidence = s.is_null(22) ? 1.0 : s.real(22);
+            r.episodes.push_back(e);
+            return {};
+          });
       !done) {
     return done.error();
   }

@@ -171,9 +171,9 @@ Status insert_episodes(Database& db, std::int64_t run_id,
       "contact_fraction, ball_displacement, heading_change, orbit_angle, set_piece, "
       "threat_at_start, "
       "sda_skill, e_at_start, d_rho, d_t, pass_id, sda_skill_planner, e_planner, "
-      "sda_skill_hindsight, e_hindsight) "
+      "sda_skill_hindsight, e_hindsight, confidence) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, "
-      "?19, ?20, ?21, ?22)",
+      "?19, ?20, ?21, ?22, ?23)",
       episodes, [&](Statement& st, const PossessionEpisode& e) {
         st.bind(1, run_id)
             .bind(2, team_text(e.robot.team))
@@ -195,7 +195,8 @@ Status insert_episodes(Database& db, std::int64_t run_id,
             .bind(19, e.sda_skill_planner)
             .bind(20, e.e_planner)
             .bind(21, e.sda_skill_hindsight)
-            .bind(22, e.e_hindsight);
+            .bind(22, e.e_hindsight)
+            .bind(23, e.confidence);
         if (e.pass_index && *e.pass_index < pass_ids.size()) st.bind(18, pass_ids[*e.pass_index]);
         return st.run();
       });

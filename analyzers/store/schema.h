@@ -8,8 +8,13 @@ namespace skillscope::analyzers::store {
 // (comparisons, divergences). Version 4: the counterfactual rollouts of `skillscope
 // compare --rollouts` (rollouts). Older databases are migrated in place: the views are
 // recreated and the comparison and rollout tables added (kCompareSql, kRolloutsSql); no
-// other table changed.
-inline constexpr int kSchemaVersion = 4;
+// other table changed. Version 5: episodes.confidence, the observed skill's confidence
+// (added by ALTER TABLE, kEpisodeConfidenceSql; NULL in rows written before it).
+inline constexpr int kSchemaVersion = 5;
+
+// Version 5's change to an older episodes table.
+inline constexpr const char* kEpisodeConfidenceSql =
+    "ALTER TABLE episodes ADD COLUMN confidence REAL;";
 
 inline constexpr const char* kSchemaSql = R"SQL(
 CREATE TABLE logs (
@@ -99,7 +104,8 @@ CREATE TABLE episodes (
   e_at_start REAL, d_rho REAL, d_t REAL,
   sda_skill_planner TEXT, e_planner REAL,
   sda_skill_hindsight TEXT, e_hindsight REAL,
-  pass_id INTEGER REFERENCES passes(id) ON DELETE SET NULL
+  pass_id INTEGER REFERENCES passes(id) ON DELETE SET NULL,
+  confidence REAL
 );
 CREATE TABLE frame_decisions (
   id INTEGER PRIMARY KEY,

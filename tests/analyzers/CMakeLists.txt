@@ -10,6 +10,7 @@ add_executable(analyzers_tests
   report/decision_output_test.cpp
   report/escape_test.cpp
   sim_accuracy_test.cpp
+  skill_model_test.cpp
   store/store_safety_test.cpp
   store/store_test.cpp
   table1_test.cpp

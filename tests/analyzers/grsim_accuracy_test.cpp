@@ -112,9 +112,9 @@ TEST(GrSimAccuracy, KicksPassesAndObservedSkillsMeetTheGoals) {
     const std::int64_t s = d["start_ns"], e = d["end_ns"];
     for (const auto& ep : res.episodes) {
       if (!(ep.robot == *who) || ep.end.ns() < s || ep.start.ns() > e) continue;
-      std::printf("dribble %s%u: observed %s (%.2f m)\n",
+      std::printf("dribble %s%u: observed %s (confidence %.2f, %.2f m)\n",
                   who->team == world::TeamColor::kBlue ? "b" : "y", who->id, to_string(ep.observed),
-                  ep.ball_displacement);
+                  ep.confidence, ep.ball_displacement);
       if (ep.observed == ObservedSkill::kDribblingMove) {
         ++dribbles_ok;
         break;
@@ -122,6 +122,24 @@ TEST(GrSimAccuracy, KicksPassesAndObservedSkillsMeetTheGoals) {
     }
   }
   const double observed_acc = dribbles ? static_cast<double>(dribbles_ok) / dribbles : 0;
+  // Precision of D_M: the episodes seen as D_M that overlap a labelled dribble of their
+  // robot (the recording labels dribbles only, so the other skills have no truth here).
+  int seen_dm = 0, seen_dm_ok = 0;
+  for (const auto& ep : res.episodes) {
+    if (ep.observed != ObservedSkill::kDribblingMove) continue;
+    ++seen_dm;
+    for (const auto& d : fx->truth["dribbles"]) {
+      const auto who = robot_of(d["robot"]);
+      if (ep.robot == *who && ep.end.ns() >= d["start_ns"].get<std::int64_t>() &&
+          ep.start.ns() <= d["end_ns"].get<std::int64_t>()) {
+        ++seen_dm_ok;
+        break;
+      }
+    }
+  }
+  std::printf("grSim s1: D_M recall %.3f (%d/%d), precision %.3f (%d/%d)\n", observed_acc,
+              dribbles_ok, dribbles, seen_dm ? static_cast<double>(seen_dm_ok) / seen_dm : 0.0,
+              seen_dm_ok, seen_dm);
   std::printf(
       "grSim s1: kicks detected %zu, labelled %zu, matched %d: precision %.3f recall %.3f F1 "
       "%.3f\n",

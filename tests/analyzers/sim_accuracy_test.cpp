@@ -5,6 +5,7 @@
 // them (docs/analyzers.md, Accuracy). Prints the figures and every disagreement.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <cstdlib>
@@ -12,7 +13,9 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "analyzers/episode_tracker.h"
 #include "analyzers/log_analysis.h"
+#include "analyzers/table1.h"
 #include "core/sim/match/match_runner.h"
 #include "core/skills/config_io.h"
 #include "skillscope_config.pb.h"
@@ -29,6 +32,7 @@ struct Figures {
   int free_ok = 0, free_n = 0;           // episodes mostly uncontested (no opponent pressing)
   int set_ok = 0, set_n = 0;             // episodes of a set piece (free kick, kick-off)
   std::map<std::string, int> confusion;  // "executed->observed"
+  std::map<bool, int> low_confidence;    // right or not -> labels of low confidence
 };
 
 std::string our_outcome_name(const std::string& truth) {
@@ -54,6 +58,36 @@ constexpr std::int64_t kT0 = 1'767'225'600'000'000'000;  // the recorder's start
 
 world::TeamColor team_of(const nlohmann::json& r) {
   return r["team"] == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow;
+}
+
+// One row of SKILLSCOPE_SIM_DUMP: the episode, its truth, the hand rules' label, the
+// model's, its features, and the seconds each skill ran in it by the truth.
+void dump_episode(const char* path, const std::string& name, const PossessionEpisode& ep,
+                  const std::string& executed, const nlohmann::json& truth) {
+  const bool fresh = !std::ifstream(path).good();
+  std::ofstream out(path, std::ios::app);
+  if (fresh) {
+    out << "log,team,robot,start_s,end_s,executed,rules,model,confidence";
+    for (const char* f : kSkillFeatureNames) out << ',' << f;
+    out << ",t_K,t_AnotD,t_DR,t_DM\n";
+  }
+  out << '"' << name << "\"," << (ep.robot.team == world::TeamColor::kBlue ? "blue" : "yellow")
+      << ',' << ep.robot.id << ',' << (ep.start.ns() - kT0) * 1e-9 << ','
+      << (ep.end.ns() - kT0) * 1e-9 << ',' << executed << ','
+      << to_string(EpisodeTracker::classify(ep, default_analyzer_config().observed)) << ','
+      << to_string(ep.observed) << ',' << ep.confidence;
+  for (double v : ep.features.v) out << ',' << v;
+  std::map<std::string, double> mix;
+  for (const auto& seg : truth["executed"]) {
+    if (team_of(seg["robot"]) != ep.robot.team ||
+        seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id)
+      continue;
+    const double a = std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
+    const double b = std::min<double>(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
+    if (b > a) mix[seg["label"]] += (b - a) * 1e-9;
+  }
+  for (const char* l : {"K", "AnotD", "DR", "DM"}) out << ',' << mix[l];
+  out << '\n';
 }
 
 // Scores the analysis of one simulated log against its ground truth; `name` labels the
@@ -146,6 +180,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
                   to_string(ep.observed));
     }
     ++fig.confusion[executed + "->" + to_string(ep.observed)];
+    if (is_low_confidence(ep)) ++fig.low_confidence[executed == to_string(ep.observed)];
     if (ep.set_piece) {
       ++fig.set_n;
       fig.set_ok += executed == to_string(ep.observed);
@@ -154,27 +189,11 @@ void score_log(const std::string& name, const std::string& log, const std::strin
       ++fig.free_n;
       fig.free_ok += executed == to_string(ep.observed);
     }
-    // SKILLSCOPE_SIM_DUMP=FILE appends each scored episode's features, for working out
-    // rules on development seeds.
-    if (const char* dump = std::getenv("SKILLSCOPE_SIM_DUMP")) {
-      std::ofstream out(dump, std::ios::app);
-      out << name << ',' << ep.robot.id << ',' << executed << ',' << to_string(ep.observed) << ','
-          << (ep.end - ep.control_start).to_seconds() << ',' << ep.contact_fraction << ','
-          << ep.ball_displacement << ',' << ep.heading_change << ',' << ep.orbit_angle << ','
-          << ep.contested_share << ',' << ep.set_after << ',' << ep.contact_turn << ',';
-      std::map<std::string, double> mix;
-      for (const auto& seg : truth["executed"]) {
-        if (team_of(seg["robot"]) != ep.robot.team ||
-            seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id)
-          continue;
-        const double a =
-            std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
-        const double b = std::min<double>(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
-        if (b > a) mix[seg["label"]] += (b - a) * 1e-9;
-      }
-      for (const auto& [l, v] : mix) out << l << '=' << v << ' ';
-      out << '\n';
-    }
+    // SKILLSCOPE_SIM_DUMP=FILE appends each scored episode's features (a CSV whose first
+    // line names the columns), for scripts/train-skill-model.py and for working out rules on
+    // development seeds.
+    if (const char* dump = std::getenv("SKILLSCOPE_SIM_DUMP"))
+      dump_episode(dump, name, ep, executed, truth);
   }
 }
 
@@ -191,8 +210,13 @@ void score_seed(std::uint64_t seed, Figures& fig) {
   score_log("seed " + std::to_string(seed), log, truth_path, fig);
 }
 
+constexpr std::array<const char*, 4> kSkillNames = {"K", "AnotD", "DR", "DM"};
+
 struct Rates {
   double precision = 0, recall = 0, f1 = 0, outcome = 0, skill = 0;
+  // Observed skill per executed skill (kSkillNames' order), and the macro-F1 over the four.
+  std::array<double, 4> skill_recall{}, skill_precision{};
+  double macro_f1 = 0;
 };
 
 Rates report(const char* what, const Figures& fig) {
@@ -231,15 +255,44 @@ Rates report(const char* what, const Figures& fig) {
               fig.set_n ? static_cast<double>(fig.set_ok) / fig.set_n : 0.0, fig.set_ok, fig.set_n);
   std::map<std::string, int> executed, observed;
   for (const auto& [k, n] : fig.confusion) {
-    std::printf("  executed->observed %s: %d\n", k.c_str(), n);
     executed[k.substr(0, k.find("->"))] += n;
     observed[k.substr(k.find("->") + 2)] += n;
   }
-  for (const auto& [k, n] : executed) {
-    const int ok = fig.confusion.count(k + "->" + k) ? fig.confusion.at(k + "->" + k) : 0;
-    std::printf("  %s: executed %d, observed %d, recall %.3f\n", k.c_str(), n,
-                observed.count(k) ? observed.at(k) : 0, n ? static_cast<double>(ok) / n : 0.0);
+  auto cell = [&](const std::string& e, const std::string& o) {
+    const auto it = fig.confusion.find(e + "->" + o);
+    return it == fig.confusion.end() ? 0 : it->second;
+  };
+  std::printf("%s: confusion, executed (rows) -> observed (columns):\n  %-6s", what, "");
+  for (const char* o : kSkillNames) std::printf(" %6s", o);
+  std::printf(" %6s\n", "none");
+  for (const char* e : kSkillNames) {
+    std::printf("  %-6s", e);
+    for (const char* o : kSkillNames) std::printf(" %6d", cell(e, o));
+    std::printf(" %6d\n", cell(e, "none"));
   }
+  double f1_sum = 0;
+  for (std::size_t i = 0; i < kSkillNames.size(); ++i) {
+    const std::string k = kSkillNames[i];
+    const int ok = cell(k, k), n = executed[k], seen = observed[k];
+    r.skill_recall[i] = n ? static_cast<double>(ok) / n : 0.0;
+    r.skill_precision[i] = seen ? static_cast<double>(ok) / seen : 0.0;
+    const double f1 = r.skill_recall[i] + r.skill_precision[i] > 0
+                          ? 2 * r.skill_recall[i] * r.skill_precision[i] /
+                                (r.skill_recall[i] + r.skill_precision[i])
+                          : 0.0;
+    f1_sum += f1;
+    std::printf("  %s: executed %d, observed %d, recall %.3f, precision %.3f, F1 %.3f\n", k.c_str(),
+                n, seen, r.skill_recall[i], r.skill_precision[i], f1);
+  }
+  r.macro_f1 = f1_sum / kSkillNames.size();
+  std::printf("%s: observed skill macro-F1 %.3f\n", what, r.macro_f1);
+  int low = 0, low_ok = 0;
+  for (const auto& [ok, n] : fig.low_confidence) {
+    low += n;
+    if (ok) low_ok += n;
+  }
+  std::printf("%s: labels of low confidence (under %.2f) %d of %d, right %d\n", what,
+              kLowConfidence, low, fig.skill_n, low_ok);
   return r;
 }
 
@@ -258,6 +311,7 @@ void add(Figures& to, const Figures& f) {
   to.set_ok += f.set_ok;
   to.set_n += f.set_n;
   for (const auto& [k, n] : f.confusion) to.confusion[k] += n;
+  for (const auto& [k, n] : f.low_confidence) to.low_confidence[k] += n;
 }
 
 TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {

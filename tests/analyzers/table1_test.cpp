@@ -80,6 +80,21 @@ TEST(Table1, LeavesOutSetPiecesAndEpisodesWithNoSkill) {
   EXPECT_FALSE(counts_in_table1(b.r.episodes[1]));
 }
 
+TEST(Table1, CountsTheUsesLabelledWithLowConfidencePerSkill) {
+  Builder b;
+  b.episode(TeamColor::kBlue, ObservedSkill::kDribblingMove, true, true, 1).confidence = 0.45;
+  b.episode(TeamColor::kBlue, ObservedSkill::kDribblingMove, true, true, 3).confidence = 0.9;
+  b.episode(TeamColor::kBlue, ObservedSkill::kKick, true, true, 5).confidence = kLowConfidence;
+  b.episode(TeamColor::kBlue, ObservedSkill::kKick, true, true, 7).confidence = 0.2;
+  b.r.episodes.back().set_piece = true;  // not in Table 1, nor in its low count
+  const TeamStats blue = team_stats(b.r, TeamColor::kBlue);
+  EXPECT_EQ(blue.skills[3].low_confidence, 1);  // D_M: 0.45
+  EXPECT_EQ(blue.skills[0].low_confidence, 0);  // K: exactly the bar is not low
+  TeamStats sum = blue;
+  add_team_stats(sum, blue);
+  EXPECT_EQ(sum.skills[3].low_confidence, 2);
+}
+
 TEST(Table1, TheThreatColumnsReadThePassAtTheEpisodesPassIndex) {
   Builder b;
   b.episode(TeamColor::kBlue, ObservedSkill::kKick, true, true, 1);

@@ -160,7 +160,7 @@ TEST(StatsFormats, HostileTeamNameStaysInOneMarkdownHeadingAndRowsKeepTheirCells
 
 TEST(StatsFormats, HostileTeamNameAndLogPathReadBackFromTheLatexTable) {
   const std::string tex = format_stats({hostile_match()}, Format::kLatex);
-  const auto from = tex.find("\\multicolumn{3}{c}{") + 19;
+  const auto from = tex.find("\\multicolumn{4}{c}{") + 19;
   const auto to = tex.find("}\\\\\n", from);
   ASSERT_NE(to, std::string::npos);
   EXPECT_EQ(latex_unescape(tex.substr(from, to - from)),

@@ -225,6 +225,49 @@ TEST(Store, VersionOneDatabaseIsMigratedKeepingItsRows) {
   EXPECT_EQ(q->int64(1), 0);
 }
 
+TEST(Store, VersionFourDatabaseReadsConfidenceOneAndGainsTheColumnWhenWritten) {
+  testing::TempDir dir;
+  const std::string path = dir.file("v4.db");
+  {
+    auto db = Database::open(path);
+    ASSERT_TRUE(db.ok());
+    ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, sample_result()).ok());
+    // What version 4 had: episodes without a confidence.
+    ASSERT_TRUE(
+        db->exec("ALTER TABLE episodes DROP COLUMN confidence; PRAGMA user_version = 4;").ok());
+  }
+  {
+    auto ro = Database::open_read_only(path);
+    ASSERT_TRUE(ro.ok()) << ro.error().to_string();
+    auto run = read_run(*ro, log_record().content_hash, std::string("cfg1"));
+    ASSERT_TRUE(run.ok()) << run.error().to_string();
+    ASSERT_TRUE(run->has_value());
+    ASSERT_FALSE((*run)->result.episodes.empty());
+    for (const auto& e : (*run)->result.episodes) EXPECT_EQ(e.confidence, 1.0);
+  }
+  auto db = Database::open(path);
+  ASSERT_TRUE(db.ok()) << db.error().to_string();
+  auto v = db->prepare(
+      "SELECT (SELECT user_version FROM pragma_user_version), (SELECT COUNT(*) "
+      "FROM pragma_table_info('episodes') WHERE name = 'confidence')");
+  ASSERT_TRUE(v->step().value());
+  EXPECT_EQ(v->int64(0), kSchemaVersion);
+  EXPECT_EQ(v->int64(1), 1);
+}
+
+TEST(Store, EpisodeConfidenceIsStoredAndReadBack) {
+  testing::TempDir dir;
+  auto db = Database::open(dir.file("c.db"));
+  ASSERT_TRUE(db.ok());
+  auto result = sample_result();
+  ASSERT_FALSE(result.episodes.empty());
+  result.episodes[0].confidence = 0.375;
+  ASSERT_TRUE(write_run(*db, log_record(), {"cfg1", "0.1.0"}, result).ok());
+  auto run = read_run(*db, log_record().content_hash, std::string("cfg1"));
+  ASSERT_TRUE(run.ok() && run->has_value());
+  EXPECT_EQ((*run)->result.episodes[0].confidence, 0.375);
+}
+
 TEST(Store, UnwritableLocationIsAnErrorNamingIt) {
   auto db = Database::open("/nonexistent/dir/x.db");
   ASSERT_FALSE(db.ok());
