@@ -92,7 +92,9 @@ void EpisodeTracker::open_episode(const world::WorldFrame& f, const RobotId& hol
       o.frames = o.contact_frames = cs.frames - (cs.last == f.time ? 1 : 0);
       o.regain = o.contact_since = cs.since;
       o.last_in_hand = o.last_contact_at = cs.last;
-      o.any_in_hand = o.any_contact = true;
+      o.any_in_hand = o.any_contact = o.any_handled = true;
+      o.handled_since = cs.since;
+      o.last_handled = cs.last;
       o.longest_contact = (cs.last - cs.since).to_seconds();
     }
   }
@@ -108,11 +110,20 @@ void EpisodeTracker::follow_maneuver(const world::WorldFrame& f) {
     const Eigen::Vector2d rel = f.ball->pos - rs.pos;
     const bool contact = ball_on_dribbler(rs, f.ball->pos, cfg_);
     const bool in_hand = contact || f.ball->vel.norm() <= cfg_.loose_ball_speed;
+    const bool handled = contact || (rel.norm() <= cfg_.approach_distance &&
+                                     (f.ball->vel - rs.vel).norm() <= cfg_.approach_speed);
+    if (handled) {
+      if (!o.any_handled || f.time - o.last_handled > Duration::seconds(kHandlingGap))
+        o.handled_since = f.time;
+      o.last_handled = f.time;
+      o.any_handled = true;
+    }
     if (!o.controlled && in_hand) {
       o.controlled = true;
       o.ep.control_start = f.time;
       o.ball_last = f.ball->pos;
       o.heading_start = rs.heading;
+      o.ball_speed_at_control = f.ball->vel.norm();
     }
     if (o.controlled) {
       track_features(o, f, rs, contact, in_hand);
@@ -161,9 +172,12 @@ void EpisodeTracker::track_features(Open& o, const world::WorldFrame& f,
     o.any_contact = true;
     o.longest_contact = std::max(o.longest_contact, (f.time - o.contact_since).to_seconds());
     o.speed_contact_sum += rs.vel.norm();
+    o.speed_contact_max = std::max(o.speed_contact_max, rs.vel.norm());
+    o.omega_contact_sum += std::abs(rs.omega);
     ++o.speed_contact_frames;
   }
   if (o.robot_seen) o.robot_path += (rs.pos - o.robot_last).norm();
+  if (!o.robot_seen) o.robot_first = rs.pos;
   o.robot_last = rs.pos;
   o.robot_seen = true;
   double closest = kFarOpponent;
@@ -222,6 +236,11 @@ void EpisodeTracker::close(Timestamp now) {
   x[F::kOpponentMean] = o.opp_frames > 0 ? o.opp_sum / o.opp_frames : kFarOpponent;
   x[F::kLongestContact] = o.longest_contact;
   x[F::kSetPiece] = o.ep.set_piece ? 1 : 0;
+  x[F::kRobotDisplacement] = o.robot_seen ? (o.robot_last - o.robot_first).norm() : 0;
+  x[F::kOmegaContact] =
+      o.speed_contact_frames > 0 ? o.omega_contact_sum / o.speed_contact_frames : 0;
+  x[F::kSpeedContactMax] = o.speed_contact_max;
+  x[F::kBallSpeedAtControl] = o.ball_speed_at_control;
   Closed c;
   c.ep = o.ep;
   c.start_frame = std::move(o.start_frame);
@@ -231,6 +250,7 @@ void EpisodeTracker::close(Timestamp now) {
   c.contact_since = o.contact_since;
   c.last_contact_at = o.last_contact_at;
   c.any_contact = o.any_contact;
+  c.handled_since = o.any_handled ? o.handled_since : o.ep.control_start;
   label(c);
   closed_.push_back(std::move(c));
   open_.reset();
@@ -246,6 +266,8 @@ void EpisodeTracker::label(Closed& c) const {
   x[F::kContactFraction] = e.contact_fraction;
   x[F::kSetAfter] = e.set_after;
   x[F::kSinceRegain] = std::max(0.0, (e.end - from).to_seconds());
+  x[F::kSinceHandled] = std::max(0.0, (e.end - c.handled_since).to_seconds());
+  x[F::kContactTime] = e.contact_fraction * x[F::kDuration];
   // The run on the dribbler still going at the end (a short break, within the holder gap,
   // does not end it).
   const bool run_to_end =

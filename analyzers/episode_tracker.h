@@ -84,6 +84,10 @@ class EpisodeTracker {
     Timestamp contact_since, last_contact_at;  // the current run on the dribbler
     double longest_contact = 0;
     bool any_in_hand = false, any_contact = false;
+    Timestamp handled_since, last_handled;  // the current handling stretch
+    bool any_handled = false;
+    Eigen::Vector2d robot_first = Eigen::Vector2d::Zero();
+    double omega_contact_sum = 0, speed_contact_max = 0, ball_speed_at_control = 0;
   };
   struct Closed {
     PossessionEpisode ep;
@@ -93,7 +97,7 @@ class EpisodeTracker {
     bool awaiting_pass = false;
     // The regain and the current run on the dribbler (skill_features.h), for a kick
     // reported after the close that moves the episode's end.
-    Timestamp regain, contact_since, last_contact_at;
+    Timestamp regain, contact_since, last_contact_at, handled_since;
     bool any_contact = false;
   };
   // Fills the features that depend on the episode's end, then its label and confidence.

@@ -30,6 +30,12 @@ enum class SkillFeature : std::size_t {
   kLongestContact,      // s, the longest unbroken run with the ball on the dribbler
   kLastContact,         // s, the run on the dribbler that reached the end (0: none)
   kSetPiece,            // 1 at a set piece
+  kSinceHandled,        // s from the start of the last handling stretch (see below)
+  kRobotDisplacement,   // m, the robot's start to end under control
+  kOmegaContact,        // rad/s, its mean turn rate while the ball was on the dribbler
+  kSpeedContactMax,     // m/s, its fastest speed then
+  kContactTime,         // s with the ball on the dribbler (share times duration)
+  kBallSpeedAtControl,  // m/s, the ball's speed as control began
   kCount
 };
 
@@ -39,7 +45,16 @@ inline constexpr std::array<const char*, kSkillFeatureCount> kSkillFeatureNames 
     "ball_path",       "ball_straightness", "ball_raw_displacement", "heading_change",
     "orbit_angle",     "contact_turn",     "contested_share",     "set_after",
     "robot_path",      "robot_speed_contact", "opponent_min",      "opponent_mean",
-    "since_regain",    "longest_contact",  "last_contact",        "set_piece"};
+    "since_regain",    "longest_contact",  "last_contact",        "set_piece",
+    "since_handled",   "robot_displacement", "omega_contact",     "speed_contact_max",
+    "contact_time",    "ball_speed_at_control"};
+
+// A robot handles the ball while it is on its dribbler or lies within reach of its centre
+// moving slowly relative to it (approach_distance, approach_speed); a stretch of handling
+// ends after kHandlingGap without. The simulator's truth times its skills the same way
+// (sim.match.truth: reach, slow, gap), so since_handled is the camera's view of the time
+// the truth's "kicked at once" reads.
+inline constexpr double kHandlingGap = 0.25;  // s
 
 struct SkillFeatures {
   std::array<double, kSkillFeatureCount> v{};
