@@ -73,9 +73,12 @@ Result<SkillModel> SkillModel::parse(std::string_view text, const std::string& s
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char ch = text[i];
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (ch == '\\') escaped = true;
-      else if (ch == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (ch == '\\')
+        escaped = true;
+      else if (ch == '"')
+        in_string = false;
     } else if (ch == '"') {
       in_string = true;
     } else if (ch == '[' || ch == '{') {
@@ -111,9 +114,12 @@ Result<SkillModel> SkillModel::parse(std::string_view text, const std::string& s
       if (!classes[i].is_string() || classes[i].get<std::string>() != kClassNames[i])
         throw Bad("model.classes[" + std::to_string(i) + "]: expected " + kClassNames[i]);
     const json& kind = field(j, "kind", "model");
-    if (kind == "forest") m.kind_ = Kind::kForest;
-    else if (kind == "boosted") m.kind_ = Kind::kBoosted;
-    else throw Bad("model.kind: neither forest nor boosted");
+    if (kind == "forest")
+      m.kind_ = Kind::kForest;
+    else if (kind == "boosted")
+      m.kind_ = Kind::kBoosted;
+    else
+      throw Bad("model.kind: neither forest nor boosted");
     if (m.kind_ == Kind::kBoosted) m.base_ = class_values(field(j, "base", "model"), "model.base");
     const json& trees = field(j, "trees", "model");
     if (!trees.is_array() || trees.empty() || trees.size() > kMaxTrees)
@@ -122,13 +128,14 @@ Result<SkillModel> SkillModel::parse(std::string_view text, const std::string& s
       const std::string where = "model.trees[" + std::to_string(t) + "]";
       Tree tree;
       const auto feat = numbers(field(trees[t], "feature", where), where + ".feature", kMaxNodes);
-      const auto thr = numbers(field(trees[t], "threshold", where), where + ".threshold", kMaxNodes);
+      const auto thr =
+          numbers(field(trees[t], "threshold", where), where + ".threshold", kMaxNodes);
       const auto left = numbers(field(trees[t], "left", where), where + ".left", kMaxNodes);
       const auto right = numbers(field(trees[t], "right", where), where + ".right", kMaxNodes);
       const json& value = field(trees[t], "value", where);
       const std::size_t n = feat.size();
-      if (n == 0 || thr.size() != n || left.size() != n || right.size() != n ||
-          !value.is_array() || value.size() != n)
+      if (n == 0 || thr.size() != n || left.size() != n || right.size() != n || !value.is_array() ||
+          value.size() != n)
         throw Bad(where + ": feature, threshold, left, right and value differ in length");
       for (std::size_t i = 0; i < n; ++i) {
         const std::string node = where + " node " + std::to_string(i);
@@ -177,9 +184,9 @@ SkillModel::Prediction SkillModel::predict(const SkillFeatures& x) const {
   for (const Tree& t : trees_) {
     std::size_t i = 0;
     while (t.feature[i] >= 0)
-      i = static_cast<std::size_t>(as_trained(x.v[static_cast<std::size_t>(t.feature[i])]) <= t.threshold[i]
-                                       ? t.left[i]
-                                       : t.right[i]);
+      i = static_cast<std::size_t>(
+          as_trained(x.v[static_cast<std::size_t>(t.feature[i])]) <= t.threshold[i] ? t.left[i]
+                                                                                    : t.right[i]);
     for (std::size_t c = 0; c < kClasses; ++c) sum[c] += t.value[i][c];
   }
   Prediction p;

@@ -24,8 +24,8 @@ class SkillModel {
 
   struct Prediction {
     ObservedSkill skill = ObservedSkill::kNone;
-    double probability = 0;                 // of `skill`: the label's confidence
-    std::array<double, kClasses> p{};       // every class's, summing to 1
+    double probability = 0;            // of `skill`: the label's confidence
+    std::array<double, kClasses> p{};  // every class's, summing to 1
   };
 
   // Parses a model; `source` names it in errors (a path, or "built-in model").

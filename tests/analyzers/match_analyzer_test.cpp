@@ -20,6 +20,19 @@ AnalysisResult analyze(const std::vector<world::WorldFrame>& frames, EpisodeEval
   return m.result();
 }
 
+// The same with the hand rules alone (analyzers.observed.use_model false). The model was
+// trained on matches, where opponents are always near; a scene with no opponent within
+// 3 m lies outside what it saw (docs/analyzers.md, "The model": it calls such a rotation
+// D_M), so the scenes that check the rules run without it.
+AnalysisResult analyze_by_rules(const std::vector<world::WorldFrame>& frames) {
+  AnalyzerConfig cfg = default_analyzer_config();
+  cfg.observed.use_model = false;
+  MatchAnalyzer m{cfg, {}};
+  for (const auto& f : frames) m.on_frame(f);
+  m.finish();
+  return m.result();
+}
+
 TEST(MatchAnalyzer, PassToATeammateIsCompletedAndNamesTheReceiver) {
   ScriptedScene s;
   s.add(TeamColor::kBlue, 1, {0, 0}, 0);
@@ -241,7 +254,7 @@ TEST(MatchAnalyzer, RotatingWithTheBallInPlaceThenPassingIsObservedDR) {
   s.robot(TeamColor::kBlue, 1).omega = 0;
   s.kick(3.0);
   s.run(1.5, frames);
-  auto r = analyze(frames);
+  auto r = analyze_by_rules(frames);
   ASSERT_FALSE(r.episodes.empty());
   EXPECT_EQ(r.episodes[0].observed, ObservedSkill::kDribblingRotate);
   EXPECT_GT(r.episodes[0].heading_change, 1.0);
@@ -419,7 +432,7 @@ TEST(MatchAnalyzer, TurningWithTheBallAfterALongApproachIsObservedDR) {
   });
   s.kick(3.0);
   s.run(1.5, frames);
-  auto r = analyze(frames);
+  auto r = analyze_by_rules(frames);
   ASSERT_FALSE(r.episodes.empty());
   const auto& e = r.episodes[0];
   EXPECT_EQ(e.end_reason, EpisodeEnd::kKicked);

@@ -51,12 +51,12 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 }
 
 // Regression floors (see the test).
-constexpr double kFloorF1 = 0.94, kFloorOutcome = 0.89, kFloorSkill = 0.82;
-// Per executed skill (K, AnotD, DR, DM): what the reported seeds and the sample logs gave
-// (docs/analyzers.md), less a margin of 0.05.
-constexpr std::array<double, 4> kFloorSkillRecall = {0, 0, 0, 0};
-constexpr std::array<double, 4> kFloorSkillPrecision = {0, 0, 0, 0};
-constexpr double kFloorMacroF1 = 0;
+constexpr double kFloorF1 = 0.94, kFloorOutcome = 0.89, kFloorSkill = 0.83;
+// Per executed skill (K, AnotD, DR, DM): what the reported seeds 401-460 and the sample
+// logs gave together on their one run (docs/analyzers.md), less a margin of 0.05.
+constexpr std::array<double, 4> kFloorSkillRecall = {0.80, 0.66, 0.89, 0.59};
+constexpr std::array<double, 4> kFloorSkillPrecision = {0.78, 0.69, 0.89, 0.64};
+constexpr double kFloorMacroF1 = 0.74;
 // The issue's bar for the reported seeds: at least this many executed episodes of each skill.
 constexpr int kMinExecutedPerSkill = 15;
 
@@ -347,9 +347,10 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   add(all, samples);
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
-  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85, with at least 15
-  // executed episodes of each skill. Today, on seeds 201-260 and the sample logs together:
-  // see docs/analyzers.md. The floors sit under those figures, with room for other CPUs,
+  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.88, every skill's recall
+  // and precision 0.80 and macro-F1 0.85 (issue 24), with at least 15 executed episodes of
+  // each skill. Today, on seeds 401-460 and the sample logs together: see
+  // docs/analyzers.md. The floors sit under those figures, with room for other CPUs,
   // whose libm may round differently and so play a different match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);

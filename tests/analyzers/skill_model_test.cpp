@@ -20,8 +20,8 @@ std::string features_json() {
 
 // A one-split forest: duration (feature 0) <= 1 is K, else D_R.
 std::string model_json(const std::string& tree) {
-  return R"({"format":"skillscope-skill-trees/1","kind":"forest","features":)" +
-         features_json() + R"(,"classes":["K","AnotD","DR","DM"],"trees":[)" + tree + "]}";
+  return R"({"format":"skillscope-skill-trees/1","kind":"forest","features":)" + features_json() +
+         R"(,"classes":["K","AnotD","DR","DM"],"trees":[)" + tree + "]}";
 }
 const std::string kSplit =
     R"({"feature":[0,-1,-1],"threshold":[1.0,0,0],"left":[1,-1,-1],"right":[2,-1,-1],)"

@@ -1,6 +1,7 @@
 # One test executable for skillscope::ui: real widgets on Qt's offscreen platform.
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(ui_tests
+  event_table_model_test.cpp
   events_filters_test.cpp
   field_view_test.cpp
   main_window_test.cpp
