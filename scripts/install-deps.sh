@@ -15,3 +15,8 @@ $SUDO apt-get install -y -q --no-install-recommends \
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev libgl-dev fonts-dejavu-core \
   clang-14 clang-format libfuzzer-14-dev libclang-rt-14-dev ccache \
   chromium help2man
+# Only to retrain the observed-skill model (scripts/train-skill-model.py, run with
+# /usr/bin/python3): `install-deps.sh --train`. The build and CI do not need it.
+if [ "${1:-}" = "--train" ]; then
+  $SUDO apt-get install -y -q --no-install-recommends python3-sklearn
+fi
