@@ -1,10 +1,12 @@
 // The analyzers on simulated matches with ground truth: kick detection, pass outcomes and
 // observed skill against the skill the simulator executed, on freshly simulated matches
-// (seeds 201-260) and on the committed sample logs. The analyzers' rules were worked out on
-// development seeds (3-10, 22-25, 101-140); seeds 201-260 were not looked at while choosing
-// them (docs/analyzers.md, Accuracy). Prints the figures and every disagreement.
+// (seeds 401-460) and on the committed sample logs. The analyzers' rules were worked out on
+// development seeds (3-10, 22-25, 101-140) and the observed-skill model trained on seeds
+// 1-200; seeds 401-460 played no part in either (docs/analyzers.md, Accuracy). Prints the
+// figures, the confusion matrix of observed skill and every disagreement.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <cstdlib>
@@ -12,7 +14,9 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "analyzers/episode_tracker.h"
 #include "analyzers/log_analysis.h"
+#include "analyzers/table1.h"
 #include "core/sim/match/match_runner.h"
 #include "core/skills/config_io.h"
 #include "skillscope_config.pb.h"
@@ -29,6 +33,7 @@ struct Figures {
   int free_ok = 0, free_n = 0;           // episodes mostly uncontested (no opponent pressing)
   int set_ok = 0, set_n = 0;             // episodes of a set piece (free kick, kick-off)
   std::map<std::string, int> confusion;  // "executed->observed"
+  std::map<bool, int> low_confidence;    // right or not -> labels of low confidence
 };
 
 std::string our_outcome_name(const std::string& truth) {
@@ -46,7 +51,12 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 }
 
 // Regression floors (see the test).
-constexpr double kFloorF1 = 0.94, kFloorOutcome = 0.89, kFloorSkill = 0.82;
+constexpr double kFloorF1 = 0.94, kFloorOutcome = 0.89, kFloorSkill = 0.83;
+// Per executed skill (K, AnotD, DR, DM): what the reported seeds 401-460 and the sample
+// logs gave together on their one run (docs/analyzers.md), less a margin of 0.05.
+constexpr std::array<double, 4> kFloorSkillRecall = {0.80, 0.66, 0.89, 0.59};
+constexpr std::array<double, 4> kFloorSkillPrecision = {0.78, 0.69, 0.89, 0.64};
+constexpr double kFloorMacroF1 = 0.74;
 // The issue's bar for the reported seeds: at least this many executed episodes of each skill.
 constexpr int kMinExecutedPerSkill = 15;
 
@@ -54,6 +64,36 @@ constexpr std::int64_t kT0 = 1'767'225'600'000'000'000;  // the recorder's start
 
 world::TeamColor team_of(const nlohmann::json& r) {
   return r["team"] == "blue" ? world::TeamColor::kBlue : world::TeamColor::kYellow;
+}
+
+// One row of SKILLSCOPE_SIM_DUMP: the episode, its truth, the hand rules' label, the
+// model's, its features, and the seconds each skill ran in it by the truth.
+void dump_episode(const char* path, const std::string& name, const PossessionEpisode& ep,
+                  const std::string& executed, const nlohmann::json& truth) {
+  const bool fresh = !std::ifstream(path).good();
+  std::ofstream out(path, std::ios::app);
+  if (fresh) {
+    out << "log,team,robot,start_s,end_s,executed,rules,model,confidence";
+    for (const char* f : kSkillFeatureNames) out << ',' << f;
+    out << ",t_K,t_AnotD,t_DR,t_DM\n";
+  }
+  out << '"' << name << "\"," << (ep.robot.team == world::TeamColor::kBlue ? "blue" : "yellow")
+      << ',' << ep.robot.id << ',' << (ep.start.ns() - kT0) * 1e-9 << ','
+      << (ep.end.ns() - kT0) * 1e-9 << ',' << executed << ','
+      << to_string(EpisodeTracker::classify(ep, default_analyzer_config().observed)) << ','
+      << to_string(ep.observed) << ',' << ep.confidence;
+  for (double v : ep.features.v) out << ',' << v;
+  std::map<std::string, double> mix;
+  for (const auto& seg : truth["executed"]) {
+    if (team_of(seg["robot"]) != ep.robot.team ||
+        seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id)
+      continue;
+    const double a = std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
+    const double b = std::min<double>(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
+    if (b > a) mix[seg["label"]] += (b - a) * 1e-9;
+  }
+  for (const char* l : {"K", "AnotD", "DR", "DM"}) out << ',' << mix[l];
+  out << '\n';
 }
 
 // Scores the analysis of one simulated log against its ground truth; `name` labels the
@@ -146,6 +186,7 @@ void score_log(const std::string& name, const std::string& log, const std::strin
                   to_string(ep.observed));
     }
     ++fig.confusion[executed + "->" + to_string(ep.observed)];
+    if (is_low_confidence(ep)) ++fig.low_confidence[executed == to_string(ep.observed)];
     if (ep.set_piece) {
       ++fig.set_n;
       fig.set_ok += executed == to_string(ep.observed);
@@ -154,27 +195,11 @@ void score_log(const std::string& name, const std::string& log, const std::strin
       ++fig.free_n;
       fig.free_ok += executed == to_string(ep.observed);
     }
-    // SKILLSCOPE_SIM_DUMP=FILE appends each scored episode's features, for working out
-    // rules on development seeds.
-    if (const char* dump = std::getenv("SKILLSCOPE_SIM_DUMP")) {
-      std::ofstream out(dump, std::ios::app);
-      out << name << ',' << ep.robot.id << ',' << executed << ',' << to_string(ep.observed) << ','
-          << (ep.end - ep.control_start).to_seconds() << ',' << ep.contact_fraction << ','
-          << ep.ball_displacement << ',' << ep.heading_change << ',' << ep.orbit_angle << ','
-          << ep.contested_share << ',' << ep.set_after << ',' << ep.contact_turn << ',';
-      std::map<std::string, double> mix;
-      for (const auto& seg : truth["executed"]) {
-        if (team_of(seg["robot"]) != ep.robot.team ||
-            seg["robot"]["id"].get<std::uint32_t>() != ep.robot.id)
-          continue;
-        const double a =
-            std::max<double>(seg["start_ns"].get<std::int64_t>(), ep.control_start.ns());
-        const double b = std::min<double>(seg["end_ns"].get<std::int64_t>(), ep.end.ns());
-        if (b > a) mix[seg["label"]] += (b - a) * 1e-9;
-      }
-      for (const auto& [l, v] : mix) out << l << '=' << v << ' ';
-      out << '\n';
-    }
+    // SKILLSCOPE_SIM_DUMP=FILE appends each scored episode's features (a CSV whose first
+    // line names the columns), for scripts/train-skill-model.py and for working out rules on
+    // development seeds.
+    if (const char* dump = std::getenv("SKILLSCOPE_SIM_DUMP"))
+      dump_episode(dump, name, ep, executed, truth);
   }
 }
 
@@ -191,8 +216,13 @@ void score_seed(std::uint64_t seed, Figures& fig) {
   score_log("seed " + std::to_string(seed), log, truth_path, fig);
 }
 
+constexpr std::array<const char*, 4> kSkillNames = {"K", "AnotD", "DR", "DM"};
+
 struct Rates {
   double precision = 0, recall = 0, f1 = 0, outcome = 0, skill = 0;
+  // Observed skill per executed skill (kSkillNames' order), and the macro-F1 over the four.
+  std::array<double, 4> skill_recall{}, skill_precision{};
+  double macro_f1 = 0;
 };
 
 Rates report(const char* what, const Figures& fig) {
@@ -231,15 +261,44 @@ Rates report(const char* what, const Figures& fig) {
               fig.set_n ? static_cast<double>(fig.set_ok) / fig.set_n : 0.0, fig.set_ok, fig.set_n);
   std::map<std::string, int> executed, observed;
   for (const auto& [k, n] : fig.confusion) {
-    std::printf("  executed->observed %s: %d\n", k.c_str(), n);
     executed[k.substr(0, k.find("->"))] += n;
     observed[k.substr(k.find("->") + 2)] += n;
   }
-  for (const auto& [k, n] : executed) {
-    const int ok = fig.confusion.count(k + "->" + k) ? fig.confusion.at(k + "->" + k) : 0;
-    std::printf("  %s: executed %d, observed %d, recall %.3f\n", k.c_str(), n,
-                observed.count(k) ? observed.at(k) : 0, n ? static_cast<double>(ok) / n : 0.0);
+  auto cell = [&](const std::string& e, const std::string& o) {
+    const auto it = fig.confusion.find(e + "->" + o);
+    return it == fig.confusion.end() ? 0 : it->second;
+  };
+  std::printf("%s: confusion, executed (rows) -> observed (columns):\n  %-6s", what, "");
+  for (const char* o : kSkillNames) std::printf(" %6s", o);
+  std::printf(" %6s\n", "none");
+  for (const char* e : kSkillNames) {
+    std::printf("  %-6s", e);
+    for (const char* o : kSkillNames) std::printf(" %6d", cell(e, o));
+    std::printf(" %6d\n", cell(e, "none"));
   }
+  double f1_sum = 0;
+  for (std::size_t i = 0; i < kSkillNames.size(); ++i) {
+    const std::string k = kSkillNames[i];
+    const int ok = cell(k, k), n = executed[k], seen = observed[k];
+    r.skill_recall[i] = n ? static_cast<double>(ok) / n : 0.0;
+    r.skill_precision[i] = seen ? static_cast<double>(ok) / seen : 0.0;
+    const double f1 = r.skill_recall[i] + r.skill_precision[i] > 0
+                          ? 2 * r.skill_recall[i] * r.skill_precision[i] /
+                                (r.skill_recall[i] + r.skill_precision[i])
+                          : 0.0;
+    f1_sum += f1;
+    std::printf("  %s: executed %d, observed %d, recall %.3f, precision %.3f, F1 %.3f\n", k.c_str(),
+                n, seen, r.skill_recall[i], r.skill_precision[i], f1);
+  }
+  r.macro_f1 = f1_sum / kSkillNames.size();
+  std::printf("%s: observed skill macro-F1 %.3f\n", what, r.macro_f1);
+  int low = 0, low_ok = 0;
+  for (const auto& [ok, n] : fig.low_confidence) {
+    low += n;
+    if (ok) low_ok += n;
+  }
+  std::printf("%s: labels of low confidence (under %.2f) %d of %d, right %d\n", what,
+              kLowConfidence, low, fig.skill_n, low_ok);
   return r;
 }
 
@@ -258,13 +317,14 @@ void add(Figures& to, const Figures& f) {
   to.set_ok += f.set_ok;
   to.set_n += f.set_n;
   for (const auto& [k, n] : f.confusion) to.confusion[k] += n;
+  for (const auto& [k, n] : f.low_confidence) to.low_confidence[k] += n;
 }
 
 TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   // SKILLSCOPE_SIM_SEEDS="3 4" evaluates development seeds instead of the reported ones.
   const char* env = std::getenv("SKILLSCOPE_SIM_SEEDS");
   std::vector<std::uint64_t> seeds;
-  for (std::uint64_t s = 201; s <= 260; ++s) seeds.push_back(s);
+  for (std::uint64_t s = 401; s <= 460; ++s) seeds.push_back(s);
   if (env) {
     seeds.clear();
     std::istringstream in(env);
@@ -287,9 +347,10 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
   add(all, samples);
   const Rates r = report("all", all);
   EXPECT_GT(all.truth_kicks, 10);
-  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.85, with at least 15
-  // executed episodes of each skill. Today, on seeds 201-260 and the sample logs together:
-  // see docs/analyzers.md. The floors sit under those figures, with room for other CPUs,
+  // The goals are F1 0.95, pass outcome 0.90, observed skill 0.88, every skill's recall
+  // and precision 0.80 and macro-F1 0.85 (issue 24), with at least 15 executed episodes of
+  // each skill. Today, on seeds 401-460 and the sample logs together: see
+  // docs/analyzers.md. The floors sit under those figures, with room for other CPUs,
   // whose libm may round differently and so play a different match.
   if (!env) {
     EXPECT_GE(r.f1, kFloorF1);
@@ -299,6 +360,12 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
     for (const auto& [k, n] : all.confusion) executed[k.substr(0, k.find("->"))] += n;
     for (const char* skill : {"K", "AnotD", "DR", "DM"})
       EXPECT_GE(executed[skill], kMinExecutedPerSkill) << skill;
+    // Observed skill per skill: recall and precision, and the macro-F1 over the four.
+    EXPECT_GE(r.macro_f1, kFloorMacroF1);
+    for (std::size_t i = 0; i < kSkillNames.size(); ++i) {
+      EXPECT_GE(r.skill_recall[i], kFloorSkillRecall[i]) << kSkillNames[i];
+      EXPECT_GE(r.skill_precision[i], kFloorSkillPrecision[i]) << kSkillNames[i];
+    }
   }
 }
 
