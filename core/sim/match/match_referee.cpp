@@ -47,6 +47,42 @@ MatchReferee::MatchReferee(const world::FieldGeometry& field, const MatchRules& 
   state_.next_command = next_command();
 }
 
+void MatchReferee::resume(const world::RefereeState& logged) {
+  using world::Command;
+  state_ = logged;
+  state_.known = true;
+  state_.stage = world::Stage::kNormalFirstHalf;  // play: the logged stage's clock is not run
+  state_.new_events.clear();
+  Command c = logged.command;
+  if (!logged.running && logged.next_command) c = *logged.next_command;
+  restart_team_.reset();
+  switch (c) {
+    case Command::kDirectFreeYellow:
+    case Command::kIndirectFreeYellow:
+    case Command::kPrepareKickoffYellow:
+      restart_team_ = world::TeamColor::kYellow;
+      c = Command::kDirectFreeYellow;
+      break;
+    case Command::kDirectFreeBlue:
+    case Command::kIndirectFreeBlue:
+    case Command::kPrepareKickoffBlue:
+      restart_team_ = world::TeamColor::kBlue;
+      c = Command::kDirectFreeBlue;
+      break;
+    case Command::kNormalStart:
+      if (logged.running) break;
+      [[fallthrough]];
+    default: c = Command::kForceStart; break;
+  }
+  command(c, 0);
+  state_.designated_position.reset();
+  state_.next_command.reset();
+  phase_ = MatchPhase::kRunning;
+  pending_.reset();
+  placement_.reset();
+  slow_since_.reset();
+}
+
 void MatchReferee::command(world::Command c, double t) {
   state_.command = c;
   ++state_.command_counter;

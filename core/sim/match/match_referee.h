@@ -76,6 +76,12 @@ class MatchReferee {
   void crash(double t, const RobotId& violator, const RobotId& victim, const Eigen::Vector2d& where,
              double speed);
 
+  // A logged referee state resumed as running play (a rollout's start, docs/compare.md): a
+  // logged free kick or kick-off, or the one a STOP or ball placement leads to (its
+  // next_command), is taken by its team as a free kick; anything else resumes as a force
+  // start. The logged team info and sides stay.
+  void resume(const world::RefereeState& logged);
+
   const world::RefereeState& state() const { return state_; }
   MatchPhase phase() const { return phase_; }
   // The team kicking off or taking the free kick now (nullopt after a forced start).

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "core/sim/match/ball_placement.h"
+#include "core/world/field_sides.h"
 
 namespace skillscope::sim {
 namespace {
 
-constexpr std::uint32_t kKeeper = 0;
 // m every robot but the placer keeps from the ball and its way to the spot during ball
 // placement (the rules' 0.5 m, plus a margin for the robots' tracking).
 constexpr double kPlacementClearance = 0.7;
@@ -35,47 +35,87 @@ double heading_to(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
 
 }  // namespace
 
+TeamLayout match_layout(world::TeamColor team, int robots) {
+  TeamLayout l;
+  l.side = team == world::TeamColor::kBlue ? 1 : -1;
+  for (int i = 0; i < robots; ++i) l.robots.push_back(static_cast<std::uint32_t>(i));
+  return l;
+}
+
+TeamLayout frame_layout(const world::WorldFrame& f, world::TeamColor team) {
+  const world::TeamColor other =
+      team == world::TeamColor::kBlue ? world::TeamColor::kYellow : world::TeamColor::kBlue;
+  TeamLayout l;
+  std::optional<int> defended;
+  if (f.referee.known && f.referee.blue_on_positive_half)
+    defended = world::defended_side_given(*f.referee.blue_on_positive_half, team);
+  if (!defended) defended = world::defended_side_by_keeper(f, team);
+  if (!defended) {
+    if (auto d = world::defended_side_by_keeper(f, other)) defended = -*d;
+  }
+  l.side = defended ? -*defended : (team == world::TeamColor::kBlue ? 1 : -1);
+  if (f.referee.known) {
+    l.keeper = (team == world::TeamColor::kBlue ? f.referee.blue : f.referee.yellow).goalkeeper;
+    l.opponent_keeper =
+        (other == world::TeamColor::kBlue ? f.referee.blue : f.referee.yellow).goalkeeper;
+  }
+  for (const auto* r : f.team(team)) l.robots.push_back(r->id);
+  std::sort(l.robots.begin(), l.robots.end());
+  return l;
+}
+
 TeamController::TeamController(world::TeamColor team, int robots, const SimParams& sim,
                                const skills::SkillsConfig& skills,
                                const world::FieldGeometry& field, std::uint64_t seed,
                                const TeamParams& params)
+    : TeamController(team, match_layout(team, robots), sim, skills, field, seed, params) {}
+
+TeamController::TeamController(world::TeamColor team, const TeamLayout& layout,
+                               const SimParams& sim, const skills::SkillsConfig& skills,
+                               const world::FieldGeometry& field, std::uint64_t seed,
+                               const TeamParams& params)
     : team_(team),
-      robots_(robots),
-      side_(team == world::TeamColor::kBlue ? 1 : -1),
+      layout_(layout),
+      side_(layout.side),
+      keeper_(layout.keeper),
+      seed_(seed),
       sim_(sim),
       skills_(skills),
       field_(field),
+      last_carrier_(layout.carrier),
       params_(params),
       press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), Stream::kTeamPress)) {
-  const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
-  for (int i = 0; i < robots; ++i) {
-    const auto id = static_cast<std::uint32_t>(i);
-    carriers_[id] =
-        std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
-    if (id != kKeeper) {
-      const Zone& z = kZones[(id - 1) % 5];
-      TeammateParams tp = params.teammate;
-      const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
-      tp.area_min = {std::min(xa, xb), z.y0 * sy};
-      tp.area_max = {std::max(xa, xb), z.y1 * sy};
-      supporters_[id] = std::make_unique<TeammateActor>(sim, tp);
-    }
-    rngs_.emplace(id,
-                  Random::stream(seed, static_cast<std::uint64_t>(team), Stream::kMatchRobot, id));
+  for (std::uint32_t id : layout.robots) add_robot(id);
+}
+
+void TeamController::add_robot(std::uint32_t id) {
+  if (carriers_.count(id)) return;
+  const double sx = field_.length / 9.0, sy = field_.width / 6.0;  // zones are drawn for 9 x 6 m
+  carriers_[id] =
+      std::make_unique<SkillActor>(std::nullopt, skills_, SkillActor::TargetSource::kPlanner);
+  if (id != keeper_) {
+    const std::size_t slot = slots_.size();
+    slots_[id] = slot;
+    const Zone& z = kZones[slot % 5];
+    TeammateParams tp = params_.teammate;
+    const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
+    tp.area_min = {std::min(xa, xb), z.y0 * sy};
+    tp.area_max = {std::max(xa, xb), z.y1 * sy};
+    supporters_[id] = std::make_unique<TeammateActor>(sim_, tp);
   }
+  rngs_.emplace(id,
+                Random::stream(seed_, static_cast<std::uint64_t>(team_), Stream::kMatchRobot, id));
 }
 
 Eigen::Vector2d TeamController::home(std::uint32_t id) const {
-  const auto& h = kHome[id % 6];
+  const auto slot = slots_.find(id);
+  const auto& h = kHome[slot == slots_.end() ? 0 : 1 + slot->second % 5];
   return {side_ * h[0] * field_.length / 9.0, h[1] * field_.width / 6.0};
 }
 
 std::vector<std::pair<RobotId, Eigen::Vector2d>> TeamController::start_positions() const {
   std::vector<std::pair<RobotId, Eigen::Vector2d>> out;
-  for (int i = 0; i < robots_; ++i) {
-    const auto id = static_cast<std::uint32_t>(i);
-    out.push_back({RobotId{team_, id}, home(id)});
-  }
+  for (std::uint32_t id : layout_.robots) out.push_back({RobotId{team_, id}, home(id)});
   return out;
 }
 
@@ -133,11 +173,11 @@ RobotCommand TeamController::placement(const world::RobotState& r, const Eigen::
                                        const MatchReferee& referee, bool ours,
                                        const std::vector<const world::RobotState*>& mine) const {
   const auto spot = referee.designated_position();
-  if (ours && spot && r.id != kKeeper) {
+  if (ours && spot && r.id != keeper_) {
     // The placer: the team's field player nearest the ball.
     const world::RobotState* placer = nullptr;
     for (const auto* m : mine) {
-      if (m->id != kKeeper && (!placer || (m->pos - ball).norm() < (placer->pos - ball).norm()))
+      if (m->id != keeper_ && (!placer || (m->pos - ball).norm() < (placer->pos - ball).norm()))
         placer = m;
     }
     if (placer && placer->id == r.id) {
@@ -149,7 +189,7 @@ RobotCommand TeamController::placement(const world::RobotState& r, const Eigen::
       return place_ball(r, ball, *spot, pm);
     }
   }
-  if (r.id == kKeeper) return keeper(r, ball);
+  if (r.id == keeper_) return keeper(r, ball);
   // Everyone else holds its place, or steps straight out, away from the ball and its way
   // to the spot (not across them toward a formation spot, in the placer's way).
   RobotCommand c = keep_clear(r, r.pos, ball, kPlacementClearance);
@@ -175,7 +215,7 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   const bool keeper_zone =
       std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
   for (const auto* r : mine) {
-    if (r->id == kKeeper && !keeper_zone) continue;
+    if (r->id == keeper_ && !keeper_zone) continue;
     const double d = (r->pos - ball).norm() -
                      (last_carrier_ && *last_carrier_ == r->id ? params_.carrier_hysteresis : 0.0);
     if (d < best) {
@@ -199,9 +239,9 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   if (holder && params_.play.marking) {
     std::vector<std::uint32_t> markers;
     for (const auto* r : mine) {
-      if (r->id != kKeeper && !(carrier && r->id == carrier->id)) markers.push_back(r->id);
+      if (r->id != keeper_ && !(carrier && r->id == carrier->id)) markers.push_back(r->id);
     }
-    marks = marking_spots(f, team_, markers, (*holder)->id, params_.play);
+    marks = marking_spots(f, team_, markers, (*holder)->id, params_.play, layout_.opponent_keeper);
   }
   // The opponents' free kick: the ball is in play once it has moved.
   const auto cmd = referee.state().command;
@@ -215,20 +255,21 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   }
   const bool keep_off =
       free_kick_spot_ && (ball - *free_kick_spot_).norm() < params_.play.free_kick_moved;
+  for (const auto* r : mine) add_robot(r->id);
   for (const auto* r : mine) {
     const RobotId ref{team_, r->id};
     RobotCommand c;
     if (phase == MatchPhase::kPlacement) {
       c = placement(*r, ball, referee, ours, mine);
     } else if (phase == MatchPhase::kStop) {
-      c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id) + 0.3 * ball, ball, 0.6);
+      c = r->id == keeper_ ? keeper(*r, ball) : keep_clear(*r, home(r->id) + 0.3 * ball, ball, 0.6);
     } else if (phase == MatchPhase::kPrepareKickoff) {
       if (ours && carrier && r->id == carrier->id) {
         c = keep_clear(*r, ball - side_ * Eigen::Vector2d(0.25, 0), ball, 0.2);
       } else {
-        c = r->id == kKeeper ? keeper(*r, ball) : keep_clear(*r, home(r->id), ball, 0.75);
+        c = r->id == keeper_ ? keeper(*r, ball) : keep_clear(*r, home(r->id), ball, 0.75);
       }
-    } else if (keep_off && r->id != kKeeper) {
+    } else if (keep_off && r->id != keeper_) {
       c = keep_clear(*r,
                      carrier && r->id == carrier->id
                          ? block_spot(ball, field_.goal_center(-side_), params_.play)
@@ -239,7 +280,7 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
     } else if (carrier && r->id == carrier->id) {
       ActorContext ctx{f, *r, field_.goal_center(side_), t, rngs_.at(r->id)};
       c = carriers_.at(r->id)->act(ctx);
-    } else if (r->id == kKeeper) {
+    } else if (r->id == keeper_) {
       c = keeper(*r, ball);
     } else {
       ActorContext ctx{f, *r, ball, t, rngs_.at(r->id)};

@@ -36,9 +36,28 @@ struct TeamParams {
   TeamPlay play;  // pressing and marking while the opponents hold the ball
 };
 
+// Who plays for a team and where: a simulated match's (robots 0..n-1, robot 0 in goal, blue
+// attacking +x) or a logged frame's (its sides, its keepers, any robot ids; a rollout).
+struct TeamLayout {
+  int side = 1;                          // +1: attacks the +x goal
+  std::uint32_t keeper = 0;              // robot id in goal
+  std::uint32_t opponent_keeper = 0;     // left out of marking
+  std::vector<std::uint32_t> robots;     // ids in slot order (zones, formation)
+  std::optional<std::uint32_t> carrier;  // the carrier at the start (hand-over hysteresis)
+};
+// A simulated match's layout of `team`: ids 0..robots-1, robot 0 in goal, blue attacking +x.
+TeamLayout match_layout(world::TeamColor team, int robots);
+// The layout of `team` in a logged frame: the side it attacks from the referee's
+// blue_on_positive_half (else from where a keeper stands, else blue attacking +x), the
+// referee's goalkeeper ids, the frame's robots of the team in id order.
+TeamLayout frame_layout(const world::WorldFrame& frame, world::TeamColor team);
+
 class TeamController {
  public:
   TeamController(world::TeamColor team, int robots, const SimParams& sim,
+                 const skills::SkillsConfig& skills, const world::FieldGeometry& field,
+                 std::uint64_t seed, const TeamParams& params = {});
+  TeamController(world::TeamColor team, const TeamLayout& layout, const SimParams& sim,
                  const skills::SkillsConfig& skills, const world::FieldGeometry& field,
                  std::uint64_t seed, const TeamParams& params = {});
 
@@ -50,6 +69,8 @@ class TeamController {
 
  private:
   Eigen::Vector2d home(std::uint32_t id) const;  // formation spot in the own half
+  // Actors and draws for a robot not yet known (a robot of any id seen in the frame).
+  void add_robot(std::uint32_t id);
   RobotCommand keep_clear(const world::RobotState& r, const Eigen::Vector2d& spot,
                           const Eigen::Vector2d& ball, double clearance) const;
   RobotCommand keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const;
@@ -59,8 +80,11 @@ class TeamController {
                          const std::vector<const world::RobotState*>& mine) const;
 
   world::TeamColor team_;
-  int robots_;
+  TeamLayout layout_;
   int side_;  // +1: attacks the +x goal
+  std::uint32_t keeper_;
+  std::map<std::uint32_t, std::size_t> slots_;  // field players' slots (zones, formation)
+  std::uint64_t seed_;
   SimParams sim_;
   skills::SkillsConfig skills_;
   world::FieldGeometry field_;

@@ -39,12 +39,12 @@ Eigen::Vector2d press_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& h
 
 std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> marking_spots(
     const world::WorldFrame& f, world::TeamColor team, const std::vector<std::uint32_t>& markers,
-    std::optional<std::uint32_t> holder, const TeamPlay& play) {
+    std::optional<std::uint32_t> holder, const TeamPlay& play, std::uint32_t opponent_keeper) {
   std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> out;
   if (!f.ball) return out;
   std::vector<const world::RobotState*> free;
   for (const auto& r : f.robots) {
-    if (r.team == team || r.id == 0 || (holder && r.id == *holder)) continue;
+    if (r.team == team || r.id == opponent_keeper || (holder && r.id == *holder)) continue;
     free.push_back(&r);
   }
   for (std::uint32_t id : markers) {

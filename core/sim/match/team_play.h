@@ -53,9 +53,10 @@ Eigen::Vector2d press_spot(const Eigen::Vector2d& ball, const Eigen::Vector2d& h
 
 // Marking: each of `markers` (robot ids of `team`, in order) takes the nearest opponent
 // field player not yet taken, leaving out the ball holder and the opponents' keeper
-// (robot 0); returns (marker id, spot between that opponent and the ball).
+// (`opponent_keeper`, robot 0 in a simulated match); returns (marker id, spot between that
+// opponent and the ball).
 std::vector<std::pair<std::uint32_t, Eigen::Vector2d>> marking_spots(
     const world::WorldFrame& f, world::TeamColor team, const std::vector<std::uint32_t>& markers,
-    std::optional<std::uint32_t> holder, const TeamPlay& play);
+    std::optional<std::uint32_t> holder, const TeamPlay& play, std::uint32_t opponent_keeper = 0);
 
 }  // namespace skillscope::sim
