@@ -27,22 +27,24 @@ Table summary(const ComparisonReport& r, const std::string& scope,
   Table t{"summary",
           "Variants against the baseline",
           {"scope", "variant", "config", "decisions", "carrier_frames", "both_frames",
-           "agree_frames", "agreement", "divergent_spans", "restricted_frames"},
+           "agree_frames", "agreement", "divergent_spans", "restricted_frames", "command_frames"},
           {},
           "The first variant is the baseline; agreement is over frames where either side decided; "
           "restricted_frames: "
           "frames where a config rule (kick_only, dribble_offensive_half_only) replaced Algorithm "
-          "1's skill."};
+          "1's skill; command_frames: frames of the same skill whose commands differ beyond the "
+          "tolerance (with --commands; divergent too)."};
   for (std::size_t v = 0; v < r.variants.size(); ++v) {
     std::vector<Cell> row{scope, r.variants[v].name, r.variants[v].hash,
                           decisions ? count((*decisions)[v]) : Cell()};
     if (v == 0) {
       const std::uint64_t restricted = pairs.empty() ? 0 : pairs.front().baseline_restricted;
-      row.insert(row.end(), {Cell(), Cell(), Cell(), Cell(), Cell(), count(restricted)});
+      row.insert(row.end(), {Cell(), Cell(), Cell(), Cell(), Cell(), count(restricted), Cell()});
     } else {
       const auto& c = pairs[v - 1];
       row.insert(row.end(), {count(c.carrier_frames), count(c.both_frames), count(c.agree_frames),
-                             c.agreement(), count(c.spans.size()), count(c.variant_restricted)});
+                             c.agreement(), count(c.spans.size()), count(c.variant_restricted),
+                             count(c.command_frames)});
     }
     t.rows.push_back(std::move(row));
   }
@@ -106,9 +108,12 @@ Table spans(const ComparisonReport& r, const std::string& scope,
           {"scope",      "variant",    "rank",           "team",           "robot",
            "t_start",    "t_end",      "frames",         "baseline_skill", "baseline_e",
            "baseline_a", "baseline_p", "baseline_d_rho", "baseline_d_t",   "variant_skill",
-           "variant_e",  "variant_a",  "variant_p",      "variant_d_rho",  "variant_d_t"},
+           "variant_e",  "variant_a",  "variant_p",      "variant_d_rho",  "variant_d_t",
+           "kind"},
           {},
-          "Times in s after the log's first frame; E, A, P, d_rho, d_T on the span's first frame."};
+          "Times in s after the log's first frame; E, A, P, d_rho, d_T on the span's first frame; "
+          "kind: choice (the skills differ) or command (the same skill, commands beyond the "
+          "tolerance)."};
   for (std::size_t v = 1; v < r.variants.size(); ++v) {
     const auto& all = pairs[v - 1].spans;
     for (std::size_t k = 0; k < all.size() && k < max_spans; ++k) {
@@ -118,6 +123,7 @@ Table spans(const ComparisonReport& r, const std::string& scope,
           count(s.robot), s.t_start,          s.t_end,      count(s.frames)};
       span_side(row, s.baseline);
       span_side(row, s.variant);
+      row.push_back(std::string(s.command ? "command" : "choice"));
       t.rows.push_back(std::move(row));
     }
   }

@@ -1,6 +1,7 @@
 #include "analyzers/compare/divergence.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -34,7 +35,7 @@ class SpanBuilder {
   explicit SpanBuilder(double merge_gap_s) : gap_(merge_gap_s) {}
 
   void agree(const VariantDecision& d) { close(RobotId{d.team, d.robot}); }
-  void differ(const VariantDecision* base, const VariantDecision* var) {
+  void differ(const VariantDecision* base, const VariantDecision* var, bool command = false) {
     const VariantDecision& d = base ? *base : *var;
     const RobotId id{d.team, d.robot};
     auto it = open_.find(id);
@@ -52,9 +53,11 @@ class SpanBuilder {
       s.t_start = d.t_rel;
       if (base) s.baseline = *base;
       if (var) s.variant = *var;
+      s.command = true;
       it = open_.emplace(id, s).first;
     }
     DivergentSpan& s = it->second;
+    s.command = s.command && command;
     s.last_frame = d.frame_index;
     s.end = d.time;
     s.t_end = d.t_rel;
@@ -81,8 +84,31 @@ class SpanBuilder {
 
 }  // namespace
 
-VariantDecision to_variant_decision(const skills::DecisionRow& row) {
+bool commands_differ(const CommandSummary& a, const CommandSummary& b, const CommandTolerance& t) {
+  if (a.dribbler != b.dribbler || a.kick_speed.has_value() != b.kick_speed.has_value() ||
+      a.velocity.has_value() != b.velocity.has_value() ||
+      a.angular_velocity.has_value() != b.angular_velocity.has_value())
+    return true;
+  if ((a.target - b.target).norm() > t.target) return true;
+  if (std::abs(std::remainder(a.angle - b.angle, 2 * M_PI)) > t.angle) return true;
+  if (a.kick_speed && std::abs(*a.kick_speed - *b.kick_speed) > t.kick_speed) return true;
+  if (a.velocity && (*a.velocity - *b.velocity).norm() > t.velocity) return true;
+  return a.angular_velocity &&
+         std::abs(*a.angular_velocity - *b.angular_velocity) > t.angular_velocity;
+}
+
+VariantDecision to_variant_decision(const skills::DecisionRow& row, bool with_command) {
   VariantDecision v;
+  if (with_command) {
+    CommandSummary c;
+    c.target = row.command.target_location;
+    c.angle = row.command.target_angle;
+    c.dribbler = row.command.dribbler;
+    c.kick_speed = row.command.kick_speed;
+    if (row.command.velocity) c.velocity = *row.command.velocity;
+    c.angular_velocity = row.command.angular_velocity;
+    v.command = c;
+  }
   v.frame_index = row.frame_index;
   v.time = row.time;
   v.t_rel = row.t_rel;
@@ -118,6 +144,7 @@ void DecisionComparison::add(const DecisionComparison& o) {
   carrier_frames += o.carrier_frames;
   both_frames += o.both_frames;
   agree_frames += o.agree_frames;
+  command_frames += o.command_frames;
   baseline_restricted += o.baseline_restricted;
   variant_restricted += o.variant_restricted;
   for (std::size_t i = 0; i < kChoiceCount; ++i)
@@ -133,7 +160,7 @@ void DecisionComparison::add(const DecisionComparison& o) {
 
 DecisionComparison compare_decisions(const std::vector<VariantDecision>& baseline,
                                      const std::vector<VariantDecision>& variant,
-                                     double merge_gap_s) {
+                                     double merge_gap_s, std::optional<CommandTolerance> commands) {
   DecisionComparison c;
   SpanBuilder spans(merge_gap_s);
   const auto a = sorted(baseline), b = sorted(variant);
@@ -161,7 +188,13 @@ DecisionComparison compare_decisions(const std::vector<VariantDecision>& baselin
     }
     if (sx == sy) {
       ++c.agree_frames;
-      spans.agree(*x);
+      if (commands && x->command && y->command &&
+          commands_differ(*x->command, *y->command, *commands)) {
+        ++c.command_frames;
+        spans.differ(x, y, true);
+      } else {
+        spans.agree(*x);
+      }
     } else {
       spans.differ(x, y);
     }

@@ -26,10 +26,12 @@ struct CompareArgs {
   unsigned jobs = 1;
   std::size_t spans = 20;
   bool episodes = false;
+  std::string commands = "auto";  // on, off, auto (on with --rollouts)
   // Counterfactual rollouts (0: none).
   int rollouts = 0;
-  double horizon = 3.0;
-  std::string opponent = "mix";
+  double horizon = 15.0;
+  std::string opponent = "play";
+  std::string config, play;  // the simulator's and team plays' config, a team-play part
   std::size_t max_spans = 100;
   int pressers = 2;
   std::uint64_t rollout_seed = 1;
@@ -151,6 +153,8 @@ int run(const CompareArgs& a) {
   for (const auto& c : variants.configs) protos.push_back(c.proto);
   opt.target_groups = analyzers::planner_target_groups(protos);
   opt.jobs = a.jobs;
+  if (a.commands == "on" || (a.commands == "auto" && a.rollouts > 0))
+    opt.commands = analyzers::CommandTolerance{};
 
   std::vector<std::string> missing;
   const auto logs = expand_log_inputs(a.inputs, missing);
@@ -169,13 +173,36 @@ int run(const CompareArgs& a) {
     ro.max_spans = a.max_spans;
     ro.seed = a.rollout_seed;
     ro.jobs = a.jobs;
-    // The simulator's settings are the baseline file's.
-    ro.params = sim::rollout_params_from(baseline.sim);
+    ro.team = opt.team;
+    // The simulator's settings and the team plays: --config's, else the baseline file's;
+    // then the plays a --play part sets (e.g. fitted to the logs by fit-play).
+    sim::SimSettings settings = baseline.sim;
+    if (!a.config.empty()) {
+      auto c = project::load_project_config(a.config);
+      if (!c) {
+        std::cerr << kPrefix << "--config: " << c.error().to_string() << "\n";
+        return exit_code_for(c.error());
+      }
+      settings = c->sim;
+    }
+    ro.params = sim::rollout_params_from(settings);
+    if (!a.play.empty()) {
+      auto part = project::load_sim_part(a.play);
+      if (!part) {
+        std::cerr << kPrefix << "--play: " << part.error().to_string() << "\n";
+        return exit_code_for(part.error());
+      }
+      if (part->match().has_yellow_play())
+        ro.params.yellow_play = sim::team_play_from(part->match().yellow_play());
+      if (part->match().has_blue_play())
+        ro.params.blue_play = sim::team_play_from(part->match().blue_play());
+    }
     ro.params.horizon = a.horizon;
     ro.params.pressers = a.pressers;
     ro.params.opponent = a.opponent == "drive"   ? sim::RolloutOpponent::kDrive
                          : a.opponent == "clear" ? sim::RolloutOpponent::kClear
-                                                 : sim::RolloutOpponent::kMix;
+                         : a.opponent == "mix"   ? sim::RolloutOpponent::kMix
+                                                 : sim::RolloutOpponent::kPlay;
     auto r = analyzers::run_span_rollouts(report, opt.variants, opt.world, ro);
     if (!r) {
       std::cerr << kPrefix << "rollouts: " << r.error().to_string() << "\n";
@@ -219,26 +246,41 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--spans", a->spans,
                   "Divergent spans listed per log and variant (all are stored)");
   cmd->add_flag("--episodes", a->episodes, "List every episode with each variant's choice");
+  cmd->add_option("--commands", a->commands,
+                  "on: also divergent where the same skill's commands differ beyond the "
+                  "tolerance (runs the skills); off: choices only; auto: on with --rollouts")
+      ->check(CLI::IsMember({"on", "off", "auto"}));
   cmd->add_option("--world", a->world, "fused (our fusion of raw vision) or tracked[:SOURCE]");
   cmd->add_option("--rollouts", a->rollouts,
                   "Counterfactual rollouts per divergent span and variant (paired seeds)")
       ->check(CLI::Range(1, 100000));
-  auto* horizon = cmd->add_option("--horizon", a->horizon, "Seconds a rollout runs at most (3)")
-                      ->check(finite_range(0.05, 60.0));
+  auto* horizon =
+      cmd->add_option("--horizon", a->horizon,
+                      "Seconds a rollout runs at most if its possession has not ended (15)")
+          ->check(finite_range(0.05, 120.0));
   auto* opponent =
       cmd->add_option("--opponent", a->opponent,
-                      "How the opponents nearest the ball press it: drive, clear or mix (mix)")
-          ->check(CLI::IsMember({"drive", "clear", "mix"}));
-  auto* max_spans =
-      cmd->add_option("--max-spans", a->max_spans,
-                      "Divergent spans rolled out per variant pair, longest first (100)")
-          ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
-  auto* pressers =
-      cmd->add_option("--pressers", a->pressers, "Opponents nearest the ball that press it (2)")
-          ->check(CLI::Range(0, 11));
-  auto* seed = cmd->add_option("--rollout-seed", a->rollout_seed, "Seed of the rollouts (1)");
-  cmd->callback([a, horizon, opponent, max_spans, pressers, seed, &exit_code] {
-    for (auto* o : {horizon, opponent, max_spans, pressers, seed}) {
+                      "play: both teams on the match's team play (the default); drive, clear "
+                      "or mix: the opponents nearest the ball press it as takers")
+          ->check(CLI::IsMember({"play", "drive", "clear", "mix"}));
+  auto* max_spans = cmd->add_option("--max-spans", a->max_spans,
+                                    "Divergent possessions rolled out per variant pair: all "
+                                    "when fewer, else a uniform random sample (100)")
+                        ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
+  auto* pressers = cmd->add_option("--pressers", a->pressers,
+                                   "drive, clear, mix: opponents nearest the ball that press (2)")
+                       ->check(CLI::Range(0, 11));
+  auto* seed =
+      cmd->add_option("--rollout-seed", a->rollout_seed, "Seed of the rollouts and the sample (1)");
+  auto* config = cmd->add_option("--config", a->config,
+                                 "Config (.pbtxt) whose sim part the rollouts use, the team plays "
+                                 "sim.match.yellow_play and blue_play with it (default: the "
+                                 "baseline variant's)");
+  auto* play = cmd->add_option("--play", a->play,
+                               "A sim config part setting team plays (match { yellow_play { } "
+                               "blue_play { } }), e.g. fitted to the logs by fit-play");
+  cmd->callback([a, horizon, opponent, max_spans, pressers, seed, config, play, &exit_code] {
+    for (auto* o : {horizon, opponent, max_spans, pressers, seed, config, play}) {
       if (o->count() > 0) a->rollout_only.push_back(o->get_name());
     }
     exit_code = run(*a);

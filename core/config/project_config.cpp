@@ -55,3 +55,18 @@ Result<ProjectConfig> load_project_config(const std::string& path) {
 }
 
 }  // namespace skillscope::project
+
+namespace skillscope::project {
+
+Result<config::SimConfig> load_sim_part(const std::string& path) {
+  auto text = read_config_text(path);
+  if (!text) return text.error();
+  // The part is the sim part of a project config: parsed and checked as one, on the same
+  // lines (the wrapper opens on the part's first line).
+  const std::string wrapped = "sim { " + *text + "\n}";
+  auto checked = checked_config(wrapped, path);
+  if (!checked) return with_field_line(checked.error(), wrapped);
+  return checked->sim();
+}
+
+}  // namespace skillscope::project

@@ -27,4 +27,10 @@ struct ProjectConfig {
 // carry their kind (kNotFound: a missing file; kInvalidConfig: a folder, an invalid field).
 Result<ProjectConfig> load_project_config(const std::string& path);
 
+// A simulator config part on its own, e.g. the team plays `skillscope fit-play -o` writes and
+// `compare --play` reads (`match { yellow_play { ... } blue_play { ... } }`): a SimConfig
+// in text format, checked as the sim part of a project config; errors name the file, the
+// line and the field (`sim.match.blue_play.press_rate = 2 is out of range`).
+Result<config::SimConfig> load_sim_part(const std::string& path);
+
 }  // namespace skillscope::project

@@ -19,6 +19,8 @@ skillscope_library(sim
   match/team_play.cpp
   motion_controller.cpp
   random.cpp
+  rollout/play_rollout.cpp
+  rollout/possession_judge.cpp
   rollout/rollout.cpp
   rollout/rollout_batch.cpp
   rollout/rollout_judge.cpp
@@ -32,7 +34,7 @@ skillscope_library(sim
   taker_actor.cpp
   teammate_actor.cpp
   vision_cameras.cpp
-  PRIVATE_HEADERS box2d_bodies.h)
+  PRIVATE_HEADERS box2d_bodies.h rollout/play_rollout.h)
 # Box2D 2.4 (Debian libbox2d-dev): linked by this library alone; its headers stay inside
 # core/sim's .cpp files and the private box2d_bodies.h.
 find_package(box2d 2.4 REQUIRED)

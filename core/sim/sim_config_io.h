@@ -38,5 +38,6 @@ CameraParams camera_params_from(const config::CameraConfig& m);
 RecorderParams recorder_params_from(const config::RecorderConfig& m);
 MatchRules match_rules_from(const config::MatchRulesConfig& m);
 MatchParams match_params_from(const config::SimConfig& cfg);
+TeamPlay team_play_from(const config::TeamPlayConfig& m);
 
 }  // namespace skillscope::sim

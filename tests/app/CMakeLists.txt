@@ -26,3 +26,11 @@ add_executable(commands_tests sim_table_format_test.cpp)
 target_link_libraries(commands_tests PRIVATE skillscope::commands GTest::gtest_main)
 skillscope_warnings(commands_tests)
 gtest_discover_tests(commands_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS commands_tests)
+
+# compare's verdict against the simulated ground truth on a small case whose truth is large
+# (docs/compare.md, "Checked against simulated matches"): about 15 s on 2 cores.
+add_test(NAME CompareTruth.RolloutsGetTheSignOfALargeTrueLossRight
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/app/compare_truth_test.sh $<TARGET_FILE:skillscope>
+                 ${PROJECT_BINARY_DIR}/compare-truth-small)
+set_tests_properties(CompareTruth.RolloutsGetTheSignOfALargeTrueLossRight PROPERTIES LABELS compare_truth
+                     TIMEOUT 300)

@@ -1,7 +1,9 @@
-// Counterfactual rollouts' speed (docs/compare.md, "Speed"): seconds per rollout, and the
-// wall time of 100 spans x 2 variants x 20 rollouts (the goal: under 2 minutes with
-// --jobs 2), on 6-against-6 starts drawn around a carrier at the ball.
-// `rollout_bench [--spans N] [--rollouts K] [--jobs J] [--horizon S]`
+// Counterfactual rollouts' speed (docs/compare.md, "Speed"): seconds per rollout and the
+// wall time of N starts x 2 variants x K rollouts, on starts drawn around a carrier at the
+// ball with R robots a side (6: 12 robots on the Division B field; 11: 22 on Division A),
+// the opponents on the match's team play (or the older takers with --opponent mix).
+// `rollout_bench [--spans N] [--rollouts K] [--jobs J] [--horizon S] [--robots R]
+//                [--opponent play|mix]`
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -19,17 +21,18 @@ using Clock = std::chrono::steady_clock;
 
 // Start s: the ball somewhere on the Division B field, the yellow carrier at it, the
 // others scattered over the field, one blue robot close to the ball.
-sim::RolloutStart start(std::uint64_t s) {
+sim::RolloutStart start(std::uint64_t s, std::uint32_t robots) {
   sim::Random rng = sim::Random::stream(42, s, sim::Stream::kStartLayout);
   sim::RolloutStart out;
-  out.frame.field = world::FieldGeometry::division_b();
+  out.frame.field =
+      robots > 6 ? world::FieldGeometry::division_a() : world::FieldGeometry::division_b();
   const auto& f = out.frame.field;
   world::BallState ball;
   ball.pos = {rng.uniform(-f.length / 2 + 0.5, f.length / 2 - 0.5),
               rng.uniform(-f.width / 2 + 0.5, f.width / 2 - 0.5)};
   out.frame.ball = ball;
   for (auto team : {world::TeamColor::kYellow, world::TeamColor::kBlue}) {
-    for (std::uint32_t id = 0; id < 6; ++id) {
+    for (std::uint32_t id = 0; id < robots; ++id) {
       world::RobotState r;
       r.team = team;
       r.id = id;
@@ -54,7 +57,9 @@ int main(int argc, char** argv) {
   using namespace skillscope;
   int spans = 100, rollouts = 20;
   unsigned jobs = 2;
-  double horizon = 3.0;
+  double horizon = 15.0;
+  std::uint32_t robots = 6;
+  std::string opponent = "play";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--spans")
@@ -65,20 +70,28 @@ int main(int argc, char** argv) {
       jobs = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (a == "--horizon")
       horizon = std::atof(argv[i + 1]);
+    else if (a == "--robots")
+      robots = static_cast<std::uint32_t>(std::atoi(argv[i + 1]));
+    else if (a == "--opponent")
+      opponent = argv[i + 1];
     else {
       std::fprintf(stderr,
-                   "usage: rollout_bench [--spans N] [--rollouts K] [--jobs J] [--horizon S]\n");
+                   "usage: rollout_bench [--spans N] [--rollouts K] [--jobs J] [--horizon S] "
+                   "[--robots R] [--opponent play|mix]\n");
       return 2;
     }
   }
   sim::RolloutBatch batch;
   for (int s = 0; s < spans; ++s)
-    batch.starts.push_back(bench::start(static_cast<std::uint64_t>(s)));
+    batch.starts.push_back(bench::start(static_cast<std::uint64_t>(s), robots));
   skills::SkillsConfig k_only = skills::SkillsConfig::defaults();
   k_only.kick_only = true;
   batch.variants = {skills::SkillsConfig::defaults(), k_only};
   batch.rollouts = rollouts;
   batch.params.horizon = horizon;
+  batch.params.opponent =
+      opponent == "mix" ? sim::RolloutOpponent::kMix : sim::RolloutOpponent::kPlay;
+  batch.params.opponent_skills = skills::SkillsConfig::defaults();
   const auto t0 = bench::Clock::now();
   const auto results = sim::run_rollouts(batch, jobs);
   const double wall = std::chrono::duration<double>(bench::Clock::now() - t0).count();
@@ -93,11 +106,14 @@ int main(int argc, char** argv) {
         simulated += r.duration;
         ++ends[static_cast<int>(r.end)];
       }
-  std::printf("%d spans x 2 variants x %d rollouts, horizon %.1f s, --jobs %u: %llu rollouts\n",
-              spans, rollouts, horizon, jobs, static_cast<unsigned long long>(n));
   std::printf(
-      "wall %.2f s (goal: under 120 s for 100 x 2 x 20 with 2 jobs); %.4f s per rollout "
-      "(wall / rollouts), %.4f core-s per rollout; %.2f simulated s per rollout\n",
+      "%d spans x 2 variants x %d rollouts, %u robots a side (%u in all), opponents %s, horizon "
+      "%.1f s, --jobs %u: %llu rollouts\n",
+      spans, rollouts, robots, 2 * robots, opponent.c_str(), horizon, jobs,
+      static_cast<unsigned long long>(n));
+  std::printf(
+      "wall %.2f s; %.4f s per rollout (wall / rollouts), %.4f core-s per rollout; %.2f "
+      "simulated s per rollout\n",
       wall, wall / static_cast<double>(n), wall * jobs / static_cast<double>(n),
       simulated / static_cast<double>(n));
   std::printf("ends:");

@@ -7,6 +7,7 @@
 
 #include "core/common/angles.h"
 #include "core/sim/random.h"
+#include "core/sim/rollout/play_rollout.h"
 #include "core/sim/rollout/rollout_judge.h"
 #include "core/sim/sim_world.h"
 #include "core/sim/skill_actor.h"
@@ -87,6 +88,7 @@ const char* rollout_opponent_name(RolloutOpponent o) {
     case RolloutOpponent::kDrive: return "drive";
     case RolloutOpponent::kClear: return "clear";
     case RolloutOpponent::kMix: return "mix";
+    case RolloutOpponent::kPlay: return "play";
   }
   return "mix";
 }
@@ -102,7 +104,18 @@ RolloutParams rollout_params_from(const SimSettings& s) {
   p.holder_distance = s.match.yellow_play.holder_distance;
   p.position_jitter = e.position_jitter;
   p.heading_jitter = e.heading_jitter;
+  p.yellow_play = s.match.yellow_play;
+  p.blue_play = s.match.blue_play;
+  p.team = s.match.team;
+  p.truth = s.match.truth;
+  p.match_control_dt = s.match.control_dt;
   return p;
+}
+
+std::optional<std::string> why_not_rolled_out(const RolloutStart& start) {
+  if (!start.frame.ball) return "no ball in the frame";
+  if (!start.frame.robot(start.carrier.team, start.carrier.id)) return "carrier not seen";
+  return std::nullopt;
 }
 
 bool can_roll_out(const RolloutStart& start) {
@@ -110,11 +123,10 @@ bool can_roll_out(const RolloutStart& start) {
          start.frame.robot(start.carrier.team, start.carrier.id).has_value();
 }
 
-RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig& skills,
-                          const RolloutParams& p, std::uint64_t seed, std::uint64_t index) {
+void place_start(SimWorld& world, const RolloutStart& start, const RolloutParams& p,
+                 std::uint64_t seed, std::uint64_t index) {
   const world::WorldFrame& f = start.frame;
   const world::FieldGeometry& field = f.field;
-  SimWorld world(p.sim, field);
   Random jitter = Random::stream(seed, index, Stream::kRolloutJitter);
   auto moved = [&](const Eigen::Vector2d& at) {
     const double a = p.position_jitter;
@@ -128,6 +140,15 @@ RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig&
     world.set_robot_velocity(ref, r.vel, r.omega);
   }
   world.place_ball(inside_walls(moved(f.ball->pos), field, p.sim.ball.radius), f.ball->vel);
+}
+
+RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig& skills,
+                          const RolloutParams& p, std::uint64_t seed, std::uint64_t index) {
+  if (p.opponent == RolloutOpponent::kPlay) return run_play_rollout(start, skills, p, seed, index);
+  const world::WorldFrame& f = start.frame;
+  const world::FieldGeometry& field = f.field;
+  SimWorld world(p.sim, field);
+  place_start(world, start, p, seed, index);
   world.set_referee(running_referee(f.referee));
 
   skills::SkillsConfig sk = skills;
@@ -187,6 +208,7 @@ RolloutResult run_rollout(const RolloutStart& start, const skills::SkillsConfig&
   }
   RolloutResult out;
   out.end = *end;
+  out.at_horizon = world.time() >= p.horizon - 1e-9;
   out.duration = world.time();
   out.kicks = judge.kicks();
   out.physics_steps = world.steps();

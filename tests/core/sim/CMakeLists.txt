@@ -12,6 +12,7 @@ skillscope_test_executable(sim_tests skillscope::sim
   recorder_test.cpp
   dribbler_test.cpp
   robot_motion_test.cpp
+  play_rollout_test.cpp
   rollout_test.cpp
   sim_config_test.cpp
   taker_test.cpp)

@@ -1,5 +1,6 @@
-// The rollouts of a comparison's divergent spans: which spans are picked, the spans' frames
-// read again from their logs, paired batches whose results do not depend on the threads.
+// The rollouts of a comparison's divergent possessions: spans grouped into possessions and
+// sampled uniformly, their frames read again from their logs, paired batches whose results
+// do not depend on the threads, a start that cannot be rolled out counted.
 #include "analyzers/compare/rollouts/span_rollouts.h"
 
 #include <gtest/gtest.h>
@@ -14,45 +15,78 @@ DivergentSpan span(double t_start, double duration, std::uint64_t first_frame = 
   DivergentSpan s;
   s.t_start = t_start;
   s.t_end = t_start + duration;
+  s.start = Timestamp::from_seconds(t_start);
+  s.end = Timestamp::from_seconds(t_start + duration);
   s.first_frame = first_frame;
   return s;
 }
 
-// Two logs, one pair (baseline against variant 1): spans of the given durations.
-ComparisonReport report_of(const std::vector<std::vector<double>>& durations) {
+// Logs of one pair (baseline against variant 1): yellow's spans starting at the given
+// times, and the times that end a possession of yellow.
+ComparisonReport report_of(const std::vector<std::vector<double>>& starts,
+                           const std::vector<std::vector<double>>& ends = {}) {
   ComparisonReport r;
   r.variants = {{"default", "a"}, {"b.pbtxt", "b"}};
-  for (const auto& log : durations) {
-    LogComparison l;
-    l.pairs.resize(1);
-    double t = 0;
-    for (double d : log) {
-      l.pairs[0].spans.push_back(span(t, d));
-      t += d + 1;
+  for (std::size_t l = 0; l < starts.size(); ++l) {
+    LogComparison log;
+    log.pairs.resize(1);
+    for (double t : starts[l]) log.pairs[0].spans.push_back(span(t, 0.5));
+    if (l < ends.size()) {
+      for (double t : ends[l])
+        log.possessions[static_cast<int>(world::TeamColor::kYellow)].ends.push_back(
+            Timestamp::from_seconds(t));
+      log.possessions[static_cast<int>(world::TeamColor::kYellow)].kicks = ends[l].size();
     }
-    r.logs.push_back(std::move(l));
+    r.logs.push_back(std::move(log));
   }
   return r;
 }
 
-TEST(PickSpans, TakesTheLongestSpansOverAllLogsWithTiesInLogOrder) {
-  const auto r = report_of({{0.5, 2.0, 1.0}, {1.0, 3.0}});
-  const auto picked = pick_spans(r, 1, 4);
-  ASSERT_EQ(picked.size(), 4u);
-  // 3.0 (log 1), 2.0 (log 0), then the two of 1.0: log 0's before log 1's.
-  EXPECT_DOUBLE_EQ(picked[0].span.duration(), 3.0);
-  EXPECT_EQ(picked[0].log, 1u);
+TEST(PickSpans, GroupsSpansIntoPossessionsStartingEachAtItsFirstSpan) {
+  // Log 0: spans at 4 s and 1 s lie in yellow's first possession (it ends at 5 s), the one
+  // at 6 s in the next; log 1's span is a possession of its own.
+  const auto r = report_of({{4.0, 1.0, 6.0}, {2.0}}, {{5.0}, {}});
+  std::size_t population = 0;
+  const auto picked = pick_spans(r, 1, 10, 1, &population);
+  EXPECT_EQ(population, 3u);
+  ASSERT_EQ(picked.size(), 3u);
+  EXPECT_EQ(picked[0].log, 0u);
+  EXPECT_DOUBLE_EQ(picked[0].span.t_start, 1.0);
   EXPECT_EQ(picked[0].log_rank, 2u);
-  EXPECT_DOUBLE_EQ(picked[1].span.duration(), 2.0);
-  EXPECT_EQ(picked[1].log, 0u);
-  EXPECT_EQ(picked[2].log, 0u);
-  EXPECT_EQ(picked[2].log_rank, 3u);
-  EXPECT_EQ(picked[3].log, 1u);
-  EXPECT_EQ(picked[3].log_rank, 1u);
+  EXPECT_EQ(picked[0].possession_spans, 2u);
+  EXPECT_DOUBLE_EQ(picked[1].span.t_start, 6.0);
+  EXPECT_EQ(picked[1].possession_spans, 1u);
+  EXPECT_EQ(picked[2].log, 1u);
   for (std::size_t i = 0; i < picked.size(); ++i) {
     EXPECT_EQ(picked[i].rank, i + 1);
     EXPECT_EQ(picked[i].variant, 1u);
   }
+}
+
+TEST(PickSpans, SamplesPossessionsUniformlyWithinTheBudget) {
+  // Ten possessions, a budget of four: every possession is drawn about as often as the
+  // others over many seeds (not the longest first), each sample in time order.
+  std::vector<double> starts, ends;
+  for (int i = 0; i < 10; ++i) {
+    starts.push_back(10.0 * i + 1);
+    ends.push_back(10.0 * i + 5);
+  }
+  const auto r = report_of({starts}, {ends});
+  std::vector<int> drawn(10, 0);
+  const int draws = 2000;
+  for (int seed = 1; seed <= draws; ++seed) {
+    std::size_t population = 0;
+    const auto picked = pick_spans(r, 1, 4, static_cast<std::uint64_t>(seed), &population);
+    ASSERT_EQ(population, 10u);
+    ASSERT_EQ(picked.size(), 4u);
+    for (std::size_t i = 0; i < picked.size(); ++i) {
+      if (i) EXPECT_LT(picked[i - 1].span.t_start, picked[i].span.t_start);
+      ++drawn[static_cast<std::size_t>(picked[i].span.t_start / 10.0)];
+    }
+  }
+  for (int n : drawn) EXPECT_NEAR(n, draws * 0.4, draws * 0.4 * 0.1);  // 800 +- 80
+  EXPECT_EQ(pick_spans(r, 1, 4, 7).front().span.t_start,
+            pick_spans(r, 1, 4, 7).front().span.t_start);
 }
 
 TEST(PickSpans, APairThatIsNotThereHasNoSpans) {
@@ -96,16 +130,20 @@ TEST(SpanRollouts, EverySpanOfASampleLogGetsKPairedEndsWhateverTheThreads) {
   o.params =
       sim::rollout_params_from(sim::sim_settings_from(config::SimConfig(), "defaults").value());
   o.params.horizon = 1.0;
+  o.team = world::TeamColor::kYellow;
   std::vector<std::vector<world::RolloutEnd>> ends_by_jobs[2];
   for (unsigned jobs : {1u, 2u}) {
     o.jobs = jobs;
     auto out = run_span_rollouts(report, co.variants, world::WorldOptions{}, o);
     ASSERT_TRUE(out.ok()) << out.error().to_string();
     EXPECT_EQ(out->settings.rollouts, 3);
-    ASSERT_EQ(out->spans.size(), std::min<std::size_t>(3, report.logs[0].pairs[0].spans.size()));
+    ASSERT_EQ(out->sampling.size(), 1u);
+    EXPECT_GT(out->sampling[0].team_possessions, 0u);
+    ASSERT_EQ(out->spans.size(), std::min<std::size_t>(3, out->sampling[0].divergent_possessions));
     int rolled = 0;
     for (const auto& s : out->spans) {
-      EXPECT_TRUE(s.baseline.size() == 3u || s.baseline.empty());
+      EXPECT_TRUE(s.baseline.size() == 3u || s.not_started.has_value());
+      EXPECT_EQ(s.baseline_flags.kicked.size(), s.baseline.size());
       EXPECT_EQ(s.baseline.size(), s.variant_ends.size());
       rolled += s.baseline.empty() ? 0 : 1;
       ends_by_jobs[jobs - 1].push_back(s.baseline);
