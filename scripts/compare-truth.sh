@@ -13,6 +13,7 @@
 #   env: BIN (build/app/skillscope), OUT (build/compare-truth), DURATION (180 s),
 #        SEEDS ("1 ... 30"), OPPONENTS, VARIANTS (files; see compare-truth-matches.sh),
 #        ROLLOUTS (20), MAX_SPANS (100: possessions per pair), JOBS (2), PLAY (none),
+#        ESTIMATE_SEEDS (SEEDS: the A matches compare runs on; the truth uses all SEEDS),
 #        STRICT (unset; 1: exit 1 unless every pair whose truth is beyond 2 standard errors
 #        gets the right sign and no verdict is confidently wrong)
 set -euo pipefail
@@ -36,7 +37,7 @@ for o in $OPPONENTS; do
   res="$dir/compare.json"
   [ -s "$res" ] && continue
   logs=()
-  for s in $SEEDS; do logs+=("$dir/default_s$s.log"); done
+  for s in ${ESTIMATE_SEEDS:-$SEEDS}; do logs+=("$dir/default_s$s.log"); done
   args=(compare "${logs[@]}" --variant default)
   for v in $VARIANTS; do args+=(--variant "$v"); done
   args+=(--team yellow --rollouts "$ROLLOUTS" --max-spans "$MAX_SPANS" --jobs "$JOBS" --format json)
