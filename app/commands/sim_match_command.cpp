@@ -1,7 +1,8 @@
 // `skillscope sim match --duration SEC --seed S -o OUT.log[.gz] --truth OUT.truth.json`:
 // a simulated match with both teams on the SDA, recorded with its ground truth.
 // `--yellow-config A.pbtxt --blue-config B.pbtxt`: each team plays the skills part of its
-// own file (the simulator's part stays --config's).
+// own file (the simulator's part stays --config's, but for that team's
+// sim.match.<team>_play when its file sets it).
 #include <iostream>
 
 #include "app/commands/commands.h"
@@ -31,30 +32,38 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
       "--config", a->config,
       "Configuration (.pbtxt): its skills part drives the robots, its sim part the simulator");
   cmd->add_option("--yellow-config", a->yellow_config,
-                  "Configuration (.pbtxt) whose skills part drives the yellow team only");
+                  "Configuration (.pbtxt) whose skills part (and sim.match.yellow_play, if set) "
+                  "drives the yellow team only");
   cmd->add_option("--blue-config", a->blue_config,
-                  "Configuration (.pbtxt) whose skills part drives the blue team only");
+                  "Configuration (.pbtxt) whose skills part (and sim.match.blue_play, if set) "
+                  "drives the blue team only");
   cmd->callback([a, &exit_code] {
     const auto cfg = load_sim_run_config(a->config, "skillscope sim match");
     if (!cfg) {
       exit_code = kExitFailed;
       return;
     }
-    // A team's own file replaces the skills part of --config for that team.
-    auto team_skills = [&](const std::string& path,
+    sim::MatchParams p = cfg->sim.match;
+    // A team's own file replaces the skills part of --config for that team, and its
+    // play when it sets sim.match.<team>_play (a `skillscope fit-play` part).
+    auto team_skills = [&](const std::string& path, world::TeamColor color,
                            const char* option) -> std::optional<skills::SkillsConfig> {
       if (path.empty()) return cfg->skills;
       const auto team = load_sim_run_config(path, std::string("skillscope sim match: ") + option);
       if (!team) return std::nullopt;
+      const auto& m = team->proto.sim().match();
+      if (color == world::TeamColor::kYellow && m.has_yellow_play())
+        p.yellow_play = team->sim.match.yellow_play;
+      if (color == world::TeamColor::kBlue && m.has_blue_play())
+        p.blue_play = team->sim.match.blue_play;
       return team->skills;
     };
-    const auto yellow = team_skills(a->yellow_config, "--yellow-config");
-    const auto blue = team_skills(a->blue_config, "--blue-config");
+    const auto yellow = team_skills(a->yellow_config, world::TeamColor::kYellow, "--yellow-config");
+    const auto blue = team_skills(a->blue_config, world::TeamColor::kBlue, "--blue-config");
     if (!yellow || !blue) {
       exit_code = kExitFailed;
       return;
     }
-    sim::MatchParams p = cfg->sim.match;
     p.duration = a->duration;
     p.seed = a->seed;
     p.robots_per_team = a->robots;

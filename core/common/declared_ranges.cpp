@@ -45,6 +45,8 @@ std::optional<std::string> first_violation(const pb::Message& m, const std::stri
       continue;
     }
     if (f->is_repeated() || !f->options().HasExtension(config::range)) continue;
+    // A field without a default means "unset: fall back elsewhere"; only a set one is checked.
+    if (!f->has_default_value() && !r->HasField(m, f)) continue;
     const config::Range& range = f->options().GetExtension(config::range);
     const std::optional<double> value = numeric_value(m, f);
     if (!value) continue;

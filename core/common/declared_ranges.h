@@ -1,7 +1,8 @@
 // Checks the ranges a configuration message declares beside its fields in the proto
 // ((range) = {min: .. max: .. min_open: ..}, proto/skillscope_range.proto), so that each
 // bound is written once. Fields are checked in declaration order, depth first, and named
-// by their text-format path ("skills.sda.delta"); an unset field is checked at its default.
+// by their text-format path ("skills.sda.delta"); an unset field is checked at its default,
+// and one without a declared default (unset: fall back elsewhere) only when set.
 // The message format is range_check.h's. Bounds that depend on another field stay in code.
 #pragma once
 

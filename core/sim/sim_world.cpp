@@ -27,6 +27,7 @@ struct SimRobot {
   RobotId ref;
   b2Body* body = nullptr;
   RobotCommand cmd;
+  std::optional<double> v_max, a_max;  // the robot's own limits (set_robot_limits)
   double last_kick = -1e9;
   bool dribbling = false;  // ball in the zone of the running dribbler during the last step
   double face_pressed =
@@ -69,7 +70,8 @@ struct SimWorld::Impl {
 
   MotionLimits limits_for(const SimRobot& r) const {
     const RobotParams& rp = params.robot;
-    MotionLimits l{rp.v_max, rp.a_max, rp.omega_max, rp.alpha_max};
+    MotionLimits l{r.v_max.value_or(rp.v_max), r.a_max.value_or(rp.a_max), rp.omega_max,
+                   rp.alpha_max};
     if (r.dribbling) {  // carrying the ball (it was in the running dribbler's zone)
       l.v_max = std::min(l.v_max, rp.dribbling_v_max);
       l.omega_max = std::min(l.omega_max, rp.dribbling_omega_max);
@@ -209,6 +211,15 @@ void SimWorld::set_robot_velocity(RobotId robot, const Eigen::Vector2d& vel, dou
     if (!(r.ref == robot)) continue;
     r.body->SetLinearVelocity(to_b2(vel));
     r.body->SetAngularVelocity(static_cast<float>(omega));
+  }
+}
+
+void SimWorld::set_robot_limits(RobotId robot, std::optional<double> v_max,
+                                std::optional<double> a_max) {
+  for (SimRobot& r : impl_->robots) {
+    if (r.ref != robot) continue;
+    r.v_max = v_max;
+    r.a_max = a_max;
   }
 }
 

@@ -41,6 +41,9 @@ class SimWorld {
   void place_ball(const Eigen::Vector2d& pos, const Eigen::Vector2d& vel = Eigen::Vector2d::Zero());
   // A robot's velocity (m/s) and angular velocity (rad/s), e.g. a start from a logged frame.
   void set_robot_velocity(RobotId robot, const Eigen::Vector2d& vel, double omega);
+  // A robot's own speed (m/s) and acceleration (m/s^2) limits in place of params().robot's
+  // v_max and a_max (e.g. a team's fitted play); unset leaves the robot config's.
+  void set_robot_limits(RobotId robot, std::optional<double> v_max, std::optional<double> a_max);
   // The command stays in force until replaced. Unknown robots are ignored.
   void set_command(RobotId robot, const RobotCommand& cmd);
   void set_referee(const world::RefereeState& referee);

@@ -61,6 +61,9 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
       const double heading = (ref.team == world::TeamColor::kBlue ? 0.0 : kPi) +
                              start_rng.uniform(-p.start_heading_jitter, p.start_heading_jitter);
       world.add_robot(ref, pos + jitter, heading);
+      const TeamPlay& play = ref.team == world::TeamColor::kYellow ? p.yellow_play : p.blue_play;
+      if (play.max_speed || play.max_accel)
+        world.set_robot_limits(ref, play.max_speed, play.max_accel);
     }
   }
   world.place_ball(Eigen::Vector2d::Zero());

@@ -34,6 +34,8 @@ struct TeamPlay {
   double placement_speed = proto_defaults().placement_speed();
   double placement_release = proto_defaults().placement_release();
   double placement_back_off = proto_defaults().placement_back_off();
+  // The team's robots' motion limits, m/s and m/s^2; unset: the robot config's.
+  std::optional<double> max_speed, max_accel;
 };
 
 // The opponent of `team` holding the ball: its centre within holder_distance of the ball
