@@ -5,6 +5,7 @@ skillscope_library(commands
   commands/compare_command.cpp
   commands/log_inputs.cpp
   commands/events_command.cpp
+  commands/fit_play_command.cpp
   commands/sim_match_command.cpp
   commands/sim_table_format.cpp
   commands/sim_tables_command.cpp
@@ -22,7 +23,7 @@ skillscope_library(commands
   commands/send_command.cpp
   commands/sim_run_config.cpp)
 target_link_libraries(skillscope_commands PUBLIC skillscope::config skillscope::analyzers skillscope::compare
-                      skillscope::compare_rollouts skillscope::html_report skillscope::sim
+                      skillscope::fit_play skillscope::compare_rollouts skillscope::html_report skillscope::sim
                       skillscope::live skillscope::net skillscope::log CLI11::CLI11
                       PRIVATE nlohmann_json::nlohmann_json)
 

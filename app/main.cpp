@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add_events_command(app, exit_code);
   add_decisions_command(app, exit_code);
   add_compare_command(app, exit_code);
+  add_fit_play_command(app, exit_code);
   add_report_command(app, exit_code);
   add_sim_command(app, exit_code);
   add_live_command(app, exit_code);

@@ -29,6 +29,7 @@ void add_stats_command(CLI::App& app, int& exit_code);
 void add_events_command(CLI::App& app, int& exit_code);
 void add_decisions_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
+void add_fit_play_command(CLI::App& app, int& exit_code);
 void add_report_command(CLI::App& app, int& exit_code);
 void add_live_command(CLI::App& app, int& exit_code);
 void add_send_command(CLI::App& app, int& exit_code);

@@ -255,7 +255,7 @@ TEST(HouseRules, OnlyTheSimulatorLinksBox2DAndTheAnalyzersAndCompareDoNotLinkIt)
       if (e.find("box2d") != std::string::npos) EXPECT_EQ(name, "skillscope_sim") << e;
     }
   }
-  for (const char* lib : {"skillscope_analyzers", "skillscope_compare"}) {
+  for (const char* lib : {"skillscope_analyzers", "skillscope_compare", "skillscope_fit_play"}) {
     EXPECT_FALSE(linked_closure(lib).count("skillscope_sim")) << lib << " links the simulator";
   }
   EXPECT_TRUE(linked_closure("skillscope_compare_rollouts").count("skillscope_sim"));
