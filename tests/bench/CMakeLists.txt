@@ -49,3 +49,7 @@ add_executable(live_bench live_bench.cpp)
 target_link_libraries(live_bench PRIVATE skillscope::live skillscope::config skillscope::test_support
                       CLI11::CLI11)
 skillscope_warnings(live_bench)
+
+add_executable(fit_play_bench fit_play_bench.cpp)
+target_link_libraries(fit_play_bench PRIVATE skillscope::fit_play skillscope::test_support CLI11::CLI11)
+skillscope_warnings(fit_play_bench)

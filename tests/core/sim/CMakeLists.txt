@@ -14,4 +14,5 @@ skillscope_test_executable(sim_tests skillscope::sim
   robot_motion_test.cpp
   rollout_test.cpp
   sim_config_test.cpp
-  taker_test.cpp)
+  taker_test.cpp
+  team_motion_limits_test.cpp)
