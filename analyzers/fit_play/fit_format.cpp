@@ -52,14 +52,17 @@ Result<std::string> to_pbtxt(const std::vector<TeamFit>& fits, const std::string
   config::Config cfg;
   auto* match = cfg.mutable_sim()->mutable_match();
   for (const auto& fit : fits) {
-    config::TeamPlayConfig* play = fit.team == world::TeamColor::kYellow
-                                       ? match->mutable_yellow_play()
-                                       : match->mutable_blue_play();
-    for (const auto& p : fit.params) set_field(*play, p);
-    if (Status st = check_declared_ranges(*play, "sim.match." + team_field(fit.team) + ".", source);
+    config::TeamPlayConfig play;
+    bool any = false;
+    for (const auto& p : fit.params) any = set_field(play, p) || any;
+    if (Status st = check_declared_ranges(play, "sim.match." + team_field(fit.team) + ".", source);
         !st)
       return Error{source, std::nullopt,
                    "the fitted play is out of range, not written: " + st.error().message};
+    // A team with nothing fitted is left out: an empty play would replace another file's.
+    if (!any) continue;
+    *(fit.team == world::TeamColor::kYellow ? match->mutable_yellow_play()
+                                            : match->mutable_blue_play()) = play;
   }
   std::string text;
   pb::TextFormat::Printer printer;

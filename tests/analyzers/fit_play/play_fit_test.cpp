@@ -133,6 +133,7 @@ TEST(FitTeam, AnOpponentWithoutPossessionsFitsNothingAndSaysWhy) {
   ASSERT_TRUE(part) << part.error().to_string();
   EXPECT_EQ(part->find("press_rate"), std::string::npos);
   EXPECT_EQ(part->find("max_speed"), std::string::npos);
+  EXPECT_EQ(part->find("yellow_play"), std::string::npos);  // not even an empty one
   EXPECT_NE(to_table({f}, {"empty.log"}).find("nothing fitted"), std::string::npos);
 }
 
