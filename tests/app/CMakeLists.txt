@@ -1,6 +1,6 @@
 # Runs the real `skillscope` binary on logs the tests build.
 add_executable(app_tests cli_analysis_commands_test.cpp cli_checks_test.cpp cli_compare_test.cpp cli_database_processes_test.cpp cli_decisions_test.cpp cli_frames_test.cpp
-  cli_install_test.cpp cli_live_test.cpp cli_log_commands_test.cpp cli_report_test.cpp cli_sim_test.cpp)
+  cli_fit_play_test.cpp cli_install_test.cpp cli_live_test.cpp cli_log_commands_test.cpp cli_report_test.cpp cli_sim_test.cpp)
 target_link_libraries(app_tests PRIVATE skillscope::analyzers skillscope::net skillscope::test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE SKILLSCOPE_BIN="$<TARGET_FILE:skillscope>"
   SKILLSCOPE_SHARED_DATA="${SKILLSCOPE_SHARED_DATA_DIR}"
