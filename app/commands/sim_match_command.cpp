@@ -1,7 +1,9 @@
 // `skillscope sim match --duration SEC --seed S -o OUT.log[.gz] --truth OUT.truth.json`:
 // a simulated match with both teams on the SDA, recorded with its ground truth.
 // `--yellow-config A.pbtxt --blue-config B.pbtxt`: each team plays the skills part of its
-// own file (the simulator's part stays --config's).
+// own file (the simulator's part stays --config's). `--division A` plays on division A's
+// 12 x 9 m field with up to 11 robots a side (`--robots`) under 8 cameras (`--cameras 4`
+// for the older four-camera setup); B, the default, is 9 x 6 m, up to 6 a side, 4 cameras.
 #include <iostream>
 
 #include "app/commands/commands.h"
@@ -17,14 +19,23 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
   struct Args {
     double duration = 60;
     std::uint64_t seed = 1;
-    int robots = 6;
+    int robots = 0;  // 0: the division's full team (11 in A, 6 in B)
+    std::string division = "B";
+    int cameras = 0;  // 0: the division's usual setup
     std::string out, truth, config, yellow_config, blue_config;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--duration", a->duration, "Simulated seconds")->check(finite_range(1.0, 7200.0));
   cmd->add_option("--seed", a->seed, "Seed of every random draw");
-  cmd->add_option("--robots", a->robots, "Robots per team, robot 0 keeps goal")
-      ->check(CLI::Range(1, 6));
+  cmd->add_option(
+         "--robots", a->robots,
+         "Robots per team, robot 0 keeps goal (division A: 1-11, default 11; B: 1-6, default 6)")
+      ->check(CLI::Range(1, 11));
+  cmd->add_option("--division", a->division, "League division: A (12 x 9 m) or B (9 x 6 m)")
+      ->check(CLI::IsMember({"A", "B"}));
+  cmd->add_option("--cameras", a->cameras,
+                  "Virtual cameras: 4 (2 x 2) or 8 (4 x 2); default 8 in division A, 4 in B")
+      ->check(CLI::IsMember({4, 8}));
   cmd->add_option("-o,--output", a->out, "Log to write (gzip when it ends in .gz)")->required();
   cmd->add_option("--truth", a->truth, "Ground-truth JSON to write")->required();
   cmd->add_option(
@@ -57,7 +68,16 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
     sim::MatchParams p = cfg->sim.match;
     p.duration = a->duration;
     p.seed = a->seed;
-    p.robots_per_team = a->robots;
+    p.division = a->division == "A" ? sim::Division::kA : sim::Division::kB;
+    if (a->robots > sim::max_robots_per_team(p.division)) {
+      std::cerr << "skillscope sim match: --robots: a division " << a->division
+                << " team has at most " << sim::max_robots_per_team(p.division) << " robots\n";
+      exit_code = kExitUsage;
+      return;
+    }
+    p.robots_per_team = a->robots ? a->robots : sim::max_robots_per_team(p.division);
+    p.field = sim::division_field(p.division);
+    p.recorder.cameras.count = a->cameras ? a->cameras : (p.division == sim::Division::kA ? 8 : 4);
     auto r = sim::run_match(p, *yellow, *blue, a->out, a->truth);
     if (!r) {
       std::cerr << "skillscope sim match: " << r.error().to_string() << "\n";

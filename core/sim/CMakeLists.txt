@@ -17,6 +17,7 @@ skillscope_library(sim
   match/match_truth.cpp
   match/team_controller.cpp
   match/team_play.cpp
+  match/formation_eleven.cpp
   motion_controller.cpp
   random.cpp
   rollout/rollout.cpp

@@ -20,15 +20,27 @@ CameraRig::CameraRig(const world::FieldGeometry& field, const CameraParams& p, s
   const double hx = field.length / 2 + field.boundary_width;
   const double hy = field.width / 2 + field.boundary_width;
   const double ov = p.overlap;
-  for (std::uint32_t i = 0; i < 4; ++i) {
+  // Cells along x: 2 (four cameras) or 4 (eight); always 2 along y.
+  const int columns = p.count == 8 ? 4 : 2;
+  const auto count = static_cast<std::uint32_t>(2 * columns);
+  constexpr double kImageWidth = 780, kImageHeight = 580;  // px
+  for (std::uint32_t i = 0; i < count; ++i) {
     Camera c;
     c.id = i;
-    const bool right = i % 2 == 1, top = i >= 2;
-    c.min = {right ? -ov : -hx, top ? -ov : -hy};
-    c.max = {right ? hx : ov, top ? hy : ov};
+    const int column = static_cast<int>(i % static_cast<std::uint32_t>(columns));
+    const bool top = i >= static_cast<std::uint32_t>(columns);
+    // Cell edges on the lines between cells, the outer ones on the boundary's edge.
+    const double x0 = -field.length / 2 + column * field.length / columns;
+    const double x1 = x0 + field.length / columns;
+    c.min = {column == 0 ? -hx : x0 - ov, top ? -ov : -hy};
+    c.max = {column == columns - 1 ? hx : x1 + ov, top ? hy : ov};
     c.centre = 0.5 * (c.min + c.max);
-    c.period = 1.0 / p.rates[i];
-    c.next = p.phases[i];
+    const Eigen::Vector2d size = c.max - c.min;
+    c.height = std::max(p.height,
+                        p.focal_length * std::max(size.x() / kImageWidth, size.y() / kImageHeight));
+    const std::uint32_t k = i % 4;
+    c.period = 1.0 / p.rates[k];
+    c.next = p.phases[k] + (i >= 4 ? 0.5 * c.period : 0.0);
     c.rng = Random::stream(seed, episode, Stream::kCamera, i);
     cameras_.push_back(std::move(c));
   }
@@ -43,7 +55,7 @@ SSL_DetectionFrame CameraRig::build(Camera& c, const world::WorldFrame& truth, d
   f.set_t_sent(epoch + t + p_.latency);
   f.set_camera_id(c.id);
   auto pixel = [&](const Eigen::Vector2d& p, auto* det) {
-    const Eigen::Vector2d px = p_.focal_length * (p - c.centre) / p_.height;
+    const Eigen::Vector2d px = p_.focal_length * (p - c.centre) / c.height;
     det->set_pixel_x(static_cast<float>(390 + px.x()));
     det->set_pixel_y(static_cast<float>(290 - px.y()));
   };
@@ -122,10 +134,10 @@ SSL_GeometryData CameraRig::geometry(double acc_slide, double acc_roll, double k
     cal->set_q3(0);
     cal->set_tx(static_cast<float>(-c.centre.x() * kMm));
     cal->set_ty(static_cast<float>(c.centre.y() * kMm));
-    cal->set_tz(static_cast<float>(p_.height * kMm));
+    cal->set_tz(static_cast<float>(c.height * kMm));
     cal->set_derived_camera_world_tx(static_cast<float>(c.centre.x() * kMm));
     cal->set_derived_camera_world_ty(static_cast<float>(c.centre.y() * kMm));
-    cal->set_derived_camera_world_tz(static_cast<float>(p_.height * kMm));
+    cal->set_derived_camera_world_tz(static_cast<float>(c.height * kMm));
     cal->set_pixel_image_width(780);
     cal->set_pixel_image_height(580);
   }

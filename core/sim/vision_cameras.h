@@ -1,5 +1,6 @@
-// Virtual SSL-Vision cameras: each sees one quadrant of the field (with overlap), at its
-// own rate and phase, with Gaussian noise and missed detections. Internal to core/sim:
+// Virtual SSL-Vision cameras: four (one per quadrant, division B's setup) or eight (a
+// 4 x 2 grid, division A's), each seeing its cell of the field with overlap, at its own
+// rate and phase, with Gaussian noise and missed detections. Internal to core/sim:
 // the recorder is the translation layer from the simulator's true state to the wire.
 #pragma once
 
@@ -21,8 +22,13 @@ struct CameraParams {
   static const config::CameraConfig& proto_defaults() {
     return config::CameraConfig::default_instance();
   }
-  // Four cameras, one per quadrant, each reaching `overlap` past the centre lines.
+  // 4: one camera per quadrant; 8: a grid of 4 along x by 2 along y (the league's
+  // division A setup since 2018). Each reaches `overlap` past the lines between cells.
+  // Set per run (`sim match --cameras`), not in the config: it is the venue's layout.
+  int count = 4;
   double overlap = proto_defaults().overlap();  // m
+  // Cameras 4-7 of an eight-camera rig run at the rates of cameras 0-3, half a period
+  // after them.
   std::array<double, 4> rates = {proto_defaults().rate_0(), proto_defaults().rate_1(),
                                  proto_defaults().rate_2(), proto_defaults().rate_3()};  // Hz
   std::array<double, 4> phases = {proto_defaults().phase_0(), proto_defaults().phase_1(),
@@ -60,6 +66,8 @@ class CameraRig {
   struct Camera {
     std::uint32_t id = 0;
     Eigen::Vector2d min, max, centre;
+    double height = 0;  // m above the field: at least CameraParams::height, and high
+                        // enough that the cell fits the 780 x 580 px image
     double period = 0, next = 0;
     std::uint32_t frame_number = 0;
     Random rng{0};

@@ -26,6 +26,15 @@ double ball_clearance(const world::WorldFrame& f, double robot_radius, double ba
 }
 }  // namespace
 
+world::FieldGeometry division_field(Division d) {
+  return d == Division::kA ? world::FieldGeometry::division_a()
+                           : world::FieldGeometry::division_b();
+}
+
+int max_robots_per_team(Division d) { return d == Division::kA ? 11 : 6; }
+
+const char* division_name(Division d) { return d == Division::kA ? "A" : "B"; }
+
 Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& skills,
                                const std::string& log_path, const std::string& truth_path) {
   return run_match(p, skills, skills, log_path, truth_path);
@@ -34,10 +43,14 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
 Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig& yellow,
                                const skills::SkillsConfig& blue, const std::string& log_path,
                                const std::string& truth_path) {
-  if (p.robots_per_team < 1 || p.robots_per_team > 6) {
+  if (p.robots_per_team < 1 || p.robots_per_team > max_robots_per_team(p.division)) {
     return Error::of(ErrorCode::kInvalidArgument, "robots per team", std::nullopt,
-                     "a team has 1 to 6 robots");
+                     std::string("a division ") + division_name(p.division) + " team has 1 to " +
+                         std::to_string(max_robots_per_team(p.division)) + " robots");
   }
+  if (p.recorder.cameras.count != 4 && p.recorder.cameras.count != 8)
+    return Error::of(ErrorCode::kInvalidArgument, "cameras", std::nullopt,
+                     "the simulated vision has 4 or 8 cameras");
   if (!(p.duration > 0) || !std::isfinite(p.duration))
     return Error::of(ErrorCode::kInvalidArgument, "match duration", std::nullopt,
                      "the match needs a positive, finite duration");
@@ -115,6 +128,12 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
       {"teams", {{"yellow", referee.state().yellow.name}, {"blue", referee.state().blue.name}}},
       {"blue_defends", "negative_x"},
       {"score", {{"yellow", referee.state().yellow.score}, {"blue", referee.state().blue.score}}}};
+  // Division B under four cameras, the format's first setup, leaves these out (its files
+  // stay as they were).
+  if (p.division != Division::kB || rp.cameras.count != 4) {
+    j["division"] = division_name(p.division);
+    j["cameras"] = rp.cameras.count;
+  }
   const auto body = truth.to_json(rp.start);
   for (const auto& [k, v] : body.items()) j[k] = v;
   std::ofstream out(truth_path);

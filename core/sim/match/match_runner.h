@@ -16,13 +16,23 @@
 
 namespace skillscope::sim {
 
+// The league's two divisions: A plays 12 x 9 m, up to eleven a side, usually under eight
+// cameras; B 9 x 6 m, up to six a side, under four.
+enum class Division { kA, kB };
+world::FieldGeometry division_field(Division d);
+int max_robots_per_team(Division d);
+const char* division_name(Division d);
+
 struct MatchParams {
   // Defaults: config::MatchConfig (proto/skillscope_sim.proto), their single source.
   static const config::MatchConfig& proto_defaults() {
     return config::MatchConfig::default_instance();
   }
   double duration = 60;     // s of simulated time
-  int robots_per_team = 6;  // 1..6; robot 0 keeps goal
+  int robots_per_team = 6;  // 1..max_robots_per_team(division); robot 0 keeps goal
+  // Which league rules size the team; `field` (and recorder.cameras.count) are set to match
+  // by the caller (sim match --division, --cameras).
+  Division division = Division::kB;
   std::uint64_t seed = 1;
   double control_dt = proto_defaults().control_dt();  // s between two commands to the robots
   // m each robot starts off its formation spot, per axis

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/sim/match/ball_placement.h"
+#include "core/sim/match/formation_eleven.h"
 
 namespace skillscope::sim {
 namespace {
@@ -14,10 +15,7 @@ constexpr std::uint32_t kKeeper = 0;
 constexpr double kPlacementClearance = 0.7;
 
 // Zones (in the frame of a team attacking +x) where supporters get open, by slot.
-struct Zone {
-  double x0, y0, x1, y1;
-};
-constexpr Zone kZones[] = {
+constexpr FormationZone kZones[] = {
     {0.5, 0.4, 3.2, 2.6},     // forward, left
     {0.5, -2.6, 3.2, -0.4},   // forward, right
     {-1.5, -1.2, 1.0, 1.2},   // middle
@@ -53,7 +51,8 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
     carriers_[id] =
         std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
     if (id != kKeeper) {
-      const Zone& z = kZones[(id - 1) % 5];
+      // Up to six a side the five zones of kZones; a larger team the eleven-a-side ones.
+      const FormationZone z = robots > 6 ? eleven_zone(id) : kZones[(id - 1) % 5];
       TeammateParams tp = params.teammate;
       const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
       tp.area_min = {std::min(xa, xb), z.y0 * sy};
@@ -66,8 +65,9 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
 }
 
 Eigen::Vector2d TeamController::home(std::uint32_t id) const {
-  const auto& h = kHome[id % 6];
-  return {side_ * h[0] * field_.length / 9.0, h[1] * field_.width / 6.0};
+  double hx = kHome[id % 6][0], hy = kHome[id % 6][1];
+  if (robots_ > 6) eleven_home(id, hx, hy);
+  return {side_ * hx * field_.length / 9.0, hy * field_.width / 6.0};
 }
 
 std::vector<std::pair<RobotId, Eigen::Vector2d>> TeamController::start_positions() const {
@@ -172,8 +172,10 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   // unless another is clearly closer, so two teammates at the ball do not take turns.
   const world::RobotState* carrier = nullptr;
   double best = 1e9;
+  // In front of the own goal: the own defence area's extent (division B's is 1 x 2 m).
   const bool keeper_zone =
-      std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
+      std::abs(ball.x() + side_ * field_.length / 2) < field_.penalty_area_depth &&
+      std::abs(ball.y()) < field_.penalty_area_width / 2;
   for (const auto* r : mine) {
     if (r->id == kKeeper && !keeper_zone) continue;
     const double d = (r->pos - ball).norm() -
