@@ -4,6 +4,7 @@
 // own file (the simulator's part stays --config's). `--division A` plays on division A's
 // 12 x 9 m field with up to 11 robots a side (`--robots`) under 8 cameras (`--cameras 4`
 // for the older four-camera setup); B, the default, is 9 x 6 m, up to 6 a side, 4 cameras.
+// `--half-duration SEC`: halves of SEC (half time comes within the match).
 #include <iostream>
 
 #include "app/commands/commands.h"
@@ -22,6 +23,7 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
     int robots = 0;  // 0: the division's full team (11 in A, 6 in B)
     std::string division = "B";
     int cameras = 0;  // 0: the division's usual setup
+    double half = 0;  // 0: the config's sim.match.rules.stage_duration
     std::string out, truth, config, yellow_config, blue_config;
   };
   auto a = std::make_shared<Args>();
@@ -36,6 +38,10 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
   cmd->add_option("--cameras", a->cameras,
                   "Virtual cameras: 4 (2 x 2) or 8 (4 x 2); default 8 in division A, 4 in B")
       ->check(CLI::IsMember({4, 8}));
+  cmd->add_option("--half-duration", a->half,
+                  "Seconds of a half (default: the config's stage_duration, 300); a match "
+                  "longer than one half plays half time, sides switched, and a second half")
+      ->check(finite_range(1.0, 7200.0));
   cmd->add_option("-o,--output", a->out, "Log to write (gzip when it ends in .gz)")->required();
   cmd->add_option("--truth", a->truth, "Ground-truth JSON to write")->required();
   cmd->add_option(
@@ -75,6 +81,7 @@ void add_sim_match_command(CLI::App& sim, int& exit_code) {
       exit_code = kExitUsage;
       return;
     }
+    if (a->half > 0) p.rules.stage_duration = a->half;
     p.robots_per_team = a->robots ? a->robots : sim::max_robots_per_team(p.division);
     p.field = sim::division_field(p.division);
     p.recorder.cameras.count = a->cameras ? a->cameras : (p.division == sim::Division::kA ? 8 : 4);

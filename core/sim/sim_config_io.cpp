@@ -161,6 +161,8 @@ MatchRules match_rules_from(const config::MatchRulesConfig& m) {
   r.placement_clearance = m.placement_clearance();
   r.crash_speed = m.crash_speed();
   r.crash_cooldown = m.crash_cooldown();
+  r.half_time = m.half_time();
+  r.side_change_stop = m.side_change_stop();
   return r;
 }
 

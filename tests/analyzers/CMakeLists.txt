@@ -13,7 +13,8 @@ add_executable(analyzers_tests
   store/store_safety_test.cpp
   store/store_test.cpp
   table1_test.cpp
-  missing_fields_test.cpp)
+  missing_fields_test.cpp
+  game_stages_test.cpp)
 target_link_libraries(analyzers_tests PRIVATE skillscope::analyzers skillscope::test_support GTest::gtest_main)
 target_link_libraries(analyzers_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(analyzers_tests PRIVATE SKILLSCOPE_SHARED_DATA="${SKILLSCOPE_SHARED_DATA_DIR}"

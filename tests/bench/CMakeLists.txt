@@ -49,3 +49,8 @@ add_executable(live_bench live_bench.cpp)
 target_link_libraries(live_bench PRIVATE skillscope::live skillscope::config skillscope::test_support
                       CLI11::CLI11)
 skillscope_warnings(live_bench)
+
+add_executable(division_bench division_bench.cpp)
+target_link_libraries(division_bench PRIVATE skillscope::analyzers CLI11::CLI11)
+target_compile_definitions(division_bench PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
+skillscope_warnings(division_bench)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "core/world/game_events.h"
@@ -40,6 +41,7 @@ MatchReferee::MatchReferee(const world::FieldGeometry& field, const MatchRules& 
   state_.yellow.name = "Sim Yellow";
   state_.blue.name = "Sim Blue";
   state_.blue_on_positive_half = false;
+  stage_end_ = rules_.stage_duration;
   state_.stage_time_left_us = std::llround(rules_.stage_duration * 1e6);
   command(world::Command::kStop, 0);
   phase_end_ = rules_.first_stop;
@@ -92,10 +94,60 @@ std::optional<Eigen::Vector2d> MatchReferee::update(double t, const world::BallS
                                                     std::optional<world::TeamColor> last_touch,
                                                     double ball_clearance) {
   state_.new_events.clear();
-  state_.stage_time_left_us = std::llround((rules_.stage_duration - t) * 1e6);
-  const auto place = step(t, ball, last_touch, ball_clearance);
+  auto place = follow_stages(t);
+  // Before the second half's kick-off its time does not run; after the game none is left.
+  const double left = state_.stage == world::Stage::kNormalSecondHalfPre ? rules_.stage_duration
+                      : state_.stage == world::Stage::kPostGame          ? 0.0
+                                                                         : stage_end_ - t;
+  state_.stage_time_left_us = std::llround(left * 1e6);
+  if (phase_ != MatchPhase::kHalt && !place) place = step(t, ball, last_touch, ball_clearance);
   state_.next_command = next_command();
   return place;
+}
+
+world::TeamColor MatchReferee::attacks_positive() const {
+  // Blue on the positive half defends the +x goal.
+  return state_.blue_on_positive_half.value_or(false) ? world::TeamColor::kYellow
+                                                      : world::TeamColor::kBlue;
+}
+
+std::optional<Eigen::Vector2d> MatchReferee::follow_stages(double t) {
+  using world::Stage;
+  if (t < stage_end_) return std::nullopt;
+  if (state_.stage == Stage::kNormalFirstHalf) {
+    // The half is over, whatever was going on (a call not yet announced is dropped, as a
+    // game controller ends the stage): HALT for the break.
+    pending_.reset();
+    state_.designated_position.reset();
+    state_.stage = Stage::kNormalHalfTime;
+    stage_end_ = t + rules_.half_time;
+    command(world::Command::kHalt, t);
+    phase_ = MatchPhase::kHalt;
+    phase_end_ = stage_end_;
+    return std::nullopt;
+  }
+  if (state_.stage == Stage::kNormalHalfTime) {
+    // The second half: the teams switch sides and the team that did not kick off the
+    // first half kicks off; the ball goes to the centre mark.
+    state_.stage = Stage::kNormalSecondHalfPre;
+    state_.blue_on_positive_half = !state_.blue_on_positive_half.value_or(false);
+    stop(t, rules_.side_change_stop, Next::kKickoff,
+         first_kickoff_ == world::TeamColor::kBlue ? world::TeamColor::kYellow
+                                                   : world::TeamColor::kBlue,
+         std::nullopt);
+    stage_end_ = std::numeric_limits<double>::infinity();  // set at the kick-off
+    return Eigen::Vector2d::Zero();
+  }
+  if (state_.stage == Stage::kNormalSecondHalf) {
+    pending_.reset();
+    state_.designated_position.reset();
+    state_.stage = Stage::kPostGame;
+    command(world::Command::kHalt, t);
+    phase_ = MatchPhase::kHalt;
+    stage_end_ = std::numeric_limits<double>::infinity();
+    return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 void MatchReferee::announce(world::GameEventInfo e, double t) {
@@ -202,6 +254,10 @@ std::optional<Eigen::Vector2d> MatchReferee::step(double t, const world::BallSta
   if (phase_ == MatchPhase::kPrepareKickoff && t >= phase_end_) {
     command(world::Command::kNormalStart, t);
     phase_ = MatchPhase::kRunning;
+    if (state_.stage == world::Stage::kNormalSecondHalfPre) {
+      state_.stage = world::Stage::kNormalSecondHalf;
+      stage_end_ = t + rules_.stage_duration;
+    }
     return place;
   }
   if (phase_ != MatchPhase::kRunning) return place;
@@ -213,9 +269,10 @@ std::optional<Eigen::Vector2d> MatchReferee::step(double t, const world::BallSta
   };
   if (std::abs(p.x()) > hx + r) {
     if (std::abs(p.y()) < field_.goal_width / 2) {
-      // Blue attacks +x: a ball over the +x goal line is blue's goal.
+      // A ball over the +x goal line is a goal of the team attacking +x (blue in the first
+      // half).
       const world::TeamColor scorer =
-          p.x() > 0 ? world::TeamColor::kBlue : world::TeamColor::kYellow;
+          p.x() > 0 ? attacks_positive() : world::opponent(attacks_positive());
       calls_.push_back({t, RefereeCall::Kind::kGoal, scorer, p});
       call(t, rules_.goal_stop, Next::kKickoff, world::opponent(scorer), Eigen::Vector2d::Zero(),
            game_event(world::game_event::kGoal, scorer, p));

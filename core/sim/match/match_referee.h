@@ -1,8 +1,9 @@
 // The referee of a simulated match: kick-offs, stops, free kicks after the ball leaves the
-// field, goals, and a forced restart when the ball stalls. Produces the RefereeState the
-// recorder writes (as a game controller fills it: stage time left, the next command, the
-// side blue defends, and the game event that caused each STOP) and where the ball must be
-// placed.
+// field, goals, a forced restart when the ball stalls, and the game's stages: the first
+// half, half time with the teams switching sides, the second half and the end. Produces the
+// RefereeState the recorder writes (as a game controller fills it: stage time left, the next
+// command, the side blue defends, and the game event that caused each STOP) and where the ball must
+// be placed.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,9 +48,15 @@ struct MatchRules {
   // not stop play), and s before the same pair is called again.
   double crash_speed = proto_defaults().crash_speed();
   double crash_cooldown = proto_defaults().crash_cooldown();
+  // Half time, once stage_duration of the first half has run: s of HALT in
+  // NORMAL_HALF_TIME, then (NORMAL_SECOND_HALF_PRE, sides switched) s of STOP while the
+  // robots cross to their new halves before the second half's kick-off.
+  double half_time = proto_defaults().half_time();
+  double side_change_stop = proto_defaults().side_change_stop();
 };
 
-enum class MatchPhase { kStop, kPlacement, kPrepareKickoff, kRunning };
+// kHalt: robots stand still (half time, after the game).
+enum class MatchPhase { kStop, kPlacement, kPrepareKickoff, kRunning, kHalt };
 
 // A decision of the referee, for the ground truth.
 struct RefereeCall {
@@ -62,7 +69,8 @@ const char* call_name(RefereeCall::Kind k);
 
 class MatchReferee {
  public:
-  // Blue defends the negative x goal; robot 0 keeps goal for both teams.
+  // Blue defends the negative x goal in the first half, the positive one in the second;
+  // robot 0 keeps goal for both teams.
   MatchReferee(const world::FieldGeometry& field, const MatchRules& rules);
 
   // Advances to time t with the true ball; returns a placement when the referee moves the
@@ -101,14 +109,21 @@ class MatchReferee {
   void announce(world::GameEventInfo e, double t);
   void stop(double t, double duration, Next next, std::optional<world::TeamColor> team,
             std::optional<Eigen::Vector2d> placement);
+  // The stage changes that time brings (half time, second half, the end); a ball spot
+  // when the referee puts the ball on the centre mark.
+  std::optional<Eigen::Vector2d> follow_stages(double t);
+  // The team attacking the goal at +x.
+  world::TeamColor attacks_positive() const;
 
   world::FieldGeometry field_;
   MatchRules rules_;
   world::RefereeState state_;
   MatchPhase phase_ = MatchPhase::kStop;
   double phase_end_ = 0;
+  double stage_end_ = 0;  // s: when the current stage's stage_time_left reaches 0
   Next next_ = Next::kKickoff;
   std::optional<world::TeamColor> restart_team_ = world::TeamColor::kBlue;
+  world::TeamColor first_kickoff_ = world::TeamColor::kBlue;  // the first half's
   std::optional<Eigen::Vector2d> placement_;
   bool place_by_hand_ = false;  // the placement failed: the referee moves the ball
   double placement_start_ = 0;

@@ -88,12 +88,17 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   CrashWatch crashes(p.sim.robot.radius, p.rules.crash_speed, p.rules.crash_cooldown);
 
   const int substeps = std::max(1, static_cast<int>(std::lround(p.control_dt / p.sim.physics_dt)));
+  // When the teams switched sides (half time): s, and whether blue then defends +x.
+  std::vector<std::pair<double, bool>> side_switches;
   double t = 0;
   while (t < p.duration) {
     const auto before = world.frame();
     const double clearance = ball_clearance(before, p.sim.robot.radius, p.sim.ball.radius);
+    const bool blue_positive = referee.state().blue_on_positive_half.value_or(false);
     if (auto place = referee.update(t, world.ball(), truth.last_touch(), clearance))
       world.place_ball(*place);
+    if (referee.state().blue_on_positive_half.value_or(false) != blue_positive)
+      side_switches.emplace_back(t, !blue_positive);
     if (referee.phase() == MatchPhase::kRunning) {
       for (const auto& c : crashes.update(t, before))
         referee.crash(t, c.violator, c.victim, c.where, c.speed);
@@ -133,6 +138,16 @@ Result<MatchSummary> run_match(const MatchParams& p, const skills::SkillsConfig&
   if (p.division != Division::kB || rp.cameras.count != 4) {
     j["division"] = division_name(p.division);
     j["cameras"] = rp.cameras.count;
+  }
+  // A match that reached half time: when the sides switched (blue_defends is the first
+  // half's side), and the stage the match ended in.
+  if (!side_switches.empty()) {
+    nlohmann::ordered_json sw = nlohmann::ordered_json::array();
+    for (const auto& [at, positive] : side_switches)
+      sw.push_back({{"t_ns", (rp.start + Duration::seconds(at)).ns()},
+                    {"blue_defends", positive ? "positive_x" : "negative_x"}});
+    j["side_switches"] = sw;
+    j["final_stage"] = world::stage_name(referee.state().stage);
   }
   const auto body = truth.to_json(rp.start);
   for (const auto& [k, v] : body.items()) j[k] = v;

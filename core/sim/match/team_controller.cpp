@@ -45,23 +45,39 @@ TeamController::TeamController(world::TeamColor team, int robots, const SimParam
       field_(field),
       params_(params),
       press_rng_(Random::stream(seed, static_cast<std::uint64_t>(team), Stream::kTeamPress)) {
-  const double sx = field.length / 9.0, sy = field.width / 6.0;  // zones are drawn for 9 x 6 m
   for (int i = 0; i < robots; ++i) {
     const auto id = static_cast<std::uint32_t>(i);
     carriers_[id] =
         std::make_unique<SkillActor>(std::nullopt, skills, SkillActor::TargetSource::kPlanner);
-    if (id != kKeeper) {
-      // Up to six a side the five zones of kZones; a larger team the eleven-a-side ones.
-      const FormationZone z = robots > 6 ? eleven_zone(id) : kZones[(id - 1) % 5];
-      TeammateParams tp = params.teammate;
-      const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
-      tp.area_min = {std::min(xa, xb), z.y0 * sy};
-      tp.area_max = {std::max(xa, xb), z.y1 * sy};
-      supporters_[id] = std::make_unique<TeammateActor>(sim, tp);
-    }
     rngs_.emplace(id,
                   Random::stream(seed, static_cast<std::uint64_t>(team), Stream::kMatchRobot, id));
   }
+  assign_zones();
+}
+
+void TeamController::assign_zones() {
+  const double sx = field_.length / 9.0, sy = field_.width / 6.0;  // zones are drawn for 9 x 6 m
+  supporters_.clear();
+  for (int i = 0; i < robots_; ++i) {
+    const auto id = static_cast<std::uint32_t>(i);
+    if (id == kKeeper) continue;
+    // Up to six a side the five zones of kZones; a larger team the eleven-a-side ones.
+    const FormationZone z = robots_ > 6 ? eleven_zone(id) : kZones[(id - 1) % 5];
+    TeammateParams tp = params_.teammate;
+    const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
+    tp.area_min = {std::min(xa, xb), z.y0 * sy};
+    tp.area_max = {std::max(xa, xb), z.y1 * sy};
+    supporters_[id] = std::make_unique<TeammateActor>(sim_, tp);
+  }
+}
+
+void TeamController::follow_sides(const world::RefereeState& ref) {
+  // Blue on the positive half defends +x, so attacks -x.
+  const bool blue_positive = ref.blue_on_positive_half.value_or(false);
+  const int side = (team_ == world::TeamColor::kBlue) == blue_positive ? -1 : 1;
+  if (side == side_) return;
+  side_ = side;
+  assign_zones();
 }
 
 Eigen::Vector2d TeamController::home(std::uint32_t id) const {
@@ -162,9 +178,20 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
                                                                       double t) {
   std::vector<std::pair<RobotId, RobotCommand>> out;
   if (!f.ball) return out;
+  follow_sides(referee.state());
   const Eigen::Vector2d ball = f.ball->pos;
   const auto mine = f.team(team_);
   const MatchPhase phase = referee.phase();
+  if (phase == MatchPhase::kHalt) {  // HALT: everyone stands still
+    for (const auto* r : mine) {
+      RobotCommand c;
+      c.target_pos = r->pos;
+      c.target_heading = r->heading;
+      c.label = "halt";
+      out.emplace_back(RobotId{team_, r->id}, c);
+    }
+    return out;
+  }
   const bool ours = referee.restart_team() && *referee.restart_team() == team_;
 
   // The carrier: the field player closest to the ball; the keeper when the ball is in
@@ -187,10 +214,11 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   }
   last_carrier_ = carrier ? std::optional<std::uint32_t>(carrier->id) : std::nullopt;
   // The opponents hold the ball: a new spell draws whether we press it.
-  const auto holder =
+  const auto held =
       phase == MatchPhase::kRunning ? opponent_holder(f, team_, params_.play) : std::nullopt;
+  const world::RobotState* holder = held ? *held : nullptr;
   const std::optional<std::uint32_t> spell =
-      holder ? std::optional<std::uint32_t>((*holder)->id) : std::nullopt;
+      holder ? std::optional<std::uint32_t>(holder->id) : std::nullopt;
   if (spell && spell != opponent_spell_) {
     pressing_ = press_rng_.uniform(0.0, 1.0) < params_.play.press_rate;
     tackling_ = press_rng_.uniform(0.0, 1.0) < params_.play.tackle_rate;
@@ -203,7 +231,7 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
     for (const auto* r : mine) {
       if (r->id != kKeeper && !(carrier && r->id == carrier->id)) markers.push_back(r->id);
     }
-    marks = marking_spots(f, team_, markers, (*holder)->id, params_.play);
+    marks = marking_spots(f, team_, markers, holder->id, params_.play);
   }
   // The opponents' free kick: the ball is in play once it has moved.
   const auto cmd = referee.state().command;
@@ -236,7 +264,7 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
                          ? block_spot(ball, field_.goal_center(-side_), params_.play)
                          : home(r->id) + 0.3 * ball,
                      ball, params_.play.free_kick_distance);
-    } else if (holder && defend(f, *r, **holder, t, carrier, marks, c)) {
+    } else if (holder && defend(f, *r, *holder, t, carrier, marks, c)) {
       // pressing, blocking or marking (set by defend)
     } else if (carrier && r->id == carrier->id) {
       ActorContext ctx{f, *r, field_.goal_center(side_), t, rngs_.at(r->id)};

@@ -50,6 +50,10 @@ class TeamController {
 
  private:
   Eigen::Vector2d home(std::uint32_t id) const;  // formation spot in the own half
+  // The supporters' zones on the side the team attacks now.
+  void assign_zones();
+  // The side the team attacks from the referee's flag (it flips at half time).
+  void follow_sides(const world::RefereeState& ref);
   RobotCommand keep_clear(const world::RobotState& r, const Eigen::Vector2d& spot,
                           const Eigen::Vector2d& ball, double clearance) const;
   RobotCommand keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const;
@@ -60,7 +64,7 @@ class TeamController {
 
   world::TeamColor team_;
   int robots_;
-  int side_;  // +1: attacks the +x goal
+  int side_;  // +1: attacks the +x goal (blue in the first half)
   SimParams sim_;
   skills::SkillsConfig skills_;
   world::FieldGeometry field_;

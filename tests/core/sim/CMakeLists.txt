@@ -5,6 +5,8 @@ skillscope_test_executable(sim_tests skillscope::sim
   episode_test.cpp
   judging_test.cpp
   match_test.cpp
+  division_a_test.cpp
+  game_stages_test.cpp
   match_referee_stream_test.cpp
   team_play_test.cpp
   match_truth_test.cpp
