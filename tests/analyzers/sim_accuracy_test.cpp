@@ -47,6 +47,10 @@ bool outcome_agrees(const std::string& truth, PassOutcome ours) {
 
 // Regression floors (see the test).
 constexpr double kFloorF1 = 0.94, kFloorOutcome = 0.89, kFloorSkill = 0.82;
+// Division A's floors: its reported figures (seeds 401-420 and its sample log: F1 0.961,
+// outcome 0.920, skill 0.826; docs/analyzers.md) minus a margin.
+constexpr double kFloorF1DivisionA = 0.93, kFloorOutcomeDivisionA = 0.88,
+                 kFloorSkillDivisionA = 0.78;
 // The issue's bar for the reported seeds: at least this many executed episodes of each skill.
 constexpr int kMinExecutedPerSkill = 15;
 
@@ -178,12 +182,18 @@ void score_log(const std::string& name, const std::string& log, const std::strin
   }
 }
 
-void score_seed(std::uint64_t seed, Figures& fig) {
+void score_seed(std::uint64_t seed, Figures& fig, sim::Division division = sim::Division::kB) {
   testing::TempDir dir;
   const std::string log = dir.file("m.log.gz"), truth_path = dir.file("m.truth.json");
   sim::MatchParams p;
   p.duration = 60;
   p.seed = seed;
+  if (division == sim::Division::kA) {  // eleven a side under eight cameras
+    p.division = division;
+    p.field = sim::division_field(division);
+    p.robots_per_team = sim::max_robots_per_team(division);
+    p.recorder.cameras.count = 8;
+  }
   const auto skills =
       skills::SkillsConfig::from_proto(skills::with_defaults(config::Config()).skills());
   auto run = sim::run_match(p, skills, log, truth_path);
@@ -299,6 +309,40 @@ TEST(SimAccuracy, KicksPassesAndObservedSkillsOnSimulatedMatches) {
     for (const auto& [k, n] : all.confusion) executed[k.substr(0, k.find("->"))] += n;
     for (const char* skill : {"K", "AnotD", "DR", "DM"})
       EXPECT_GE(executed[skill], kMinExecutedPerSkill) << skill;
+  }
+}
+
+// Division A: eleven a side on 12 x 9 m under eight cameras (issue 25). The seeds reported
+// here (401-420) were run once, after the division A simulation was done; it was worked on
+// with seeds 301-304 (SKILLSCOPE_SIM_SEEDS_A="301 302"). The analyzers are the same as in
+// division B: nothing was tuned on either set.
+TEST(SimAccuracyDivisionA, KicksPassesAndObservedSkillsOnElevenASideMatches) {
+  const char* env = std::getenv("SKILLSCOPE_SIM_SEEDS_A");
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = 401; s <= 420; ++s) seeds.push_back(s);
+  if (env) {
+    seeds.clear();
+    std::istringstream in(env);
+    for (std::uint64_t v; in >> v;) seeds.push_back(v);
+  }
+  Figures fresh, sample;
+  for (std::uint64_t seed : seeds) score_seed(seed, fresh, sim::Division::kA);
+  std::printf("division A: seeds");
+  for (auto s : seeds) std::printf(" %llu", static_cast<unsigned long long>(s));
+  std::printf(", 60 s each, 11 a side, 8 cameras\n");
+  report("division A", fresh);
+  const std::string base = std::string(SKILLSCOPE_SAMPLE_LOGS) + "/match_divA_seed31";
+  score_log("match_divA_seed31", base + ".log.gz", base + ".truth.json", sample);
+  report("sample_logs/match_divA_seed31", sample);
+  Figures all;
+  add(all, fresh);
+  add(all, sample);
+  const Rates r = report("division A, all", all);
+  EXPECT_GT(all.truth_kicks, 10);
+  if (!env) {
+    EXPECT_GE(r.f1, kFloorF1DivisionA);
+    EXPECT_GE(r.outcome, kFloorOutcomeDivisionA);
+    EXPECT_GE(r.skill, kFloorSkillDivisionA);
   }
 }
 
