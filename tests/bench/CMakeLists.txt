@@ -74,3 +74,8 @@ skillscope_warnings(ball_bench)
 add_executable(fit_play_bench fit_play_bench.cpp)
 target_link_libraries(fit_play_bench PRIVATE skillscope::fit_play skillscope::test_support CLI11::CLI11)
 skillscope_warnings(fit_play_bench)
+
+add_executable(division_bench division_bench.cpp)
+target_link_libraries(division_bench PRIVATE skillscope::analyzers CLI11::CLI11)
+target_compile_definitions(division_bench PRIVATE SKILLSCOPE_SAMPLE_LOGS="${PROJECT_SOURCE_DIR}/sample_logs")
+skillscope_warnings(division_bench)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/sim/match/ball_placement.h"
+#include "core/sim/match/formation_eleven.h"
 #include "core/world/field_sides.h"
 
 namespace skillscope::sim {
@@ -14,10 +15,7 @@ namespace {
 constexpr double kPlacementClearance = 0.7;
 
 // Zones (in the frame of a team attacking +x) where supporters get open, by slot.
-struct Zone {
-  double x0, y0, x1, y1;
-};
-constexpr Zone kZones[] = {
+constexpr FormationZone kZones[] = {
     {0.5, 0.4, 3.2, 2.6},     // forward, left
     {0.5, -2.6, 3.2, -0.4},   // forward, right
     {-1.5, -1.2, 1.0, 1.2},   // middle
@@ -90,27 +88,53 @@ TeamController::TeamController(world::TeamColor team, const TeamLayout& layout,
 
 void TeamController::add_robot(std::uint32_t id) {
   if (carriers_.count(id)) return;
-  const double sx = field_.length / 9.0, sy = field_.width / 6.0;  // zones are drawn for 9 x 6 m
   carriers_[id] =
       std::make_unique<SkillActor>(std::nullopt, skills_, SkillActor::TargetSource::kPlanner);
   if (id != keeper_) {
     const std::size_t slot = slots_.size();
     slots_[id] = slot;
-    const Zone& z = kZones[slot % 5];
-    TeammateParams tp = params_.teammate;
-    const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
-    tp.area_min = {std::min(xa, xb), z.y0 * sy};
-    tp.area_max = {std::max(xa, xb), z.y1 * sy};
-    supporters_[id] = std::make_unique<TeammateActor>(sim_, tp);
+    add_supporter(id, slot);
   }
   rngs_.emplace(id,
                 Random::stream(seed_, static_cast<std::uint64_t>(team_), Stream::kMatchRobot, id));
 }
 
+bool TeamController::eleven_a_side() const { return layout_.robots.size() > 6; }
+
+void TeamController::add_supporter(std::uint32_t id, std::size_t slot) {
+  const double sx = field_.length / 9.0, sy = field_.width / 6.0;  // zones are drawn for 9 x 6 m
+  // Up to six a side the five zones of kZones; a larger team the eleven-a-side ones.
+  const FormationZone z = eleven_a_side()
+                              ? eleven_zone(static_cast<std::uint32_t>(1 + slot % 10))
+                              : kZones[slot % 5];
+  TeammateParams tp = params_.teammate;
+  const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
+  tp.area_min = {std::min(xa, xb), z.y0 * sy};
+  tp.area_max = {std::max(xa, xb), z.y1 * sy};
+  supporters_[id] = std::make_unique<TeammateActor>(sim_, tp);
+}
+
+void TeamController::follow_sides(const world::RefereeState& ref) {
+  // Only a change of the flag moves the team (half time): the layout's side stands until
+  // then, a logged frame's included.
+  const std::optional<bool> flag = ref.blue_on_positive_half;
+  if (!flag || flag == sides_flag_) return;
+  const bool first = !sides_flag_.has_value();
+  sides_flag_ = flag;
+  if (first) return;
+  // Blue on the positive half defends +x, so attacks -x.
+  const int side = (team_ == world::TeamColor::kBlue) == *flag ? -1 : 1;
+  if (side == side_) return;
+  side_ = side;
+  for (const auto& [id, slot] : slots_) add_supporter(id, slot);
+}
+
 Eigen::Vector2d TeamController::home(std::uint32_t id) const {
   const auto slot = slots_.find(id);
-  const auto& h = kHome[slot == slots_.end() ? 0 : 1 + slot->second % 5];
-  return {side_ * h[0] * field_.length / 9.0, h[1] * field_.width / 6.0};
+  const std::size_t s = slot == slots_.end() ? 0 : 1 + slot->second;
+  double hx = kHome[s == 0 ? 0 : 1 + (s - 1) % 5][0], hy = kHome[s == 0 ? 0 : 1 + (s - 1) % 5][1];
+  if (eleven_a_side()) eleven_home(static_cast<std::uint32_t>(s % 11), hx, hy);
+  return {side_ * hx * field_.length / 9.0, hy * field_.width / 6.0};
 }
 
 std::vector<std::pair<RobotId, Eigen::Vector2d>> TeamController::start_positions() const {
@@ -202,9 +226,20 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
                                                                       double t) {
   std::vector<std::pair<RobotId, RobotCommand>> out;
   if (!f.ball) return out;
+  follow_sides(referee.state());
   const Eigen::Vector2d ball = f.ball->pos;
   const auto mine = f.team(team_);
   const MatchPhase phase = referee.phase();
+  if (phase == MatchPhase::kHalt) {  // HALT: everyone stands still
+    for (const auto* r : mine) {
+      RobotCommand c;
+      c.target_pos = r->pos;
+      c.target_heading = r->heading;
+      c.label = "halt";
+      out.emplace_back(RobotId{team_, r->id}, c);
+    }
+    return out;
+  }
   const bool ours = referee.restart_team() && *referee.restart_team() == team_;
 
   // The carrier: the field player closest to the ball; the keeper when the ball is in
@@ -212,8 +247,10 @@ std::vector<std::pair<RobotId, RobotCommand>> TeamController::control(const worl
   // unless another is clearly closer, so two teammates at the ball do not take turns.
   const world::RobotState* carrier = nullptr;
   double best = 1e9;
+  // In front of the own goal: the own defence area's extent (division B's is 1 x 2 m).
   const bool keeper_zone =
-      std::abs(ball.x() + side_ * field_.length / 2) < 1.0 && std::abs(ball.y()) < 1.0;
+      std::abs(ball.x() + side_ * field_.length / 2) < field_.penalty_area_depth &&
+      std::abs(ball.y()) < field_.penalty_area_width / 2;
   for (const auto* r : mine) {
     if (r->id == keeper_ && !keeper_zone) continue;
     const double d = (r->pos - ball).norm() -

@@ -71,6 +71,12 @@ class TeamController {
   Eigen::Vector2d home(std::uint32_t id) const;  // formation spot in the own half
   // Actors and draws for a robot not yet known (a robot of any id seen in the frame).
   void add_robot(std::uint32_t id);
+  // Field player `id`'s supporter, in the zone of its slot on the side the team attacks now.
+  void add_supporter(std::uint32_t id, std::size_t slot);
+  // More than six a side: the eleven-a-side formation (formation_eleven.h).
+  bool eleven_a_side() const;
+  // Follows a change of the referee's blue_on_positive_half (half time): side and zones.
+  void follow_sides(const world::RefereeState& ref);
   RobotCommand keep_clear(const world::RobotState& r, const Eigen::Vector2d& spot,
                           const Eigen::Vector2d& ball, double clearance) const;
   RobotCommand keeper(const world::RobotState& r, const Eigen::Vector2d& ball) const;
@@ -85,6 +91,7 @@ class TeamController {
   std::uint32_t keeper_;
   std::map<std::uint32_t, std::size_t> slots_;  // field players' slots (zones, formation)
   std::uint64_t seed_;
+  std::optional<bool> sides_flag_;  // the referee's blue_on_positive_half last seen
   SimParams sim_;
   skills::SkillsConfig skills_;
   world::FieldGeometry field_;
