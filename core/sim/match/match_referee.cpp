@@ -54,7 +54,15 @@ void MatchReferee::resume(const world::RefereeState& logged) {
   state_.stage = world::Stage::kNormalFirstHalf;  // play: the logged stage's clock is not run
   state_.new_events.clear();
   Command c = logged.command;
-  if (!logged.running && logged.next_command) c = *logged.next_command;
+  const bool waiting =
+      c == Command::kStop || c == Command::kBallPlacementYellow || c == Command::kBallPlacementBlue;
+  if (waiting && logged.next_command) {
+    c = *logged.next_command;
+  } else if (c == Command::kBallPlacementYellow) {
+    c = Command::kDirectFreeYellow;  // the placing team takes the free kick
+  } else if (c == Command::kBallPlacementBlue) {
+    c = Command::kDirectFreeBlue;
+  }
   restart_team_.reset();
   switch (c) {
     case Command::kDirectFreeYellow:

@@ -30,8 +30,8 @@ std::optional<world::RolloutEnd> PossessionJudge::on_event(const BallEvent& e) {
   }
   if (e.kind == BallEventKind::kDribbleStart) {
     if (!ours) {
-      const bool steal = dribbling_ && dribbling_->team == team_ &&
-                         e.time - dribble_end_ < p_.truth.steal_window;
+      const bool steal =
+          dribbling_ && dribbling_->team == team_ && e.time - dribble_end_ < p_.truth.steal_window;
       return steal ? RolloutEnd::kLost : RolloutEnd::kTimeout;  // a steal, or a loose ball
     }
     dribbling_ = e.robot;
@@ -51,8 +51,8 @@ std::optional<world::RolloutEnd> PossessionJudge::update(const SimWorld& world,
   const world::FieldGeometry& field = world.field();
   if (ball_out_of_field(ball.pos, field, p_.ball_radius)) {
     if (!kicker_) return world::RolloutEnd::kTimeout;  // out without a kick: none counted
-    const bool goal = std::abs(ball.pos.y()) < field.goal_width / 2 &&
-                      ball.pos.x() * side_ > field.length / 2;
+    const bool goal =
+        std::abs(ball.pos.y()) < field.goal_width / 2 && ball.pos.x() * side_ > field.length / 2;
     scored_ = goal;
     return goal ? world::RolloutEnd::kKept : world::RolloutEnd::kOut;
   }

@@ -122,8 +122,7 @@ struct JudgeCase {
   SimWorld world{SimParams{}, world::FieldGeometry::division_b()};
   PossessionJudge judge{PossessionJudgeParams{}, TeamColor::kYellow, 1};
   JudgeCase() { world.place_ball({0, 0}); }
-  std::optional<world::RolloutEnd> at(double t, BallEventKind k, TeamColor team,
-                                      std::uint32_t id) {
+  std::optional<world::RolloutEnd> at(double t, BallEventKind k, TeamColor team, std::uint32_t id) {
     return judge.update(world, {BallEvent{t, k, RobotId{team, id}, 1.0}});
   }
 };
@@ -143,8 +142,7 @@ TEST(PossessionJudge, AStealIsLostALooseBallTakenCountsNoPossession) {
   JudgeCase c;
   c.at(0.0, BallEventKind::kDribbleStart, TeamColor::kYellow, 3);
   c.at(1.0, BallEventKind::kDribbleEnd, TeamColor::kYellow, 3);
-  EXPECT_EQ(c.at(1.1, BallEventKind::kDribbleStart, TeamColor::kBlue, 5),
-            world::RolloutEnd::kLost);
+  EXPECT_EQ(c.at(1.1, BallEventKind::kDribbleStart, TeamColor::kBlue, 5), world::RolloutEnd::kLost);
   JudgeCase d;
   d.at(0.0, BallEventKind::kDribbleStart, TeamColor::kYellow, 3);
   d.at(1.0, BallEventKind::kDribbleEnd, TeamColor::kYellow, 3);
@@ -200,7 +198,8 @@ TEST(PlayRollout, ALoggedFreeKickIsTakenByItsTeam) {
   p.opponent_skills = skills::SkillsConfig::defaults();
   p.horizon = 6;
   int kicked = 0;
-  for (std::uint64_t k = 0; k < 3; ++k) kicked += run_rollout(s, skills::SkillsConfig::defaults(), p, 2, k).kicks > 0;
+  for (std::uint64_t k = 0; k < 3; ++k)
+    kicked += run_rollout(s, skills::SkillsConfig::defaults(), p, 2, k).kicks > 0;
   EXPECT_GT(kicked, 0);
 }
 

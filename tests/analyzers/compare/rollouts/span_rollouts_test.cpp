@@ -138,7 +138,9 @@ TEST(SpanRollouts, EverySpanOfASampleLogGetsKPairedEndsWhateverTheThreads) {
     ASSERT_TRUE(out.ok()) << out.error().to_string();
     EXPECT_EQ(out->settings.rollouts, 3);
     ASSERT_EQ(out->sampling.size(), 1u);
-    EXPECT_GT(out->sampling[0].team_possessions, 0u);
+    // The team's possessions: yellow's kicks and the steals from it in the log.
+    EXPECT_EQ(out->sampling[0].team_possessions,
+              report.logs[0].possessions[static_cast<int>(world::TeamColor::kYellow)].count());
     ASSERT_EQ(out->spans.size(), std::min<std::size_t>(3, out->sampling[0].divergent_possessions));
     int rolled = 0;
     for (const auto& s : out->spans) {
