@@ -1,4 +1,5 @@
-// Which goal each team defends: from the referee flag, else from where its keeper stands.
+// Which goal each team defends: from the referee flag, else from where its keeper stands
+// (since the last half began: the teams switch sides at half time).
 #pragma once
 
 #include <array>
@@ -23,6 +24,7 @@ class FieldSides {
   std::optional<bool> blue_positive_;         // from the referee
   std::array<double, 2> keeper_x_sum_{0, 0};  // keeper positions seen, per team
   std::array<int, 2> keeper_samples_{0, 0};
+  std::optional<world::Stage> stage_;  // the referee's last stage
 };
 
 }  // namespace skillscope::analyzers
