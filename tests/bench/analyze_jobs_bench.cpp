@@ -1,5 +1,5 @@
 // `skillscope analyze DIR --jobs N` over 20 logs (each benchmark log cut into 20 equal
-// pieces, kept between runs) against `analyze` of one of them on one core, in the same run:
+// pieces, kept between runs) against `analyze` of the whole log on one core, same run:
 // throughput per core (frames per second of wall time per core the run is pinned to, and
 // frames per CPU second) and peak memory for several N, and over 5 of the logs to show
 // that memory follows the jobs, not the logs. Medians of --runs, each in a child process.
@@ -66,23 +66,24 @@ int main(int argc, char** argv) {
                                                       "' -q --jobs " + std::to_string(n) +
                                                       " > /dev/null");
     };
-    std::uint64_t all_frames = 0, one_frames = 0;
+    // Records stand in for frames (the rates are compared, not read alone). The one log is
+    // the whole benchmark log, so that both sides do the same work and pay the command's
+    // fixed cost (configuration, database) once.
+    std::uint64_t all_frames = 0;
     for (int i = 0; i < kPieces; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "/part-%02d.log.gz", i);
       auto s = log::summarize_log(dir + name);
-      // Vision frames stand in for world frames: the ratio is what counts, and both runs
-      // below read the same records.
-      const std::uint64_t n = s ? s->records : 0;
-      all_frames += n;
-      if (i == 0) one_frames = n;
+      all_frames += s ? s->records : 0;
     }
-    const auto one = analyze("0", dir + "/part-00.log.gz", 1);
+    const auto whole = log::summarize_log(log.path);
+    const std::uint64_t one_frames = whole ? whole->records : 0;
+    const auto one = analyze("0", log.path, 1);
     std::printf("\n[%s] 20 pieces of %s in %s (medians of %d; rates in records)\n",
                 log.name.c_str(), log.path.c_str(), dir.c_str(), choice.runs);
     const double one_rate = one_frames / one.seconds, one_cpu_rate = one_frames / one.cpu_seconds;
     std::printf("  %-30s %7.2f s  cpu %7.2f s  peak %6.1f MB  %8.0f /s/core  %8.0f /cpu-s\n",
-                "one log, one core", one.seconds, one.cpu_seconds, one.peak_mb, one_rate,
+                "the whole log, one core", one.seconds, one.cpu_seconds, one.peak_mb, one_rate,
                 one_cpu_rate);
     for (unsigned n : jobs) {
       const unsigned cores = std::min(n, 2u);
