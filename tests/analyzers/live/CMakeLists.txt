@@ -1,5 +1,5 @@
 # skillscope::live: the session over a log's records, the player, the loop over loopback.
-add_executable(live_tests live_loopback_test.cpp live_session_test.cpp live_test_util.cpp
+add_executable(live_tests live_feed_test.cpp live_loopback_test.cpp live_session_test.cpp live_test_util.cpp
                log_player_test.cpp)
 target_link_libraries(live_tests PRIVATE skillscope::live skillscope::config
                       skillscope::test_support GTest::gtest_main)
