@@ -108,17 +108,8 @@ SpellStats spell_stats(const std::vector<const SpellSample*>& spells, const FitO
 struct Spread {
   double se = 0, lo = 0, hi = 0;
 };
-Spread bootstrap(
-    std::size_t n, int reps, std::uint64_t seed,
-    const std::function<std::optional<double>(const std::vector<std::size_t>&)>& stat) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
-  std::vector<double> values;
-  std::vector<std::size_t> idx(n);
-  for (int r = 0; r < reps; ++r) {
-    for (auto& i : idx) i = pick(rng);
-    if (auto v = stat(idx)) values.push_back(*v);
-  }
+// Standard error and 95% percentile interval of bootstrap values.
+Spread spread_of(std::vector<double> values) {
   Spread s;
   if (values.size() < 2) return s;
   double mean = 0;
@@ -130,6 +121,28 @@ Spread bootstrap(
   s.lo = quantile(values, 0.025);
   s.hi = quantile(values, 0.975);
   return s;
+}
+
+// `reps` resamples (with replacement) of `n` items, each as its indices.
+template <typename F>
+void resamples(std::size_t n, int reps, std::uint64_t seed, F each) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::vector<std::size_t> idx(n);
+  for (int r = 0; r < reps; ++r) {
+    for (auto& i : idx) i = pick(rng);
+    each(idx);
+  }
+}
+
+Spread bootstrap(
+    std::size_t n, int reps, std::uint64_t seed,
+    const std::function<std::optional<double>(const std::vector<std::size_t>&)>& stat) {
+  std::vector<double> values;
+  resamples(n, reps, seed, [&](const std::vector<std::size_t>& idx) {
+    if (auto v = stat(idx)) values.push_back(*v);
+  });
+  return spread_of(std::move(values));
 }
 
 ParamFit param(const std::string& field, const std::string& unit) {
@@ -165,18 +178,26 @@ TeamFit fit_team(const TeamSamples& s, world::TeamColor team, const FitOptions& 
   std::vector<const SpellSample*> all;
   for (const auto& sp : s.spells) all.push_back(&sp);
   const SpellStats st = spell_stats(all, o);
-  auto resampled = [&](const std::vector<std::size_t>& idx) {
-    std::vector<const SpellSample*> v;
-    v.reserve(idx.size());
-    for (std::size_t i : idx) v.push_back(all[i]);
-    return spell_stats(v, o);
+  // The spells' statistics on each resample, drawn once for every spell parameter.
+  std::vector<SpellStats> boot;
+  if (!all.empty()) {
+    std::vector<const SpellSample*> v(all.size());
+    resamples(all.size(), o.bootstrap, o.seed + 1, [&](const std::vector<std::size_t>& idx) {
+      for (std::size_t i = 0; i < idx.size(); ++i) v[i] = all[idx[i]];
+      boot.push_back(spell_stats(v, o));
+    });
+  }
+  auto spell_spread = [&](std::optional<double> SpellStats::*member) {
+    std::vector<double> values;
+    for (const auto& b : boot) {
+      if (b.*member) values.push_back(*(b.*member));
+    }
+    return spread_of(std::move(values));
   };
   // One spell statistic as a parameter: the value, or why not; the spread by bootstrap.
-  std::uint64_t salt = 0;
   auto from_spells = [&](ParamFit p, std::optional<double> value,
                          std::optional<double> SpellStats::*member, int samples,
                          const std::string& how, const std::string& why_not) {
-    ++salt;
     p.samples = samples;
     if (!value) {
       p.note = why_not;
@@ -184,9 +205,7 @@ TeamFit fit_team(const TeamSamples& s, world::TeamColor team, const FitOptions& 
     }
     p.value = value;
     p.note = how;
-    const Spread sp =
-        bootstrap(all.size(), o.bootstrap, o.seed + salt,
-                  [&](const std::vector<std::size_t>& idx) { return resampled(idx).*member; });
+    const Spread sp = spell_spread(member);
     p.se = sp.se;
     p.lo = sp.lo;
     p.hi = sp.hi;
@@ -213,9 +232,7 @@ TeamFit fit_team(const TeamSamples& s, world::TeamColor team, const FitOptions& 
     ParamFit p = param("marking", "bool");
     if (st.marking_share) {
       p.value = *st.marking_share > kMarkingShare ? 1.0 : 0.0;
-      const Spread sp = bootstrap(
-          all.size(), o.bootstrap, o.seed + 100,
-          [&](const std::vector<std::size_t>& idx) { return resampled(idx).marking_share; });
+      const Spread sp = spell_spread(&SpellStats::marking_share);
       p.se = sp.se;
       p.lo = sp.lo;
       p.hi = sp.hi;

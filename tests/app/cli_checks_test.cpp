@@ -126,8 +126,7 @@ TEST(CliChecks, AConfigThatCheckRejectsIsRejectedByEveryCommand) {
   for (const std::string& c : std::vector<std::string>{
            " config --check " + cfg,
            " analyze -q " + log + " --db " + shell_quote(dir.file("a.db")) + " --config " + cfg,
-           " decisions " + log + " --config " + cfg,
-           " fit-play " + log + " --config " + cfg,
+           " decisions " + log + " --config " + cfg, " fit-play " + log + " --config " + cfg,
            " sim exp1 --opponent drive --dT 500 --approach kick --episodes 1 --config " + cfg}) {
     auto r = run_command(bin() + c);
     EXPECT_EQ(r.exit_code, 1) << c;
