@@ -10,6 +10,7 @@
 #include "app/commands/commands.h"
 #include "app/commands/option_checks.h"
 #include "analyzers/replay/replay_options.h"
+#include "core/config/project_config.h"
 #include "core/net/endpoint.h"
 #include "ui/main_window.h"
 #include "ui/screenshot.h"
@@ -199,6 +200,11 @@ int main(int argc, char** argv) {
     }
     live_feeds = live_request(a);
     if (!live_feeds) return app::kExitUsage;
+    // Live cannot wait for the future: the causal ball filter unless the config asks for a
+    // smoothing lag itself, as `skillscope live` (docs/world.md, "Fixed-lag smoothing").
+    if (auto cfg = project::load_project_config(a.config);
+        cfg && !cfg->proto.fusion().has_ball_smoothing_lag_s())
+      options.replay.world.fusion.ball_smoothing_lag_s = 0;
   }
   QApplication qapp(argc, argv);
   QApplication::setOrganizationName("skillscope");
