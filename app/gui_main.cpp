@@ -10,6 +10,8 @@
 #include "app/commands/commands.h"
 #include "app/commands/option_checks.h"
 #include "analyzers/replay/replay_options.h"
+#include "analyzers/store/database.h"
+#include "analyzers/store/run_writer.h"
 #include "core/config/project_config.h"
 #include "core/net/endpoint.h"
 #include "ui/main_window.h"
@@ -104,7 +106,8 @@ int main(int argc, char** argv) {
   cli.add_option("--variant", a.variant,
                  "A second config (.pbtxt), B, for the variant view: lanes, ghost, divergences");
   cli.add_option("--db", a.db,
-                 "Analysis database (skillscope analyze --db): read this log's events from it");
+                 "Analysis database (skillscope analyze --db): read this log's events from it; "
+                 "with --live, store the run in it (with --record) at half-time and at the end");
   cli.add_option("--world", a.world, "Frame source: fused, tracked or tracked:SOURCE");
   cli.add_option("--at", a.at, "Start at this time, s after the log's first record")
       ->check(app::non_negative_finite());
@@ -194,12 +197,34 @@ int main(int argc, char** argv) {
   }
   std::optional<ui::LiveRequest> live_feeds;
   if (a.live) {
-    if (!a.log.empty() || !a.db.empty() || a.at) {
-      std::cerr << "skillscope-gui: --live shows the feeds, not a LOG (no LOG, --db or --at)\n";
+    if (!a.log.empty() || a.at) {
+      std::cerr << "skillscope-gui: --live shows the feeds, not a LOG (no LOG or --at)\n";
+      return app::kExitUsage;
+    }
+    if (!a.db.empty() && a.record.empty()) {
+      std::cerr << "skillscope-gui: --live --db needs --record (a stored run names its log by "
+                   "the recorded file)\n";
       return app::kExitUsage;
     }
     live_feeds = live_request(a);
     if (!live_feeds) return app::kExitUsage;
+    options.replay.database.clear();  // --db stores the live run; it is not looked up
+    if (!a.db.empty()) {
+      // As `skillscope live --db`: the run stored at every half-time and at the end.
+      auto db = analyzers::store::Database::open(a.db);
+      if (!db) {
+        std::cerr << "skillscope-gui: " << db.error().to_string() << "\n";
+        return app::exit_code_for(db.error());
+      }
+      auto shared = std::make_shared<analyzers::store::Database>(std::move(db).value());
+      const analyzers::store::RunRecord run{options.replay.config_hash, SKILLSCOPE_VERSION};
+      live_feeds->store = [shared, run](const analyzers::LogAnalysis& la) -> Status {
+        auto id =
+            analyzers::store::write_run(*shared, la.log, run, la.result, la.threats, la.decisions);
+        if (!id) return id.error();
+        return Status::Ok();
+      };
+    }
     // Live cannot wait for the future: the causal ball filter unless the config asks for a
     // smoothing lag itself, as `skillscope live` (docs/world.md, "Fixed-lag smoothing").
     if (auto cfg = project::load_project_config(a.config);

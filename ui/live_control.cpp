@@ -86,6 +86,9 @@ QString LiveControl::status_text() const {
   if (st.error)
     text += tr("  |  recording failed, the run ended: %1")
                 .arg(QString::fromStdString(st.error->to_string()));
+  if (st.stored > 0) text += tr(", stored %1 time(s)").arg(st.stored);
+  if (st.store_error)
+    text += tr("  |  not stored: %1").arg(QString::fromStdString(st.store_error->to_string()));
   if (st.dropped_frames > 0 || st.overflowed > 0)
     text += tr("  |  fell behind: %1 frame(s), %2 packet(s) dropped")
                 .arg(st.dropped_frames)

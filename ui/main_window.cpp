@@ -209,8 +209,10 @@ bool MainWindow::open_live(const LiveRequest& request) {
   o.live.analysis.world = options_.replay.world;
   // The replay session's decider runs the SDA on every frame: the feed's session needs
   // only its world builder and recorder (and its status).
-  o.live.analysis.skills.reset();
+  // A run to store keeps the SDA, so that its decisions are stored as analyze stores them.
+  if (!request.store) o.live.analysis.skills.reset();
   o.live.record_path = request.record.toStdString();
+  o.store = request.store;
   auto feed = live::LiveFeed::open(std::move(o));
   if (!feed) {
     show_problem(tr("Cannot listen to the feeds"),

@@ -8,8 +8,10 @@
 #include <QMainWindow>
 #include <QMap>
 #include <QProgressBar>
+#include <functional>
 #include <optional>
 
+#include "analyzers/log_analysis.h"
 #include "analyzers/replay/lanes.h"
 #include "analyzers/replay/replay_session.h"
 #include "ui/analysis_panels.h"
@@ -40,6 +42,8 @@ struct LiveRequest {
   std::vector<net::Endpoint> endpoints;
   QString interface_name;
   QString record;
+  // Stores the run at each half-time and at the end (--db); empty: not stored.
+  std::function<Status(const analyzers::LogAnalysis&)> store;
 };
 
 class MainWindow : public QMainWindow {

@@ -77,9 +77,21 @@ void LiveFeed::run() {
     if (s.packets != state_.status.packets) last_packet_ = Clock::now();
     state_.status = s;
   };
+  const auto store = [this](Result<analyzers::LogAnalysis> la) -> Status {
+    const Status s = la ? options_.store(*la) : Status(la.error());
+    std::lock_guard lock(mu_);
+    if (s)
+      ++state_.stored;
+    else
+      state_.store_error = s.error();
+    return s;
+  };
+  if (options_.store)
+    loop.on_half_time = [store](LiveSession& s) -> Status { return store(s.snapshot()); };
   const auto ended = run_live(*receiver_, *session_, loop);
   // The frames of the open camera cycle come out of finish() through push().
   auto finished = session_->finish();
+  if (options_.store && finished) (void)store(std::move(finished));  // a failure is in state()
   const auto status = session_->status();
   {
     std::lock_guard lock(mu_);

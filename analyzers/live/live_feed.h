@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -33,6 +34,9 @@ struct LiveFeedOptions {
   // Frames waiting for the indexer beyond this many are dropped (and counted): a bound on
   // memory should the indexer stop taking them.
   std::size_t max_queued_frames = 100000;
+  // Stores the run (`--db`, as `skillscope live` does): at every half-time break with the
+  // run so far, and at the end; empty: nothing is stored. Called on the feed's thread.
+  std::function<Status(const analyzers::LogAnalysis&)> store;
 };
 
 struct LiveFeedState {
@@ -48,6 +52,8 @@ struct LiveFeedState {
   std::uint64_t overflowed = 0;      // datagrams the receiver dropped (the run fell behind)
   bool ended = false;                // no more packets are received (end() or stop())
   std::optional<Error> error;        // the recorded log could not be written: the run ended
+  std::uint64_t stored = 0;          // runs stored through LiveFeedOptions::store
+  std::optional<Error> store_error;  // the last store that failed (the run goes on)
 };
 
 class LiveFeed final : public replay::FrameFeed {

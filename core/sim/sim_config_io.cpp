@@ -181,8 +181,8 @@ TeamPlay team_play_from(const config::TeamPlayConfig& m) {
   t.placement_speed = m.placement_speed();
   t.placement_release = m.placement_release();
   t.placement_back_off = m.placement_back_off();
-  if (m.has_max_speed()) t.max_speed = m.max_speed();
-  if (m.has_max_accel()) t.max_accel = m.max_accel();
+  if (m.max_speed() > 0) t.max_speed = m.max_speed();  // 0: the robot config's limits
+  if (m.max_accel() > 0) t.max_accel = m.max_accel();
   return t;
 }
 

@@ -40,8 +40,13 @@ std::string live_then(const std::string& live_args, const TempDir& dir, const st
 TEST(CliLive, SendPlaysASampleLogThatLiveRecordsAndStoresAsAnalyzeOfTheRecordWould) {
   TempDir dir;
   const auto feeds = free_feeds();
+  // Live fuses with the causal ball filter; analyze smooths the ball unless told not to:
+  // both read the same config, which asks for the causal filter (docs/cli.md, live).
+  const std::string causal = dir.file("causal.pbtxt");
+  testing::write_file(causal, "fusion { ball_smoothing_lag_s: 0 }\n");
+  const std::string config = " --config " + shell_quote(causal);
   auto r = run_command(
-      live_then(feeds + " --record rec.log.gz --db live.db --stop-after-silence 1 -q", dir,
+      live_then(feeds + " --record rec.log.gz --db live.db --stop-after-silence 1 -q" + config, dir,
                 bin() + " send " + shell_quote(kSample) + feeds + " --speed 40 > send.out"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("received 16830 packets"), std::string::npos) << r.out;
@@ -50,7 +55,7 @@ TEST(CliLive, SendPlaysASampleLogThatLiveRecordsAndStoresAsAnalyzeOfTheRecordWou
   EXPECT_NE(r.err.find("no packets for 1 s"), std::string::npos) << r.err;
   EXPECT_EQ(testing::read_file(dir.file("send.out")), "sent 16830 packets (0 records skipped)\n");
   const auto d = shell_quote(dir.path());
-  auto a = run_command("cd " + d + " && " + bin() + " analyze rec.log.gz --db an.db -q");
+  auto a = run_command("cd " + d + " && " + bin() + " analyze rec.log.gz --db an.db -q" + config);
   ASSERT_EQ(a.exit_code, 0) << a.err;
   // What live stored is what analyze stores for the recorded log.
   EXPECT_NE(r.out.find(a.out), std::string::npos) << r.out << "\n" << a.out;

@@ -72,7 +72,8 @@ target_link_libraries(ball_bench PRIVATE skillscope::sim CLI11::CLI11)
 skillscope_warnings(ball_bench)
 
 add_executable(fit_play_bench fit_play_bench.cpp)
-target_link_libraries(fit_play_bench PRIVATE skillscope::fit_play skillscope::test_support CLI11::CLI11)
+target_link_libraries(fit_play_bench PRIVATE skillscope::fit_play skillscope_bench_logs skillscope::test_support
+                      CLI11::CLI11)
 skillscope_warnings(fit_play_bench)
 
 add_executable(division_bench division_bench.cpp)

@@ -104,9 +104,8 @@ bool TeamController::eleven_a_side() const { return layout_.robots.size() > 6; }
 void TeamController::add_supporter(std::uint32_t id, std::size_t slot) {
   const double sx = field_.length / 9.0, sy = field_.width / 6.0;  // zones are drawn for 9 x 6 m
   // Up to six a side the five zones of kZones; a larger team the eleven-a-side ones.
-  const FormationZone z = eleven_a_side()
-                              ? eleven_zone(static_cast<std::uint32_t>(1 + slot % 10))
-                              : kZones[slot % 5];
+  const FormationZone z =
+      eleven_a_side() ? eleven_zone(static_cast<std::uint32_t>(1 + slot % 10)) : kZones[slot % 5];
   TeammateParams tp = params_.teammate;
   const double xa = side_ * z.x0 * sx, xb = side_ * z.x1 * sx;
   tp.area_min = {std::min(xa, xb), z.y0 * sy};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "analyzers/compare/rollout_store.h"
+#include "analyzers/store/schema.h"
 #include "tests/support/temp_dir.h"
 
 namespace skillscope::analyzers {
@@ -78,7 +79,7 @@ TEST(ComparisonStore, AVersionTwoDatabaseGainsTheComparisonTablesWhenOpened) {
   }
   auto db = store::Database::open(path);
   ASSERT_TRUE(db.ok()) << db.error().to_string();
-  EXPECT_EQ(count(*db, "PRAGMA user_version"), 4);
+  EXPECT_EQ(count(*db, "PRAGMA user_version"), analyzers::store::kSchemaVersion);
   ASSERT_TRUE(write_comparisons(*db, one_log(), kVariants, "both", "test").ok());
   EXPECT_EQ(count(*db, "SELECT COUNT(*) FROM comparisons"), 1);
 }
@@ -135,7 +136,7 @@ TEST(ComparisonStore, AVersionThreeDatabaseGainsTheRolloutsTableWhenOpened) {
   }
   auto db = store::Database::open(path);
   ASSERT_TRUE(db.ok()) << db.error().to_string();
-  EXPECT_EQ(count(*db, "PRAGMA user_version"), 4);
+  EXPECT_EQ(count(*db, "PRAGMA user_version"), analyzers::store::kSchemaVersion);
   const LogComparison log = one_log();
   const RolloutReport r = rollouts_of(log);
   ASSERT_TRUE(write_comparisons(*db, log, kVariants, "both", "test", &r, 0).ok());

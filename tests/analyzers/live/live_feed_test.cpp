@@ -77,6 +77,39 @@ TEST(LiveFeed, FramesAreThoseOfTheRecordedLogAndEndHandsOutTheRest) {
   EXPECT_EQ((*feed)->first_record_time(), stream->first_record_time());
 }
 
+// --db in the GUI's live mode: the run is handed to the store at the end, with what the
+// analyzers found in it (a failing store is reported in the state, the run is not lost).
+TEST(LiveFeed, TheRunGoesToTheStoreAtTheEndAndAFailingStoreIsReported) {
+  for (const bool fail : {false, true}) {
+    testing::TempDir dir;
+    const std::string record = dir.file("feed.log");
+    LiveFeedOptions o = loopback(record);
+    int calls = 0;
+    std::size_t episodes = 0;
+    std::string path;
+    o.store = [&](const analyzers::LogAnalysis& la) -> Status {
+      ++calls;
+      episodes = la.result.episodes.size();
+      path = la.log.path;
+      if (fail) return Error{"db", std::nullopt, "disk full"};
+      return Status::Ok();
+    };
+    auto feed = LiveFeed::open(std::move(o));
+    ASSERT_TRUE(feed) << feed.error().to_string();
+    const std::uint64_t sent = play_onto(**feed, 40.0);
+    for (int i = 0; i < 500 && (*feed)->state().status.packets < sent; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    (*feed)->end();
+    (*feed)->wait_ended();
+    EXPECT_EQ(calls, 1);
+    EXPECT_GT(episodes, 0u);
+    EXPECT_EQ(path, record);
+    const auto state = (*feed)->state();
+    EXPECT_EQ(state.stored, fail ? 0u : 1u);
+    EXPECT_EQ(state.store_error.has_value(), fail);
+  }
+}
+
 TEST(LiveFeed, StopEndsAWaitingNextAtOnce) {
   auto feed = LiveFeed::open(loopback({}));
   ASSERT_TRUE(feed);

@@ -39,7 +39,7 @@ TEST(TeamMotionLimits, SetTheyReachTheTeamsPlay) {
 TEST(TeamMotionLimits, OutOfRangeIsRefusedByName) {
   for (const auto& [text, field] : std::array<std::pair<const char*, const char*>, 3>{{
            {"sim { match { blue_play { max_speed: 25 } } }", "sim.match.blue_play.max_speed"},
-           {"sim { match { yellow_play { max_speed: 0 } } }", "sim.match.yellow_play.max_speed"},
+           {"sim { match { yellow_play { max_speed: 20.5 } } }", "sim.match.yellow_play.max_speed"},
            {"sim { match { blue_play { max_accel: -1 } } }", "sim.match.blue_play.max_accel"},
        }}) {
     auto cfg = skills::parse_config_text(text, "bad.pbtxt");
@@ -48,6 +48,17 @@ TEST(TeamMotionLimits, OutOfRangeIsRefusedByName) {
     ASSERT_FALSE(s.ok()) << text;
     EXPECT_EQ(s.error().message.rfind(std::string(field) + " = ", 0), 0u) << s.error().message;
   }
+}
+
+// 0 is what `config --defaults` prints for them: the robot config's limits, as unset.
+TEST(TeamMotionLimits, ZeroKeepsTheRobotConfigsLimits) {
+  auto cfg = skills::parse_config_text(
+      "sim { match { yellow_play { max_speed: 0 max_accel: 0 } } }", "zero.pbtxt");
+  ASSERT_TRUE(cfg.ok());
+  auto s = sim_settings_from(cfg->sim(), "zero.pbtxt");
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_FALSE(s->match.yellow_play.max_speed.has_value());
+  EXPECT_FALSE(s->match.yellow_play.max_accel.has_value());
 }
 
 TEST(TeamMotionLimits, ARobotsOwnLimitsCapItsSpeedAndAcceleration) {

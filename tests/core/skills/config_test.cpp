@@ -115,7 +115,7 @@ TEST(ConfigHash, AnyChangedValueChangesTheHash) {
 TEST(ConfigHash, DefaultHashIsPinned) {
   // Results carry this hash: a new value means a default or the canonical serialization
   // changed, which must be deliberate (update docs/skills.md with it).
-  EXPECT_EQ(config_hash_hex(config::Config()), "ea15bb935521c6ba");
+  EXPECT_EQ(config_hash_hex(config::Config()), "e3b2906f505fbaf2");
   EXPECT_EQ(config_hash(config::Config()), config_hash(with_defaults(config::Config())));
 }
 
